@@ -1,0 +1,35 @@
+cmake_minimum_required(VERSION 3.25)
+project(zermelo VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+
+option(ZERMELO_WERROR "Treat compiler warnings as errors" OFF)
+option(ZERMELO_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(ZERMELO_BUILD_TESTS "Build the tests and benchmarks" ON)
+
+# Warning flags for the project's own code; never linked into generated code.
+add_library(zermelo_warnings INTERFACE)
+target_compile_options(zermelo_warnings INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wold-style-cast -Wnon-virtual-dtor
+  $<$<BOOL:${ZERMELO_WERROR}>:-Werror>)
+
+if(ZERMELO_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(spdlog REQUIRED)
+find_package(Boost 1.74 REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+add_subdirectory(core)
+add_subdirectory(plan)
+
+if(ZERMELO_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

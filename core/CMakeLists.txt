@@ -1,0 +1,16 @@
+# zermelo_core: the planner as a pure C++ library. No gRPC or protobuf here (checked by the
+# core_has_no_grpc test).
+add_library(zermelo_core
+  common/status.cc
+  cost/edge_cost.cc
+  field/analytic_fields.cc
+  graph/grid_graph.cc
+  graph/obstacles.cc
+  search/search.cc
+  search/zermelo_course.cc
+)
+add_library(zermelo::core ALIAS zermelo_core)
+target_include_directories(zermelo_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(zermelo_core
+  PUBLIC Eigen3::Eigen Boost::headers
+  PRIVATE zermelo_warnings)

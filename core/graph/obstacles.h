@@ -1,0 +1,41 @@
+// ObstacleMap: what makes a graph edge impassable.
+//
+// An edge is blocked when any part of its straight segment touches an obstacle, not only its end
+// points. Implementations are immutable and thread-safe. The land mask of a forecast is one
+// (later); DiscObstacles serves analytic missions and tests.
+#pragma once
+
+#include <vector>
+
+#include "core/common/vec2.h"
+
+namespace zermelo::core {
+
+class ObstacleMap {
+ public:
+  virtual ~ObstacleMap() = default;
+  virtual bool PointBlocked(const Vec2& p) const = 0;
+  virtual bool SegmentBlocked(const Vec2& a, const Vec2& b) const = 0;
+};
+
+struct Disc {
+  Vec2 centre = Vec2::Zero();
+  double radius = 0.0;
+};
+
+// Closed discs: a segment that touches a disc is blocked.
+class DiscObstacles final : public ObstacleMap {
+ public:
+  explicit DiscObstacles(std::vector<Disc> discs) : discs_(std::move(discs)) {}
+
+  bool PointBlocked(const Vec2& p) const override;
+  bool SegmentBlocked(const Vec2& a, const Vec2& b) const override;
+
+ private:
+  std::vector<Disc> discs_;
+};
+
+// Distance from p to the segment [a, b].
+double DistanceToSegment(const Vec2& p, const Vec2& a, const Vec2& b);
+
+}  // namespace zermelo::core

@@ -1,0 +1,95 @@
+// The TVE family of time-varying Dijkstra searches (paper section 2.2), in one implementation.
+//
+// Edge weights are computed during the search from the arrival time d[u] (TVE). Switchable parts:
+//   skip_non_improving  examine (u, v) only when d[u] < d[v] (ITVE);
+//   heuristic           order by d + |x - x_goal| / (V + max current) (A*TVE); admissible, so the
+//                       travel time equals TVE's;
+//   zermelo             from the middle of the edge pi[u] -> u integrate Zermelo's heading
+//                       equation to u and examine only the successor edges within +-angle of the
+//                       optimal course over ground there (ZTVE).
+// kZAStarTve uses all three. If the Zermelo pruning leaves the goal unreached, the search runs
+// again without it (stats add up, `zermelo_fallback` says so): an unreachable goal is reported only
+// when the unpruned graph cannot reach it either.
+//
+// Start and goal need not be vertices: a point off the grid becomes a terminal joined by straight
+// edges to the stencil around its nearest vertex. The vehicle cannot wait: it always moves.
+// Thread-safety: Search() keeps all its state local; run as many at once as there are threads.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string_view>
+#include <vector>
+
+#include "core/common/status.h"
+#include "core/common/stop_condition.h"
+#include "core/cost/edge_cost.h"
+#include "core/field/current_field.h"
+#include "core/graph/grid_graph.h"
+#include "core/graph/obstacles.h"
+
+namespace zermelo::core {
+
+enum class SearchMethod { kTve, kItve, kAStarTve, kZTve, kZAStarTve };
+
+// "tve", "itve", "atve", "ztve", "zatve".
+std::string_view SearchMethodName(SearchMethod method);
+std::optional<SearchMethod> ParseSearchMethod(std::string_view name);
+
+struct SearchOptions {
+  SearchMethod method = SearchMethod::kZAStarTve;
+  // Half-width of the cone of successor edges kept by the Zermelo pruning. 40 degrees keeps
+  // ZA*TVE within 0.1 % of TVE on the jet cases (measured by zermelo-bench --sweep-angle).
+  double zermelo_half_angle_rad = 0.6981317007977318;  // 40 degrees
+  int zermelo_steps = 1;  // RK4 steps from the middle of the incoming edge to its end
+
+  bool skip_non_improving() const { return method != SearchMethod::kTve; }
+  bool heuristic() const {
+    return method == SearchMethod::kAStarTve || method == SearchMethod::kZAStarTve;
+  }
+  bool zermelo() const {
+    return method == SearchMethod::kZTve || method == SearchMethod::kZAStarTve;
+  }
+  Status Validate() const;
+};
+
+struct SearchProblem {
+  const GridGraph* graph = nullptr;
+  const CurrentField* field = nullptr;
+  const ObstacleMap* obstacles = nullptr;  // optional
+  Vec2 start = Vec2::Zero();
+  Vec2 goal = Vec2::Zero();
+  double depart_time = 0.0;
+  double depth_m = 0.0;  // depth the current is sampled at
+  EdgeCostOptions cost;
+};
+
+enum class SearchOutcome { kReached, kUnreachable, kStopped };
+std::string_view SearchOutcomeName(SearchOutcome outcome);
+
+struct PathPoint {
+  Vec2 position = Vec2::Zero();
+  double time = 0.0;  // arrival time
+};
+
+struct SearchStats {
+  std::uint64_t cost_function_calls = 0;   // CFC
+  std::uint64_t current_model_calls = 0;   // CMC
+  std::uint64_t settled_vertices = 0;
+  double wall_s = 0.0;
+  bool zermelo_fallback = false;
+};
+
+struct SearchResult {
+  SearchOutcome outcome = SearchOutcome::kUnreachable;
+  std::vector<PathPoint> path;  // start to goal inclusive when reached, else empty
+  double travel_time = 0.0;     // arrival at the goal minus departure, when reached
+  SearchStats stats;
+};
+
+// Errors: INVALID_ARGUMENT for bad options or non-finite inputs, OUT_OF_RANGE for a start or goal
+// outside the grid or the field's time span, or on an obstacle.
+Result<SearchResult> Search(const SearchProblem& problem, const SearchOptions& options,
+                            const StopCondition& stop = {});
+
+}  // namespace zermelo::core
