@@ -2,6 +2,7 @@
 # core_has_no_grpc test).
 add_library(zermelo_core
   common/status.cc
+  control/zermelo_shooting.cc
   cost/edge_cost.cc
   field/analytic_fields.cc
   graph/grid_graph.cc

@@ -4,6 +4,7 @@ include(GoogleTest)
 # Unit and oracle tests of the core library. Each *_test.cc listed here is one suite.
 add_executable(core_test
   core/status_test.cc
+  core/zermelo_shooting_test.cc
 )
 target_link_libraries(core_test PRIVATE zermelo::core Boost::headers GTest::gtest_main GTest::gmock zermelo_warnings)
 gtest_discover_tests(core_test DISCOVERY_TIMEOUT 60)
