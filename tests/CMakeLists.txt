@@ -3,6 +3,10 @@ include(GoogleTest)
 
 # Unit and oracle tests of the core library. Each *_test.cc listed here is one suite.
 add_executable(core_test
+  core/analytic_fields_test.cc
+  core/edge_cost_test.cc
+  core/grid_graph_test.cc
+  core/search_test.cc
   core/status_test.cc
   core/zermelo_shooting_test.cc
 )

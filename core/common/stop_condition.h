@@ -14,7 +14,8 @@ class StopCondition {
   using Clock = std::chrono::steady_clock;
 
   StopCondition() = default;  // never stops
-  explicit StopCondition(std::stop_token token, Clock::time_point deadline = Clock::time_point::max())
+  explicit StopCondition(std::stop_token token,
+                         Clock::time_point deadline = Clock::time_point::max())
       : token_(std::move(token)), deadline_(deadline) {}
   static StopCondition WithDeadline(Clock::time_point deadline) {
     return StopCondition(std::stop_token(), deadline);

@@ -91,15 +91,16 @@ std::optional<double> EdgeCost::TravelTime(const Vec2& a, const Vec2& b, double 
     // One step over h against two over h / 2.
     const double t_full = pace.Step(done, t, h, pace_start);
     const double t_half = pace.Step(done, t, 0.5 * h, pace_start);
-    const double t_halves = pace.Step(done + 0.5 * h, t_half, 0.5 * h, pace.At(done + 0.5 * h, t_half));
+    const double t_halves =
+        pace.Step(done + 0.5 * h, t_half, 0.5 * h, pace.At(done + 0.5 * h, t_half));
     if (pace.infeasible()) break;
     const double error = std::abs(t_halves - t_full);
     const double segment_time = t_halves - t;
     if (error <= tol * segment_time || h <= min_step) {
       t = t_halves + (t_halves - t_full) / 15.0;  // Richardson: both are fourth order
       done += h;
-      if (done >= length) return t - t0;
       if (t - t0 > max_time) return std::nullopt;
+      if (done >= length) return t - t0;
       pace_start = pace.At(done, t);
       // Local error ~ h^5: grow toward the step that would just meet the tolerance.
       const double ratio = error > 0.0 ? tol * segment_time / error : 32.0;

@@ -7,13 +7,14 @@
 // samples; infeasible edges return no time at all, so no "large weight" can leak into a result.
 //
 // Time-varying flow (paper section 3.2, step-size control): the edge is split into segments whose
-// length adapts. Each segment's time comes from one classic Runge-Kutta step of dt/ds = 1/s(x(s), t)
-// and is accepted when it agrees with the time of its two halves within `relative_tolerance` of
+// length adapts. Each segment's time comes from one classic Runge-Kutta step of dt/ds = 1/s(x(s),
+// t) and is accepted when it agrees with the time of its two halves within `relative_tolerance` of
 // the segment's time; the accepted value is the Richardson extrapolation of the halves. The paper
 // averages the currents at the two ends of a segment (second order); the fourth-order step reaches
 // the same accuracy with about a tenth of the current model calls. With the default tolerance of
-// 1e-6 the edge time agrees with an independent high-accuracy integration to about 1e-7 relative
-// (tests/core/edge_cost_test.cc).
+// 1e-5, jet edges agree with an independent 1e-13 Dormand-Prince integration to 5e-8 relative on
+// average and 3.4e-6 at worst (tests/core/edge_cost_test.cc); whole paths re-fly to 3e-8
+// (zermelo-bench --sweep-tolerance).
 #pragma once
 
 #include <cstdint>
@@ -43,8 +44,8 @@ class EdgeCost {
  public:
   EdgeCost(const EdgeCostOptions& options, FieldProbe& probe) : options_(options), probe_(&probe) {}
 
-  // Travel time from a at time t0 to b, or nothing if the edge is infeasible. Integration stops
-  // early, with nothing, once the time passes `max_time` (a caller that only wants improvements).
+  // Travel time from a at time t0 to b, or nothing if the edge is infeasible or takes longer than
+  // `max_time` (integration then stops early: a search only wants improvements).
   // `current_at_a` is the current at (a, t0) when the caller already has it (one CMC less).
   std::optional<double> TravelTime(const Vec2& a, const Vec2& b, double t0,
                                    double max_time = kNoTimeLimit);

@@ -41,7 +41,9 @@ JetTerms Terms(const MeanderingJet::Parameters& jet, double x, double y, double 
 
 }  // namespace
 
-TimeWindow UniformCurrent::Span() const { return {-kInf, kInf}; }
+TimeWindow UniformCurrent::Span() const {
+  return {-kInf, kInf};
+}
 
 CurrentSample LinearShear::VelocityAndGradient(const Vec2& p, double depth_m, double t) const {
   CurrentSample sample;
@@ -54,14 +56,18 @@ double LinearShear::SpeedBound(const Box& area, const TimeWindow&) const {
   return std::max(std::abs(u0_ + shear_ * area.min.y()), std::abs(u0_ + shear_ * area.max.y()));
 }
 
-TimeWindow LinearShear::Span() const { return {-kInf, kInf}; }
+TimeWindow LinearShear::Span() const {
+  return {-kInf, kInf};
+}
 
 MeanderingJet::MeanderingJet() : MeanderingJet(Parameters{}) {}
 
 MeanderingJet::MeanderingJet(const Parameters& parameters)
     : parameters_(parameters), speed_bound_(ComputeSpeedBound()) {}
 
-TimeWindow MeanderingJet::Span() const { return {-kInf, kInf}; }
+TimeWindow MeanderingJet::Span() const {
+  return {-kInf, kInf};
+}
 
 Vec2 MeanderingJet::Velocity(const Vec2& p, double, double t) const {
   const JetTerms terms = Terms(parameters_, p.x(), p.y(), t);

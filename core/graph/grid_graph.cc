@@ -34,8 +34,7 @@ Result<GridGraph> GridGraph::Create(const Box& area, double spacing, int sectors
                            std::to_string(spacing) + ")");
   }
   if (sectors < 1 || sectors > 8) {
-    return InvalidArgument("sectors must be between 1 and 8 (got " + std::to_string(sectors) +
-                           ")");
+    return InvalidArgument("sectors must be between 1 and 8 (got " + std::to_string(sectors) + ")");
   }
   const Vec2 size = area.max - area.min;
   if (!(size.x() >= 0.0) || !(size.y() >= 0.0) || !size.allFinite()) {

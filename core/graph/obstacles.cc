@@ -17,9 +17,8 @@ bool DiscObstacles::PointBlocked(const Vec2& p) const {
 }
 
 bool DiscObstacles::SegmentBlocked(const Vec2& a, const Vec2& b) const {
-  return std::any_of(discs_.begin(), discs_.end(), [&](const Disc& d) {
-    return DistanceToSegment(d.centre, a, b) <= d.radius;
-  });
+  return std::any_of(discs_.begin(), discs_.end(),
+                     [&](const Disc& d) { return DistanceToSegment(d.centre, a, b) <= d.radius; });
 }
 
 }  // namespace zermelo::core

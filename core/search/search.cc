@@ -55,8 +55,8 @@ class TveSearch {
     closed_.assign(size, 0);
     time_end_ = problem.field->Span().end;
     if (options.heuristic()) {
-      const double bound = problem.field->SpeedBound(problem.field->Domain(),
-                                                     {problem.depart_time, time_end_});
+      const double bound =
+          problem.field->SpeedBound(problem.field->Domain(), {problem.depart_time, time_end_});
       inverse_max_speed_ = 1.0 / (problem.cost.speed + bound);
     }
   }
@@ -71,9 +71,11 @@ class TveSearch {
     return (graph_.Position(nearest) - p).norm() <= tolerance ? nearest : terminal_id;
   }
   bool IsGridVertex(VertexId v) const { return v < static_cast<VertexId>(graph_.vertex_count()); }
+  // The mission's own points for start and goal, even where they coincide with a vertex.
   Vec2 Position(VertexId v) const {
-    if (IsGridVertex(v)) return graph_.Position(v);
-    return v == start_ ? problem_.start : problem_.goal;
+    if (v == start_) return problem_.start;
+    if (v == goal_) return problem_.goal;
+    return graph_.Position(v);
   }
   double Heuristic(VertexId v) const {
     return inverse_max_speed_ * (Position(v) - problem_.goal).norm();
@@ -120,7 +122,8 @@ void TveSearch::Relax(VertexId u, VertexId v, const Vec2& x_u, const Vec2& w_u) 
   const Vec2 x_v = Position(v);
   if (problem_.obstacles != nullptr && problem_.obstacles->SegmentBlocked(x_u, x_v)) return;
   // Only an arrival before both d[v] and the end of the field's time span is of use.
-  const std::optional<double> w = cost_.TravelTime(x_u, x_v, d_u, w_u, std::min(d_v, time_end_) - d_u);
+  const std::optional<double> w =
+      cost_.TravelTime(x_u, x_v, d_u, w_u, std::min(d_v, time_end_) - d_u);
   if (!w) return;
   const double candidate = d_u + *w;
   if (candidate > time_end_ || !(candidate < d_v)) return;
@@ -142,7 +145,8 @@ void TveSearch::Settle(VertexId u) {
       const VertexId v = graph_.Neighbour(start_near_, k);
       if (v != kNoVertex) Relax(u, v, x_u, w_u);
     }
-    if (!IsGridVertex(goal_) && (problem_.goal - x_u).norm() <= graph_.sectors() * graph_.spacing()) {
+    if (!IsGridVertex(goal_) &&
+        (problem_.goal - x_u).norm() <= graph_.sectors() * graph_.spacing()) {
       Relax(u, goal_, x_u, w_u);
     }
     return;
@@ -151,8 +155,13 @@ void TveSearch::Settle(VertexId u) {
   std::optional<double> course;
   const VertexId p = predecessor_[static_cast<std::size_t>(u)];
   if (prune_ && p != kNoVertex) {
-    const ZermeloCourseInput input{Position(p), arrival_[static_cast<std::size_t>(p)], x_u, d_u,
-                                   w_u, problem_.cost.speed, options_.zermelo_steps};
+    const ZermeloCourseInput input{Position(p),
+                                   arrival_[static_cast<std::size_t>(p)],
+                                   x_u,
+                                   d_u,
+                                   w_u,
+                                   problem_.cost.speed,
+                                   options_.zermelo_steps};
     course = OptimalCourseAtEdgeEnd(probe_, input);
   }
   const auto& offsets = graph_.offsets();
@@ -170,7 +179,8 @@ void TveSearch::Settle(VertexId u) {
 SearchResult TveSearch::Run() {
   SearchResult result;
   arrival_[static_cast<std::size_t>(start_)] = problem_.depart_time;
-  queue_.push({problem_.depart_time + (inverse_max_speed_ > 0.0 ? Heuristic(start_) : 0.0), start_});
+  queue_.push(
+      {problem_.depart_time + (inverse_max_speed_ > 0.0 ? Heuristic(start_) : 0.0), start_});
   int until_poll = kStopPollInterval;
   bool reached = false;
   while (!queue_.empty()) {
@@ -217,8 +227,8 @@ Status ValidateProblem(const SearchProblem& problem) {
   const auto check_point = [&](const Vec2& p, const char* name) -> Status {
     if (!p.allFinite()) return InvalidArgument(std::string(name) + " must be finite");
     const GridGraph& g = *problem.graph;
-    const Box grid_box{g.origin(), g.origin() + Vec2((g.nx() - 1) * g.spacing(),
-                                                     (g.ny() - 1) * g.spacing())};
+    const Box grid_box{g.origin(),
+                       g.origin() + Vec2((g.nx() - 1) * g.spacing(), (g.ny() - 1) * g.spacing())};
     if (!grid_box.Contains(p) || !problem.field->Domain().Contains(p)) {
       return OutOfRange(std::string(name) + " (" + std::to_string(p.x()) + ", " +
                         std::to_string(p.y()) + ") is outside the planning area");

@@ -73,8 +73,8 @@ struct PathPoint {
 };
 
 struct SearchStats {
-  std::uint64_t cost_function_calls = 0;   // CFC
-  std::uint64_t current_model_calls = 0;   // CMC
+  std::uint64_t cost_function_calls = 0;  // CFC
+  std::uint64_t current_model_calls = 0;  // CMC
   std::uint64_t settled_vertices = 0;
   double wall_s = 0.0;
   bool zermelo_fallback = false;

@@ -39,14 +39,13 @@ std::optional<double> OptimalCourseAtEdgeEnd(FieldProbe& probe, const ZermeloCou
     const NavigationRate k4 =
         ZermeloRate(s4, probe.VelocityAndGradient(s4.position, t + h), input.speed);
     state.heading_rad +=
-        h / 6.0 * (k1.heading_rate + 2.0 * k2.heading_rate + 2.0 * k3.heading_rate + k4.heading_rate);
-    state.position +=
-        h / 6.0 * (k1.velocity + 2.0 * k2.velocity + 2.0 * k3.velocity + k4.velocity);
+        h / 6.0 *
+        (k1.heading_rate + 2.0 * k2.heading_rate + 2.0 * k3.heading_rate + k4.heading_rate);
+    state.position += h / 6.0 * (k1.velocity + 2.0 * k2.velocity + 2.0 * k3.velocity + k4.velocity);
     t += h;
   }
-  const Vec2 over_ground =
-      input.current_at_to +
-      input.speed * Vec2(std::cos(state.heading_rad), std::sin(state.heading_rad));
+  const Vec2 over_ground = input.current_at_to + input.speed * Vec2(std::cos(state.heading_rad),
+                                                                    std::sin(state.heading_rad));
   return std::atan2(over_ground.y(), over_ground.x());
 }
 

@@ -13,13 +13,13 @@
 namespace zermelo::core {
 
 struct ZermeloCourseInput {
-  Vec2 from;            // p
-  double from_time;     // d[p]
-  Vec2 to;              // u
-  double to_time;       // d[u]
-  Vec2 current_at_to;   // w(u, d[u])
-  double speed;         // through the water
-  int steps;            // RK4 steps
+  Vec2 from;           // p
+  double from_time;    // d[p]
+  Vec2 to;             // u
+  double to_time;      // d[u]
+  Vec2 current_at_to;  // w(u, d[u])
+  double speed;        // through the water
+  int steps;           // RK4 steps
 };
 
 // The course over ground in radians, or nothing when the vehicle cannot hold the edge at its
