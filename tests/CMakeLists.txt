@@ -6,6 +6,7 @@ add_executable(core_test
   core/analytic_fields_test.cc
   core/edge_cost_test.cc
   core/grid_graph_test.cc
+  core/search_reference_test.cc
   core/search_test.cc
   core/status_test.cc
   core/zermelo_shooting_test.cc

@@ -94,11 +94,11 @@ struct Interval {
 
 class Shooter {
  public:
-  Shooter(const CurrentField& field, const Vec2& start, const Vec2& goal, double depart_time,
+  Shooter(const CurrentField& field, Vec2 start, Vec2 goal, double depart_time,
           const ShootingOptions& options, const StopCondition& stop)
       : field_(field),
-        start_(start),
-        goal_(goal),
+        start_(std::move(start)),
+        goal_(std::move(goal)),
         t0_(depart_time),
         options_(options),
         stop_(stop) {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
 
 namespace zermelo::core {
 
@@ -35,8 +36,8 @@ namespace {
 // vehicle cannot hold the line marks the whole edge infeasible.
 class Pace {
  public:
-  Pace(FieldProbe& probe, const Vec2& a, const Vec2& e, double speed)
-      : probe_(probe), a_(a), e_(e), speed_(speed) {}
+  Pace(FieldProbe& probe, Vec2 a, Vec2 e, double speed)
+      : probe_(probe), a_(std::move(a)), e_(std::move(e)), speed_(speed) {}
 
   double At(double s, double t) { return FromCurrent(probe_.Velocity(a_ + s * e_, t)); }
   double FromCurrent(const Vec2& w) {

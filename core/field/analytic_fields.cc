@@ -52,7 +52,7 @@ CurrentSample LinearShear::VelocityAndGradient(const Vec2& p, double depth_m, do
   return sample;
 }
 
-double LinearShear::SpeedBound(const Box& area, const TimeWindow&) const {
+double LinearShear::SpeedBound(const Box& area, const TimeWindow& /*window*/) const {
   return std::max(std::abs(u0_ + shear_ * area.min.y()), std::abs(u0_ + shear_ * area.max.y()));
 }
 
@@ -69,13 +69,14 @@ TimeWindow MeanderingJet::Span() const {
   return {-kInf, kInf};
 }
 
-Vec2 MeanderingJet::Velocity(const Vec2& p, double, double t) const {
+Vec2 MeanderingJet::Velocity(const Vec2& p, double /*depth_m*/, double t) const {
   const JetTerms terms = Terms(parameters_, p.x(), p.y(), t);
   // u = -dphi/dy = sech^2(eta) / D, v = dphi/dx = -sech^2(eta) deta/dx.
   return {terms.sech2 * terms.inv_d, -terms.sech2 * terms.eta_x};
 }
 
-CurrentSample MeanderingJet::VelocityAndGradient(const Vec2& p, double, double t) const {
+CurrentSample MeanderingJet::VelocityAndGradient(const Vec2& p, double /*depth_m*/,
+                                                 double t) const {
   const JetTerms s = Terms(parameters_, p.x(), p.y(), t);
   const double k2 = parameters_.k * parameters_.k;
   const double inv_d2 = s.inv_d * s.inv_d;

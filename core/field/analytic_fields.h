@@ -5,6 +5,7 @@
 #pragma once
 
 #include <limits>
+#include <utility>
 
 #include "core/field/current_field.h"
 
@@ -13,13 +14,19 @@ namespace zermelo::core {
 // Velocity w everywhere, at all times.
 class UniformCurrent final : public CurrentField {
  public:
-  UniformCurrent(Vec2 velocity, Box domain) : velocity_(std::move(velocity)), domain_(domain) {}
+  UniformCurrent(Vec2 velocity, Box domain)
+      : velocity_(std::move(velocity)), domain_(std::move(domain)) {}
 
-  Vec2 Velocity(const Vec2&, double, double) const override { return velocity_; }
-  CurrentSample VelocityAndGradient(const Vec2&, double, double) const override {
+  Vec2 Velocity(const Vec2& /*p*/, double /*depth_m*/, double /*t*/) const override {
+    return velocity_;
+  }
+  CurrentSample VelocityAndGradient(const Vec2& /*p*/, double /*depth_m*/,
+                                    double /*t*/) const override {
     return {velocity_, {}};
   }
-  double SpeedBound(const Box&, const TimeWindow&) const override { return velocity_.norm(); }
+  double SpeedBound(const Box& /*area*/, const TimeWindow& /*window*/) const override {
+    return velocity_.norm();
+  }
   Box Domain() const override { return domain_; }
   TimeWindow Span() const override;
 
@@ -31,9 +38,10 @@ class UniformCurrent final : public CurrentField {
 // u = u0 + shear * y, v = 0: a steady shear flow (Zermelo's textbook case).
 class LinearShear final : public CurrentField {
  public:
-  LinearShear(double u0, double shear, Box domain) : u0_(u0), shear_(shear), domain_(domain) {}
+  LinearShear(double u0, double shear, Box domain)
+      : u0_(u0), shear_(shear), domain_(std::move(domain)) {}
 
-  Vec2 Velocity(const Vec2& p, double, double) const override {
+  Vec2 Velocity(const Vec2& p, double /*depth_m*/, double /*t*/) const override {
     return {u0_ + shear_ * p.y(), 0.0};
   }
   CurrentSample VelocityAndGradient(const Vec2& p, double depth_m, double t) const override;
@@ -68,7 +76,9 @@ class MeanderingJet final : public CurrentField {
   Vec2 Velocity(const Vec2& p, double depth_m, double t) const override;
   CurrentSample VelocityAndGradient(const Vec2& p, double depth_m, double t) const override;
   // The jet is periodic in x - ct and in t, so one global bound serves every area and window.
-  double SpeedBound(const Box&, const TimeWindow&) const override { return speed_bound_; }
+  double SpeedBound(const Box& /*area*/, const TimeWindow& /*window*/) const override {
+    return speed_bound_;
+  }
   Box Domain() const override { return {Vec2(0.0, -4.0), Vec2(10.0, 4.0)}; }
   TimeWindow Span() const override;
 

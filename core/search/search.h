@@ -38,9 +38,11 @@ std::optional<SearchMethod> ParseSearchMethod(std::string_view name);
 
 struct SearchOptions {
   SearchMethod method = SearchMethod::kZAStarTve;
-  // Half-width of the cone of successor edges kept by the Zermelo pruning. 40 degrees keeps
-  // ZA*TVE within 0.1 % of TVE on the jet cases (measured by zermelo-bench --sweep-angle).
-  double zermelo_half_angle_rad = 0.6981317007977318;  // 40 degrees
+  // Half-width of the cone of successor edges kept by the Zermelo pruning. On the jet cases at
+  // grid 0.4, 20 to 45 degrees all return TVE's optimum on P1 and P3, but P2 needs 40 (at 25-35
+  // the route is 0.6-1.1 % slower); 45 keeps a margin for missions not measured, at 10-25 % more
+  // CFC than 40 (zermelo-bench --sweep-angle).
+  double zermelo_half_angle_rad = 0.7853981633974483;  // 45 degrees
   int zermelo_steps = 1;  // RK4 steps from the middle of the incoming edge to its end
 
   bool skip_non_improving() const { return method != SearchMethod::kTve; }

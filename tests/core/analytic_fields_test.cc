@@ -21,8 +21,10 @@ VelocityGradient FiniteDifferenceGradient(const CurrentField& field, const Vec2&
 TEST(MeanderingJetTest, GradientMatchesFiniteDifferences) {
   const MeanderingJet jet;
   for (double t : {0.0, 2.5, 7.9}) {
-    for (double x = 0.1; x < 10; x += 0.73) {
-      for (double y = -3.9; y < 4; y += 0.41) {
+    for (int i = 0; i < 14; ++i) {
+      for (int j = 0; j < 20; ++j) {
+        const double x = 0.1 + 0.73 * i;
+        const double y = -3.9 + 0.41 * j;
         const Vec2 p(x, y);
         const VelocityGradient analytic = jet.VelocityAndGradient(p, 0, t).gradient;
         const VelocityGradient numeric = FiniteDifferenceGradient(jet, p, t);
@@ -55,7 +57,8 @@ TEST(MeanderingJetTest, VelocityIsMinusStreamFunctionGradientRotated) {
 
 TEST(MeanderingJetTest, IsDivergenceFree) {
   const MeanderingJet jet;
-  for (double x = 0.3; x < 10; x += 1.1) {
+  for (int i = 0; i < 9; ++i) {
+    const double x = 0.3 + 1.1 * i;
     const VelocityGradient g = jet.VelocityAndGradient(Vec2(x, 0.4 * x - 2), 0, x).gradient;
     EXPECT_NEAR(g.u_x + g.v_y, 0.0, 1e-12);
   }
@@ -66,10 +69,11 @@ TEST(MeanderingJetTest, SpeedBoundIsAboveEverySampledSpeedAndTight) {
   const double bound = jet.SpeedBound(jet.Domain(), {0, 100});
   double max_speed = 0;
   // One period of B(t) (2 pi / omega = 15.7) covers every amplitude.
-  for (double t = 0; t < 15.8; t += 0.5) {
-    for (double x = 0; x <= 10; x += 0.05) {
-      for (double y = -4; y <= 4; y += 0.01) {
-        max_speed = std::max(max_speed, jet.Velocity(Vec2(x, y), 0, t).norm());
+  for (int it = 0; it < 32; ++it) {
+    for (int ix = 0; ix <= 200; ++ix) {
+      for (int iy = 0; iy <= 800; ++iy) {
+        const Vec2 p(0.05 * ix, -4 + 0.01 * iy);
+        max_speed = std::max(max_speed, jet.Velocity(p, 0, 0.5 * it).norm());
       }
     }
   }

@@ -120,8 +120,10 @@ TEST(EdgeCostTest, JetEdgesMatchAnIndependentHighAccuracyIntegration) {
   double worst = 0;
   double sum = 0;
   for (double t0 : {0.0, 3.3, 9.1}) {
-    for (double x = 0.4; x < 9; x += 1.7) {
-      for (double y = -3.6; y < 3.6; y += 0.8) {
+    for (int i = 0; i < 5; ++i) {
+      for (int j = 0; j < 9; ++j) {
+        const double x = 0.4 + 1.7 * i;
+        const double y = -3.6 + 0.8 * j;
         for (const Vec2& step : {Vec2(1.2, 0.4), Vec2(-0.4, 1.2), Vec2(0.8, -1.2), Vec2(0.4, 0)}) {
           const Vec2 a(x, y);
           if (!WellConditioned(jet, a, a + step, t0, 0.5, 0.2)) continue;

@@ -1,6 +1,8 @@
 // Shared set-up for the search tests: one call from field and points to a search result.
 #pragma once
 
+#include <array>
+
 #include <gtest/gtest.h>
 
 #include "core/field/analytic_fields.h"
@@ -8,9 +10,9 @@
 
 namespace zermelo::core::test_util {
 
-constexpr SearchMethod kAllMethods[] = {SearchMethod::kTve, SearchMethod::kItve,
-                                        SearchMethod::kAStarTve, SearchMethod::kZTve,
-                                        SearchMethod::kZAStarTve};
+constexpr std::array<SearchMethod, 5> kAllMethods = {SearchMethod::kTve, SearchMethod::kItve,
+                                                     SearchMethod::kAStarTve, SearchMethod::kZTve,
+                                                     SearchMethod::kZAStarTve};
 
 struct Mission {
   const CurrentField* field = nullptr;

@@ -49,7 +49,7 @@ double AngleBetween(double a, double b) {
 // Points run from the start to the goal in increasing time.
 void ExpectWellFormedPoints(const OptimalTrajectory& path, const Vec2& start, const Vec2& goal,
                             double depart_time, double tolerance) {
-  ASSERT_GE(path.points.size(), 2u);
+  ASSERT_GE(path.points.size(), 2U);
   EXPECT_EQ(path.points.front().t, depart_time);
   EXPECT_EQ(path.points.front().position, start);
   EXPECT_NEAR(path.points.back().t - depart_time, path.travel_time, 1e-12);
@@ -304,7 +304,7 @@ TEST(ZermeloShootingTest, StartAtTheGoalTakesNoTime) {
       SolveZermelo(jet, kP1.start, kP1.start, 0.0, ShootingOptions());
   ASSERT_TRUE(path.ok());
   EXPECT_EQ(path->travel_time, 0.0);
-  EXPECT_EQ(path->points.size(), 1u);
+  EXPECT_EQ(path->points.size(), 1U);
 }
 
 }  // namespace
