@@ -1,0 +1,13 @@
+# zermelo-plan: the offline plan command over core. The pieces live in zermelo_plan_lib so that
+# tests/plan can call them; main.cc only parses flags and prints.
+add_library(zermelo_plan_lib STATIC
+  plan_options.cc
+  plan_output.cc
+  plan_run.cc
+)
+target_link_libraries(zermelo_plan_lib
+  PUBLIC zermelo::core nlohmann_json::nlohmann_json
+  PRIVATE zermelo_warnings)
+
+add_executable(zermelo-plan main.cc)
+target_link_libraries(zermelo-plan PRIVATE zermelo_plan_lib CLI11::CLI11 zermelo_warnings)

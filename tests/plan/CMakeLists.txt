@@ -1,1 +1,49 @@
+# Tests of zermelo-plan: its pieces (plan_test), the real binary's exit codes and messages
+# (plan_cli_*), and an end-to-end re-flight of its JSON output (plan_refly).
 
+add_executable(plan_test
+  plan_options_test.cc
+  plan_output_test.cc
+)
+target_link_libraries(plan_test PRIVATE zermelo_plan_lib GTest::gtest_main GTest::gmock zermelo_warnings)
+gtest_discover_tests(plan_test TEST_PREFIX "plan_test." DISCOVERY_TIMEOUT 60)
+
+# plan_cli(NAME RC ARGS [STDOUT regex] [STDERR regex]): run zermelo-plan with ARGS ('|'-separated).
+function(plan_cli name rc args)
+  cmake_parse_arguments(PARSE_ARGV 3 CLI "" "STDOUT;STDERR" "")
+  set(defines -DBIN=$<TARGET_FILE:zermelo-plan> -DARGS=${args} -DEXPECT_RC=${rc})
+  if(DEFINED CLI_STDOUT)
+    list(APPEND defines -DSTDOUT_REGEX=${CLI_STDOUT})
+  endif()
+  if(DEFINED CLI_STDERR)
+    list(APPEND defines -DSTDERR_REGEX=${CLI_STDERR})
+  endif()
+  add_test(NAME plan_cli_${name}
+    COMMAND ${CMAKE_COMMAND} ${defines} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_cli.cmake)
+endfunction()
+
+set(jet_case "--start|1.2,-2|--goal|8.8,2")
+plan_cli(help 0 "--help" STDOUT "Usage: zermelo-plan")
+plan_cli(reached_table 0 "${jet_case}" STDOUT "outcome reached, travel time 8.6")
+plan_cli(reached_json 0 "${jet_case}|--json" STDOUT "^{.*\"outcome\":\"reached\".*}\n$")
+plan_cli(start_outside_domain 2 "--start|-1,0|--goal|8.8,2"
+  STDERR "^zermelo-plan: --start: \\(-1, 0\\) is outside the field's domain \\[0, 10\\] x \\[-4, 4\\]\n$")
+plan_cli(start_malformed 2 "--start|1,2,3|--goal|8.8,2" STDERR "^zermelo-plan: --start: ")
+plan_cli(start_trailing_comma 2 "--start|1,|--goal|8.8,2" STDERR "^zermelo-plan: --start: ")
+plan_cli(start_nan 2 "--start|nan,0|--goal|8.8,2" STDERR "^zermelo-plan: --start: ")
+plan_cli(goal_inf 2 "--start|1,0|--goal|inf,0" STDERR "^zermelo-plan: --goal: ")
+plan_cli(unknown_method 2 "${jet_case}|--method|dijkstra" STDERR "^zermelo-plan: --method: unknown method")
+plan_cli(unknown_field 2 "${jet_case}|--field|gulfstream" STDERR "^zermelo-plan: --field: unknown field")
+plan_cli(zero_grid 2 "${jet_case}|--grid|0" STDERR "^zermelo-plan: --grid: must be positive")
+plan_cli(negative_speed 2 "${jet_case}|--speed|-0.5" STDERR "^zermelo-plan: --speed: must be positive")
+plan_cli(sectors_too_many 2 "${jet_case}|--sectors|9" STDERR "^zermelo-plan: --sectors: ")
+plan_cli(unknown_flag 2 "${jet_case}|--bogus" STDERR "^zermelo-plan: .*--bogus")
+plan_cli(missing_value 2 "${jet_case}|--grid" STDERR "^zermelo-plan: --grid")
+plan_cli(missing_goal 2 "--start|1.2,-2" STDERR "^zermelo-plan: --goal is required")
+plan_cli(unreachable 3 "--field|uniform:1,0|--start|8,0|--goal|2,0|--json"
+  STDOUT "\"outcome\":\"unreachable\".*\"waypoints\":\\[\\]")
+plan_cli(stopped 4 "${jet_case}|--timeout-s|1e-9|--json" STDOUT "\"outcome\":\"stopped\"")
+
+add_executable(plan_refly_test plan_refly_test.cc)
+target_link_libraries(plan_refly_test PRIVATE zermelo::core nlohmann_json::nlohmann_json zermelo_warnings)
+add_test(NAME plan_refly COMMAND plan_refly_test $<TARGET_FILE:zermelo-plan>)

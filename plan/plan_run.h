@@ -1,0 +1,27 @@
+// Running one plan and what zermelo-plan's exit code says about it.
+#pragma once
+
+#include "core/common/status.h"
+#include "core/search/search.h"
+#include "plan/plan_options.h"
+
+namespace zermelo::plan {
+
+// zermelo-plan's exit codes.
+enum ExitCode : int {
+  kExitReached = 0,
+  kExitError = 1,  // a core failure that is not the user's input (FAILED_PRECONDITION, INTERNAL)
+  kExitBadArguments = 2,
+  kExitUnreachable = 3,
+  kExitStopped = 4,  // the --timeout-s deadline fired first
+};
+
+// Runs core::Search on the setup; the --timeout-s deadline starts counting here.
+core::Result<core::SearchResult> RunPlan(const PlanSetup& setup);
+
+// The exit code of a search that returned a result.
+ExitCode ExitCodeFor(core::SearchOutcome outcome);
+// The exit code of a search that returned an error: the user's input (2), stopped (4), else 1.
+ExitCode ExitCodeFor(const core::Status& status);
+
+}  // namespace zermelo::plan
