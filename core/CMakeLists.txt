@@ -1,6 +1,7 @@
 # zermelo_core: the planner as a pure C++ library. No gRPC or protobuf here (checked by the
 # core_has_no_grpc test).
 add_library(zermelo_core
+  common/format.cc
   common/status.cc
   control/zermelo_shooting.cc
   cost/edge_cost.cc

@@ -107,14 +107,8 @@ Result<double> ParseTimeoutFlag(std::string_view text) {
   return timeout;
 }
 
-// The grid's vertices may stop short of the domain's far edges when the spacing does not divide it.
-core::Box GridBox(const core::GridGraph& graph) {
-  const double s = graph.spacing();
-  return {graph.origin(), graph.origin() + Vec2((graph.nx() - 1) * s, (graph.ny() - 1) * s)};
-}
-
 Status CheckInGrid(std::string_view flag, const Vec2& p, const core::GridGraph& graph) {
-  const core::Box box = GridBox(graph);
+  const core::Box box = graph.Bounds();
   if (box.Contains(p)) return core::OkStatus();
   return FlagError(flag, FormatPoint(p) + " is outside the grid's vertices " + FormatBox(box) +
                              " (--grid " + FormatNumber(graph.spacing()) +
@@ -182,7 +176,7 @@ Result<FieldPtr> MakeFieldWithPair(std::string_view kind, std::string_view pair)
     return FlagError("--field", std::string(kind) + " needs " + names +
                                     " with two finite numbers (got " + Quote(pair) + ")");
   }
-  const core::Box domain = core::MeanderingJet().Domain();
+  const core::Box domain = core::MeanderingJet::kDomain;
   if (kind == "uniform") return FieldPtr(std::make_unique<core::UniformCurrent>(*values, domain));
   return FieldPtr(std::make_unique<core::LinearShear>(values->x(), values->y(), domain));
 }
@@ -212,12 +206,6 @@ std::optional<Vec2> ParsePoint(std::string_view text) {
   const std::optional<double> y = ParseFiniteNumber(text.substr(comma + 1));
   if (!x || !y) return std::nullopt;
   return Vec2(*x, *y);
-}
-
-std::string FormatNumber(double value) {
-  std::array<char, 32> buffer{};
-  const auto [ptr, ec] = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value);
-  return ec == std::errc() ? std::string(buffer.data(), ptr) : std::string("?");
 }
 
 Result<FieldPtr> MakeField(std::string_view spec) {

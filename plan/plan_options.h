@@ -11,6 +11,7 @@
 #include <string>
 #include <string_view>
 
+#include "core/common/format.h"
 #include "core/common/status.h"
 #include "core/common/vec2.h"
 #include "core/field/current_field.h"
@@ -40,8 +41,7 @@ std::optional<int> ParseInt(std::string_view text);
 // "X,Y" with two finite numbers and nothing else ("1,2,3", "1,", ",2", "nan,0" are rejected).
 std::optional<core::Vec2> ParsePoint(std::string_view text);
 
-// Shortest text that reads back as `value` ("10", "-1", "0.4").
-std::string FormatNumber(double value);
+using core::FormatNumber;
 
 // The current selected by --field: "jet" (MeanderingJet), "uniform:U,V" or "shear:U0,S"
 // (UniformCurrent, LinearShear over the jet's domain). The one place a new field source goes.

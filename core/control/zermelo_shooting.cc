@@ -15,6 +15,7 @@
 #include <boost/math/tools/toms748_solve.hpp>
 #include <boost/numeric/odeint.hpp>
 
+#include "core/common/format.h"
 #include "core/control/zermelo_dynamics.h"
 
 namespace zermelo::core {
@@ -254,7 +255,7 @@ Status StopStatus(const StopCondition& stop) {
 }
 
 std::string Got(double value) {
-  return " (got " + std::to_string(value) + ")";
+  return " (got " + FormatNumber(value) + ")";
 }
 
 // The scan and the refinement: sorted shots over one turn and the intervals between them whose
@@ -419,7 +420,7 @@ Result<OptimalTrajectory> Solve(const CurrentField& field, const Vec2& start, co
   }
   if (hits.empty()) {
     return NotFound("no heading reaches the goal within max_time " +
-                    std::to_string(options.max_time));
+                    FormatNumber(options.max_time));
   }
 
   // Distinct extremals: hits whose headings differ by more than rounding in the solve.

@@ -5,15 +5,17 @@
 #include <string>
 #include <utility>
 
+#include "core/common/format.h"
+
 namespace zermelo::core {
 
 Status EdgeCostOptions::Validate() const {
   if (!(speed > 0.0) || !std::isfinite(speed)) {
-    return InvalidArgument("speed must be a positive number (got " + std::to_string(speed) + ")");
+    return InvalidArgument("speed must be a positive number (got " + FormatNumber(speed) + ")");
   }
   if (!(relative_tolerance > 0.0) || !(relative_tolerance < 1e-1)) {
     return InvalidArgument("edge relative_tolerance must be in (0, 0.1) (got " +
-                           std::to_string(relative_tolerance) + ")");
+                           FormatNumber(relative_tolerance) + ")");
   }
   if (max_halvings < 1 || max_halvings > 60) {
     return InvalidArgument("edge max_halvings must be in [1, 60]");

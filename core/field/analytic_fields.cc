@@ -32,8 +32,12 @@ JetTerms Terms(const MeanderingJet::Parameters& jet, double x, double y, double 
   terms.q = y - b * cos_phase;
   terms.inv_d = 1.0 / std::sqrt(1.0 + terms.a * terms.a);
   const double eta = terms.q * terms.inv_d;
-  terms.tanh_eta = std::tanh(eta);
-  terms.sech2 = 1.0 - terms.tanh_eta * terms.tanh_eta;
+  // tanh and sech^2 from one exponential: faster than std::tanh, and sech^2 keeps its relative
+  // accuracy far from the jet where 1 - tanh^2 would cancel.
+  const double e = std::exp(-2.0 * std::abs(eta));
+  const double one_plus_e = 1.0 + e;
+  terms.tanh_eta = std::copysign((1.0 - e) / one_plus_e, eta);
+  terms.sech2 = 4.0 * e / (one_plus_e * one_plus_e);
   const double inv_d3 = terms.inv_d * terms.inv_d * terms.inv_d;
   terms.eta_x = terms.a * terms.inv_d - terms.q * terms.a * terms.a1 * inv_d3;
   return terms;

@@ -79,10 +79,13 @@ class MeanderingJet final : public CurrentField {
   double SpeedBound(const Box& /*area*/, const TimeWindow& /*window*/) const override {
     return speed_bound_;
   }
-  Box Domain() const override { return {Vec2(0.0, -4.0), Vec2(10.0, 4.0)}; }
+  Box Domain() const override { return kDomain; }
   TimeWindow Span() const override;
 
   const Parameters& parameters() const { return parameters_; }
+
+  // The benchmark's domain, for fields that share it.
+  static inline const Box kDomain{Vec2(0.0, -4.0), Vec2(10.0, 4.0)};
 
  private:
   double ComputeSpeedBound() const;

@@ -5,6 +5,8 @@
 #include <numeric>
 #include <string>
 
+#include "core/common/format.h"
+
 namespace zermelo::core {
 
 std::vector<GridOffset> SectorOffsets(int sectors) {
@@ -30,8 +32,8 @@ GridGraph::GridGraph(Vec2 origin, double spacing, int nx, int ny, int sectors)
 
 Result<GridGraph> GridGraph::Create(const Box& area, double spacing, int sectors) {
   if (!(spacing > 0.0) || !std::isfinite(spacing)) {
-    return InvalidArgument("grid spacing must be a positive number (got " +
-                           std::to_string(spacing) + ")");
+    return InvalidArgument("grid spacing must be a positive number (got " + FormatNumber(spacing) +
+                           ")");
   }
   if (sectors < 1 || sectors > 8) {
     return InvalidArgument("sectors must be between 1 and 8 (got " + std::to_string(sectors) + ")");
@@ -45,7 +47,7 @@ Result<GridGraph> GridGraph::Create(const Box& area, double spacing, int sectors
   const double cells_y = std::floor(size.y() / spacing + 1e-9);
   constexpr double kMaxVertices = 2.0e9;
   if ((cells_x + 1.0) * (cells_y + 1.0) > kMaxVertices) {
-    return InvalidArgument("grid spacing " + std::to_string(spacing) +
+    return InvalidArgument("grid spacing " + FormatNumber(spacing) +
                            " gives more than 2e9 vertices");
   }
   return GridGraph(area.min, spacing, static_cast<int>(cells_x) + 1, static_cast<int>(cells_y) + 1,

@@ -38,6 +38,11 @@ class GridGraph {
   int sectors() const { return sectors_; }
   const Vec2& origin() const { return origin_; }
   const std::vector<GridOffset>& offsets() const { return offsets_; }
+  // The rectangle the vertices span: it stops short of the area's far edges when the spacing
+  // does not divide the area.
+  Box Bounds() const {
+    return {origin_, origin_ + Vec2((nx_ - 1) * spacing_, (ny_ - 1) * spacing_)};
+  }
   // Number of directed edges whose two ends lie in the grid.
   std::int64_t EdgeCount() const;
 

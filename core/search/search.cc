@@ -9,6 +9,7 @@
 #include <queue>
 #include <string>
 
+#include "core/common/format.h"
 #include "core/search/zermelo_course.h"
 
 namespace zermelo::core {
@@ -226,12 +227,9 @@ Status ValidateProblem(const SearchProblem& problem) {
   if (Status status = problem.cost.Validate(); !status.ok()) return status;
   const auto check_point = [&](const Vec2& p, const char* name) -> Status {
     if (!p.allFinite()) return InvalidArgument(std::string(name) + " must be finite");
-    const GridGraph& g = *problem.graph;
-    const Box grid_box{g.origin(),
-                       g.origin() + Vec2((g.nx() - 1) * g.spacing(), (g.ny() - 1) * g.spacing())};
-    if (!grid_box.Contains(p) || !problem.field->Domain().Contains(p)) {
-      return OutOfRange(std::string(name) + " (" + std::to_string(p.x()) + ", " +
-                        std::to_string(p.y()) + ") is outside the planning area");
+    if (!problem.graph->Bounds().Contains(p) || !problem.field->Domain().Contains(p)) {
+      return OutOfRange(std::string(name) + " (" + FormatNumber(p.x()) + ", " +
+                        FormatNumber(p.y()) + ") is outside the planning area");
     }
     if (problem.obstacles != nullptr && problem.obstacles->PointBlocked(p)) {
       return OutOfRange(std::string(name) + " lies on an obstacle");
@@ -242,7 +240,7 @@ Status ValidateProblem(const SearchProblem& problem) {
   if (Status status = check_point(problem.goal, "goal"); !status.ok()) return status;
   if (!std::isfinite(problem.depart_time)) return InvalidArgument("depart_time must be finite");
   if (!problem.field->Span().Contains(problem.depart_time)) {
-    return OutOfRange("depart_time " + std::to_string(problem.depart_time) +
+    return OutOfRange("depart_time " + FormatNumber(problem.depart_time) +
                       " is outside the field's time span");
   }
   return OkStatus();

@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -114,7 +115,10 @@ TEST_P(SearchReferenceTest, EveryExactMethodFindsTheEarliestArrivalOverAllPaths)
 
 // 4 x 4 vertices with 8 neighbours, and 3 x 3 with 16: small enough to enumerate exhaustively.
 INSTANTIATE_TEST_SUITE_P(SmallGrids, SearchReferenceTest,
-                         ::testing::Values(SmallGraph{1.0, 1}, SmallGraph{1.5, 2}));
+                         ::testing::Values(SmallGraph{1.0, 1}, SmallGraph{1.5, 2}),
+                         [](const ::testing::TestParamInfo<SmallGraph>& info) {
+                           return std::to_string(info.param.sectors) + "Sectors";
+                         });
 
 }  // namespace
 }  // namespace zermelo::core
