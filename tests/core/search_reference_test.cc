@@ -116,8 +116,8 @@ TEST_P(SearchReferenceTest, EveryExactMethodFindsTheEarliestArrivalOverAllPaths)
 // 4 x 4 vertices with 8 neighbours, and 3 x 3 with 16: small enough to enumerate exhaustively.
 INSTANTIATE_TEST_SUITE_P(SmallGrids, SearchReferenceTest,
                          ::testing::Values(SmallGraph{1.0, 1}, SmallGraph{1.5, 2}),
-                         [](const ::testing::TestParamInfo<SmallGraph>& info) {
-                           return std::to_string(info.param.sectors) + "Sectors";
+                         [](const ::testing::TestParamInfo<SmallGraph>& param_info) {
+                           return std::to_string(param_info.param.sectors) + "Sectors";
                          });
 
 }  // namespace
