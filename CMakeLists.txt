@@ -25,6 +25,7 @@ find_package(spdlog REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(netCDF CONFIG REQUIRED)
 
 add_subdirectory(core)
 add_subdirectory(plan)

@@ -6,6 +6,12 @@ add_library(zermelo_core
   control/zermelo_shooting.cc
   cost/edge_cost.cc
   field/analytic_fields.cc
+  forecast/cf_time.cc
+  forecast/forecast_data.cc
+  forecast/grid_axes.cc
+  forecast/nc_file.cc
+  forecast/netcdf_reader.cc
+  forecast/velocity_variables.cc
   graph/grid_graph.cc
   graph/obstacles.cc
   search/search.cc
@@ -15,4 +21,4 @@ add_library(zermelo::core ALIAS zermelo_core)
 target_include_directories(zermelo_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(zermelo_core
   PUBLIC Eigen3::Eigen Boost::headers
-  PRIVATE zermelo_warnings)
+  PRIVATE zermelo_warnings netCDF::netcdf)

@@ -4,8 +4,10 @@ include(GoogleTest)
 # Unit and oracle tests of the core library. Each *_test.cc listed here is one suite.
 add_executable(core_test
   core/analytic_fields_test.cc
+  core/cf_time_test.cc
   core/edge_cost_test.cc
   core/grid_graph_test.cc
+  core/netcdf_reader_test.cc
   core/search_reference_test.cc
   core/search_test.cc
   core/status_test.cc
@@ -13,6 +15,30 @@ add_executable(core_test
 )
 target_link_libraries(core_test PRIVATE zermelo::core Boost::headers GTest::gtest_main GTest::gmock zermelo_warnings)
 gtest_discover_tests(core_test DISCOVERY_TIMEOUT 60)
+
+# Forecast test files: tests/data/*.cdl -> .nc at build time with ncgen, plus a truncated copy.
+find_program(NCGEN ncgen REQUIRED)
+set(ZERMELO_TEST_NC_DIR ${CMAKE_CURRENT_BINARY_DIR}/data)
+set(forecast_test_files)
+foreach(name forecast_packed forecast_lon360 forecast_depth_up forecast_no_velocity)
+  add_custom_command(OUTPUT ${ZERMELO_TEST_NC_DIR}/${name}.nc
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${ZERMELO_TEST_NC_DIR}
+    COMMAND ${NCGEN} -o ${ZERMELO_TEST_NC_DIR}/${name}.nc ${CMAKE_CURRENT_SOURCE_DIR}/data/${name}.cdl
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/${name}.cdl VERBATIM)
+  list(APPEND forecast_test_files ${ZERMELO_TEST_NC_DIR}/${name}.nc)
+endforeach()
+add_custom_command(OUTPUT ${ZERMELO_TEST_NC_DIR}/forecast_truncated.nc
+  COMMAND ${NCGEN} -k nc4 -o ${ZERMELO_TEST_NC_DIR}/forecast_packed4.nc ${CMAKE_CURRENT_SOURCE_DIR}/data/forecast_packed.cdl
+  COMMAND sh -c "head -c 1000 forecast_packed4.nc > forecast_truncated.nc"
+  WORKING_DIRECTORY ${ZERMELO_TEST_NC_DIR}
+  DEPENDS ${ZERMELO_TEST_NC_DIR}/forecast_packed.nc VERBATIM)
+list(APPEND forecast_test_files ${ZERMELO_TEST_NC_DIR}/forecast_truncated.nc)
+add_custom_target(forecast_test_data DEPENDS ${forecast_test_files})
+add_dependencies(core_test forecast_test_data)
+target_compile_definitions(core_test PRIVATE
+  ZERMELO_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
+  ZERMELO_TEST_NC_DIR="${ZERMELO_TEST_NC_DIR}"
+  ZERMELO_TEST_CDL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
 # Core must stay free of gRPC and protobuf (DESIGN.md): grep its sources for their headers.
 add_test(NAME core_has_no_grpc

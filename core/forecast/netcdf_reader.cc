@@ -1,0 +1,129 @@
+#include "core/forecast/netcdf_reader.h"
+
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include "core/forecast/grid_axes.h"
+#include "core/forecast/nc_file.h"
+#include "core/forecast/velocity_variables.h"
+
+namespace zermelo::core {
+namespace {
+
+// How to turn a raw value of one variable into m/s, or recognise it as no data.
+struct Decoder {
+  double scale = 1.0;
+  double offset = 0.0;
+  std::optional<double> fill;
+  std::optional<double> missing;
+  std::optional<double> valid_min;
+  std::optional<double> valid_max;
+
+  float Decode(double raw) const {
+    const bool no_data = std::isnan(raw) || (fill && raw == *fill) ||
+                         (missing && raw == *missing) || (valid_min && raw < *valid_min) ||
+                         (valid_max && raw > *valid_max);
+    if (no_data) return std::numeric_limits<float>::quiet_NaN();
+    return static_cast<float>(raw * scale + offset);
+  }
+};
+
+Decoder MakeDecoder(const NcFile& file, int varid) {
+  return {file.NumberAttribute(varid, "scale_factor").value_or(1.0),
+          file.NumberAttribute(varid, "add_offset").value_or(0.0),
+          file.NumberAttribute(varid, "_FillValue"),
+          file.NumberAttribute(varid, "missing_value"),
+          file.NumberAttribute(varid, "valid_min"),
+          file.NumberAttribute(varid, "valid_max")};
+}
+
+Status CheckSameDims(const NcFile& file, const VelocityVariables& vars) {
+  if (file.VariableDims(vars.u_id) != file.VariableDims(vars.v_id)) {
+    return file.Error("velocity variables '" + vars.u_name + "' and '" + vars.v_name +
+                      "' have mismatched dimensions");
+  }
+  if (!file.IsNumeric(vars.u_id) || !file.IsNumeric(vars.v_id)) {
+    return file.Error("velocity variables '" + vars.u_name + "'/'" + vars.v_name +
+                      "' are not numeric");
+  }
+  return OkStatus();
+}
+
+// Reads one variable into `out` ([time][depth][lat][lon] in the increasing axis order), one
+// (lat, lon) slab at a time so the temporary buffer stays small.
+Status ReadComponent(const NcFile& file, int varid, const GridAxes& grid, std::vector<float>& out) {
+  const std::size_t n_lon = grid.lon_deg.values.size();
+  const std::size_t n_lat = grid.lat_deg.values.size();
+  const std::size_t n_depth = grid.depth_m.values.size();
+  const std::size_t n_time = grid.time_unix_s.values.size();
+  const Decoder decoder = MakeDecoder(file, varid);
+  std::vector<double> slab(n_lat * n_lon);
+  std::vector<std::size_t> start(grid.dims.size(), 0);
+  std::vector<std::size_t> count(grid.dims.size(), 1);
+  count[count.size() - 2] = n_lat;
+  count[count.size() - 1] = n_lon;
+  out.assign(n_time * n_depth * n_lat * n_lon, 0.0F);
+  std::size_t index = 0;
+  for (std::size_t t = 0; t < n_time; ++t) {
+    for (std::size_t k = 0; k < n_depth; ++k) {
+      start[0] = grid.time_unix_s.source[t];
+      if (grid.has_depth) start[1] = grid.depth_m.source[k];
+      if (Status s = file.ReadRaw(varid, start, count, slab.data()); !s.ok()) return s;
+      for (std::size_t j = 0; j < n_lat; ++j) {
+        const std::size_t row = grid.lat_deg.source[j] * n_lon;
+        for (std::size_t i = 0; i < n_lon; ++i) {
+          out[index++] = decoder.Decode(slab[row + grid.lon_deg.source[i]]);
+        }
+      }
+    }
+  }
+  return OkStatus();
+}
+
+// Water where both components have data at every time step; NaN both components elsewhere, so
+// no interpolant can read a land value as a current.
+void BuildWaterMask(ForecastData& data) {
+  const std::size_t per_time = data.n_depth() * data.n_lat() * data.n_lon();
+  data.water_mask.assign(per_time, 1);
+  for (std::size_t n = 0; n < data.u_mps.size(); ++n) {
+    if (std::isnan(data.u_mps[n]) || std::isnan(data.v_mps[n])) data.water_mask[n % per_time] = 0;
+  }
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  for (std::size_t n = 0; n < data.u_mps.size(); ++n) {
+    if (data.water_mask[n % per_time] == 0) data.u_mps[n] = data.v_mps[n] = nan;
+  }
+}
+
+}  // namespace
+
+Result<ForecastData> ReadForecast(const std::string& path, const ReadOptions& options) {
+  auto file = NcFile::Open(path);
+  if (!file.ok()) return file.status();
+  auto vars = FindVelocityVariables(*file, options.u_variable, options.v_variable);
+  if (!vars.ok()) return vars.status();
+  auto grid = ReadGridAxes(*file, vars->u_id);  // first: it explains staggered (C-grid) u/v
+  if (!grid.ok()) return grid.status();
+  if (Status s = CheckSameDims(*file, *vars); !s.ok()) return s;
+  if (vars->grid_relative) {
+    return FailedPrecondition(path + ": velocity '" + vars->u_name +
+                              "' is grid-relative (x/y); rotating it to east/north is not "
+                              "supported yet (comes with curvilinear grids in a later step)");
+  }
+  ForecastData data;
+  data.path = path;
+  data.u_variable = vars->u_name;
+  data.v_variable = vars->v_name;
+  data.lon_deg = grid->lon_deg.values;
+  data.lat_deg = grid->lat_deg.values;
+  data.depth_m = grid->depth_m.values;
+  data.time_unix_s = grid->time_unix_s.values;
+  if (Status s = ReadComponent(*file, vars->u_id, *grid, data.u_mps); !s.ok()) return s;
+  if (Status s = ReadComponent(*file, vars->v_id, *grid, data.v_mps); !s.ok()) return s;
+  BuildWaterMask(data);
+  return data;
+}
+
+}  // namespace zermelo::core

@@ -1,0 +1,31 @@
+// Loading ocean-current forecasts from netCDF (CF) files into ForecastData.
+//
+// This step reads regular lon/lat grids (e.g. HYCOM/RTOFS, CMEMS/NEMO) with velocities already
+// east/north. Curvilinear (ROMS) and projected grids are detected and rejected with
+// FAILED_PRECONDITION; they come in a later step. netCDF-C is not thread-safe: call ReadForecast
+// at load time only, never from request threads, and never from two threads at once.
+#pragma once
+
+#include <string>
+
+#include "core/common/status.h"
+#include "core/forecast/forecast_data.h"
+
+namespace zermelo::core {
+
+struct ReadOptions {
+  // Names of the eastward and northward velocity variables; empty finds them by CF
+  // standard_name, then by known model names. Set both or neither.
+  std::string u_variable;
+  std::string v_variable;
+};
+
+// Reads the whole forecast in `path`: unpacks scale_factor/add_offset, turns _FillValue,
+// missing_value, out-of-valid-range and NaN cells into land (water_mask 0, velocity NaN),
+// normalises longitudes to -180..180 and depths to metres positive down.
+// Errors name the file: NOT_FOUND (no such file, or no velocity variables), INVALID_ARGUMENT
+// (not netCDF, truncated, mismatched dimensions, bad axes), FAILED_PRECONDITION (curvilinear,
+// projected or grid-relative data, not supported yet).
+Result<ForecastData> ReadForecast(const std::string& path, const ReadOptions& options = {});
+
+}  // namespace zermelo::core
