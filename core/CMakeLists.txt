@@ -7,6 +7,8 @@ add_library(zermelo_core
   cost/edge_cost.cc
   field/analytic_fields.cc
   forecast/cf_time.cc
+  forecast/curvilinear_forecast_data.cc
+  forecast/curvilinear_reader.cc
   forecast/forecast_data.cc
   forecast/grid_axes.cc
   forecast/nc_file.cc

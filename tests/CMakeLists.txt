@@ -7,6 +7,7 @@ add_executable(core_test
   core/cf_time_test.cc
   core/edge_cost_test.cc
   core/grid_graph_test.cc
+  core/netcdf_curvilinear_test.cc
   core/netcdf_reader_test.cc
   core/search_reference_test.cc
   core/search_test.cc

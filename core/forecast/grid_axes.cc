@@ -71,8 +71,8 @@ AxisRole Classify(const NcFile& file, int dimid) {
 
 Status NotYetSupported(const NcFile& file, const std::string& what) {
   return FailedPrecondition(file.path() + ": " + what +
-                            " is not supported yet: this reader handles regular lon/lat grids "
-                            "only (curvilinear and projected grids come in a later step)");
+                            " is not supported by ReadForecast, which handles regular lon/lat "
+                            "grids only: use ReadCurvilinearForecast");
 }
 
 // Explains why the horizontal dimensions of `varid` are not a regular lon/lat grid.
@@ -144,7 +144,9 @@ Result<OrderedAxis> ReadLatitude(const NcFile& file, int dimid) {
   return Order(file, file.VariableName(var), *values, *values);
 }
 
-Result<OrderedAxis> ReadDepth(const NcFile& file, int dimid) {
+}  // namespace
+
+Result<OrderedAxis> ReadDepthAxis(const NcFile& file, int dimid) {
   const int var = *file.CoordinateVariable(dimid);
   const std::string name = file.VariableName(var);
   const std::string units = Lower(file.TextAttribute(var, "units").value_or("m"));
@@ -167,7 +169,7 @@ Result<OrderedAxis> ReadDepth(const NcFile& file, int dimid) {
   return Order(file, name, *values, std::move(down));
 }
 
-Result<OrderedAxis> ReadTime(const NcFile& file, int dimid) {
+Result<OrderedAxis> ReadTimeAxis(const NcFile& file, int dimid) {
   const int var = *file.CoordinateVariable(dimid);
   const std::string name = file.VariableName(var);
   const auto units = file.TextAttribute(var, "units");
@@ -181,6 +183,8 @@ Result<OrderedAxis> ReadTime(const NcFile& file, int dimid) {
   for (double& t : unix_s) t = parsed->ToUnixSeconds(t);
   return Order(file, name, *values, std::move(unix_s));
 }
+
+namespace {
 
 std::string DimList(const NcFile& file, const std::vector<int>& dims) {
   std::string list;
@@ -224,14 +228,14 @@ Result<GridAxes> ReadGridAxes(const NcFile& file, int varid) {
   if (!lon.ok()) return lon.status();
   auto lat = ReadLatitude(file, grid.dims[n - 2]);
   if (!lat.ok()) return lat.status();
-  auto time = ReadTime(file, grid.dims[0]);
+  auto time = ReadTimeAxis(file, grid.dims[0]);
   if (!time.ok()) return time.status();
   grid.lon_deg = std::move(lon).value();
   grid.lat_deg = std::move(lat).value();
   grid.time_unix_s = std::move(time).value();
   grid.depth_m = OrderedAxis{{0.0}, {0}};
   if (grid.has_depth) {
-    auto depth = ReadDepth(file, grid.dims[1]);
+    auto depth = ReadDepthAxis(file, grid.dims[1]);
     if (!depth.ok()) return depth.status();
     grid.depth_m = std::move(depth).value();
   }

@@ -31,4 +31,9 @@ struct GridAxes {
 // INVALID_ARGUMENT naming the file for other layouts, bad units or non-monotonic axes.
 Result<GridAxes> ReadGridAxes(const NcFile& file, int varid);
 
+// The axis of dimension `dimid` from its 1-D coordinate variable (which must exist): time in
+// Unix seconds (CF units), or depth in metres positive down. INVALID_ARGUMENT naming the file.
+Result<OrderedAxis> ReadTimeAxis(const NcFile& file, int dimid);
+Result<OrderedAxis> ReadDepthAxis(const NcFile& file, int dimid);
+
 }  // namespace zermelo::core

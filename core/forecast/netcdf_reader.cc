@@ -6,39 +6,13 @@
 #include <utility>
 #include <vector>
 
+#include "core/forecast/decoder.h"
 #include "core/forecast/grid_axes.h"
 #include "core/forecast/nc_file.h"
 #include "core/forecast/velocity_variables.h"
 
 namespace zermelo::core {
 namespace {
-
-// How to turn a raw value of one variable into m/s, or recognise it as no data.
-struct Decoder {
-  double scale = 1.0;
-  double offset = 0.0;
-  std::optional<double> fill;
-  std::optional<double> missing;
-  std::optional<double> valid_min;
-  std::optional<double> valid_max;
-
-  float Decode(double raw) const {
-    const bool no_data = std::isnan(raw) || (fill && raw == *fill) ||
-                         (missing && raw == *missing) || (valid_min && raw < *valid_min) ||
-                         (valid_max && raw > *valid_max);
-    if (no_data) return std::numeric_limits<float>::quiet_NaN();
-    return static_cast<float>(raw * scale + offset);
-  }
-};
-
-Decoder MakeDecoder(const NcFile& file, int varid) {
-  return {file.NumberAttribute(varid, "scale_factor").value_or(1.0),
-          file.NumberAttribute(varid, "add_offset").value_or(0.0),
-          file.NumberAttribute(varid, "_FillValue"),
-          file.NumberAttribute(varid, "missing_value"),
-          file.NumberAttribute(varid, "valid_min"),
-          file.NumberAttribute(varid, "valid_max")};
-}
 
 Status CheckSameDims(const NcFile& file, const VelocityVariables& vars) {
   if (file.VariableDims(vars.u_id) != file.VariableDims(vars.v_id)) {
@@ -109,8 +83,8 @@ Result<ForecastData> ReadForecast(const std::string& path, const ReadOptions& op
   if (Status s = CheckSameDims(*file, *vars); !s.ok()) return s;
   if (vars->grid_relative) {
     return FailedPrecondition(path + ": velocity '" + vars->u_name +
-                              "' is grid-relative (x/y); rotating it to east/north is not "
-                              "supported yet (comes with curvilinear grids in a later step)");
+                              "' is grid-relative (x/y), which ReadForecast does not rotate: "
+                              "use ReadCurvilinearForecast");
   }
   ForecastData data;
   data.path = path;

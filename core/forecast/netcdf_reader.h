@@ -1,9 +1,11 @@
 // Loading ocean-current forecasts from netCDF (CF) files into ForecastData.
 //
-// This step reads regular lon/lat grids (e.g. HYCOM/RTOFS, CMEMS/NEMO) with velocities already
+// ReadForecast reads regular lon/lat grids (e.g. HYCOM/RTOFS, CMEMS/NEMO) with velocities already
 // east/north. Curvilinear (ROMS) and projected grids are detected and rejected with
-// FAILED_PRECONDITION; they come in a later step. netCDF-C is not thread-safe: call ReadForecast
-// at load time only, never from request threads, and never from two threads at once.
+// FAILED_PRECONDITION: load those with ReadCurvilinearForecast (curvilinear_reader.h), which
+// returns a CurvilinearForecastData (2-D cell positions, velocities rotated to east/north).
+// netCDF-C is not thread-safe: call ReadForecast at load time only, never from request threads, and
+// never from two threads at once.
 #pragma once
 
 #include <string>
@@ -25,7 +27,7 @@ struct ReadOptions {
 // normalises longitudes to -180..180 and depths to metres positive down.
 // Errors name the file: NOT_FOUND (no such file, or no velocity variables), INVALID_ARGUMENT
 // (not netCDF, truncated, mismatched dimensions, bad axes), FAILED_PRECONDITION (curvilinear,
-// projected or grid-relative data, not supported yet).
+// projected or grid-relative data: use ReadCurvilinearForecast).
 Result<ForecastData> ReadForecast(const std::string& path, const ReadOptions& options = {});
 
 }  // namespace zermelo::core

@@ -118,19 +118,6 @@ TEST(NetcdfReaderTest, ReadsCmemsDepthLevelsAndPolygonFill) {
   EXPECT_EQ(CountWater(data, 0), 958U);  // 21002 of 21960 surface cells are fill (95.6 %)
 }
 
-TEST(NetcdfReaderTest, RejectsCurvilinearAndProjectedGridsForNow) {
-  for (const char* name : {"Nordic_subset.nc", "WCOFS_subset.nc", "Arctic20_1to5Feb_2016.nc"}) {
-    if (!std::filesystem::exists(kOceanDir + name)) GTEST_SKIP() << "no " << kOceanDir << name;
-    const auto data = ReadForecast(kOceanDir + name);
-    ASSERT_FALSE(data.ok()) << name;
-    EXPECT_EQ(data.status().code(), StatusCode::kFailedPrecondition) << data.status().ToString();
-    EXPECT_NE(data.status().message().find(name), std::string::npos);
-    const bool explained = data.status().message().find("curvilinear grid") != std::string::npos ||
-                           data.status().message().find("projected grid") != std::string::npos;
-    EXPECT_TRUE(explained) << data.status().ToString();
-  }
-}
-
 // forecast_packed.cdl: u = raw * 0.001 + 0.5, v = raw * 0.002 - 1, raw -32767 is fill.
 TEST(NetcdfReaderTest, UnpacksShortsAndMasksFill) {
   const auto data = ReadForecast(kTestNcDir + "forecast_packed.nc");

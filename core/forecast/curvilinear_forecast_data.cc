@@ -1,0 +1,13 @@
+#include "core/forecast/curvilinear_forecast_data.h"
+
+namespace zermelo::core {
+
+std::size_t CurvilinearForecastData::BytesHeld() const {
+  const std::size_t doubles =
+      lon_deg.capacity() + lat_deg.capacity() + depth_m.capacity() + time_unix_s.capacity();
+  return doubles * sizeof(double) + (u_mps.capacity() + v_mps.capacity()) * sizeof(float) +
+         water_mask.capacity() * sizeof(std::uint8_t) + path.capacity() + u_variable.capacity() +
+         v_variable.capacity();
+}
+
+}  // namespace zermelo::core

@@ -1,0 +1,370 @@
+#include "core/forecast/curvilinear_reader.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <limits>
+#include <numbers>
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include "core/forecast/decoder.h"
+#include "core/forecast/grid_axes.h"
+#include "core/forecast/nc_file.h"
+#include "core/forecast/velocity_variables.h"
+
+namespace zermelo::core {
+namespace {
+
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+
+enum class Staggering { kRomsCGrid, kCollocated };
+
+// Where u, v and the cell centres are, in array shapes.
+struct Layout {
+  Staggering staggering = Staggering::kCollocated;
+  std::size_t n_y = 0;  // cell centres (rho points)
+  std::size_t n_x = 0;
+  std::size_t u_ny = 0;
+  std::size_t u_nx = 0;
+  std::size_t v_ny = 0;
+  std::size_t v_nx = 0;
+  int lon_id = -1;
+  int lat_id = -1;
+};
+
+std::string Shape(std::size_t n_y, std::size_t n_x) {
+  return "(" + std::to_string(n_y) + ", " + std::to_string(n_x) + ")";
+}
+
+// The whole of a 2-D variable of shape (n_y, n_x), unpacked; NaN where there is no data.
+Result<std::vector<double>> ReadDecoded(const NcFile& file, int varid, std::size_t n_y,
+                                        std::size_t n_x) {
+  const std::vector<int> dims = file.VariableDims(varid);
+  if (dims.size() != 2 || file.DimLength(dims[0]) != n_y || file.DimLength(dims[1]) != n_x ||
+      !file.IsNumeric(varid)) {
+    return file.Error("'" + file.VariableName(varid) + "' is not a numeric " + Shape(n_y, n_x) +
+                      " array");
+  }
+  std::vector<double> values(n_y * n_x);
+  if (Status s = file.ReadRaw(varid, {0, 0}, {n_y, n_x}, values.data()); !s.ok()) return s;
+  const Decoder decoder = MakeDecoder(file, varid);
+  for (double& v : values) v = decoder.DecodeDouble(v);
+  return values;
+}
+
+Result<std::vector<double>> ReadFinite(const NcFile& file, int varid, std::size_t n_y,
+                                       std::size_t n_x) {
+  auto values = ReadDecoded(file, varid, n_y, n_x);
+  if (!values.ok()) return values.status();
+  if (!std::all_of(values->begin(), values->end(), [](double v) { return std::isfinite(v); })) {
+    return file.Error("'" + file.VariableName(varid) + "' has missing or non-finite values");
+  }
+  return values;
+}
+
+// 1 = water. An absent mask is all water; packed masks are rounded, no data is land.
+Result<std::vector<std::uint8_t>> ReadMask(const NcFile& file, const std::string& name,
+                                           std::size_t n_y, std::size_t n_x) {
+  std::vector<std::uint8_t> mask(n_y * n_x, 1);
+  const auto varid = file.FindVariable(name);
+  if (!varid) return mask;
+  auto values = ReadDecoded(file, *varid, n_y, n_x);
+  if (!values.ok()) return values.status();
+  for (std::size_t n = 0; n < mask.size(); ++n) {
+    mask[n] = std::isfinite((*values)[n]) && std::lround((*values)[n]) != 0 ? 1 : 0;
+  }
+  return mask;
+}
+
+// The 2-D variable on exactly `dims` whose standard_name or units say longitude (or latitude).
+std::optional<int> Find2dCoordinate(const NcFile& file, const std::vector<int>& dims, bool lon) {
+  for (int id = 0; id < file.NumVariables(); ++id) {
+    if (file.VariableDims(id) != dims || !file.IsNumeric(id)) continue;
+    const std::string sn = file.TextAttribute(id, "standard_name").value_or("");
+    const std::string units = file.TextAttribute(id, "units").value_or("");
+    if (lon ? (sn == "longitude" || units == "degrees_east" || units == "degree_east")
+            : (sn == "latitude" || units == "degrees_north" || units == "degree_north")) {
+      return id;
+    }
+  }
+  return std::nullopt;
+}
+
+std::vector<std::string> LastTwoDimNames(const NcFile& file, const std::vector<int>& dims) {
+  return {file.DimName(dims[dims.size() - 2]), file.DimName(dims[dims.size() - 1])};
+}
+
+Result<Layout> DetectLayout(const NcFile& file, const VelocityVariables& vars) {
+  const std::vector<int> u_dims = file.VariableDims(vars.u_id);
+  const std::vector<int> v_dims = file.VariableDims(vars.v_id);
+  if (u_dims.size() < 3 || u_dims.size() > 4 || v_dims.size() != u_dims.size()) {
+    return file.Error("velocity '" + vars.u_name + "'/'" + vars.v_name +
+                      "' are not (time, [level], y, x) arrays of the same rank");
+  }
+  Layout layout;
+  layout.u_ny = file.DimLength(u_dims[u_dims.size() - 2]);
+  layout.u_nx = file.DimLength(u_dims.back());
+  layout.v_ny = file.DimLength(v_dims[v_dims.size() - 2]);
+  layout.v_nx = file.DimLength(v_dims.back());
+  const auto lon_rho = file.FindVariable("lon_rho");
+  const auto lat_rho = file.FindVariable("lat_rho");
+  const bool roms = LastTwoDimNames(file, u_dims) == std::vector<std::string>{"eta_u", "xi_u"} &&
+                    LastTwoDimNames(file, v_dims) == std::vector<std::string>{"eta_v", "xi_v"};
+  if (roms) {
+    if (!lon_rho || !lat_rho || file.VariableDims(*lon_rho).size() != 2) {
+      return FailedPrecondition(file.path() + ": ROMS C-grid velocity without 2-D lon_rho/lat_rho");
+    }
+    const std::vector<int> rho_dims = file.VariableDims(*lon_rho);
+    layout.staggering = Staggering::kRomsCGrid;
+    layout.n_y = file.DimLength(rho_dims[0]);
+    layout.n_x = file.DimLength(rho_dims[1]);
+    layout.lon_id = *lon_rho;
+    layout.lat_id = *lat_rho;
+    return layout;
+  }
+  const std::vector<int> horizontal(u_dims.end() - 2, u_dims.end());
+  const auto lon = Find2dCoordinate(file, horizontal, true);
+  const auto lat = Find2dCoordinate(file, horizontal, false);
+  if (u_dims != v_dims || !lon || !lat) {
+    return FailedPrecondition(
+        file.path() + ": '" + vars.u_name +
+        "' is neither on a ROMS C-grid nor on 2-D longitude/latitude (for regular lon/lat grids "
+        "use ReadForecast)");
+  }
+  layout.n_y = layout.u_ny;
+  layout.n_x = layout.u_nx;
+  layout.lon_id = *lon;
+  layout.lat_id = *lat;
+  return layout;
+}
+
+struct Vertical {
+  OrderedAxis depth_m{{0.0}, {0}};
+  bool top_sigma_level_only = false;
+};
+
+Result<Vertical> ReadVertical(const NcFile& file, const VelocityVariables& vars) {
+  const std::vector<int> u_dims = file.VariableDims(vars.u_id);
+  const std::vector<int> v_dims = file.VariableDims(vars.v_id);
+  Vertical vertical;
+  if (u_dims.size() == 3) return vertical;
+  if (u_dims[1] != v_dims[1]) {
+    return file.Error("'" + vars.u_name + "' and '" + vars.v_name + "' have different levels");
+  }
+  const auto var = file.CoordinateVariable(u_dims[1]);
+  if (!var) return file.Error("level dimension '" + file.DimName(u_dims[1]) + "' has no values");
+  const std::string sn = file.TextAttribute(*var, "standard_name").value_or("");
+  if (sn.starts_with("ocean_s_coordinate") || file.DimName(u_dims[1]) == "s_rho") {
+    auto s = file.ReadAxis(*var);
+    if (!s.ok()) return s.status();
+    const auto top = std::max_element(s->begin(), s->end());
+    vertical.depth_m.source = {static_cast<std::size_t>(top - s->begin())};
+    vertical.top_sigma_level_only = true;
+    return vertical;
+  }
+  auto depth = ReadDepthAxis(file, u_dims[1]);
+  if (!depth.ok()) return depth.status();
+  vertical.depth_m = std::move(depth).value();
+  return vertical;
+}
+
+// A "+name=value" number from a proj4 string.
+std::optional<double> Proj4Parameter(const std::string& proj4, const std::string& name) {
+  const std::string key = "+" + name + "=";
+  const std::size_t at = proj4.find(key);
+  if (at == std::string::npos) return std::nullopt;
+  const char* begin = proj4.c_str() + at + key.size();
+  char* end = nullptr;
+  const double value = std::strtod(begin, &end);
+  if (end == begin) return std::nullopt;
+  return value;
+}
+
+// The angle (radians, counter-clockwise from east) of the grid x axis at each cell centre.
+Result<std::vector<double>> ReadRotation(const NcFile& file, const VelocityVariables& vars,
+                                         const Layout& layout, const std::vector<double>& lon_deg) {
+  const bool grid_relative = vars.grid_relative || layout.staggering == Staggering::kRomsCGrid;
+  if (!grid_relative) return std::vector<double>(lon_deg.size(), 0.0);
+  if (const auto angle = file.FindVariable("angle");
+      angle && file.VariableDims(*angle) == file.VariableDims(layout.lon_id)) {
+    auto values = ReadFinite(file, *angle, layout.n_y, layout.n_x);
+    if (!values.ok()) return values.status();
+    const std::string units = file.TextAttribute(*angle, "units").value_or("radians");
+    if (units.starts_with("degree")) {
+      for (double& a : *values) a *= kDegToRad;
+    } else if (!units.starts_with("radian")) {
+      return file.Error("'angle' has units '" + units + "' (expected radians or degrees)");
+    }
+    return values;
+  }
+  const auto mapping_name = file.TextAttribute(vars.u_id, "grid_mapping");
+  const auto mapping = mapping_name ? file.FindVariable(*mapping_name) : std::nullopt;
+  const std::string kind =
+      mapping ? file.TextAttribute(*mapping, "grid_mapping_name").value_or("") : "";
+  if (kind != "polar_stereographic") {
+    return FailedPrecondition(
+        file.path() + ": velocity '" + vars.u_name +
+        "' is grid-relative (x/y) but the file has no 'angle' variable and its grid mapping ('" +
+        kind + "') is not one whose rotation this reader derives (polar_stereographic)");
+  }
+  // Trust proj4_string over the CF attributes: MET Norway files contradict themselves there.
+  const std::string proj4 = file.TextAttribute(*mapping, "proj4_string").value_or("");
+  const auto lon_0 = Proj4Parameter(proj4, "lon_0")
+                         ? Proj4Parameter(proj4, "lon_0")
+                         : file.NumberAttribute(*mapping, "straight_vertical_longitude_from_pole");
+  const auto lat_0 = Proj4Parameter(proj4, "lat_0")
+                         ? Proj4Parameter(proj4, "lat_0")
+                         : file.NumberAttribute(*mapping, "latitude_of_projection_origin");
+  if (!lon_0 || !lat_0 || *lat_0 != 90.0) {
+    return FailedPrecondition(file.path() +
+                              ": polar_stereographic grid mapping without lon_0, or not centred "
+                              "on the North Pole (only lat_0 = 90 is supported)");
+  }
+  // North polar stereographic: east at a point lies (lon - lon_0) counter-clockwise from +x.
+  std::vector<double> beta(lon_deg.size());
+  for (std::size_t n = 0; n < beta.size(); ++n) beta[n] = (*lon_0 - lon_deg[n]) * kDegToRad;
+  return beta;
+}
+
+// One (y, x) slab of a velocity variable at file time index t and level index k, unpacked.
+Status ReadSlab(const NcFile& file, int varid, std::size_t t, std::size_t k, std::size_t n_y,
+                std::size_t n_x, std::vector<double>& out) {
+  const std::size_t rank = file.VariableDims(varid).size();
+  std::vector<std::size_t> start(rank, 0);
+  std::vector<std::size_t> count(rank, 1);
+  start[0] = t;
+  if (rank == 4) start[1] = k;
+  count[rank - 2] = n_y;
+  count[rank - 1] = n_x;
+  out.resize(n_y * n_x);
+  if (Status s = file.ReadRaw(varid, start, count, out.data()); !s.ok()) return s;
+  const Decoder decoder = MakeDecoder(file, varid);
+  for (double& v : out) v = decoder.DecodeDouble(v);
+  return OkStatus();
+}
+
+// Grid-relative (u, v) at cell centre (y, x) from the slabs; NaN when the cell is land.
+struct CentreVelocity {
+  const Layout& layout;
+  const std::vector<std::uint8_t>& mask_rho;
+  const std::vector<std::uint8_t>& mask_u;
+  const std::vector<std::uint8_t>& mask_v;
+
+  std::pair<double, double> At(const std::vector<double>& u, const std::vector<double>& v,
+                               std::size_t y, std::size_t x) const {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const Layout& l = layout;
+    if (l.staggering == Staggering::kCollocated) return {u[y * l.n_x + x], v[y * l.n_x + x]};
+    if (mask_rho[y * l.n_x + x] == 0) return {nan, nan};
+    // A land u/v point is a closed wall (no flow through it); a missing neighbour is unknown.
+    const auto u_at = [&](std::size_t yy, std::size_t xx) {
+      return mask_u[yy * l.u_nx + xx] == 0 ? 0.0 : u[yy * l.u_nx + xx];
+    };
+    const auto v_at = [&](std::size_t yy, std::size_t xx) {
+      return mask_v[yy * l.v_nx + xx] == 0 ? 0.0 : v[yy * l.v_nx + xx];
+    };
+    const bool has_u = x >= 1 && x < l.u_nx && y < l.u_ny;
+    const bool has_v = y >= 1 && y < l.v_ny && x < l.v_nx;
+    if (!has_u || !has_v) return {nan, nan};
+    return {0.5 * (u_at(y, x - 1) + u_at(y, x)), 0.5 * (v_at(y - 1, x) + v_at(y, x))};
+  }
+};
+
+// Water where both components have data at every time step; NaN both components elsewhere.
+void BuildWaterMask(CurvilinearForecastData& data) {
+  const std::size_t per_time = data.n_depth() * data.n_y * data.n_x;
+  data.water_mask.assign(per_time, 1);
+  for (std::size_t n = 0; n < data.u_mps.size(); ++n) {
+    if (std::isnan(data.u_mps[n]) || std::isnan(data.v_mps[n])) data.water_mask[n % per_time] = 0;
+  }
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  for (std::size_t n = 0; n < data.u_mps.size(); ++n) {
+    if (data.water_mask[n % per_time] == 0) data.u_mps[n] = data.v_mps[n] = nan;
+  }
+}
+
+}  // namespace
+
+Result<CurvilinearForecastData> ReadCurvilinearForecast(const std::string& path,
+                                                        const ReadOptions& options) {
+  auto file = NcFile::Open(path);
+  if (!file.ok()) return file.status();
+  auto vars = FindVelocityVariables(*file, options.u_variable, options.v_variable);
+  if (!vars.ok()) return vars.status();
+  auto layout = DetectLayout(*file, *vars);
+  if (!layout.ok()) return layout.status();
+  const Layout& l = *layout;
+  auto lon = ReadFinite(*file, l.lon_id, l.n_y, l.n_x);
+  if (!lon.ok()) return lon.status();
+  auto lat = ReadFinite(*file, l.lat_id, l.n_y, l.n_x);
+  if (!lat.ok()) return lat.status();
+  for (double& x : *lon) x = std::remainder(x, 360.0);  // to -180..180
+  auto beta = ReadRotation(*file, *vars, l, *lon);
+  if (!beta.ok()) return beta.status();
+  const int time_dim = file->VariableDims(vars->u_id)[0];
+  if (!file->CoordinateVariable(time_dim) || file->VariableDims(vars->v_id)[0] != time_dim) {
+    return file->Error("'" + vars->u_name + "' has no leading time dimension shared with '" +
+                       vars->v_name + "'");
+  }
+  auto time = ReadTimeAxis(*file, time_dim);
+  if (!time.ok()) return time.status();
+  auto vertical = ReadVertical(*file, *vars);
+  if (!vertical.ok()) return vertical.status();
+  const bool roms = l.staggering == Staggering::kRomsCGrid;
+  auto mask_rho = ReadMask(*file, roms ? "mask_rho" : "", l.n_y, l.n_x);
+  auto mask_u = ReadMask(*file, roms ? "mask_u" : "", l.u_ny, l.u_nx);
+  auto mask_v = ReadMask(*file, roms ? "mask_v" : "", l.v_ny, l.v_nx);
+  if (!mask_rho.ok()) return mask_rho.status();
+  if (!mask_u.ok()) return mask_u.status();
+  if (!mask_v.ok()) return mask_v.status();
+
+  CurvilinearForecastData data;
+  data.path = path;
+  data.u_variable = vars->u_name;
+  data.v_variable = vars->v_name;
+  data.n_x = l.n_x;
+  data.n_y = l.n_y;
+  data.lon_deg = std::move(lon).value();
+  data.lat_deg = std::move(lat).value();
+  data.depth_m = vertical->depth_m.values;
+  data.time_unix_s = time->values;
+  data.top_sigma_level_only = vertical->top_sigma_level_only;
+  data.u_mps.assign(data.n_time() * data.n_depth() * l.n_y * l.n_x, 0.0F);
+  data.v_mps.assign(data.u_mps.size(), 0.0F);
+  std::vector<double> cos_beta(beta->size());
+  std::vector<double> sin_beta(beta->size());
+  for (std::size_t n = 0; n < beta->size(); ++n) {
+    cos_beta[n] = std::cos((*beta)[n]);
+    sin_beta[n] = std::sin((*beta)[n]);
+  }
+  const CentreVelocity centre{l, *mask_rho, *mask_u, *mask_v};
+  std::vector<double> u_slab;
+  std::vector<double> v_slab;
+  for (std::size_t t = 0; t < data.n_time(); ++t) {
+    for (std::size_t k = 0; k < data.n_depth(); ++k) {
+      const std::size_t t_file = time->source[t];
+      const std::size_t k_file = vertical->depth_m.source[k];
+      if (Status s = ReadSlab(*file, vars->u_id, t_file, k_file, l.u_ny, l.u_nx, u_slab); !s.ok()) {
+        return s;
+      }
+      if (Status s = ReadSlab(*file, vars->v_id, t_file, k_file, l.v_ny, l.v_nx, v_slab); !s.ok()) {
+        return s;
+      }
+      for (std::size_t y = 0; y < l.n_y; ++y) {
+        for (std::size_t x = 0; x < l.n_x; ++x) {
+          const auto [u, v] = centre.At(u_slab, v_slab, y, x);
+          const std::size_t cell = data.CellIndex(y, x);
+          const std::size_t out = data.Index(t, k, y, x);
+          data.u_mps[out] = static_cast<float>(u * cos_beta[cell] - v * sin_beta[cell]);
+          data.v_mps[out] = static_cast<float>(u * sin_beta[cell] + v * cos_beta[cell]);
+        }
+      }
+    }
+  }
+  BuildWaterMask(data);
+  return data;
+}
+
+}  // namespace zermelo::core

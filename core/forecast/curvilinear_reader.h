@@ -1,0 +1,34 @@
+// Loading ocean-current forecasts on curvilinear (ROMS) and projected grids into
+// CurvilinearForecastData. Regular lon/lat grids go through ReadForecast (netcdf_reader.h), which
+// rejects these grids with FAILED_PRECONDITION pointing here; this reader rejects regular grids
+// the same way. netCDF-C is not thread-safe: call at load time only, from one thread.
+#pragma once
+
+#include <string>
+
+#include "core/common/status.h"
+#include "core/forecast/curvilinear_forecast_data.h"
+#include "core/forecast/netcdf_reader.h"
+
+namespace zermelo::core {
+
+// Reads the whole forecast in `path` (velocity variables chosen as in ReadForecast):
+// - ROMS C-grid (u on (eta_u, xi_u), v on (eta_v, xi_v), cell centres lon_rho/lat_rho): u is
+//   averaged to rho points between its xi-neighbours u(y, x-1), u(y, x) and v between its
+//   eta-neighbours v(y-1, x), v(y, x); a rho point lacking a neighbour in the array is land; a
+//   neighbour that mask_u/mask_v (rounded, so packed masks work) marks as land counts as a
+//   closed wall (0 m/s), as in ROMS itself; mask_rho 0 is land. Rotated by `angle`.
+// - Collocated u/v on 2-D longitude/latitude (e.g. a polar-stereographic grid): rotated by
+//   `angle` if present, else for grid_mapping polar_stereographic (north pole) by
+//   beta = lon_0 - longitude with lon_0 from proj4_string (else
+//   straight_vertical_longitude_from_pole).
+// Rotation: the grid x axis points beta counter-clockwise from east; u_east = u cos(beta) -
+// v sin(beta), v_north = u sin(beta) + v cos(beta). Unpacking, fill and the water mask follow
+// ReadForecast. ROMS sigma levels: only the top s_rho level is loaded (top_sigma_level_only).
+// Errors name the file: NOT_FOUND (no file or no velocity), INVALID_ARGUMENT (not netCDF, bad
+// shapes or axes), FAILED_PRECONDITION (a regular lon/lat grid, or a grid or rotation this
+// reader does not handle, with the reason).
+Result<CurvilinearForecastData> ReadCurvilinearForecast(const std::string& path,
+                                                        const ReadOptions& options = {});
+
+}  // namespace zermelo::core

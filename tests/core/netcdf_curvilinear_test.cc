@@ -1,0 +1,236 @@
+#include <chrono>
+#include <cmath>
+#include <cstddef>
+#include <filesystem>
+#include <iostream>
+#include <numbers>
+#include <optional>
+#include <string>
+#include <utility>
+
+#include <gtest/gtest.h>
+
+#include "core/forecast/curvilinear_reader.h"
+
+namespace zermelo::core {
+namespace {
+
+const std::string kOceanDir = ZERMELO_SHARED_DATA_DIR "/ocean/";
+const std::string kTestNcDir = ZERMELO_TEST_NC_DIR "/";
+constexpr double kDeg = std::numbers::pi / 180.0;
+// The reader stores float32; expected values come from doubles printed by ncdump.
+constexpr double kFloatTolerance = 1e-6;
+
+// Reads a real file from shared/data/ocean and prints its size and load time; nullopt when the
+// folder is absent (the caller skips).
+std::optional<Result<CurvilinearForecastData>> ReadOceanFile(const std::string& name) {
+  if (!std::filesystem::exists(kOceanDir + name)) return std::nullopt;
+  const auto start = std::chrono::steady_clock::now();
+  Result<CurvilinearForecastData> data = ReadCurvilinearForecast(kOceanDir + name);
+  const std::chrono::duration<double, std::milli> elapsed =
+      std::chrono::steady_clock::now() - start;
+  if (data.ok()) {
+    std::cout << name << ": " << data->BytesHeld() << " bytes held, loaded in " << elapsed.count()
+              << " ms\n";
+  }
+  return data;
+}
+
+#define SKIP_WITHOUT_OCEAN_DATA(loaded)                                                   \
+  if (!(loaded)) {                                                                        \
+    GTEST_SKIP() << "shared ocean data not found at " << kOceanDir << " (see DESIGN.md)"; \
+  }
+
+// Grid-relative (u, v) rotated to (east, north) for a grid x axis `beta_rad` counter-clockwise
+// from east: the README's convention, written out here independently of the reader.
+std::pair<double, double> ToEastNorth(double u, double v, double beta_rad) {
+  return {u * std::cos(beta_rad) - v * std::sin(beta_rad),
+          u * std::sin(beta_rad) + v * std::cos(beta_rad)};
+}
+
+// Direction (radians counter-clockwise from east) of the step from cell (y, x) to (y, x + 1)
+// on the loaded cell positions, with an equirectangular metric at the mid latitude.
+double GridXDirection(const CurvilinearForecastData& data, std::size_t y, std::size_t x) {
+  const std::size_t a = data.CellIndex(y, x);
+  const std::size_t b = data.CellIndex(y, x + 1);
+  const double mid_lat = 0.5 * (data.lat_deg[a] + data.lat_deg[b]) * kDeg;
+  const double east = (data.lon_deg[b] - data.lon_deg[a]) * std::cos(mid_lat);
+  const double north = data.lat_deg[b] - data.lat_deg[a];
+  return std::atan2(north, east);
+}
+
+std::size_t CountWater(const CurvilinearForecastData& data, std::size_t k) {
+  std::size_t water = 0;
+  for (std::size_t y = 0; y < data.n_y; ++y) {
+    for (std::size_t x = 0; x < data.n_x; ++x) water += data.IsWater(k, y, x) ? 1 : 0;
+  }
+  return water;
+}
+
+void ExpectVelocity(const CurvilinearForecastData& data, std::size_t t, std::size_t k,
+                    std::size_t y, std::size_t x, std::pair<double, double> east_north) {
+  ASSERT_TRUE(data.IsWater(k, y, x)) << "(" << y << ", " << x << ")";
+  EXPECT_NEAR(data.u_mps[data.Index(t, k, y, x)], east_north.first, kFloatTolerance);
+  EXPECT_NEAR(data.v_mps[data.Index(t, k, y, x)], east_north.second, kFloatTolerance);
+}
+
+void ExpectLand(const CurvilinearForecastData& data, std::size_t k, std::size_t y, std::size_t x) {
+  EXPECT_FALSE(data.IsWater(k, y, x)) << "(" << y << ", " << x << ")";
+  EXPECT_TRUE(std::isnan(data.u_mps[data.Index(0, k, y, x)]));
+  EXPECT_TRUE(std::isnan(data.v_mps[data.Index(0, k, y, x)]));
+}
+
+// Expected values: `ncdump -v u_sur -f c WCOFS_subset.nc` (and v_sur, angle, lon_rho, lat_rho,
+// mask_rho, mask_u, ocean_time), which label every value with its (t, eta, xi) index.
+// Rotation verified twice: the expected east/north values are rotated here from the raw
+// grid-relative ncdump values by the file's angle, and that angle agrees within 1 degree with
+// the direction of the lon_rho/lat_rho step along xi (the README's geometric check).
+TEST(NetcdfCurvilinearTest, ReadsWcofsCGridRotatedToEastNorth) {
+  const auto loaded = ReadOceanFile("WCOFS_subset.nc");
+  SKIP_WITHOUT_OCEAN_DATA(loaded);
+  ASSERT_TRUE(loaded->ok()) << loaded->status().ToString();
+  const CurvilinearForecastData& data = **loaded;
+  EXPECT_EQ(data.u_variable, "u_sur");  // by standard_name sea_water_surface_x_velocity
+  EXPECT_EQ(data.v_variable, "v_sur");
+  ASSERT_EQ(data.n_y, 68U);  // eta_rho
+  ASSERT_EQ(data.n_x, 37U);  // xi_rho
+  ASSERT_EQ(data.n_depth(), 1U);
+  ASSERT_EQ(data.n_time(), 4U);
+  EXPECT_FALSE(data.top_sigma_level_only);
+  EXPECT_DOUBLE_EQ(data.depth_m[0], 0.0);
+  EXPECT_DOUBLE_EQ(data.time_unix_s[0], 1729126800.0);  // 277520400 s after 2016: 2024-10-17 01Z
+  EXPECT_DOUBLE_EQ(data.time_unix_s[3], 1729137600.0);  // 2024-10-17T04:00:00Z
+  EXPECT_NEAR(data.lon_deg[data.CellIndex(20, 5)], -124.869303983807, 1e-9);
+  EXPECT_NEAR(data.lat_deg[data.CellIndex(20, 5)], 44.2366771835866, 1e-9);
+
+  // Interior cell: u_sur(0,20,4), u_sur(0,20,5) averaged along xi, v_sur(0,19,5), v_sur(0,20,5)
+  // along eta, rotated by angle(20,5) = 0.2930 rad (16.8 deg).
+  ExpectVelocity(data, 0, 0, 20, 5,
+                 ToEastNorth(0.5 * (0.182826429605484 + 0.198211506009102),
+                             0.5 * (-0.0551823861896992 + -0.0981828644871712), 0.292964795734722));
+  // Coastal cell at t 3: its east u point (7,16) is land (mask_u 0, u_sur fill): a closed wall.
+  ExpectVelocity(
+      data, 3, 0, 7, 16,
+      ToEastNorth(0.5 * (-0.0925827920436859 + 0.0),
+                  0.5 * (-0.00516730872914195 + -0.00524547649547458), 0.291280508123617));
+  ExpectLand(data, 0, 5, 20);  // mask_rho(5,20) = 0
+  ExpectLand(data, 0, 1, 0);   // water in mask_rho, but xi 0 has no western u point
+  ExpectLand(data, 0, 67, 3);  // eta 67 has no northern v point
+  // mask_rho water (1849) minus the edge rows/columns: counted from the ncdump output.
+  EXPECT_EQ(CountWater(data, 0), 1726U);
+
+  // Geometry: angle(y, x) from ncdump against the xi step of lon_rho/lat_rho.
+  EXPECT_NEAR(GridXDirection(data, 20, 5), 0.292964795734722, 1.0 * kDeg);
+  EXPECT_NEAR(GridXDirection(data, 50, 30), 0.268431312190255, 1.0 * kDeg);
+  EXPECT_NEAR(GridXDirection(data, 60, 2), 0.281323988907725, 1.0 * kDeg);
+}
+
+// Expected values: `ncdump -v u -f c Nordic_subset.nc` (and v, angle, lon_rho, lat_rho,
+// mask_rho, ocean_time), which prints the raw packed shorts; they are unpacked here with the
+// scale_factor/add_offset of `ncdump -h`. s_rho index 34 (-0.0143) is the top level.
+// Rotation verified as for WCOFS: expected values rotated here by the file's angle, and the
+// angle checked against the lon_rho/lat_rho step along xi.
+TEST(NetcdfCurvilinearTest, ReadsNordicTopSigmaLevelWithPackedMasks) {
+  const auto loaded = ReadOceanFile("Nordic_subset.nc");
+  SKIP_WITHOUT_OCEAN_DATA(loaded);
+  ASSERT_TRUE(loaded->ok()) << loaded->status().ToString();
+  const CurvilinearForecastData& data = **loaded;
+  EXPECT_EQ(data.u_variable, "u");
+  EXPECT_EQ(data.v_variable, "v");
+  ASSERT_EQ(data.n_y, 21U);
+  ASSERT_EQ(data.n_x, 31U);
+  ASSERT_EQ(data.n_depth(), 1U);
+  ASSERT_EQ(data.n_time(), 3U);
+  EXPECT_TRUE(data.top_sigma_level_only);
+  EXPECT_DOUBLE_EQ(data.time_unix_s[0], 1454414400.0);  // 2016-02-02T12:00:00Z
+  EXPECT_DOUBLE_EQ(data.time_unix_s[2], 1454587200.0);  // 2016-02-04T12:00:00Z
+
+  const auto u = [](double raw) { return raw * -2.378769e-05 + 0.3410598; };
+  const auto v = [](double raw) { return raw * -2.352055e-05 + 0.1586902; };
+  const auto angle = [](double raw) { return raw * -4.42241597130484e-06 + 0.77288618683815; };
+  EXPECT_NEAR(data.lon_deg[data.CellIndex(10, 10)], 156 * -0.000253385780917516 + 13.7168829441071,
+              1e-9);
+  EXPECT_NEAR(data.lat_deg[data.CellIndex(10, 10)],
+              15623 * -9.21654656119219e-05 + 68.6641273498535, 1e-9);
+  // u(1,34,10,9), u(1,34,10,10) along xi (xi_u = xi_rho here: u(j,i) is east of rho(j,i)),
+  // v(1,34,9,10), v(1,34,10,10) along eta, angle(10,10) = 0.7736 rad (44.3 deg).
+  ExpectVelocity(data, 1, 0, 10, 10,
+                 ToEastNorth(0.5 * (u(15961) + u(13730)), 0.5 * (v(2902) + v(-131)), angle(-156)));
+  // Land: mask_rho(5,20) is raw 32766 (0 once unpacked and rounded) while u(1,34,5,20) is raw 0,
+  // a fake 0.341 m/s that must not survive.
+  ExpectLand(data, 0, 5, 20);
+  ExpectLand(data, 0, 0, 10);  // eta 0 has no southern v point
+  // 466 mask_rho water points, 446 of them with eta >= 1 and xi >= 1 (from the ncdump output).
+  EXPECT_EQ(CountWater(data, 0), 446U);
+
+  EXPECT_NEAR(GridXDirection(data, 10, 10), angle(-156), 1.0 * kDeg);
+  EXPECT_NEAR(GridXDirection(data, 3, 25), angle(5801), 1.0 * kDeg);
+}
+
+// Expected values: `ncdump -v u -f c Arctic20_1to5Feb_2016.nc` (and v, longitude, latitude,
+// time, depth), raw shorts unpacked with scale_factor 0.0003052223 (-32767 is fill).
+// Rotation verified twice: expected values rotated here by beta = 58 deg - longitude (the proj4
+// lon_0), and beta checked against the direction of the longitude/latitude step along X.
+TEST(NetcdfCurvilinearTest, ReadsArcticPolarStereographicZLevels) {
+  const auto loaded = ReadOceanFile("Arctic20_1to5Feb_2016.nc");
+  SKIP_WITHOUT_OCEAN_DATA(loaded);
+  ASSERT_TRUE(loaded->ok()) << loaded->status().ToString();
+  const CurvilinearForecastData& data = **loaded;
+  EXPECT_EQ(data.u_variable, "u");  // by standard_name x_sea_water_velocity
+  EXPECT_EQ(data.v_variable, "v");
+  ASSERT_EQ(data.n_y, 51U);
+  ASSERT_EQ(data.n_x, 91U);
+  ASSERT_EQ(data.n_depth(), 17U);
+  ASSERT_EQ(data.n_time(), 5U);
+  EXPECT_FALSE(data.top_sigma_level_only);
+  EXPECT_DOUBLE_EQ(data.depth_m[0], 0.0);
+  EXPECT_DOUBLE_EQ(data.depth_m[3], 15.0);
+  EXPECT_DOUBLE_EQ(data.depth_m[16], 3000.0);
+  EXPECT_DOUBLE_EQ(data.time_unix_s[0], 1454328000.0);  // 2016-02-01T12:00:00Z
+  EXPECT_DOUBLE_EQ(data.time_unix_s[4], 1454673600.0);  // 2016-02-05T12:00:00Z
+
+  constexpr double kScale = 0.0003052223;
+  const auto beta = [](double lon_deg) { return (58.0 - lon_deg) * kDeg; };
+  // u(2,0,34,53) = -1339, v(2,0,34,53) = -1640 at longitude(34,53) = 17.83441 (beta 40.2 deg).
+  ExpectVelocity(data, 2, 0, 34, 53, ToEastNorth(-1339 * kScale, -1640 * kScale, beta(17.83441)));
+  // u(2,3,20,30) = -60, v(2,3,20,30) = 61 at 15 m, longitude(20,30) = 12.79165.
+  ExpectVelocity(data, 2, 3, 20, 30, ToEastNorth(-60 * kScale, 61 * kScale, beta(12.79165)));
+  ExpectLand(data, 0, 5, 20);  // u(0,0,5,20) is fill, mask(5,20) = 0
+  // (0, 0) has data at the surface but is fill at 1000 m at every time: the coast moves.
+  EXPECT_TRUE(data.IsWater(0, 0, 0));
+  ExpectLand(data, 14, 0, 0);
+  EXPECT_EQ(CountWater(data, 0), 4278U);  // 363 of 4641 surface cells are fill (7.8 %)
+
+  EXPECT_NEAR(GridXDirection(data, 34, 53), beta(17.83441), 1.0 * kDeg);
+  EXPECT_NEAR(GridXDirection(data, 8, 22), beta(14.27303), 1.0 * kDeg);
+  EXPECT_NEAR(GridXDirection(data, 40, 70), beta(27.12319), 1.0 * kDeg);
+  EXPECT_NEAR(GridXDirection(data, 5, 1), beta(8.43235), 1.0 * kDeg);
+}
+
+TEST(NetcdfCurvilinearTest, ReadForecastPointsCurvilinearFilesHere) {
+  for (const char* name : {"Nordic_subset.nc", "WCOFS_subset.nc", "Arctic20_1to5Feb_2016.nc"}) {
+    if (!std::filesystem::exists(kOceanDir + name)) GTEST_SKIP() << "no " << kOceanDir << name;
+    const auto data = ReadForecast(kOceanDir + name);
+    ASSERT_FALSE(data.ok()) << name;
+    EXPECT_EQ(data.status().code(), StatusCode::kFailedPrecondition) << data.status().ToString();
+    EXPECT_NE(data.status().message().find(name), std::string::npos);
+    EXPECT_NE(data.status().message().find("ReadCurvilinearForecast"), std::string::npos)
+        << data.status().ToString();
+    const bool explained = data.status().message().find("curvilinear grid") != std::string::npos ||
+                           data.status().message().find("projected grid") != std::string::npos;
+    EXPECT_TRUE(explained) << data.status().ToString();
+  }
+}
+
+TEST(NetcdfCurvilinearTest, RejectsRegularGridsNamingTheFile) {
+  const std::string path = kTestNcDir + "forecast_packed.nc";
+  const auto data = ReadCurvilinearForecast(path);
+  ASSERT_FALSE(data.ok());
+  EXPECT_EQ(data.status().code(), StatusCode::kFailedPrecondition);
+  EXPECT_NE(data.status().message().find(path), std::string::npos);
+  EXPECT_NE(data.status().message().find("use ReadForecast"), std::string::npos)
+      << data.status().ToString();
+}
+
+}  // namespace
+}  // namespace zermelo::core
