@@ -26,6 +26,9 @@ find_package(Boost 1.74 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(netCDF CONFIG REQUIRED)
+# Debian's libgeographiclib-dev ships only a find module (no config file, no imported target).
+list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
+find_package(GeographicLib REQUIRED)
 
 add_subdirectory(core)
 add_subdirectory(plan)

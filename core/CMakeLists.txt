@@ -6,6 +6,7 @@ add_library(zermelo_core
   control/zermelo_shooting.cc
   cost/edge_cost.cc
   field/analytic_fields.cc
+  field/gridded_field.cc
   forecast/cf_time.cc
   forecast/curvilinear_forecast_data.cc
   forecast/curvilinear_reader.cc
@@ -14,6 +15,7 @@ add_library(zermelo_core
   forecast/nc_file.cc
   forecast/netcdf_reader.cc
   forecast/velocity_variables.cc
+  geo/local_frame.cc
   graph/grid_graph.cc
   graph/obstacles.cc
   search/search.cc
@@ -23,4 +25,4 @@ add_library(zermelo::core ALIAS zermelo_core)
 target_include_directories(zermelo_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(zermelo_core
   PUBLIC Eigen3::Eigen Boost::headers
-  PRIVATE zermelo_warnings netCDF::netcdf)
+  PRIVATE zermelo_warnings netCDF::netcdf ${GeographicLib_LIBRARIES})

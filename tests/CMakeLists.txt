@@ -7,6 +7,8 @@ add_executable(core_test
   core/cf_time_test.cc
   core/edge_cost_test.cc
   core/grid_graph_test.cc
+  core/gridded_field_test.cc
+  core/local_frame_test.cc
   core/netcdf_curvilinear_test.cc
   core/netcdf_reader_test.cc
   core/search_reference_test.cc
@@ -14,7 +16,8 @@ add_executable(core_test
   core/status_test.cc
   core/zermelo_shooting_test.cc
 )
-target_link_libraries(core_test PRIVATE zermelo::core Boost::headers GTest::gtest_main GTest::gmock zermelo_warnings)
+target_link_libraries(core_test PRIVATE zermelo::core Boost::headers GTest::gtest_main GTest::gmock zermelo_warnings
+  ${GeographicLib_LIBRARIES})
 gtest_discover_tests(core_test DISCOVERY_TIMEOUT 60)
 
 # Forecast test files: tests/data/*.cdl -> .nc at build time with ncgen, plus a truncated copy.

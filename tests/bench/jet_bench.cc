@@ -199,7 +199,7 @@ std::vector<Row> ScalingRows(const BenchContext& context) {
   for (double grid : kGrids) {
     for (SearchMethod method : kMethods) {
       if (context.quick && method == SearchMethod::kTve && grid < 0.1) continue;
-      const RunConfig config{.jet_case = &Cases()[0], .grid = grid, .method = method};
+      const RunConfig config{.jet_case = Cases().data(), .grid = grid, .method = method};
       rows.push_back({config, RunCase(context, config), std::nullopt});
     }
   }
@@ -321,6 +321,7 @@ const std::map<std::string_view, Column>& Columns() {
 void PrintTable(std::string_view title, const std::vector<std::string_view>& keys,
                 const std::vector<Row>& rows) {
   std::vector<const Column*> columns;
+  columns.reserve(keys.size());
   for (std::string_view key : keys) columns.push_back(&Columns().at(key));
   const auto print_line = [&](const std::function<std::string(const Column&)>& text) {
     for (std::size_t i = 0; i < columns.size(); ++i) {

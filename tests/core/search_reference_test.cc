@@ -19,7 +19,7 @@ namespace {
 
 class SwirlingField final : public CurrentField {
  public:
-  Vec2 Velocity(const Vec2& p, double, double t) const override {
+  Vec2 Velocity(const Vec2& p, double /*depth_m*/, double t) const override {
     return {0.25 * std::sin(p.x() + 0.7 * t), 0.2 * std::cos(1.3 * p.y() - 0.4 * t)};
   }
   CurrentSample VelocityAndGradient(const Vec2& p, double depth_m, double t) const override {
@@ -28,7 +28,9 @@ class SwirlingField final : public CurrentField {
     s.gradient.v_y = -0.26 * std::sin(1.3 * p.y() - 0.4 * t);
     return s;
   }
-  double SpeedBound(const Box&, const TimeWindow&) const override { return std::hypot(0.25, 0.2); }
+  double SpeedBound(const Box& /*area*/, const TimeWindow& /*window*/) const override {
+    return std::hypot(0.25, 0.2);
+  }
   Box Domain() const override { return {Vec2(0, 0), Vec2(3, 3)}; }
   TimeWindow Span() const override { return {-1e9, 1e9}; }
 };
