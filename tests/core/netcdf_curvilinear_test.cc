@@ -207,6 +207,28 @@ TEST(NetcdfCurvilinearTest, ReadsArcticPolarStereographicZLevels) {
   EXPECT_NEAR(GridXDirection(data, 5, 1), beta(8.43235), 1.0 * kDeg);
 }
 
+// forecast_roms_cgrid.cdl: averaging to rho points, walls, missing edge neighbours, rotation.
+TEST(NetcdfCurvilinearTest, AveragesCGridToRhoPointsWithWallsAndEdges) {
+  const auto data = ReadCurvilinearForecast(kTestNcDir + "forecast_roms_cgrid.nc");
+  ASSERT_TRUE(data.ok()) << data.status().ToString();
+  ASSERT_EQ(data->n_y, 3U);
+  ASSERT_EQ(data->n_x, 4U);
+  EXPECT_DOUBLE_EQ(data->time_unix_s[0], 1451610000.0);  // 2016-01-01T01:00:00Z
+  EXPECT_DOUBLE_EQ(data->lon_deg[data->CellIndex(2, 1)], -0.2);
+  EXPECT_DOUBLE_EQ(data->lat_deg[data->CellIndex(2, 1)], 0.1);
+  // (1,1): u = (1 + 3) / 2 = 2 along xi, v = (0.5 + 1.5) / 2 = 1 along eta; xi points north.
+  EXPECT_FLOAT_EQ(data->u_mps[data->Index(0, 0, 1, 1)], -1.0F);
+  EXPECT_FLOAT_EQ(data->v_mps[data->Index(0, 0, 1, 1)], 2.0F);
+  // (1,2): its east u point is land, a wall: u = (3 + 0) / 2.
+  EXPECT_FLOAT_EQ(data->u_mps[data->Index(0, 0, 1, 2)], -1.0F);
+  EXPECT_FLOAT_EQ(data->v_mps[data->Index(0, 0, 1, 2)], 1.5F);
+  EXPECT_EQ(CountWater(*data, 0), 2U);
+  ExpectLand(*data, 0, 1, 0);  // no u point to the west
+  ExpectLand(*data, 0, 1, 3);  // no u point to the east (xi_u = 3)
+  ExpectLand(*data, 0, 0, 1);  // no v point to the south
+  ExpectLand(*data, 0, 2, 1);  // no v point to the north (eta_v = 2)
+}
+
 TEST(NetcdfCurvilinearTest, ReadForecastPointsCurvilinearFilesHere) {
   for (const char* name : {"Nordic_subset.nc", "WCOFS_subset.nc", "Arctic20_1to5Feb_2016.nc"}) {
     if (!std::filesystem::exists(kOceanDir + name)) GTEST_SKIP() << "no " << kOceanDir << name;
