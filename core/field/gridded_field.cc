@@ -47,7 +47,7 @@ void GriddedCurrentField::Axis::Locate(double x, std::size_t& i, double& fractio
   }
   // The first guess is exact on a uniform axis; the loops correct it on a non-uniform one.
   double guess = (x - values.front()) * inv_mean_step;
-  const double last_cell = static_cast<double>(n - 2);
+  const auto last_cell = static_cast<double>(n - 2);
   if (!(guess > 0.0)) guess = 0.0;  // also NaN: never cast NaN to an integer
   if (guess > last_cell) guess = last_cell;
   i = static_cast<std::size_t>(guess);

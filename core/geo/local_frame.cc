@@ -15,8 +15,8 @@ constexpr double kDegToRad = std::numbers::pi / 180.0;
 // One immutable projection object shared by all frames: its const methods are thread-safe, and
 // the centre is passed per call, so frames stay plain values.
 const GeographicLib::AzimuthalEquidistant& Projection() {
-  static const GeographicLib::AzimuthalEquidistant projection(GeographicLib::Geodesic::WGS84());
-  return projection;
+  static const GeographicLib::AzimuthalEquidistant kProjection(GeographicLib::Geodesic::WGS84());
+  return kProjection;
 }
 
 }  // namespace

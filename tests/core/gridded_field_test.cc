@@ -204,7 +204,7 @@ TEST(GriddedCurrentFieldTest, LandCornersGetNoWeight) {
           const std::size_t i = ci + (c & 1U);
           const std::size_t j = cj + (c >> 1U);
           if (!data->IsWater(0, j, i)) continue;
-          const double w = ((c & 1U) ? fx : 1.0 - fx) * ((c >> 1U) ? fy : 1.0 - fy);
+          const double w = ((c & 1U) != 0 ? fx : 1.0 - fx) * ((c >> 1U) != 0 ? fy : 1.0 - fy);
           const double u = data->u_mps[data->Index(1, 0, j, i)];
           sum_w += w;
           sum_u += w * u;
@@ -307,41 +307,44 @@ class GriddedCurrentFieldRtofsTest : public testing::Test {
     if (!std::filesystem::exists(path)) return;
     Result<ForecastData> data = ReadForecast(path);
     ASSERT_TRUE(data.ok()) << data.status().ToString();
-    data_ = std::make_shared<const ForecastData>(std::move(data).value());
-    const LonLat centre{0.5 * (data_->lon_deg.front() + data_->lon_deg.back()),
-                        0.5 * (data_->lat_deg.front() + data_->lat_deg.back())};
-    field_ = std::make_shared<const GriddedCurrentField>(MakeField(data_, LocalFrame(centre)));
+    rtofs_data = std::make_shared<const ForecastData>(std::move(data).value());
+    const LonLat centre{0.5 * (rtofs_data->lon_deg.front() + rtofs_data->lon_deg.back()),
+                        0.5 * (rtofs_data->lat_deg.front() + rtofs_data->lat_deg.back())};
+    rtofs_field =
+        std::make_shared<const GriddedCurrentField>(MakeField(rtofs_data, LocalFrame(centre)));
   }
   static void TearDownTestSuite() {
-    field_.reset();
-    data_.reset();
+    rtofs_field.reset();
+    rtofs_data.reset();
   }
   void SetUp() override {
-    if (field_ == nullptr) {
+    if (rtofs_field == nullptr) {
       GTEST_SKIP() << "shared ocean data not found at " << kOceanDir << " (see DESIGN.md)";
     }
   }
   // Random points of the grid where all four corners are water, in the local frame.
   static std::vector<Vec2> WaterPoints(std::size_t count, std::uint64_t seed) {
     std::mt19937_64 rng(seed);
-    std::uniform_real_distribution<double> lon(data_->lon_deg.front(), data_->lon_deg.back());
-    std::uniform_real_distribution<double> lat(data_->lat_deg.front(), data_->lat_deg.back());
+    std::uniform_real_distribution<double> lon(rtofs_data->lon_deg.front(),
+                                               rtofs_data->lon_deg.back());
+    std::uniform_real_distribution<double> lat(rtofs_data->lat_deg.front(),
+                                               rtofs_data->lat_deg.back());
     std::vector<Vec2> points;
     points.reserve(count);
     while (points.size() < count) {
       const LonLat ll{lon(rng), lat(rng)};
-      if (!field_->IsWater(ll.lon_deg, ll.lat_deg, 0.0)) continue;
-      points.push_back(field_->frame().ToLocal(ll));
+      if (!rtofs_field->IsWater(ll.lon_deg, ll.lat_deg, 0.0)) continue;
+      points.push_back(rtofs_field->frame().ToLocal(ll));
     }
     return points;
   }
 
-  static inline std::shared_ptr<const ForecastData> data_;
-  static inline std::shared_ptr<const GriddedCurrentField> field_;
+  static inline std::shared_ptr<const ForecastData> rtofs_data;
+  static inline std::shared_ptr<const GriddedCurrentField> rtofs_field;
 };
 
 TEST_F(GriddedCurrentFieldRtofsTest, ReturnsTheFileValueAtAGridNode) {
-  const ForecastData& d = *data_;
+  const ForecastData& d = *rtofs_data;
   // The nodes checked against ncdump in netcdf_reader_test, then every 7th water node at step 10.
   std::vector<std::array<std::size_t, 3>> nodes = {{0, 0, 0}, {63, 13, 23}, {31, 20, 5}};
   for (std::size_t j = 0, count = 0; j < d.n_lat(); ++j) {
@@ -352,21 +355,22 @@ TEST_F(GriddedCurrentFieldRtofsTest, ReturnsTheFileValueAtAGridNode) {
   ASSERT_GT(nodes.size(), 100U);
   for (const auto& [n, j, i] : nodes) {
     ASSERT_TRUE(d.IsWater(0, j, i));
-    const Vec2 p = field_->frame().ToLocal({d.lon_deg[i], d.lat_deg[j]});
-    const Vec2 uv = field_->Velocity(p, 0.0, d.time_unix_s[n]);
+    const Vec2 p = rtofs_field->frame().ToLocal({d.lon_deg[i], d.lat_deg[j]});
+    const Vec2 uv = rtofs_field->Velocity(p, 0.0, d.time_unix_s[n]);
     EXPECT_NEAR(uv.x(), d.u_mps[d.Index(n, 0, j, i)], 1e-7) << n << " " << j << " " << i;
     EXPECT_NEAR(uv.y(), d.v_mps[d.Index(n, 0, j, i)], 1e-7) << n << " " << j << " " << i;
   }
 }
 
 TEST_F(GriddedCurrentFieldRtofsTest, MidTimeIsTheAverageOfTheTwoSteps) {
-  const ForecastData& d = *data_;
+  const ForecastData& d = *rtofs_data;
   for (const Vec2& p : WaterPoints(200, 5)) {
     for (std::size_t n : {0U, 17U, 62U}) {
       const double t0 = d.time_unix_s[n];
       const double t1 = d.time_unix_s[n + 1];
-      const Vec2 mid = field_->Velocity(p, 0.0, 0.5 * (t0 + t1));
-      const Vec2 average = 0.5 * (field_->Velocity(p, 0.0, t0) + field_->Velocity(p, 0.0, t1));
+      const Vec2 mid = rtofs_field->Velocity(p, 0.0, 0.5 * (t0 + t1));
+      const Vec2 average =
+          0.5 * (rtofs_field->Velocity(p, 0.0, t0) + rtofs_field->Velocity(p, 0.0, t1));
       EXPECT_NEAR(mid.x(), average.x(), 1e-12);
       EXPECT_NEAR(mid.y(), average.y(), 1e-12);
     }
@@ -375,16 +379,16 @@ TEST_F(GriddedCurrentFieldRtofsTest, MidTimeIsTheAverageOfTheTwoSteps) {
 
 TEST_F(GriddedCurrentFieldRtofsTest, GradientMatchesFiniteDifferencesOfVelocity) {
   constexpr double kStepM = 0.5;  // cells are 6-9 km
-  const double t = data_->time_unix_s[20] + 1234.0;
+  const double t = rtofs_data->time_unix_s[20] + 1234.0;
   double worst = 0.0;
   int checked = 0;
   for (const Vec2& p : WaterPoints(500, 9)) {
-    const CurrentSample s = field_->VelocityAndGradient(p, 0.0, t);
-    const Vec2 dx = (field_->Velocity(p + Vec2(kStepM, 0.0), 0.0, t) -
-                     field_->Velocity(p - Vec2(kStepM, 0.0), 0.0, t)) /
+    const CurrentSample s = rtofs_field->VelocityAndGradient(p, 0.0, t);
+    const Vec2 dx = (rtofs_field->Velocity(p + Vec2(kStepM, 0.0), 0.0, t) -
+                     rtofs_field->Velocity(p - Vec2(kStepM, 0.0), 0.0, t)) /
                     (2.0 * kStepM);
-    const Vec2 dy = (field_->Velocity(p + Vec2(0.0, kStepM), 0.0, t) -
-                     field_->Velocity(p - Vec2(0.0, kStepM), 0.0, t)) /
+    const Vec2 dy = (rtofs_field->Velocity(p + Vec2(0.0, kStepM), 0.0, t) -
+                     rtofs_field->Velocity(p - Vec2(0.0, kStepM), 0.0, t)) /
                     (2.0 * kStepM);
     if (std::isnan(dx.x() + dx.y() + dy.x() + dy.y())) continue;
     const std::array<double, 4> analytic = {s.gradient.u_x, s.gradient.u_y, s.gradient.v_x,
@@ -407,18 +411,18 @@ TEST_F(GriddedCurrentFieldRtofsTest, GradientMatchesFiniteDifferencesOfVelocity)
 }
 
 TEST_F(GriddedCurrentFieldRtofsTest, SpeedBoundIsAtLeastEverySampledSpeed) {
-  const Box domain = field_->Domain();
+  const Box domain = rtofs_field->Domain();
   const Vec2 size = domain.max - domain.min;
   const Box area{domain.min + 0.2 * size, domain.min + 0.6 * size};
-  const TimeWindow window{data_->time_unix_s[5] + 100.0, data_->time_unix_s[12] - 100.0};
-  const double bound = field_->SpeedBound(area, window);
+  const TimeWindow window{rtofs_data->time_unix_s[5] + 100.0, rtofs_data->time_unix_s[12] - 100.0};
+  const double bound = rtofs_field->SpeedBound(area, window);
   std::mt19937_64 rng(13);
   std::uniform_real_distribution<double> x(area.min.x(), area.max.x());
   std::uniform_real_distribution<double> y(area.min.y(), area.max.y());
   std::uniform_real_distribution<double> t(window.begin, window.end);
   double max_sampled = 0.0;
   for (int s = 0; s < 20000; ++s) {
-    const Vec2 uv = field_->Velocity(Vec2(x(rng), y(rng)), 0.0, t(rng));
+    const Vec2 uv = rtofs_field->Velocity(Vec2(x(rng), y(rng)), 0.0, t(rng));
     if (!std::isnan(uv.x())) max_sampled = std::max(max_sampled, uv.norm());
   }
   std::cout << "RTOFS SpeedBound " << bound << " m/s, max sampled " << max_sampled << "\n";
@@ -432,18 +436,19 @@ TEST_F(GriddedCurrentFieldRtofsTest, BenchmarkNsPerVelocityCall) {
   constexpr std::size_t kCalls = 1000000;
   const std::vector<Vec2> points = WaterPoints(kCalls, 21);
   std::mt19937_64 rng(22);
-  std::uniform_real_distribution<double> time(field_->Span().begin, field_->Span().end);
+  std::uniform_real_distribution<double> time(rtofs_field->Span().begin, rtofs_field->Span().end);
   std::vector<double> times(kCalls);
   for (double& t : times) t = time(rng);
   double checksum = 0.0;
   auto start = std::chrono::steady_clock::now();
-  for (std::size_t c = 0; c < kCalls; ++c)
-    checksum += field_->Velocity(points[c], 0.0, times[c]).x();
+  for (std::size_t c = 0; c < kCalls; ++c) {
+    checksum += rtofs_field->Velocity(points[c], 0.0, times[c]).x();
+  }
   const std::chrono::duration<double, std::nano> velocity_ns =
       std::chrono::steady_clock::now() - start;
   start = std::chrono::steady_clock::now();
   for (std::size_t c = 0; c < kCalls; ++c) {
-    checksum += field_->VelocityAndGradient(points[c], 0.0, times[c]).gradient.u_x;
+    checksum += rtofs_field->VelocityAndGradient(points[c], 0.0, times[c]).gradient.u_x;
   }
   const std::chrono::duration<double, std::nano> gradient_ns =
       std::chrono::steady_clock::now() - start;
