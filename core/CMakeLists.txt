@@ -15,6 +15,7 @@ add_library(zermelo_core
   forecast/nc_file.cc
   forecast/netcdf_reader.cc
   forecast/velocity_variables.cc
+  forecast/water_mask.cc
   geo/local_frame.cc
   graph/grid_graph.cc
   graph/obstacles.cc

@@ -13,6 +13,7 @@
 #include "core/forecast/grid_axes.h"
 #include "core/forecast/nc_file.h"
 #include "core/forecast/velocity_variables.h"
+#include "core/forecast/water_mask.h"
 
 namespace zermelo::core {
 namespace {
@@ -272,19 +273,6 @@ struct CentreVelocity {
   }
 };
 
-// Water where both components have data at every time step; NaN both components elsewhere.
-void BuildWaterMask(CurvilinearForecastData& data) {
-  const std::size_t per_time = data.n_depth() * data.n_y * data.n_x;
-  data.water_mask.assign(per_time, 1);
-  for (std::size_t n = 0; n < data.u_mps.size(); ++n) {
-    if (std::isnan(data.u_mps[n]) || std::isnan(data.v_mps[n])) data.water_mask[n % per_time] = 0;
-  }
-  const float nan = std::numeric_limits<float>::quiet_NaN();
-  for (std::size_t n = 0; n < data.u_mps.size(); ++n) {
-    if (data.water_mask[n % per_time] == 0) data.u_mps[n] = data.v_mps[n] = nan;
-  }
-}
-
 }  // namespace
 
 Result<CurvilinearForecastData> ReadCurvilinearForecast(const std::string& path,
@@ -363,7 +351,7 @@ Result<CurvilinearForecastData> ReadCurvilinearForecast(const std::string& path,
       }
     }
   }
-  BuildWaterMask(data);
+  data.water_mask = MaskLandAtAnyTime(data.u_mps, data.v_mps, data.n_depth() * data.n_y * data.n_x);
   return data;
 }
 

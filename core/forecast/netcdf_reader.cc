@@ -10,6 +10,7 @@
 #include "core/forecast/grid_axes.h"
 #include "core/forecast/nc_file.h"
 #include "core/forecast/velocity_variables.h"
+#include "core/forecast/water_mask.h"
 
 namespace zermelo::core {
 namespace {
@@ -57,20 +58,6 @@ Status ReadComponent(const NcFile& file, int varid, const GridAxes& grid, std::v
   return OkStatus();
 }
 
-// Water where both components have data at every time step; NaN both components elsewhere, so
-// no interpolant can read a land value as a current.
-void BuildWaterMask(ForecastData& data) {
-  const std::size_t per_time = data.n_depth() * data.n_lat() * data.n_lon();
-  data.water_mask.assign(per_time, 1);
-  for (std::size_t n = 0; n < data.u_mps.size(); ++n) {
-    if (std::isnan(data.u_mps[n]) || std::isnan(data.v_mps[n])) data.water_mask[n % per_time] = 0;
-  }
-  const float nan = std::numeric_limits<float>::quiet_NaN();
-  for (std::size_t n = 0; n < data.u_mps.size(); ++n) {
-    if (data.water_mask[n % per_time] == 0) data.u_mps[n] = data.v_mps[n] = nan;
-  }
-}
-
 }  // namespace
 
 Result<ForecastData> ReadForecast(const std::string& path, const ReadOptions& options) {
@@ -96,7 +83,8 @@ Result<ForecastData> ReadForecast(const std::string& path, const ReadOptions& op
   data.time_unix_s = grid->time_unix_s.values;
   if (Status s = ReadComponent(*file, vars->u_id, *grid, data.u_mps); !s.ok()) return s;
   if (Status s = ReadComponent(*file, vars->v_id, *grid, data.v_mps); !s.ok()) return s;
-  BuildWaterMask(data);
+  data.water_mask =
+      MaskLandAtAnyTime(data.u_mps, data.v_mps, data.n_depth() * data.n_lat() * data.n_lon());
   return data;
 }
 

@@ -11,35 +11,21 @@
 #include <gtest/gtest.h>
 
 #include "core/forecast/curvilinear_reader.h"
+#include "tests/core/ocean_data.h"
 
 namespace zermelo::core {
 namespace {
 
-const std::string kOceanDir = ZERMELO_SHARED_DATA_DIR "/ocean/";
-const std::string kTestNcDir = ZERMELO_TEST_NC_DIR "/";
+using test_util::kOceanDir;
+using test_util::kTestNcDir;
 constexpr double kDeg = std::numbers::pi / 180.0;
 // The reader stores float32; expected values come from doubles printed by ncdump.
 constexpr double kFloatTolerance = 1e-6;
 
-// Reads a real file from shared/data/ocean and prints its size and load time; nullopt when the
-// folder is absent (the caller skips).
 std::optional<Result<CurvilinearForecastData>> ReadOceanFile(const std::string& name) {
-  if (!std::filesystem::exists(kOceanDir + name)) return std::nullopt;
-  const auto start = std::chrono::steady_clock::now();
-  Result<CurvilinearForecastData> data = ReadCurvilinearForecast(kOceanDir + name);
-  const std::chrono::duration<double, std::milli> elapsed =
-      std::chrono::steady_clock::now() - start;
-  if (data.ok()) {
-    std::cout << name << ": " << data->BytesHeld() << " bytes held, loaded in " << elapsed.count()
-              << " ms\n";
-  }
-  return data;
+  return test_util::ReadOceanFile(
+      name, [](const std::string& path) { return ReadCurvilinearForecast(path); });
 }
-
-#define SKIP_WITHOUT_OCEAN_DATA(loaded)                                                   \
-  if (!(loaded)) {                                                                        \
-    GTEST_SKIP() << "shared ocean data not found at " << kOceanDir << " (see DESIGN.md)"; \
-  }
 
 // Grid-relative (u, v) rotated to (east, north) for a grid x axis `beta_rad` counter-clockwise
 // from east: the README's convention, written out here independently of the reader.

@@ -11,33 +11,18 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/core/ocean_data.h"
+
 namespace zermelo::core {
 namespace {
 
-const std::string kOceanDir = ZERMELO_SHARED_DATA_DIR "/ocean/";
-const std::string kTestNcDir = ZERMELO_TEST_NC_DIR "/";
+using test_util::kTestNcDir;
 // ncdump prints float32 values to 7 significant digits.
 constexpr double kNcdumpTolerance = 1e-7;
 
-// Reads a real file from shared/data/ocean and prints its size and load time; nullopt when the
-// folder is absent (the caller skips).
 std::optional<Result<ForecastData>> ReadOceanFile(const std::string& name) {
-  if (!std::filesystem::exists(kOceanDir + name)) return std::nullopt;
-  const auto start = std::chrono::steady_clock::now();
-  Result<ForecastData> data = ReadForecast(kOceanDir + name);
-  const std::chrono::duration<double, std::milli> elapsed =
-      std::chrono::steady_clock::now() - start;
-  if (data.ok()) {
-    std::cout << name << ": " << data->BytesHeld() << " bytes held, loaded in " << elapsed.count()
-              << " ms\n";
-  }
-  return data;
+  return test_util::ReadOceanFile(name, [](const std::string& path) { return ReadForecast(path); });
 }
-
-#define SKIP_WITHOUT_OCEAN_DATA(loaded)                                                   \
-  if (!(loaded)) {                                                                        \
-    GTEST_SKIP() << "shared ocean data not found at " << kOceanDir << " (see DESIGN.md)"; \
-  }
 
 std::size_t CountWater(const ForecastData& data, std::size_t k) {
   std::size_t water = 0;
