@@ -6,7 +6,10 @@ add_library(zermelo_core
   control/zermelo_shooting.cc
   cost/edge_cost.cc
   field/analytic_fields.cc
+  field/axis_interpolation.cc
+  field/grid_locator.cc
   field/gridded_field.cc
+  field/land_obstacles.cc
   forecast/cf_time.cc
   forecast/curvilinear_forecast_data.cc
   forecast/curvilinear_reader.cc

@@ -4,14 +4,17 @@
 #include <array>
 #include <cmath>
 #include <limits>
-#include <string>
 #include <utility>
+
+#include <Eigen/Eigenvalues>
 
 namespace zermelo::core {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr int kEdgeSamples = 64;  // per edge, for Domain() and SpeedBound()
+// The largest sum of |Catmull-Rom weights| on one axis (at the middle of a cell: 1/16 + 9/16 +
+// 9/16 + 1/16), so bicubic overshoots the node values by at most this factor squared.
+constexpr double kCatmullRomAbsSum = 1.25;
 
 CurrentSample NaNSample() {
   return {Vec2(kNaN, kNaN), {kNaN, kNaN, kNaN, kNaN}};
@@ -25,236 +28,384 @@ bool StrictlyIncreasing(const std::vector<double>& values) {
   return true;
 }
 
-// The bilinear weights of one depth level renormalised over its water corners, and their
-// derivatives with respect to the cell fractions (fx along lon, fy along lat). Corners are
-// 0 = (i, j), 1 = (i + 1, j), 2 = (i, j + 1), 3 = (i + 1, j + 1).
-struct LevelWeights {
-  std::array<bool, 4> water{};
-  std::array<double, 4> r{};
-  std::array<double, 4> r_x{};
-  std::array<double, 4> r_y{};
-  bool any_water = false;
+// Catmull-Rom weights of nodes -1, 0, 1, 2 at fraction s, and their derivatives.
+void CatmullRom(double s, std::array<double, 4>& w, std::array<double, 4>& dw) {
+  const double s2 = s * s;
+  const double s3 = s2 * s;
+  w = {0.5 * (-s3 + 2.0 * s2 - s), 0.5 * (3.0 * s3 - 5.0 * s2 + 2.0),
+       0.5 * (-3.0 * s3 + 4.0 * s2 + s), 0.5 * (s3 - s2)};
+  dw = {0.5 * (-3.0 * s2 + 4.0 * s - 1.0), 0.5 * (9.0 * s2 - 10.0 * s),
+        0.5 * (-9.0 * s2 + 8.0 * s + 1.0), 0.5 * (3.0 * s2 - 2.0 * s)};
+}
+
+// The spatial weights of one depth level: node offsets from the cell's (i, j) node and weights
+// with their derivatives along the column (fx) and row (fy) fractions.
+struct SpatialStencil {
+  int count = 0;  // 0: no water node, the level is dry here
+  std::array<std::ptrdiff_t, 16> offset{};
+  std::array<double, 16> w{};
+  std::array<double, 16> w_x{};
+  std::array<double, 16> w_y{};
 };
+
+// One array read of the blend: weight * array[base + node offset].
+struct Term {
+  const float* u = nullptr;
+  const float* v = nullptr;
+  std::size_t base = 0;
+  double weight = 0.0;
+};
+
+double Norm(float u, float v) {
+  return std::hypot(static_cast<double>(u), static_cast<double>(v));
+}
+
+double SpectralNorm(const Eigen::Matrix2d& a) {
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> solver(a.transpose() * a,
+                                                              Eigen::EigenvaluesOnly);
+  return std::sqrt(std::max(solver.eigenvalues().maxCoeff(), 0.0));
+}
 
 }  // namespace
 
-void GriddedCurrentField::Axis::Locate(double x, std::size_t& i, double& fraction) const {
-  const std::size_t n = values.size();
-  if (n < 2) {
-    i = 0;
-    fraction = 0.0;
-    return;
+std::string_view SpaceSchemeName(SpaceScheme scheme) {
+  switch (scheme) {
+    case SpaceScheme::kNearest:
+      return "nearest";
+    case SpaceScheme::kBilinear:
+      return "bilinear";
+    case SpaceScheme::kBicubic:
+      return "bicubic";
   }
-  // The first guess is exact on a uniform axis; the loops correct it on a non-uniform one.
-  double guess = (x - values.front()) * inv_mean_step;
-  const auto last_cell = static_cast<double>(n - 2);
-  if (!(guess > 0.0)) guess = 0.0;  // also NaN: never cast NaN to an integer
-  if (guess > last_cell) guess = last_cell;
-  i = static_cast<std::size_t>(guess);
-  while (i + 2 < n && x > values[i + 1]) ++i;
-  while (i > 0 && x < values[i]) --i;
-  fraction = std::clamp((x - values[i]) * inv_width[i], 0.0, 1.0);
+  return "unknown";
 }
 
-std::size_t GriddedCurrentField::Axis::Nearest(double x) const {
-  std::size_t i = 0;
-  double fraction = 0.0;
-  Locate(x, i, fraction);
-  return (values.size() > 1 && fraction >= 0.5) ? i + 1 : i;
-}
-
-GriddedCurrentField::Axis GriddedCurrentField::MakeAxis(const std::vector<double>& values) {
-  Axis axis;
-  axis.values = values;
-  if (values.size() > 1) {
-    axis.inv_width.reserve(values.size() - 1);
-    for (std::size_t i = 0; i + 1 < values.size(); ++i) {
-      axis.inv_width.push_back(1.0 / (values[i + 1] - values[i]));
-    }
-    axis.inv_mean_step = static_cast<double>(values.size() - 1) / (values.back() - values.front());
-  } else {
-    axis.inv_width.push_back(0.0);
+std::optional<SpaceScheme> ParseSpaceScheme(std::string_view name) {
+  for (const SpaceScheme scheme :
+       {SpaceScheme::kNearest, SpaceScheme::kBilinear, SpaceScheme::kBicubic}) {
+    if (SpaceSchemeName(scheme) == name) return scheme;
   }
-  const double slack = 1e-9 * (values.back() - values.front());
-  axis.lower = values.front() - slack;
-  axis.upper = values.back() + slack;
-  return axis;
+  return std::nullopt;
 }
 
 Result<GriddedCurrentField> GriddedCurrentField::Create(std::shared_ptr<const ForecastData> data,
-                                                        const LocalFrame& frame) {
+                                                        const LocalFrame& frame,
+                                                        const InterpolationOptions& options) {
   if (data == nullptr) return InvalidArgument("GriddedCurrentField: no forecast data");
   const ForecastData& d = *data;
   const std::string where = "forecast '" + d.path + "': ";
-  if (d.n_lon() < 2 || d.n_lat() < 2) {
-    return InvalidArgument(where + "needs at least 2 longitudes and 2 latitudes");
+  if (!StrictlyIncreasing(d.lon_deg) || !StrictlyIncreasing(d.lat_deg)) {
+    return InvalidArgument(where + "lon_deg and lat_deg must be finite and strictly increasing");
   }
-  if (d.n_depth() < 1 || d.n_time() < 1) {
-    return InvalidArgument(where + "needs at least one depth and one time");
-  }
-  if (!StrictlyIncreasing(d.lon_deg) || !StrictlyIncreasing(d.lat_deg) ||
-      !StrictlyIncreasing(d.depth_m) || !StrictlyIncreasing(d.time_unix_s)) {
-    return InvalidArgument(where + "axes must be finite and strictly increasing");
-  }
-  if (d.lat_deg.front() <= -90.0 || d.lat_deg.back() >= 90.0) {
+  if (d.n_lat() > 0 && (d.lat_deg.front() <= -90.0 || d.lat_deg.back() >= 90.0)) {
     return InvalidArgument(where + "lat_deg must lie inside (-90, 90)");
   }
-  const std::size_t cells = d.n_lon() * d.n_lat() * d.n_depth();
-  if (d.u_mps.size() != cells * d.n_time() || d.v_mps.size() != cells * d.n_time() ||
-      d.water_mask.size() != cells) {
-    return InvalidArgument(where + "u_mps, v_mps or water_mask do not match the axes");
-  }
-  return GriddedCurrentField(std::move(data), frame);
+  Arrays arrays{data,           d.path,   d.n_lon(), d.n_lat(),    &d.depth_m,
+                &d.time_unix_s, &d.u_mps, &d.v_mps,  &d.water_mask};
+  Result<GridLocator> locator = (d.n_lon() < 2 || d.n_lat() < 2)
+                                    ? Result<GridLocator>(InvalidArgument("too small"))
+                                    : GridLocator::ForRegular(d.lon_deg, d.lat_deg, frame);
+  return Build(std::move(arrays), std::move(locator), frame, options);
 }
 
-GriddedCurrentField::GriddedCurrentField(std::shared_ptr<const ForecastData> data,
-                                         const LocalFrame& frame)
-    : data_(std::move(data)),
+Result<GriddedCurrentField> GriddedCurrentField::Create(
+    std::shared_ptr<const CurvilinearForecastData> data, const LocalFrame& frame,
+    const InterpolationOptions& options) {
+  if (data == nullptr) return InvalidArgument("GriddedCurrentField: no forecast data");
+  const CurvilinearForecastData& d = *data;
+  Arrays arrays{data,           d.path,   d.n_x,    d.n_y,        &d.depth_m,
+                &d.time_unix_s, &d.u_mps, &d.v_mps, &d.water_mask};
+  Result<GridLocator> locator =
+      GridLocator::ForCurvilinear(d.n_x, d.n_y, d.lon_deg, d.lat_deg, frame);
+  return Build(std::move(arrays), std::move(locator), frame, options);
+}
+
+Result<GriddedCurrentField> GriddedCurrentField::Build(Arrays arrays, Result<GridLocator> locator,
+                                                       const LocalFrame& frame,
+                                                       const InterpolationOptions& options) {
+  const std::string where = "forecast '" + arrays.path + "': ";
+  if (arrays.n_x < 2 || arrays.n_y < 2) {
+    return InvalidArgument(where + "needs at least 2 x 2 grid cells");
+  }
+  if (arrays.depth_m->empty() || arrays.time_unix_s->empty()) {
+    return InvalidArgument(where + "needs at least one depth and one time");
+  }
+  if (!StrictlyIncreasing(*arrays.depth_m) || !StrictlyIncreasing(*arrays.time_unix_s)) {
+    return InvalidArgument(where + "depth and time axes must be finite and strictly increasing");
+  }
+  const std::size_t cells = arrays.n_x * arrays.n_y * arrays.depth_m->size();
+  const std::size_t values = cells * arrays.time_unix_s->size();
+  if (arrays.u->size() != values || arrays.v->size() != values || arrays.mask->size() != cells) {
+    return InvalidArgument(where + "u_mps, v_mps or water_mask do not match the axes");
+  }
+  if (!locator.ok()) return InvalidArgument(where + locator.status().message());
+  GriddedCurrentField field(std::move(arrays), std::move(locator).value(), frame, options);
+  field.ComputeSlopes();
+  return field;
+}
+
+GriddedCurrentField::GriddedCurrentField(Arrays arrays, GridLocator locator,
+                                         const LocalFrame& frame,
+                                         const InterpolationOptions& options)
+    : owner_(std::move(arrays.owner)),
+      path_(std::move(arrays.path)),
+      n_x_(arrays.n_x),
+      n_y_(arrays.n_y),
+      u_(arrays.u->data()),
+      v_(arrays.v->data()),
+      mask_(arrays.mask->data()),
       frame_(frame),
-      lon_(MakeAxis(data_->lon_deg)),
-      lat_(MakeAxis(data_->lat_deg)),
-      depth_(MakeAxis(data_->depth_m)),
-      time_(MakeAxis(data_->time_unix_s)) {
-  // Inscribed box: each edge of the grid's image is a graph over the other coordinate (the west
-  // edge is x = W(y), ...), so x >= max W, x <= min E, y >= max S, y <= min N lies inside.
-  const double lon0 = lon_.values.front();
-  const double lon1 = lon_.values.back();
-  const double lat0 = lat_.values.front();
-  const double lat1 = lat_.values.back();
-  constexpr double kInf = std::numeric_limits<double>::infinity();
-  domain_.min = Vec2(-kInf, -kInf);
-  domain_.max = Vec2(kInf, kInf);
-  for (int s = 0; s <= kEdgeSamples; ++s) {
-    const double a = static_cast<double>(s) / kEdgeSamples;
-    const double lon = lon0 + a * (lon1 - lon0);
-    const double lat = lat0 + a * (lat1 - lat0);
-    domain_.min.x() = std::max(domain_.min.x(), frame_.ToLocal({lon0, lat}).x());
-    domain_.max.x() = std::min(domain_.max.x(), frame_.ToLocal({lon1, lat}).x());
-    domain_.min.y() = std::max(domain_.min.y(), frame_.ToLocal({lon, lat0}).y());
-    domain_.max.y() = std::min(domain_.max.y(), frame_.ToLocal({lon, lat1}).y());
+      locator_(std::move(locator)),
+      options_(options),
+      depth_(*arrays.depth_m),
+      time_(*arrays.time_unix_s) {
+  options_.depth = EffectiveScheme(options.depth, depth_.size());
+  options_.time = EffectiveScheme(options.time, time_.size());
+}
+
+void GriddedCurrentField::ComputeSlopes() {
+  const std::size_t n_depth = depth_.size();
+  const std::size_t n_time = time_.size();
+  const std::size_t plane = n_x_ * n_y_;
+  const std::size_t total = plane * n_depth * n_time;
+  std::vector<double> series;
+  std::vector<double> slopes;
+  const auto index = [&](std::size_t n, std::size_t k, std::size_t cell) {
+    return (n * n_depth + k) * plane + cell;
+  };
+  if (IsHermite(options_.time)) {
+    u_time_slope_.assign(total, 0.0F);
+    v_time_slope_.assign(total, 0.0F);
+    series.resize(n_time);
+    slopes.resize(n_time);
+    for (std::size_t k = 0; k < n_depth; ++k) {
+      for (std::size_t cell = 0; cell < plane; ++cell) {
+        if (mask_[k * plane + cell] == 0) continue;
+        for (const auto& [in, out] :
+             {std::pair{u_, &u_time_slope_}, std::pair{v_, &v_time_slope_}}) {
+          for (std::size_t n = 0; n < n_time; ++n) series[n] = in[index(n, k, cell)];
+          NodeSlopes(options_.time, time_.values(), series, slopes);
+          for (std::size_t n = 0; n < n_time; ++n) {
+            (*out)[index(n, k, cell)] = static_cast<float>(slopes[n]);
+          }
+        }
+      }
+    }
+  }
+  if (IsHermite(options_.depth)) {
+    u_depth_slope_.assign(total, 0.0F);
+    v_depth_slope_.assign(total, 0.0F);
+    for (std::size_t cell = 0; cell < plane; ++cell) {
+      // The column's water levels from the surface down: below the first land level the
+      // column has ended (sea floor), and those levels keep zero slopes.
+      std::size_t levels = 0;
+      while (levels < n_depth && mask_[levels * plane + cell] != 0) ++levels;
+      if (levels < 2) continue;
+      const std::span<const double> depths(depth_.values().data(), levels);
+      series.resize(levels);
+      slopes.resize(levels);
+      for (std::size_t n = 0; n < n_time; ++n) {
+        for (const auto& [in, out] :
+             {std::pair{u_, &u_depth_slope_}, std::pair{v_, &v_depth_slope_}}) {
+          for (std::size_t k = 0; k < levels; ++k) series[k] = in[index(n, k, cell)];
+          NodeSlopes(options_.depth, depths, series, slopes);
+          for (std::size_t k = 0; k < levels; ++k) {
+            (*out)[index(n, k, cell)] = static_cast<float>(slopes[k]);
+          }
+        }
+      }
+    }
   }
 }
 
 template <bool kWithGradient>
 CurrentSample GriddedCurrentField::Sample(const Vec2& p, double depth_m, double t) const {
-  LonLat ll;
-  Eigen::Matrix2d jacobian;
-  if constexpr (kWithGradient) {
-    const GeographicWithJacobian g = frame_.ToGeographicWithJacobian(p);
-    ll = g.lon_lat;
-    jacobian = g.jacobian_deg_per_m;
-  } else {
-    ll = frame_.ToGeographic(p);
-  }
-  if (!lon_.Contains(ll.lon_deg) || !lat_.Contains(ll.lat_deg) ||
-      !(t >= time_.values.front() && t <= time_.values.back())) {
-    return NaNSample();
-  }
-  const ForecastData& d = *data_;
-  std::size_t i = 0;
-  std::size_t j = 0;
-  std::size_t k = 0;
-  std::size_t n = 0;
-  double fx = 0.0;
-  double fy = 0.0;
-  double fz = 0.0;
-  double ft = 0.0;
-  lon_.Locate(ll.lon_deg, i, fx);
-  lat_.Locate(ll.lat_deg, j, fy);
-  depth_.Locate(std::clamp(depth_m, depth_.values.front(), depth_.values.back()), k, fz);
-  time_.Locate(t, n, ft);
+  GridLocation loc;
+  if (!locator_.Locate(p, kWithGradient, loc)) return NaNSample();
+  if (!(t >= time_.front() && t <= time_.back())) return NaNSample();
+  const AxisStencil ts = time_.Stencil(t, options_.time);
+  const AxisStencil zs =
+      depth_.Stencil(std::clamp(depth_m, depth_.front(), depth_.back()), options_.depth);
+  const std::size_t i = std::min(static_cast<std::size_t>(loc.fx), n_x_ - 2);
+  const std::size_t j = std::min(static_cast<std::size_t>(loc.fy), n_y_ - 2);
+  const double sx = loc.fx - static_cast<double>(i);
+  const double sy = loc.fy - static_cast<double>(j);
+  const auto nx = static_cast<std::ptrdiff_t>(n_x_);
+  const std::size_t plane = n_x_ * n_y_;
 
-  const std::array<double, 4> w = {(1.0 - fx) * (1.0 - fy), fx * (1.0 - fy), (1.0 - fx) * fy,
-                                   fx * fy};
-  const std::array<double, 4> w_x = {-(1.0 - fy), 1.0 - fy, -fy, fy};
-  const std::array<double, 4> w_y = {-(1.0 - fx), -fx, 1.0 - fx, fx};
-  const std::size_t nx = d.n_lon();
-  const std::array<std::size_t, 4> offset = {0, 1, nx, nx + 1};
-
-  const auto level_weights = [&](std::size_t level) {
-    LevelWeights lw;
-    const std::size_t mask0 = d.MaskIndex(level, j, i);
+  const auto spatial = [&](std::size_t level) {
+    SpatialStencil st;
+    const std::uint8_t* mask = mask_ + level * plane + j * n_x_ + i;
+    if (options_.space == SpaceScheme::kBicubic && i >= 1 && i + 2 < n_x_ && j >= 1 &&
+        j + 2 < n_y_) {
+      bool all_water = true;
+      for (std::ptrdiff_t b = -1; b <= 2 && all_water; ++b) {
+        for (std::ptrdiff_t a = -1; a <= 2; ++a) {
+          if (mask[b * nx + a] == 0) {
+            all_water = false;
+            break;
+          }
+        }
+      }
+      if (all_water) {
+        std::array<double, 4> wx{};
+        std::array<double, 4> dwx{};
+        std::array<double, 4> wy{};
+        std::array<double, 4> dwy{};
+        CatmullRom(sx, wx, dwx);
+        CatmullRom(sy, wy, dwy);
+        for (std::size_t b = 0; b < 4; ++b) {
+          for (std::size_t a = 0; a < 4; ++a) {
+            const auto c = static_cast<std::size_t>(st.count++);
+            st.offset[c] =
+                (static_cast<std::ptrdiff_t>(b) - 1) * nx + static_cast<std::ptrdiff_t>(a) - 1;
+            st.w[c] = wx[a] * wy[b];
+            st.w_x[c] = dwx[a] * wy[b];
+            st.w_y[c] = wx[a] * dwy[b];
+          }
+        }
+        return st;
+      }
+    }
+    // Corners 0 = (i, j), 1 = (i + 1, j), 2 = (i, j + 1), 3 = (i + 1, j + 1).
+    const std::array<std::ptrdiff_t, 4> offset = {0, 1, nx, nx + 1};
+    const std::array<double, 4> w = {(1.0 - sx) * (1.0 - sy), sx * (1.0 - sy), (1.0 - sx) * sy,
+                                     sx * sy};
+    if (options_.space == SpaceScheme::kNearest) {
+      // The nearest water corner of the cell, constant across its part of the cell.
+      const std::array<double, 4> cx = {0.0, 1.0, 0.0, 1.0};
+      const std::array<double, 4> cy = {0.0, 0.0, 1.0, 1.0};
+      double best = std::numeric_limits<double>::infinity();
+      for (std::size_t c = 0; c < 4; ++c) {
+        const double d2 = (sx - cx[c]) * (sx - cx[c]) + (sy - cy[c]) * (sy - cy[c]);
+        if (mask[offset[c]] != 0 && d2 < best) {
+          best = d2;
+          st.count = 1;
+          st.offset[0] = offset[c];
+          st.w[0] = 1.0;
+        }
+      }
+      return st;
+    }
+    const std::array<double, 4> w_x = {-(1.0 - sy), 1.0 - sy, -sy, sy};
+    const std::array<double, 4> w_y = {-(1.0 - sx), -sx, 1.0 - sx, sx};
     double sum = 0.0;
     double sum_x = 0.0;
     double sum_y = 0.0;
     for (std::size_t c = 0; c < 4; ++c) {
-      lw.water[c] = d.water_mask[mask0 + offset[c]] != 0;
-      if (!lw.water[c]) continue;
+      if (mask[offset[c]] == 0) continue;
       sum += w[c];
       sum_x += w_x[c];
       sum_y += w_y[c];
     }
-    // sum == 0: the point lies on an edge or node whose corners are all land.
-    if (!(sum > 0.0)) return lw;
-    lw.any_water = true;
+    // sum == 0: the point lies on an edge or node whose water corners have no weight.
+    if (!(sum > 0.0)) return st;
     const double inv_sum = 1.0 / sum;
     for (std::size_t c = 0; c < 4; ++c) {
-      if (!lw.water[c]) continue;
-      lw.r[c] = w[c] * inv_sum;
-      if constexpr (kWithGradient) {
-        // d/df (w / S) = (w' - (w / S) S') / S.
-        lw.r_x[c] = (w_x[c] - lw.r[c] * sum_x) * inv_sum;
-        lw.r_y[c] = (w_y[c] - lw.r[c] * sum_y) * inv_sum;
-      }
+      if (mask[offset[c]] == 0) continue;
+      const auto k = static_cast<std::size_t>(st.count++);
+      st.offset[k] = offset[c];
+      st.w[k] = w[c] * inv_sum;
+      // d/df (w / S) = (w' - (w / S) S') / S.
+      st.w_x[k] = (w_x[c] - st.w[k] * sum_x) * inv_sum;
+      st.w_y[k] = (w_y[c] - st.w[k] * sum_y) * inv_sum;
     }
-    return lw;
+    return st;
   };
 
-  // Depth levels k and k + 1 with weights 1 - fz and fz. A dry deeper level (below the sea
-  // floor) hands its weight to the water level above it; a dry upper level means land: NaN.
-  std::array<LevelWeights, 2> levels;
-  std::array<double, 2> level_weight = {1.0 - fz, d.n_depth() > 1 ? fz : 0.0};
-  levels[0] = level_weights(k);
-  if (level_weight[0] > 0.0 && !levels[0].any_water) return NaNSample();
-  if (level_weight[1] > 0.0) {
-    levels[1] = level_weights(k + 1);
-    if (!levels[1].any_water) {
-      if (!levels[0].any_water) return NaNSample();
-      level_weight = {1.0, 0.0};
+  // The depth levels in use, with their value, slope and linear weights.
+  struct Level {
+    std::size_t k = 0;
+    double value_weight = 1.0;
+    double slope_weight = 0.0;
+    double linear_weight = 1.0;
+    SpatialStencil stencil;
+  };
+  std::array<Level, 2> levels;
+  std::size_t n_levels = 1;
+  levels[0] = {zs.first, zs.value_weight[0], zs.slope_weight[0], zs.linear_weight[0],
+               spatial(zs.first)};
+  if (zs.count == 2) {
+    levels[1] = {zs.first + 1, zs.value_weight[1], zs.slope_weight[1], zs.linear_weight[1],
+                 spatial(zs.first + 1)};
+    const bool dry0 = levels[0].stencil.count == 0;
+    const bool dry1 = levels[1].stencil.count == 0;
+    if (dry0 && (dry1 || levels[0].linear_weight > 0.0)) return NaNSample();
+    if (dry0) {
+      levels[0] = levels[1];  // exactly on the lower level
+      levels[0].value_weight = 1.0;
+      levels[0].slope_weight = 0.0;
+      levels[0].linear_weight = 1.0;
+    } else if (dry1) {
+      // Below the sea floor: the upper level takes the whole weight.
+      levels[0].value_weight = 1.0;
+      levels[0].slope_weight = 0.0;
+      levels[0].linear_weight = 1.0;
+    } else {
+      n_levels = 2;
     }
+  } else if (levels[0].stencil.count == 0) {
+    return NaNSample();
   }
-  const std::array<double, 2> time_weight = {1.0 - ft, ft};
-  const std::size_t n_times = (d.n_time() > 1 && ft > 0.0) ? 2 : 1;
 
+  const std::size_t n_depth = depth_.size();
   double u = 0.0;
   double v = 0.0;
   double u_fx = 0.0;
   double u_fy = 0.0;
   double v_fx = 0.0;
   double v_fy = 0.0;
-  for (std::size_t l = 0; l < 2; ++l) {
-    if (level_weight[l] == 0.0) continue;
-    const LevelWeights& lw = levels[l];
-    for (std::size_t s = 0; s < n_times; ++s) {
-      const double weight = level_weight[l] * time_weight[s];
-      const std::size_t base = d.Index(n + s, k + l, j, i);
-      for (std::size_t c = 0; c < 4; ++c) {
-        if (!lw.water[c]) continue;  // land holds NaN: skip it, never multiply it by 0
-        const double uc = weight * static_cast<double>(d.u_mps[base + offset[c]]);
-        const double vc = weight * static_cast<double>(d.v_mps[base + offset[c]]);
-        u += lw.r[c] * uc;
-        v += lw.r[c] * vc;
-        if constexpr (kWithGradient) {
-          u_fx += lw.r_x[c] * uc;
-          u_fy += lw.r_y[c] * uc;
-          v_fx += lw.r_x[c] * vc;
-          v_fy += lw.r_y[c] * vc;
-        }
+  for (std::size_t l = 0; l < n_levels; ++l) {
+    const Level& level = levels[l];
+    std::array<Term, 6> terms;
+    std::size_t n_terms = 0;
+    for (int s = 0; s < ts.count; ++s) {
+      const auto us = static_cast<std::size_t>(s);
+      const std::size_t base = ((ts.first + us) * n_depth + level.k) * plane + j * n_x_ + i;
+      terms[n_terms++] = {u_, v_, base, ts.value_weight[us] * level.value_weight};
+      if (level.slope_weight != 0.0 && !u_depth_slope_.empty()) {
+        terms[n_terms++] = {u_depth_slope_.data(), v_depth_slope_.data(), base,
+                            ts.value_weight[us] * level.slope_weight};
+      }
+      if (ts.slope_weight[us] != 0.0 && !u_time_slope_.empty()) {
+        terms[n_terms++] = {u_time_slope_.data(), v_time_slope_.data(), base,
+                            ts.slope_weight[us] * level.linear_weight};
+      }
+    }
+    const SpatialStencil& st = level.stencil;
+    for (int c = 0; c < st.count; ++c) {
+      const auto uc = static_cast<std::size_t>(c);
+      double node_u = 0.0;
+      double node_v = 0.0;
+      for (std::size_t term = 0; term < n_terms; ++term) {
+        const Term& tm = terms[term];
+        const auto at =
+            static_cast<std::size_t>(static_cast<std::ptrdiff_t>(tm.base) + st.offset[uc]);
+        node_u += tm.weight * static_cast<double>(tm.u[at]);
+        node_v += tm.weight * static_cast<double>(tm.v[at]);
+      }
+      u += st.w[uc] * node_u;
+      v += st.w[uc] * node_v;
+      if constexpr (kWithGradient) {
+        u_fx += st.w_x[uc] * node_u;
+        u_fy += st.w_y[uc] * node_u;
+        v_fx += st.w_x[uc] * node_v;
+        v_fy += st.w_y[uc] * node_v;
       }
     }
   }
+  const Vec2 east_north(u, v);
   CurrentSample out;
-  out.velocity = Vec2(u, v);
+  out.velocity = loc.to_local * east_north;
   if constexpr (kWithGradient) {
-    // Chain rule: fraction -> degrees (1 / cell width) -> local metres (projection Jacobian).
-    const double u_lon = u_fx * lon_.inv_width[i];
-    const double u_lat = u_fy * lat_.inv_width[j];
-    const double v_lon = v_fx * lon_.inv_width[i];
-    const double v_lat = v_fy * lat_.inv_width[j];
-    out.gradient.u_x = u_lon * jacobian(0, 0) + u_lat * jacobian(1, 0);
-    out.gradient.u_y = u_lon * jacobian(0, 1) + u_lat * jacobian(1, 1);
-    out.gradient.v_x = v_lon * jacobian(0, 0) + v_lat * jacobian(1, 0);
-    out.gradient.v_y = v_lon * jacobian(0, 1) + v_lat * jacobian(1, 1);
+    // d(east, north) / d(x, y) by the chain rule through the index, then the product rule with
+    // the velocity matrix.
+    Eigen::Matrix2d d_index;
+    d_index << u_fx, u_fy, v_fx, v_fy;
+    const Eigen::Matrix2d d_en = d_index * loc.index_jacobian;
+    const Vec2 d_x = loc.to_local_x * east_north + loc.to_local * d_en.col(0);
+    const Vec2 d_y = loc.to_local_y * east_north + loc.to_local * d_en.col(1);
+    out.gradient = {d_x.x(), d_y.x(), d_x.y(), d_y.y()};
   }
   return out;
 }
@@ -268,74 +419,102 @@ CurrentSample GriddedCurrentField::VelocityAndGradient(const Vec2& p, double dep
   return Sample<true>(p, depth_m, t);
 }
 
+bool GriddedCurrentField::LocateIndex(const Vec2& p, double& fx, double& fy) const {
+  GridLocation loc;
+  if (!locator_.Locate(p, false, loc)) return false;
+  fx = loc.fx;
+  fy = loc.fy;
+  return true;
+}
+
+bool GriddedCurrentField::IsWater(const Vec2& p, double depth_m) const {
+  double fx = 0.0;
+  double fy = 0.0;
+  if (!LocateIndex(p, fx, fy)) return false;
+  const auto x = static_cast<std::size_t>(std::lround(fx));
+  const auto y = static_cast<std::size_t>(std::lround(fy));
+  return IsWaterNode(NearestLevel(std::clamp(depth_m, depth_.front(), depth_.back())), x, y);
+}
+
 double GriddedCurrentField::SpeedBound(const Box& area, const TimeWindow& window) const {
-  const ForecastData& d = *data_;
-  // The area's image in lon/lat is not a box: sample its boundary.
-  double lon_min = std::numeric_limits<double>::infinity();
-  double lon_max = -lon_min;
-  double lat_min = lon_min;
-  double lat_max = -lon_min;
-  const Vec2 size = area.max - area.min;
-  for (int s = 0; s <= kEdgeSamples; ++s) {
-    const double a = static_cast<double>(s) / kEdgeSamples;
-    const std::array<Vec2, 4> points = {Vec2(area.min.x() + a * size.x(), area.min.y()),
-                                        Vec2(area.min.x() + a * size.x(), area.max.y()),
-                                        Vec2(area.min.x(), area.min.y() + a * size.y()),
-                                        Vec2(area.max.x(), area.min.y() + a * size.y())};
-    for (const Vec2& point : points) {
-      const LonLat ll = frame_.ToGeographic(point);
-      lon_min = std::min(lon_min, ll.lon_deg);
-      lon_max = std::max(lon_max, ll.lon_deg);
-      lat_min = std::min(lat_min, ll.lat_deg);
-      lat_max = std::max(lat_max, ll.lat_deg);
+  // The index box and the largest velocity-matrix norm over the area, sampled at the lattice
+  // spacing (the lattice blend is linear between its nodes, so this sees every node's value).
+  double fx_min = std::numeric_limits<double>::infinity();
+  double fx_max = -fx_min;
+  double fy_min = fx_min;
+  double fy_max = -fx_min;
+  double matrix_norm = 0.0;
+  const Box box{area.min.cwiseMax(Domain().min), area.max.cwiseMin(Domain().max)};
+  const Vec2 size = box.max - box.min;
+  const double step = locator_.spacing();
+  const auto nx = static_cast<int>(std::ceil(std::max(size.x(), 0.0) / step)) + 1;
+  const auto ny = static_cast<int>(std::ceil(std::max(size.y(), 0.0) / step)) + 1;
+  for (int b = 0; b <= ny; ++b) {
+    for (int a = 0; a <= nx; ++a) {
+      const Vec2 p(std::min(box.min.x() + a * step, box.max.x()),
+                   std::min(box.min.y() + b * step, box.max.y()));
+      GridLocation loc;
+      if (!locator_.Locate(p, false, loc)) continue;
+      fx_min = std::min(fx_min, loc.fx);
+      fx_max = std::max(fx_max, loc.fx);
+      fy_min = std::min(fy_min, loc.fy);
+      fy_max = std::max(fy_max, loc.fy);
+      matrix_norm = std::max(matrix_norm, SpectralNorm(loc.to_local));
     }
   }
-  // Node ranges of the cells touching [min, max], widened by one cell each side.
-  const auto node_range = [](const Axis& axis, double lo, double hi) {
-    std::size_t first = 0;
-    std::size_t last = 0;
-    double fraction = 0.0;
-    axis.Locate(lo, first, fraction);
-    axis.Locate(hi, last, fraction);
-    const std::size_t max_node = axis.values.size() - 1;
-    return std::pair<std::size_t, std::size_t>(first > 0 ? first - 1 : 0,
-                                               std::min(last + 2, max_node));
+  if (!(fx_max >= fx_min)) return 0.0;  // the area holds no located point
+  const auto widen = [](double lo, double hi, std::size_t n) {
+    const auto first = static_cast<std::size_t>(std::max(std::floor(lo) - 2.0, 0.0));
+    const auto last = std::min(static_cast<std::size_t>(std::ceil(hi) + 2.0), n - 1);
+    return std::pair<std::size_t, std::size_t>(first, last);
   };
-  const auto [i0, i1] = node_range(lon_, lon_min, lon_max);
-  const auto [j0, j1] = node_range(lat_, lat_min, lat_max);
-  const double t_first = time_.values.front();
-  const double t_last = time_.values.back();
+  const auto [x0, x1] = widen(fx_min, fx_max, n_x_);
+  const auto [y0, y1] = widen(fy_min, fy_max, n_y_);
   std::size_t n0 = 0;
   std::size_t n1 = 0;
   double fraction = 0.0;
-  time_.Locate(std::clamp(std::min(window.begin, window.end), t_first, t_last), n0, fraction);
-  time_.Locate(std::clamp(std::max(window.begin, window.end), t_first, t_last), n1, fraction);
-  n1 = std::min(n1 + 1, d.n_time() - 1);
+  time_.Locate(std::clamp(std::min(window.begin, window.end), time_.front(), time_.back()), n0,
+               fraction);
+  time_.Locate(std::clamp(std::max(window.begin, window.end), time_.front(), time_.back()), n1,
+               fraction);
+  n1 = std::min(n1 + 1, time_.size() - 1);
 
-  double max_speed_sq = 0.0;
+  const std::size_t n_depth = depth_.size();
+  const std::size_t plane = n_x_ * n_y_;
+  double max_speed = 0.0;
+  double max_time_term = 0.0;
+  double max_depth_term = 0.0;
   for (std::size_t n = n0; n <= n1; ++n) {
-    for (std::size_t k = 0; k < d.n_depth(); ++k) {
-      for (std::size_t j = j0; j <= j1; ++j) {
-        for (std::size_t i = i0; i <= i1; ++i) {
-          if (!d.IsWater(k, j, i)) continue;
-          const double u = d.u_mps[d.Index(n, k, j, i)];
-          const double v = d.v_mps[d.Index(n, k, j, i)];
-          max_speed_sq = std::max(max_speed_sq, u * u + v * v);
+    for (std::size_t k = 0; k < n_depth; ++k) {
+      for (std::size_t y = y0; y <= y1; ++y) {
+        for (std::size_t x = x0; x <= x1; ++x) {
+          if (!IsWaterNode(k, x, y)) continue;
+          const std::size_t at = (n * n_depth + k) * plane + y * n_x_ + x;
+          max_speed = std::max(max_speed, Norm(u_[at], v_[at]));
+          // A cubic Hermite cell exceeds its end values by at most width / 4 times the larger
+          // end slope.
+          if (!u_time_slope_.empty()) {
+            max_time_term = std::max(max_time_term, 0.25 * time_.WidestCellAt(n) *
+                                                        Norm(u_time_slope_[at], v_time_slope_[at]));
+          }
+          if (!u_depth_slope_.empty()) {
+            max_depth_term =
+                std::max(max_depth_term, 0.25 * depth_.WidestCellAt(k) *
+                                             Norm(u_depth_slope_[at], v_depth_slope_[at]));
+          }
         }
       }
     }
   }
-  return std::sqrt(max_speed_sq);
+  const double space_factor =
+      options_.space == SpaceScheme::kBicubic ? kCatmullRomAbsSum * kCatmullRomAbsSum : 1.0;
+  return (max_speed + max_time_term + max_depth_term) * space_factor * matrix_norm;
 }
 
-TimeWindow GriddedCurrentField::Span() const {
-  return {time_.values.front(), time_.values.back()};
-}
-
-bool GriddedCurrentField::IsWater(double lon_deg, double lat_deg, double depth_m) const {
-  if (!lon_.Contains(lon_deg) || !lat_.Contains(lat_deg)) return false;
-  const double depth = std::clamp(depth_m, depth_.values.front(), depth_.values.back());
-  return data_->IsWater(depth_.Nearest(depth), lat_.Nearest(lat_deg), lon_.Nearest(lon_deg));
+std::size_t GriddedCurrentField::BytesHeld() const {
+  const std::size_t slopes = u_time_slope_.capacity() + v_time_slope_.capacity() +
+                             u_depth_slope_.capacity() + v_depth_slope_.capacity();
+  return locator_.BytesHeld() + slopes * sizeof(float) + path_.capacity();
 }
 
 }  // namespace zermelo::core

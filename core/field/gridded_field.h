@@ -1,91 +1,139 @@
-// GriddedCurrentField: a CurrentField over a forecast on a regular lon/lat grid (ForecastData),
-// seen in a LocalFrame (metres, x east, y north).
+// GriddedCurrentField: a CurrentField over a forecast on a regular lon/lat grid (ForecastData) or
+// a curvilinear one (CurvilinearForecastData), seen in a LocalFrame (metres, x east, y north at
+// the frame's centre).
 //
-// Interpolation: bilinear in (lon, lat), then linear in depth and in time. Land-aware: a land
-// corner (water_mask 0) gets no weight, and the bilinear weights are renormalised over the water
-// corners, so next to the coast the value is a convex combination of the water corners (never
-// pulled toward the zero or NaN of land). Depth is clamped to the first and last level; between
-// a water level and a deeper level where all four corners are land (below the sea floor) the water
-// level alone is used; where the upper level has no water corner the point is land (NaN). Velocity
-// components are east/north (m/s) as in the file, not rotated into the local axes. Gradients are
-// the exact derivatives of that same interpolant with respect to local metres (analytic derivative
-// of the renormalised bilinear form, chain rule through the exact Jacobian of the inverse
-// projection, LocalFrame::ToGeographicWithJacobian).
+// A query is located in the grid by a GridLocator (a lattice in local metres, built at Create;
+// no projection maths per call) and interpolated in the grid's index space:
+//   space  nearest (the nearest water node of the cell), bilinear, or bicubic (Catmull-Rom, which
+//          reproduces quadratics; where any of its 16 nodes is land or off the grid, the cell
+//          falls back to bilinear);
+//   depth, time  nearest, linear, cubic or Akima (axis_interpolation.h), with the Hermite slopes
+//          precomputed per node at Create.
+// Land-aware: a land node gets no weight and the bilinear weights are renormalised over the water
+// nodes, so near the coast the value is a convex combination of water nodes, never pulled toward
+// zero. Depth is clamped to the first and last level; where the deeper level of a pair has no
+// water node (below the sea floor) the upper level alone is used; where the upper one has none
+// the point is land (NaN). Velocities are returned in local (x, y) components: the file's east /
+// north rotated (and scaled) by the locator's matrix, which turns by the meridian convergence
+// away from the frame's centre. Gradients are the derivatives of that same interpolant with
+// respect to local metres, rotation included.
 //
-// Outside the grid horizontally (beyond 1e-9 of its span, for round-off), outside Span() in time,
-// or where no corner is water, Velocity() returns NaN components and VelocityAndGradient() NaN
-// everywhere: the caller validates against Domain(), Span() and IsWater(). Immutable after
-// Create(); every method is const, allocation-free and safe to call from many threads at once.
+// Outside the located area, outside Span() in time, or on land, Velocity() returns NaN
+// components (the edge cost treats them as impassable) and VelocityAndGradient() NaN everywhere.
+// Immutable after Create(); every method is const, allocation-free and safe to call from many
+// threads at once.
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "core/common/status.h"
+#include "core/field/axis_interpolation.h"
 #include "core/field/current_field.h"
+#include "core/field/grid_locator.h"
+#include "core/forecast/curvilinear_forecast_data.h"
 #include "core/forecast/forecast_data.h"
 #include "core/geo/local_frame.h"
 
 namespace zermelo::core {
 
+enum class SpaceScheme { kNearest, kBilinear, kBicubic };
+std::string_view SpaceSchemeName(SpaceScheme scheme);  // "nearest", "bilinear", "bicubic"
+std::optional<SpaceScheme> ParseSpaceScheme(std::string_view name);
+
+struct InterpolationOptions {
+  SpaceScheme space = SpaceScheme::kBilinear;
+  AxisScheme depth = AxisScheme::kLinear;
+  AxisScheme time = AxisScheme::kLinear;
+};
+
 class GriddedCurrentField final : public CurrentField {
  public:
-  // INVALID_ARGUMENT (naming data->path) when data is null, has fewer than 2 longitudes or
-  // latitudes, no depth or time, non-increasing axes, or arrays that do not match the axes.
+  // INVALID_ARGUMENT (naming the data's path) when data is null, has fewer than 2 x 2 cells, no
+  // depth or time, non-increasing axes, or arrays that do not match the axes.
   static Result<GriddedCurrentField> Create(std::shared_ptr<const ForecastData> data,
-                                            const LocalFrame& frame);
+                                            const LocalFrame& frame,
+                                            const InterpolationOptions& options = {});
+  static Result<GriddedCurrentField> Create(std::shared_ptr<const CurvilinearForecastData> data,
+                                            const LocalFrame& frame,
+                                            const InterpolationOptions& options = {});
 
   Vec2 Velocity(const Vec2& p, double depth_m, double t) const override;
   CurrentSample VelocityAndGradient(const Vec2& p, double depth_m, double t) const override;
-  // The largest |(u, v)| over the grid nodes of every cell that touches `area` (its boundary
-  // sampled in lon/lat, widened by one cell for the curvature of its edges), at every depth and
-  // at the time steps bracketing `window` (clamped to Span()). An upper bound of the interpolant,
-  // which is a convex combination of those nodes.
+  // The largest speed the interpolant can reach over the grid nodes of every cell that touches
+  // `area` (widened by two cells), at every depth and at the time steps bracketing `window`: the
+  // node speeds plus the Hermite slope terms, times the bicubic weights' largest absolute sum
+  // and the largest norm of the locator's velocity matrix. An upper bound, never below the
+  // interpolant.
   double SpeedBound(const Box& area, const TimeWindow& window) const override;
-  // The largest local-frame box inside the grid's image (its edges sampled at 64 points).
-  Box Domain() const override { return domain_; }
+  // The bounding box of the located area: points inside it may still be off the grid or on land
+  // (check IsWater).
+  Box Domain() const override { return locator_.Bounds(); }
   // First and last time step.
-  TimeWindow Span() const override;
+  TimeWindow Span() const override { return {time_.front(), time_.back()}; }
 
-  // Whether the grid cell nearest to (lon_deg, lat_deg) at the level nearest to depth_m is
-  // water; false outside the grid.
-  bool IsWater(double lon_deg, double lat_deg, double depth_m) const;
+  // Whether the grid node nearest to p (in index space), at the level nearest to depth_m, is
+  // water; false off the grid. The land model of the planner (see LandObstacles).
+  bool IsWater(const Vec2& p, double depth_m) const;
+  // p's fractional (column, row) in the grid; false off the grid.
+  bool LocateIndex(const Vec2& p, double& fx, double& fy) const;
+  bool IsWaterNode(std::size_t level, std::size_t x, std::size_t y) const {
+    return mask_[(level * n_y_ + y) * n_x_ + x] != 0;
+  }
+  std::size_t NearestLevel(double depth_m) const { return depth_.Nearest(depth_m); }
+  std::size_t n_x() const { return n_x_; }
+  std::size_t n_y() const { return n_y_; }
 
-  const ForecastData& data() const { return *data_; }
+  const std::string& path() const { return path_; }
   const LocalFrame& frame() const { return frame_; }
+  const std::vector<double>& depths_m() const { return depth_.values(); }
+  // The schemes in use after the fall-backs for short axes (Akima on 3 time steps is cubic).
+  const InterpolationOptions& interpolation() const { return options_; }
+  // Heap bytes this field adds to its data: the locator lattice and the Hermite slopes.
+  std::size_t BytesHeld() const;
 
  private:
-  // A strictly increasing axis with what the hot path needs precomputed.
-  struct Axis {
-    std::vector<double> values;
-    std::vector<double> inv_width;  // 1 / (values[i + 1] - values[i])
-    double inv_mean_step = 0.0;     // (n - 1) / (back - front): the first guess of the cell
-    double lower = 0.0;
-    double upper = 0.0;
-
-    // The cell [i, i + 1] holding x (clamped to the ends) and the fraction of x along it, in
-    // [0, 1]. A one-value axis gives (0, 0).
-    void Locate(double x, std::size_t& i, double& fraction) const;
-    // Inside [front, back] widened by 1e-9 of the span, so that a grid node on the edge survives
-    // the round-off of a ToLocal / ToGeographic round trip.
-    bool Contains(double x) const { return x >= lower && x <= upper; }
-    std::size_t Nearest(double x) const;
+  // The arrays of either data type, [time][depth][y][x] and [depth][y][x].
+  struct Arrays {
+    std::shared_ptr<const void> owner;
+    std::string path;
+    std::size_t n_x = 0;
+    std::size_t n_y = 0;
+    const std::vector<double>* depth_m = nullptr;
+    const std::vector<double>* time_unix_s = nullptr;
+    const std::vector<float>* u = nullptr;
+    const std::vector<float>* v = nullptr;
+    const std::vector<std::uint8_t>* mask = nullptr;
   };
-
-  GriddedCurrentField(std::shared_ptr<const ForecastData> data, const LocalFrame& frame);
-  static Axis MakeAxis(const std::vector<double>& values);
-  // The one interpolation routine behind Velocity() and VelocityAndGradient().
+  static Result<GriddedCurrentField> Build(Arrays arrays, Result<GridLocator> locator,
+                                           const LocalFrame& frame,
+                                           const InterpolationOptions& options);
+  GriddedCurrentField(Arrays arrays, GridLocator locator, const LocalFrame& frame,
+                      const InterpolationOptions& options);
+  void ComputeSlopes();
   template <bool kWithGradient>
   CurrentSample Sample(const Vec2& p, double depth_m, double t) const;
 
-  std::shared_ptr<const ForecastData> data_;
+  std::shared_ptr<const void> owner_;  // keeps the arrays below alive
+  std::string path_;
+  std::size_t n_x_ = 0;
+  std::size_t n_y_ = 0;
+  const float* u_ = nullptr;
+  const float* v_ = nullptr;
+  const std::uint8_t* mask_ = nullptr;
   LocalFrame frame_;
-  Axis lon_;
-  Axis lat_;
-  Axis depth_;
-  Axis time_;
-  Box domain_;
+  GridLocator locator_;
+  InterpolationOptions options_;
+  InterpolationAxis depth_;
+  InterpolationAxis time_;
+  // Hermite node slopes, same layout as u and v; empty when the axis scheme needs none.
+  std::vector<float> u_time_slope_;
+  std::vector<float> v_time_slope_;
+  std::vector<float> u_depth_slope_;
+  std::vector<float> v_depth_slope_;
 };
 
 }  // namespace zermelo::core

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <cmath>
 #include <cstddef>
 #include <filesystem>
@@ -14,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include <Eigen/LU>
 #include <gtest/gtest.h>
 
 #include "core/forecast/netcdf_reader.h"
@@ -23,8 +23,6 @@ namespace {
 
 const std::string kOceanDir = ZERMELO_SHARED_DATA_DIR "/ocean/";
 constexpr double kT0 = 1730084400.0;  // 2024-10-28T03:00:00Z
-// Node values are float32: about 3e-8 m/s of rounding for currents below 1 m/s.
-constexpr double kFloatTolerance = 1e-6;
 
 // u = a + b lon + c lat + d (t - t0) + e z, v likewise: bilinear/linear interpolation of a field
 // linear in every coordinate is exact.
@@ -78,6 +76,29 @@ void MakeLand(ForecastData& data, std::size_t k, std::size_t j, std::size_t i) {
 
 const LocalFrame kFrame({-125.0, 47.5});
 
+// The local-frame velocity of a current (east, north) m/s at ll, found independently of the
+// field's velocity matrix: move a particle one second each way on the ellipsoid and difference
+// its local positions.
+Vec2 LocalVelocity(const LocalFrame& frame, const LonLat& ll, const Vec2& east_north) {
+  const Vec2 metres_per_deg = MetresPerDegree(ll.lat_deg);
+  const Vec2 step_deg(east_north.x() / metres_per_deg.x(), east_north.y() / metres_per_deg.y());
+  const Vec2 ahead = frame.ToLocal({ll.lon_deg + step_deg.x(), ll.lat_deg + step_deg.y()});
+  const Vec2 behind = frame.ToLocal({ll.lon_deg - step_deg.x(), ll.lat_deg - step_deg.y()});
+  return 0.5 * (ahead - behind);
+}
+
+// Central differences of Velocity() in local metres, for checking the analytic gradient.
+VelocityGradient NumericGradient(const CurrentField& field, const Vec2& p, double z, double t,
+                                 double step_m) {
+  const Vec2 dx =
+      (field.Velocity(p + Vec2(step_m, 0.0), z, t) - field.Velocity(p - Vec2(step_m, 0.0), z, t)) /
+      (2.0 * step_m);
+  const Vec2 dy =
+      (field.Velocity(p + Vec2(0.0, step_m), z, t) - field.Velocity(p - Vec2(0.0, step_m), z, t)) /
+      (2.0 * step_m);
+  return {dx.x(), dy.x(), dx.y(), dy.y()};
+}
+
 GriddedCurrentField MakeField(std::shared_ptr<const ForecastData> data,
                               const LocalFrame& frame = kFrame) {
   Result<GriddedCurrentField> field = GriddedCurrentField::Create(std::move(data), frame);
@@ -86,7 +107,7 @@ GriddedCurrentField MakeField(std::shared_ptr<const ForecastData> data,
 }
 
 TEST(GriddedCurrentFieldTest, RejectsBadData) {
-  EXPECT_FALSE(GriddedCurrentField::Create(nullptr, kFrame).ok());
+  EXPECT_FALSE(GriddedCurrentField::Create(std::shared_ptr<const ForecastData>(), kFrame).ok());
   auto data = MakeLinearData({});
   data->lon_deg[2] = data->lon_deg[1];
   const Result<GriddedCurrentField> flat_axis = GriddedCurrentField::Create(data, kFrame);
@@ -105,30 +126,29 @@ TEST(GriddedCurrentFieldTest, ReproducesALinearFieldAndItsGradient) {
   std::uniform_real_distribution<double> lat(47.0, 48.0);
   std::uniform_real_distribution<double> depth(0.0, 50.0);
   std::uniform_real_distribution<double> time(kT0, kT0 + 10800.0);
+  double worst_gradient = 0.0;
   for (int s = 0; s < 2000; ++s) {
     const LonLat ll{lon(rng), lat(rng)};
     const double z = depth(rng);
     const double t = time(rng);
     const Vec2 p = kFrame.ToLocal(ll);
-    const Vec2 expected = linear.At(ll.lon_deg, ll.lat_deg, z, t);
+    const Vec2 expected = LocalVelocity(kFrame, ll, linear.At(ll.lon_deg, ll.lat_deg, z, t));
     const Vec2 got = field.Velocity(p, z, t);
-    EXPECT_NEAR(got.x(), expected.x(), kFloatTolerance);
-    EXPECT_NEAR(got.y(), expected.y(), kFloatTolerance);
+    // The locator's index error (well under 1e-4 of a cell) times gradients of ~0.3 per cell.
+    EXPECT_NEAR(got.x(), expected.x(), 1e-5);
+    EXPECT_NEAR(got.y(), expected.y(), 1e-5);
 
     const CurrentSample sample = field.VelocityAndGradient(p, z, t);
     EXPECT_EQ(sample.velocity, got);
-    // Analytic: du/dx = du/dlon dlon/dx + du/dlat dlat/dx (per degree -> per local metre).
-    const Eigen::Matrix2d jac = kFrame.ToGeographicWithJacobian(p).jacobian_deg_per_m;
-    const double u_x = linear.u[1] * jac(0, 0) + linear.u[2] * jac(1, 0);
-    const double u_y = linear.u[1] * jac(0, 1) + linear.u[2] * jac(1, 1);
-    const double v_x = linear.v[1] * jac(0, 0) + linear.v[2] * jac(1, 0);
-    const double v_y = linear.v[1] * jac(0, 1) + linear.v[2] * jac(1, 1);
-    constexpr double kGradTolerance = 1e-11;  // 1/s; the gradients are about 2e-6 1/s
-    EXPECT_NEAR(sample.gradient.u_x, u_x, kGradTolerance);
-    EXPECT_NEAR(sample.gradient.u_y, u_y, kGradTolerance);
-    EXPECT_NEAR(sample.gradient.v_x, v_x, kGradTolerance);
-    EXPECT_NEAR(sample.gradient.v_y, v_y, kGradTolerance);
+    const VelocityGradient numeric = NumericGradient(field, p, z, t, 1.0);
+    const std::array<double, 4> difference = {
+        sample.gradient.u_x - numeric.u_x, sample.gradient.u_y - numeric.u_y,
+        sample.gradient.v_x - numeric.v_x, sample.gradient.v_y - numeric.v_y};
+    for (double d : difference) worst_gradient = std::max(worst_gradient, std::abs(d));
   }
+  // The gradients are about 2e-6 1/s; a central difference across a lattice or grid cell edge
+  // sees a kink, of relative size step / cell.
+  EXPECT_LT(worst_gradient, 1e-9);
 }
 
 TEST(GriddedCurrentFieldTest, GradientIsInLocalMetres) {
@@ -137,8 +157,8 @@ TEST(GriddedCurrentFieldTest, GradientIsInLocalMetres) {
   const GriddedCurrentField field = MakeField(MakeLinearData(linear));
   const CurrentSample s = field.VelocityAndGradient(Vec2(10.0, -20.0), 0.0, kT0);
   const Vec2 metres_per_deg = MetresPerDegree(47.5);
-  EXPECT_NEAR(s.gradient.u_x, linear.u[1] / metres_per_deg.x(), 1e-9 * std::abs(linear.u[1]));
-  EXPECT_NEAR(s.gradient.u_y, linear.u[2] / metres_per_deg.y(), 1e-9 * std::abs(linear.u[2]));
+  EXPECT_NEAR(s.gradient.u_x, linear.u[1] / metres_per_deg.x(), 1e-3 * std::abs(linear.u[1]));
+  EXPECT_NEAR(s.gradient.u_y, linear.u[2] / metres_per_deg.y(), 1e-3 * std::abs(linear.u[2]));
 }
 
 TEST(GriddedCurrentFieldTest, InterpolatesTimeAndDepthLinearlyAndClampsDepth) {
@@ -148,9 +168,9 @@ TEST(GriddedCurrentFieldTest, InterpolatesTimeAndDepthLinearlyAndClampsDepth) {
   const Vec2 p = kFrame.ToLocal(ll);
   for (double t : {kT0, kT0 + 1800.0, kT0 + 3600.0, kT0 + 7000.0, kT0 + 10800.0}) {
     for (double z : {0.0, 12.5, 50.0}) {
-      const Vec2 expected = linear.At(ll.lon_deg, ll.lat_deg, z, t);
-      EXPECT_NEAR(field.Velocity(p, z, t).x(), expected.x(), kFloatTolerance) << t << " " << z;
-      EXPECT_NEAR(field.Velocity(p, z, t).y(), expected.y(), kFloatTolerance) << t << " " << z;
+      const Vec2 expected = LocalVelocity(kFrame, ll, linear.At(ll.lon_deg, ll.lat_deg, z, t));
+      EXPECT_NEAR(field.Velocity(p, z, t).x(), expected.x(), 1e-5) << t << " " << z;
+      EXPECT_NEAR(field.Velocity(p, z, t).y(), expected.y(), 1e-5) << t << " " << z;
     }
     EXPECT_EQ(field.Velocity(p, 120.0, t), field.Velocity(p, 50.0, t));
     EXPECT_EQ(field.Velocity(p, -3.0, t), field.Velocity(p, 0.0, t));
@@ -164,18 +184,27 @@ TEST(GriddedCurrentFieldTest, InterpolatesTimeAndDepthLinearlyAndClampsDepth) {
   EXPECT_EQ(field.Span().end, kT0 + 10800.0);
 }
 
-TEST(GriddedCurrentFieldTest, DomainIsInsideTheGrid) {
-  const GriddedCurrentField field = MakeField(MakeLinearData({}));
+TEST(GriddedCurrentFieldTest, DomainBoundsTheGridAndItsInteriorHasData) {
+  const auto data = MakeLinearData({});
+  const GriddedCurrentField field = MakeField(data);
   const Box domain = field.Domain();
-  EXPECT_LT(domain.min.x(), -70e3);  // the grid spans about +-75 km east and +-55 km north
-  EXPECT_GT(domain.max.x(), 70e3);
-  EXPECT_LT(domain.min.y(), -50e3);
-  EXPECT_GT(domain.max.y(), 50e3);
-  for (int a = 0; a <= 10; ++a) {
-    for (int b = 0; b <= 10; ++b) {
-      const Vec2 p = domain.min + (domain.max - domain.min).cwiseProduct(Vec2(a, b) / 10.0);
-      EXPECT_FALSE(std::isnan(field.Velocity(p, 0.0, kT0).x())) << p.transpose();
+  for (double lon : data->lon_deg) {
+    for (double lat : data->lat_deg) {
+      const Vec2 p = kFrame.ToLocal({lon, lat});
+      EXPECT_TRUE(domain.Contains(p)) << p.transpose();
+      EXPECT_TRUE(field.IsWater(p, 0.0));
     }
+  }
+  // Every point strictly inside the grid has data; every point off it has none.
+  std::mt19937_64 rng(2);
+  std::uniform_real_distribution<double> lon(-126.0, -124.0);
+  std::uniform_real_distribution<double> lat(47.0, 48.0);
+  for (int s = 0; s < 500; ++s) {
+    const LonLat ll{lon(rng), lat(rng)};
+    EXPECT_FALSE(std::isnan(field.Velocity(kFrame.ToLocal(ll), 0.0, kT0).x()));
+    const LonLat off{ll.lon_deg + 2.05, ll.lat_deg};
+    EXPECT_TRUE(std::isnan(field.Velocity(kFrame.ToLocal(off), 0.0, kT0).x()));
+    EXPECT_FALSE(field.IsWater(kFrame.ToLocal(off), 0.0));
   }
 }
 
@@ -211,10 +240,17 @@ TEST(GriddedCurrentFieldTest, LandCornersGetNoWeight) {
           min_u = std::min(min_u, u);
           max_u = std::max(max_u, u);
         }
+        // Only the east component: compare in east/north by undoing the frame's rotation.
         const Vec2 got = field.Velocity(kFrame.ToLocal({lon, lat}), 0.0, t);
-        EXPECT_NEAR(got.x(), sum_u / sum_w, 1e-9);
-        EXPECT_GE(got.x(), min_u - 1e-12);
-        EXPECT_LE(got.x(), max_u + 1e-12);
+        const Vec2 unit_east = LocalVelocity(kFrame, {lon, lat}, Vec2(1.0, 0.0));
+        const Vec2 unit_north = LocalVelocity(kFrame, {lon, lat}, Vec2(0.0, 1.0));
+        Eigen::Matrix2d to_local;
+        to_local << unit_east, unit_north;
+        const Vec2 east_north = to_local.inverse() * got;
+        // The lattice's ~0.1 m position error times the renormalised form's steeper slope.
+        EXPECT_NEAR(east_north.x(), sum_u / sum_w, 1e-5);
+        EXPECT_GE(east_north.x(), min_u - 1e-5);
+        EXPECT_LE(east_north.x(), max_u + 1e-5);
       }
     }
   }
@@ -233,17 +269,26 @@ TEST(GriddedCurrentFieldTest, ConstantCurrentIsNotPulledTowardZeroByLand) {
   for (double lon : {-125.9, -125.3, -124.7}) {
     for (double lat : {47.1, 47.5}) {
       const CurrentSample s = field.VelocityAndGradient(kFrame.ToLocal({lon, lat}), 0.0, kT0);
-      EXPECT_NEAR(s.velocity.x(), 0.4, 1e-7) << lon << " " << lat;
-      EXPECT_NEAR(s.velocity.y(), -0.3, 1e-7) << lon << " " << lat;
-      EXPECT_NEAR(s.gradient.u_x, 0.0, 1e-15);
-      EXPECT_NEAR(s.gradient.v_y, 0.0, 1e-15);
+      const Vec2 expected = LocalVelocity(kFrame, {lon, lat}, Vec2(0.4, -0.3));
+      EXPECT_NEAR(s.velocity.x(), expected.x(), 1e-7) << lon << " " << lat;
+      EXPECT_NEAR(s.velocity.y(), expected.y(), 1e-7) << lon << " " << lat;
+      // What remains is the turn of the local axes against east/north (meridian convergence,
+      // tan(lat) / R = 1.7e-7 per metre, times 0.5 m/s): the same as differencing the velocity.
+      const VelocityGradient numeric =
+          NumericGradient(field, kFrame.ToLocal({lon, lat}), 0.0, kT0, 1.0);
+      EXPECT_NEAR(s.gradient.u_x, numeric.u_x, 1e-11);
+      EXPECT_NEAR(s.gradient.u_y, numeric.u_y, 1e-11);
+      EXPECT_NEAR(s.gradient.v_x, numeric.v_x, 1e-11);
+      EXPECT_NEAR(s.gradient.v_y, numeric.v_y, 1e-11);
+      EXPECT_LT(std::abs(s.gradient.u_y), 2e-7);
     }
   }
-  EXPECT_FALSE(field.IsWater(-125.6, 47.3, 0.0));
-  EXPECT_FALSE(field.IsWater(-125.55, 47.32, 10.0));  // nearest level is 0
-  EXPECT_TRUE(field.IsWater(-125.55, 47.32, 40.0));   // nearest level is 50, all water
-  EXPECT_TRUE(field.IsWater(-125.9, 47.1, 0.0));
-  EXPECT_FALSE(field.IsWater(-127.0, 47.5, 0.0));  // outside the grid
+  EXPECT_FALSE(field.IsWater(kFrame.ToLocal({-125.6, 47.3}), 0.0));
+  EXPECT_FALSE(field.IsWater(kFrame.ToLocal({-125.55, 47.32}), 10.0));  // nearest level is 0
+  EXPECT_TRUE(
+      field.IsWater(kFrame.ToLocal({-125.55, 47.32}), 40.0));  // nearest level is 50, all water
+  EXPECT_TRUE(field.IsWater(kFrame.ToLocal({-125.9, 47.1}), 0.0));
+  EXPECT_FALSE(field.IsWater(kFrame.ToLocal({-127.0, 47.5}), 0.0));  // outside the grid
 }
 
 TEST(GriddedCurrentFieldTest, CellWithOnlyLandCornersIsNaN) {
@@ -333,8 +378,9 @@ class GriddedCurrentFieldRtofsTest : public testing::Test {
     points.reserve(count);
     while (points.size() < count) {
       const LonLat ll{lon(rng), lat(rng)};
-      if (!rtofs_field->IsWater(ll.lon_deg, ll.lat_deg, 0.0)) continue;
-      points.push_back(rtofs_field->frame().ToLocal(ll));
+      const Vec2 p = rtofs_field->frame().ToLocal(ll);
+      if (!rtofs_field->IsWater(p, 0.0)) continue;
+      points.push_back(p);
     }
     return points;
   }
@@ -355,10 +401,13 @@ TEST_F(GriddedCurrentFieldRtofsTest, ReturnsTheFileValueAtAGridNode) {
   ASSERT_GT(nodes.size(), 100U);
   for (const auto& [n, j, i] : nodes) {
     ASSERT_TRUE(d.IsWater(0, j, i));
-    const Vec2 p = rtofs_field->frame().ToLocal({d.lon_deg[i], d.lat_deg[j]});
+    const LonLat ll{d.lon_deg[i], d.lat_deg[j]};
+    const Vec2 p = rtofs_field->frame().ToLocal(ll);
     const Vec2 uv = rtofs_field->Velocity(p, 0.0, d.time_unix_s[n]);
-    EXPECT_NEAR(uv.x(), d.u_mps[d.Index(n, 0, j, i)], 1e-7) << n << " " << j << " " << i;
-    EXPECT_NEAR(uv.y(), d.v_mps[d.Index(n, 0, j, i)], 1e-7) << n << " " << j << " " << i;
+    const Vec2 expected = LocalVelocity(
+        rtofs_field->frame(), ll, Vec2(d.u_mps[d.Index(n, 0, j, i)], d.v_mps[d.Index(n, 0, j, i)]));
+    EXPECT_NEAR(uv.x(), expected.x(), 2e-6) << n << " " << j << " " << i;
+    EXPECT_NEAR(uv.y(), expected.y(), 2e-6) << n << " " << j << " " << i;
   }
 }
 
@@ -428,35 +477,6 @@ TEST_F(GriddedCurrentFieldRtofsTest, SpeedBoundIsAtLeastEverySampledSpeed) {
   std::cout << "RTOFS SpeedBound " << bound << " m/s, max sampled " << max_sampled << "\n";
   EXPECT_GE(bound, max_sampled);
   EXPECT_LT(bound, 2.0 * max_sampled);
-}
-
-// Not an assertion: prints the cost of one Velocity() (and VelocityAndGradient()) call, single
-// thread, over 1e6 random water points and times.
-TEST_F(GriddedCurrentFieldRtofsTest, BenchmarkNsPerVelocityCall) {
-  constexpr std::size_t kCalls = 1000000;
-  const std::vector<Vec2> points = WaterPoints(kCalls, 21);
-  std::mt19937_64 rng(22);
-  std::uniform_real_distribution<double> time(rtofs_field->Span().begin, rtofs_field->Span().end);
-  std::vector<double> times(kCalls);
-  for (double& t : times) t = time(rng);
-  double checksum = 0.0;
-  auto start = std::chrono::steady_clock::now();
-  for (std::size_t c = 0; c < kCalls; ++c) {
-    checksum += rtofs_field->Velocity(points[c], 0.0, times[c]).x();
-  }
-  const std::chrono::duration<double, std::nano> velocity_ns =
-      std::chrono::steady_clock::now() - start;
-  start = std::chrono::steady_clock::now();
-  for (std::size_t c = 0; c < kCalls; ++c) {
-    checksum += rtofs_field->VelocityAndGradient(points[c], 0.0, times[c]).gradient.u_x;
-  }
-  const std::chrono::duration<double, std::nano> gradient_ns =
-      std::chrono::steady_clock::now() - start;
-  std::cout << "GriddedCurrentField RTOFS: " << velocity_ns.count() / kCalls
-            << " ns per Velocity(), " << gradient_ns.count() / kCalls
-            << " ns per VelocityAndGradient() (1e6 random water points, one thread; checksum "
-            << checksum << ")\n";
-  EXPECT_FALSE(std::isnan(checksum));
 }
 
 }  // namespace

@@ -1,0 +1,137 @@
+#include "core/field/axis_interpolation.h"
+
+#include <algorithm>
+#include <utility>
+
+#include <boost/math/interpolators/makima.hpp>
+
+namespace zermelo::core {
+
+std::string_view AxisSchemeName(AxisScheme scheme) {
+  switch (scheme) {
+    case AxisScheme::kNearest:
+      return "nearest";
+    case AxisScheme::kLinear:
+      return "linear";
+    case AxisScheme::kCubic:
+      return "cubic";
+    case AxisScheme::kAkima:
+      return "akima";
+  }
+  return "unknown";
+}
+
+std::optional<AxisScheme> ParseAxisScheme(std::string_view name) {
+  for (const AxisScheme scheme :
+       {AxisScheme::kNearest, AxisScheme::kLinear, AxisScheme::kCubic, AxisScheme::kAkima}) {
+    if (AxisSchemeName(scheme) == name) return scheme;
+  }
+  return std::nullopt;
+}
+
+AxisScheme EffectiveScheme(AxisScheme scheme, std::size_t n_nodes) {
+  if (scheme == AxisScheme::kAkima && n_nodes < 4) scheme = AxisScheme::kCubic;
+  if (scheme == AxisScheme::kCubic && n_nodes < 3) scheme = AxisScheme::kLinear;
+  if (scheme == AxisScheme::kLinear && n_nodes < 2) scheme = AxisScheme::kNearest;
+  return scheme;
+}
+
+void NodeSlopes(AxisScheme scheme, std::span<const double> x, std::span<const double> y,
+                std::span<double> slopes) {
+  const std::size_t n = x.size();
+  std::fill(slopes.begin(), slopes.end(), 0.0);
+  scheme = EffectiveScheme(scheme, n);
+  if (scheme == AxisScheme::kAkima) {
+    boost::math::interpolators::makima<std::vector<double>> akima(
+        std::vector<double>(x.begin(), x.end()), std::vector<double>(y.begin(), y.end()));
+    for (std::size_t i = 0; i < n; ++i) slopes[i] = akima.prime(x[i]);
+    return;
+  }
+  if (scheme != AxisScheme::kCubic) return;
+  // The slope at node `at` of the parabola through nodes i0, i0 + 1 and i0 + 2 (Newton form:
+  // first divided difference m0 plus the second one, `curvature`, times the node offsets).
+  const auto parabola_slope = [&](std::size_t i0, std::size_t at) {
+    const double h0 = x[i0 + 1] - x[i0];
+    const double h1 = x[i0 + 2] - x[i0 + 1];
+    const double m0 = (y[i0 + 1] - y[i0]) / h0;
+    const double m1 = (y[i0 + 2] - y[i0 + 1]) / h1;
+    const double curvature = (m1 - m0) / (h0 + h1);  // half the second derivative
+    if (at == i0) return m0 - curvature * h0;
+    if (at == i0 + 1) return m0 + curvature * h0;
+    return m1 + curvature * h1;
+  };
+  slopes[0] = parabola_slope(0, 0);
+  for (std::size_t i = 1; i + 1 < n; ++i) slopes[i] = parabola_slope(i - 1, i);
+  slopes[n - 1] = parabola_slope(n - 3, n - 1);
+}
+
+InterpolationAxis::InterpolationAxis(std::vector<double> values) : values_(std::move(values)) {
+  if (values_.size() > 1) {
+    inv_width_.reserve(values_.size() - 1);
+    for (std::size_t i = 0; i + 1 < values_.size(); ++i) {
+      inv_width_.push_back(1.0 / (values_[i + 1] - values_[i]));
+    }
+    inv_mean_step_ = static_cast<double>(values_.size() - 1) / (values_.back() - values_.front());
+  } else {
+    inv_width_.push_back(0.0);
+  }
+}
+
+void InterpolationAxis::Locate(double x, std::size_t& i, double& fraction) const {
+  const std::size_t n = values_.size();
+  if (n < 2) {
+    i = 0;
+    fraction = 0.0;
+    return;
+  }
+  // The first guess is exact on a uniform axis; the loops correct it on a non-uniform one.
+  double guess = (x - values_.front()) * inv_mean_step_;
+  const auto last_cell = static_cast<double>(n - 2);
+  if (!(guess > 0.0)) guess = 0.0;  // also NaN: never cast NaN to an integer
+  guess = std::min(guess, last_cell);
+  i = static_cast<std::size_t>(guess);
+  while (i + 2 < n && x > values_[i + 1]) ++i;
+  while (i > 0 && x < values_[i]) --i;
+  fraction = std::clamp((x - values_[i]) * inv_width_[i], 0.0, 1.0);
+}
+
+std::size_t InterpolationAxis::Nearest(double x) const {
+  std::size_t i = 0;
+  double fraction = 0.0;
+  Locate(x, i, fraction);
+  return (values_.size() > 1 && fraction >= 0.5) ? i + 1 : i;
+}
+
+AxisStencil InterpolationAxis::Stencil(double x, AxisScheme scheme) const {
+  AxisStencil stencil;
+  scheme = EffectiveScheme(scheme, values_.size());
+  if (scheme == AxisScheme::kNearest) {
+    stencil.first = Nearest(x);
+    return stencil;
+  }
+  double f = 0.0;
+  Locate(x, stencil.first, f);
+  stencil.count = 2;
+  stencil.linear_weight = {1.0 - f, f};
+  if (scheme == AxisScheme::kLinear) {
+    stencil.value_weight = stencil.linear_weight;
+    return stencil;
+  }
+  // Cubic Hermite basis on the cell, slopes scaled by its width.
+  const double width = values_[stencil.first + 1] - values_[stencil.first];
+  const double f2 = f * f;
+  const double f3 = f2 * f;
+  stencil.value_weight = {2.0 * f3 - 3.0 * f2 + 1.0, -2.0 * f3 + 3.0 * f2};
+  stencil.slope_weight = {width * (f3 - 2.0 * f2 + f), width * (f3 - f2)};
+  return stencil;
+}
+
+double InterpolationAxis::WidestCellAt(std::size_t i) const {
+  if (values_.size() < 2) return 0.0;
+  double widest = 0.0;
+  if (i > 0) widest = values_[i] - values_[i - 1];
+  if (i + 1 < values_.size()) widest = std::max(widest, values_[i + 1] - values_[i]);
+  return widest;
+}
+
+}  // namespace zermelo::core

@@ -1,0 +1,281 @@
+#include "core/field/grid_locator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include <Eigen/LU>
+
+namespace zermelo::core {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr int kEdgeSamples = 64;  // points per grid edge when bounding a regular grid's image
+// Index slack for a point on the grid's edge after the round-off of the lattice blend.
+constexpr double kIndexSlack = 1e-7;
+
+// A quarter of a grid cell, and at most 2 km: the blend's position error grows as the square of
+// the spacing over the Earth's radius, about 0.1 m at 2 km.
+double LatticeSpacing(double cell_m) {
+  return std::min(0.25 * cell_m, 2000.0);
+}
+
+double SmallestStep(const std::vector<double>& axis) {
+  double step = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i + 1 < axis.size(); ++i) step = std::min(step, axis[i + 1] - axis[i]);
+  return step;
+}
+
+// (s, t) in the unit square with the bilinear blend of the quad's corners equal to q, by Newton
+// from the centre; false when it does not converge or lands outside the quad.
+bool InvertBilinear(const Vec2& p00, const Vec2& p10, const Vec2& p01, const Vec2& p11,
+                    const Vec2& q, double& s, double& t) {
+  const Vec2 e1 = p10 - p00;
+  const Vec2 e2 = p01 - p00;
+  const Vec2 e3 = p11 - p10 - p01 + p00;
+  s = 0.5;
+  t = 0.5;
+  constexpr double kInside = 1e-9;
+  for (int iteration = 0; iteration < 12; ++iteration) {
+    const Vec2 residual = p00 + s * e1 + t * e2 + s * t * e3 - q;
+    Eigen::Matrix2d jacobian;
+    jacobian.col(0) = e1 + t * e3;
+    jacobian.col(1) = e2 + s * e3;
+    const double det = jacobian.determinant();
+    if (!(std::abs(det) > 0.0)) return false;
+    const Vec2 step = jacobian.inverse() * residual;
+    s -= step.x();
+    t -= step.y();
+    if (step.squaredNorm() < 1e-24) break;
+  }
+  if (!(s >= -kInside && s <= 1.0 + kInside && t >= -kInside && t <= 1.0 + kInside)) return false;
+  s = std::clamp(s, 0.0, 1.0);
+  t = std::clamp(t, 0.0, 1.0);
+  return true;
+}
+
+}  // namespace
+
+Vec2 GridLocator::NodePosition(std::size_t col, std::size_t row) const {
+  return bounds_.min + spacing_ * Vec2(static_cast<double>(col), static_cast<double>(row));
+}
+
+GridLocator GridLocator::MakeLattice(const Box& bounds, double spacing, const LocalFrame& frame) {
+  GridLocator locator;
+  const Vec2 size = bounds.max - bounds.min;
+  const auto nodes_along = [](double length, double step) {
+    return static_cast<std::size_t>(std::ceil(length / step)) + 2;
+  };
+  const double area_nodes = (size.x() / spacing + 2.0) * (size.y() / spacing + 2.0);
+  if (area_nodes > static_cast<double>(kMaxNodes)) {
+    spacing *= std::sqrt(area_nodes / static_cast<double>(kMaxNodes)) * 1.01;
+  }
+  locator.spacing_ = spacing;
+  locator.inv_spacing_ = 1.0 / spacing;
+  locator.n_cols_ = nodes_along(size.x(), spacing);
+  locator.n_rows_ = nodes_along(size.y(), spacing);
+  locator.bounds_.min = bounds.min;
+  locator.bounds_.max = bounds.min + spacing * Vec2(static_cast<double>(locator.n_cols_ - 1),
+                                                    static_cast<double>(locator.n_rows_ - 1));
+  locator.nodes_.resize(locator.n_cols_ * locator.n_rows_);
+  for (std::size_t row = 0; row < locator.n_rows_; ++row) {
+    for (std::size_t col = 0; col < locator.n_cols_; ++col) {
+      const GeographicWithJacobian g =
+          frame.ToGeographicWithJacobian(locator.NodePosition(col, row));
+      const Vec2 metres_per_deg = MetresPerDegree(g.lon_lat.lat_deg);
+      Eigen::Matrix2d a = g.jacobian_deg_per_m.inverse();
+      a.col(0) /= metres_per_deg.x();
+      a.col(1) /= metres_per_deg.y();
+      Node& node = locator.nodes_[row * locator.n_cols_ + col];
+      node = {kNaN, kNaN, a(0, 0), a(0, 1), a(1, 0), a(1, 1)};
+    }
+  }
+  return locator;
+}
+
+Result<GridLocator> GridLocator::ForRegular(const std::vector<double>& lon_deg,
+                                            const std::vector<double>& lat_deg,
+                                            const LocalFrame& frame) {
+  if (lon_deg.size() < 2 || lat_deg.size() < 2) {
+    return InvalidArgument("a regular grid needs at least 2 longitudes and 2 latitudes");
+  }
+  // The image of the grid's boundary bounds the image of the grid.
+  Box bounds{Vec2::Constant(std::numeric_limits<double>::infinity()),
+             Vec2::Constant(-std::numeric_limits<double>::infinity())};
+  const double lon0 = lon_deg.front();
+  const double lon1 = lon_deg.back();
+  const double lat0 = lat_deg.front();
+  const double lat1 = lat_deg.back();
+  for (int s = 0; s <= kEdgeSamples; ++s) {
+    const double a = static_cast<double>(s) / kEdgeSamples;
+    for (const LonLat& ll :
+         {LonLat{lon0, lat0 + a * (lat1 - lat0)}, LonLat{lon1, lat0 + a * (lat1 - lat0)},
+          LonLat{lon0 + a * (lon1 - lon0), lat0}, LonLat{lon0 + a * (lon1 - lon0), lat1}}) {
+      const Vec2 p = frame.ToLocal(ll);
+      bounds.min = bounds.min.cwiseMin(p);
+      bounds.max = bounds.max.cwiseMax(p);
+    }
+  }
+  const double widest_lat = std::max(std::abs(lat0), std::abs(lat1));
+  const Vec2 metres_per_deg = MetresPerDegree(widest_lat);
+  const double cell = std::min(SmallestStep(lon_deg) * metres_per_deg.x(),
+                               SmallestStep(lat_deg) * MetresPerDegree(0.0).y());
+  GridLocator locator = MakeLattice(bounds, LatticeSpacing(cell), frame);
+  locator.max_fx_ = lon_deg.size() - 1;
+  locator.max_fy_ = lat_deg.size() - 1;
+  locator.regular_ = true;
+  locator.lon_ = InterpolationAxis(lon_deg);
+  locator.lat_ = InterpolationAxis(lat_deg);
+  // A grid node on the edge must survive the lattice blend's position error (about 0.1 m).
+  locator.lon_slack_ = 1e-4 * SmallestStep(lon_deg);
+  locator.lat_slack_ = 1e-4 * SmallestStep(lat_deg);
+  for (std::size_t row = 0; row < locator.n_rows_; ++row) {
+    for (std::size_t col = 0; col < locator.n_cols_; ++col) {
+      const LonLat ll = frame.ToGeographic(locator.NodePosition(col, row));
+      Node& node = locator.nodes_[row * locator.n_cols_ + col];
+      node.gx = ll.lon_deg;
+      node.gy = ll.lat_deg;
+    }
+  }
+  return locator;
+}
+
+Result<GridLocator> GridLocator::ForCurvilinear(std::size_t n_x, std::size_t n_y,
+                                                const std::vector<double>& lon_deg,
+                                                const std::vector<double>& lat_deg,
+                                                const LocalFrame& frame) {
+  if (n_x < 2 || n_y < 2 || lon_deg.size() != n_x * n_y || lat_deg.size() != n_x * n_y) {
+    return InvalidArgument("a curvilinear grid needs at least 2 x 2 cell centres with lon/lat");
+  }
+  std::vector<Vec2> centres(n_x * n_y);
+  Box bounds{Vec2::Constant(std::numeric_limits<double>::infinity()),
+             Vec2::Constant(-std::numeric_limits<double>::infinity())};
+  for (std::size_t c = 0; c < centres.size(); ++c) {
+    if (!std::isfinite(lon_deg[c]) || !std::isfinite(lat_deg[c])) {
+      return InvalidArgument("curvilinear grid has a non-finite cell position");
+    }
+    centres[c] = frame.ToLocal({lon_deg[c], lat_deg[c]});
+    bounds.min = bounds.min.cwiseMin(centres[c]);
+    bounds.max = bounds.max.cwiseMax(centres[c]);
+  }
+  // Half the median distance between neighbouring centres: the cells of one grid vary little.
+  std::vector<double> steps;
+  steps.reserve(2 * centres.size());
+  for (std::size_t y = 0; y < n_y; ++y) {
+    for (std::size_t x = 0; x < n_x; ++x) {
+      if (x + 1 < n_x) steps.push_back((centres[y * n_x + x + 1] - centres[y * n_x + x]).norm());
+      if (y + 1 < n_y) steps.push_back((centres[(y + 1) * n_x + x] - centres[y * n_x + x]).norm());
+    }
+  }
+  std::nth_element(steps.begin(), steps.begin() + static_cast<std::ptrdiff_t>(steps.size() / 2),
+                   steps.end());
+  const double cell = steps[steps.size() / 2];
+  if (!(cell > 0.0)) return InvalidArgument("curvilinear grid has coincident cell centres");
+  GridLocator locator = MakeLattice(bounds, LatticeSpacing(cell), frame);
+  locator.max_fx_ = n_x - 1;
+  locator.max_fy_ = n_y - 1;
+  // Rasterise every quadrilateral onto the lattice nodes inside its bounding box.
+  for (std::size_t y = 0; y + 1 < n_y; ++y) {
+    for (std::size_t x = 0; x + 1 < n_x; ++x) {
+      const Vec2& p00 = centres[y * n_x + x];
+      const Vec2& p10 = centres[y * n_x + x + 1];
+      const Vec2& p01 = centres[(y + 1) * n_x + x];
+      const Vec2& p11 = centres[(y + 1) * n_x + x + 1];
+      const Vec2 lo = p00.cwiseMin(p10).cwiseMin(p01).cwiseMin(p11);
+      const Vec2 hi = p00.cwiseMax(p10).cwiseMax(p01).cwiseMax(p11);
+      const Vec2 first = ((lo - locator.bounds_.min) * locator.inv_spacing_).array().ceil();
+      const Vec2 last = ((hi - locator.bounds_.min) * locator.inv_spacing_).array().floor();
+      for (auto row = static_cast<std::size_t>(std::max(first.y(), 0.0));
+           row <= static_cast<std::size_t>(std::max(last.y(), 0.0)) && row < locator.n_rows_;
+           ++row) {
+        for (auto col = static_cast<std::size_t>(std::max(first.x(), 0.0));
+             col <= static_cast<std::size_t>(std::max(last.x(), 0.0)) && col < locator.n_cols_;
+             ++col) {
+          double s = 0.0;
+          double t = 0.0;
+          if (!InvertBilinear(p00, p10, p01, p11, locator.NodePosition(col, row), s, t)) continue;
+          Node& node = locator.nodes_[row * locator.n_cols_ + col];
+          node.gx = static_cast<double>(x) + s;
+          node.gy = static_cast<double>(y) + t;
+        }
+      }
+    }
+  }
+  return locator;
+}
+
+bool GridLocator::Locate(const Vec2& p, bool derivatives, GridLocation& out) const {
+  const double lx = (p.x() - bounds_.min.x()) * inv_spacing_;  // in lattice cells
+  const double ly = (p.y() - bounds_.min.y()) * inv_spacing_;
+  const auto last_col = static_cast<double>(n_cols_ - 1);
+  const auto last_row = static_cast<double>(n_rows_ - 1);
+  if (!(lx >= 0.0 && lx <= last_col && ly >= 0.0 && ly <= last_row)) return false;
+  const std::size_t col = std::min(static_cast<std::size_t>(lx), n_cols_ - 2);
+  const std::size_t row = std::min(static_cast<std::size_t>(ly), n_rows_ - 2);
+  const double tx = lx - static_cast<double>(col);
+  const double ty = ly - static_cast<double>(row);
+  const Node& n00 = nodes_[row * n_cols_ + col];
+  const Node& n10 = nodes_[row * n_cols_ + col + 1];
+  const Node& n01 = nodes_[(row + 1) * n_cols_ + col];
+  const Node& n11 = nodes_[(row + 1) * n_cols_ + col + 1];
+  // NaN in any corner fails the range tests below.
+  const double w00 = (1.0 - tx) * (1.0 - ty);
+  const double w10 = tx * (1.0 - ty);
+  const double w01 = (1.0 - tx) * ty;
+  const double w11 = tx * ty;
+  const auto blend = [&](double Node::*member) {
+    return w00 * n00.*member + w10 * n10.*member + w01 * n01.*member + w11 * n11.*member;
+  };
+  const double gx = blend(&Node::gx);
+  const double gy = blend(&Node::gy);
+  std::size_t cell_x = 0;
+  std::size_t cell_y = 0;
+  double frac_x = 0.0;
+  double frac_y = 0.0;
+  if (regular_) {
+    // NaN fails these tests too.
+    if (!(gx >= lon_.front() - lon_slack_ && gx <= lon_.back() + lon_slack_ &&
+          gy >= lat_.front() - lat_slack_ && gy <= lat_.back() + lat_slack_)) {
+      return false;
+    }
+    lon_.Locate(gx, cell_x, frac_x);
+    lat_.Locate(gy, cell_y, frac_y);
+    out.fx = static_cast<double>(cell_x) + frac_x;
+    out.fy = static_cast<double>(cell_y) + frac_y;
+  } else {
+    const auto max_fx = static_cast<double>(max_fx_);
+    const auto max_fy = static_cast<double>(max_fy_);
+    if (!(gx >= -kIndexSlack && gx <= max_fx + kIndexSlack && gy >= -kIndexSlack &&
+          gy <= max_fy + kIndexSlack)) {
+      return false;
+    }
+    out.fx = std::clamp(gx, 0.0, max_fx);
+    out.fy = std::clamp(gy, 0.0, max_fy);
+  }
+  out.to_local << blend(&Node::a00), blend(&Node::a01), blend(&Node::a10), blend(&Node::a11);
+  if (!derivatives) return true;
+  // Derivatives of the bilinear blend along x (tx) and y (ty), per metre.
+  const auto along_x = [&](double Node::*member) {
+    return ((n10.*member - n00.*member) * (1.0 - ty) + (n11.*member - n01.*member) * ty) *
+           inv_spacing_;
+  };
+  const auto along_y = [&](double Node::*member) {
+    return ((n01.*member - n00.*member) * (1.0 - tx) + (n11.*member - n10.*member) * tx) *
+           inv_spacing_;
+  };
+  out.index_jacobian << along_x(&Node::gx), along_y(&Node::gx), along_x(&Node::gy),
+      along_y(&Node::gy);
+  if (regular_) {
+    // Degrees to index: the axis cell's inverse width.
+    out.index_jacobian.row(0) *= lon_.InverseWidth(cell_x);
+    out.index_jacobian.row(1) *= lat_.InverseWidth(cell_y);
+  }
+  out.to_local_x << along_x(&Node::a00), along_x(&Node::a01), along_x(&Node::a10),
+      along_x(&Node::a11);
+  out.to_local_y << along_y(&Node::a00), along_y(&Node::a01), along_y(&Node::a10),
+      along_y(&Node::a11);
+  return true;
+}
+
+}  // namespace zermelo::core
