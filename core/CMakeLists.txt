@@ -10,6 +10,7 @@ add_library(zermelo_core
   forecast/cf_time.cc
   forecast/curvilinear_forecast_data.cc
   forecast/curvilinear_reader.cc
+  forecast/dive_profile.cc
   forecast/forecast_data.cc
   forecast/grid_axes.cc
   forecast/nc_file.cc

@@ -5,6 +5,7 @@ include(GoogleTest)
 add_executable(core_test
   core/analytic_fields_test.cc
   core/cf_time_test.cc
+  core/dive_profile_test.cc
   core/edge_cost_test.cc
   core/grid_graph_test.cc
   core/gridded_field_test.cc
