@@ -405,12 +405,8 @@ TEST(DiveProfileTest, FrenchCoastColumnsMatchAQuadratureOfTheReadersValues) {
   ASSERT_TRUE(loaded->ok()) << loaded->status().ToString();
   const ForecastData& data = **loaded;
   ASSERT_EQ(data.n_depth(), 22U);
-  const DiveProfile profile = {.climb_to_m = 5.0, .dive_to_m = 60.0};
-  const Result<ForecastData> averaged = AverageOverDiveBand(data, profile);
-  ASSERT_TRUE(averaged.ok()) << averaged.status().ToString();
-
-  // A full-depth column (floor 92.3 m, below the band) and the first column whose floor lies
-  // inside the band (the glider turns there).
+  // A full-depth column (water down to the last level, 92.3 m) and the first column whose floor
+  // lies between 20 and 50 m, inside both bands below (the glider turns there).
   std::optional<std::size_t> deep_column;
   std::optional<std::size_t> shallow_column;
   std::vector<std::size_t> floor_of(data.n_lon() * data.n_lat(), 0);
@@ -430,26 +426,33 @@ TEST(DiveProfileTest, FrenchCoastColumnsMatchAQuadratureOfTheReadersValues) {
   ASSERT_TRUE(deep_column.has_value());
   ASSERT_TRUE(shallow_column.has_value());
 
-  for (const std::size_t c : {*deep_column, *shallow_column}) {
-    const std::size_t j = c / data.n_lon();
-    const std::size_t i = c % data.n_lon();
-    const std::vector<double> levels(
-        data.depth_m.begin(), data.depth_m.begin() + static_cast<std::ptrdiff_t>(floor_of[c]));
-    const double bottom = std::min(profile.dive_to_m, levels.back());
-    ASSERT_TRUE(averaged->IsWater(0, j, i));
-    for (const std::size_t t : {std::size_t{0}, std::size_t{4}, std::size_t{8}}) {
-      std::vector<double> u;
-      std::vector<double> v;
-      for (std::size_t k = 0; k < levels.size(); ++k) {
-        u.push_back(data.u_mps[data.Index(t, k, j, i)]);
-        v.push_back(data.v_mps[data.Index(t, k, j, i)]);
+  // A band from 5 to 60 m, and the default one from the surface (above the first level, 0.49 m,
+  // the current is constant) to 200 m, cut at every column's floor.
+  for (const DiveProfile& profile :
+       {DiveProfile{.climb_to_m = 5.0, .dive_to_m = 60.0}, DiveProfile{}}) {
+    const Result<ForecastData> averaged = AverageOverDiveBand(data, profile);
+    ASSERT_TRUE(averaged.ok()) << averaged.status().ToString();
+    for (const std::size_t c : {*deep_column, *shallow_column}) {
+      const std::size_t j = c / data.n_lon();
+      const std::size_t i = c % data.n_lon();
+      const std::vector<double> levels(
+          data.depth_m.begin(), data.depth_m.begin() + static_cast<std::ptrdiff_t>(floor_of[c]));
+      const double bottom = std::min(profile.dive_to_m, levels.back());
+      ASSERT_TRUE(averaged->IsWater(0, j, i));
+      for (const std::size_t t : {std::size_t{0}, std::size_t{4}, std::size_t{8}}) {
+        std::vector<double> u;
+        std::vector<double> v;
+        for (std::size_t k = 0; k < levels.size(); ++k) {
+          u.push_back(data.u_mps[data.Index(t, k, j, i)]);
+          v.push_back(data.v_mps[data.Index(t, k, j, i)]);
+        }
+        EXPECT_NEAR(averaged->u_mps[averaged->Index(t, 0, j, i)],
+                    QuadratureMean(levels, u, profile.climb_to_m, bottom), 1e-6)
+            << "column " << c << " t " << t;
+        EXPECT_NEAR(averaged->v_mps[averaged->Index(t, 0, j, i)],
+                    QuadratureMean(levels, v, profile.climb_to_m, bottom), 1e-6)
+            << "column " << c << " t " << t;
       }
-      EXPECT_NEAR(averaged->u_mps[averaged->Index(t, 0, j, i)],
-                  QuadratureMean(levels, u, profile.climb_to_m, bottom), 1e-6)
-          << "column " << c << " t " << t;
-      EXPECT_NEAR(averaged->v_mps[averaged->Index(t, 0, j, i)],
-                  QuadratureMean(levels, v, profile.climb_to_m, bottom), 1e-6)
-          << "column " << c << " t " << t;
     }
   }
 }
