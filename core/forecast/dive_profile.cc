@@ -133,6 +133,14 @@ Averaged AverageColumns(const Columns& columns, const DiveProfile& profile) {
               weights.begin() + static_cast<std::ptrdiff_t>(floor * n_depth));
   }
 
+  // Levels below the last one any column weighs (the first at or below dive_to_m) are skipped.
+  std::size_t used_levels = 0;
+  for (std::size_t floor = 0; floor < n_depth; ++floor) {
+    for (std::size_t k = 0; k < n_depth; ++k) {
+      if (weights[floor * n_depth + k] != 0.0) used_levels = std::max(used_levels, k + 1);
+    }
+  }
+
   // The floor level of each column: the last of the run of water levels from the top.
   std::vector<std::size_t> floor_of(n_cells, kLand);
   Averaged out;
@@ -155,7 +163,7 @@ Averaged AverageColumns(const Columns& columns, const DiveProfile& profile) {
   for (std::size_t t = 0; t < columns.n_time; ++t) {
     std::fill(sum_u.begin(), sum_u.end(), 0.0);
     std::fill(sum_v.begin(), sum_v.end(), 0.0);
-    for (std::size_t k = 0; k < n_depth; ++k) {
+    for (std::size_t k = 0; k < used_levels; ++k) {
       const std::size_t level = (t * n_depth + k) * n_cells;
       for (std::size_t c = 0; c < n_cells; ++c) {
         if (floor_of[c] == kLand) continue;
