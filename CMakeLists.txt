@@ -29,6 +29,7 @@ find_package(netCDF CONFIG REQUIRED)
 # Debian's libgeographiclib-dev ships only a find module (no config file, no imported target).
 list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
 find_package(GeographicLib REQUIRED)
+find_package(PROJ CONFIG REQUIRED)
 
 add_subdirectory(core)
 add_subdirectory(plan)

@@ -12,6 +12,7 @@ add_library(zermelo_core
   forecast/curvilinear_reader.cc
   forecast/forecast_data.cc
   forecast/grid_axes.cc
+  forecast/grid_projection.cc
   forecast/nc_file.cc
   forecast/netcdf_reader.cc
   forecast/velocity_variables.cc
@@ -26,4 +27,4 @@ add_library(zermelo::core ALIAS zermelo_core)
 target_include_directories(zermelo_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(zermelo_core
   PUBLIC Eigen3::Eigen Boost::headers
-  PRIVATE zermelo_warnings netCDF::netcdf ${GeographicLib_LIBRARIES})
+  PRIVATE zermelo_warnings netCDF::netcdf PROJ::proj ${GeographicLib_LIBRARIES})

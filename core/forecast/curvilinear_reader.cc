@@ -2,15 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <limits>
 #include <numbers>
 #include <optional>
 #include <utility>
 #include <vector>
 
+#include "core/common/format.h"
 #include "core/forecast/decoder.h"
 #include "core/forecast/grid_axes.h"
+#include "core/forecast/grid_projection.h"
 #include "core/forecast/nc_file.h"
 #include "core/forecast/velocity_variables.h"
 #include "core/forecast/water_mask.h"
@@ -171,21 +172,49 @@ Result<Vertical> ReadVertical(const NcFile& file, const VelocityVariables& vars)
   return vertical;
 }
 
-// A "+name=value" number from a proj4 string.
-std::optional<double> Proj4Parameter(const std::string& proj4, const std::string& name) {
-  const std::string key = "+" + name + "=";
-  const std::size_t at = proj4.find(key);
-  if (at == std::string::npos) return std::nullopt;
-  const char* begin = proj4.c_str() + at + key.size();
-  char* end = nullptr;
-  const double value = std::strtod(begin, &end);
-  if (end == begin) return std::nullopt;
-  return value;
+// The largest distance between the file's cell positions and the positions its grid mapping gives
+// its x/y coordinates: more than one grid spacing means they describe different grids (a wrong
+// lon_0, km read as m, a different projection). Not tighter: Arctic20_1to5Feb_2016.nc, whose
+// proj4_string says R = 6371 km, has longitude/latitude made with R = 6367 km and shifted by
+// (-9, -13) km, 17.4 km (0.87 cells) away at its corners (NetcdfCurvilinearTest measures this).
+Status CheckCellPositions(const NcFile& file, const ProjectedGrid& grid, int mapping_id,
+                          const std::vector<double>& lon_deg, const std::vector<double>& lat_deg) {
+  const std::size_t n_x = grid.x_m.size();
+  const std::size_t n_y = grid.y_m.size();
+  if (lon_deg.size() != n_x * n_y) {
+    return file.Error("the x/y coordinates of grid mapping '" + file.VariableName(mapping_id) +
+                      "' do not match the longitude/latitude arrays in size");
+  }
+  const auto spacing = [](const std::vector<double>& axis) {
+    return axis.size() < 2 ? std::numeric_limits<double>::infinity() : std::abs(axis[1] - axis[0]);
+  };
+  const double tolerance_m = std::min(spacing(grid.x_m), spacing(grid.y_m));
+  for (std::size_t y = 0; y < n_y; ++y) {
+    for (std::size_t x = 0; x < n_x; ++x) {
+      const auto projected = grid.projection.ToLonLat({grid.x_m[x], grid.y_m[y]});
+      if (!projected.ok()) return file.Error(projected.status().message());
+      const LonLatDeg in_file{lon_deg[y * n_x + x], lat_deg[y * n_x + x]};
+      const double distance_m = grid.projection.DistanceM(in_file, *projected);
+      if (!(distance_m <= tolerance_m)) {
+        return file.Error("cell (y " + std::to_string(y) + ", x " + std::to_string(x) +
+                          ") is at (lon, lat) (" + FormatNumber(in_file.lon_deg) + ", " +
+                          FormatNumber(in_file.lat_deg) + ") in the file but at (" +
+                          FormatNumber(projected->lon_deg) + ", " +
+                          FormatNumber(projected->lat_deg) + ") by grid mapping '" +
+                          file.VariableName(mapping_id) + "' (" + grid.definition + "), " +
+                          FormatNumber(std::round(distance_m)) +
+                          " m apart, more than one grid spacing: the coordinates and the "
+                          "projection disagree");
+      }
+    }
+  }
+  return OkStatus();
 }
 
 // The angle (radians, counter-clockwise from east) of the grid x axis at each cell centre.
 Result<std::vector<double>> ReadRotation(const NcFile& file, const VelocityVariables& vars,
-                                         const Layout& layout, const std::vector<double>& lon_deg) {
+                                         const Layout& layout, const std::vector<double>& lon_deg,
+                                         const std::vector<double>& lat_deg) {
   const bool grid_relative = vars.grid_relative || layout.staggering == Staggering::kRomsCGrid;
   if (!grid_relative) return std::vector<double>(lon_deg.size(), 0.0);
   if (const auto angle = file.FindVariable("angle");
@@ -202,30 +231,29 @@ Result<std::vector<double>> ReadRotation(const NcFile& file, const VelocityVaria
   }
   const auto mapping_name = file.TextAttribute(vars.u_id, "grid_mapping");
   const auto mapping = mapping_name ? file.FindVariable(*mapping_name) : std::nullopt;
-  const std::string kind =
-      mapping ? file.TextAttribute(*mapping, "grid_mapping_name").value_or("") : "";
-  if (kind != "polar_stereographic") {
+  const std::vector<int> dims = file.VariableDims(vars.u_id);
+  const auto x_var = file.CoordinateVariable(dims.back());
+  const auto y_var = file.CoordinateVariable(dims[dims.size() - 2]);
+  if (!mapping || !x_var || !y_var || layout.staggering != Staggering::kCollocated) {
     return FailedPrecondition(
         file.path() + ": velocity '" + vars.u_name +
-        "' is grid-relative (x/y) but the file has no 'angle' variable and its grid mapping ('" +
-        kind + "') is not one whose rotation this reader derives (polar_stereographic)");
+        "' is grid-relative (x/y) but the file has no 'angle' variable, nor a grid_mapping "
+        "variable with 1-D x/y coordinates to derive the rotation from");
   }
-  // Trust proj4_string over the CF attributes: MET Norway files contradict themselves there.
-  const std::string proj4 = file.TextAttribute(*mapping, "proj4_string").value_or("");
-  const auto lon_0 = Proj4Parameter(proj4, "lon_0")
-                         ? Proj4Parameter(proj4, "lon_0")
-                         : file.NumberAttribute(*mapping, "straight_vertical_longitude_from_pole");
-  const auto lat_0 = Proj4Parameter(proj4, "lat_0")
-                         ? Proj4Parameter(proj4, "lat_0")
-                         : file.NumberAttribute(*mapping, "latitude_of_projection_origin");
-  if (!lon_0 || !lat_0 || *lat_0 != 90.0) {
-    return FailedPrecondition(file.path() +
-                              ": polar_stereographic grid mapping without lon_0, or not centred "
-                              "on the North Pole (only lat_0 = 90 is supported)");
-  }
-  // North polar stereographic: east at a point lies (lon - lon_0) counter-clockwise from +x.
+  auto grid = ReadProjectedGrid(file, *mapping, *x_var, *y_var);
+  if (!grid.ok()) return grid.status();
+  if (Status s = CheckCellPositions(file, *grid, *mapping, lon_deg, lat_deg); !s.ok()) return s;
+  // The x axis direction where the data say the cell is (the file's lon/lat, which the reader
+  // keeps), so that beta and the stored position agree even where the file's coordinates are
+  // offset from its projection.
   std::vector<double> beta(lon_deg.size());
-  for (std::size_t n = 0; n < beta.size(); ++n) beta[n] = (*lon_0 - lon_deg[n]) * kDegToRad;
+  for (std::size_t n = 0; n < beta.size(); ++n) {
+    const auto angle = grid->projection.XAxisAngleRad(LonLatDeg{lon_deg[n], lat_deg[n]});
+    if (!angle.ok()) {
+      return file.Error("grid mapping '" + *mapping_name + "': " + angle.status().message());
+    }
+    beta[n] = *angle;
+  }
   return beta;
 }
 
@@ -289,7 +317,7 @@ Result<CurvilinearForecastData> ReadCurvilinearForecast(const std::string& path,
   auto lat = ReadFinite(*file, l.lat_id, l.n_y, l.n_x);
   if (!lat.ok()) return lat.status();
   for (double& x : *lon) x = std::remainder(x, 360.0);  // to -180..180
-  auto beta = ReadRotation(*file, *vars, l, *lon);
+  auto beta = ReadRotation(*file, *vars, l, *lon, *lat);
   if (!beta.ok()) return beta.status();
   const int time_dim = file->VariableDims(vars->u_id)[0];
   if (!file->CoordinateVariable(time_dim) || file->VariableDims(vars->v_id)[0] != time_dim) {

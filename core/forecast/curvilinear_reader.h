@@ -19,15 +19,18 @@ namespace zermelo::core {
 //   neighbour that mask_u/mask_v (rounded, so packed masks work) marks as land counts as a
 //   closed wall (0 m/s), as in ROMS itself; mask_rho 0 is land. Rotated by `angle`.
 // - Collocated u/v on 2-D longitude/latitude (e.g. a polar-stereographic grid): rotated by
-//   `angle` if present, else for grid_mapping polar_stereographic (north pole) by
-//   beta = lon_0 - longitude with lon_0 from proj4_string (else
-//   straight_vertical_longitude_from_pole).
+//   `angle` if present, else through PROJ (grid_projection.h) from u's grid_mapping variable (its
+//   proj4_string, else CF polar_stereographic attributes) and the 1-D x/y coordinate variables
+//   (m or km): beta is the direction of the projection's x axis at each cell's file lon/lat.
+//   The file's longitude/latitude are kept as the cell positions, but must lie within one grid
+//   spacing of where the projection puts the x/y coordinates (INVALID_ARGUMENT otherwise).
 // Rotation: the grid x axis points beta counter-clockwise from east; u_east = u cos(beta) -
 // v sin(beta), v_north = u sin(beta) + v cos(beta). Unpacking, fill and the water mask follow
 // ReadForecast. ROMS sigma levels: only the top s_rho level is loaded (top_sigma_level_only).
 // Errors name the file: NOT_FOUND (no file or no velocity), INVALID_ARGUMENT (not netCDF, bad
-// shapes or axes), FAILED_PRECONDITION (a regular lon/lat grid, or a grid or rotation this
-// reader does not handle, with the reason).
+// shapes or axes, a PROJ string PROJ rejects, coordinates that disagree with the projection),
+// FAILED_PRECONDITION (a regular lon/lat grid, or a grid or rotation this reader does not
+// handle, with the reason).
 Result<CurvilinearForecastData> ReadCurvilinearForecast(const std::string& path,
                                                         const ReadOptions& options = {});
 
