@@ -24,7 +24,8 @@ gtest_discover_tests(core_test DISCOVERY_TIMEOUT 60)
 find_program(NCGEN ncgen REQUIRED)
 set(ZERMELO_TEST_NC_DIR ${CMAKE_CURRENT_BINARY_DIR}/data)
 set(forecast_test_files)
-foreach(name forecast_packed forecast_lon360 forecast_depth_up forecast_no_velocity forecast_roms_cgrid)
+foreach(name forecast_packed forecast_lon360 forecast_depth_up forecast_no_velocity forecast_roms_cgrid
+    forecast_polar_cf forecast_polar_km forecast_polar_bad_proj forecast_polar_mismatch)
   add_custom_command(OUTPUT ${ZERMELO_TEST_NC_DIR}/${name}.nc
     COMMAND ${CMAKE_COMMAND} -E make_directory ${ZERMELO_TEST_NC_DIR}
     COMMAND ${NCGEN} -o ${ZERMELO_TEST_NC_DIR}/${name}.nc ${CMAKE_CURRENT_SOURCE_DIR}/data/${name}.cdl

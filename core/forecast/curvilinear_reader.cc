@@ -172,11 +172,11 @@ Result<Vertical> ReadVertical(const NcFile& file, const VelocityVariables& vars)
   return vertical;
 }
 
-// The largest distance between the file's cell positions and the positions its grid mapping gives
-// its x/y coordinates: more than one grid spacing means they describe different grids (a wrong
-// lon_0, km read as m, a different projection). Not tighter: Arctic20_1to5Feb_2016.nc, whose
+// INVALID_ARGUMENT if a cell's file lon/lat lies more than one grid spacing from where the grid
+// mapping puts its x/y coordinates: then they describe different grids (a wrong lon_0, km read as
+// m, a different projection). Not tighter: Arctic20_1to5Feb_2016.nc, whose
 // proj4_string says R = 6371 km, has longitude/latitude made with R = 6367 km and shifted by
-// (-9, -13) km, 17.4 km (0.87 cells) away at its corners (NetcdfCurvilinearTest measures this).
+// (-9, -13) km, up to 17.8 km (0.89 cells) away (NetcdfCurvilinearTest measures this).
 Status CheckCellPositions(const NcFile& file, const ProjectedGrid& grid, int mapping_id,
                           const std::vector<double>& lon_deg, const std::vector<double>& lat_deg) {
   const std::size_t n_x = grid.x_m.size();

@@ -7,10 +7,13 @@
 #include <optional>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
 #include "core/forecast/curvilinear_reader.h"
+#include "core/forecast/grid_projection.h"
+#include "core/forecast/nc_file.h"
 #include "tests/core/ocean_data.h"
 
 namespace zermelo::core {
@@ -153,10 +156,14 @@ TEST(NetcdfCurvilinearTest, ReadsNordicTopSigmaLevelWithPackedMasks) {
   EXPECT_NEAR(GridXDirection(data, 3, 25), angle(5801), 1.0 * kDeg);
 }
 
-// Expected values: `ncdump -v u -f c Arctic20_1to5Feb_2016.nc` (and v, longitude, latitude,
-// time, depth), raw shorts unpacked with scale_factor 0.0003052223 (-32767 is fill).
-// Rotation verified twice: expected values rotated here by beta = 58 deg - longitude (the proj4
-// lon_0), and beta checked against the direction of the longitude/latitude step along X.
+// Expected values: `ncdump -v u,v,longitude -f c Arctic20_1to5Feb_2016.nc` (and latitude, time,
+// depth), whose comments label each raw short, e.g. "1306,   // u(0,0,0,0)"; unpacked here with
+// scale_factor 0.0003052223 (-32767 is fill).
+// Rotation verified three ways: the reader takes beta from PROJ (the x axis of the proj4 string at
+// each cell), while the expected values here are rotated by the independent closed form for a
+// north polar stereographic grid, beta = 58 deg - longitude (the proj4 lon_0); PROJ's beta is
+// checked against that closed form in ArcticProjectionBetaMatchesClosedForm; and beta is checked
+// against the direction of the longitude/latitude step along X below.
 TEST(NetcdfCurvilinearTest, ReadsArcticPolarStereographicZLevels) {
   const auto loaded = ReadOceanFile("Arctic20_1to5Feb_2016.nc");
   SKIP_WITHOUT_OCEAN_DATA(loaded);
@@ -181,6 +188,10 @@ TEST(NetcdfCurvilinearTest, ReadsArcticPolarStereographicZLevels) {
   ExpectVelocity(data, 2, 0, 34, 53, ToEastNorth(-1339 * kScale, -1640 * kScale, beta(17.83441)));
   // u(2,3,20,30) = -60, v(2,3,20,30) = 61 at 15 m, longitude(20,30) = 12.79165.
   ExpectVelocity(data, 2, 3, 20, 30, ToEastNorth(-60 * kScale, 61 * kScale, beta(12.79165)));
+  // Corners at t 0, surface: u(0,0,0,0) = 1306, v(0,0,0,0) = -219, longitude(0,0) = 9.794785
+  // (beta 48.2 deg); u(0,0,50,90) = -114, v(0,0,50,90) = 207, longitude(50,90) = 44.84246.
+  ExpectVelocity(data, 0, 0, 0, 0, ToEastNorth(1306 * kScale, -219 * kScale, beta(9.794785)));
+  ExpectVelocity(data, 0, 0, 50, 90, ToEastNorth(-114 * kScale, 207 * kScale, beta(44.84246)));
   ExpectLand(data, 0, 5, 20);  // u(0,0,5,20) is fill, mask(5,20) = 0
   // (0, 0) has data at the surface but is fill at 1000 m at every time: the coast moves.
   EXPECT_TRUE(data.IsWater(0, 0, 0));
@@ -191,6 +202,208 @@ TEST(NetcdfCurvilinearTest, ReadsArcticPolarStereographicZLevels) {
   EXPECT_NEAR(GridXDirection(data, 8, 22), beta(14.27303), 1.0 * kDeg);
   EXPECT_NEAR(GridXDirection(data, 40, 70), beta(27.12319), 1.0 * kDeg);
   EXPECT_NEAR(GridXDirection(data, 5, 1), beta(8.43235), 1.0 * kDeg);
+}
+
+// The Arctic20 projection as the reader builds it (proj4_string, X/Y in km).
+std::optional<ProjectedGrid> ReadArcticGrid() {
+  auto file = NcFile::Open(kOceanDir + "Arctic20_1to5Feb_2016.nc");
+  if (!file.ok()) return std::nullopt;
+  const auto mapping = file->FindVariable("polar_stereographic");
+  const auto x = file->FindVariable("X");
+  const auto y = file->FindVariable("Y");
+  if (!mapping || !x || !y) return std::nullopt;
+  auto grid = ReadProjectedGrid(*file, *mapping, *x, *y);
+  if (!grid.ok()) {
+    ADD_FAILURE() << grid.status().ToString();
+    return std::nullopt;
+  }
+  return std::move(grid).value();
+}
+
+struct Cell {
+  std::size_t y;
+  std::size_t x;
+};
+// Four corners, the centre and two interior cells of the 51 x 91 Arctic20 grid.
+const std::vector<Cell> kArcticCells = {{0, 0},   {0, 90},  {50, 0}, {50, 90},
+                                        {25, 45}, {34, 53}, {8, 22}};
+
+// PROJ's x-axis angle (a geodesic azimuth between points PROJ unprojects either side of the cell
+// along X) against the independent closed form for a north polar stereographic projection on a
+// sphere, beta = lon_0 - lon, at PROJ's longitude of the cell. Measured agreement: 2.4e-10 rad.
+TEST(NetcdfCurvilinearTest, ArcticProjectionBetaMatchesClosedForm) {
+  if (!std::filesystem::exists(kOceanDir + "Arctic20_1to5Feb_2016.nc")) {
+    GTEST_SKIP() << "no Arctic20_1to5Feb_2016.nc in " << kOceanDir;
+  }
+  const auto grid = ReadArcticGrid();
+  ASSERT_TRUE(grid.has_value());
+  EXPECT_EQ(grid->definition, "+proj=stere +a=6371000 +b=6371000 +lat_0=90 +lat_ts=60 +lon_0=58");
+  ASSERT_EQ(grid->x_m.size(), 91U);
+  ASSERT_EQ(grid->y_m.size(), 51U);
+  EXPECT_DOUBLE_EQ(grid->x_m[0], -1971000.0);  // X is in km
+  EXPECT_DOUBLE_EQ(grid->y_m[50], -757000.0);
+  for (const Cell c : kArcticCells) {
+    const ProjectedXyM xy{grid->x_m[c.x], grid->y_m[c.y]};
+    const auto lon_lat = grid->projection.ToLonLat(xy);
+    const auto beta = grid->projection.XAxisAngleRad(xy);
+    ASSERT_TRUE(lon_lat.ok() && beta.ok());
+    const double closed_form =
+        std::remainder((58.0 - lon_lat->lon_deg) * kDeg, 2.0 * std::numbers::pi);
+    EXPECT_NEAR(*beta, closed_form, 1e-8) << "(" << c.y << ", " << c.x << ")";
+  }
+}
+
+// The file's longitude/latitude against PROJ's inverse of its X/Y. They disagree by far more than
+// float rounding: up to 17.8 km (0.89 grid cells; 0.16 deg in latitude, 0.43 deg in longitude),
+// because the arrays were made with R = 6367 km and X/Y shifted by (-9, -13) km, not with the
+// proj4_string's R = 6371 km. The reader accepts up to one grid spacing (20 km) and keeps the
+// file's lon/lat; this test pins the measured offset and its explanation.
+TEST(NetcdfCurvilinearTest, ArcticFileLonLatAgainstProjection) {
+  const auto loaded = ReadOceanFile("Arctic20_1to5Feb_2016.nc");
+  SKIP_WITHOUT_OCEAN_DATA(loaded);
+  ASSERT_TRUE(loaded->ok()) << loaded->status().ToString();
+  const CurvilinearForecastData& data = **loaded;
+  const auto grid = ReadArcticGrid();
+  ASSERT_TRUE(grid.has_value());
+  auto explained = GridProjection::Create(
+      "+proj=stere +R=6367000 +lat_0=90 +lat_ts=60 +lon_0=58 +x_0=9000 +y_0=13000");
+  ASSERT_TRUE(explained.ok()) << explained.status().ToString();
+  double max_distance_m = 0.0;
+  double max_explained_m = 0.0;
+  for (std::size_t y = 0; y < data.n_y; ++y) {
+    for (std::size_t x = 0; x < data.n_x; ++x) {
+      const LonLatDeg in_file{data.lon_deg[data.CellIndex(y, x)],
+                              data.lat_deg[data.CellIndex(y, x)]};
+      const auto proj = grid->projection.ToLonLat({grid->x_m[x], grid->y_m[y]});
+      const auto other = explained->ToLonLat({grid->x_m[x], grid->y_m[y]});
+      ASSERT_TRUE(proj.ok() && other.ok());
+      max_distance_m = std::max(max_distance_m, grid->projection.DistanceM(in_file, *proj));
+      max_explained_m = std::max(max_explained_m, explained->DistanceM(in_file, *other));
+    }
+  }
+  std::cout << "Arctic20 file lon/lat vs PROJ(X, Y): max " << max_distance_m
+            << " m; vs R = 6367 km shifted: max " << max_explained_m << " m\n";
+  EXPECT_GT(max_distance_m, 17700.0);  // measured 17827 m
+  EXPECT_LT(max_distance_m, 17900.0);
+  EXPECT_LT(max_explained_m, 1.5);  // measured 0.90 m: float32 rounding of the arrays
+  // The corner (0, 0): PROJ puts it at (9.7146, 64.9556), the file at (9.794785, 64.79916).
+  const auto corner = grid->projection.ToLonLat({grid->x_m[0], grid->y_m[0]});
+  ASSERT_TRUE(corner.ok());
+  EXPECT_NEAR(corner->lon_deg, 9.7146, 1e-4);
+  EXPECT_NEAR(corner->lat_deg, 64.9556, 1e-4);
+}
+
+// North polar stereographic on a sphere, true scale at the pole (k0 = 1): rho = 2 R tan(45 -
+// lat/2), x = rho sin(lon - lon_0), y = -rho cos(lon - lon_0).
+TEST(GridProjectionTest, PolarStereographicKnownPointsAndRoundTrip) {
+  constexpr double kR = 6371000.0;
+  auto projection = GridProjection::Create("+proj=stere +R=6371000 +lat_0=90 +lat_ts=90 +lon_0=0");
+  ASSERT_TRUE(projection.ok()) << projection.status().ToString();
+  EXPECT_DOUBLE_EQ(projection->semi_major_axis_m(), kR);
+  EXPECT_DOUBLE_EQ(projection->flattening(), 0.0);
+  const auto equator = projection->ToProjected({90.0, 0.0});
+  ASSERT_TRUE(equator.ok());
+  EXPECT_NEAR(equator->x_m, 2.0 * kR, 1e-6);
+  EXPECT_NEAR(equator->y_m, 0.0, 1e-6);
+  const auto lat60 = projection->ToProjected({0.0, 60.0});
+  ASSERT_TRUE(lat60.ok());
+  EXPECT_NEAR(lat60->x_m, 0.0, 1e-6);
+  EXPECT_NEAR(lat60->y_m, -2.0 * kR * std::tan(15.0 * kDeg), 1e-6);
+  const auto pole = projection->ToLonLat({0.0, 0.0});
+  ASSERT_TRUE(pole.ok());
+  EXPECT_NEAR(pole->lat_deg, 90.0, 1e-12);
+  for (double lon = -170.0; lon <= 170.0; lon += 34.0) {
+    for (double lat = 30.0; lat <= 89.0; lat += 11.8) {
+      const auto xy = projection->ToProjected({lon, lat});
+      ASSERT_TRUE(xy.ok());
+      const auto back = projection->ToLonLat(*xy);
+      ASSERT_TRUE(back.ok());
+      EXPECT_NEAR(back->lon_deg, lon, 1e-9);
+      EXPECT_NEAR(back->lat_deg, lat, 1e-9);
+    }
+  }
+}
+
+// On an ellipsoid too, polar stereographic meridians are straight lines through the pole and the
+// projection is conformal, so the x axis is at lon_0 - lon (north) or lon - lon_0 (south) from
+// east: a closed form independent of PROJ's ellipsoidal formulas.
+TEST(GridProjectionTest, XAxisAngleMatchesClosedFormOnEllipsoid) {
+  auto north = GridProjection::Create("+proj=stere +lat_0=90 +lat_ts=70 +lon_0=-45 +ellps=WGS84");
+  auto south = GridProjection::Create("+proj=stere +lat_0=-90 +lat_ts=-71 +lon_0=0 +ellps=WGS84");
+  ASSERT_TRUE(north.ok()) << north.status().ToString();
+  ASSERT_TRUE(south.ok()) << south.status().ToString();
+  EXPECT_NEAR(north->flattening(), 1.0 / 298.257223563, 1e-12);
+  const auto wrap = [](double a) { return std::remainder(a, 2.0 * std::numbers::pi); };
+  for (double lon = -175.0; lon <= 175.0; lon += 25.0) {
+    for (const double lat : {50.0, 65.0, 80.0, 89.0}) {
+      const auto beta_north = north->XAxisAngleRad(LonLatDeg{lon, lat});
+      const auto beta_south = south->XAxisAngleRad(LonLatDeg{lon, -lat});
+      ASSERT_TRUE(beta_north.ok() && beta_south.ok());
+      EXPECT_NEAR(wrap(*beta_north - (-45.0 - lon) * kDeg), 0.0, 1e-8) << lon << " " << lat;
+      EXPECT_NEAR(wrap(*beta_south - lon * kDeg), 0.0, 1e-8) << lon << " " << -lat;
+    }
+  }
+}
+
+TEST(GridProjectionTest, RejectsBadDefinitions) {
+  const auto unknown = GridProjection::Create("+proj=sterre +R=6371000 +lat_0=90");
+  ASSERT_FALSE(unknown.ok());
+  EXPECT_EQ(unknown.status().code(), StatusCode::kInvalidArgument);
+  EXPECT_NE(unknown.status().message().find("'+proj=sterre +R=6371000 +lat_0=90' is rejected"),
+            std::string::npos)
+      << unknown.status().ToString();
+  const auto geographic = GridProjection::Create("+proj=longlat +ellps=WGS84");
+  ASSERT_FALSE(geographic.ok());
+  EXPECT_EQ(geographic.status().code(), StatusCode::kInvalidArgument);
+  EXPECT_NE(geographic.status().message().find("not a projected CRS"), std::string::npos)
+      << geographic.status().ToString();
+}
+
+// forecast_polar_cf.cdl (CF attributes only, metres) and forecast_polar_km.cdl (proj4_string,
+// km): the same grid, whose lon/lat come from the closed form; grid-relative (1, 0) turns into
+// (cos beta, sin beta) and (0, 1) into (-sin beta, cos beta), beta = 58 deg - longitude.
+TEST(NetcdfCurvilinearTest, RotatesProjectedGridFromCfAttributesOrProj4InKm) {
+  for (const char* name : {"forecast_polar_cf.nc", "forecast_polar_km.nc"}) {
+    const auto data = ReadCurvilinearForecast(kTestNcDir + name);
+    ASSERT_TRUE(data.ok()) << data.status().ToString();
+    ASSERT_EQ(data->n_y, 2U);
+    ASSERT_EQ(data->n_x, 3U);
+    EXPECT_DOUBLE_EQ(data->lon_deg[data->CellIndex(1, 2)], 25.03059609653787) << name;
+    for (std::size_t y = 0; y < 2; ++y) {
+      const double beta_0 = (58.0 - data->lon_deg[data->CellIndex(y, 0)]) * kDeg;
+      const double beta_1 = (58.0 - data->lon_deg[data->CellIndex(y, 1)]) * kDeg;
+      const double beta_2 = (58.0 - data->lon_deg[data->CellIndex(y, 2)]) * kDeg;
+      ExpectVelocity(*data, 0, 0, y, 0, ToEastNorth(1.0, 0.0, beta_0));
+      ExpectVelocity(*data, 0, 0, y, 1, ToEastNorth(0.0, 1.0, beta_1));
+      ExpectVelocity(*data, 0, 0, y, 2, ToEastNorth(0.5, 0.5, beta_2));
+    }
+    // The rotation is large here (beta about 33 deg), so an unrotated read would fail above.
+    EXPECT_NEAR(data->u_mps[data->Index(0, 0, 0, 0)], std::cos(33.69 * kDeg), 1e-3) << name;
+  }
+}
+
+TEST(NetcdfCurvilinearTest, RejectsProj4StringThatProjRejects) {
+  const std::string path = kTestNcDir + "forecast_polar_bad_proj.nc";
+  const auto data = ReadCurvilinearForecast(path);
+  ASSERT_FALSE(data.ok());
+  EXPECT_EQ(data.status().code(), StatusCode::kInvalidArgument);
+  const std::string& message = data.status().message();
+  EXPECT_NE(message.find(path), std::string::npos) << message;
+  EXPECT_NE(message.find("grid mapping 'polar_stereographic'"), std::string::npos) << message;
+  EXPECT_NE(message.find("+proj=sterre"), std::string::npos) << message;
+  EXPECT_NE(message.find("rejected by PROJ"), std::string::npos) << message;
+}
+
+TEST(NetcdfCurvilinearTest, RejectsCoordinatesThatDisagreeWithTheProjection) {
+  const std::string path = kTestNcDir + "forecast_polar_mismatch.nc";
+  const auto data = ReadCurvilinearForecast(path);
+  ASSERT_FALSE(data.ok());
+  EXPECT_EQ(data.status().code(), StatusCode::kInvalidArgument);
+  const std::string& message = data.status().message();
+  EXPECT_NE(message.find(path), std::string::npos) << message;
+  EXPECT_NE(message.find("cell (y 0, x 0)"), std::string::npos) << message;
+  EXPECT_NE(message.find("the coordinates and the projection disagree"), std::string::npos)
+      << message;
 }
 
 // forecast_roms_cgrid.cdl: averaging to rho points, walls, missing edge neighbours, rotation.
