@@ -48,10 +48,9 @@ struct GridProjection::State {
   // PROJ's reason for the latest failure in this context.
   std::string Reason() const {
     const int err = proj_context_errno(ctx.get());
-    std::string reason = err != 0 ? proj_context_errno_string(ctx.get(), err) : "";
-    if (!last_log.empty())
-      reason += (reason.empty() ? "" : " (") + last_log + (reason.empty() ? "" : ")");
-    return reason.empty() ? "unknown PROJ error" : reason;
+    const std::string code = err != 0 ? proj_context_errno_string(ctx.get(), err) : "";
+    if (last_log.empty()) return code.empty() ? "unknown PROJ error" : code;
+    return code.empty() ? last_log : code + " (" + last_log + ")";
   }
 };
 

@@ -312,8 +312,9 @@ TEST(GridProjectionTest, PolarStereographicKnownPointsAndRoundTrip) {
   const auto pole = projection->ToLonLat({0.0, 0.0});
   ASSERT_TRUE(pole.ok());
   EXPECT_NEAR(pole->lat_deg, 90.0, 1e-12);
-  for (double lon = -170.0; lon <= 170.0; lon += 34.0) {
-    for (double lat = 30.0; lat <= 89.0; lat += 11.8) {
+  for (int i = -5; i <= 5; ++i) {
+    const double lon = 34.0 * i;
+    for (const double lat : {30.0, 50.0, 70.0, 85.0, 89.9}) {
       const auto xy = projection->ToProjected({lon, lat});
       ASSERT_TRUE(xy.ok());
       const auto back = projection->ToLonLat(*xy);
@@ -334,7 +335,8 @@ TEST(GridProjectionTest, XAxisAngleMatchesClosedFormOnEllipsoid) {
   ASSERT_TRUE(south.ok()) << south.status().ToString();
   EXPECT_NEAR(north->flattening(), 1.0 / 298.257223563, 1e-12);
   const auto wrap = [](double a) { return std::remainder(a, 2.0 * std::numbers::pi); };
-  for (double lon = -175.0; lon <= 175.0; lon += 25.0) {
+  for (int i = -7; i <= 7; ++i) {
+    const double lon = 25.0 * i;
     for (const double lat : {50.0, 65.0, 80.0, 89.0}) {
       const auto beta_north = north->XAxisAngleRad(LonLatDeg{lon, lat});
       const auto beta_south = south->XAxisAngleRad(LonLatDeg{lon, -lat});
