@@ -3,6 +3,7 @@
 add_library(zermelo_core
   common/format.cc
   common/status.cc
+  common/utc_time.cc
   control/zermelo_shooting.cc
   cost/edge_cost.cc
   field/analytic_fields.cc
@@ -17,6 +18,7 @@ add_library(zermelo_core
   forecast/forecast_data.cc
   forecast/grid_axes.cc
   forecast/grid_projection.cc
+  forecast/load_forecast.cc
   forecast/nc_file.cc
   forecast/netcdf_reader.cc
   forecast/velocity_variables.cc

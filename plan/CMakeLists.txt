@@ -1,6 +1,9 @@
 # zermelo-plan: the offline plan command over core. The pieces live in zermelo_plan_lib so that
 # tests/plan can call them; main.cc only parses flags and prints.
 add_library(zermelo_plan_lib STATIC
+  flag_parsing.cc
+  forecast_options.cc
+  forecast_output.cc
   plan_options.cc
   plan_output.cc
   plan_run.cc

@@ -1,8 +1,11 @@
 // zermelo-plan: the offline plan command. Parses flags, runs one search, prints the plan.
+// Two modes: an analytic field (--field, X,Y in its frame) or a forecast file (--forecast,
+// LON,LAT and RFC 3339 times); each rejects the other's flags.
 //
 // Exit codes (plan/plan_run.h): 0 reached, 1 internal error, 2 bad arguments (one line on
 // stderr, nothing on stdout), 3 unreachable, 4 stopped by --timeout-s. With 3 and 4 the plan is
 // still printed, without waypoints.
+#include <array>
 #include <exception>
 #include <iostream>
 #include <optional>
@@ -12,6 +15,8 @@
 #include <CLI/CLI.hpp>
 
 #include "core/search/search.h"
+#include "plan/forecast_options.h"
+#include "plan/forecast_output.h"
 #include "plan/plan_options.h"
 #include "plan/plan_output.h"
 #include "plan/plan_run.h"
@@ -21,8 +26,14 @@ namespace {
 
 struct CommandLine {
   PlanFlags flags;
+  ForecastFlags forecast;
+  bool forecast_mode = false;
   bool json = false;
 };
+
+constexpr std::array<std::string_view, 3> kAnalyticOnly = {"--field", "--t0", "--grid"};
+constexpr std::array<std::string_view, 7> kForecastOnly = {
+    "--depart", "--grid-m", "--dive-to", "--climb-to", "--interp", "--u-var", "--v-var"};
 
 // Prints "zermelo-plan: <message>" as exactly one line on stderr.
 void PrintError(std::string_view message) {
@@ -39,10 +50,12 @@ void AddOptions(CLI::App& app, CommandLine& cli, std::string& speed, std::string
   app.add_option("--field", f.field, "jet, uniform:U,V or shear:U0,S")
       ->type_name("SPEC")
       ->capture_default_str();
-  app.add_option("--start", f.start, "start X,Y in the field's frame")
+  app.add_option("--start", f.start, "start X,Y in the field's frame, or LON,LAT with --forecast")
       ->type_name("X,Y")
       ->required();
-  app.add_option("--goal", f.goal, "goal X,Y in the field's frame")->type_name("X,Y")->required();
+  app.add_option("--goal", f.goal, "goal X,Y, or LON,LAT with --forecast")
+      ->type_name("X,Y")
+      ->required();
   app.add_option("--t0", f.t0, "departure time")->type_name("NUM")->capture_default_str();
   app.add_option("--grid", f.grid, "grid spacing")->type_name("NUM")->capture_default_str();
   app.add_option("--sectors", f.sectors, "grid connectivity, 1..8")
@@ -59,15 +72,58 @@ void AddOptions(CLI::App& app, CommandLine& cli, std::string& speed, std::string
   app.add_flag("--json", cli.json, "print one JSON object");
 }
 
+void AddForecastOptions(CLI::App& app, ForecastFlags& f, std::string& depart, std::string& dive_to,
+                        std::string& climb_to, std::string& u_var, std::string& v_var) {
+  app.add_option("--forecast", f.forecast, "netCDF forecast file (then --start/--goal are LON,LAT)")
+      ->type_name("FILE");
+  app.add_option("--depart", depart, "departure time, RFC 3339 (default: the forecast's start)")
+      ->type_name("TIME");
+  app.add_option("--grid-m", f.grid_m, "graph spacing in metres")
+      ->type_name("M")
+      ->capture_default_str();
+  app.add_option("--dive-to", dive_to, "deepest depth of the yo in metres (default: surface)")
+      ->type_name("M");
+  app.add_option("--climb-to", climb_to, "shallowest depth of the yo in metres (default 0)")
+      ->type_name("M");
+  app.add_option("--interp", f.interpolation,
+                 "SPACE,DEPTH,TIME: nearest|bilinear|bicubic, nearest|linear|cubic|akima x2")
+      ->type_name("S,D,T")
+      ->capture_default_str();
+  app.add_option("--u-var", u_var, "eastward velocity variable, for files that name nothing")
+      ->type_name("NAME");
+  app.add_option("--v-var", v_var, "northward velocity variable")->type_name("NAME");
+}
+
+// The first flag given that belongs to the other mode, if any.
+std::optional<std::string_view> WrongModeFlag(const CLI::App& app, bool forecast_mode) {
+  if (forecast_mode) {
+    for (std::string_view flag : kAnalyticOnly) {
+      if (app.count(std::string(flag)) > 0) return flag;
+    }
+    return std::nullopt;
+  }
+  for (std::string_view flag : kForecastOnly) {
+    if (app.count(std::string(flag)) > 0) return flag;
+  }
+  return std::nullopt;
+}
+
 // The command line, or the exit code when parsing ends the run (--help, a CLI11 error).
 std::optional<CommandLine> ParseCommandLine(int argc, char** argv, int& exit_code) {
-  CLI::App app("zermelo-plan: a time-optimal glider route over an analytic current field",
-               "zermelo-plan");
+  CLI::App app(
+      "zermelo-plan: a time-optimal glider route over an analytic current field or a forecast",
+      "zermelo-plan");
   CommandLine cli;
   std::string speed;
   std::string tolerance;
   std::string timeout_s;
+  std::string depart;
+  std::string dive_to;
+  std::string climb_to;
+  std::string u_var;
+  std::string v_var;
   AddOptions(app, cli, speed, tolerance, timeout_s);
+  AddForecastOptions(app, cli.forecast, depart, dive_to, climb_to, u_var, v_var);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -79,9 +135,29 @@ std::optional<CommandLine> ParseCommandLine(int argc, char** argv, int& exit_cod
     }
     return std::nullopt;
   }
+  cli.forecast_mode = app.count("--forecast") > 0;
+  if (const auto wrong = WrongModeFlag(app, cli.forecast_mode)) {
+    PrintError(std::string(*wrong) +
+               (cli.forecast_mode ? ": not used with --forecast" : ": needs --forecast"));
+    exit_code = kExitBadArguments;
+    return std::nullopt;
+  }
   if (app.count("--speed") > 0) cli.flags.speed = speed;
   if (app.count("--tolerance") > 0) cli.flags.tolerance = tolerance;
   if (app.count("--timeout-s") > 0) cli.flags.timeout_s = timeout_s;
+  ForecastFlags& f = cli.forecast;
+  f.start = cli.flags.start;
+  f.goal = cli.flags.goal;
+  f.sectors = cli.flags.sectors;
+  f.method = cli.flags.method;
+  f.tolerance = cli.flags.tolerance;
+  f.timeout_s = cli.flags.timeout_s;
+  if (app.count("--speed") > 0) f.speed = speed;
+  if (app.count("--depart") > 0) f.depart = depart;
+  if (app.count("--dive-to") > 0) f.dive_to = dive_to;
+  if (app.count("--climb-to") > 0) f.climb_to = climb_to;
+  if (app.count("--u-var") > 0) f.u_variable = u_var;
+  if (app.count("--v-var") > 0) f.v_variable = v_var;
   return cli;
 }
 
@@ -94,10 +170,33 @@ int PrintPlan(const PlanSetup& setup, const core::SearchResult& result, bool jso
   return ExitCodeFor(result.outcome);
 }
 
+// Errors in the user's input (flags, the file) exit 2; a file that cannot be read as asked is the
+// user's input too.
+int ForecastMain(const CommandLine& cli) {
+  const core::Result<ForecastSetup> setup = BuildForecastSetup(cli.forecast);
+  if (!setup.ok()) {
+    PrintError(setup.status().message());
+    return setup.status().code() == core::StatusCode::kInternal ? kExitError : kExitBadArguments;
+  }
+  const core::Result<core::SearchResult> result =
+      RunSearch(setup->problem, setup->options, setup->timeout_s);
+  if (!result.ok()) {
+    PrintError(result.status().message());
+    return ExitCodeFor(result.status());
+  }
+  if (cli.json) {
+    std::cout << ForecastPlanToJson(*setup, *result).dump() << '\n';
+  } else {
+    WriteForecastPlanTable(std::cout, *setup, *result);
+  }
+  return ExitCodeFor(result->outcome);
+}
+
 int Main(int argc, char** argv) {
   int exit_code = 0;
   const std::optional<CommandLine> cli = ParseCommandLine(argc, argv, exit_code);
   if (!cli) return exit_code;
+  if (cli->forecast_mode) return ForecastMain(*cli);
   const core::Result<PlanSetup> setup = BuildPlanSetup(cli->flags);
   if (!setup.ok()) {
     PrintError(setup.status().message());

@@ -17,6 +17,7 @@
 #include "core/field/current_field.h"
 #include "core/graph/grid_graph.h"
 #include "core/search/search.h"
+#include "plan/flag_parsing.h"
 
 namespace zermelo::plan {
 
@@ -33,15 +34,6 @@ struct PlanFlags {
   std::optional<std::string> tolerance;
   std::optional<std::string> timeout_s;
 };
-
-// A finite double that is the whole of `text` ("1e-3", "-2"; not "nan", "inf", "1x", " 1").
-std::optional<double> ParseFiniteNumber(std::string_view text);
-// A base-10 int that is the whole of `text`.
-std::optional<int> ParseInt(std::string_view text);
-// "X,Y" with two finite numbers and nothing else ("1,2,3", "1,", ",2", "nan,0" are rejected).
-std::optional<core::Vec2> ParsePoint(std::string_view text);
-
-using core::FormatNumber;
 
 // The current selected by --field: "jet" (MeanderingJet), "uniform:U,V" or "shear:U0,S"
 // (UniformCurrent, LinearShear over the jet's domain). The one place a new field source goes.

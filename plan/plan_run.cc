@@ -6,14 +6,16 @@
 
 namespace zermelo::plan {
 
-core::Result<core::SearchResult> RunPlan(const PlanSetup& setup) {
+core::Result<core::SearchResult> RunSearch(const core::SearchProblem& problem,
+                                           const core::SearchOptions& options,
+                                           std::optional<double> timeout_s) {
   core::StopCondition stop;
-  if (setup.timeout_s) {
+  if (timeout_s) {
     const auto budget = std::chrono::duration_cast<core::StopCondition::Clock::duration>(
-        std::chrono::duration<double>(*setup.timeout_s));
+        std::chrono::duration<double>(*timeout_s));
     stop = core::StopCondition::WithDeadline(core::StopCondition::Clock::now() + budget);
   }
-  return core::Search(setup.problem, setup.options, stop);
+  return core::Search(problem, options, stop);
 }
 
 ExitCode ExitCodeFor(core::SearchOutcome outcome) {

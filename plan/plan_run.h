@@ -1,6 +1,8 @@
 // Running one plan and what zermelo-plan's exit code says about it.
 #pragma once
 
+#include <optional>
+
 #include "core/common/status.h"
 #include "core/search/search.h"
 #include "plan/plan_options.h"
@@ -16,8 +18,13 @@ enum ExitCode : int {
   kExitStopped = 4,  // the --timeout-s deadline fired first
 };
 
-// Runs core::Search on the setup; the --timeout-s deadline starts counting here.
-core::Result<core::SearchResult> RunPlan(const PlanSetup& setup);
+// Runs core::Search; the --timeout-s deadline starts counting here.
+core::Result<core::SearchResult> RunSearch(const core::SearchProblem& problem,
+                                           const core::SearchOptions& options,
+                                           std::optional<double> timeout_s);
+inline core::Result<core::SearchResult> RunPlan(const PlanSetup& setup) {
+  return RunSearch(setup.problem, setup.options, setup.timeout_s);
+}
 
 // The exit code of a search that returned a result.
 ExitCode ExitCodeFor(core::SearchOutcome outcome);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <utility>
 
 #include <Eigen/LU>
 
@@ -61,7 +62,15 @@ Vec2 GridLocator::NodePosition(std::size_t col, std::size_t row) const {
   return bounds_.min + spacing_ * Vec2(static_cast<double>(col), static_cast<double>(row));
 }
 
-GridLocator GridLocator::MakeLattice(const Box& bounds, double spacing, const LocalFrame& frame) {
+Result<GridLocator> GridLocator::MakeLattice(Box bounds, const std::optional<Box>& area,
+                                             double spacing, const LocalFrame& frame) {
+  if (area) {
+    bounds.min = bounds.min.cwiseMax(area->min);
+    bounds.max = bounds.max.cwiseMin(area->max);
+    if (!(bounds.max.x() > bounds.min.x() && bounds.max.y() > bounds.min.y())) {
+      return InvalidArgument("the mission area does not overlap the forecast grid");
+    }
+  }
   GridLocator locator;
   const Vec2 size = bounds.max - bounds.min;
   const auto nodes_along = [](double length, double step) {
@@ -96,7 +105,8 @@ GridLocator GridLocator::MakeLattice(const Box& bounds, double spacing, const Lo
 
 Result<GridLocator> GridLocator::ForRegular(const std::vector<double>& lon_deg,
                                             const std::vector<double>& lat_deg,
-                                            const LocalFrame& frame) {
+                                            const LocalFrame& frame,
+                                            const std::optional<Box>& area) {
   if (lon_deg.size() < 2 || lat_deg.size() < 2) {
     return InvalidArgument("a regular grid needs at least 2 longitudes and 2 latitudes");
   }
@@ -121,7 +131,9 @@ Result<GridLocator> GridLocator::ForRegular(const std::vector<double>& lon_deg,
   const Vec2 metres_per_deg = MetresPerDegree(widest_lat);
   const double cell = std::min(SmallestStep(lon_deg) * metres_per_deg.x(),
                                SmallestStep(lat_deg) * MetresPerDegree(0.0).y());
-  GridLocator locator = MakeLattice(bounds, LatticeSpacing(cell), frame);
+  Result<GridLocator> lattice = MakeLattice(bounds, area, LatticeSpacing(cell), frame);
+  if (!lattice.ok()) return lattice.status();
+  GridLocator locator = std::move(lattice).value();
   locator.max_fx_ = lon_deg.size() - 1;
   locator.max_fy_ = lat_deg.size() - 1;
   locator.regular_ = true;
@@ -144,7 +156,8 @@ Result<GridLocator> GridLocator::ForRegular(const std::vector<double>& lon_deg,
 Result<GridLocator> GridLocator::ForCurvilinear(std::size_t n_x, std::size_t n_y,
                                                 const std::vector<double>& lon_deg,
                                                 const std::vector<double>& lat_deg,
-                                                const LocalFrame& frame) {
+                                                const LocalFrame& frame,
+                                                const std::optional<Box>& area) {
   if (n_x < 2 || n_y < 2 || lon_deg.size() != n_x * n_y || lat_deg.size() != n_x * n_y) {
     return InvalidArgument("a curvilinear grid needs at least 2 x 2 cell centres with lon/lat");
   }
@@ -172,7 +185,9 @@ Result<GridLocator> GridLocator::ForCurvilinear(std::size_t n_x, std::size_t n_y
                    steps.end());
   const double cell = steps[steps.size() / 2];
   if (!(cell > 0.0)) return InvalidArgument("curvilinear grid has coincident cell centres");
-  GridLocator locator = MakeLattice(bounds, LatticeSpacing(cell), frame);
+  Result<GridLocator> lattice = MakeLattice(bounds, area, LatticeSpacing(cell), frame);
+  if (!lattice.ok()) return lattice.status();
+  GridLocator locator = std::move(lattice).value();
   locator.max_fx_ = n_x - 1;
   locator.max_fy_ = n_y - 1;
   // Rasterise every quadrilateral onto the lattice nodes inside its bounding box.
@@ -184,6 +199,10 @@ Result<GridLocator> GridLocator::ForCurvilinear(std::size_t n_x, std::size_t n_y
       const Vec2& p11 = centres[(y + 1) * n_x + x + 1];
       const Vec2 lo = p00.cwiseMin(p10).cwiseMin(p01).cwiseMin(p11);
       const Vec2 hi = p00.cwiseMax(p10).cwiseMax(p01).cwiseMax(p11);
+      if ((hi.array() < locator.bounds_.min.array()).any() ||
+          (lo.array() > locator.bounds_.max.array()).any()) {
+        continue;  // outside the lattice (the mission area)
+      }
       const Vec2 first = ((lo - locator.bounds_.min) * locator.inv_spacing_).array().ceil();
       const Vec2 last = ((hi - locator.bounds_.min) * locator.inv_spacing_).array().floor();
       for (auto row = static_cast<std::size_t>(std::max(first.y(), 0.0));

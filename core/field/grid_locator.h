@@ -26,6 +26,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -54,14 +55,17 @@ class GridLocator {
   static constexpr std::size_t kMaxNodes = std::size_t{1} << 21;
 
   // A regular grid: lon_deg (within -180..180) and lat_deg strictly increasing, at least 2 each.
+  // With `area` (local metres) the lattice covers only its overlap with the grid: a mission needs
+  // its own neighbourhood, not the whole file (INVALID_ARGUMENT when they do not overlap).
   static Result<GridLocator> ForRegular(const std::vector<double>& lon_deg,
-                                        const std::vector<double>& lat_deg,
-                                        const LocalFrame& frame);
+                                        const std::vector<double>& lat_deg, const LocalFrame& frame,
+                                        const std::optional<Box>& area = std::nullopt);
   // A curvilinear grid of n_y rows by n_x columns of cell centres, lon/lat [y][x].
   static Result<GridLocator> ForCurvilinear(std::size_t n_x, std::size_t n_y,
                                             const std::vector<double>& lon_deg,
                                             const std::vector<double>& lat_deg,
-                                            const LocalFrame& frame);
+                                            const LocalFrame& frame,
+                                            const std::optional<Box>& area = std::nullopt);
 
   // False outside the located area (or for a non-finite p). With derivatives = false only fx,
   // fy and to_local are filled.
@@ -85,7 +89,8 @@ class GridLocator {
   GridLocator() = default;
   // A lattice covering `bounds` at about `spacing` (widened to respect kMaxNodes), with the
   // velocity matrix filled in from the frame; fx and fy are left NaN.
-  static GridLocator MakeLattice(const Box& bounds, double spacing, const LocalFrame& frame);
+  static Result<GridLocator> MakeLattice(Box bounds, const std::optional<Box>& area, double spacing,
+                                         const LocalFrame& frame);
   Vec2 NodePosition(std::size_t col, std::size_t row) const;
 
   Box bounds_;

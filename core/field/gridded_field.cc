@@ -90,7 +90,8 @@ std::optional<SpaceScheme> ParseSpaceScheme(std::string_view name) {
 
 Result<GriddedCurrentField> GriddedCurrentField::Create(std::shared_ptr<const ForecastData> data,
                                                         const LocalFrame& frame,
-                                                        const InterpolationOptions& options) {
+                                                        const InterpolationOptions& options,
+                                                        const std::optional<Box>& area) {
   if (data == nullptr) return InvalidArgument("GriddedCurrentField: no forecast data");
   const ForecastData& d = *data;
   const std::string where = "forecast '" + d.path + "': ";
@@ -104,19 +105,19 @@ Result<GriddedCurrentField> GriddedCurrentField::Create(std::shared_ptr<const Fo
                 &d.time_unix_s, &d.u_mps, &d.v_mps,  &d.water_mask};
   Result<GridLocator> locator = (d.n_lon() < 2 || d.n_lat() < 2)
                                     ? Result<GridLocator>(InvalidArgument("too small"))
-                                    : GridLocator::ForRegular(d.lon_deg, d.lat_deg, frame);
+                                    : GridLocator::ForRegular(d.lon_deg, d.lat_deg, frame, area);
   return Build(std::move(arrays), std::move(locator), frame, options);
 }
 
 Result<GriddedCurrentField> GriddedCurrentField::Create(
     std::shared_ptr<const CurvilinearForecastData> data, const LocalFrame& frame,
-    const InterpolationOptions& options) {
+    const InterpolationOptions& options, const std::optional<Box>& area) {
   if (data == nullptr) return InvalidArgument("GriddedCurrentField: no forecast data");
   const CurvilinearForecastData& d = *data;
   Arrays arrays{data,           d.path,   d.n_x,    d.n_y,        &d.depth_m,
                 &d.time_unix_s, &d.u_mps, &d.v_mps, &d.water_mask};
   Result<GridLocator> locator =
-      GridLocator::ForCurvilinear(d.n_x, d.n_y, d.lon_deg, d.lat_deg, frame);
+      GridLocator::ForCurvilinear(d.n_x, d.n_y, d.lon_deg, d.lat_deg, frame, area);
   return Build(std::move(arrays), std::move(locator), frame, options);
 }
 

@@ -27,6 +27,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -53,13 +54,17 @@ struct InterpolationOptions {
 class GriddedCurrentField final : public CurrentField {
  public:
   // INVALID_ARGUMENT (naming the data's path) when data is null, has fewer than 2 x 2 cells, no
-  // depth or time, non-increasing axes, or arrays that do not match the axes.
+  // depth or time, non-increasing axes, or arrays that do not match the axes. With `area` (local
+  // metres) the field covers only its overlap with the grid (GridLocator), which keeps the
+  // locator small when a mission uses a corner of a large file.
   static Result<GriddedCurrentField> Create(std::shared_ptr<const ForecastData> data,
                                             const LocalFrame& frame,
-                                            const InterpolationOptions& options = {});
+                                            const InterpolationOptions& options = {},
+                                            const std::optional<Box>& area = std::nullopt);
   static Result<GriddedCurrentField> Create(std::shared_ptr<const CurvilinearForecastData> data,
                                             const LocalFrame& frame,
-                                            const InterpolationOptions& options = {});
+                                            const InterpolationOptions& options = {},
+                                            const std::optional<Box>& area = std::nullopt);
 
   Vec2 Velocity(const Vec2& p, double depth_m, double t) const override;
   CurrentSample VelocityAndGradient(const Vec2& p, double depth_m, double t) const override;
