@@ -12,6 +12,7 @@ add_library(zermelo_core
   forecast/curvilinear_reader.cc
   forecast/forecast_data.cc
   forecast/grid_axes.cc
+  forecast/roms_vertical.cc
   forecast/nc_file.cc
   forecast/netcdf_reader.cc
   forecast/velocity_variables.cc

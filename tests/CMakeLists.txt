@@ -11,6 +11,7 @@ add_executable(core_test
   core/local_frame_test.cc
   core/netcdf_curvilinear_test.cc
   core/netcdf_reader_test.cc
+  core/roms_vertical_test.cc
   core/search_reference_test.cc
   core/search_test.cc
   core/status_test.cc
