@@ -58,11 +58,12 @@ std::vector<double> RomsRhoDepths(const RomsSigmaGrid& grid, double h_m, double 
 
 std::vector<double> GliderDepthLevels(double max_depth_m) {
   std::vector<double> levels = {0.0};
-  for (const double d : kGliderDepthLevels_m) {
+  for (const double d : kGliderDepthLevelsM) {
     if (d > 0.0 && d <= max_depth_m) levels.push_back(d);
   }
-  for (double d = kGliderDepthLevels_m.back() + 500.0; d <= max_depth_m; d += 500.0) {
-    levels.push_back(d);
+  // Beyond the list: every 500 m (counted in integers, not by adding to a float).
+  for (int n = 1; kGliderDepthLevelsM.back() + 500.0 * n <= max_depth_m; ++n) {
+    levels.push_back(kGliderDepthLevelsM.back() + 500.0 * n);
   }
   return levels;
 }

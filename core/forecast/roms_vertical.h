@@ -35,16 +35,17 @@ Status ValidateRomsSigmaGrid(const RomsSigmaGrid& grid);
 std::vector<double> RomsRhoDepths(const RomsSigmaGrid& grid, double h_m, double zeta_m);
 
 // The fixed depth levels (m, positive down, increasing) that sigma files are resampled to:
-// every level of kGliderDepthLevels_m not deeper than `max_depth_m` (at least {0}), then every
+// every level of kGliderDepthLevelsM not deeper than `max_depth_m` (at least {0}), then every
 // 500 m beyond the list's 1000 m. Dense near the surface, where shear is strongest and where
 // coastal gliders spend their time; 5-10 m apart over the top 30 m, 25-50 m apart to 300 m (the
 // range of shallow Slocum gliders), then coarser down to 1000 m (deep Slocum, Seaglider, Spray).
 std::vector<double> GliderDepthLevels(double max_depth_m);
-inline constexpr std::array<double, 18> kGliderDepthLevels_m = {
+// Metres, positive down.
+inline constexpr std::array<double, 18> kGliderDepthLevelsM = {
     0, 5, 10, 20, 30, 50, 75, 100, 125, 150, 200, 250, 300, 400, 500, 600, 800, 1000};
 
 // How far (m) below a column's deepest rho point a target level still takes that point's value.
-inline constexpr double kDeepestRhoTolerance_m = 1.0;
+inline constexpr double kDeepestRhoToleranceM = 1.0;
 
 // Resamples one column given at `level_depth_m` (strictly monotonic, either order, as from
 // RomsRhoDepths) with `values` (same size) onto `target_depth_m` (any order), linearly in depth:
@@ -57,6 +58,6 @@ inline constexpr double kDeepestRhoTolerance_m = 1.0;
 std::vector<double> ResampleColumn(std::span<const double> level_depth_m,
                                    std::span<const double> values, double floor_depth_m,
                                    std::span<const double> target_depth_m,
-                                   double deepest_tolerance_m = kDeepestRhoTolerance_m);
+                                   double deepest_tolerance_m = kDeepestRhoToleranceM);
 
 }  // namespace zermelo::core
