@@ -25,13 +25,32 @@ gtest_discover_tests(core_test DISCOVERY_TIMEOUT 60)
 find_program(NCGEN ncgen REQUIRED)
 set(ZERMELO_TEST_NC_DIR ${CMAKE_CURRENT_BINARY_DIR}/data)
 set(forecast_test_files)
-foreach(name forecast_packed forecast_lon360 forecast_depth_up forecast_no_velocity forecast_roms_cgrid)
+foreach(name forecast_packed forecast_lon360 forecast_depth_up forecast_no_velocity forecast_roms_cgrid
+    forecast_roms_sigma)
   add_custom_command(OUTPUT ${ZERMELO_TEST_NC_DIR}/${name}.nc
     COMMAND ${CMAKE_COMMAND} -E make_directory ${ZERMELO_TEST_NC_DIR}
     COMMAND ${NCGEN} -o ${ZERMELO_TEST_NC_DIR}/${name}.nc ${CMAKE_CURRENT_SOURCE_DIR}/data/${name}.cdl
     DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/${name}.cdl VERBATIM)
   list(APPEND forecast_test_files ${ZERMELO_TEST_NC_DIR}/${name}.nc)
 endforeach()
+# forecast_roms_sigma without one of the variables the sigma-to-depth conversion needs (the lines
+# marked "drop-NAME"), and with an unsupported Vtransform.
+foreach(dropped Cs_r hc Vtransform h)
+  set(variant ${ZERMELO_TEST_NC_DIR}/forecast_roms_sigma_no_${dropped})
+  add_custom_command(OUTPUT ${variant}.nc
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${ZERMELO_TEST_NC_DIR}
+    COMMAND sh -c "sed '/drop-${dropped}$/d' '${CMAKE_CURRENT_SOURCE_DIR}/data/forecast_roms_sigma.cdl' > '${variant}.cdl'"
+    COMMAND ${NCGEN} -o ${variant}.nc ${variant}.cdl
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/forecast_roms_sigma.cdl VERBATIM)
+  list(APPEND forecast_test_files ${variant}.nc)
+endforeach()
+set(variant ${ZERMELO_TEST_NC_DIR}/forecast_roms_sigma_vtransform3)
+add_custom_command(OUTPUT ${variant}.nc
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${ZERMELO_TEST_NC_DIR}
+  COMMAND sh -c "sed 's/Vtransform = 1 ;/Vtransform = 3 ;/' '${CMAKE_CURRENT_SOURCE_DIR}/data/forecast_roms_sigma.cdl' > '${variant}.cdl'"
+  COMMAND ${NCGEN} -o ${variant}.nc ${variant}.cdl
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/forecast_roms_sigma.cdl VERBATIM)
+list(APPEND forecast_test_files ${variant}.nc)
 add_custom_command(OUTPUT ${ZERMELO_TEST_NC_DIR}/forecast_truncated.nc
   COMMAND ${NCGEN} -k nc4 -o ${ZERMELO_TEST_NC_DIR}/forecast_packed4.nc ${CMAKE_CURRENT_SOURCE_DIR}/data/forecast_packed.cdl
   COMMAND sh -c "head -c 1000 forecast_packed4.nc > forecast_truncated.nc"

@@ -25,17 +25,18 @@ struct CurvilinearForecastData {
   // WGS84 position of each cell centre, [y][x]; longitude within -180..180.
   std::vector<double> lon_deg;
   std::vector<double> lat_deg;
-  std::vector<double> depth_m;      // positive down, increasing; {0} for surface-only files
+  // Positive down, increasing, common to all columns; {0} for surface-only files. For ROMS sigma
+  // files these are fixed levels (GliderDepthLevels in roms_vertical.h) below the instantaneous
+  // sea surface, resampled from each column's s_rho levels; levels below a column's sea floor are
+  // land in water_mask.
+  std::vector<double> depth_m;
   std::vector<double> time_unix_s;  // strictly increasing
-  // True for ROMS sigma files, of which only the top s_rho level is loaded (as depth 0 m): ROMS
-  // sigma levels (Vtransform 2) are not yet converted to depths.
-  bool top_sigma_level_only = false;
 
   // Eastward and northward velocity in m/s at the cell centres, [time][depth][y][x]; NaN on land.
   std::vector<float> u_mps;
   std::vector<float> v_mps;
   // 1 = water, 0 = land or no data, [depth][y][x]: water when the cell is water in the file's
-  // masks and u and v hold data at every time step.
+  // masks and u and v hold data at every time step (so below the sea floor is land, per level).
   std::vector<std::uint8_t> water_mask;
 
   std::size_t n_depth() const { return depth_m.size(); }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdlib>
 #include <limits>
 #include <numbers>
@@ -12,6 +13,7 @@
 #include "core/forecast/decoder.h"
 #include "core/forecast/grid_axes.h"
 #include "core/forecast/nc_file.h"
+#include "core/forecast/roms_vertical.h"
 #include "core/forecast/velocity_variables.h"
 #include "core/forecast/water_mask.h"
 
@@ -141,12 +143,81 @@ Result<Layout> DetectLayout(const NcFile& file, const VelocityVariables& vars) {
   return layout;
 }
 
-struct Vertical {
-  OrderedAxis depth_m{{0.0}, {0}};
-  bool top_sigma_level_only = false;
+// ROMS sigma (s-coordinate) levels: the vertical grid, the bathymetry at the cell centres and the
+// free surface, from which each column's rho levels are resampled to fixed depths.
+struct Sigma {
+  RomsSigmaGrid grid;
+  std::vector<double> h_m;     // [y][x], NaN where the file has no value
+  std::optional<int> zeta_id;  // (time, eta_rho, xi_rho); absent: zeta = 0
+  std::size_t n_levels = 0;    // s_rho levels in the file
 };
 
-Result<Vertical> ReadVertical(const NcFile& file, const VelocityVariables& vars) {
+struct Vertical {
+  OrderedAxis depth_m{{0.0}, {0}};  // for sigma files: the fixed levels, source unused
+  std::optional<Sigma> sigma;
+};
+
+// A variable that the sigma-to-depth conversion needs, or FAILED_PRECONDITION naming it.
+Result<int> RequireSigmaVariable(const NcFile& file, const std::string& name) {
+  const auto id = file.FindVariable(name);
+  if (!id) {
+    return FailedPrecondition(file.path() + ": ROMS sigma levels (s_rho) cannot be converted to " +
+                              "depths: the file has no '" + name + "' variable");
+  }
+  return *id;
+}
+
+// A numeric scalar variable, unpacked with scale_factor/add_offset (ROMS packs even hc).
+Result<double> ReadScalar(const NcFile& file, int varid) {
+  if (!file.VariableDims(varid).empty() || !file.IsNumeric(varid)) {
+    return file.Error("'" + file.VariableName(varid) + "' is not a numeric scalar");
+  }
+  double raw = 0.0;
+  if (Status s = file.ReadRaw(varid, {}, {}, &raw); !s.ok()) return s;
+  return raw * file.NumberAttribute(varid, "scale_factor").value_or(1.0) +
+         file.NumberAttribute(varid, "add_offset").value_or(0.0);
+}
+
+Result<Sigma> ReadSigma(const NcFile& file, int s_rho_id, const Layout& layout) {
+  Sigma sigma;
+  auto s_rho = file.ReadAxis(s_rho_id);
+  if (!s_rho.ok()) return s_rho.status();
+  sigma.grid.s_rho = std::move(s_rho).value();
+  sigma.n_levels = sigma.grid.s_rho.size();
+  auto cs_r_id = RequireSigmaVariable(file, "Cs_r");
+  if (!cs_r_id.ok()) return cs_r_id.status();
+  if (file.VariableDims(*cs_r_id) != file.VariableDims(s_rho_id)) {
+    return file.Error("'Cs_r' is not on the s_rho dimension");
+  }
+  // ReadAxis unpacks without valid_min/valid_max: Nordic's Cs_r gives them (-1, 0) in unpacked
+  // units on packed shorts, so applying them to the raw values would reject every level.
+  auto cs_r = file.ReadAxis(*cs_r_id);
+  if (!cs_r.ok()) return cs_r.status();
+  sigma.grid.cs_r = std::move(cs_r).value();
+  auto hc_id = RequireSigmaVariable(file, "hc");
+  if (!hc_id.ok()) return hc_id.status();
+  auto hc = ReadScalar(file, *hc_id);
+  if (!hc.ok()) return hc.status();
+  sigma.grid.hc_m = *hc;
+  auto vtransform_id = RequireSigmaVariable(file, "Vtransform");
+  if (!vtransform_id.ok()) return vtransform_id.status();
+  auto vtransform = ReadScalar(file, *vtransform_id);
+  if (!vtransform.ok()) return vtransform.status();
+  sigma.grid.vtransform = static_cast<int>(std::lround(*vtransform));
+  if (Status s = ValidateRomsSigmaGrid(sigma.grid); !s.ok()) {
+    return Status(s.code(), file.path() + ": " + s.message());
+  }
+  auto h_id = RequireSigmaVariable(file, "h");
+  if (!h_id.ok()) return h_id.status();
+  auto h = ReadDecoded(file, *h_id, layout.n_y, layout.n_x);
+  if (!h.ok()) return h.status();
+  sigma.h_m = std::move(h).value();
+  sigma.zeta_id = file.FindVariable("zeta");
+  return sigma;
+}
+
+Result<Vertical> ReadVertical(const NcFile& file, const VelocityVariables& vars,
+                              const Layout& layout) {
   const std::vector<int> u_dims = file.VariableDims(vars.u_id);
   const std::vector<int> v_dims = file.VariableDims(vars.v_id);
   Vertical vertical;
@@ -158,11 +229,9 @@ Result<Vertical> ReadVertical(const NcFile& file, const VelocityVariables& vars)
   if (!var) return file.Error("level dimension '" + file.DimName(u_dims[1]) + "' has no values");
   const std::string sn = file.TextAttribute(*var, "standard_name").value_or("");
   if (sn.starts_with("ocean_s_coordinate") || file.DimName(u_dims[1]) == "s_rho") {
-    auto s = file.ReadAxis(*var);
-    if (!s.ok()) return s.status();
-    const auto top = std::max_element(s->begin(), s->end());
-    vertical.depth_m.source = {static_cast<std::size_t>(top - s->begin())};
-    vertical.top_sigma_level_only = true;
+    auto sigma = ReadSigma(file, *var, layout);
+    if (!sigma.ok()) return sigma.status();
+    vertical.sigma = std::move(sigma).value();
     return vertical;
   }
   auto depth = ReadDepthAxis(file, u_dims[1]);
@@ -229,17 +298,22 @@ Result<std::vector<double>> ReadRotation(const NcFile& file, const VelocityVaria
   return beta;
 }
 
-// One (y, x) slab of a velocity variable at file time index t and level index k, unpacked.
+// `n_k` (y, x) slabs of a velocity variable at file time index t from level index k on,
+// unpacked, [level][y][x]; 3-D variables have one level.
 Status ReadSlab(const NcFile& file, int varid, std::size_t t, std::size_t k, std::size_t n_y,
-                std::size_t n_x, std::vector<double>& out) {
+                std::size_t n_x, std::vector<double>& out, std::size_t n_k = 1) {
   const std::size_t rank = file.VariableDims(varid).size();
   std::vector<std::size_t> start(rank, 0);
   std::vector<std::size_t> count(rank, 1);
   start[0] = t;
-  if (rank == 4) start[1] = k;
+  const std::size_t levels = rank == 4 ? n_k : 1;
+  if (rank == 4) {
+    start[1] = k;
+    count[1] = levels;
+  }
   count[rank - 2] = n_y;
   count[rank - 1] = n_x;
-  out.resize(n_y * n_x);
+  out.resize(levels * n_y * n_x);
   if (Status s = file.ReadRaw(varid, start, count, out.data()); !s.ok()) return s;
   const Decoder decoder = MakeDecoder(file, varid);
   for (double& v : out) v = decoder.DecodeDouble(v);
@@ -298,7 +372,7 @@ Result<CurvilinearForecastData> ReadCurvilinearForecast(const std::string& path,
   }
   auto time = ReadTimeAxis(*file, time_dim);
   if (!time.ok()) return time.status();
-  auto vertical = ReadVertical(*file, *vars);
+  auto vertical = ReadVertical(*file, *vars, l);
   if (!vertical.ok()) return vertical.status();
   const bool roms = l.staggering == Staggering::kRomsCGrid;
   auto mask_rho = ReadMask(*file, roms ? "mask_rho" : "", l.n_y, l.n_x);
@@ -316,9 +390,20 @@ Result<CurvilinearForecastData> ReadCurvilinearForecast(const std::string& path,
   data.n_y = l.n_y;
   data.lon_deg = std::move(lon).value();
   data.lat_deg = std::move(lat).value();
-  data.depth_m = vertical->depth_m.values;
   data.time_unix_s = time->values;
-  data.top_sigma_level_only = vertical->top_sigma_level_only;
+  const Sigma* sigma = vertical->sigma ? &*vertical->sigma : nullptr;
+  if (sigma != nullptr) {
+    // Fixed levels down to the deepest water column; deeper levels would be land everywhere.
+    double max_h_m = 0.0;
+    for (std::size_t n = 0; n < sigma->h_m.size(); ++n) {
+      if ((*mask_rho)[n] != 0 && std::isfinite(sigma->h_m[n])) {
+        max_h_m = std::max(max_h_m, sigma->h_m[n]);
+      }
+    }
+    data.depth_m = GliderDepthLevels(max_h_m);
+  } else {
+    data.depth_m = vertical->depth_m.values;
+  }
   data.u_mps.assign(data.n_time() * data.n_depth() * l.n_y * l.n_x, 0.0F);
   data.v_mps.assign(data.u_mps.size(), 0.0F);
   std::vector<double> cos_beta(beta->size());
@@ -330,24 +415,95 @@ Result<CurvilinearForecastData> ReadCurvilinearForecast(const std::string& path,
   const CentreVelocity centre{l, *mask_rho, *mask_u, *mask_v};
   std::vector<double> u_slab;
   std::vector<double> v_slab;
+  std::vector<double> u_levels;  // sigma files: all levels of one time step
+  std::vector<double> v_levels;
+  const std::size_t n_cells = l.n_y * l.n_x;
+  // East and north velocity at the cell centres from the u_slab and v_slab of one level, written
+  // to east[offset + cell] and north[offset + cell].
+  const auto to_east_north = [&](std::size_t offset, std::vector<double>& east,
+                                 std::vector<double>& north) {
+    for (std::size_t y = 0; y < l.n_y; ++y) {
+      for (std::size_t x = 0; x < l.n_x; ++x) {
+        const auto [u, v] = centre.At(u_slab, v_slab, y, x);
+        const std::size_t cell = data.CellIndex(y, x);
+        east[offset + cell] = u * cos_beta[cell] - v * sin_beta[cell];
+        north[offset + cell] = u * sin_beta[cell] + v * cos_beta[cell];
+      }
+    }
+  };
+  std::vector<double> east;
+  std::vector<double> north;
   for (std::size_t t = 0; t < data.n_time(); ++t) {
-    for (std::size_t k = 0; k < data.n_depth(); ++k) {
-      const std::size_t t_file = time->source[t];
-      const std::size_t k_file = vertical->depth_m.source[k];
-      if (Status s = ReadSlab(*file, vars->u_id, t_file, k_file, l.u_ny, l.u_nx, u_slab); !s.ok()) {
-        return s;
-      }
-      if (Status s = ReadSlab(*file, vars->v_id, t_file, k_file, l.v_ny, l.v_nx, v_slab); !s.ok()) {
-        return s;
-      }
-      for (std::size_t y = 0; y < l.n_y; ++y) {
-        for (std::size_t x = 0; x < l.n_x; ++x) {
-          const auto [u, v] = centre.At(u_slab, v_slab, y, x);
-          const std::size_t cell = data.CellIndex(y, x);
-          const std::size_t out = data.Index(t, k, y, x);
-          data.u_mps[out] = static_cast<float>(u * cos_beta[cell] - v * sin_beta[cell]);
-          data.v_mps[out] = static_cast<float>(u * sin_beta[cell] + v * cos_beta[cell]);
+    const std::size_t t_file = time->source[t];
+    if (sigma == nullptr) {
+      east.resize(n_cells);
+      north.resize(n_cells);
+      for (std::size_t k = 0; k < data.n_depth(); ++k) {
+        const std::size_t k_file = vertical->depth_m.source[k];
+        if (Status s = ReadSlab(*file, vars->u_id, t_file, k_file, l.u_ny, l.u_nx, u_slab);
+            !s.ok()) {
+          return s;
         }
+        if (Status s = ReadSlab(*file, vars->v_id, t_file, k_file, l.v_ny, l.v_nx, v_slab);
+            !s.ok()) {
+          return s;
+        }
+        to_east_north(0, east, north);
+        for (std::size_t cell = 0; cell < n_cells; ++cell) {
+          data.u_mps[data.Index(t, k, 0, 0) + cell] = static_cast<float>(east[cell]);
+          data.v_mps[data.Index(t, k, 0, 0) + cell] = static_cast<float>(north[cell]);
+        }
+      }
+      continue;
+    }
+    // Sigma: every s_rho level of this time (one read each for u and v: a chunk of Nordic holds
+    // one whole time step), [level][y][x], then each column to the fixed depths.
+    const std::size_t n_levels = sigma->n_levels;
+    if (Status s = ReadSlab(*file, vars->u_id, t_file, 0, l.u_ny, l.u_nx, u_levels, n_levels);
+        !s.ok()) {
+      return s;
+    }
+    if (Status s = ReadSlab(*file, vars->v_id, t_file, 0, l.v_ny, l.v_nx, v_levels, n_levels);
+        !s.ok()) {
+      return s;
+    }
+    east.resize(n_levels * n_cells);
+    north.resize(n_levels * n_cells);
+    const std::size_t u_cells = l.u_ny * l.u_nx;
+    const std::size_t v_cells = l.v_ny * l.v_nx;
+    for (std::size_t k = 0; k < n_levels; ++k) {
+      const auto u_level = u_levels.begin() + static_cast<std::ptrdiff_t>(k * u_cells);
+      const auto v_level = v_levels.begin() + static_cast<std::ptrdiff_t>(k * v_cells);
+      u_slab.assign(u_level, u_level + static_cast<std::ptrdiff_t>(u_cells));
+      v_slab.assign(v_level, v_level + static_cast<std::ptrdiff_t>(v_cells));
+      to_east_north(k * n_cells, east, north);
+    }
+    std::vector<double> zeta(n_cells, 0.0);
+    if (sigma->zeta_id) {
+      const std::vector<int> zeta_dims = file->VariableDims(*sigma->zeta_id);
+      if (zeta_dims.size() != 3 || zeta_dims[0] != time_dim ||
+          file->DimLength(zeta_dims[1]) != l.n_y || file->DimLength(zeta_dims[2]) != l.n_x) {
+        return file->Error("'zeta' is not a (time, eta_rho, xi_rho) array on the velocity's time");
+      }
+      if (Status s = ReadSlab(*file, *sigma->zeta_id, t_file, 0, l.n_y, l.n_x, zeta); !s.ok()) {
+        return s;
+      }
+    }
+    std::vector<double> column_east(sigma->n_levels);
+    std::vector<double> column_north(sigma->n_levels);
+    for (std::size_t cell = 0; cell < n_cells; ++cell) {
+      const double h = sigma->h_m[cell];
+      const std::vector<double> rho_depth = RomsRhoDepths(sigma->grid, h, zeta[cell]);
+      for (std::size_t k = 0; k < sigma->n_levels; ++k) {
+        column_east[k] = east[k * n_cells + cell];
+        column_north[k] = north[k * n_cells + cell];
+      }
+      const double floor_m = h + zeta[cell];
+      const std::vector<double> e = ResampleColumn(rho_depth, column_east, floor_m, data.depth_m);
+      const std::vector<double> n = ResampleColumn(rho_depth, column_north, floor_m, data.depth_m);
+      for (std::size_t k = 0; k < data.n_depth(); ++k) {
+        data.u_mps[data.Index(t, k, 0, 0) + cell] = static_cast<float>(e[k]);
+        data.v_mps[data.Index(t, k, 0, 0) + cell] = static_cast<float>(n[k]);
       }
     }
   }

@@ -24,10 +24,17 @@ namespace zermelo::core {
 //   straight_vertical_longitude_from_pole).
 // Rotation: the grid x axis points beta counter-clockwise from east; u_east = u cos(beta) -
 // v sin(beta), v_north = u sin(beta) + v cos(beta). Unpacking, fill and the water mask follow
-// ReadForecast. ROMS sigma levels: only the top s_rho level is loaded (top_sigma_level_only).
+// ReadForecast.
+// ROMS sigma levels (s_rho, or standard_name ocean_s_coordinate*): every level of u and v is
+// averaged and rotated as above, then each column is resampled linearly in depth onto fixed
+// levels (GliderDepthLevels, down to the deepest water column's h) with the file's s_rho, Cs_r,
+// hc, Vtransform (1 or 2), h and zeta (0 if absent); see roms_vertical.h. A level deeper than the
+// column's sea floor or its deepest rho point (+1 m) is land; above the top rho point the top
+// value holds.
 // Errors name the file: NOT_FOUND (no file or no velocity), INVALID_ARGUMENT (not netCDF, bad
-// shapes or axes), FAILED_PRECONDITION (a regular lon/lat grid, or a grid or rotation this
-// reader does not handle, with the reason).
+// shapes or axes), FAILED_PRECONDITION (a regular lon/lat grid, a grid or rotation this reader
+// does not handle, a sigma file lacking Cs_r, hc, Vtransform or h, or a Vtransform other than 1
+// or 2, with the reason).
 Result<CurvilinearForecastData> ReadCurvilinearForecast(const std::string& path,
                                                         const ReadOptions& options = {});
 

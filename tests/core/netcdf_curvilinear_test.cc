@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -82,7 +83,6 @@ TEST(NetcdfCurvilinearTest, ReadsWcofsCGridRotatedToEastNorth) {
   ASSERT_EQ(data.n_x, 37U);  // xi_rho
   ASSERT_EQ(data.n_depth(), 1U);
   ASSERT_EQ(data.n_time(), 4U);
-  EXPECT_FALSE(data.top_sigma_level_only);
   EXPECT_DOUBLE_EQ(data.depth_m[0], 0.0);
   EXPECT_DOUBLE_EQ(data.time_unix_s[0], 1729126800.0);  // 277520400 s after 2016: 2024-10-17 01Z
   EXPECT_DOUBLE_EQ(data.time_unix_s[3], 1729137600.0);  // 2024-10-17T04:00:00Z
@@ -111,12 +111,41 @@ TEST(NetcdfCurvilinearTest, ReadsWcofsCGridRotatedToEastNorth) {
   EXPECT_NEAR(GridXDirection(data, 60, 2), 0.281323988907725, 1.0 * kDeg);
 }
 
-// Expected values: `ncdump -v u -f c Nordic_subset.nc` (and v, angle, lon_rho, lat_rho,
-// mask_rho, ocean_time), which prints the raw packed shorts; they are unpacked here with the
-// scale_factor/add_offset of `ncdump -h`. s_rho index 34 (-0.0143) is the top level.
-// Rotation verified as for WCOFS: expected values rotated here by the file's angle, and the
-// angle checked against the lon_rho/lat_rho step along xi.
-TEST(NetcdfCurvilinearTest, ReadsNordicTopSigmaLevelWithPackedMasks) {
+// Nordic_subset.nc unpacking, with the scale_factor/add_offset of `ncdump -h Nordic_subset.nc`.
+double NordicU(double raw) {
+  return raw * -2.378769e-05 + 0.3410598;
+}
+double NordicV(double raw) {
+  return raw * -2.352055e-05 + 0.1586902;
+}
+double NordicAngle(double raw) {
+  return raw * -4.42241597130484e-06 + 0.77288618683815;
+}
+double NordicH(double raw) {
+  return raw * -0.0478392235854239 + 1577.5;
+}
+double NordicZeta(double raw) {
+  return raw * -1.768878e-05 + -0.1219174;
+}
+double NordicCsR(double raw) {
+  return raw * -1.41243098925812e-05 + -0.463226376171926;
+}
+constexpr double kNordicHc = 30.0;  // hc: raw 0, add_offset 30
+
+// Depth below the surface of a Vtransform 2 rho point, written out from the README's
+// z = zeta + (zeta + h) (hc s + h C) / (hc + h), independently of roms_vertical.
+double NordicDepth(double s, double cs, double h, double zeta) {
+  const double z = zeta + (zeta + h) * (kNordicHc * s + h * cs) / (kNordicHc + h);
+  return zeta - z;
+}
+
+// Expected values: `ncdump -v u -f c Nordic_subset.nc` (and v, angle, lon_rho, lat_rho, h, zeta,
+// Cs_r, s_rho, mask_rho, mask_u, mask_v, ocean_time), which prints the raw packed shorts and
+// labels each with its index; they are unpacked here with the attributes of `ncdump -h`. The
+// 35 s_rho levels (Vtransform 2, hc 30 m) are resampled onto fixed depths 0..300 m (max h is
+// 319 m). Rotation verified as for WCOFS: expected values rotated here by the file's angle, and
+// the angle checked against the lon_rho/lat_rho step along xi.
+TEST(NetcdfCurvilinearTest, ReadsNordicSigmaLevelsAsDepthsWithPackedMasks) {
   const auto loaded = ReadOceanFile("Nordic_subset.nc");
   SKIP_WITHOUT_OCEAN_DATA(loaded);
   ASSERT_TRUE(loaded->ok()) << loaded->status().ToString();
@@ -125,32 +154,76 @@ TEST(NetcdfCurvilinearTest, ReadsNordicTopSigmaLevelWithPackedMasks) {
   EXPECT_EQ(data.v_variable, "v");
   ASSERT_EQ(data.n_y, 21U);
   ASSERT_EQ(data.n_x, 31U);
-  ASSERT_EQ(data.n_depth(), 1U);
+  ASSERT_EQ(data.n_depth(), 13U);
   ASSERT_EQ(data.n_time(), 3U);
-  EXPECT_TRUE(data.top_sigma_level_only);
+  EXPECT_EQ(data.depth_m,
+            (std::vector<double>{0, 5, 10, 20, 30, 50, 75, 100, 125, 150, 200, 250, 300}));
   EXPECT_DOUBLE_EQ(data.time_unix_s[0], 1454414400.0);  // 2016-02-02T12:00:00Z
   EXPECT_DOUBLE_EQ(data.time_unix_s[2], 1454587200.0);  // 2016-02-04T12:00:00Z
-
-  const auto u = [](double raw) { return raw * -2.378769e-05 + 0.3410598; };
-  const auto v = [](double raw) { return raw * -2.352055e-05 + 0.1586902; };
-  const auto angle = [](double raw) { return raw * -4.42241597130484e-06 + 0.77288618683815; };
   EXPECT_NEAR(data.lon_deg[data.CellIndex(10, 10)], 156 * -0.000253385780917516 + 13.7168829441071,
               1e-9);
   EXPECT_NEAR(data.lat_deg[data.CellIndex(10, 10)],
               15623 * -9.21654656119219e-05 + 68.6641273498535, 1e-9);
+
+  // Surface (0 m): above the top rho point (s_rho index 34, 0.45 m down here), so its value:
   // u(1,34,10,9), u(1,34,10,10) along xi (xi_u = xi_rho here: u(j,i) is east of rho(j,i)),
   // v(1,34,9,10), v(1,34,10,10) along eta, angle(10,10) = 0.7736 rad (44.3 deg).
   ExpectVelocity(data, 1, 0, 10, 10,
-                 ToEastNorth(0.5 * (u(15961) + u(13730)), 0.5 * (v(2902) + v(-131)), angle(-156)));
+                 ToEastNorth(0.5 * (NordicU(15961) + NordicU(13730)),
+                             0.5 * (NordicV(2902) + NordicV(-131)), NordicAngle(-156)));
+
+  // 50 m at (10,10), t 1: h(10,10) = raw 28877 (196.05 m), zeta(1,10,10) = raw -20469
+  // (0.240 m). s_rho index 11 (s -0.671428571428571, Cs_r raw -17634) lies at 53.95 m and
+  // index 12 (s -0.642857142857143, Cs_r raw -19312) at 49.17 m: interpolate linearly between
+  // them. Raw u(1,11,10,9) 15250, u(1,11,10,10) 16885, u(1,12,10,9) 15248, u(1,12,10,10) 16785;
+  // v(1,11,9,10) 5720, v(1,11,10,10) 3906, v(1,12,9,10) 5564, v(1,12,10,10) 3314.
+  {
+    const double h = NordicH(28877);
+    const double zeta = NordicZeta(-20469);
+    const double deep = NordicDepth(-0.671428571428571, NordicCsR(-17634), h, zeta);
+    const double shallow = NordicDepth(-0.642857142857143, NordicCsR(-19312), h, zeta);
+    ASSERT_GT(deep, 50.0);
+    ASSERT_LT(shallow, 50.0);
+    const double w = (50.0 - shallow) / (deep - shallow);  // weight of the deeper level
+    const auto [deep_east, deep_north] =
+        ToEastNorth(0.5 * (NordicU(15250) + NordicU(16885)), 0.5 * (NordicV(5720) + NordicV(3906)),
+                    NordicAngle(-156));
+    const auto [shallow_east, shallow_north] =
+        ToEastNorth(0.5 * (NordicU(15248) + NordicU(16785)), 0.5 * (NordicV(5564) + NordicV(3314)),
+                    NordicAngle(-156));
+    ASSERT_DOUBLE_EQ(data.depth_m[5], 50.0);
+    ExpectVelocity(
+        data, 1, 5, 10, 10,
+        {w * deep_east + (1.0 - w) * shallow_east, w * deep_north + (1.0 - w) * shallow_north});
+  }
+
+  // A shallow column: h(3,2) = raw 32138 (40.05 m), water in mask_rho; its deepest rho point
+  // is about 38 m down, so 30 m is water and 50 m and below are land.
+  EXPECT_NEAR(NordicH(32138), 40.05, 0.01);
+  ASSERT_DOUBLE_EQ(data.depth_m[4], 30.0);
+  EXPECT_TRUE(data.IsWater(4, 3, 2));
+  EXPECT_TRUE(std::isfinite(data.u_mps[data.Index(2, 4, 3, 2)]));
+  for (std::size_t k = 5; k < data.n_depth(); ++k) ExpectLand(data, k, 3, 2);
+  // h(3,1) = raw 31992 (47.0 m): its deepest rho point is about 44.7 m down, so 50 m is land.
+  EXPECT_TRUE(data.IsWater(4, 3, 1));
+  ExpectLand(data, 5, 3, 1);
+
   // Land: mask_rho(5,20) is raw 32766 (0 once unpacked and rounded) while u(1,34,5,20) is raw 0,
-  // a fake 0.341 m/s that must not survive.
-  ExpectLand(data, 0, 5, 20);
+  // a fake 0.341 m/s that must not survive at any depth.
+  for (std::size_t k = 0; k < data.n_depth(); ++k) ExpectLand(data, k, 5, 20);
   ExpectLand(data, 0, 0, 10);  // eta 0 has no southern v point
   // 466 mask_rho water points, 446 of them with eta >= 1 and xi >= 1 (from the ncdump output).
   EXPECT_EQ(CountWater(data, 0), 446U);
+  // The sea floor closes in with depth. At 300 m no column is water: the deepest rho point of
+  // the deepest column (h 319 m) is about 297 m down, beyond the 1 m tolerance.
+  for (std::size_t k = 1; k < data.n_depth(); ++k) {
+    EXPECT_LE(CountWater(data, k), CountWater(data, k - 1)) << data.depth_m[k] << " m";
+  }
+  EXPECT_LT(CountWater(data, 5), CountWater(data, 0));
+  EXPECT_EQ(CountWater(data, 12), 0U);
 
-  EXPECT_NEAR(GridXDirection(data, 10, 10), angle(-156), 1.0 * kDeg);
-  EXPECT_NEAR(GridXDirection(data, 3, 25), angle(5801), 1.0 * kDeg);
+  EXPECT_NEAR(GridXDirection(data, 10, 10), NordicAngle(-156), 1.0 * kDeg);
+  EXPECT_NEAR(GridXDirection(data, 3, 25), NordicAngle(5801), 1.0 * kDeg);
 }
 
 // Expected values: `ncdump -v u -f c Arctic20_1to5Feb_2016.nc` (and v, longitude, latitude,
@@ -168,7 +241,6 @@ TEST(NetcdfCurvilinearTest, ReadsArcticPolarStereographicZLevels) {
   ASSERT_EQ(data.n_x, 91U);
   ASSERT_EQ(data.n_depth(), 17U);
   ASSERT_EQ(data.n_time(), 5U);
-  EXPECT_FALSE(data.top_sigma_level_only);
   EXPECT_DOUBLE_EQ(data.depth_m[0], 0.0);
   EXPECT_DOUBLE_EQ(data.depth_m[3], 15.0);
   EXPECT_DOUBLE_EQ(data.depth_m[16], 3000.0);
@@ -213,6 +285,46 @@ TEST(NetcdfCurvilinearTest, AveragesCGridToRhoPointsWithWallsAndEdges) {
   ExpectLand(*data, 0, 1, 3);  // no u point to the east (xi_u = 3)
   ExpectLand(*data, 0, 0, 1);  // no v point to the south
   ExpectLand(*data, 0, 2, 1);  // no v point to the north (eta_v = 2)
+}
+
+// forecast_roms_sigma.cdl: Vtransform 1 levels with zeta != 0 resampled through the reader.
+TEST(NetcdfCurvilinearTest, ResamplesSigmaLevelsToDepthsWithVtransform1) {
+  const auto data = ReadCurvilinearForecast(kTestNcDir + "forecast_roms_sigma.nc");
+  ASSERT_TRUE(data.ok()) << data.status().ToString();
+  ASSERT_EQ(data->depth_m, (std::vector<double>{0, 5, 10, 20, 30}));  // down to max h, 30 m
+  // (1,1): levels at 4.59 m (2 m/s) and 17.85 m (1 m/s); the 1 m tolerance ends at 18.85 m.
+  ExpectVelocity(*data, 0, 0, 1, 1, {2.0, 0.0});  // above the top level: its value
+  ExpectVelocity(*data, 0, 1, 1, 1, {2.0 - (5.0 - 4.59) / 13.26, 0.0});
+  ExpectVelocity(*data, 0, 2, 1, 1, {2.0 - (10.0 - 4.59) / 13.26, 0.0});
+  ExpectLand(*data, 3, 1, 1);
+  ExpectLand(*data, 4, 1, 1);
+  // (1,2): levels at 2.7 m and 8.5 m; 10 m is below 8.5 + 1 m, so land.
+  ExpectVelocity(*data, 0, 0, 1, 2, {2.0, 0.0});
+  ExpectVelocity(*data, 0, 1, 1, 2, {2.0 - (5.0 - 2.7) / 5.8, 0.0});
+  ExpectLand(*data, 2, 1, 2);
+  EXPECT_EQ(CountWater(*data, 0), 2U);
+  EXPECT_EQ(CountWater(*data, 2), 1U);
+  EXPECT_EQ(CountWater(*data, 3), 0U);
+}
+
+TEST(NetcdfCurvilinearTest, RejectsSigmaFilesLackingAVerticalVariable) {
+  for (const char* dropped : {"Cs_r", "hc", "Vtransform", "h"}) {
+    const std::string path = kTestNcDir + "forecast_roms_sigma_no_" + dropped + ".nc";
+    const auto data = ReadCurvilinearForecast(path);
+    ASSERT_FALSE(data.ok()) << dropped;
+    EXPECT_EQ(data.status().code(), StatusCode::kFailedPrecondition) << data.status().ToString();
+    EXPECT_NE(data.status().message().find(path), std::string::npos) << data.status().ToString();
+    EXPECT_NE(data.status().message().find(std::string("no '") + dropped + "' variable"),
+              std::string::npos)
+        << data.status().ToString();
+  }
+  const std::string path = kTestNcDir + "forecast_roms_sigma_vtransform3.nc";
+  const auto data = ReadCurvilinearForecast(path);
+  ASSERT_FALSE(data.ok());
+  EXPECT_EQ(data.status().code(), StatusCode::kFailedPrecondition);
+  EXPECT_NE(data.status().message().find(path), std::string::npos);
+  EXPECT_NE(data.status().message().find("Vtransform 3 is not supported"), std::string::npos)
+      << data.status().ToString();
 }
 
 TEST(NetcdfCurvilinearTest, ReadForecastPointsCurvilinearFilesHere) {
