@@ -33,24 +33,25 @@ foreach(name forecast_packed forecast_lon360 forecast_depth_up forecast_no_veloc
     DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/${name}.cdl VERBATIM)
   list(APPEND forecast_test_files ${ZERMELO_TEST_NC_DIR}/${name}.nc)
 endforeach()
-# forecast_roms_sigma without one of the variables the sigma-to-depth conversion needs (the lines
-# marked "drop-NAME"), and with an unsupported Vtransform.
-foreach(dropped Cs_r hc Vtransform h)
-  set(variant ${ZERMELO_TEST_NC_DIR}/forecast_roms_sigma_no_${dropped})
-  add_custom_command(OUTPUT ${variant}.nc
+# Variants of forecast_roms_sigma, each "suffix=sed script": without one of the variables the
+# sigma-to-depth conversion needs (the lines marked "drop-NAME"), with an unsupported Vtransform,
+# and with an s_rho standard_name that contradicts Vtransform.
+foreach(variant
+    "no_Cs_r=/drop-Cs_r$/d" "no_hc=/drop-hc$/d" "no_Vtransform=/drop-Vtransform$/d" "no_h=/drop-h$/d"
+    "vtransform3=s/Vtransform = 1 ;/Vtransform = 3 ;/"
+    "g2_name=s/ocean_s_coordinate_g1/ocean_s_coordinate_g2/")
+  string(FIND "${variant}" "=" at)
+  string(SUBSTRING "${variant}" 0 ${at} suffix)
+  math(EXPR at "${at} + 1")
+  string(SUBSTRING "${variant}" ${at} -1 script)
+  set(out ${ZERMELO_TEST_NC_DIR}/forecast_roms_sigma_${suffix})
+  add_custom_command(OUTPUT ${out}.nc
     COMMAND ${CMAKE_COMMAND} -E make_directory ${ZERMELO_TEST_NC_DIR}
-    COMMAND sh -c "sed '/drop-${dropped}$/d' '${CMAKE_CURRENT_SOURCE_DIR}/data/forecast_roms_sigma.cdl' > '${variant}.cdl'"
-    COMMAND ${NCGEN} -o ${variant}.nc ${variant}.cdl
+    COMMAND sh -c "sed '${script}' '${CMAKE_CURRENT_SOURCE_DIR}/data/forecast_roms_sigma.cdl' > '${out}.cdl'"
+    COMMAND ${NCGEN} -o ${out}.nc ${out}.cdl
     DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/forecast_roms_sigma.cdl VERBATIM)
-  list(APPEND forecast_test_files ${variant}.nc)
+  list(APPEND forecast_test_files ${out}.nc)
 endforeach()
-set(variant ${ZERMELO_TEST_NC_DIR}/forecast_roms_sigma_vtransform3)
-add_custom_command(OUTPUT ${variant}.nc
-  COMMAND ${CMAKE_COMMAND} -E make_directory ${ZERMELO_TEST_NC_DIR}
-  COMMAND sh -c "sed 's/Vtransform = 1 ;/Vtransform = 3 ;/' '${CMAKE_CURRENT_SOURCE_DIR}/data/forecast_roms_sigma.cdl' > '${variant}.cdl'"
-  COMMAND ${NCGEN} -o ${variant}.nc ${variant}.cdl
-  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/forecast_roms_sigma.cdl VERBATIM)
-list(APPEND forecast_test_files ${variant}.nc)
 add_custom_command(OUTPUT ${ZERMELO_TEST_NC_DIR}/forecast_truncated.nc
   COMMAND ${NCGEN} -k nc4 -o ${ZERMELO_TEST_NC_DIR}/forecast_packed4.nc ${CMAKE_CURRENT_SOURCE_DIR}/data/forecast_packed.cdl
   COMMAND sh -c "head -c 1000 forecast_packed4.nc > forecast_truncated.nc"

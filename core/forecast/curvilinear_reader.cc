@@ -174,8 +174,10 @@ Result<double> ReadScalar(const NcFile& file, int varid) {
   }
   double raw = 0.0;
   if (Status s = file.ReadRaw(varid, {}, {}, &raw); !s.ok()) return s;
-  return raw * file.NumberAttribute(varid, "scale_factor").value_or(1.0) +
-         file.NumberAttribute(varid, "add_offset").value_or(0.0);
+  const double value = raw * file.NumberAttribute(varid, "scale_factor").value_or(1.0) +
+                       file.NumberAttribute(varid, "add_offset").value_or(0.0);
+  if (!std::isfinite(value)) return file.Error("'" + file.VariableName(varid) + "' is not finite");
+  return value;
 }
 
 Result<Sigma> ReadSigma(const NcFile& file, int s_rho_id, const Layout& layout) {
@@ -206,6 +208,14 @@ Result<Sigma> ReadSigma(const NcFile& file, int s_rho_id, const Layout& layout) 
   sigma.grid.vtransform = static_cast<int>(std::lround(*vtransform));
   if (Status s = ValidateRomsSigmaGrid(sigma.grid); !s.ok()) {
     return Status(s.code(), file.path() + ": " + s.message());
+  }
+  // CF names the transform too (ocean_s_coordinate_g1 is Vtransform 1, _g2 is 2): a file whose
+  // two statements disagree cannot be trusted either way.
+  const std::string sn = file.TextAttribute(s_rho_id, "standard_name").value_or("");
+  const int vt = sigma.grid.vtransform;
+  if ((sn == "ocean_s_coordinate_g1" && vt != 1) || (sn == "ocean_s_coordinate_g2" && vt != 2)) {
+    return file.Error("s_rho standard_name '" + sn + "' contradicts Vtransform " +
+                      std::to_string(vt));
   }
   auto h_id = RequireSigmaVariable(file, "h");
   if (!h_id.ok()) return h_id.status();

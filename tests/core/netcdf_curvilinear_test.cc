@@ -307,7 +307,7 @@ TEST(NetcdfCurvilinearTest, ResamplesSigmaLevelsToDepthsWithVtransform1) {
   EXPECT_EQ(CountWater(*data, 3), 0U);
 }
 
-TEST(NetcdfCurvilinearTest, RejectsSigmaFilesLackingAVerticalVariable) {
+TEST(NetcdfCurvilinearTest, RejectsSigmaFilesLackingOrContradictingAVerticalVariable) {
   for (const char* dropped : {"Cs_r", "hc", "Vtransform", "h"}) {
     const std::string path = kTestNcDir + "forecast_roms_sigma_no_" + dropped + ".nc";
     const auto data = ReadCurvilinearForecast(path);
@@ -325,6 +325,12 @@ TEST(NetcdfCurvilinearTest, RejectsSigmaFilesLackingAVerticalVariable) {
   EXPECT_NE(data.status().message().find(path), std::string::npos);
   EXPECT_NE(data.status().message().find("Vtransform 3 is not supported"), std::string::npos)
       << data.status().ToString();
+  // standard_name ocean_s_coordinate_g2 on a Vtransform 1 file.
+  const auto contradicts = ReadCurvilinearForecast(kTestNcDir + "forecast_roms_sigma_g2_name.nc");
+  ASSERT_FALSE(contradicts.ok());
+  EXPECT_EQ(contradicts.status().code(), StatusCode::kInvalidArgument);
+  EXPECT_NE(contradicts.status().message().find("contradicts Vtransform 1"), std::string::npos)
+      << contradicts.status().ToString();
 }
 
 TEST(NetcdfCurvilinearTest, ReadForecastPointsCurvilinearFilesHere) {
