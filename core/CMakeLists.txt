@@ -19,6 +19,7 @@ add_library(zermelo_core
   forecast/grid_axes.cc
   forecast/grid_projection.cc
   forecast/load_forecast.cc
+  forecast/roms_vertical.cc
   forecast/nc_file.cc
   forecast/netcdf_reader.cc
   forecast/velocity_variables.cc

@@ -12,6 +12,7 @@ add_executable(core_test
   core/local_frame_test.cc
   core/netcdf_curvilinear_test.cc
   core/netcdf_reader_test.cc
+  core/roms_vertical_test.cc
   core/search_reference_test.cc
   core/search_test.cc
   core/status_test.cc
@@ -26,12 +27,32 @@ find_program(NCGEN ncgen REQUIRED)
 set(ZERMELO_TEST_NC_DIR ${CMAKE_CURRENT_BINARY_DIR}/data)
 set(forecast_test_files)
 foreach(name forecast_packed forecast_lon360 forecast_depth_up forecast_no_velocity forecast_roms_cgrid
-    forecast_polar_cf forecast_polar_km forecast_polar_bad_proj forecast_polar_mismatch)
+    forecast_polar_cf forecast_polar_km forecast_polar_bad_proj forecast_polar_mismatch
+    forecast_roms_sigma)
   add_custom_command(OUTPUT ${ZERMELO_TEST_NC_DIR}/${name}.nc
     COMMAND ${CMAKE_COMMAND} -E make_directory ${ZERMELO_TEST_NC_DIR}
     COMMAND ${NCGEN} -o ${ZERMELO_TEST_NC_DIR}/${name}.nc ${CMAKE_CURRENT_SOURCE_DIR}/data/${name}.cdl
     DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/${name}.cdl VERBATIM)
   list(APPEND forecast_test_files ${ZERMELO_TEST_NC_DIR}/${name}.nc)
+endforeach()
+# Variants of forecast_roms_sigma, each "suffix=sed script": without one of the variables the
+# sigma-to-depth conversion needs (the lines marked "drop-NAME"), with an unsupported Vtransform,
+# and with an s_rho standard_name that contradicts Vtransform.
+foreach(variant
+    "no_Cs_r=/drop-Cs_r$/d" "no_hc=/drop-hc$/d" "no_Vtransform=/drop-Vtransform$/d" "no_h=/drop-h$/d"
+    "vtransform3=s/Vtransform = 1 ;/Vtransform = 3 ;/"
+    "g2_name=s/ocean_s_coordinate_g1/ocean_s_coordinate_g2/")
+  string(FIND "${variant}" "=" at)
+  string(SUBSTRING "${variant}" 0 ${at} suffix)
+  math(EXPR at "${at} + 1")
+  string(SUBSTRING "${variant}" ${at} -1 script)
+  set(out ${ZERMELO_TEST_NC_DIR}/forecast_roms_sigma_${suffix})
+  add_custom_command(OUTPUT ${out}.nc
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${ZERMELO_TEST_NC_DIR}
+    COMMAND sh -c "sed '${script}' '${CMAKE_CURRENT_SOURCE_DIR}/data/forecast_roms_sigma.cdl' > '${out}.cdl'"
+    COMMAND ${NCGEN} -o ${out}.nc ${out}.cdl
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/forecast_roms_sigma.cdl VERBATIM)
+  list(APPEND forecast_test_files ${out}.nc)
 endforeach()
 add_custom_command(OUTPUT ${ZERMELO_TEST_NC_DIR}/forecast_truncated.nc
   COMMAND ${NCGEN} -k nc4 -o ${ZERMELO_TEST_NC_DIR}/forecast_packed4.nc ${CMAKE_CURRENT_SOURCE_DIR}/data/forecast_packed.cdl

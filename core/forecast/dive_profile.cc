@@ -211,7 +211,6 @@ void CopyAxes(const CurvilinearForecastData& from, CurvilinearForecastData& to) 
   to.lon_deg = from.lon_deg;
   to.lat_deg = from.lat_deg;
   to.time_unix_s = from.time_unix_s;
-  to.top_sigma_level_only = from.top_sigma_level_only;
 }
 
 template <typename Data>
