@@ -2,10 +2,15 @@
 # (plan_cli_*), and an end-to-end re-flight of its JSON output (plan_refly).
 
 add_executable(plan_test
+  forecast_plan_test.cc
   plan_options_test.cc
   plan_output_test.cc
+  ${PROJECT_SOURCE_DIR}/tests/bench/refly.cc
 )
-target_link_libraries(plan_test PRIVATE zermelo_plan_lib GTest::gtest_main GTest::gmock zermelo_warnings)
+target_link_libraries(plan_test PRIVATE
+  zermelo_plan_lib Boost::headers GTest::gtest_main GTest::gmock zermelo_warnings)
+target_compile_definitions(plan_test PRIVATE
+  ZERMELO_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 gtest_discover_tests(plan_test TEST_PREFIX "plan_test." DISCOVERY_TIMEOUT 60)
 
 # plan_cli(NAME RC ARGS [STDOUT regex] [STDERR regex]): run zermelo-plan with ARGS ('|'-separated).
