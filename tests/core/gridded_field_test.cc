@@ -17,6 +17,7 @@
 #include <gtest/gtest.h>
 
 #include "core/forecast/netcdf_reader.h"
+#include "tests/core/gridded_test_util.h"
 
 namespace zermelo::core {
 namespace {
@@ -76,28 +77,8 @@ void MakeLand(ForecastData& data, std::size_t k, std::size_t j, std::size_t i) {
 
 const LocalFrame kFrame({-125.0, 47.5});
 
-// The local-frame velocity of a current (east, north) m/s at ll, found independently of the
-// field's velocity matrix: move a particle one second each way on the ellipsoid and difference
-// its local positions.
-Vec2 LocalVelocity(const LocalFrame& frame, const LonLat& ll, const Vec2& east_north) {
-  const Vec2 metres_per_deg = MetresPerDegree(ll.lat_deg);
-  const Vec2 step_deg(east_north.x() / metres_per_deg.x(), east_north.y() / metres_per_deg.y());
-  const Vec2 ahead = frame.ToLocal({ll.lon_deg + step_deg.x(), ll.lat_deg + step_deg.y()});
-  const Vec2 behind = frame.ToLocal({ll.lon_deg - step_deg.x(), ll.lat_deg - step_deg.y()});
-  return 0.5 * (ahead - behind);
-}
-
-// Central differences of Velocity() in local metres, for checking the analytic gradient.
-VelocityGradient NumericGradient(const CurrentField& field, const Vec2& p, double z, double t,
-                                 double step_m) {
-  const Vec2 dx =
-      (field.Velocity(p + Vec2(step_m, 0.0), z, t) - field.Velocity(p - Vec2(step_m, 0.0), z, t)) /
-      (2.0 * step_m);
-  const Vec2 dy =
-      (field.Velocity(p + Vec2(0.0, step_m), z, t) - field.Velocity(p - Vec2(0.0, step_m), z, t)) /
-      (2.0 * step_m);
-  return {dx.x(), dy.x(), dx.y(), dy.y()};
-}
+using test_util::LocalVelocity;
+using test_util::NumericGradient;
 
 GriddedCurrentField MakeField(std::shared_ptr<const ForecastData> data,
                               const LocalFrame& frame = kFrame) {
