@@ -4,11 +4,15 @@ include(GoogleTest)
 # Unit and oracle tests of the core library. Each *_test.cc listed here is one suite.
 add_executable(core_test
   core/analytic_fields_test.cc
+  core/axis_interpolation_test.cc
   core/cf_time_test.cc
   core/dive_profile_test.cc
   core/edge_cost_test.cc
   core/grid_graph_test.cc
+  core/grid_locator_test.cc
+  core/gridded_field_schemes_test.cc
   core/gridded_field_test.cc
+  core/land_obstacles_test.cc
   core/local_frame_test.cc
   core/netcdf_curvilinear_test.cc
   core/netcdf_reader_test.cc
