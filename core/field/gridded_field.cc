@@ -209,6 +209,14 @@ void GriddedCurrentField::ComputeSlopes() {
              {std::pair{u_, &u_depth_slope_}, std::pair{v_, &v_depth_slope_}}) {
           for (std::size_t k = 0; k < levels; ++k) series[k] = in[index(n, k, cell)];
           NodeSlopes(options_.depth, depths, series, slopes);
+          if (levels == 2) {
+            // Two water levels fall back to linear, as a two-node axis does: NodeSlopes gives
+            // zeros there, but the Hermite weights are in use, and with both slopes equal to
+            // the secant they are the straight line.
+            const double secant = (series[1] - series[0]) / (depths[1] - depths[0]);
+            slopes[0] = secant;
+            slopes[1] = secant;
+          }
           for (std::size_t k = 0; k < levels; ++k) {
             (*out)[index(n, k, cell)] = static_cast<float>(slopes[k]);
           }
