@@ -427,6 +427,45 @@ TEST_F(AxisSeriesTest, DepthCubicAndAkimaMatchTheMaths) {
   EXPECT_LT(worst_akima, 1e-7);  // measured 3.1e-8
 }
 
+// A column cut short by the sea floor has fewer water levels than the depth axis: with only
+// two, cubic and Akima must fall back to linear between them (as EffectiveScheme does for a
+// two-node axis), not blend the two values with zero slopes.
+TEST_F(AxisSeriesTest, DepthHermiteOnATwoLevelColumnIsLinear) {
+  const std::vector<double> depths = {0.0, 10.0, 20.0, 30.0, 50.0};
+  const auto node = [](std::size_t i, std::size_t j, std::size_t k, std::size_t) {
+    return Vec2(0.1 + 0.02 * static_cast<double>(i) + 0.3 * static_cast<double>(k),
+                -0.2 + 0.01 * static_cast<double>(j) - 0.2 * static_cast<double>(k));
+  };
+  auto data = MakeData(kNx, kNy, depths, {kT0, kT0 + kHour}, node);
+  for (std::size_t k = 2; k < depths.size(); ++k) {
+    for (std::size_t j = 0; j < kNy; ++j) {
+      for (std::size_t i = 0; i < kNx; ++i) MakeLand(*data, k, j, i);  // below the sea floor
+    }
+  }
+  const GriddedCurrentField linear = MakeField(data, {.depth = AxisScheme::kLinear});
+  for (const AxisScheme scheme : {AxisScheme::kCubic, AxisScheme::kAkima}) {
+    const GriddedCurrentField hermite = MakeField(data, {.depth = scheme});
+    EXPECT_EQ(hermite.interpolation().depth, scheme);  // the axis itself has 5 levels
+    double worst = 0.0;
+    for (const auto& [i, j] : Nodes()) {
+      const LonLat ll = AtIndex(static_cast<double>(i), static_cast<double>(j));
+      const Vec2 p = hermite.frame().ToLocal(ll);
+      for (const double z : {1.0, 2.5, 5.0, 7.5, 9.0}) {
+        const Vec2 expected =
+            LocalVelocity(hermite.frame(), ll,
+                          Stored(*data, 0, 0, j, i) +
+                              z / 10.0 * (Stored(*data, 0, 1, j, i) - Stored(*data, 0, 0, j, i)));
+        const Vec2 got = hermite.Velocity(p, z, kT0);
+        worst = std::max(worst, MaxAbsDifference(got, expected));
+        EXPECT_LT(MaxAbsDifference(got, linear.Velocity(p, z, kT0)), 1e-7) << z;
+      }
+    }
+    std::cout << AxisSchemeName(scheme) << " on two-level columns: worst " << worst
+              << " m/s from linear\n";
+    EXPECT_LT(worst, 1e-7) << AxisSchemeName(scheme);  // measured 2.4e-8 (0.028 before the fix)
+  }
+}
+
 TEST(GriddedFieldSchemesTest, ShortAxesFallBackAndSaySo) {
   const auto node = [](std::size_t i, std::size_t j, std::size_t k, std::size_t n) {
     return Vec2(0.1 * std::sin(static_cast<double>(i + 2 * n + k)),
