@@ -88,10 +88,9 @@ std::optional<SpaceScheme> ParseSpaceScheme(std::string_view name) {
   return std::nullopt;
 }
 
-Result<GriddedCurrentField> GriddedCurrentField::Create(std::shared_ptr<const ForecastData> data,
-                                                        const LocalFrame& frame,
-                                                        const InterpolationOptions& options,
-                                                        const std::optional<Box>& area) {
+Result<GriddedCurrentField> GriddedCurrentField::Create(
+    const std::shared_ptr<const ForecastData>& data, const LocalFrame& frame,
+    const InterpolationOptions& options, const std::optional<Box>& area) {
   if (data == nullptr) return InvalidArgument("GriddedCurrentField: no forecast data");
   const ForecastData& d = *data;
   const std::string where = "forecast '" + d.path + "': ";
@@ -110,7 +109,7 @@ Result<GriddedCurrentField> GriddedCurrentField::Create(std::shared_ptr<const Fo
 }
 
 Result<GriddedCurrentField> GriddedCurrentField::Create(
-    std::shared_ptr<const CurvilinearForecastData> data, const LocalFrame& frame,
+    const std::shared_ptr<const CurvilinearForecastData>& data, const LocalFrame& frame,
     const InterpolationOptions& options, const std::optional<Box>& area) {
   if (data == nullptr) return InvalidArgument("GriddedCurrentField: no forecast data");
   const CurvilinearForecastData& d = *data;

@@ -57,14 +57,13 @@ class GriddedCurrentField final : public CurrentField {
   // depth or time, non-increasing axes, or arrays that do not match the axes. With `area` (local
   // metres) the field covers only its overlap with the grid (GridLocator), which keeps the
   // locator small when a mission uses a corner of a large file.
-  static Result<GriddedCurrentField> Create(std::shared_ptr<const ForecastData> data,
+  static Result<GriddedCurrentField> Create(const std::shared_ptr<const ForecastData>& data,
                                             const LocalFrame& frame,
                                             const InterpolationOptions& options = {},
                                             const std::optional<Box>& area = std::nullopt);
-  static Result<GriddedCurrentField> Create(std::shared_ptr<const CurvilinearForecastData> data,
-                                            const LocalFrame& frame,
-                                            const InterpolationOptions& options = {},
-                                            const std::optional<Box>& area = std::nullopt);
+  static Result<GriddedCurrentField> Create(
+      const std::shared_ptr<const CurvilinearForecastData>& data, const LocalFrame& frame,
+      const InterpolationOptions& options = {}, const std::optional<Box>& area = std::nullopt);
 
   Vec2 Velocity(const Vec2& p, double depth_m, double t) const override;
   CurrentSample VelocityAndGradient(const Vec2& p, double depth_m, double t) const override;

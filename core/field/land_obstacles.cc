@@ -14,9 +14,9 @@ constexpr int kMaxSplits = 12;
 LandObstacles::LandObstacles(const GriddedCurrentField& field, double depth_m)
     : field_(&field), level_(field.NearestLevel(depth_m)) {}
 
-bool LandObstacles::CellIsLand(long x, long y) const {
-  if (x < 0 || y < 0 || x >= static_cast<long>(field_->n_x()) ||
-      y >= static_cast<long>(field_->n_y())) {
+bool LandObstacles::CellIsLand(std::int64_t x, std::int64_t y) const {
+  if (x < 0 || y < 0 || x >= static_cast<std::int64_t>(field_->n_x()) ||
+      y >= static_cast<std::int64_t>(field_->n_y())) {
     return true;
   }
   return !field_->IsWaterNode(level_, static_cast<std::size_t>(x), static_cast<std::size_t>(y));
@@ -51,14 +51,14 @@ bool LandObstacles::IndexSegmentBlocked(const Vec2& a, const Vec2& b, const Vec2
   // they become [X, X + 1) x [Y, Y + 1) and walk them.
   const Vec2 p0 = ia + Vec2(0.5, 0.5);
   const Vec2 p1 = ib + Vec2(0.5, 0.5);
-  long x = static_cast<long>(std::floor(p0.x()));
-  long y = static_cast<long>(std::floor(p0.y()));
-  const long x_end = static_cast<long>(std::floor(p1.x()));
-  const long y_end = static_cast<long>(std::floor(p1.y()));
+  std::int64_t x = static_cast<std::int64_t>(std::floor(p0.x()));
+  std::int64_t y = static_cast<std::int64_t>(std::floor(p0.y()));
+  const std::int64_t x_end = static_cast<std::int64_t>(std::floor(p1.x()));
+  const std::int64_t y_end = static_cast<std::int64_t>(std::floor(p1.y()));
   const Vec2 d = p1 - p0;
   constexpr double kInf = std::numeric_limits<double>::infinity();
-  const long step_x = d.x() > 0.0 ? 1 : -1;
-  const long step_y = d.y() > 0.0 ? 1 : -1;
+  const std::int64_t step_x = d.x() > 0.0 ? 1 : -1;
+  const std::int64_t step_y = d.y() > 0.0 ? 1 : -1;
   // Parameter along the segment of the next vertical / horizontal cell boundary, and per cell.
   const double delta_x = d.x() != 0.0 ? std::abs(1.0 / d.x()) : kInf;
   const double delta_y = d.y() != 0.0 ? std::abs(1.0 / d.y()) : kInf;
@@ -69,8 +69,8 @@ bool LandObstacles::IndexSegmentBlocked(const Vec2& a, const Vec2& b, const Vec2
                   : d.y() < 0.0 ? (p0.y() - static_cast<double>(y)) * delta_y
                                 : kInf;
   if (CellIsLand(x, y)) return true;
-  const long cells = std::abs(x_end - x) + std::abs(y_end - y);
-  for (long n = 0; n < cells; ++n) {
+  const std::int64_t cells = std::abs(x_end - x) + std::abs(y_end - y);
+  for (std::int64_t n = 0; n < cells; ++n) {
     // Through a cell corner both neighbours are tested, so the walk never slips diagonally
     // between two land cells.
     if (next_x < next_y) {

@@ -10,6 +10,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 
 #include "core/field/gridded_field.h"
 #include "core/graph/obstacles.h"
@@ -27,7 +28,7 @@ class LandObstacles final : public ObstacleMap {
  private:
   bool IndexSegmentBlocked(const Vec2& a, const Vec2& b, const Vec2& ia, const Vec2& ib,
                            int depth) const;
-  bool CellIsLand(long x, long y) const;
+  bool CellIsLand(std::int64_t x, std::int64_t y) const;
 
   const GriddedCurrentField* field_;
   std::size_t level_;

@@ -102,7 +102,9 @@ TEST_F(RegularLocatorTest, VelocityMatrixMatchesParticleSteps) {
   // The matrix turns by the meridian convergence (about 0.02 at 2 degrees of longitude): the
   // comparison is not trivially against the identity.
   EXPECT_GT(largest_turn, 0.01);
-  EXPECT_LT(worst, 2e-8);  // measured 9.6e-9
+  // Exact every 8 lattice nodes and blended between (GridLocator::MakeLattice): measured 5.8e-7,
+  // 0.6 micrometres per second on a 1 m/s current.
+  EXPECT_LT(worst, 1e-6);
 }
 
 TEST_F(RegularLocatorTest, IndexJacobianMatchesDifferencesOfLocate) {

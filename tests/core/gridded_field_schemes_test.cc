@@ -199,7 +199,8 @@ TEST(GriddedFieldSchemesTest, BicubicNextToLandFallsBackToRenormalisedBilinear) 
           weight += w;
         }
         const Vec2 expected = LocalVelocity(frame, frame.ToGeographic(p), sum / weight);
-        EXPECT_LT(MaxAbsDifference(got, expected), 1e-7) << ci << " " << cj;
+        // The velocity matrix's blend (5.8e-7 relative) on currents below 0.5 m/s.
+        EXPECT_LT(MaxAbsDifference(got, expected), 5e-7) << ci << " " << cj;
       }
     }
   }
@@ -267,7 +268,7 @@ TEST(GriddedFieldSchemesTest, NearestReturnsTheNearestWaterNode) {
     }
     const Vec2 expected =
         LocalVelocity(frame, frame.ToGeographic(p), node_values[best_j * kNx + best_i]);
-    EXPECT_LT(MaxAbsDifference(got, expected), 1e-7) << fx << " " << fy;
+    EXPECT_LT(MaxAbsDifference(got, expected), 5e-7) << fx << " " << fy;
   }
   EXPECT_GT(water_points, 3000);
   EXPECT_GT(moved_off_land, 100);  // points whose nearest node is land took a water corner
