@@ -6,3 +6,26 @@ add_executable(zermelo-bench
 )
 target_link_libraries(zermelo-bench PRIVATE
   zermelo::core CLI11::CLI11 nlohmann_json::nlohmann_json Boost::headers zermelo_warnings)
+
+# zermelo-forecast-bench: load time, memory and ns per current model call on the real forecast
+# files of ../shared/data/ocean, per interpolation scheme. Run by hand (release build); the ctest
+# below only checks that a short run works and prints valid JSON naming all five files.
+set(zermelo_ocean_data_dir "${PROJECT_SOURCE_DIR}/../shared/data/ocean")
+add_executable(zermelo-forecast-bench forecast_bench.cc)
+target_link_libraries(zermelo-forecast-bench PRIVATE
+  zermelo::core CLI11::CLI11 nlohmann_json::nlohmann_json Boost::headers zermelo_warnings)
+target_compile_definitions(zermelo-forecast-bench PRIVATE
+  ZERMELO_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+
+add_test(NAME forecast_bench_json
+  COMMAND ${CMAKE_COMMAND} -DBIN=$<TARGET_FILE:zermelo-forecast-bench>
+    -DDATA_DIR=${zermelo_ocean_data_dir}
+    -DFILES=wa_RTOFS_global.nc|dataset_french_coast.nc|WCOFS_subset.nc|Nordic_subset.nc|Arctic20_1to5Feb_2016.nc
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/check_forecast_bench.cmake)
+set_tests_properties(forecast_bench_json PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED:")
+# Unoptimised, building the 35 fields (each a GridLocator lattice of up to a million nodes) takes
+# about 20 s apiece for the two large files, some 10 minutes in all: in a Debug build the test
+# is listed but disabled (ctest reports it "Not Run"); it runs in 15-30 s in release and ci.
+if(CMAKE_BUILD_TYPE STREQUAL "Debug")
+  set_tests_properties(forecast_bench_json PROPERTIES DISABLED TRUE)
+endif()

@@ -1,0 +1,47 @@
+# Runs zermelo-forecast-bench --quick --calls 20000 --json once (cmake -P script for ctest) and
+# checks that it exits 0 and prints one JSON object whose "files" hold every expected file, each
+# without an "error" and with timings for its schemes. Prints "SKIPPED:" (which the test's
+# SKIP_REGULAR_EXPRESSION turns into a skip) when the shared ocean data are absent.
+#   BIN       the binary
+#   DATA_DIR  the folder of the forecast files
+#   FILES     the file names expected, separated by '|'
+cmake_policy(VERSION 3.25)
+if(NOT IS_DIRECTORY "${DATA_DIR}")
+  message("SKIPPED: shared ocean data not found at ${DATA_DIR}")
+  return()
+endif()
+execute_process(COMMAND "${BIN}" --quick --calls 20000 --json --data-dir "${DATA_DIR}"
+  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+set(report "zermelo-forecast-bench --quick --calls 20000 --json\n  exit code: ${rc}\n  stderr: ${err}")
+if(NOT rc STREQUAL "0")
+  message(FATAL_ERROR "expected exit code 0\n${report}\n  stdout: ${out}")
+endif()
+string(JSON n_files ERROR_VARIABLE json_error LENGTH "${out}" files)
+if(json_error)
+  message(FATAL_ERROR "stdout is not JSON with a \"files\" array: ${json_error}\n${report}\n  stdout: ${out}")
+endif()
+set(seen)
+math(EXPR last "${n_files} - 1")
+foreach(i RANGE ${last})
+  string(JSON name GET "${out}" files ${i} file)
+  string(JSON error ERROR_VARIABLE no_error GET "${out}" files ${i} error)
+  if(NOT no_error)
+    message(FATAL_ERROR "${name}: ${error}\n${report}")
+  endif()
+  string(JSON n_schemes LENGTH "${out}" files ${i} schemes)
+  if(n_schemes LESS 6)
+    message(FATAL_ERROR "${name}: ${n_schemes} scheme timings, expected at least 6\n${report}")
+  endif()
+  string(JSON ns GET "${out}" files ${i} schemes 0 velocity_ns)
+  if(NOT ns GREATER 0)
+    message(FATAL_ERROR "${name}: velocity_ns ${ns} is not positive\n${report}")
+  endif()
+  list(APPEND seen "${name}")
+endforeach()
+string(REPLACE "|" ";" expected "${FILES}")
+foreach(name IN LISTS expected)
+  if(NOT name IN_LIST seen)
+    message(FATAL_ERROR "${name} missing from the JSON (files: ${seen})\n${report}")
+  endif()
+endforeach()
+message(STATUS "${n_files} files: ${seen}")
