@@ -7,7 +7,9 @@
 // combination in a LocalFrame at the grid's centre, draws --calls random queries (water points
 // inside Domain(), times in Span(), depths within the file's levels) before any timing, and times
 // Velocity() and VelocityAndGradient() over them on one thread (best of --repeat), called through
-// CurrentField& as the planner does. A checksum of the results keeps the calls alive.
+// CurrentField& as the planner does. A checksum of the results keeps the calls alive. --sorted
+// orders the queries in raster order to show how much of the cost is memory latency; the
+// harness alone (the loop with no field call) is timed too.
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -60,6 +62,9 @@ constexpr std::uint64_t kSeed = 20261214;
 constexpr int kMaxTriesPerPoint = 10000;
 constexpr std::size_t kDefaultCalls = 1000000;
 constexpr std::size_t kQuickCalls = 100000;
+// --sorted orders the queries by bands of this height (m), then by x: neighbouring queries then
+// touch neighbouring memory, as along a planner's edges, unlike random order.
+constexpr double kSortBandM = 5000.0;
 
 constexpr std::array<std::string_view, 5> kOceanFiles = {
     "wa_RTOFS_global.nc", "dataset_french_coast.nc", "WCOFS_subset.nc", "Nordic_subset.nc",
@@ -163,6 +168,9 @@ struct FileFigures {
   std::size_t data_bytes = 0;
   double draw_ms = kNaN;
   double water_acceptance = kNaN;  // water points / points tried
+  // The harness alone: the same loop and checksum over the queries with no field call.
+  double baseline_ns = kNaN;
+  double baseline_checksum = 0.0;
   std::vector<SchemeFigures> schemes;
 };
 
@@ -170,6 +178,7 @@ struct BenchConfig {
   std::string data_dir;
   std::size_t calls = kDefaultCalls;
   int repeat = 3;
+  bool sorted = false;  // queries in raster order (bands of kSortBandM) instead of random order
 };
 
 core::LonLat GridCentre(const Loaded& loaded) {
@@ -193,7 +202,7 @@ core::Result<core::GriddedCurrentField> MakeField(const Loaded& loaded,
 // Uniform water points of the field's domain, uniform depths over its levels, uniform times over
 // its span.
 std::vector<Query> DrawQueries(const core::GriddedCurrentField& field, std::size_t count,
-                               double& acceptance) {
+                               bool sorted, double& acceptance) {
   std::mt19937_64 rng(kSeed);
   const core::Box domain = field.Domain();
   const core::TimeWindow span = field.Span();
@@ -219,6 +228,16 @@ std::vector<Query> DrawQueries(const core::GriddedCurrentField& field, std::size
     queries.push_back({p, depth_m, time(rng)});
   }
   acceptance = static_cast<double>(count) / static_cast<double>(tries);
+  if (sorted) {
+    const auto band = [&domain](const Query& q) {
+      return std::floor((q.p.y() - domain.min.y()) / kSortBandM);
+    };
+    std::sort(queries.begin(), queries.end(), [&band](const Query& a, const Query& b) {
+      const double band_a = band(a);
+      const double band_b = band(b);
+      return band_a != band_b ? band_a < band_b : a.p.x() < b.p.x();
+    });
+  }
   return queries;
 }
 
@@ -356,8 +375,16 @@ FileFigures BenchFile(const BenchConfig& config, std::string_view name) {
     scheme.field_bytes = field->BytesHeld();
     if (queries.empty()) {
       const Clock::time_point draw_start = Clock::now();
-      queries = DrawQueries(*field, config.calls, figures.water_acceptance);
+      queries = DrawQueries(*field, config.calls, config.sorted, figures.water_acceptance);
       figures.draw_ms = MsSince(draw_start);
+      Checksum baseline_sum;
+      figures.baseline_ns =
+          TimePerCall(
+              queries, config.repeat,
+              [](const Query& q, Checksum& sum) { sum.Add(q.p.x() + q.p.y() + q.depth_m + q.t); },
+              baseline_sum)
+              .wall_ns;
+      figures.baseline_checksum = baseline_sum.sum;
     }
     TimeField(*field, queries, config.repeat, scheme);
     figures.schemes.push_back(scheme);
@@ -429,7 +456,8 @@ void PrintSummary(const std::vector<FileFigures>& files, const BenchConfig& conf
                        }});
   }
   PrintTable("Velocity() ns per call, single thread, " + std::to_string(config.calls) +
-                 " random water queries, best of " + std::to_string(config.repeat) +
+                 (config.sorted ? " sorted" : " random") + " water queries, best of " +
+                 std::to_string(config.repeat) +
                  " (space-depth-time: n nearest, bl bilinear, bc bicubic, l linear, c cubic, "
                  "a akima; * = a short axis made the effective schemes differ, see below)",
              columns, files.size());
@@ -475,10 +503,11 @@ void PrintQueries(const std::vector<FileFigures>& files) {
        [&](std::size_t r) { return std::string(files[r].top_sigma_level_only ? "yes" : "no"); }},
       {"water%", 6, [&](std::size_t r) { return Fixed(100.0 * files[r].water_acceptance, 1); }},
       {"draw_ms", 8, [&](std::size_t r) { return Fixed(files[r].draw_ms, 1); }},
+      {"harness_ns", 10, [&](std::size_t r) { return Fixed(files[r].baseline_ns, 2); }},
   };
   PrintTable(
       "Queries: depth range drawn from, top-sigma-only file, share of domain points that were "
-      "water",
+      "water, ns per query of the timing loop without any field call",
       columns, files.size());
 }
 
@@ -506,6 +535,8 @@ nlohmann::json FileJson(const FileFigures& f) {
   json["data_bytes"] = f.data_bytes;
   json["draw_ms"] = f.draw_ms;
   json["water_acceptance"] = f.water_acceptance;
+  json["harness_ns"] = f.baseline_ns;
+  json["harness_checksum"] = f.baseline_checksum;
   nlohmann::json& schemes = json["schemes"] = nlohmann::json::array();
   for (const SchemeFigures& s : f.schemes) {
     schemes.push_back({{"requested", SchemesJson(s.requested)},
@@ -549,6 +580,9 @@ int Main(int argc, char** argv) {
   app.add_option("--repeat", config.repeat, "Loads and timing passes; the best is kept")
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
+  app.add_flag("--sorted", config.sorted,
+               "Queries in raster order (5 km bands) instead of random order: the memory-latency "
+               "share of the cost");
   app.add_flag("--json", json, "Print one JSON object instead of tables");
   CLI11_PARSE(app, argc, argv);
   if (calls_option->count() == 0) config.calls = quick ? kQuickCalls : kDefaultCalls;
@@ -578,6 +612,7 @@ int Main(int argc, char** argv) {
                           {"calls", config.calls},
                           {"repeat", config.repeat},
                           {"quick", quick},
+                          {"query_order", config.sorted ? "sorted" : "random"},
                           {"threads", 1},
                           {"peak_rss_bytes", peak_rss}};
     nlohmann::json& list = out["files"] = nlohmann::json::array();
