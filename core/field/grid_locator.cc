@@ -90,49 +90,23 @@ Result<GridLocator> GridLocator::MakeLattice(Box bounds, const std::optional<Box
   locator.bounds_.min = bounds.min;
   locator.bounds_.max = bounds.min + spacing * Vec2(static_cast<double>(locator.n_cols_ - 1),
                                                     static_cast<double>(locator.n_rows_ - 1));
-  locator.nodes_.resize(locator.n_cols_ * locator.n_rows_);
-  // The velocity matrix changes on the scale of the Earth's radius: computed exactly every
-  // kMatrixStride nodes and blended bilinearly between (relative error below 1e-6 at 2 km
-  // spacing), it costs 1/64 of the projection calls.
-  const auto velocity_matrix = [&](std::size_t col, std::size_t row) {
-    const GeographicWithJacobian g = frame.ToGeographicWithJacobian(locator.NodePosition(col, row));
-    const Vec2 metres_per_deg = MetresPerDegree(g.lon_lat.lat_deg);
-    Eigen::Matrix2d a = g.jacobian_deg_per_m.inverse();
-    a.col(0) /= metres_per_deg.x();
-    a.col(1) /= metres_per_deg.y();
-    return a;
-  };
+  locator.nodes_.assign(locator.n_cols_ * locator.n_rows_, Node{kNaN, kNaN});
   const auto coarse_count = [](std::size_t n) {
     return (n - 1 + kMatrixStride - 1) / kMatrixStride + 1;
   };
-  const std::size_t coarse_cols = coarse_count(locator.n_cols_);
-  const std::size_t coarse_rows = coarse_count(locator.n_rows_);
-  std::vector<Eigen::Matrix2d> coarse(coarse_cols * coarse_rows);
-  for (std::size_t r = 0; r < coarse_rows; ++r) {
-    for (std::size_t c = 0; c < coarse_cols; ++c) {
-      coarse[r * coarse_cols + c] =
-          velocity_matrix(std::min(c * kMatrixStride, locator.n_cols_ - 1),
-                          std::min(r * kMatrixStride, locator.n_rows_ - 1));
-    }
-  }
-  for (std::size_t row = 0; row < locator.n_rows_; ++row) {
-    const std::size_t r = std::min(row / kMatrixStride, coarse_rows - 2);
-    const double row_end =
-        static_cast<double>(std::min((r + 1) * kMatrixStride, locator.n_rows_ - 1));
-    const double ty = (static_cast<double>(row) - static_cast<double>(r * kMatrixStride)) /
-                      (row_end - static_cast<double>(r * kMatrixStride));
-    for (std::size_t col = 0; col < locator.n_cols_; ++col) {
-      const std::size_t c = std::min(col / kMatrixStride, coarse_cols - 2);
-      const double col_end =
-          static_cast<double>(std::min((c + 1) * kMatrixStride, locator.n_cols_ - 1));
-      const double tx = (static_cast<double>(col) - static_cast<double>(c * kMatrixStride)) /
-                        (col_end - static_cast<double>(c * kMatrixStride));
-      const Eigen::Matrix2d a = (1.0 - tx) * (1.0 - ty) * coarse[r * coarse_cols + c] +
-                                tx * (1.0 - ty) * coarse[r * coarse_cols + c + 1] +
-                                (1.0 - tx) * ty * coarse[(r + 1) * coarse_cols + c] +
-                                tx * ty * coarse[(r + 1) * coarse_cols + c + 1];
-      Node& node = locator.nodes_[row * locator.n_cols_ + col];
-      node = {kNaN, kNaN, a(0, 0), a(0, 1), a(1, 0), a(1, 1)};
+  locator.matrix_cols_ = coarse_count(locator.n_cols_);
+  locator.matrix_rows_ = coarse_count(locator.n_rows_);
+  locator.matrices_.resize(locator.matrix_cols_ * locator.matrix_rows_);
+  for (std::size_t r = 0; r < locator.matrix_rows_; ++r) {
+    for (std::size_t c = 0; c < locator.matrix_cols_; ++c) {
+      // The last coarse node may lie a little past the lattice: the projection is defined there.
+      const GeographicWithJacobian g = frame.ToGeographicWithJacobian(
+          locator.NodePosition(c * kMatrixStride, r * kMatrixStride));
+      const Vec2 metres_per_deg = MetresPerDegree(g.lon_lat.lat_deg);
+      Eigen::Matrix2d a = g.jacobian_deg_per_m.inverse();
+      a.col(0) /= metres_per_deg.x();
+      a.col(1) /= metres_per_deg.y();
+      locator.matrices_[r * locator.matrix_cols_ + c] = a;
     }
   }
   return locator;
@@ -307,7 +281,18 @@ bool GridLocator::Locate(const Vec2& p, bool derivatives, GridLocation& out) con
     out.fx = std::clamp(gx, 0.0, max_fx);
     out.fy = std::clamp(gy, 0.0, max_fy);
   }
-  out.to_local << blend(&Node::a00), blend(&Node::a01), blend(&Node::a10), blend(&Node::a11);
+  const double mx = lx * (1.0 / static_cast<double>(kMatrixStride));
+  const double my = ly * (1.0 / static_cast<double>(kMatrixStride));
+  const std::size_t mc = std::min(static_cast<std::size_t>(mx), matrix_cols_ - 2);
+  const std::size_t mr = std::min(static_cast<std::size_t>(my), matrix_rows_ - 2);
+  const double ux = mx - static_cast<double>(mc);
+  const double uy = my - static_cast<double>(mr);
+  const Eigen::Matrix2d& m00 = matrices_[mr * matrix_cols_ + mc];
+  const Eigen::Matrix2d& m10 = matrices_[mr * matrix_cols_ + mc + 1];
+  const Eigen::Matrix2d& m01 = matrices_[(mr + 1) * matrix_cols_ + mc];
+  const Eigen::Matrix2d& m11 = matrices_[(mr + 1) * matrix_cols_ + mc + 1];
+  out.to_local =
+      (1.0 - ux) * (1.0 - uy) * m00 + ux * (1.0 - uy) * m10 + (1.0 - ux) * uy * m01 + ux * uy * m11;
   if (!derivatives) return true;
   // Derivatives of the bilinear blend along x (tx) and y (ty), per metre.
   const auto along_x = [&](double Node::*member) {
@@ -325,10 +310,9 @@ bool GridLocator::Locate(const Vec2& p, bool derivatives, GridLocation& out) con
     out.index_jacobian.row(0) *= lon_.InverseWidth(cell_x);
     out.index_jacobian.row(1) *= lat_.InverseWidth(cell_y);
   }
-  out.to_local_x << along_x(&Node::a00), along_x(&Node::a01), along_x(&Node::a10),
-      along_x(&Node::a11);
-  out.to_local_y << along_y(&Node::a00), along_y(&Node::a01), along_y(&Node::a10),
-      along_y(&Node::a11);
+  const double per_matrix_cell = inv_spacing_ / static_cast<double>(kMatrixStride);
+  out.to_local_x = ((m10 - m00) * (1.0 - uy) + (m11 - m01) * uy) * per_matrix_cell;
+  out.to_local_y = ((m01 - m00) * (1.0 - ux) + (m11 - m10) * ux) * per_matrix_cell;
   return true;
 }
 

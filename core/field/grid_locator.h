@@ -51,7 +51,7 @@ struct GridLocation {
 
 class GridLocator {
  public:
-  // The largest lattice: 2^21 nodes of 48 bytes (about 100 MB); coarser spacing beyond that.
+  // The largest lattice: 2^21 nodes of 16 bytes (32 MB); coarser spacing beyond that.
   static constexpr std::size_t kMaxNodes = std::size_t{1} << 21;
 
   // A regular grid: lon_deg (within -180..180) and lat_deg strictly increasing, at least 2 each.
@@ -74,7 +74,9 @@ class GridLocator {
   // The lattice's extent: every located point lies inside it.
   Box Bounds() const { return bounds_; }
   double spacing() const { return spacing_; }
-  std::size_t BytesHeld() const { return nodes_.capacity() * sizeof(Node); }
+  std::size_t BytesHeld() const {
+    return nodes_.capacity() * sizeof(Node) + matrices_.capacity() * sizeof(Eigen::Matrix2d);
+  }
 
  private:
   struct Node {
@@ -106,6 +108,13 @@ class GridLocator {
   double lon_slack_ = 0.0;
   double lat_slack_ = 0.0;
   std::vector<Node> nodes_;  // [row][col]
+  // The velocity matrix changes on the scale of the Earth's radius: it is kept on a coarser
+  // lattice, every kMatrixStride nodes (relative blend error 6e-7 at 2 km spacing), small enough
+  // to stay in cache.
+  static constexpr std::size_t kMatrixStride = 8;
+  std::vector<Eigen::Matrix2d> matrices_;  // [row][col] of the coarse lattice
+  std::size_t matrix_cols_ = 0;
+  std::size_t matrix_rows_ = 0;
 };
 
 }  // namespace zermelo::core

@@ -40,20 +40,22 @@ void CatmullRom(double s, std::array<double, 4>& w, std::array<double, 4>& dw) {
 
 // The spatial weights of one depth level: node offsets from the cell's (i, j) node and weights
 // with their derivatives along the column (fx) and row (fy) fractions.
+// Filled up to `count` on every call: left uninitialised, because zeroing its 0.5 KB on each
+// current model call would cost more than the interpolation.
 struct SpatialStencil {
-  int count = 0;  // 0: no water node, the level is dry here
-  std::array<std::ptrdiff_t, 16> offset{};
-  std::array<double, 16> w{};
-  std::array<double, 16> w_x{};
-  std::array<double, 16> w_y{};
+  int count;  // NOLINT(cppcoreguidelines-pro-type-member-init): 0 means the level is dry here
+  std::array<std::ptrdiff_t, 16> offset;  // NOLINT(cppcoreguidelines-pro-type-member-init)
+  std::array<double, 16> w;               // NOLINT(cppcoreguidelines-pro-type-member-init)
+  std::array<double, 16> w_x;             // NOLINT(cppcoreguidelines-pro-type-member-init)
+  std::array<double, 16> w_y;             // NOLINT(cppcoreguidelines-pro-type-member-init)
 };
 
 // One array read of the blend: weight * array[base + node offset].
 struct Term {
-  const float* u = nullptr;
-  const float* v = nullptr;
-  std::size_t base = 0;
-  double weight = 0.0;
+  const float* u;    // NOLINT(cppcoreguidelines-pro-type-member-init): set when used
+  const float* v;    // NOLINT(cppcoreguidelines-pro-type-member-init)
+  std::size_t base;  // NOLINT(cppcoreguidelines-pro-type-member-init)
+  double weight;     // NOLINT(cppcoreguidelines-pro-type-member-init)
 };
 
 double Norm(float u, float v) {
@@ -241,8 +243,8 @@ CurrentSample GriddedCurrentField::Sample(const Vec2& p, double depth_m, double 
   const auto nx = static_cast<std::ptrdiff_t>(n_x_);
   const std::size_t plane = n_x_ * n_y_;
 
-  const auto spatial = [&](std::size_t level) {
-    SpatialStencil st;
+  const auto spatial = [&](std::size_t level, SpatialStencil& st) {
+    st.count = 0;
     const std::uint8_t* mask = mask_ + level * plane + j * n_x_ + i;
     if (options_.space == SpaceScheme::kBicubic && i >= 1 && i + 2 < n_x_ && j >= 1 &&
         j + 2 < n_y_) {
@@ -272,7 +274,7 @@ CurrentSample GriddedCurrentField::Sample(const Vec2& p, double depth_m, double 
             st.w_y[c] = wx[a] * dwy[b];
           }
         }
-        return st;
+        return;
       }
     }
     // Corners 0 = (i, j), 1 = (i + 1, j), 2 = (i, j + 1), 3 = (i + 1, j + 1).
@@ -291,12 +293,28 @@ CurrentSample GriddedCurrentField::Sample(const Vec2& p, double depth_m, double 
           st.count = 1;
           st.offset[0] = offset[c];
           st.w[0] = 1.0;
+          st.w_x[0] = 0.0;
+          st.w_y[0] = 0.0;
         }
       }
-      return st;
+      return;
     }
     const std::array<double, 4> w_x = {-(1.0 - sy), 1.0 - sy, -sy, sy};
     const std::array<double, 4> w_y = {-(1.0 - sx), -sx, 1.0 - sx, sx};
+    if (mask[offset[0]] != 0 && mask[offset[1]] != 0 && mask[offset[2]] != 0 &&
+        mask[offset[3]] != 0) {
+      // Open water, the common case: plain bilinear weights.
+      st.count = 4;
+      for (std::size_t c = 0; c < 4; ++c) {
+        st.offset[c] = offset[c];
+        st.w[c] = w[c];
+        if constexpr (kWithGradient) {
+          st.w_x[c] = w_x[c];
+          st.w_y[c] = w_y[c];
+        }
+      }
+      return;
+    }
     double sum = 0.0;
     double sum_x = 0.0;
     double sum_y = 0.0;
@@ -307,48 +325,57 @@ CurrentSample GriddedCurrentField::Sample(const Vec2& p, double depth_m, double 
       sum_y += w_y[c];
     }
     // sum == 0: the point lies on an edge or node whose water corners have no weight.
-    if (!(sum > 0.0)) return st;
+    if (!(sum > 0.0)) return;
     const double inv_sum = 1.0 / sum;
     for (std::size_t c = 0; c < 4; ++c) {
       if (mask[offset[c]] == 0) continue;
       const auto k = static_cast<std::size_t>(st.count++);
       st.offset[k] = offset[c];
       st.w[k] = w[c] * inv_sum;
-      // d/df (w / S) = (w' - (w / S) S') / S.
-      st.w_x[k] = (w_x[c] - st.w[k] * sum_x) * inv_sum;
-      st.w_y[k] = (w_y[c] - st.w[k] * sum_y) * inv_sum;
+      if constexpr (kWithGradient) {
+        // d/df (w / S) = (w' - (w / S) S') / S.
+        st.w_x[k] = (w_x[c] - st.w[k] * sum_x) * inv_sum;
+        st.w_y[k] = (w_y[c] - st.w[k] * sum_y) * inv_sum;
+      }
     }
-    return st;
+    return;
   };
 
   // The depth levels in use, with their value, slope and linear weights.
   struct Level {
-    std::size_t k = 0;
-    double value_weight = 1.0;
-    double slope_weight = 0.0;
-    double linear_weight = 1.0;
+    std::size_t k;
+    double value_weight;
+    double slope_weight;
+    double linear_weight;
     SpatialStencil stencil;
   };
-  std::array<Level, 2> levels;
+  std::array<Level, 2> levels;  // NOLINT(cppcoreguidelines-pro-type-member-init): set below
+  std::size_t first_level = 0;
   std::size_t n_levels = 1;
-  levels[0] = {zs.first, zs.value_weight[0], zs.slope_weight[0], zs.linear_weight[0],
-               spatial(zs.first)};
+  levels[0].k = zs.first;
+  levels[0].value_weight = zs.value_weight[0];
+  levels[0].slope_weight = zs.slope_weight[0];
+  levels[0].linear_weight = zs.linear_weight[0];
+  spatial(zs.first, levels[0].stencil);
+  const auto whole_weight = [](Level& level) {
+    level.value_weight = 1.0;
+    level.slope_weight = 0.0;
+    level.linear_weight = 1.0;
+  };
   if (zs.count == 2) {
-    levels[1] = {zs.first + 1, zs.value_weight[1], zs.slope_weight[1], zs.linear_weight[1],
-                 spatial(zs.first + 1)};
+    levels[1].k = zs.first + 1;
+    levels[1].value_weight = zs.value_weight[1];
+    levels[1].slope_weight = zs.slope_weight[1];
+    levels[1].linear_weight = zs.linear_weight[1];
+    spatial(zs.first + 1, levels[1].stencil);
     const bool dry0 = levels[0].stencil.count == 0;
     const bool dry1 = levels[1].stencil.count == 0;
     if (dry0 && (dry1 || levels[0].linear_weight > 0.0)) return NaNSample();
     if (dry0) {
-      levels[0] = levels[1];  // exactly on the lower level
-      levels[0].value_weight = 1.0;
-      levels[0].slope_weight = 0.0;
-      levels[0].linear_weight = 1.0;
+      first_level = 1;  // exactly on the lower level
+      whole_weight(levels[1]);
     } else if (dry1) {
-      // Below the sea floor: the upper level takes the whole weight.
-      levels[0].value_weight = 1.0;
-      levels[0].slope_weight = 0.0;
-      levels[0].linear_weight = 1.0;
+      whole_weight(levels[0]);  // below the sea floor: the upper level takes the whole weight
     } else {
       n_levels = 2;
     }
@@ -363,9 +390,9 @@ CurrentSample GriddedCurrentField::Sample(const Vec2& p, double depth_m, double 
   double u_fy = 0.0;
   double v_fx = 0.0;
   double v_fy = 0.0;
-  for (std::size_t l = 0; l < n_levels; ++l) {
+  for (std::size_t l = first_level; l < first_level + n_levels; ++l) {
     const Level& level = levels[l];
-    std::array<Term, 6> terms;
+    std::array<Term, 6> terms;  // NOLINT(cppcoreguidelines-pro-type-member-init): up to n_terms
     std::size_t n_terms = 0;
     for (int s = 0; s < ts.count; ++s) {
       const auto us = static_cast<std::size_t>(s);

@@ -54,7 +54,7 @@ struct DiveProfile {
 //
 // The result has one level, depth_m = {climb_to_m} (a label: a one-level field is constant in
 // depth), a one-level water_mask, and the input's axes, path and variable names. A one-level
-// input (surface-only file, or the top ROMS sigma level) carries no depth information and is
+// input (a surface-only file) carries no depth information and is
 // returned unchanged: the glider sees the surface current.
 // INVALID_ARGUMENT when the profile is invalid or the arrays do not match the axes.
 Result<ForecastData> AverageOverDiveBand(const ForecastData& data, const DiveProfile& profile);

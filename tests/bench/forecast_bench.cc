@@ -157,7 +157,6 @@ struct FileFigures {
   std::string name;
   std::string error;
   std::string kind;  // "regular" or "curvilinear"
-  bool top_sigma_level_only = false;
   std::size_t n_x = 0;
   std::size_t n_y = 0;
   std::size_t n_depth = 0;
@@ -346,7 +345,6 @@ FileFigures BenchFile(const BenchConfig& config, std::string_view name) {
   } else {
     const core::CurvilinearForecastData& d = *loaded->curvilinear;
     figures.kind = "curvilinear";
-    figures.top_sigma_level_only = d.top_sigma_level_only;
     figures.n_x = d.n_x;
     figures.n_y = d.n_y;
     figures.n_depth = d.n_depth();
@@ -499,8 +497,6 @@ void PrintQueries(const std::vector<FileFigures>& files) {
        [&](std::size_t r) {
          return Fixed(files[r].depth_min_m, 1) + ".." + Fixed(files[r].depth_max_m, 1);
        }},
-      {"sigma_top", 9,
-       [&](std::size_t r) { return std::string(files[r].top_sigma_level_only ? "yes" : "no"); }},
       {"water%", 6, [&](std::size_t r) { return Fixed(100.0 * files[r].water_acceptance, 1); }},
       {"draw_ms", 8, [&](std::size_t r) { return Fixed(files[r].draw_ms, 1); }},
       {"harness_ns", 10, [&](std::size_t r) { return Fixed(files[r].baseline_ns, 2); }},
@@ -524,7 +520,6 @@ nlohmann::json FileJson(const FileFigures& f) {
   if (!f.error.empty()) json["error"] = f.error;
   if (f.kind.empty()) return json;
   json["grid"] = f.kind;
-  json["top_sigma_level_only"] = f.top_sigma_level_only;
   json["n_x"] = f.n_x;
   json["n_y"] = f.n_y;
   json["n_depth"] = f.n_depth;

@@ -367,8 +367,8 @@ TEST_F(AxisSeriesTest, TimeAkimaMatchesBoostMakimaOfTheNodeSeries) {
     }
   }
   std::cout << "time Akima vs boost makima: worst " << worst << " m/s\n";
-  // The slopes are stored as float: ~1e-7 relative, times the Hermite slope weights.
-  EXPECT_LT(worst, 1e-7);  // measured 3.2e-8
+  // Float slopes (~1e-7 relative) and the locator's velocity-matrix blend (6e-7 relative).
+  EXPECT_LT(worst, 1e-6);  // measured 3.5e-7
 }
 
 TEST_F(AxisSeriesTest, DepthCubicAndAkimaMatchTheMaths) {
@@ -424,8 +424,9 @@ TEST_F(AxisSeriesTest, DepthCubicAndAkimaMatchTheMaths) {
   }
   std::cout << "depth cubic vs a quadratic: worst " << worst_cubic
             << " m/s; depth Akima vs boost makima: worst " << worst_akima << " m/s\n";
-  EXPECT_LT(worst_cubic, 1e-7);  // measured 2.7e-8
-  EXPECT_LT(worst_akima, 1e-7);  // measured 3.1e-8
+  // Both include the locator's velocity-matrix blend (6e-7 relative).
+  EXPECT_LT(worst_cubic, 1e-6);
+  EXPECT_LT(worst_akima, 1e-6);
 }
 
 // A column cut short by the sea floor has fewer water levels than the depth axis: with only
@@ -463,7 +464,8 @@ TEST_F(AxisSeriesTest, DepthHermiteOnATwoLevelColumnIsLinear) {
     }
     std::cout << AxisSchemeName(scheme) << " on two-level columns: worst " << worst
               << " m/s from linear\n";
-    EXPECT_LT(worst, 1e-7) << AxisSchemeName(scheme);  // measured 2.4e-8 (0.028 before the fix)
+    // Includes the velocity-matrix blend (6e-7 relative); 0.028 before the fix.
+    EXPECT_LT(worst, 1e-6) << AxisSchemeName(scheme);
   }
 }
 
@@ -708,7 +710,8 @@ TEST(GriddedFieldSchemesTest, CurvilinearFieldReproducesVelocitiesLinearInPositi
     }
     std::cout << "rotated curvilinear grid, " << SpaceSchemeName(space) << ": worst " << worst
               << " m/s\n";
-    EXPECT_LT(worst, 5e-8);  // measured 1.7e-8 and 1.9e-8
+    // The locator's velocity-matrix blend, 6e-7 relative: measured 4.4e-7.
+    EXPECT_LT(worst, 1e-6);
     // Off the rotated grid: NaN.
     EXPECT_TRUE(std::isnan(field.Velocity(position(-0.4, 10.0), 0.0, kT0).x()));
   }

@@ -251,8 +251,8 @@ TEST(GriddedCurrentFieldTest, ConstantCurrentIsNotPulledTowardZeroByLand) {
     for (double lat : {47.1, 47.5}) {
       const CurrentSample s = field.VelocityAndGradient(kFrame.ToLocal({lon, lat}), 0.0, kT0);
       const Vec2 expected = LocalVelocity(kFrame, {lon, lat}, Vec2(0.4, -0.3));
-      EXPECT_NEAR(s.velocity.x(), expected.x(), 1e-7) << lon << " " << lat;
-      EXPECT_NEAR(s.velocity.y(), expected.y(), 1e-7) << lon << " " << lat;
+      EXPECT_NEAR(s.velocity.x(), expected.x(), 5e-7) << lon << " " << lat;
+      EXPECT_NEAR(s.velocity.y(), expected.y(), 5e-7) << lon << " " << lat;
       // What remains is the turn of the local axes against east/north (meridian convergence,
       // tan(lat) / R = 1.7e-7 per metre, times 0.5 m/s): the same as differencing the velocity.
       const VelocityGradient numeric =
