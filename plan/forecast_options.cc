@@ -186,7 +186,7 @@ Status LoadInto(const ForecastFlags& flags, ForecastSetup& setup) {
   read.v_variable = flags.v_variable.value_or("");
   Result<core::ForecastGrid> loaded = core::LoadForecast(flags.forecast, read);
   if (!loaded.ok()) {
-    return Status(loaded.status().code(), "--forecast: " + loaded.status().message());
+    return {loaded.status().code(), "--forecast: " + loaded.status().message()};
   }
   setup.forecast = std::move(loaded).value();
   if (setup.dive) {

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <iomanip>
 #include <string>
+#include <vector>
 
 #include "core/common/utc_time.h"
 
@@ -36,6 +37,15 @@ ordered_json ForecastJson(const ForecastSetup& setup) {
             {"time", std::string(core::AxisSchemeName(interpolation.time))}}}};
 }
 
+// The waypoint's position in degrees: the mission's own start and goal at the ends (not their
+// round trip through the local frame), the projection of the graph vertex elsewhere.
+core::LonLat WaypointLonLat(const ForecastSetup& setup, const std::vector<core::PathPoint>& path,
+                            std::size_t n) {
+  if (n == 0) return setup.start;
+  if (n + 1 == path.size()) return setup.goal;
+  return setup.field->frame().ToGeographic(path[n].position);
+}
+
 }  // namespace
 
 ordered_json ForecastPlanToJson(const ForecastSetup& setup, const core::SearchResult& result) {
@@ -60,8 +70,9 @@ ordered_json ForecastPlanToJson(const ForecastSetup& setup, const core::SearchRe
       reached ? ordered_json(core::FormatRfc3339(problem.depart_time + result.travel_time))
               : ordered_json(nullptr);
   ordered_json waypoints = ordered_json::array();
-  for (const core::PathPoint& point : result.path) {
-    const core::LonLat ll = setup.field->frame().ToGeographic(point.position);
+  for (std::size_t n = 0; n < result.path.size(); ++n) {
+    const core::PathPoint& point = result.path[n];
+    const core::LonLat ll = WaypointLonLat(setup, result.path, n);
     waypoints.push_back({{"lon", ll.lon_deg},
                          {"lat", ll.lat_deg},
                          {"time", core::FormatRfc3339(point.time)},
@@ -85,12 +96,12 @@ void WriteForecastPlanTable(std::ostream& out, const ForecastSetup& setup,
   out << std::setw(4) << "#" << std::setw(13) << "lon" << std::setw(12) << "lat"
       << "  "
       << "arrival (UTC)" << '\n';
-  int index = 0;
   out << std::fixed << std::setprecision(5);
-  for (const core::PathPoint& point : result.path) {
-    const core::LonLat ll = setup.field->frame().ToGeographic(point.position);
-    out << std::setw(4) << index++ << std::setw(13) << ll.lon_deg << std::setw(12) << ll.lat_deg
-        << "  " << core::FormatRfc3339(std::round(point.time)) << '\n';
+  for (std::size_t n = 0; n < result.path.size(); ++n) {
+    const core::PathPoint& point = result.path[n];
+    const core::LonLat ll = WaypointLonLat(setup, result.path, n);
+    out << std::setw(4) << n << std::setw(13) << ll.lon_deg << std::setw(12) << ll.lat_deg << "  "
+        << core::FormatRfc3339(std::round(point.time)) << '\n';
   }
   out << "outcome " << core::SearchOutcomeName(result.outcome);
   if (Reached(result)) {

@@ -10,7 +10,6 @@
 namespace zermelo::plan {
 namespace {
 
-using core::InvalidArgument;
 using core::Result;
 using core::Status;
 using core::Vec2;

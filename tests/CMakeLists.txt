@@ -20,6 +20,7 @@ add_executable(core_test
   core/search_reference_test.cc
   core/search_test.cc
   core/status_test.cc
+  core/utc_time_test.cc
   core/zermelo_shooting_test.cc
 )
 target_link_libraries(core_test PRIVATE zermelo::core Boost::headers GTest::gtest_main GTest::gmock zermelo_warnings

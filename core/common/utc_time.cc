@@ -3,6 +3,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 
 namespace zermelo::core {
@@ -81,7 +82,7 @@ std::optional<double> ParseRfc3339(std::string_view text) {
 
 std::string FormatRfc3339(double unix_s) {
   const double millis_total = std::round(unix_s * 1000.0);
-  const auto whole_s = static_cast<long long>(std::floor(millis_total / 1000.0));
+  const auto whole_s = static_cast<std::int64_t>(std::floor(millis_total / 1000.0));
   const auto millis = static_cast<int>(millis_total - static_cast<double>(whole_s) * 1000.0);
   const std::chrono::sys_seconds time{std::chrono::seconds(whole_s)};
   const auto days = std::chrono::floor<std::chrono::days>(time);

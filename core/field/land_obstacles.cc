@@ -51,10 +51,10 @@ bool LandObstacles::IndexSegmentBlocked(const Vec2& a, const Vec2& b, const Vec2
   // they become [X, X + 1) x [Y, Y + 1) and walk them.
   const Vec2 p0 = ia + Vec2(0.5, 0.5);
   const Vec2 p1 = ib + Vec2(0.5, 0.5);
-  std::int64_t x = static_cast<std::int64_t>(std::floor(p0.x()));
-  std::int64_t y = static_cast<std::int64_t>(std::floor(p0.y()));
-  const std::int64_t x_end = static_cast<std::int64_t>(std::floor(p1.x()));
-  const std::int64_t y_end = static_cast<std::int64_t>(std::floor(p1.y()));
+  auto x = static_cast<std::int64_t>(std::floor(p0.x()));
+  auto y = static_cast<std::int64_t>(std::floor(p0.y()));
+  const auto x_end = static_cast<std::int64_t>(std::floor(p1.x()));
+  const auto y_end = static_cast<std::int64_t>(std::floor(p1.y()));
   const Vec2 d = p1 - p0;
   constexpr double kInf = std::numeric_limits<double>::infinity();
   const std::int64_t step_x = d.x() > 0.0 ? 1 : -1;

@@ -85,10 +85,10 @@ LocalFrame CentreFrame(const ForecastData& data) {
                      0.5 * (data.lat_deg.front() + data.lat_deg.back())});
 }
 
-GriddedCurrentField MakeField(std::shared_ptr<const ForecastData> data,
+GriddedCurrentField MakeField(const std::shared_ptr<const ForecastData>& data,
                               const InterpolationOptions& options) {
   const LocalFrame frame = CentreFrame(*data);
-  Result<GriddedCurrentField> field = GriddedCurrentField::Create(std::move(data), frame, options);
+  Result<GriddedCurrentField> field = GriddedCurrentField::Create(data, frame, options);
   EXPECT_TRUE(field.ok()) << field.status().ToString();
   return std::move(field).value();
 }

@@ -80,9 +80,9 @@ const LocalFrame kFrame({-125.0, 47.5});
 using test_util::LocalVelocity;
 using test_util::NumericGradient;
 
-GriddedCurrentField MakeField(std::shared_ptr<const ForecastData> data,
+GriddedCurrentField MakeField(const std::shared_ptr<const ForecastData>& data,
                               const LocalFrame& frame = kFrame) {
-  Result<GriddedCurrentField> field = GriddedCurrentField::Create(std::move(data), frame);
+  Result<GriddedCurrentField> field = GriddedCurrentField::Create(data, frame);
   EXPECT_TRUE(field.ok()) << field.status().ToString();
   return std::move(field).value();
 }

@@ -49,6 +49,23 @@ plan_cli(unreachable 3 "--field|uniform:1,0|--start|8,0|--goal|2,0|--json"
   STDOUT "\"outcome\":\"unreachable\".*\"waypoints\":\\[\\]")
 plan_cli(stopped 4 "${jet_case}|--timeout-s|1e-9|--json" STDOUT "\"outcome\":\"stopped\"")
 
+# Forecast mode: mode mixing needs no file; the rest runs where ../shared/data/ocean exists.
+plan_cli(grid_m_without_forecast 2 "${jet_case}|--grid-m|2000" STDERR "^zermelo-plan: --grid-m: needs --forecast\n$")
+set(rtofs "${PROJECT_SOURCE_DIR}/../shared/data/ocean/wa_RTOFS_global.nc")
+if(EXISTS "${rtofs}")
+  set(rtofs_case "--forecast|${rtofs}|--start|-125.5,47.5|--goal|-125.6,47.7|--depart|2024-10-29T00:00:00Z")
+  plan_cli(forecast_reached_json 0 "${rtofs_case}|--json"
+    STDOUT "\"outcome\":\"reached\".*\"waypoints\":\\[{\"lon\":-125.5,\"lat\":47.5,\"time\":\"2024-10-29T00:00:00Z\"")
+  plan_cli(forecast_table 0 "${rtofs_case}" STDOUT "outcome reached, travel time [0-9.]+ h, ETA 2024-")
+  plan_cli(forecast_with_grid 2 "${rtofs_case}|--grid|0.4" STDERR "^zermelo-plan: --grid: not used with --forecast\n$")
+  plan_cli(forecast_start_on_land 2 "--forecast|${rtofs}|--start|-124.8,48.2|--goal|-125.6,47.7"
+    STDERR "^zermelo-plan: --start: \\(-124.8, 48.2\\) is on land in wa_RTOFS_global.nc\n$")
+  plan_cli(forecast_bad_depart 2 "--forecast|${rtofs}|--start|-125.5,47.5|--goal|-125.6,47.7|--depart|yesterday" STDERR "^zermelo-plan: --depart: expected an RFC 3339 time")
+  plan_cli(forecast_bad_interp 2 "${rtofs_case}|--interp|bilinear,akima" STDERR "^zermelo-plan: --interp: expected SPACE,DEPTH,TIME")
+  plan_cli(forecast_negative_dive 2 "${rtofs_case}|--dive-to|-5" STDERR "^zermelo-plan: --dive-to: ")
+endif()
+plan_cli(forecast_missing_file 2 "--forecast|/nonexistent/x.nc|--start|0,0|--goal|1,1" STDERR "^zermelo-plan: --forecast: ")
+
 add_executable(plan_refly_test plan_refly_test.cc)
 target_link_libraries(plan_refly_test PRIVATE zermelo::core nlohmann_json::nlohmann_json zermelo_warnings)
 add_test(NAME plan_refly COMMAND plan_refly_test $<TARGET_FILE:zermelo-plan>)

@@ -100,8 +100,8 @@ TEST(ForecastPlanTest, RtofsRouteStaysOnWaterAndReflies) {
       const core::LonLat ll = frame.ToGeographic(a + (b - a) * (static_cast<double>(s) / steps));
       const std::size_t i = nearest(data.lon_deg, ll.lon_deg);
       const std::size_t j = nearest(data.lat_deg, ll.lat_deg);
-      ASSERT_TRUE(data.IsWater(0, j, i)) << "leg " << n << " crosses land at " << ll.lon_deg << ", "
-                                         << ll.lat_deg;
+      ASSERT_TRUE(data.IsWater(0, j, i))
+          << "leg " << n << " crosses land at " << ll.lon_deg << ", " << ll.lat_deg;
       ++samples;
     }
   }
@@ -130,7 +130,7 @@ TEST(ForecastPlanTest, ArcticRouteRefliesAtTheSurfaceAndOverADiveBand) {
 TEST(ForecastPlanTest, ClearErrorsForLandOutsideAndTime) {
   const std::string file = "wa_RTOFS_global.nc";
   if (!std::filesystem::exists(kOceanDir + file)) GTEST_SKIP() << "no " << kOceanDir << file;
-  const auto error = [&](ForecastFlags flags) {
+  const auto error = [&](const ForecastFlags& flags) {
     const core::Result<ForecastSetup> setup = BuildForecastSetup(flags);
     EXPECT_FALSE(setup.ok());
     return setup.ok() ? std::string() : setup.status().message();
