@@ -212,18 +212,17 @@ std::vector<Query> DrawQueries(const core::GriddedCurrentField& field, std::size
   std::vector<Query> queries;
   queries.reserve(count);
   std::uint64_t tries = 0;
+  // (point, depth) pairs are drawn together: a deep level may be water in few columns (or none,
+  // like Nordic's 300 m level below its deepest rho point).
+  const std::uint64_t max_tries = static_cast<std::uint64_t>(kMaxTriesPerPoint) * count;
   while (queries.size() < count) {
+    if (++tries > max_tries) {
+      throw std::runtime_error("fewer than " + std::to_string(count) + " water points in " +
+                               std::to_string(max_tries) + " tries");
+    }
     const double depth_m = field.depths_m().size() > 1 ? depth(rng) : field.depths_m().front();
-    int tries_here = 0;
-    core::Vec2 p;
-    do {
-      if (++tries_here > kMaxTriesPerPoint) {
-        throw std::runtime_error("no water point found in " + std::to_string(kMaxTriesPerPoint) +
-                                 " tries at depth " + std::to_string(depth_m) + " m");
-      }
-      p = core::Vec2(x(rng), y(rng));
-    } while (!field.IsWater(p, depth_m));
-    tries += static_cast<std::uint64_t>(tries_here);
+    const core::Vec2 p(x(rng), y(rng));
+    if (!field.IsWater(p, depth_m)) continue;
     queries.push_back({p, depth_m, time(rng)});
   }
   acceptance = static_cast<double>(count) / static_cast<double>(tries);
