@@ -310,19 +310,22 @@ Result<std::vector<double>> ReadRotation(const NcFile& file, const VelocityVaria
     return values;
   }
   const auto mapping_name = file.TextAttribute(vars.u_id, "grid_mapping");
-  const auto mapping = mapping_name ? file.FindVariable(*mapping_name) : std::nullopt;
+  // A plain int (-1: none) rather than an optional: gcc 12 at -O2 warns falsely that the
+  // optional's value may be used uninitialised once CheckCellPositions is inlined.
+  int mapping_id = -1;
+  if (mapping_name) mapping_id = file.FindVariable(*mapping_name).value_or(-1);
   const std::vector<int> dims = file.VariableDims(vars.u_id);
   const auto x_var = file.CoordinateVariable(dims.back());
   const auto y_var = file.CoordinateVariable(dims[dims.size() - 2]);
-  if (!mapping || !x_var || !y_var || layout.staggering != Staggering::kCollocated) {
+  if (mapping_id < 0 || !x_var || !y_var || layout.staggering != Staggering::kCollocated) {
     return FailedPrecondition(
         file.path() + ": velocity '" + vars.u_name +
         "' is grid-relative (x/y) but the file has no 'angle' variable, nor a grid_mapping "
         "variable with 1-D x/y coordinates to derive the rotation from");
   }
-  auto grid = ReadProjectedGrid(file, *mapping, *x_var, *y_var);
+  auto grid = ReadProjectedGrid(file, mapping_id, *x_var, *y_var);
   if (!grid.ok()) return grid.status();
-  if (Status s = CheckCellPositions(file, *grid, *mapping, lon_deg, lat_deg); !s.ok()) return s;
+  if (Status s = CheckCellPositions(file, *grid, mapping_id, lon_deg, lat_deg); !s.ok()) return s;
   // The x axis direction where the data say the cell is (the file's lon/lat, which the reader
   // keeps), so that beta and the stored position agree even where the file's coordinates are
   // offset from its projection.
