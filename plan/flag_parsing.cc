@@ -104,4 +104,23 @@ Result<double> ParseTimeoutFlag(std::string_view text) {
   return timeout;
 }
 
+Status ApplySearchFlags(const std::optional<std::string>& tolerance, std::string_view method,
+                        const std::optional<std::string>& timeout, core::EdgeCostOptions& cost,
+                        core::SearchOptions& options, std::optional<double>& timeout_s) {
+  if (tolerance) {
+    const Result<double> value = ParseToleranceFlag(*tolerance);
+    if (!value.ok()) return value.status();
+    cost.relative_tolerance = *value;
+  }
+  const Result<core::SearchMethod> parsed = ParseMethodFlag(method);
+  if (!parsed.ok()) return parsed.status();
+  options.method = *parsed;
+  if (timeout) {
+    const Result<double> value = ParseTimeoutFlag(*timeout);
+    if (!value.ok()) return value.status();
+    timeout_s = *value;
+  }
+  return core::OkStatus();
+}
+
 }  // namespace zermelo::plan

@@ -34,4 +34,11 @@ core::Result<core::SearchMethod> ParseMethodFlag(std::string_view text);  // --m
 core::Result<double> ParseToleranceFlag(std::string_view text);           // --tolerance, (0, 0.1)
 core::Result<double> ParseTimeoutFlag(std::string_view text);             // --timeout-s, (0, 1e7]
 
+// The flags both modes share: --tolerance into `cost` (when given), --method into `options` and
+// --timeout-s into `timeout_s` (when given), checked in that order.
+core::Status ApplySearchFlags(const std::optional<std::string>& tolerance, std::string_view method,
+                              const std::optional<std::string>& timeout,
+                              core::EdgeCostOptions& cost, core::SearchOptions& options,
+                              std::optional<double>& timeout_s);
+
 }  // namespace zermelo::plan

@@ -160,20 +160,8 @@ Status SetSearch(const ForecastFlags& flags, ForecastSetup& setup) {
   const Result<double> speed = ParsePositiveFlag("--speed", flags.speed);
   if (!speed.ok()) return speed.status();
   setup.problem.cost.speed = *speed;
-  if (flags.tolerance) {
-    const Result<double> tolerance = ParseToleranceFlag(*flags.tolerance);
-    if (!tolerance.ok()) return tolerance.status();
-    setup.problem.cost.relative_tolerance = *tolerance;
-  }
-  const Result<core::SearchMethod> method = ParseMethodFlag(flags.method);
-  if (!method.ok()) return method.status();
-  setup.options.method = *method;
-  if (flags.timeout_s) {
-    const Result<double> timeout = ParseTimeoutFlag(*flags.timeout_s);
-    if (!timeout.ok()) return timeout.status();
-    setup.timeout_s = *timeout;
-  }
-  return core::OkStatus();
+  return ApplySearchFlags(flags.tolerance, flags.method, flags.timeout_s, setup.problem.cost,
+                          setup.options, setup.timeout_s);
 }
 
 // Reads the file (and averages it over the dive band) into setup.forecast.

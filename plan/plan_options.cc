@@ -72,33 +72,16 @@ Status SetEndpoints(const PlanFlags& flags, const core::Box& domain, core::Searc
   return core::OkStatus();
 }
 
-// Fills problem.cost from --speed and --tolerance.
-Status SetCost(const PlanFlags& flags, core::SearchProblem& problem) {
-  problem.cost.speed = kDefaultSpeed;
+// Fills problem.cost.speed from --speed, then the flags both modes share.
+Status SetCostAndSearch(const PlanFlags& flags, PlanSetup& setup) {
+  setup.problem.cost.speed = kDefaultSpeed;
   if (flags.speed) {
     const Result<double> speed = ParsePositiveFlag("--speed", *flags.speed);
     if (!speed.ok()) return speed.status();
-    problem.cost.speed = *speed;
+    setup.problem.cost.speed = *speed;
   }
-  if (flags.tolerance) {
-    const Result<double> tolerance = ParseToleranceFlag(*flags.tolerance);
-    if (!tolerance.ok()) return tolerance.status();
-    problem.cost.relative_tolerance = *tolerance;
-  }
-  return core::OkStatus();
-}
-
-// Fills options.method and the timeout.
-Status SetSearchOptions(const PlanFlags& flags, PlanSetup& setup) {
-  const Result<core::SearchMethod> method = ParseMethodFlag(flags.method);
-  if (!method.ok()) return method.status();
-  setup.options.method = *method;
-  if (flags.timeout_s) {
-    const Result<double> timeout = ParseTimeoutFlag(*flags.timeout_s);
-    if (!timeout.ok()) return timeout.status();
-    setup.timeout_s = *timeout;
-  }
-  return core::OkStatus();
+  return ApplySearchFlags(flags.tolerance, flags.method, flags.timeout_s, setup.problem.cost,
+                          setup.options, setup.timeout_s);
 }
 
 Result<FieldPtr> MakeFieldWithPair(std::string_view kind, std::string_view pair) {
@@ -139,8 +122,7 @@ Result<PlanSetup> BuildPlanSetup(const PlanFlags& flags) {
   setup.graph = std::move(graph).value();
   if (Status s = CheckInGrid("--start", setup.problem.start, *setup.graph); !s.ok()) return s;
   if (Status s = CheckInGrid("--goal", setup.problem.goal, *setup.graph); !s.ok()) return s;
-  if (Status s = SetCost(flags, setup.problem); !s.ok()) return s;
-  if (Status s = SetSearchOptions(flags, setup); !s.ok()) return s;
+  if (Status s = SetCostAndSearch(flags, setup); !s.ok()) return s;
   setup.problem.field = setup.field.get();
   setup.problem.graph = setup.graph.get();
   return setup;

@@ -3,6 +3,7 @@
 add_executable(zermelo-bench
   jet_bench.cc
   refly.cc
+  text_table.cc
 )
 target_link_libraries(zermelo-bench PRIVATE
   zermelo::core CLI11::CLI11 nlohmann_json::nlohmann_json Boost::headers zermelo_warnings)
@@ -11,7 +12,7 @@ target_link_libraries(zermelo-bench PRIVATE
 # files of ../shared/data/ocean, per interpolation scheme. Run by hand (release build); the ctest
 # below only checks that a short run works and prints valid JSON naming all five files.
 set(zermelo_ocean_data_dir "${PROJECT_SOURCE_DIR}/../shared/data/ocean")
-add_executable(zermelo-forecast-bench forecast_bench.cc)
+add_executable(zermelo-forecast-bench forecast_bench.cc text_table.cc)
 target_link_libraries(zermelo-forecast-bench PRIVATE
   zermelo::core CLI11::CLI11 nlohmann_json::nlohmann_json Boost::headers zermelo_warnings)
 target_compile_definitions(zermelo-forecast-bench PRIVATE

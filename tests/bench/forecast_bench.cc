@@ -45,6 +45,7 @@
 #include "core/forecast/forecast_data.h"
 #include "core/forecast/netcdf_reader.h"
 #include "core/geo/local_frame.h"
+#include "tests/bench/text_table.h"
 
 namespace zermelo::bench {
 namespace {
@@ -391,13 +392,6 @@ FileFigures BenchFile(const BenchConfig& config, std::string_view name) {
 
 // ---- Text tables ----
 
-std::string Fixed(double value, int digits) {
-  if (std::isnan(value)) return "-";
-  std::ostringstream out;
-  out << std::fixed << std::setprecision(digits) << value;
-  return out.str();
-}
-
 std::string Mb(std::size_t bytes) {
   return Fixed(static_cast<double>(bytes) / kBytesPerMb, 3);
 }
@@ -408,32 +402,10 @@ std::string GridShape(const FileFigures& f) {
          "x" + std::to_string(f.n_time);
 }
 
-struct Column {
-  std::string header;
-  int width;
-  std::function<std::string(std::size_t)> cell;  // the row's text
-  bool left = false;
-};
-
-void PrintTable(std::string_view title, const std::vector<Column>& columns, std::size_t rows) {
-  const auto print_line = [&](const std::function<std::string(const Column&)>& text) {
-    for (std::size_t i = 0; i < columns.size(); ++i) {
-      std::cout << (i == 0 ? "" : " ") << (columns[i].left ? std::left : std::right)
-                << std::setw(columns[i].width) << text(columns[i]);
-    }
-    std::cout << std::right << '\n';
-  };
-  std::cout << '\n' << title << '\n';
-  print_line([](const Column& c) { return c.header; });
-  for (std::size_t row = 0; row < rows; ++row) {
-    print_line([&](const Column& c) { return c.cell(row); });
-  }
-}
-
 // One line per file: its grid, load and memory, then ns per Velocity() call per combination
 // ('*' where a short axis made the effective schemes differ from the requested ones).
 void PrintSummary(const std::vector<FileFigures>& files, const BenchConfig& config) {
-  std::vector<Column> columns = {
+  std::vector<TextColumn> columns = {
       {"file", 24, [&](std::size_t r) { return files[r].name; }, true},
       {"grid", 11,
        [&](std::size_t r) { return files[r].kind.empty() ? std::string("FAILED") : files[r].kind; },
@@ -452,12 +424,12 @@ void PrintSummary(const std::vector<FileFigures>& files, const BenchConfig& conf
                          return Fixed(s.velocity_ns, 1) + (s.fell_back ? "*" : " ");
                        }});
   }
-  PrintTable("Velocity() ns per call, single thread, " + std::to_string(config.calls) +
-                 (config.sorted ? " sorted" : " random") + " water queries, best of " +
-                 std::to_string(config.repeat) +
-                 " (space-depth-time: n nearest, bl bilinear, bc bicubic, l linear, c cubic, "
-                 "a akima; * = a short axis made the effective schemes differ, see below)",
-             columns, files.size());
+  PrintTextTable("Velocity() ns per call, single thread, " + std::to_string(config.calls) +
+                     (config.sorted ? " sorted" : " random") + " water queries, best of " +
+                     std::to_string(config.repeat) +
+                     " (space-depth-time: n nearest, bl bilinear, bc bicubic, l linear, c cubic, "
+                     "a akima; * = a short axis made the effective schemes differ, see below)",
+                 columns, files.size());
 }
 
 // One line per file and combination.
@@ -470,7 +442,7 @@ void PrintDetail(const std::vector<FileFigures>& files) {
   for (const FileFigures& f : files) {
     for (const SchemeFigures& s : f.schemes) lines.push_back({&f, &s});
   }
-  const std::vector<Column> columns = {
+  const std::vector<TextColumn> columns = {
       {"file", 24, [&](std::size_t r) { return lines[r].file->name; }, true},
       {"requested", 24, [&](std::size_t r) { return ComboName(lines[r].scheme->requested); }, true},
       {"effective", 24, [&](std::size_t r) { return ComboName(lines[r].scheme->effective); }, true},
@@ -483,14 +455,14 @@ void PrintDetail(const std::vector<FileFigures>& files) {
       {"NaN%", 6, [&](std::size_t r) { return Fixed(100.0 * lines[r].scheme->nan_fraction, 2); }},
       {"checksum", 14, [&](std::size_t r) { return Fixed(lines[r].scheme->checksum, 3); }},
   };
-  PrintTable(
+  PrintTextTable(
       "Per scheme: field build time, field bytes (locator + slopes), ns per call (wall, and "
       "thread CPU time), share of NaN answers",
       columns, lines.size());
 }
 
 void PrintQueries(const std::vector<FileFigures>& files) {
-  const std::vector<Column> columns = {
+  const std::vector<TextColumn> columns = {
       {"file", 24, [&](std::size_t r) { return files[r].name; }, true},
       {"depth_m", 14,
        [&](std::size_t r) {
@@ -500,8 +472,8 @@ void PrintQueries(const std::vector<FileFigures>& files) {
       {"draw_ms", 8, [&](std::size_t r) { return Fixed(files[r].draw_ms, 1); }},
       {"harness_ns", 10, [&](std::size_t r) { return Fixed(files[r].baseline_ns, 2); }},
   };
-  PrintTable(
-      "Queries: depth range drawn from, top-sigma-only file, share of domain points that were "
+  PrintTextTable(
+      "Queries: depth range drawn from, share of domain points that were "
       "water, ns per query of the timing loop without any field call",
       columns, files.size());
 }

@@ -28,6 +28,7 @@
 #include "core/graph/grid_graph.h"
 #include "core/search/search.h"
 #include "tests/bench/refly.h"
+#include "tests/bench/text_table.h"
 
 namespace zermelo::bench {
 namespace {
@@ -239,21 +240,6 @@ std::vector<Row> ToleranceRows(const BenchContext& context) {
 
 // ---- Text tables ----
 
-std::string Fixed(double value, int digits) {
-  if (std::isnan(value)) return "-";
-  std::ostringstream out;
-  out << std::fixed << std::setprecision(digits) << value;
-  return out.str();
-}
-
-std::string Sci(double value, int digits, bool sign = false) {
-  if (std::isnan(value)) return "-";
-  std::ostringstream out;
-  if (sign) out << std::showpos;
-  out << std::scientific << std::setprecision(digits) << value;
-  return out.str();
-}
-
 std::string Count(std::uint64_t value) {
   return std::to_string(value);
 }
@@ -320,18 +306,14 @@ const std::map<std::string_view, Column>& Columns() {
 
 void PrintTable(std::string_view title, const std::vector<std::string_view>& keys,
                 const std::vector<Row>& rows) {
-  std::vector<const Column*> columns;
+  std::vector<TextColumn> columns;
   columns.reserve(keys.size());
-  for (std::string_view key : keys) columns.push_back(&Columns().at(key));
-  const auto print_line = [&](const std::function<std::string(const Column&)>& text) {
-    for (std::size_t i = 0; i < columns.size(); ++i) {
-      std::cout << (i == 0 ? "" : " ") << std::setw(columns[i]->width) << text(*columns[i]);
-    }
-    std::cout << '\n';
-  };
-  std::cout << '\n' << title << '\n';
-  print_line([](const Column& c) { return c.header; });
-  for (const Row& row : rows) print_line([&](const Column& c) { return c.cell(row); });
+  for (std::string_view key : keys) {
+    const Column& column = Columns().at(key);
+    columns.push_back({column.header, column.width,
+                       [&rows, &column](std::size_t r) { return column.cell(rows[r]); }});
+  }
+  PrintTextTable(title, columns, rows.size());
 }
 
 // ---- JSON: every figure of every row, whatever the table would show ----

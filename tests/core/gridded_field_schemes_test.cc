@@ -29,6 +29,7 @@ namespace zermelo::core {
 namespace {
 
 using test_util::LocalVelocity;
+using test_util::MakeLand;
 using test_util::NumericGradient;
 
 constexpr double kT0 = 1730084400.0;  // 2024-10-28T03:00:00Z
@@ -70,14 +71,6 @@ std::shared_ptr<ForecastData> MakeData(std::size_t n_x, std::size_t n_y, std::ve
     }
   }
   return data;
-}
-
-void MakeLand(ForecastData& data, std::size_t k, std::size_t j, std::size_t i) {
-  data.water_mask[data.MaskIndex(k, j, i)] = 0;
-  for (std::size_t n = 0; n < data.n_time(); ++n) {
-    data.u_mps[data.Index(n, k, j, i)] = std::numeric_limits<float>::quiet_NaN();
-    data.v_mps[data.Index(n, k, j, i)] = std::numeric_limits<float>::quiet_NaN();
-  }
 }
 
 LocalFrame CentreFrame(const ForecastData& data) {

@@ -66,18 +66,10 @@ std::shared_ptr<ForecastData> MakeLinearData(const LinearField& field) {
   return data;
 }
 
-// Makes node (k, j, i) land at every time.
-void MakeLand(ForecastData& data, std::size_t k, std::size_t j, std::size_t i) {
-  data.water_mask[data.MaskIndex(k, j, i)] = 0;
-  for (std::size_t n = 0; n < data.n_time(); ++n) {
-    data.u_mps[data.Index(n, k, j, i)] = std::numeric_limits<float>::quiet_NaN();
-    data.v_mps[data.Index(n, k, j, i)] = std::numeric_limits<float>::quiet_NaN();
-  }
-}
-
 const LocalFrame kFrame({-125.0, 47.5});
 
 using test_util::LocalVelocity;
+using test_util::MakeLand;
 using test_util::NumericGradient;
 
 GriddedCurrentField MakeField(const std::shared_ptr<const ForecastData>& data,

@@ -2,8 +2,12 @@
 // a LocalFrame's axes, and central differences of a field.
 #pragma once
 
+#include <cstddef>
+#include <limits>
+
 #include "core/common/vec2.h"
 #include "core/field/current_field.h"
+#include "core/forecast/forecast_data.h"
 #include "core/geo/local_frame.h"
 
 namespace zermelo::core::test_util {
@@ -29,6 +33,15 @@ inline VelocityGradient NumericGradient(const CurrentField& field, const Vec2& p
       (field.Velocity(p + Vec2(0.0, step_m), z, t) - field.Velocity(p - Vec2(0.0, step_m), z, t)) /
       (2.0 * step_m);
   return {dx.x(), dy.x(), dx.y(), dy.y()};
+}
+
+// Makes node (k, j, i) land at every time: mask 0 and NaN velocity, as the readers leave land.
+inline void MakeLand(ForecastData& data, std::size_t k, std::size_t j, std::size_t i) {
+  data.water_mask[data.MaskIndex(k, j, i)] = 0;
+  for (std::size_t n = 0; n < data.n_time(); ++n) {
+    data.u_mps[data.Index(n, k, j, i)] = std::numeric_limits<float>::quiet_NaN();
+    data.v_mps[data.Index(n, k, j, i)] = std::numeric_limits<float>::quiet_NaN();
+  }
 }
 
 }  // namespace zermelo::core::test_util
