@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -34,21 +35,21 @@ struct PlanLeg {
 };
 
 struct PlanStats {
-  std::size_t searches = 0;                    // graph searches run for this plan
-  std::size_t graph_waypoints = 0;             // waypoints of the graph path, before smoothing
-  std::size_t smoothed_waypoints = 0;          // after smoothing (0 when not smoothed)
-  double graph_travel_time = 0.0;              // of the graph path
-  double smoothed_travel_time = 0.0;           // after smoothing (0 when not smoothed)
-  unsigned long long cost_function_calls = 0;  // CFC over every search
-  unsigned long long current_model_calls = 0;  // CMC over every search
-  unsigned long long settled_vertices = 0;
+  std::size_t searches = 0;               // graph searches run for this plan
+  std::size_t graph_waypoints = 0;        // waypoints of the graph path, before smoothing
+  std::size_t smoothed_waypoints = 0;     // after smoothing (0 when not smoothed)
+  double graph_travel_time = 0.0;         // of the graph path
+  double smoothed_travel_time = 0.0;      // after smoothing (0 when not smoothed)
+  std::uint64_t cost_function_calls = 0;  // CFC over every search
+  std::uint64_t current_model_calls = 0;  // CMC over every search
+  std::uint64_t settled_vertices = 0;
   double wall_s = 0.0;
 };
 
 struct Plan {
   bool geographic = true;
-  std::string field;                  // the forecast's id or file name, or the analytic field
-  double speed = 0.0;                 // through the water (m/s for forecasts)
+  std::string field;                    // the forecast's id or file name, or the analytic field
+  double speed = 0.0;                   // through the water (m/s for forecasts)
   std::vector<PlanWaypoint> waypoints;  // the start first, the last goal last
   std::vector<PlanLeg> legs;            // waypoints.size() - 1 of them
   double depart_time = 0.0;
