@@ -9,6 +9,7 @@ packages=(
   libeigen3-dev libspdlog-dev libfmt-dev libcli11-dev nlohmann-json3-dev libboost-dev
   libnetcdf-dev netcdf-bin libgeographiclib-dev libproj-dev proj-data
   libgtest-dev libgmock-dev libbenchmark-dev
+  libxml2-dev
 )
 
 sudo_cmd=()
