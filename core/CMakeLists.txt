@@ -25,6 +25,8 @@ add_library(zermelo_core
   forecast/velocity_variables.cc
   forecast/water_mask.cc
   geo/local_frame.cc
+  mission/mission.cc
+  mission/mission_world.cc
   graph/grid_graph.cc
   graph/obstacles.cc
   search/search.cc

@@ -4,9 +4,12 @@ add_library(zermelo_plan_lib STATIC
   flag_parsing.cc
   forecast_options.cc
   forecast_output.cc
+  mission_flags.cc
+  mission_output.cc
   plan_options.cc
   plan_output.cc
   plan_run.cc
+  plan_writers.cc
 )
 target_link_libraries(zermelo_plan_lib
   PUBLIC zermelo::core nlohmann_json::nlohmann_json

@@ -1,4 +1,5 @@
-// zermelo-plan: the offline plan command. Parses flags, runs one search, prints the plan.
+// zermelo-plan: the offline plan command. Parses flags, plans the mission through core's mission
+// API (core/mission/mission.h), prints the plan and writes the files asked for.
 // Two modes: an analytic field (--field, X,Y in its frame) or a forecast file (--forecast,
 // LON,LAT and RFC 3339 times); each rejects the other's flags.
 //
@@ -11,15 +12,22 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
-#include "core/search/search.h"
+#include "core/export/slocum_goto.h"
+#include "core/mission/mission.h"
+#include "plan/flag_parsing.h"
 #include "plan/forecast_options.h"
 #include "plan/forecast_output.h"
+#include "plan/mission_flags.h"
+#include "plan/mission_output.h"
 #include "plan/plan_options.h"
 #include "plan/plan_output.h"
 #include "plan/plan_run.h"
+#include "plan/plan_writers.h"
 
 namespace zermelo::plan {
 namespace {
@@ -27,13 +35,18 @@ namespace {
 struct CommandLine {
   PlanFlags flags;
   ForecastFlags forecast;
+  MissionFlags mission;
+  OutputFlags outputs;
+  std::vector<std::string> goals;
   bool forecast_mode = false;
   bool json = false;
 };
 
-constexpr std::array<std::string_view, 3> kAnalyticOnly = {"--field", "--t0", "--grid"};
-constexpr std::array<std::string_view, 7> kForecastOnly = {
-    "--depart", "--grid-m", "--dive-to", "--climb-to", "--interp", "--u-var", "--v-var"};
+constexpr std::array<std::string_view, 4> kAnalyticOnly = {"--field", "--t0", "--grid",
+                                                           "--corridor"};
+constexpr std::array<std::string_view, 10> kForecastOnly = {
+    "--depart",  "--grid-m", "--dive-to",    "--climb-to",   "--interp",
+    "--u-var",   "--v-var",  "--corridor-m", "--goals-file", "--beyond-forecast"};
 
 // Prints "zermelo-plan: <message>" as exactly one line on stderr.
 void PrintError(std::string_view message) {
@@ -53,9 +66,9 @@ void AddOptions(CLI::App& app, CommandLine& cli, std::string& speed, std::string
   app.add_option("--start", f.start, "start X,Y in the field's frame, or LON,LAT with --forecast")
       ->type_name("X,Y")
       ->required();
-  app.add_option("--goal", f.goal, "goal X,Y, or LON,LAT with --forecast")
-      ->type_name("X,Y")
-      ->required();
+  app.add_option("--goal", cli.goals,
+                 "goal X,Y, or LON,LAT with --forecast; repeat it for a mission of several legs")
+      ->type_name("X,Y");
   app.add_option("--t0", f.t0, "departure time")->type_name("NUM")->capture_default_str();
   app.add_option("--grid", f.grid, "grid spacing")->type_name("NUM")->capture_default_str();
   app.add_option("--sectors", f.sectors, "grid connectivity, 1..8")
@@ -70,6 +83,36 @@ void AddOptions(CLI::App& app, CommandLine& cli, std::string& speed, std::string
   app.add_option("--timeout-s", timeout_s, "wall-clock budget of the search in seconds")
       ->type_name("NUM");
   app.add_flag("--json", cli.json, "print one JSON object");
+}
+
+// Smoothing, refinement, corridor, departure window, and the files to write.
+void AddMissionOptions(CLI::App& app, MissionFlags& m, OutputFlags& o) {
+  app.add_flag("--smooth", m.smooth, "smooth the graph path into legs a glider flies (paper 4)");
+  app.add_flag("--refine", m.refine, "smooth, then move the waypoints toward the optimum");
+  app.add_option("--corridor", m.corridor, "corridor search: half-width in the field's units")
+      ->type_name("W");
+  app.add_option("--corridor-m", m.corridor, "corridor search: half-width in metres")
+      ->type_name("M");
+  app.add_option("--depart-window", m.depart_window,
+                 "search the best departure in A,B (RFC 3339 with --forecast)")
+      ->type_name("A,B");
+  app.add_option("--depart-step", m.depart_step,
+                 "spacing of the sampled departures (with --forecast: seconds, 30min, 1h)")
+      ->type_name("S");
+  app.add_option("--goals-file", m.goals_file, "the goals: a Slocum goto_lNN.ma file's waypoints")
+      ->type_name("FILE");
+  app.add_option("--beyond-forecast", m.beyond_forecast,
+                 "fail (default) or hold-last: hold the last step past the forecast's end")
+      ->type_name("WHAT");
+  app.add_option("--write-goto", o.goto_file, "write Slocum goto_lNN.ma file(s)")
+      ->type_name("FILE");
+  app.add_option("--geojson", o.geojson, "write the plan as GeoJSON")->type_name("FILE");
+  app.add_option("--kml", o.kml, "write the plan as KML")->type_name("FILE");
+  app.add_option("--gpx", o.gpx, "write the plan as a GPX route")->type_name("FILE");
+  app.add_option("--csv", o.csv, "write the waypoints as CSV")->type_name("FILE");
+  app.add_option("--targets", o.targets, "write a Seaglider targets file")->type_name("FILE");
+  app.add_option("--svg", o.svg, "draw the plan over the currents as an SVG map")
+      ->type_name("FILE");
 }
 
 void AddForecastOptions(CLI::App& app, ForecastFlags& f, std::string& depart, std::string& dive_to,
@@ -124,6 +167,7 @@ std::optional<CommandLine> ParseCommandLine(int argc, char** argv, int& exit_cod
   std::string v_var;
   AddOptions(app, cli, speed, tolerance, timeout_s);
   AddForecastOptions(app, cli.forecast, depart, dive_to, climb_to, u_var, v_var);
+  AddMissionOptions(app, cli.mission, cli.outputs);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -141,6 +185,20 @@ std::optional<CommandLine> ParseCommandLine(int argc, char** argv, int& exit_cod
                (cli.forecast_mode ? ": not used with --forecast" : ": needs --forecast"));
     exit_code = kExitBadArguments;
     return std::nullopt;
+  }
+  if (cli.goals.empty() && !cli.mission.goals_file) {
+    PrintError("--goal is required (or --goals-file with --forecast)");
+    exit_code = kExitBadArguments;
+    return std::nullopt;
+  }
+  if (!cli.goals.empty() && cli.mission.goals_file) {
+    PrintError("--goal: not used with --goals-file");
+    exit_code = kExitBadArguments;
+    return std::nullopt;
+  }
+  if (!cli.goals.empty()) {
+    cli.flags.goal = cli.goals.front();
+    cli.mission.extra_goals.assign(cli.goals.begin() + 1, cli.goals.end());
   }
   if (app.count("--speed") > 0) cli.flags.speed = speed;
   if (app.count("--tolerance") > 0) cli.flags.tolerance = tolerance;
@@ -161,53 +219,93 @@ std::optional<CommandLine> ParseCommandLine(int argc, char** argv, int& exit_cod
   return cli;
 }
 
-int PrintPlan(const PlanSetup& setup, const core::SearchResult& result, bool json) {
-  if (json) {
-    std::cout << PlanToJson(setup, result).dump() << '\n';
+// Writes the requested files, then prints the plan (JSON with the files written, or the table).
+int Finish(const core::MissionResult& result, const CommandLine& cli,
+           nlohmann::ordered_json json) {
+  std::vector<std::string> written;
+  if (WantsOutputs(cli.outputs) && result.outcome == core::MissionOutcome::kReached) {
+    core::Result<std::vector<std::string>> files = WriteOutputs(cli.outputs, result);
+    if (!files.ok()) {
+      PrintError(files.status().message());
+      return kExitBadArguments;
+    }
+    written = std::move(files).value();
+  }
+  if (cli.json) {
+    json["files"] = written;
+    std::cout << json.dump() << '\n';
   } else {
-    WritePlanTable(std::cout, result);
+    WriteMissionTable(std::cout, result);
+    for (const std::string& path : written) std::cout << "wrote " << path << '\n';
   }
   return ExitCodeFor(result.outcome);
 }
 
+// --goals-file: the goals are the file's waypoints, the first standing in for --goal.
+core::Status ReadGoalsFile(CommandLine& cli) {
+  if (!cli.mission.goals_file) return core::OkStatus();
+  const core::Result<core::GotoList> list = core::ReadGotoList(*cli.mission.goals_file);
+  if (!list.ok()) return FlagError("--goals-file", list.status().message());
+  if (list->waypoints.empty()) return FlagError("--goals-file", "the file has no waypoints");
+  std::vector<std::string> goals;
+  for (const core::LonLat& p : list->waypoints) {
+    goals.push_back(FormatNumber(p.lon_deg) + "," + FormatNumber(p.lat_deg));
+  }
+  cli.forecast.goal = goals.front();
+  cli.mission.extra_goals.assign(goals.begin() + 1, goals.end());
+  return core::OkStatus();
+}
+
 // Errors in the user's input (flags, the file) exit 2; a file that cannot be read as asked is the
 // user's input too.
-int ForecastMain(const CommandLine& cli) {
+int ForecastMain(CommandLine& cli) {
+  if (core::Status s = ReadGoalsFile(cli); !s.ok()) {
+    PrintError(s.message());
+    return kExitBadArguments;
+  }
   const core::Result<ForecastSetup> setup = BuildForecastSetup(cli.forecast);
   if (!setup.ok()) {
     PrintError(setup.status().message());
     return setup.status().code() == core::StatusCode::kInternal ? kExitError : kExitBadArguments;
   }
-  const core::Result<core::SearchResult> result =
-      RunSearch(setup->problem, setup->options, setup->timeout_s);
+  const core::Result<core::MissionRequest> request = BuildMissionRequest(*setup, cli.mission);
+  if (!request.ok()) {
+    PrintError(request.status().message());
+    return kExitBadArguments;
+  }
+  const core::Result<core::MissionResult> result = RunMission(*request, setup->timeout_s);
   if (!result.ok()) {
-    PrintError(result.status().message());
+    PrintError(NameFlag(result.status(), true, cli.mission.goals_file.has_value()).message());
     return ExitCodeFor(result.status());
   }
-  if (cli.json) {
-    std::cout << ForecastPlanToJson(*setup, *result).dump() << '\n';
-  } else {
-    WriteForecastPlanTable(std::cout, *setup, *result);
-  }
-  return ExitCodeFor(result->outcome);
+  return Finish(*result, cli, ForecastPlanToJson(*setup, *request, *result));
 }
 
-int Main(int argc, char** argv) {
-  int exit_code = 0;
-  const std::optional<CommandLine> cli = ParseCommandLine(argc, argv, exit_code);
-  if (!cli) return exit_code;
-  if (cli->forecast_mode) return ForecastMain(*cli);
-  const core::Result<PlanSetup> setup = BuildPlanSetup(cli->flags);
+int AnalyticMain(const CommandLine& cli) {
+  const core::Result<PlanSetup> setup = BuildPlanSetup(cli.flags);
   if (!setup.ok()) {
     PrintError(setup.status().message());
     return kExitBadArguments;
   }
-  const core::Result<core::SearchResult> result = RunPlan(*setup);
+  const core::Result<core::MissionRequest> request = BuildMissionRequest(*setup, cli.mission);
+  if (!request.ok()) {
+    PrintError(request.status().message());
+    return kExitBadArguments;
+  }
+  const core::Result<core::MissionResult> result = RunMission(*request, setup->timeout_s);
   if (!result.ok()) {
-    PrintError(result.status().message());
+    PrintError(NameFlag(result.status(), false, false).message());
     return ExitCodeFor(result.status());
   }
-  return PrintPlan(*setup, *result, cli->json);
+  return Finish(*result, cli, PlanToJson(*setup, *request, *result));
+}
+
+int Main(int argc, char** argv) {
+  int exit_code = 0;
+  std::optional<CommandLine> cli = ParseCommandLine(argc, argv, exit_code);
+  if (!cli) return exit_code;
+  if (cli->forecast_mode) return ForecastMain(*cli);
+  return AnalyticMain(*cli);
 }
 
 }  // namespace

@@ -43,7 +43,7 @@ core::Result<std::unique_ptr<const core::CurrentField>> MakeField(std::string_vi
 // `problem` stay valid.
 struct PlanSetup {
   std::string field_spec;
-  std::unique_ptr<const core::CurrentField> field;
+  std::shared_ptr<const core::CurrentField> field;
   std::unique_ptr<const core::GridGraph> graph;
   core::SearchProblem problem;
   core::SearchOptions options;

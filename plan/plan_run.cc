@@ -1,21 +1,51 @@
 #include "plan/plan_run.h"
 
+#include <algorithm>
 #include <chrono>
+#include <thread>
 
 #include "core/common/stop_condition.h"
 
 namespace zermelo::plan {
 
+namespace {
+
+core::StopCondition StopAfter(std::optional<double> timeout_s) {
+  if (!timeout_s) return {};
+  const auto budget = std::chrono::duration_cast<core::StopCondition::Clock::duration>(
+      std::chrono::duration<double>(*timeout_s));
+  return core::StopCondition::WithDeadline(core::StopCondition::Clock::now() + budget);
+}
+
+}  // namespace
+
+core::Result<core::MissionResult> RunMission(const core::MissionRequest& request,
+                                             std::optional<double> timeout_s,
+                                             const core::MissionProgressCallback& progress) {
+  const core::StopCondition stop = StopAfter(timeout_s);
+  std::optional<core::ThreadPool> pool;
+  if (request.departure_window) {
+    pool.emplace(static_cast<int>(std::max(1U, std::thread::hardware_concurrency())));
+  }
+  return core::PlanMission(request, pool ? &*pool : nullptr, progress, stop);
+}
+
+ExitCode ExitCodeFor(core::MissionOutcome outcome) {
+  switch (outcome) {
+    case core::MissionOutcome::kReached:
+      return kExitReached;
+    case core::MissionOutcome::kUnreachable:
+      return kExitUnreachable;
+    case core::MissionOutcome::kStopped:
+      return kExitStopped;
+  }
+  return kExitError;
+}
+
 core::Result<core::SearchResult> RunSearch(const core::SearchProblem& problem,
                                            const core::SearchOptions& options,
                                            std::optional<double> timeout_s) {
-  core::StopCondition stop;
-  if (timeout_s) {
-    const auto budget = std::chrono::duration_cast<core::StopCondition::Clock::duration>(
-        std::chrono::duration<double>(*timeout_s));
-    stop = core::StopCondition::WithDeadline(core::StopCondition::Clock::now() + budget);
-  }
-  return core::Search(problem, options, stop);
+  return core::Search(problem, options, StopAfter(timeout_s));
 }
 
 ExitCode ExitCodeFor(core::SearchOutcome outcome) {

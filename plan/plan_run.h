@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "core/common/status.h"
+#include "core/mission/mission.h"
 #include "core/search/search.h"
 #include "plan/plan_options.h"
 
@@ -26,7 +27,14 @@ inline core::Result<core::SearchResult> RunPlan(const PlanSetup& setup) {
   return RunSearch(setup.problem, setup.options, setup.timeout_s);
 }
 
-// The exit code of a search that returned a result.
+// Runs core::PlanMission with a pool of one thread per core for the departure search; the
+// --timeout-s deadline starts counting here. `progress` may be empty.
+core::Result<core::MissionResult> RunMission(const core::MissionRequest& request,
+                                             std::optional<double> timeout_s,
+                                             const core::MissionProgressCallback& progress = {});
+
+// The exit code of a search or a mission that returned a result.
+ExitCode ExitCodeFor(core::MissionOutcome outcome);
 ExitCode ExitCodeFor(core::SearchOutcome outcome);
 // The exit code of a search that returned an error: the user's input (2), stopped (4), else 1.
 ExitCode ExitCodeFor(const core::Status& status);

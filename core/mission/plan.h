@@ -44,6 +44,7 @@ struct PlanStats {
   std::uint64_t current_model_calls = 0;  // CMC over every search
   std::uint64_t settled_vertices = 0;
   double wall_s = 0.0;
+  bool zermelo_fallback = false;  // a search's Zermelo pruning left the goal unreached
 };
 
 struct Plan {

@@ -64,6 +64,36 @@ if(EXISTS "${rtofs}")
   plan_cli(forecast_bad_interp 2 "${rtofs_case}|--interp|bilinear,akima" STDERR "^zermelo-plan: --interp: expected SPACE,DEPTH,TIME")
   plan_cli(forecast_negative_dive 2 "${rtofs_case}|--dive-to|-5" STDERR "^zermelo-plan: --dive-to: ")
 endif()
+# Mission flags: smoothing, a second goal, a departure window, the corridor, and their misuse.
+plan_cli(smooth_json 0 "${jet_case}|--smooth|--json"
+  STDOUT "\"smooth\":true.*\"outcome\":\"reached\".*\"smoothing\":{\"graph_waypoints\":")
+plan_cli(two_goals_table 0 "${jet_case}|--goal|1.2,-2|--smooth" STDOUT "\\(goal\\)\n.*outcome reached")
+plan_cli(depart_window_json 0 "${jet_case}|--grid|0.8|--depart-window|0,6|--depart-step|1.5|--json"
+  STDOUT "\"departure\":{\"best\":[0-9.e-]+,\"best_travel_time\":[0-9.e-]+,\"samples\":\\[{\"depart\":0")
+plan_cli(corridor_json 0 "${jet_case}|--grid|0.2|--corridor|1|--json" STDOUT "\"corridor\":1.0,.*\"outcome\":\"reached\"")
+plan_cli(depart_step_without_window 2 "${jet_case}|--depart-step|1" STDERR "^zermelo-plan: --depart-step: needs --depart-window\n$")
+plan_cli(depart_window_reversed 2 "${jet_case}|--depart-window|5,1|--depart-step|1" STDERR "^zermelo-plan: --depart-window: B is before A\n$")
+plan_cli(corridor_negative 2 "${jet_case}|--corridor|-1" STDERR "^zermelo-plan: --corridor: must be positive")
+plan_cli(hold_last_without_forecast 2 "${jet_case}|--beyond-forecast|hold-last" STDERR "^zermelo-plan: --beyond-forecast: needs --forecast\n$")
+plan_cli(goto_of_analytic_plan 2 "${jet_case}|--write-goto|${CMAKE_CURRENT_BINARY_DIR}/goto_l10.ma" STDERR "^zermelo-plan: --write-goto: ")
+plan_cli(goto_misnamed 2 "${jet_case}|--write-goto|${CMAKE_CURRENT_BINARY_DIR}/route.txt" STDERR "^zermelo-plan: --write-goto: the file must be named goto_lNN.ma")
+plan_cli(svg_of_analytic_plan 0 "${jet_case}|--smooth|--svg|${CMAKE_CURRENT_BINARY_DIR}/jet.svg" STDOUT "wrote .*jet.svg\n$")
+
+# A pilot's goto list re-planned through WCOFS (four hourly steps: the mission needs hold-last).
+set(wcofs "${PROJECT_SOURCE_DIR}/../shared/data/ocean/WCOFS_subset.nc")
+set(slocum "${PROJECT_SOURCE_DIR}/../shared/data/slocum")
+if(EXISTS "${wcofs}")
+  set(out "${CMAKE_CURRENT_BINARY_DIR}/l90")
+  set(l90_case "--forecast|${wcofs}|--start|-124.3,44.7|--goals-file|${slocum}/goto_l90.ma|--smooth")
+  plan_cli(forecast_goals_file_past_end 3 "${l90_case}" STDOUT "reason: no route reaches goals\\[0\\] before the forecast ends at 2016-")
+  file(MAKE_DIRECTORY ${out})
+  plan_cli(forecast_goals_file_hold_last 0
+    "${l90_case}|--beyond-forecast|hold-last|--write-goto|${out}/goto_l20.ma|--geojson|${out}/plan.geojson|--kml|${out}/plan.kml|--gpx|${out}/plan.gpx|--csv|${out}/plan.csv|--targets|${out}/targets|--svg|${out}/plan.svg"
+    STDOUT "warning: the forecast ends at .*wrote .*goto_l20.ma\n.*wrote .*plan.svg\n$")
+  plan_cli(forecast_goals_file_short 2 "--forecast|${wcofs}|--start|-124.3,44.7|--goals-file|${slocum}/goto_l00_short.ma"
+    STDERR "^zermelo-plan: --goals-file: .*goto_l00_short.ma")
+  plan_cli(forecast_goal_and_goals_file 2 "${l90_case}|--goal|-124.5,44.6" STDERR "^zermelo-plan: --goal: not used with --goals-file\n$")
+endif()
 plan_cli(forecast_missing_file 2 "--forecast|/nonexistent/x.nc|--start|0,0|--goal|1,1" STDERR "^zermelo-plan: --forecast: ")
 
 add_executable(plan_refly_test plan_refly_test.cc)

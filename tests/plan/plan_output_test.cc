@@ -6,6 +6,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "plan/mission_flags.h"
+#include "plan/mission_output.h"
 #include "plan/plan_options.h"
 #include "plan/plan_run.h"
 
@@ -30,14 +32,34 @@ core::SearchResult RunSearch(const PlanSetup& setup) {
   return std::move(result).value();
 }
 
+struct Planned {
+  PlanSetup setup;
+  core::MissionRequest request;
+  core::MissionResult result;
+};
+
+Planned Plan(const char* field, const char* start, const char* goal, MissionFlags mission = {}) {
+  Planned p{MakeSetup(field, start, goal), {}, {}};
+  core::Result<core::MissionRequest> request = BuildMissionRequest(p.setup, mission);
+  EXPECT_TRUE(request.ok()) << request.status().message();
+  p.request = std::move(request).value();
+  core::Result<core::MissionResult> result = RunMission(p.request, std::nullopt);
+  EXPECT_TRUE(result.ok()) << result.status().message();
+  p.result = std::move(result).value();
+  return p;
+}
+
+nlohmann::ordered_json Json(const Planned& p) { return PlanToJson(p.setup, p.request, p.result); }
+
 TEST(PlanToJsonTest, HasEveryKey) {
-  const PlanSetup setup = MakeSetup("jet", "1.2,-2", "8.8,2");
-  const nlohmann::ordered_json plan = PlanToJson(setup, RunSearch(setup));
-  for (const char* key : {"method", "field", "start", "goal", "t0", "grid", "sectors", "speed",
-                          "tolerance", "outcome", "travel_time", "waypoints", "stats"}) {
+  const nlohmann::ordered_json plan = Json(Plan("jet", "1.2,-2", "8.8,2"));
+  for (const char* key : {"method", "field", "start", "goal", "goals", "t0", "grid", "sectors",
+                          "speed", "tolerance", "smooth", "refine", "corridor", "outcome",
+                          "reason", "travel_time", "warnings", "waypoints", "legs", "departure",
+                          "smoothing", "stats"}) {
     EXPECT_TRUE(plan.contains(key)) << key;
   }
-  for (const char* key : {"cfc", "cmc", "settled", "wall_s", "zermelo_fallback"}) {
+  for (const char* key : {"cfc", "cmc", "settled", "searches", "wall_s", "zermelo_fallback"}) {
     EXPECT_TRUE(plan["stats"].contains(key)) << key;
   }
   EXPECT_EQ(plan["method"], "zatve");
@@ -47,8 +69,7 @@ TEST(PlanToJsonTest, HasEveryKey) {
 }
 
 TEST(PlanToJsonTest, WaypointsRunFromStartToGoalInTime) {
-  const PlanSetup setup = MakeSetup("jet", "1.2,-2", "8.8,2");
-  const nlohmann::ordered_json plan = PlanToJson(setup, RunSearch(setup));
+  const nlohmann::ordered_json plan = Json(Plan("jet", "1.2,-2", "8.8,2"));
   const nlohmann::ordered_json& waypoints = plan["waypoints"];
   ASSERT_GE(waypoints.size(), 2U);
   EXPECT_EQ(waypoints.front()["x"], 1.2);
@@ -60,31 +81,65 @@ TEST(PlanToJsonTest, WaypointsRunFromStartToGoalInTime) {
     EXPECT_GT(waypoints[i]["t"].get<double>(), waypoints[i - 1]["t"].get<double>()) << i;
   }
   EXPECT_DOUBLE_EQ(plan["travel_time"].get<double>(), waypoints.back()["t"].get<double>());
+  EXPECT_EQ(plan["legs"].size(), waypoints.size() - 1);
+}
+
+// The mission without smoothing is the graph search itself: the same path and time.
+TEST(PlanToJsonTest, TheUnsmoothedMissionIsTheSearch) {
+  const Planned p = Plan("jet", "1.2,-2", "8.8,2");
+  const core::SearchResult search = RunSearch(p.setup);
+  ASSERT_EQ(p.result.plan.waypoints.size(), search.path.size());
+  EXPECT_EQ(p.result.plan.travel_time, search.travel_time);
+  for (std::size_t k = 0; k < search.path.size(); ++k) {
+    EXPECT_EQ(p.result.plan.waypoints[k].local, search.path[k].position) << k;
+    EXPECT_EQ(p.result.plan.waypoints[k].time, search.path[k].time) << k;
+  }
+}
+
+// Smoothing keeps the time no worse and the waypoints fewer; a second goal adds a leg that
+// leaves when the first one arrives.
+TEST(PlanToJsonTest, SmoothedMultiLegMission) {
+  MissionFlags mission;
+  mission.smooth = true;
+  mission.extra_goals = {"1.2,-2"};
+  const Planned p = Plan("jet", "1.2,-2", "8.8,2", mission);
+  ASSERT_EQ(p.result.outcome, core::MissionOutcome::kReached) << p.result.reason;
+  const core::Plan& plan = p.result.plan;
+  const core::SearchResult first_leg = RunSearch(p.setup);
+  std::size_t goals = 0;
+  double first_arrival = 0.0;
+  for (const core::PlanWaypoint& w : plan.waypoints) {
+    if (w.is_goal && goals++ == 0) first_arrival = w.time;
+  }
+  EXPECT_EQ(goals, 2U);
+  EXPECT_LE(first_arrival, first_leg.travel_time + 1e-9);
+  EXPECT_EQ(plan.waypoints.back().local, core::Vec2(1.2, -2.0));
+  EXPECT_LT(plan.stats.smoothed_waypoints, plan.stats.graph_waypoints);
+  EXPECT_LE(plan.stats.smoothed_travel_time, plan.stats.graph_travel_time + 1e-9);
+  EXPECT_EQ(plan.stats.searches, 2U);
 }
 
 TEST(PlanToJsonTest, RoundTripsDoubles) {
-  const PlanSetup setup = MakeSetup("jet", "1.2,-2", "8.8,2");
-  const core::SearchResult result = RunSearch(setup);
-  const nlohmann::json parsed = nlohmann::json::parse(PlanToJson(setup, result).dump());
-  EXPECT_EQ(parsed["travel_time"].get<double>(), result.travel_time);
-  EXPECT_EQ(parsed["waypoints"][1]["t"].get<double>(), result.path[1].time);
+  const Planned p = Plan("jet", "1.2,-2", "8.8,2");
+  const nlohmann::json parsed = nlohmann::json::parse(Json(p).dump());
+  EXPECT_EQ(parsed["travel_time"].get<double>(), p.result.plan.travel_time);
+  EXPECT_EQ(parsed["waypoints"][1]["t"].get<double>(), p.result.plan.waypoints[1].time);
 }
 
 TEST(PlanToJsonTest, UnreachableHasNoWaypointsAndNullTime) {
   // Against a current twice the vehicle's speed, upstream is out of reach.
-  const PlanSetup setup = MakeSetup("uniform:1,0", "8,0", "2,0");
-  const core::SearchResult result = RunSearch(setup);
-  EXPECT_EQ(ExitCodeFor(result.outcome), kExitUnreachable);
-  const nlohmann::ordered_json plan = PlanToJson(setup, result);
+  const Planned p = Plan("uniform:1,0", "8,0", "2,0");
+  EXPECT_EQ(ExitCodeFor(p.result.outcome), kExitUnreachable);
+  const nlohmann::ordered_json plan = Json(p);
   EXPECT_EQ(plan["outcome"], "unreachable");
+  EXPECT_THAT(plan["reason"].get<std::string>(), HasSubstr("no route reaches goals[0]"));
   EXPECT_TRUE(plan["waypoints"].empty());
   EXPECT_TRUE(plan["travel_time"].is_null());
 }
 
 TEST(WritePlanTableTest, EndsWithTheSummaryLine) {
-  const PlanSetup setup = MakeSetup("uniform:0,0", "1.2,0", "2.8,0");
   std::ostringstream out;
-  WritePlanTable(out, RunSearch(setup));
+  WriteMissionTable(out, Plan("uniform:0,0", "1.2,0", "2.8,0").result);
   // Still water: 1.6 length units at speed 0.5.
   EXPECT_THAT(out.str(), HasSubstr("outcome reached, travel time 3.200000, CFC "));
   EXPECT_THAT(out.str(), HasSubstr("2.800000"));
@@ -94,6 +149,9 @@ TEST(ExitCodeTest, MapsOutcomesAndCoreErrors) {
   EXPECT_EQ(ExitCodeFor(core::SearchOutcome::kReached), 0);
   EXPECT_EQ(ExitCodeFor(core::SearchOutcome::kUnreachable), 3);
   EXPECT_EQ(ExitCodeFor(core::SearchOutcome::kStopped), 4);
+  EXPECT_EQ(ExitCodeFor(core::MissionOutcome::kReached), 0);
+  EXPECT_EQ(ExitCodeFor(core::MissionOutcome::kUnreachable), 3);
+  EXPECT_EQ(ExitCodeFor(core::MissionOutcome::kStopped), 4);
   EXPECT_EQ(ExitCodeFor(core::InvalidArgument("x")), 2);
   EXPECT_EQ(ExitCodeFor(core::OutOfRange("x")), 2);
   EXPECT_EQ(ExitCodeFor(core::Internal("x")), 1);

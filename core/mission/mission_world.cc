@@ -1,0 +1,235 @@
+#include "core/mission/mission_world.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+#include <utility>
+
+#include "core/common/format.h"
+#include "core/field/hold_last_field.h"
+#include "core/field/land_obstacles.h"
+
+namespace zermelo::core {
+namespace {
+
+// Margin around a leg's (or the mission's) box: half the longest leg, and at least this many
+// metres, so that a route can swing wide of the straight line (into a favourable current, round
+// land).
+constexpr double kMinMarginM = 20e3;
+
+Box Widened(const Box& box, double margin) {
+  return {box.min - Vec2::Constant(margin), box.max + Vec2::Constant(margin)};
+}
+
+Box BoundingBox(const Vec2& start, const std::vector<Vec2>& goals) {
+  Box box{start, start};
+  for (const Vec2& g : goals) {
+    box.min = box.min.cwiseMin(g);
+    box.max = box.max.cwiseMax(g);
+  }
+  return box;
+}
+
+double LongestLeg(const Vec2& start, const std::vector<Vec2>& goals) {
+  double longest = 0.0;
+  Vec2 from = start;
+  for (const Vec2& g : goals) {
+    longest = std::max(longest, (g - from).norm());
+    from = g;
+  }
+  return longest;
+}
+
+std::string PointName(std::size_t index) {
+  return index == 0 ? "start" : "goals[" + std::to_string(index - 1) + "]";
+}
+
+std::string FormatPoint(const Vec2& p) {
+  return "(" + FormatNumber(p.x()) + ", " + FormatNumber(p.y()) + ")";
+}
+
+Status CheckFinite(const MissionRequest& request) {
+  if (request.goals.empty()) return InvalidArgument("goals: needs at least one goal");
+  for (std::size_t k = 0; k <= request.goals.size(); ++k) {
+    const Vec2& p = k == 0 ? request.start : request.goals[k - 1];
+    if (!p.allFinite()) return InvalidArgument(PointName(k) + ": must be finite numbers");
+  }
+  return OkStatus();
+}
+
+Status CheckGeographic(const MissionRequest& request) {
+  for (std::size_t k = 0; k <= request.goals.size(); ++k) {
+    const Vec2& p = k == 0 ? request.start : request.goals[k - 1];
+    if (!(p.y() > -90.0 && p.y() < 90.0) || std::abs(p.x()) > 360.0) {
+      return InvalidArgument(PointName(k) +
+                             ": latitude must be inside (-90, 90) and longitude within +-360 (got " +
+                             FormatPoint(p) + ")");
+    }
+  }
+  return OkStatus();
+}
+
+// The frame's centre: the middle of the box of the mission's points, longitudes taken relative to
+// the start so that a mission across the antimeridian stays together.
+LonLat MissionCentre(const MissionRequest& request) {
+  const double lon0 = request.start.x();
+  double lon_min = 0.0;
+  double lon_max = 0.0;
+  double lat_min = request.start.y();
+  double lat_max = request.start.y();
+  for (const Vec2& g : request.goals) {
+    const double dlon = std::remainder(g.x() - lon0, 360.0);
+    lon_min = std::min(lon_min, dlon);
+    lon_max = std::max(lon_max, dlon);
+    lat_min = std::min(lat_min, g.y());
+    lat_max = std::max(lat_max, g.y());
+  }
+  return {std::remainder(lon0 + 0.5 * (lon_min + lon_max), 360.0), 0.5 * (lat_min + lat_max)};
+}
+
+Result<ForecastGrid> BandAveraged(const MissionRequest& request, const ForecastSource& source) {
+  if (!request.dive) return source.grid;
+  Result<ForecastGrid> averaged = AverageOverDiveBand(source.grid, *request.dive);
+  if (!averaged.ok()) return InvalidArgument("dive: " + averaged.status().message());
+  return averaged;
+}
+
+Result<MissionGeometry> ForecastGeometry(const MissionRequest& request,
+                                         const ForecastSource& source) {
+  if (Status s = CheckGeographic(request); !s.ok()) return s;
+  if (request.dive) {
+    if (Status s = request.dive->Validate(); !s.ok()) return InvalidArgument("dive: " + s.message());
+  }
+  Result<ForecastGrid> grid = BandAveraged(request, source);
+  if (!grid.ok()) return grid.status();
+
+  auto world = std::make_shared<MissionWorld>();
+  world->name = source.name;
+  world->frame.emplace(MissionCentre(request));
+  MissionGeometry geometry;
+  geometry.geographic = true;
+  geometry.start = world->frame->ToLocal({request.start.x(), request.start.y()});
+  for (const Vec2& g : request.goals) geometry.goals.push_back(world->frame->ToLocal({g.x(), g.y()}));
+  world->area =
+      Widened(BoundingBox(geometry.start, geometry.goals),
+              std::max(0.5 * LongestLeg(geometry.start, geometry.goals), kMinMarginM));
+
+  Result<GriddedCurrentField> field = std::visit(
+      [&](const auto& data) {
+        return GriddedCurrentField::Create(data, *world->frame, source.interpolation, world->area);
+      },
+      *grid);
+  if (!field.ok()) return field.status();
+  auto gridded = std::make_shared<const GriddedCurrentField>(std::move(field).value());
+  world->gridded = gridded;
+  // Surface flight samples the top level; a dive band has been averaged into one level.
+  world->depth_m = gridded->depths_m().front();
+  world->obstacles = std::make_shared<const LandObstacles>(*gridded, world->depth_m);
+  world->forecast_span = gridded->Span();
+  if (request.beyond_forecast == BeyondForecast::kHoldLast) {
+    world->field = std::make_shared<const HoldLastField>(gridded);
+  } else {
+    world->field = gridded;
+  }
+
+  for (std::size_t k = 0; k <= geometry.goals.size(); ++k) {
+    const Vec2& local = k == 0 ? geometry.start : geometry.goals[k - 1];
+    const Vec2& asked = k == 0 ? request.start : request.goals[k - 1];
+    double fx = 0.0;
+    double fy = 0.0;
+    if (!gridded->LocateIndex(local, fx, fy)) {
+      return InvalidArgument(PointName(k) + ": " + FormatPoint(asked) +
+                             " is outside the forecast area of " + source.name);
+    }
+    if (world->obstacles->PointBlocked(local)) {
+      return InvalidArgument(PointName(k) + ": " + FormatPoint(asked) + " is on land in " +
+                             source.name);
+    }
+  }
+  geometry.world = std::move(world);
+  return geometry;
+}
+
+Result<MissionGeometry> AnalyticGeometry(const MissionRequest& request,
+                                         const AnalyticSource& source) {
+  if (!source.field) return InvalidArgument("source: the analytic field is missing");
+  if (request.dive) return InvalidArgument("dive: an analytic field has no depth");
+  if (request.beyond_forecast == BeyondForecast::kHoldLast) {
+    return InvalidArgument("beyond_forecast: " + source.name + " is not a forecast");
+  }
+  auto world = std::make_shared<MissionWorld>();
+  world->name = source.name;
+  world->field = source.field;
+  world->obstacles = source.obstacles;
+  world->forecast_span = source.field->Span();
+  world->area = source.field->Domain();
+  MissionGeometry geometry;
+  geometry.start = request.start;
+  geometry.goals = request.goals;
+  for (std::size_t k = 0; k <= geometry.goals.size(); ++k) {
+    const Vec2& p = k == 0 ? geometry.start : geometry.goals[k - 1];
+    const Box d = world->area;
+    if (!d.Contains(p)) {
+      return InvalidArgument(PointName(k) + ": " + FormatPoint(p) +
+                             " is outside the field's domain [" + FormatNumber(d.min.x()) + ", " +
+                             FormatNumber(d.max.x()) + "] x [" + FormatNumber(d.min.y()) + ", " +
+                             FormatNumber(d.max.y()) + "]");
+    }
+    if (world->obstacles && world->obstacles->PointBlocked(p)) {
+      return InvalidArgument(PointName(k) + ": " + FormatPoint(p) + " is on an obstacle");
+    }
+  }
+  geometry.world = std::move(world);
+  return geometry;
+}
+
+}  // namespace
+
+Result<MissionGeometry> BuildMissionGeometry(const MissionRequest& request) {
+  if (Status s = CheckFinite(request); !s.ok()) return s;
+  return std::visit(
+      [&](const auto& source) -> Result<MissionGeometry> {
+        using Source = std::decay_t<decltype(source)>;
+        if constexpr (std::is_same_v<Source, ForecastSource>) {
+          return ForecastGeometry(request, source);
+        } else {
+          return AnalyticGeometry(request, source);
+        }
+      },
+      request.source);
+}
+
+Result<GridGraph> BuildLegGraph(const MissionGeometry& geometry, const Vec2& from, const Vec2& to,
+                                double spacing, int sectors, double max_vertices) {
+  const Box domain = geometry.world->field->Domain();
+  Box box = domain;
+  if (geometry.geographic) {
+    box = Widened(Box{from.cwiseMin(to), from.cwiseMax(to)},
+                  std::max(0.5 * (to - from).norm(), kMinMarginM));
+    box.min = box.min.cwiseMax(domain.min);
+    box.max = box.max.cwiseMin(domain.max);
+  }
+  const Vec2 size = box.max - box.min;
+  const double vertices = (size.x() / spacing + 1.0) * (size.y() / spacing + 1.0);
+  if (vertices > max_vertices) {
+    return InvalidArgument("grid_spacing: " + FormatNumber(spacing) + " gives " +
+                           FormatNumber(vertices) + " vertices over a leg's area; the limit is " +
+                           FormatNumber(max_vertices));
+  }
+  Result<GridGraph> graph = GridGraph::Create(box, spacing, sectors);
+  if (!graph.ok()) return InvalidArgument("grid_spacing: " + graph.status().message());
+  for (const Vec2& p : {from, to}) {
+    if (!graph->Bounds().Contains(p)) {
+      return InvalidArgument("grid_spacing: " + FormatPoint(p) +
+                             " lies beyond the last grid vertex; use a spacing that fits");
+    }
+  }
+  return graph;
+}
+
+LonLat ToRequestTerms(const MissionWorld& world, const Vec2& local) {
+  if (world.frame) return world.frame->ToGeographic(local);
+  return {local.x(), local.y()};
+}
+
+}  // namespace zermelo::core

@@ -1,0 +1,104 @@
+#include "plan/plan_writers.h"
+
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <optional>
+#include <regex>
+#include <utility>
+
+#include "core/export/csv.h"
+#include "core/export/geojson.h"
+#include "core/export/gpx.h"
+#include "core/export/kml.h"
+#include "core/export/seaglider_targets.h"
+#include "core/export/slocum_goto.h"
+#include "core/export/svg_map.h"
+#include "plan/flag_parsing.h"
+
+namespace zermelo::plan {
+namespace {
+
+using core::Result;
+using core::Status;
+
+Status WriteFile(std::string_view flag, const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out << text;
+  out.close();
+  if (!out) return FlagError(flag, "cannot write " + Quote(path));
+  return core::OkStatus();
+}
+
+Status WriteGoto(const std::string& path, const core::Plan& plan,
+                 std::vector<std::string>& written) {
+  const std::filesystem::path file(path);
+  static const std::regex kName("goto_l([0-9][0-9])\\.ma", std::regex::icase);
+  std::smatch match;
+  const std::string name = file.filename().string();
+  if (!std::regex_match(name, match, kName)) {
+    return FlagError("--write-goto", "the file must be named goto_lNN.ma, NN the list number the "
+                                     "mission loads (got " + Quote(name) + ")");
+  }
+  core::GotoListOptions options;
+  options.list_number = std::stoi(match[1].str());
+  const Result<std::vector<core::GotoFile>> files = core::WriteGotoLists(plan, options);
+  if (!files.ok()) return FlagError("--write-goto", files.status().message());
+  for (const core::GotoFile& f : *files) {
+    const std::string out = (file.parent_path() / f.file_name).string();
+    if (Status s = WriteFile("--write-goto", out, f.text); !s.ok()) return s;
+    written.push_back(out);
+  }
+  return core::OkStatus();
+}
+
+Result<std::string> RenderSvg(const core::MissionResult& result) {
+  if (!result.world) return core::InvalidArgument("the plan has no field to draw");
+  core::SvgMapInput input;
+  input.plan = &result.plan;
+  input.field = result.world->field.get();
+  input.depth_m = result.world->depth_m;
+  input.land = result.world->obstacles.get();
+  input.frame = result.world->frame ? &*result.world->frame : nullptr;
+  core::SvgMapOptions options;
+  options.title = result.plan.field;
+  return core::RenderSvgMap(input, options);
+}
+
+}  // namespace
+
+bool WantsOutputs(const OutputFlags& o) {
+  return o.goto_file || o.geojson || o.kml || o.gpx || o.csv || o.targets || o.svg;
+}
+
+Result<std::vector<std::string>> WriteOutputs(const OutputFlags& outputs,
+                                              const core::MissionResult& result) {
+  std::vector<std::string> written;
+  if (!WantsOutputs(outputs)) return written;
+  const core::Plan& plan = result.plan;
+  if (result.outcome != core::MissionOutcome::kReached) {
+    return core::InvalidArgument("no plan to write: the mission was not reached");
+  }
+  if (outputs.goto_file) {
+    if (Status s = WriteGoto(*outputs.goto_file, plan, written); !s.ok()) return s;
+  }
+  const std::pair<std::string_view, const std::optional<std::string>*> flags[] = {
+      {"--geojson", &outputs.geojson}, {"--kml", &outputs.kml}, {"--gpx", &outputs.gpx},
+      {"--csv", &outputs.csv},         {"--targets", &outputs.targets}, {"--svg", &outputs.svg}};
+  for (const auto& [flag, path] : flags) {
+    if (!*path) continue;
+    Result<std::string> text = core::InvalidArgument("unknown writer");
+    if (flag == "--geojson") text = core::WriteGeoJson(plan);
+    if (flag == "--kml") text = core::WriteKml(plan);
+    if (flag == "--gpx") text = core::WriteGpx(plan);
+    if (flag == "--csv") text = core::WriteCsv(plan);
+    if (flag == "--targets") text = core::WriteSeagliderTargets(plan, {});
+    if (flag == "--svg") text = RenderSvg(result);
+    if (!text.ok()) return FlagError(flag, text.status().message());
+    if (Status s = WriteFile(flag, **path, *text); !s.ok()) return s;
+    written.push_back(**path);
+  }
+  return written;
+}
+
+}  // namespace zermelo::plan

@@ -1,0 +1,191 @@
+// The mission API end to end: validation that names the request field, multi-leg timing,
+// smoothing and the corridor through PlanMission, the departure window, and a real Slocum goto
+// list re-planned through a real forecast that is shorter than the mission.
+#include "core/mission/mission.h"
+
+#include <cmath>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "core/export/slocum_goto.h"
+#include "core/field/analytic_fields.h"
+#include "core/forecast/load_forecast.h"
+#include "ocean_data.h"
+
+namespace zermelo::core {
+namespace {
+
+using ::testing::HasSubstr;
+using test_util::kOceanDir;
+
+const std::string kSlocumDir = ZERMELO_SHARED_DATA_DIR "/slocum/";
+
+MissionRequest JetRequest(Vec2 start = {1.2, -2.0}, Vec2 goal = {8.8, 2.0}) {
+  MissionRequest request;
+  request.source = AnalyticSource{"jet", std::make_shared<MeanderingJet>(), nullptr};
+  request.start = start;
+  request.goals = {goal};
+  request.depart_time = 0.0;
+  request.speed = 0.5;
+  request.grid_spacing = 0.4;
+  request.smooth = false;
+  return request;
+}
+
+MissionResult Planned(const MissionRequest& request, ThreadPool* pool = nullptr) {
+  Result<MissionResult> result = PlanMission(request, pool);
+  EXPECT_TRUE(result.ok()) << result.status().ToString();
+  return result.ok() ? std::move(result).value() : MissionResult{};
+}
+
+TEST(MissionTest, RejectionsNameTheRequestField) {
+  const auto message = [](const MissionRequest& r) {
+    const Result<MissionResult> result = PlanMission(r);
+    return result.ok() ? std::string("ok") : result.status().message();
+  };
+  MissionRequest r = JetRequest();
+  r.speed = 0.0;
+  EXPECT_THAT(message(r), HasSubstr("speed: must be positive (got 0)"));
+  r = JetRequest();
+  r.goals.clear();
+  EXPECT_THAT(message(r), HasSubstr("goals: needs at least one goal"));
+  r = JetRequest();
+  r.goals.push_back({11.0, 0.0});
+  EXPECT_THAT(message(r), HasSubstr("goals[1]: (11, 0) is outside the field's domain"));
+  r = JetRequest({std::nan(""), 0.0});
+  EXPECT_THAT(message(r), HasSubstr("start: must be finite"));
+  r = JetRequest();
+  r.corridor_width = -1.0;
+  EXPECT_THAT(message(r), HasSubstr("corridor_width: must be positive"));
+  r = JetRequest();
+  r.beyond_forecast = BeyondForecast::kHoldLast;
+  EXPECT_THAT(message(r), HasSubstr("beyond_forecast: jet is not a forecast"));
+}
+
+// Each leg leaves when the one before arrives: the second leg of a two-goal mission is the
+// one-goal mission from the first goal at that arrival time.
+TEST(MissionTest, LegsLeaveWhenThePreviousArrives) {
+  MissionRequest two = JetRequest({1.2, -2.0}, {5.2, 0.0});
+  two.goals.push_back({8.8, 2.0});
+  const MissionResult both = Planned(two);
+  ASSERT_EQ(both.outcome, MissionOutcome::kReached) << both.reason;
+  const MissionResult first = Planned(JetRequest({1.2, -2.0}, {5.2, 0.0}));
+  MissionRequest second_request = JetRequest({5.2, 0.0}, {8.8, 2.0});
+  second_request.depart_time = first.plan.arrival_time();
+  const MissionResult second = Planned(second_request);
+  ASSERT_EQ(second.outcome, MissionOutcome::kReached);
+  EXPECT_NEAR(both.plan.travel_time, first.plan.travel_time + second.plan.travel_time, 1e-9);
+  int goals = 0;
+  for (const PlanWaypoint& w : both.plan.waypoints) goals += w.is_goal ? 1 : 0;
+  EXPECT_EQ(goals, 2);
+  EXPECT_EQ(both.plan.legs.size(), both.plan.waypoints.size() - 1);
+  EXPECT_EQ(both.plan.stats.searches, 2U);
+}
+
+// Smoothing, refinement and the corridor through the mission: never slower than the graph path,
+// and the corridor never faster than the full fine graph it is a part of.
+TEST(MissionTest, SmoothingRefinementAndCorridorKeepTheirPromises) {
+  const MissionResult graph = Planned(JetRequest());
+  ASSERT_EQ(graph.outcome, MissionOutcome::kReached);
+  MissionRequest smooth = JetRequest();
+  smooth.smooth = true;
+  const MissionResult smoothed = Planned(smooth);
+  ASSERT_EQ(smoothed.outcome, MissionOutcome::kReached);
+  EXPECT_LE(smoothed.plan.travel_time, graph.plan.travel_time + 1e-9);
+  EXPECT_LT(smoothed.plan.waypoints.size(), graph.plan.waypoints.size());
+  smooth.refine = true;
+  const MissionResult refined = Planned(smooth);
+  ASSERT_EQ(refined.outcome, MissionOutcome::kReached);
+  EXPECT_LE(refined.plan.travel_time, smoothed.plan.travel_time + 1e-9);
+  EXPECT_GE(refined.plan.travel_time, 8.518127515 * (1.0 - 1e-6));  // T* of DESIGN.md's P1
+  MissionRequest corridor = JetRequest();
+  corridor.corridor_width = 1.0;
+  const MissionResult piped = Planned(corridor);
+  ASSERT_EQ(piped.outcome, MissionOutcome::kReached);
+  EXPECT_GE(piped.plan.travel_time, graph.plan.travel_time - 1e-9);
+}
+
+// The best departure of a window is no worse than any departure the search sampled, and its
+// plan leaves then.
+TEST(MissionTest, DepartureWindowPlansTheBestDeparture) {
+  MissionRequest request = JetRequest();
+  request.depart_time.reset();
+  request.grid_spacing = 0.8;
+  request.departure_window = DepartureWindow{0.0, 6.0, 1.5, 0.05, 0.0};
+  ThreadPool pool(2);
+  const MissionResult result = Planned(request, &pool);
+  ASSERT_EQ(result.outcome, MissionOutcome::kReached) << result.reason;
+  ASSERT_TRUE(result.departure.has_value());
+  EXPECT_EQ(result.plan.depart_time, result.departure->best_depart_time);
+  EXPECT_GE(result.departure->samples.size(), 5U);
+  for (const DepartureSample& s : result.departure->samples) {
+    if (s.travel_time) EXPECT_LE(result.departure->best_travel_time, *s.travel_time + 1e-9);
+  }
+  EXPECT_NEAR(result.plan.travel_time, result.departure->best_travel_time, 1e-9);
+}
+
+// DESIGN.md's real case: goto_l90.ma re-planned through WCOFS_subset.nc. The file holds four
+// hourly steps and the mission takes days, so by default it fails saying so, and with hold-last
+// it is planned with a warning; its goto files load back to the plan's waypoints, and no leg
+// crosses land.
+TEST(MissionTest, GotoL90ThroughWcofsHoldsTheLastStepAndLoadsBack) {
+  const std::string wcofs = kOceanDir + "WCOFS_subset.nc";
+  if (!std::filesystem::exists(wcofs)) GTEST_SKIP() << "no " << wcofs;
+  const Result<GotoList> goals = ReadGotoList(kSlocumDir + "goto_l90.ma");
+  ASSERT_TRUE(goals.ok()) << goals.status().ToString();
+  ASSERT_EQ(goals->waypoints.size(), 4U);
+  Result<ForecastGrid> grid = LoadForecast(wcofs);
+  ASSERT_TRUE(grid.ok()) << grid.status().ToString();
+  MissionRequest request;
+  request.source = ForecastSource{"WCOFS_subset.nc", *grid, {}};
+  request.start = {goals->waypoints[0].lon_deg, goals->waypoints[0].lat_deg};
+  for (std::size_t k = 1; k < goals->waypoints.size(); ++k) {
+    request.goals.emplace_back(goals->waypoints[k].lon_deg, goals->waypoints[k].lat_deg);
+  }
+  request.speed = 0.3;
+  request.grid_spacing = 2000.0;
+  request.smooth = true;
+
+  const MissionResult failed = Planned(request);
+  EXPECT_EQ(failed.outcome, MissionOutcome::kUnreachable);
+  EXPECT_THAT(failed.reason, HasSubstr("before the forecast ends at"));
+
+  request.beyond_forecast = BeyondForecast::kHoldLast;
+  const MissionResult held = Planned(request);
+  ASSERT_EQ(held.outcome, MissionOutcome::kReached) << held.reason;
+  ASSERT_EQ(held.plan.warnings.size(), 1U);
+  EXPECT_THAT(held.plan.warnings[0], HasSubstr("holds its last step"));
+  const Plan& plan = held.plan;
+  for (std::size_t k = 0; k + 1 < plan.waypoints.size(); ++k) {
+    EXPECT_FALSE(held.world->obstacles->SegmentBlocked(plan.waypoints[k].local,
+                                                       plan.waypoints[k + 1].local))
+        << "leg " << k;
+  }
+  EXPECT_EQ(plan.waypoints.back().lon_lat.lon_deg, request.goals.back().x());
+
+  GotoListOptions options;
+  options.list_number = 90;
+  options.max_waypoints_per_file = 4;
+  const Result<std::vector<GotoFile>> files = WriteGotoLists(plan, options);
+  ASSERT_TRUE(files.ok()) << files.status().ToString();
+  std::size_t next = 1;  // the files hold the waypoints after the start, in order
+  for (const GotoFile& file : *files) {
+    const Result<GotoList> back = ParseGotoList(file.text, file.file_name);
+    ASSERT_TRUE(back.ok()) << back.status().ToString();
+    for (const LonLat& p : back->waypoints) {
+      ASSERT_LT(next, plan.waypoints.size());
+      // DDMM.MMMM keeps 1e-4 minutes: 1.7e-6 degrees.
+      EXPECT_NEAR(p.lon_deg, plan.waypoints[next].lon_lat.lon_deg, 1e-6) << next;
+      EXPECT_NEAR(p.lat_deg, plan.waypoints[next].lon_lat.lat_deg, 1e-6) << next;
+      ++next;
+    }
+  }
+  EXPECT_EQ(next, plan.waypoints.size());
+}
+
+}  // namespace
+}  // namespace zermelo::core
