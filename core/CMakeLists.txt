@@ -6,6 +6,8 @@ add_library(zermelo_core
   common/utc_time.cc
   control/zermelo_shooting.cc
   cost/edge_cost.cc
+  export/svg_map.cc
+  export/svg_text.cc
   field/analytic_fields.cc
   field/axis_interpolation.cc
   field/grid_locator.cc

@@ -1,4 +1,5 @@
 find_package(GTest REQUIRED)
+find_package(LibXml2 REQUIRED)
 include(GoogleTest)
 
 # Unit and oracle tests of the core library. Each *_test.cc listed here is one suite.
@@ -8,6 +9,7 @@ add_executable(core_test
   core/cf_time_test.cc
   core/dive_profile_test.cc
   core/edge_cost_test.cc
+  core/export_svg_test.cc
   core/grid_graph_test.cc
   core/grid_locator_test.cc
   core/gridded_field_schemes_test.cc
@@ -24,6 +26,7 @@ add_executable(core_test
   core/zermelo_shooting_test.cc
 )
 target_link_libraries(core_test PRIVATE zermelo::core Boost::headers GTest::gtest_main GTest::gmock zermelo_warnings
+  LibXml2::LibXml2
   ${GeographicLib_LIBRARIES})
 gtest_discover_tests(core_test DISCOVERY_TIMEOUT 60)
 
