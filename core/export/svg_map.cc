@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <string_view>
 #include <vector>
 
@@ -24,9 +25,9 @@ constexpr double kPadRight = 18.0;
 constexpr double kPadTop = 18.0;
 constexpr double kTitleHeight = 30.0;
 constexpr double kLabelBand = 26.0;
-constexpr double kLegendHeight = 92.0;
-constexpr double kKeyWidth = 330.0;   // the legend's right column: symbols and speed scale
-constexpr double kMaxAspect = 3.0;    // map height at most this times its width
+constexpr double kLegendHeight = 104.0;
+constexpr double kKeyWidth = 330.0;    // the legend's right column: symbols and speed scale
+constexpr double kMaxAspect = 3.0;     // map height at most this times its width
 constexpr double kMinSideRatio = 0.4;  // the default area's shorter side over its longer one
 
 constexpr std::string_view kRouteColour = "#e4572e";
@@ -206,7 +207,7 @@ void AppendLand(std::string& out, const Layout& layout, const ObstacleMap& land,
     }
     std::swap(previous, current);
   }
-  out += "<g id=\"land\" fill=\"";
+  out += R"(<g id="land" fill=")";
   out += kLandColour;
   out += "\" shape-rendering=\"crispEdges\">\n";
   for (const Rect& r : rects) {
@@ -234,7 +235,7 @@ struct CurrentScale {
 // Arrows at the centres of a grid of arrows_across cells along the longer side, over water and
 // inside the field's domain, as long as the speed relative to the fastest.
 CurrentScale AppendCurrents(std::string& out, const Layout& layout, const SvgMapInput& input,
-                      double time, int arrows_across) {
+                            double time, int arrows_across) {
   const double cell = std::max(layout.map_w, layout.map_h) / arrows_across;
   const int nx = std::max(1, static_cast<int>(std::lround(layout.map_w / cell)));
   const int ny = std::max(1, static_cast<int>(std::lround(layout.map_h / cell)));
@@ -254,8 +255,9 @@ CurrentScale AppendCurrents(std::string& out, const Layout& layout, const SvgMap
       max_speed = std::max(max_speed, w.norm());
     }
   }
-  out += "<g id=\"currents\" stroke=\"currentColor\" fill=\"currentColor\" stroke-width=\"1.3\" "
-         "stroke-linecap=\"round\" stroke-linejoin=\"round\">\n";
+  out +=
+      "<g id=\"currents\" stroke=\"currentColor\" fill=\"currentColor\" stroke-width=\"1.3\" "
+      "stroke-linecap=\"round\" stroke-linejoin=\"round\">\n";
   const double longest = 0.9 * std::min(cw, ch);
   for (const Arrow& a : arrows) {
     const double length = longest * a.speed / max_speed;
@@ -287,7 +289,8 @@ CurrentScale AppendCurrents(std::string& out, const Layout& layout, const SvgMap
 // "124.5°W", "48.25°N".
 std::string DegreesLabel(double value_deg, int decimals, bool longitude) {
   const double lon_wrapped = longitude ? std::remainder(value_deg, 360.0) : value_deg;
-  const char hemisphere = longitude ? (lon_wrapped < 0.0 ? 'W' : 'E') : (value_deg < 0.0 ? 'S' : 'N');
+  const char hemisphere =
+      longitude ? (lon_wrapped < 0.0 ? 'W' : 'E') : (value_deg < 0.0 ? 'S' : 'N');
   const double magnitude = std::abs(lon_wrapped);
   const bool on_line = magnitude < 0.5 * std::pow(10.0, -decimals);
   std::string out = Fixed(magnitude, decimals) + "\u00b0";
@@ -357,9 +360,12 @@ Labels AppendGraticule(std::string& lines, const Layout& layout, const LocalFram
   const double bottom = layout.map_y + layout.map_h;
   constexpr int kLineSamples = 48;
   Labels labels;
-  lines += "<g id=\"graticule\" fill=\"none\" stroke=\"#7f98a8\" stroke-width=\"0.6\" "
-           "stroke-opacity=\"0.55\">\n";
-  for (double lon = std::ceil(lon_min / lon_step) * lon_step; lon <= lon_max; lon += lon_step) {
+  lines +=
+      "<g id=\"graticule\" fill=\"none\" stroke=\"#7f98a8\" stroke-width=\"0.6\" "
+      "stroke-opacity=\"0.55\">\n";
+  for (auto n = static_cast<std::int64_t>(std::ceil(lon_min / lon_step));
+       static_cast<double>(n) * lon_step <= lon_max; ++n) {
+    const double lon = static_cast<double>(n) * lon_step;
     std::vector<Vec2> line;
     for (int k = 0; k <= kLineSamples; ++k) {
       const double lat = lat_min + (lat_max - lat_min) * k / kLineSamples;
@@ -371,7 +377,9 @@ Labels AppendGraticule(std::string& lines, const Layout& layout, const LocalFram
       labels.bottom.emplace_back(x, DegreesLabel(lon, lon_decimals, true));
     }
   }
-  for (double lat = std::ceil(lat_min / lat_step) * lat_step; lat <= lat_max; lat += lat_step) {
+  for (auto n = static_cast<std::int64_t>(std::ceil(lat_min / lat_step));
+       static_cast<double>(n) * lat_step <= lat_max; ++n) {
+    const double lat = static_cast<double>(n) * lat_step;
     std::vector<Vec2> line;
     for (int k = 0; k <= kLineSamples; ++k) {
       const double lon = lon_min + (lon_max - lon_min) * k / kLineSamples;
@@ -398,10 +406,12 @@ Labels AppendTicks(std::string& lines, const Layout& layout, bool metres) {
   for (int axis = 0; axis < 2; ++axis) {
     const double lo = layout.area.min[axis];
     const double hi = layout.area.max[axis];
-    for (double v = std::ceil(lo / step) * step; v <= hi; v += step) {
+    for (auto n = static_cast<std::int64_t>(std::ceil(lo / step));
+         static_cast<double>(n) * step <= hi; ++n) {
+      const double v = static_cast<double>(n) * step;
       const Vec2 a = layout.ToPx(axis == 0 ? Vec2(v, layout.area.min.y()) : Vec2(lo, v));
-      const Vec2 b = layout.ToPx(axis == 0 ? Vec2(v, layout.area.max.y())
-                                           : Vec2(layout.area.max.x(), v));
+      const Vec2 b =
+          layout.ToPx(axis == 0 ? Vec2(v, layout.area.max.y()) : Vec2(layout.area.max.x(), v));
       lines += "<line";
       Attr(lines, "x1", a.x());
       Attr(lines, "y1", a.y());
@@ -438,10 +448,10 @@ std::string DistanceText(double d, bool metres) {
 // "13 h 24 min", "2 d 3 h 10 min", "42 min 10 s"; plain time units when not geographic.
 std::string DurationText(double t, bool seconds) {
   if (!seconds) return Fixed(t, 3);
-  const auto total = static_cast<long>(std::lround(t));
-  const long days = total / 86400;
-  const long hours = total % 86400 / 3600;
-  const long minutes = total % 3600 / 60;
+  const auto total = static_cast<std::int64_t>(std::llround(t));
+  const std::int64_t days = total / 86400;
+  const std::int64_t hours = total % 86400 / 3600;
+  const std::int64_t minutes = total % 3600 / 60;
   if (total < 3600) return std::to_string(minutes) + " min " + std::to_string(total % 60) + " s";
   std::string out = days > 0 ? std::to_string(days) + " d " : std::string();
   return out + std::to_string(hours) + " h " + std::to_string(minutes) + " min";
@@ -470,8 +480,10 @@ void AppendScaleBar(std::string& out, const Layout& layout, bool metres) {
   out += 'L';
   AppendPoint(out, {x + bar_px, y - 5.0});
   out += "\"/>\n";
-  AppendText(out, x + 0.5 * bar_px, y - 9.0, "font-size=\"11\" text-anchor=\"middle\"",
-             metres ? DistanceText(length, true) : FormatNumber(length));
+  AppendText(
+      out, x + 0.5 * bar_px, y - 9.0, R"(font-size="11" text-anchor="middle")",
+      metres ? (length >= 1e3 ? FormatNumber(length / 1e3) + " km" : FormatNumber(length) + " m")
+             : FormatNumber(length));
   out += "</g>\n";
 }
 
@@ -487,8 +499,7 @@ void AppendNorthArrow(std::string& out, const Layout& layout) {
   out += 'L';
   AppendPoint(out, {x - 6.0, y + 16.0});
   out += "Z\"/>\n";
-  AppendText(out, x, y + 29.0, "font-size=\"11\" font-weight=\"bold\" text-anchor=\"middle\"",
-             "N");
+  AppendText(out, x, y + 29.0, R"(font-size="11" font-weight="bold" text-anchor="middle")", "N");
   out += "</g>\n";
 }
 
@@ -498,21 +509,22 @@ void AppendRoute(std::string& out, const Layout& layout, const Plan& plan) {
   for (const PlanWaypoint& w : plan.waypoints) route.push_back(layout.ToPx(w.local));
   const Vec2 start = route.front();
   const Vec2 goal = route.back();
-  out += "<line id=\"straight\" stroke=\"#3a3a3a\" stroke-width=\"1.5\" stroke-dasharray=\"7 5\"";
+  out += R"(<line id="straight" stroke="#3a3a3a" stroke-width="1.5" stroke-dasharray="7 5")";
   Attr(out, "x1", start.x());
   Attr(out, "y1", start.y());
   Attr(out, "x2", goal.x());
   Attr(out, "y2", goal.y());
-  out += "/>\n<g fill=\"none\" stroke-linejoin=\"round\" stroke-linecap=\"round\">\n"
-         "<g stroke=\"#ffffff\" stroke-width=\"6.5\" stroke-opacity=\"0.85\">";
+  out +=
+      "/>\n<g fill=\"none\" stroke-linejoin=\"round\" stroke-linecap=\"round\">\n"
+      "<g stroke=\"#ffffff\" stroke-width=\"6.5\" stroke-opacity=\"0.85\">";
   AppendPolyline(out, route);
   out += "</g>\n<g id=\"route-line\" stroke=\"";
   out += kRouteColour;
-  out += "\" stroke-width=\"3\">";
+  out += R"(" stroke-width="3">)";
   AppendPolyline(out, route, " id=\"route\"");
   out += "</g>\n</g>\n";
 
-  out += "<g id=\"waypoints\" fill=\"#ffffff\" stroke=\"";
+  out += R"(<g id="waypoints" fill="#ffffff" stroke=")";
   out += kRouteColour;
   out += "\" stroke-width=\"1.6\">\n";
   for (std::size_t k = 1; k + 1 < route.size(); ++k) {
@@ -548,34 +560,33 @@ void AppendKey(std::string& out, double x, double y, const CurrentScale& current
   const double arrow_px = currents.longest_px;
   out += "<g id=\"key\" font-size=\"11.5\" fill=\"#222\">\n";
   // Row 1: route and straight line.
-  out += "<path fill=\"none\" stroke=\"";
+  out += R"(<path fill="none" stroke=")";
   out += kRouteColour;
-  out += "\" stroke-width=\"3\" d=\"M";
+  out += R"(" stroke-width="3" d="M)";
   AppendPoint(out, {x, y - 4.0});
   out += "h26\"/>\n";
   AppendText(out, x + 32.0, y, "", "route");
-  out += "<path fill=\"none\" stroke=\"#3a3a3a\" stroke-width=\"1.5\" stroke-dasharray=\"7 5\" "
-         "d=\"M";
+  out += R"(<path fill="none" stroke="#3a3a3a" stroke-width="1.5" stroke-dasharray="7 5" d="M)";
   AppendPoint(out, {x + 80.0, y - 4.0});
   out += "h26\"/>\n";
   AppendText(out, x + 112.0, y, "", "straight line");
   // Row 2: start, goal, land.
   const double y2 = y + 20.0;
-  out += "<circle r=\"6\" stroke=\"#ffffff\" stroke-width=\"1.5\" fill=\"";
+  out += R"(<circle r="6" stroke="#ffffff" stroke-width="1.5" fill=")";
   out += kStartColour;
   out += '"';
   Attr(out, "cx", x + 6.0);
   Attr(out, "cy", y2 - 4.0);
   out += "/>\n";
   AppendText(out, x + 17.0, y2, "", "start");
-  out += "<circle r=\"5.5\" fill=\"#ffffff\" stroke-width=\"3\" stroke=\"";
+  out += R"(<circle r="5.5" fill="#ffffff" stroke-width="3" stroke=")";
   out += kGoalColour;
   out += '"';
   Attr(out, "cx", x + 86.0);
   Attr(out, "cy", y2 - 4.0);
   out += "/>\n";
   AppendText(out, x + 97.0, y2, "", "goal");
-  out += "<rect width=\"16\" height=\"11\" stroke=\"#b9ae96\" stroke-width=\"0.8\" fill=\"";
+  out += R"(<rect width="16" height="11" stroke="#b9ae96" stroke-width="0.8" fill=")";
   out += kLandColour;
   out += '"';
   Attr(out, "x", x + 160.0);
@@ -592,12 +603,12 @@ void AppendKey(std::string& out, double x, double y, const CurrentScale& current
   out += "/>\n";
   const std::string unit = geographic ? " m/s" : "";
   AppendText(out, x, y3 + 12.0, "font-size=\"10.5\"", "0");
-  AppendText(out, x + bar_w, y3 + 12.0, "font-size=\"10.5\" text-anchor=\"end\"",
+  AppendText(out, x + bar_w, y3 + 12.0, R"(font-size="10.5" text-anchor="end")",
              Fixed(max_speed, 2) + unit);
   if (max_speed > 0.0 && arrow_px >= 1.5) {
     const double ax = x + bar_w + 14.0;
     const double head = std::clamp(0.35 * arrow_px, 1.5, 7.0);
-    out += "<path stroke-width=\"1.3\" stroke-linejoin=\"round\" stroke=\"";
+    out += R"(<path stroke-width="1.3" stroke-linejoin="round" stroke=")";
     out += svg::SpeedColour(1.0);
     out += "\" fill=\"";
     out += svg::SpeedColour(1.0);
@@ -615,7 +626,7 @@ void AppendKey(std::string& out, double x, double y, const CurrentScale& current
     AppendText(out, ax + arrow_px + 6.0, y3, "font-size=\"10.5\"",
                "= " + Fixed(max_speed, 2) + unit);
   }
-  AppendText(out, x, y3 + 26.0, "font-size=\"10.5\" fill=\"#555\"",
+  AppendText(out, x, y3 + 26.0, R"(font-size="10.5" fill="#555")",
              geographic ? "current speed" : "current speed (field units)");
   out += "</g>\n";
 }
@@ -633,7 +644,7 @@ void AppendLegend(std::string& out, const Layout& layout, const SvgMapInput& inp
   const double x = layout.map_x;
   const double y = layout.legend_y + 14.0;
   out += "<g id=\"legend\" fill=\"#222\" font-size=\"12.5\">\n";
-  AppendText(out, x, y, "font-size=\"15\" font-weight=\"bold\"",
+  AppendText(out, x, y, R"(font-size="15" font-weight="bold")",
              "ETA " + TimeText(plan.arrival_time(), geo));
   AppendText(out, x, y + 20.0, "",
              "Depart " + TimeText(plan.depart_time, geo) + "  \u00b7  travel time " +
@@ -646,9 +657,9 @@ void AppendLegend(std::string& out, const Layout& layout, const SvgMapInput& inp
   std::string current = "Current: " + (plan.field.empty() ? std::string("field") : plan.field);
   if (geo) current += " at " + FormatNumber(input.depth_m) + " m";
   current += ", " + TimeText(time, geo);
-  AppendText(out, x, y + 56.0, "font-size=\"11.5\" fill=\"#555\"", current);
+  AppendText(out, x, y + 56.0, R"(font-size="11.5" fill="#555")", current);
   if (!plan.warnings.empty()) {
-    AppendText(out, x, y + 72.0, "font-size=\"11\" fill=\"#a33\"", "Note: " + plan.warnings[0]);
+    AppendText(out, x, y + 72.0, R"(font-size="11" fill="#a33")", "Note: " + plan.warnings[0]);
   }
   out += "</g>\n";
   const double key_x = layout.stacked ? x : layout.map_x + layout.map_w - kKeyWidth + 40.0;
@@ -664,8 +675,8 @@ void AppendDefs(std::string& out, const Layout& layout) {
   Attr(out, "height", layout.map_h);
   out += "/></clipPath>\n<linearGradient id=\"speed-scale\">";
   for (int k = 0; k <= 5; ++k) {
-    out += "<stop offset=\"" + Fixed(k / 5.0, 1) + "\" stop-color=\"" +
-           svg::SpeedColour(k / 5.0) + "\"/>";
+    out += "<stop offset=\"" + Fixed(k / 5.0, 1) + "\" stop-color=\"" + svg::SpeedColour(k / 5.0) +
+           "\"/>";
   }
   out += "</linearGradient>\n</defs>\n";
 }
@@ -674,8 +685,8 @@ void AppendDefs(std::string& out, const Layout& layout) {
 
 Status SvgMapOptions::Validate() const {
   if (width_px < 320 || width_px > 8000) {
-    return InvalidArgument("width_px: must be within [320, 8000] (got " +
-                           std::to_string(width_px) + ")");
+    return InvalidArgument("width_px: must be within [320, 8000] (got " + std::to_string(width_px) +
+                           ")");
   }
   if (arrows_across < 2 || arrows_across > 200) {
     return InvalidArgument("arrows_across: must be within [2, 200] (got " +
@@ -698,8 +709,9 @@ Result<std::string> RenderSvgMap(const SvgMapInput& input, const SvgMapOptions& 
 
   std::string out;
   out.reserve(1 << 16);
-  out += "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" "
-         "version=\"1.1\"";
+  out +=
+      "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" "
+      "version=\"1.1\"";
   Attr(out, "width", layout.width);
   Attr(out, "height", std::ceil(layout.height));
   out += " viewBox=\"0 0 ";
@@ -708,10 +720,10 @@ Result<std::string> RenderSvgMap(const SvgMapInput& input, const SvgMapOptions& 
   AppendDefs(out, layout);
   out += "<rect width=\"100%\" height=\"100%\" fill=\"#ffffff\"/>\n";
   if (!options.title.empty()) {
-    AppendText(out, layout.map_x, kPadTop + 16.0, "font-size=\"17\" font-weight=\"bold\"",
+    AppendText(out, layout.map_x, kPadTop + 16.0, R"(font-size="17" font-weight="bold")",
                options.title);
   }
-  out += "<rect id=\"sea\" fill=\"";
+  out += R"(<rect id="sea" fill=")";
   out += kSeaColour;
   out += '"';
   Attr(out, "x", layout.map_x);

@@ -23,10 +23,10 @@
 namespace zermelo::core {
 
 struct SvgMapOptions {
-  int width_px = 960;       // the drawing's width; the height follows the area's aspect ratio
-  int arrows_across = 32;   // current arrows along the longer side
-  int land_cell_px = 2;     // land is sampled on squares of this side (smaller: finer coast)
-  std::string title;        // optional; XML-escaped
+  int width_px = 960;      // the drawing's width; the height follows the area's aspect ratio
+  int arrows_across = 32;  // current arrows along the longer side
+  int land_cell_px = 2;    // land is sampled on squares of this side (smaller: finer coast)
+  std::string title;       // optional; XML-escaped
   // 320..8000 px, 2..200 arrows, 1..64 px: INVALID_ARGUMENT naming the field otherwise.
   Status Validate() const;
 };

@@ -74,7 +74,7 @@ std::string SpeedColour(double fraction) {
   static constexpr std::string_view kHex = "0123456789abcdef";
   for (std::size_t c = 0; c < 3; ++c) {
     const double channel = (1.0 - w) * kStops[k][c] + w * kStops[k + 1][c];
-    const auto byte = static_cast<std::size_t>(std::clamp(std::lround(channel), 0L, 255L));
+    const auto byte = static_cast<std::size_t>(std::lround(std::clamp(channel, 0.0, 255.0)));
     out += kHex[byte / 16];
     out += kHex[byte % 16];
   }

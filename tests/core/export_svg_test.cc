@@ -1,13 +1,7 @@
 // RenderSvgMap: the document parses as XML (libxml2), and what it draws is where the inputs say:
 // arrows along the current with north up, the route and markers on the plan's points (mapped back
 // through the frame rect), land over the obstacles, the ETA in the legend.
-#include "core/export/svg_map.h"
-
-#include <libxml/parser.h>
-#include <libxml/tree.h>
-#include <libxml/xpath.h>
-#include <libxml/xpathInternals.h>
-
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -19,8 +13,13 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <libxml/parser.h>
+#include <libxml/tree.h>
+#include <libxml/xpath.h>
+#include <libxml/xpathInternals.h>
 
 #include "core/common/utc_time.h"
+#include "core/export/svg_map.h"
 #include "core/field/analytic_fields.h"
 #include "core/graph/grid_graph.h"
 #include "core/graph/obstacles.h"
@@ -79,7 +78,10 @@ std::string Content(xmlNode* node) {
 
 // The drawn area's rect and the area it shows: px -> planar, read from the document alone.
 struct Frame {
-  double x, y, width, height;
+  double x = 0.0;
+  double y = 0.0;
+  double width = 1.0;
+  double height = 1.0;
   Box area;
   Vec2 ToPlanar(double px, double py) const {
     return {area.min.x() + (px - x) / width * (area.max.x() - area.min.x()),
@@ -169,8 +171,8 @@ TEST(SvgMapTest, IsWellFormedXmlWithAnEscapedTitle) {
   const std::vector<xmlNode*> texts = Select(doc.get(), "/s:svg/s:text");
   ASSERT_FALSE(texts.empty());
   EXPECT_EQ(Content(texts.front()), "R&D <glider> \"one\" 'two'?");
-  for (const char* id : {"route", "start", "goal", "straight", "land", "currents", "legend",
-                         "scale-bar", "frame"}) {
+  for (const char* id :
+       {"route", "start", "goal", "straight", "land", "currents", "legend", "scale-bar", "frame"}) {
     EXPECT_EQ(Select(doc.get(), std::string("//*[@id='") + id + "']").size(), 1U) << id;
   }
 }
@@ -287,9 +289,9 @@ TEST(SvgMapTest, LegendGivesTheEtaDepartureAndStraightDistance) {
   EXPECT_NE(text.find("Depart 2024-10-29T00:00:00Z"), std::string::npos) << text;
   const double straight_km =
       (plan.waypoints.back().local - plan.waypoints.front().local).norm() / 1000.0;
-  char expected[32];
-  std::snprintf(expected, sizeof expected, "Straight line %.1f km", straight_km);
-  EXPECT_NE(text.find(expected), std::string::npos) << text;
+  std::array<char, 48> expected{};
+  std::snprintf(expected.data(), expected.size(), "Straight line %.1f km", straight_km);
+  EXPECT_NE(text.find(expected.data()), std::string::npos) << text;
   EXPECT_NE(text.find("13 h 24 min"), std::string::npos) << text;
 }
 
@@ -351,6 +353,7 @@ TEST(SvgMapTest, JetPlanArrowsFollowTheFieldAndRouteStaysInDomain) {
   options.title = "Meandering jet, case P1";
   const Result<std::string> svg = RenderSvgMap(Input(plan, &field), options);
   ASSERT_TRUE(svg.ok()) << svg.status().ToString();
+  // NOLINTNEXTLINE(concurrency-mt-unsafe): read once, before any thread starts
   if (const char* out = std::getenv("ZERMELO_SVG_OUT")) std::ofstream(out) << *svg;
   const XmlDocPtr doc = ParseXml(*svg);
   ASSERT_NE(doc, nullptr);
