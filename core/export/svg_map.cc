@@ -552,10 +552,64 @@ void AppendRoute(std::string& out, const Layout& layout, const Plan& plan) {
   out += "/>\n";
 }
 
+// "+13h24" since departure ("+2.41" in plain time units).
+std::string ElapsedText(double t, bool seconds) {
+  if (!seconds) return "+" + Fixed(t, 2);
+  const auto minutes = static_cast<std::int64_t>(std::llround(t / 60.0));
+  const std::int64_t m = minutes % 60;
+  return "+" + std::to_string(minutes / 60) + "h" + (m < 10 ? "0" : "") + std::to_string(m);
+}
+
+// Time since departure beside the goal and beside waypoints at least kLabelSpacingPx apart along
+// the map (and from the goal), so that labels do not pile up where the route turns often.
+void AppendElapsedLabels(std::string& out, const Layout& layout, const Plan& plan) {
+  constexpr double kLabelSpacingPx = 80.0;
+  const Vec2 goal_px = layout.ToPx(plan.waypoints.back().local);
+  std::vector<std::size_t> chosen;
+  Vec2 last_px = layout.ToPx(plan.waypoints.front().local);
+  for (std::size_t k = 1; k + 1 < plan.waypoints.size(); ++k) {
+    const Vec2 px = layout.ToPx(plan.waypoints[k].local);
+    if ((px - last_px).norm() >= kLabelSpacingPx && (px - goal_px).norm() >= kLabelSpacingPx) {
+      chosen.push_back(k);
+      last_px = px;
+    }
+  }
+  chosen.push_back(plan.waypoints.size() - 1);
+  std::string labels;
+  const std::size_t last = plan.waypoints.size() - 1;
+  for (const std::size_t k : chosen) {
+    const Vec2 px = layout.ToPx(plan.waypoints[k].local);
+    // Beside the route, not on it: along the normal of the route's direction here, on the side
+    // to the right or above.
+    const Vec2 along = layout.ToPx(plan.waypoints[std::min(k + 1, last)].local) -
+                       layout.ToPx(plan.waypoints[k - 1].local);
+    Vec2 normal = along.norm() > 0.0 ? Vec2(-along.y(), along.x()) / along.norm() : Vec2(0, -1);
+    if (normal.x() - normal.y() < 0.0) normal = -normal;
+    const double offset = k == last ? 13.0 : 9.0;
+    const Vec2 at = px + offset * normal + Vec2(0.0, 4.0 * (1.0 - std::abs(normal.y())));
+    const std::string_view anchor = normal.x() > 0.3    ? ""
+                                    : normal.x() < -0.3 ? R"(text-anchor="end")"
+                                                        : R"(text-anchor="middle")";
+    AppendText(labels, at.x(), at.y() + (normal.y() > 0.3 ? 8.0 : 0.0), anchor,
+               ElapsedText(plan.waypoints[k].time - plan.depart_time, plan.geographic));
+  }
+  // A white outline under each label keeps it readable over arrows and land.
+  out += R"(<g font-size="11" font-weight="bold" stroke="#ffffff" stroke-width="3" )"
+         R"(stroke-linejoin="round" fill="#ffffff" opacity="0.9">)"
+         "\n";
+  out += labels;
+  out += R"(</g>)"
+         "\n"
+         R"(<g id="times" font-size="11" font-weight="bold" fill="#8a2f16">)"
+         "\n";
+  out += labels;
+  out += "</g>\n";
+}
+
 // Symbols for route, straight line, start, goal and land, then the speed colour bar with an
 // arrow as long as the fastest one drawn.
-void AppendKey(std::string& out, double x, double y, const CurrentScale& currents,
-               bool geographic) {
+void AppendKey(std::string& out, double x, double y, const CurrentScale& currents, bool geographic,
+               bool with_land) {
   const double max_speed = currents.max_speed;
   const double arrow_px = currents.longest_px;
   out += "<g id=\"key\" font-size=\"11.5\" fill=\"#222\">\n";
@@ -586,13 +640,15 @@ void AppendKey(std::string& out, double x, double y, const CurrentScale& current
   Attr(out, "cy", y2 - 4.0);
   out += "/>\n";
   AppendText(out, x + 97.0, y2, "", "goal");
-  out += R"(<rect width="16" height="11" stroke="#b9ae96" stroke-width="0.8" fill=")";
-  out += kLandColour;
-  out += '"';
-  Attr(out, "x", x + 160.0);
-  Attr(out, "y", y2 - 10.0);
-  out += "/>\n";
-  AppendText(out, x + 181.0, y2, "", "land");
+  if (with_land) {
+    out += R"(<rect width="16" height="11" stroke="#b9ae96" stroke-width="0.8" fill=")";
+    out += kLandColour;
+    out += '"';
+    Attr(out, "x", x + 160.0);
+    Attr(out, "y", y2 - 10.0);
+    out += "/>\n";
+    AppendText(out, x + 181.0, y2, "", "land");
+  }
   // Row 3: the speed scale.
   const double y3 = y2 + 26.0;
   const double bar_w = 150.0;
@@ -664,7 +720,7 @@ void AppendLegend(std::string& out, const Layout& layout, const SvgMapInput& inp
   out += "</g>\n";
   const double key_x = layout.stacked ? x : layout.map_x + layout.map_w - kKeyWidth + 40.0;
   const double key_y = layout.stacked ? y + 92.0 : y;
-  AppendKey(out, key_x, key_y, currents, geo);
+  AppendKey(out, key_x, key_y, currents, geo, input.land != nullptr);
 }
 
 void AppendDefs(std::string& out, const Layout& layout) {
@@ -736,6 +792,7 @@ Result<std::string> RenderSvgMap(const SvgMapInput& input, const SvgMapOptions& 
                                                : AppendTicks(out, layout, plan.geographic);
   const CurrentScale currents = AppendCurrents(out, layout, input, time, options.arrows_across);
   AppendRoute(out, layout, plan);
+  AppendElapsedLabels(out, layout, plan);
   out += "</g>\n<rect id=\"frame\" fill=\"none\" stroke=\"#5b6770\" stroke-width=\"1\"";
   Attr(out, "x", layout.map_x);
   Attr(out, "y", layout.map_y);

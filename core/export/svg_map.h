@@ -5,8 +5,9 @@
 // tests and tools may look for carry ids: the map's frame rect "frame" (its x, y, width and
 // height are the drawn area, so a point maps back as area.min.x + (px - x) / width * area width
 // and area.max.y - (py - y) / height * area height), the route polyline "route", the markers
-// "start" and "goal", the dashed line "straight", the land rects in group "land" and the current
-// arrows as the paths of group "currents" (each "Mx y Lx y..." from tail to tip, with the current).
+// "start" and "goal", the dashed line "straight", the land rects in group "land", the current
+// arrows as the paths of group "currents" (each "Mx y Lx y..." from tail to tip, with the current)
+// and the time since departure beside the goal and some waypoints as the texts of group "times".
 // Pure function of its inputs; safe to call from many threads at once.
 #pragma once
 
@@ -44,11 +45,11 @@ struct SvgMapInput {
 };
 
 // A standalone SVG 1.1 document: land, current arrows coloured and scaled by speed with a speed
-// scale, the route with waypoint markers, start and goal markers, the straight start-goal line
-// dashed, a scale bar, lon/lat graticule labels when `frame` is given (x/y ticks otherwise), and a
-// legend with the departure, the ETA (RFC 3339 when geographic), the travel time and the
-// straight-line distance. INVALID_ARGUMENT for bad options, a null plan or field, a plan of fewer
-// than two waypoints, non-finite inputs or an empty area.
+// scale, the route with waypoint markers and elapsed times, start and goal markers, the straight
+// start-goal line dashed, a scale bar, lon/lat graticule labels when `frame` is given (x/y ticks
+// otherwise), and a legend with the departure, the ETA (RFC 3339 when geographic), the travel time
+// and the straight-line distance. INVALID_ARGUMENT for bad options, a null plan or field, a plan of
+// fewer than two waypoints, non-finite inputs or an empty area.
 Result<std::string> RenderSvgMap(const SvgMapInput& input, const SvgMapOptions& options);
 
 }  // namespace zermelo::core

@@ -293,6 +293,15 @@ TEST(SvgMapTest, LegendGivesTheEtaDepartureAndStraightDistance) {
   std::snprintf(expected.data(), expected.size(), "Straight line %.1f km", straight_km);
   EXPECT_NE(text.find(expected.data()), std::string::npos) << text;
   EXPECT_NE(text.find("13 h 24 min"), std::string::npos) << text;
+
+  // Elapsed times beside the waypoints: 20000 s is 5 h 33 min, 48250.25 s 13 h 24 min.
+  const std::vector<xmlNode*> times = Select(doc.get(), "//s:g[@id='times']/s:text");
+  ASSERT_FALSE(times.empty());
+  EXPECT_EQ(Content(times.back()), "+13h24");
+  for (xmlNode* label : times) {
+    const std::string t = Content(label);
+    EXPECT_TRUE(t == "+5h33" || t == "+13h24") << t;
+  }
 }
 
 TEST(SvgMapTest, RejectsBadOptionsAndInputsNamingTheField) {
