@@ -27,6 +27,9 @@ add_library(zermelo_core
   geo/local_frame.cc
   graph/grid_graph.cc
   graph/obstacles.cc
+  route/leg_flight.cc
+  route/refinement.cc
+  route/smoothing.cc
   search/search.cc
   search/zermelo_course.cc
 )

@@ -17,6 +17,9 @@ add_executable(core_test
   core/netcdf_curvilinear_test.cc
   core/netcdf_reader_test.cc
   core/roms_vertical_test.cc
+  core/route_leg_flight_test.cc
+  core/route_refinement_test.cc
+  core/route_smoothing_test.cc
   core/search_reference_test.cc
   core/search_test.cc
   core/status_test.cc

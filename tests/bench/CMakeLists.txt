@@ -30,3 +30,9 @@ set_tests_properties(forecast_bench_json PROPERTIES SKIP_REGULAR_EXPRESSION "SKI
 if(CMAKE_BUILD_TYPE STREQUAL "Debug")
   set_tests_properties(forecast_bench_json PROPERTIES DISABLED TRUE)
 endif()
+
+# zermelo-route-bench: smoothing and refinement of the ZA*TVE paths on the jet cases, against T*.
+# Run by hand (release build).
+add_executable(zermelo-route-bench route_bench.cc refly.cc text_table.cc)
+target_link_libraries(zermelo-route-bench PRIVATE
+  zermelo::core CLI11::CLI11 nlohmann_json::nlohmann_json Boost::headers zermelo_warnings)
