@@ -185,6 +185,7 @@ int Main(int argc, char** argv) {
   }
   const core::MeanderingJet jet;
   std::vector<Row> rows;
+  rows.reserve(kCases.size());
   for (const JetCase& jet_case : kCases) rows.push_back(RunCase(jet, jet_case, options, repeat));
   if (json) {
     nlohmann::json out = {{"grid", kGrid},
