@@ -31,6 +31,9 @@ add_library(zermelo_core
   mission/mission_world.cc
   graph/grid_graph.cc
   graph/obstacles.cc
+  route/leg_flight.cc
+  route/refinement.cc
+  route/smoothing.cc
   search/search.cc
   search/zermelo_course.cc
 )
