@@ -25,8 +25,10 @@ add_library(zermelo_core
   forecast/velocity_variables.cc
   forecast/water_mask.cc
   geo/local_frame.cc
+  graph/corridor_obstacles.cc
   graph/grid_graph.cc
   graph/obstacles.cc
+  search/corridor_search.cc
   search/search.cc
   search/zermelo_course.cc
 )

@@ -6,6 +6,8 @@ add_executable(core_test
   core/analytic_fields_test.cc
   core/axis_interpolation_test.cc
   core/cf_time_test.cc
+  core/corridor_obstacles_test.cc
+  core/corridor_search_test.cc
   core/dive_profile_test.cc
   core/edge_cost_test.cc
   core/grid_graph_test.cc
