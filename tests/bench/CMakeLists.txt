@@ -30,3 +30,11 @@ set_tests_properties(forecast_bench_json PROPERTIES SKIP_REGULAR_EXPRESSION "SKI
 if(CMAKE_BUILD_TYPE STREQUAL "Debug")
   set_tests_properties(forecast_bench_json PROPERTIES DISABLED TRUE)
 endif()
+
+# zermelo-corridor-bench: the corridor search against the full fine search on the jet cases and
+# one real forecast (skipped when ../shared/data/ocean is absent). Run by hand (release build).
+add_executable(zermelo-corridor-bench corridor_bench.cc text_table.cc)
+target_link_libraries(zermelo-corridor-bench PRIVATE
+  zermelo_plan_lib CLI11::CLI11 zermelo_warnings)
+target_compile_definitions(zermelo-corridor-bench PRIVATE
+  ZERMELO_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
