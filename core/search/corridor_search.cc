@@ -100,8 +100,8 @@ Result<CorridorResult> CorridorRun::Run() {
 
   const double coarse_spacing =
       corridor_.coarse_spacing > 0.0 ? corridor_.coarse_spacing : 4.0 * fine->spacing();
-  const int coarse_sectors = corridor_.coarse_sectors > 0 ? corridor_.coarse_sectors
-                                                          : fine->sectors();
+  const int coarse_sectors =
+      corridor_.coarse_sectors > 0 ? corridor_.coarse_sectors : fine->sectors();
   Result<GridGraph> coarse = GridGraph::Create(fine->Bounds(), coarse_spacing, coarse_sectors);
   if (!coarse.ok()) return InvalidArgument("coarse_spacing: " + coarse.status().message());
   out_.coarse_vertices = coarse->vertex_count();

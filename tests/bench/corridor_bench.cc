@@ -6,6 +6,7 @@
 // real forecast (wa_RTOFS_global.nc, 1000 m fine, 4000 m coarse) when the file is there. Wall
 // times are the best of --repeat runs; counts come from the first.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -90,15 +91,17 @@ std::vector<Row> RunScenario(const Scenario& s, const std::vector<double>& width
     corridor.coarse_spacing = s.coarse_spacing;
     const auto [result, wall_s] = Best<core::CorridorResult>(
         repeat, [&] { return core::CorridorSearch(s.problem, s.options, corridor); });
-    rows.push_back({s.name, s.problem.graph->spacing(), width, s.t_star, full, result,
-                    full_wall_s, wall_s});
+    rows.push_back(
+        {s.name, s.problem.graph->spacing(), width, s.t_star, full, result, full_wall_s, wall_s});
   }
   return rows;
 }
 
 void PrintRows(const std::string& title, const std::vector<Row>& rows, int t_digits) {
   const auto& r = rows;
-  const auto cfc = [](const core::SearchResult& x) { return AsDouble(x.stats.cost_function_calls); };
+  const auto cfc = [](const core::SearchResult& x) {
+    return AsDouble(x.stats.cost_function_calls);
+  };
   std::vector<TextColumn> columns = {
       {"case", 5, [&](std::size_t i) { return r[i].name; }, true},
       {"grid", 6, [&](std::size_t i) { return Fixed(r[i].grid, r[i].grid >= 100 ? 0 : 2); }},
@@ -112,9 +115,12 @@ void PrintRows(const std::string& title, const std::vector<Row>& rows, int t_dig
        }},
       {"Tc/T*", 7,
        [&](std::size_t i) { return Fixed(r[i].corridor.result.travel_time / r[i].t_star, 5); }},
-      {"CFC_full", 8, [&](std::size_t i) { return std::to_string(r[i].full.stats.cost_function_calls); }},
+      {"CFC_full", 8,
+       [&](std::size_t i) { return std::to_string(r[i].full.stats.cost_function_calls); }},
       {"CFC_crs", 7,
-       [&](std::size_t i) { return std::to_string(r[i].corridor.coarse.stats.cost_function_calls); }},
+       [&](std::size_t i) {
+         return std::to_string(r[i].corridor.coarse.stats.cost_function_calls);
+       }},
       {"CFC_fine", 8,
        [&](std::size_t i) {
          return std::to_string(r[i].corridor.result.stats.cost_function_calls -
@@ -143,11 +149,11 @@ std::vector<Row> JetRows(const std::vector<double>& grids, const std::vector<dou
     double depart_time;
     double t_star;
   };
-  const JetCase cases[] = {
+  const std::array<JetCase, 3> cases = {{
       {"P1", {1.2, -2.0}, {8.8, 2.0}, 0.0, 8.518127515},
       {"P2", {8.8, 0.8}, {1.2, -0.8}, 0.0, 23.255552583},
       {"P3", {2.0, 3.6}, {7.6, -3.2}, 4.0, 11.438721795},
-  };
+  }};
   const core::MeanderingJet jet;
   std::vector<Row> rows;
   for (const JetCase& c : cases) {
@@ -208,9 +214,11 @@ int Main(int argc, char** argv) {
             JetRows(grids, widths, repeat), 6);
   if (!skip_forecast) {
     if (const std::optional<std::vector<Row>> rows = ForecastRows(data_dir, repeat)) {
-      PrintRows("wa_RTOFS_global.nc, (-125.0, 48.0) -> (-124.3, 48.3), 2024-10-29T00Z, V 0.3 m/s, "
-                "zatve, 3 sectors, fine 1000 m, coarse 4000 m; T in s; " + best,
-                *rows, 0);
+      PrintRows(
+          "wa_RTOFS_global.nc, (-125.0, 48.0) -> (-124.3, 48.3), 2024-10-29T00Z, V 0.3 m/s, "
+          "zatve, 3 sectors, fine 1000 m, coarse 4000 m; T in s; " +
+              best,
+          *rows, 0);
     }
   }
   return 0;

@@ -21,8 +21,8 @@ TEST(CorridorObstaclesTest, RasterHoldsExactlyTheVerticesWithinTheWidth) {
   for (int j = 0; j < graph.ny(); ++j) {
     for (int i = 0; i < graph.nx(); ++i) {
       const Vec2 p = graph.Position(graph.Id(i, j));
-      const double d = std::min(DistanceToSegment(p, line[0], line[1]),
-                                DistanceToSegment(p, line[1], line[2]));
+      const double d =
+          std::min(DistanceToSegment(p, line[0], line[1]), DistanceToSegment(p, line[1], line[2]));
       EXPECT_EQ(corridor.Inside(i, j), d <= 0.8) << i << ", " << j;
       inside += d <= 0.8 ? 1 : 0;
     }

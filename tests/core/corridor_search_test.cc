@@ -75,19 +75,19 @@ class CorridorJetTest : public ::testing::Test {
  protected:
   // Unreached (and the tests' assertions fail) when the search returns an error.
   static const SearchResult& Full() {
-    static const SearchResult full = [] {
+    static const SearchResult kFull = [] {
       const Result<SearchResult> r = Search(Problem(), kOptions);
       return r.ok() ? *r : SearchResult{};
     }();
-    return full;
+    return kFull;
   }
   static const GridGraph& Graph() {
-    static const GridGraph graph = *GridGraph::Create(MeanderingJet().Domain(), 0.2, 3);
-    return graph;
+    static const GridGraph kGraph = *GridGraph::Create(MeanderingJet().Domain(), 0.2, 3);
+    return kGraph;
   }
   static SearchProblem Problem() {
-    static const MeanderingJet jet;
-    return MakeProblem(jet, Graph(), kP1Start, kP1Goal);
+    static const MeanderingJet kJet;
+    return MakeProblem(kJet, Graph(), kP1Start, kP1Goal);
   }
   static CorridorResult RunCorridor(double width) {
     Result<CorridorResult> r = CorridorSearch(Problem(), kOptions, Width(width));
