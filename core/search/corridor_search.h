@@ -32,7 +32,8 @@ struct CorridorResult {
                         // its stats add up every search run, wall_s is the whole call's
   SearchResult coarse;  // the coarse search; its path starts and ends at start and goal moved
                         // onto the coarse grid's rectangle where they lie outside it
-  std::int64_t fine_vertices = 0;    // vertices of the corridor's fine graph (its bounding box)
+  std::int64_t fine_vertices = 0;    // vertices of the corridor's fine graph (its bounding box),
+                                     // 0 when the coarse search found no route
   std::int64_t inside_vertices = 0;  // of those, the ones within `width` of the coarse path
   std::int64_t full_vertices = 0;    // of problem.graph, for comparison
   std::int64_t coarse_vertices = 0;  // of the coarse graph
