@@ -27,13 +27,15 @@ add_library(zermelo_core
   forecast/velocity_variables.cc
   forecast/water_mask.cc
   geo/local_frame.cc
-  mission/mission.cc
-  mission/mission_world.cc
+  graph/corridor_obstacles.cc
   graph/grid_graph.cc
   graph/obstacles.cc
+  mission/mission.cc
+  mission/mission_world.cc
   route/leg_flight.cc
   route/refinement.cc
   route/smoothing.cc
+  search/corridor_search.cc
   search/search.cc
   search/zermelo_course.cc
 )

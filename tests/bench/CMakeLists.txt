@@ -36,3 +36,11 @@ endif()
 add_executable(zermelo-route-bench route_bench.cc refly.cc text_table.cc)
 target_link_libraries(zermelo-route-bench PRIVATE
   zermelo::core CLI11::CLI11 nlohmann_json::nlohmann_json Boost::headers zermelo_warnings)
+
+# zermelo-corridor-bench: the corridor search against the full fine search on the jet cases and
+# one real forecast (skipped when ../shared/data/ocean is absent). Run by hand (release build).
+add_executable(zermelo-corridor-bench corridor_bench.cc text_table.cc)
+target_link_libraries(zermelo-corridor-bench PRIVATE
+  zermelo_plan_lib CLI11::CLI11 zermelo_warnings)
+target_compile_definitions(zermelo-corridor-bench PRIVATE
+  ZERMELO_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
