@@ -3,9 +3,12 @@
 add_library(zermelo_core
   common/format.cc
   common/status.cc
+  common/thread_pool.cc
   common/utc_time.cc
   control/zermelo_shooting.cc
   cost/edge_cost.cc
+  departure/departure_search.cc
+  departure/travel_time_curve.cc
   field/analytic_fields.cc
   field/axis_interpolation.cc
   field/grid_locator.cc

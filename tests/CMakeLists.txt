@@ -6,6 +6,8 @@ add_executable(core_test
   core/analytic_fields_test.cc
   core/axis_interpolation_test.cc
   core/cf_time_test.cc
+  core/departure_search_jet_test.cc
+  core/departure_search_test.cc
   core/dive_profile_test.cc
   core/edge_cost_test.cc
   core/grid_graph_test.cc
@@ -20,6 +22,8 @@ add_executable(core_test
   core/search_reference_test.cc
   core/search_test.cc
   core/status_test.cc
+  core/thread_pool_test.cc
+  core/travel_time_curve_test.cc
   core/utc_time_test.cc
   core/zermelo_shooting_test.cc
 )

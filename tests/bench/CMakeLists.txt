@@ -30,3 +30,9 @@ set_tests_properties(forecast_bench_json PROPERTIES SKIP_REGULAR_EXPRESSION "SKI
 if(CMAKE_BUILD_TYPE STREQUAL "Debug")
   set_tests_properties(forecast_bench_json PROPERTIES DISABLED TRUE)
 endif()
+
+# zermelo-departure-bench: the optimal departure time on the jet (P1) against a brute-force scan,
+# and its speed-up on 2 threads. Run by hand (release build).
+add_executable(zermelo-departure-bench departure_bench.cc text_table.cc)
+target_link_libraries(zermelo-departure-bench PRIVATE
+  zermelo::core CLI11::CLI11 nlohmann_json::nlohmann_json Boost::headers zermelo_warnings)
