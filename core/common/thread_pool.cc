@@ -87,9 +87,8 @@ void ParallelFor(int count, ThreadPool* pool, const std::function<bool(int)>& bo
   }
   TakeItems(*state);
   std::unique_lock lock(state->mutex);
-  state->finished.wait(lock, [&] {
-    return state->running == 0 && (state->halted || state->next >= state->count);
-  });
+  state->finished.wait(
+      lock, [&] { return state->running == 0 && (state->halted || state->next >= state->count); });
 }
 
 }  // namespace zermelo::core

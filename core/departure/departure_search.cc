@@ -161,9 +161,8 @@ struct Aborted {};
 // relative to |x| plus a quarter of itself absolute, and departure times (seconds since the epoch)
 // are far from 0, so the bracket is mapped to [0, 1] where 2.5 x tolerance x (hi - lo) bounds the
 // error in t. `cached` answers for the sample times at the bracket's ends when they are comparable.
-bool RunBrent(Refinement& refinement, double time_tolerance,
-              const std::map<double, double>& cached, double excluded_penalty,
-              const DepartureEvaluator& refine, Recorder& recorder) {
+bool RunBrent(Refinement& refinement, double time_tolerance, const std::map<double, double>& cached,
+              double excluded_penalty, const DepartureEvaluator& refine, Recorder& recorder) {
   DepartureBracket& bracket = refinement.bracket;
   const double lo = bracket.lo;
   const double hi = bracket.hi;
@@ -333,7 +332,9 @@ Result<DepartureResult> OptimizeDeparture(const DepartureEvaluator& sample,
     const std::pair<double, double> key{*s.travel_time, s.depart_time};
     if (!best || key < *best) best = key;
   };
-  if (options.samples_are_candidates) std::for_each(result.samples.begin(), result.samples.end(), consider);
+  if (options.samples_are_candidates) {
+    std::for_each(result.samples.begin(), result.samples.end(), consider);
+  }
   std::for_each(result.refinements.begin(), result.refinements.end(), consider);
   if (!best) {
     return NotFound("no refined departure is feasible: " + ExcludedSummary(result.refinements));

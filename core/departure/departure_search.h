@@ -72,17 +72,17 @@ using DepartureProgressCallback = std::function<void(const DepartureProgress&)>;
 
 // One refined bracket, for diagnostics and plots.
 struct DepartureBracket {
-  double lo = 0.0;                          // departure times bounding Brent
+  double lo = 0.0;  // departure times bounding Brent
   double hi = 0.0;
-  double interpolant_depart_time = 0.0;     // where the interpolant has its local minimum
-  double interpolant_travel_time = 0.0;     // and its value there
-  int evaluations = 0;                      // evaluations Brent made (sample times reused excluded)
+  double interpolant_depart_time = 0.0;  // where the interpolant has its local minimum
+  double interpolant_travel_time = 0.0;  // and its value there
+  int evaluations = 0;                   // evaluations Brent made (sample times reused excluded)
 };
 
 struct DepartureResult {
   double best_depart_time = 0.0;
   double best_travel_time = 0.0;
-  std::vector<DepartureSample> samples;      // the sampling step, in time order, excluded ones included
+  std::vector<DepartureSample> samples;  // the sampling step, in time order, excluded ones included
   std::vector<DepartureSample> refinements;  // Brent's evaluations, in the order made
   // (depart, travel time) of the Akima curve on a fine grid, for plots; the curve stops at an
   // excluded sample, so consecutive points more than a sample step apart belong to different runs.

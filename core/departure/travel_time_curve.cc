@@ -53,8 +53,8 @@ double TravelTimeCurve::Evaluate(int run_index, double depart_time) const {
   if (const std::optional<Makima>& makima = makima_[Index(run_index)]) return (*makima)(t);
   if (run.first == run.last) return *values_[Index(run.first)];
   const auto upper = std::upper_bound(times_.begin() + run.first, times_.begin() + run.last, t);
-  const auto i = static_cast<std::size_t>(std::max<std::ptrdiff_t>(
-      run.first, static_cast<std::ptrdiff_t>(upper - times_.begin()) - 1));
+  const auto i = static_cast<std::size_t>(
+      std::max<std::ptrdiff_t>(run.first, static_cast<std::ptrdiff_t>(upper - times_.begin()) - 1));
   const double t0 = times_[i];
   const double t1 = times_[i + 1];
   const double y0 = *values_[i];

@@ -8,11 +8,16 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <iostream>
 #include <limits>
+#include <map>
 #include <memory>
+#include <mutex>
 #include <stdexcept>
 #include <string>
+#include <thread>
+#include <utility>
 #include <vector>
 
 #include <CLI/CLI.hpp>
@@ -35,9 +40,10 @@ constexpr double kSpeed = 0.5;
 const core::Vec2 kStart{1.2, -2.0};  // P1
 const core::Vec2 kGoal{8.8, 2.0};
 
-core::DepartureEvaluator JetEvaluator(const core::MeanderingJet& jet, const core::GridGraph& graph) {
-  return [&jet, &graph](double t,
-                        const core::StopCondition& stop) -> core::Result<core::DepartureEvaluation> {
+core::DepartureEvaluator JetEvaluator(const core::MeanderingJet& jet,
+                                      const core::GridGraph& graph) {
+  return [&jet, &graph](
+             double t, const core::StopCondition& stop) -> core::Result<core::DepartureEvaluation> {
     core::SearchProblem problem;
     problem.graph = &graph;
     problem.field = &jet;
@@ -103,17 +109,40 @@ Scan BruteForce(const core::DepartureEvaluator& evaluate, double begin, double e
 struct Timed {
   core::DepartureResult result;
   double wall_s = 0.0;
+  double cpu_s = 0.0;  // process CPU time over the run
+  // Sum of the threads' time inside the evaluator over the busiest thread's: the speed-up this
+  // schedule would give on otherwise idle cores, whatever the machine's load.
+  double balance = 0.0;
 };
 
+// Runs the optimizer on `threads` threads, timing each thread's evaluations.
 Timed Optimize(const core::DepartureEvaluator& evaluate, const core::DepartureOptions& options,
                int threads) {
+  std::mutex mutex;
+  std::map<std::thread::id, double> busy_s;
+  const core::DepartureEvaluator timed = [&](double t, const core::StopCondition& stop) {
+    const Clock::time_point started = Clock::now();
+    core::Result<core::DepartureEvaluation> e = evaluate(t, stop);
+    const double seconds = Seconds(started);
+    const std::lock_guard lock(mutex);
+    busy_s[std::this_thread::get_id()] += seconds;
+    return e;
+  };
   const std::unique_ptr<core::ThreadPool> pool = PoolFor(threads);
+  const std::clock_t cpu_started = std::clock();
   const Clock::time_point started = Clock::now();
   core::Result<core::DepartureResult> result =
-      core::OptimizeDeparture(evaluate, evaluate, options, pool.get());
+      core::OptimizeDeparture(timed, timed, options, pool.get());
   const double wall_s = Seconds(started);
+  const double cpu_s = static_cast<double>(std::clock() - cpu_started) / CLOCKS_PER_SEC;
   if (!result.ok()) throw std::runtime_error(result.status().ToString());
-  return {std::move(result).value(), wall_s};
+  double total_s = 0.0;
+  double max_s = 0.0;
+  for (const auto& [id, seconds] : busy_s) {
+    total_s += seconds;
+    max_s = std::max(max_s, seconds);
+  }
+  return {std::move(result).value(), wall_s, cpu_s, total_s / max_s};
 }
 
 double Median(std::vector<double> values) {
@@ -136,7 +165,8 @@ int Main(int argc, char** argv) {
   int threads = 2;
   int repeat = 5;
   bool json = false;
-  app.add_option("--step", options.step, "Sample step of the optimizer")->check(CLI::PositiveNumber);
+  app.add_option("--step", options.step, "Sample step of the optimizer")
+      ->check(CLI::PositiveNumber);
   app.add_option("--tolerance", options.time_tolerance, "Brent's tolerance on the departure time")
       ->check(CLI::PositiveNumber);
   app.add_option("--budget", options.max_refine_evaluations, "Brent's evaluations, all brackets")
@@ -163,6 +193,9 @@ int Main(int argc, char** argv) {
   std::vector<double> wall_one;
   std::vector<double> wall_many;
   std::vector<double> speedups;
+  std::vector<double> cpu_one;
+  std::vector<double> cpu_many;
+  std::vector<double> balances;
   std::optional<Timed> one;
   std::optional<Timed> many;
   for (int i = 0; i < repeat; ++i) {
@@ -174,6 +207,9 @@ int Main(int argc, char** argv) {
     wall_one.push_back(one->wall_s);
     wall_many.push_back(many->wall_s);
     speedups.push_back(one->wall_s / many->wall_s);
+    cpu_one.push_back(one->cpu_s);
+    cpu_many.push_back(many->cpu_s);
+    balances.push_back(many->balance);
   }
   const core::DepartureResult& best = one->result;
   const double dt = best.best_depart_time - brute.best_depart_time;
@@ -203,7 +239,10 @@ int Main(int argc, char** argv) {
           {"samples", best.samples.size()},
           {"refinements", best.refinements.size()},
           {"wall_s_1_thread", wall_one},
-          {"wall_s_n_threads", wall_many}}},
+          {"wall_s_n_threads", wall_many},
+          {"cpu_s_1_thread", cpu_one},
+          {"cpu_s_n_threads", cpu_many},
+          {"schedule_balance_n_threads", balances}}},
         {"depart_time_diff", dt},
         {"travel_time_rel_diff", dT},
         {"search_ratio", static_cast<double>(best.searches) / brute.searches},
@@ -215,15 +254,15 @@ int Main(int argc, char** argv) {
   }
   std::cout << "P1 departure over [" << options.window_begin << ", " << options.window_end
             << "], ZA*TVE, grid " << grid << ", " << kSectors << " sectors\n";
-  std::cout << "brute force  step " << brute_step << ": best t0 " << Fixed(brute.best_depart_time, 4)
-            << "  T " << Fixed(brute.best_travel_time, 6) << "  searches " << brute.searches
-            << "  wall " << Fixed(brute.wall_s, 3) << " s on " << threads << " threads\n";
+  std::cout << "brute force  step " << brute_step << ": best t0 "
+            << Fixed(brute.best_depart_time, 4) << "  T " << Fixed(brute.best_travel_time, 6)
+            << "  searches " << brute.searches << "  wall " << Fixed(brute.wall_s, 3) << " s on "
+            << threads << " threads\n";
   std::cout << "optimizer    step " << options.step << ", tolerance " << options.time_tolerance
             << ", budget " << options.max_refine_evaluations << ", candidates "
             << options.refine_candidates << ": best t0 " << Fixed(best.best_depart_time, 4)
             << "  T " << Fixed(best.best_travel_time, 6) << "  searches " << best.searches << " ("
-            << best.samples.size() << " samples + " << best.refinements.size()
-            << " refinements)\n";
+            << best.samples.size() << " samples + " << best.refinements.size() << " refinements)\n";
   for (const core::DepartureBracket& b : best.brackets) {
     std::cout << "  bracket [" << Fixed(b.lo, 3) << ", " << Fixed(b.hi, 3)
               << "]  interpolant min t0 " << Fixed(b.interpolant_depart_time, 3) << "  T "
@@ -237,6 +276,13 @@ int Main(int argc, char** argv) {
   for (double w : wall_one) std::cout << ' ' << Fixed(w, 3);
   std::cout << "\nwall " << threads << " threads (s):";
   for (double w : wall_many) std::cout << ' ' << Fixed(w, 3);
+  std::cout << "\ncpu 1 thread   (s):";
+  for (double c : cpu_one) std::cout << ' ' << Fixed(c, 3);
+  std::cout << "\ncpu " << threads << " threads  (s):";
+  for (double c : cpu_many) std::cout << ' ' << Fixed(c, 3);
+  std::cout << "\nschedule balance at " << threads
+            << " threads (evaluator time / busiest thread's):";
+  for (double b : balances) std::cout << ' ' << Fixed(b, 2);
   std::cout << "\nspeed-up:";
   for (double s : speedups) std::cout << ' ' << Fixed(s, 2);
   std::cout << "  (median " << Fixed(Median(speedups), 2) << ", min "

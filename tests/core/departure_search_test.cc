@@ -150,7 +150,8 @@ TEST(DepartureSearchTest, DoesNotInterpolateAcrossExcludedSamples) {
 
 TEST(DepartureSearchTest, NotFoundWhenEverySampleIsExcluded) {
   const DepartureEvaluator f = [](double t, const StopCondition& /*stop*/) {
-    return Result<DepartureEvaluation>(DepartureEvaluation::Excluded(t < 5.0 ? "goal unreachable" : "runs past the forecast's end"));
+    return Result<DepartureEvaluation>(DepartureEvaluation::Excluded(
+        t < 5.0 ? "goal unreachable" : "runs past the forecast's end"));
   };
   const Result<DepartureResult> result = OptimizeDeparture(f, f, TwoWellsOptions(), nullptr);
   ASSERT_FALSE(result.ok());
@@ -259,16 +260,17 @@ TEST(DepartureSearchTest, ValidateNamesTheField) {
     return status.message();
   };
   EXPECT_TRUE(TwoWellsOptions().Validate().ok());
-  EXPECT_EQ(message_of([](DepartureOptions& o) { o.window_begin = std::nan(""); }).rfind(
-                "window_begin: ", 0),
+  EXPECT_EQ(message_of([](DepartureOptions& o) {
+              o.window_begin = std::nan("");
+            }).rfind("window_begin: ", 0),
             0U);
   EXPECT_EQ(message_of([](DepartureOptions& o) { o.window_end = -1.0; }),
             "window_end: must be at least window_begin (got -1 < 0)");
   EXPECT_EQ(message_of([](DepartureOptions& o) { o.step = 0.0; }).rfind("step: ", 0), 0U);
   EXPECT_EQ(message_of([](DepartureOptions& o) { o.step = 1e-6; }).rfind("step: ", 0), 0U);
-  EXPECT_EQ(message_of([](DepartureOptions& o) { o.time_tolerance = -1.0; })
-                .rfind("time_tolerance: ", 0),
-            0U);
+  EXPECT_EQ(
+      message_of([](DepartureOptions& o) { o.time_tolerance = -1.0; }).rfind("time_tolerance: ", 0),
+      0U);
   EXPECT_EQ(message_of([](DepartureOptions& o) { o.max_refine_evaluations = -1; }),
             "max_refine_evaluations: must be at least 0 (got -1)");
   EXPECT_EQ(message_of([](DepartureOptions& o) { o.refine_candidates = 0; }),

@@ -18,8 +18,8 @@ std::vector<double> Times(int n) {
 
 TEST(TravelTimeCurveTest, SplitsRunsAtExcludedSamples) {
   const std::vector<double> t = Times(8);
-  const std::vector<std::optional<double>> y = {1.0, 2.0, std::nullopt, 3.0,
-                                                std::nullopt, 4.0, 5.0, 6.0};
+  const std::vector<std::optional<double>> y = {1.0,          2.0, std::nullopt, 3.0,
+                                                std::nullopt, 4.0, 5.0,          6.0};
   const TravelTimeCurve curve(t, y);
   ASSERT_EQ(curve.runs().size(), 3U);
   EXPECT_EQ(curve.runs()[0].first, 0);
