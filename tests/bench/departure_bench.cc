@@ -212,8 +212,8 @@ int Main(int argc, char** argv) {
     balances.push_back(many->balance);
   }
   const core::DepartureResult& best = one->result;
-  const double dt = best.best_depart_time - brute.best_depart_time;
-  const double dT = best.best_travel_time / brute.best_travel_time - 1.0;
+  const double ddepart = best.best_depart_time - brute.best_depart_time;
+  const double rel_dtravel = best.best_travel_time / brute.best_travel_time - 1.0;
 
   if (json) {
     nlohmann::json out = {
@@ -243,8 +243,8 @@ int Main(int argc, char** argv) {
           {"cpu_s_1_thread", cpu_one},
           {"cpu_s_n_threads", cpu_many},
           {"schedule_balance_n_threads", balances}}},
-        {"depart_time_diff", dt},
-        {"travel_time_rel_diff", dT},
+        {"depart_time_diff", ddepart},
+        {"travel_time_rel_diff", rel_dtravel},
         {"search_ratio", static_cast<double>(best.searches) / brute.searches},
         {"speedup", speedups},
         {"speedup_median", Median(speedups)},
@@ -269,7 +269,7 @@ int Main(int argc, char** argv) {
               << Fixed(b.interpolant_travel_time, 6) << "  Brent evaluations " << b.evaluations
               << '\n';
   }
-  std::cout << "differences  t0 " << Sci(dt, 2, true) << "  T " << Sci(dT, 2, true)
+  std::cout << "differences  t0 " << Sci(ddepart, 2, true) << "  T " << Sci(rel_dtravel, 2, true)
             << " relative  searches " << Fixed(100.0 * best.searches / brute.searches, 1)
             << " % of the scan\n";
   std::cout << "wall 1 thread  (s):";

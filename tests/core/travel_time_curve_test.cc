@@ -1,6 +1,8 @@
 #include "core/departure/travel_time_curve.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <numbers>
 #include <optional>
 #include <vector>
@@ -11,8 +13,8 @@ namespace zermelo::core {
 namespace {
 
 std::vector<double> Times(int n) {
-  std::vector<double> t;
-  for (int i = 0; i < n; ++i) t.push_back(i);
+  std::vector<double> t(static_cast<std::size_t>(n));
+  for (int i = 0; i < n; ++i) t[static_cast<std::size_t>(i)] = i;
   return t;
 }
 
@@ -53,17 +55,23 @@ TEST(TravelTimeCurveTest, ShortRunsAreLinear) {
 TEST(TravelTimeCurveTest, AkimaPassesThroughSamplesAndReproducesLines) {
   // Akima's slopes are exact on a straight line, so the curve is the line between samples too.
   const std::vector<double> t = Times(6);
-  std::vector<std::optional<double>> y;
-  for (double ti : t) y.emplace_back(2.0 - 0.5 * ti);
+  std::vector<std::optional<double>> y(t.size());
+  std::transform(t.begin(), t.end(), y.begin(), [](double ti) { return 2.0 - 0.5 * ti; });
   const TravelTimeCurve curve(t, y);
-  for (double x = 0.0; x <= 5.0; x += 0.37) EXPECT_NEAR(*curve(x), 2.0 - 0.5 * x, 1e-12) << x;
+  for (int i = 0; i <= 13; ++i) {
+    const double x = 0.37 * i;
+    EXPECT_NEAR(*curve(x), 2.0 - 0.5 * x, 1e-12) << x;
+  }
 }
 
 TEST(TravelTimeCurveTest, FindsLocalMinimaLowestFirst) {
   // Two wells of cos(t) + 0.05 t: minima near pi and 3 pi, the first deeper.
   std::vector<double> t;
   std::vector<std::optional<double>> y;
-  for (double ti = 0.0; ti <= 12.0; ti += 0.5) {
+  t.reserve(25);
+  y.reserve(25);
+  for (int i = 0; i <= 24; ++i) {
+    const double ti = 0.5 * i;
     t.push_back(ti);
     y.emplace_back(std::cos(ti) + 0.05 * ti);
   }
