@@ -44,3 +44,9 @@ target_link_libraries(zermelo-corridor-bench PRIVATE
   zermelo_plan_lib CLI11::CLI11 zermelo_warnings)
 target_compile_definitions(zermelo-corridor-bench PRIVATE
   ZERMELO_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+
+# zermelo-departure-bench: the optimal departure time on the jet (P1) against a brute-force scan,
+# and its speed-up on 2 threads. Run by hand (release build).
+add_executable(zermelo-departure-bench departure_bench.cc text_table.cc)
+target_link_libraries(zermelo-departure-bench PRIVATE
+  zermelo::core CLI11::CLI11 nlohmann_json::nlohmann_json Boost::headers zermelo_warnings)
