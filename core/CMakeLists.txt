@@ -6,6 +6,15 @@ add_library(zermelo_core
   common/utc_time.cc
   control/zermelo_shooting.cc
   cost/edge_cost.cc
+  export/csv.cc
+  export/export_text.cc
+  export/geojson.cc
+  export/gpx.cc
+  export/kml.cc
+  export/plan_check.cc
+  export/seaglider_targets.cc
+  export/slocum_goto.cc
+  export/webb_ddmm.cc
   field/analytic_fields.cc
   field/axis_interpolation.cc
   field/grid_locator.cc
@@ -34,4 +43,4 @@ add_library(zermelo::core ALIAS zermelo_core)
 target_include_directories(zermelo_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(zermelo_core
   PUBLIC Eigen3::Eigen Boost::headers
-  PRIVATE zermelo_warnings netCDF::netcdf PROJ::proj ${GeographicLib_LIBRARIES})
+  PRIVATE zermelo_warnings nlohmann_json::nlohmann_json netCDF::netcdf PROJ::proj ${GeographicLib_LIBRARIES})

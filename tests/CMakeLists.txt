@@ -8,6 +8,14 @@ add_executable(core_test
   core/cf_time_test.cc
   core/dive_profile_test.cc
   core/edge_cost_test.cc
+  core/export_csv_test.cc
+  core/export_geojson_test.cc
+  core/export_gpx_test.cc
+  core/export_kml_test.cc
+  core/export_plan_check_test.cc
+  core/export_seaglider_targets_test.cc
+  core/export_slocum_goto_test.cc
+  core/export_webb_ddmm_test.cc
   core/grid_graph_test.cc
   core/grid_locator_test.cc
   core/gridded_field_schemes_test.cc
@@ -23,8 +31,9 @@ add_executable(core_test
   core/utc_time_test.cc
   core/zermelo_shooting_test.cc
 )
+find_package(LibXml2 REQUIRED)
 target_link_libraries(core_test PRIVATE zermelo::core Boost::headers GTest::gtest_main GTest::gmock zermelo_warnings
-  ${GeographicLib_LIBRARIES})
+  nlohmann_json::nlohmann_json LibXml2::LibXml2 ${GeographicLib_LIBRARIES})
 gtest_discover_tests(core_test DISCOVERY_TIMEOUT 60)
 
 # Forecast test files: tests/data/*.cdl -> .nc at build time with ncgen, plus a truncated copy.
