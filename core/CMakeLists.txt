@@ -9,8 +9,17 @@ add_library(zermelo_core
   cost/edge_cost.cc
   departure/departure_search.cc
   departure/travel_time_curve.cc
+  export/csv.cc
+  export/export_text.cc
+  export/geojson.cc
+  export/gpx.cc
+  export/kml.cc
+  export/plan_check.cc
+  export/seaglider_targets.cc
+  export/slocum_goto.cc
   export/svg_map.cc
   export/svg_text.cc
+  export/webb_ddmm.cc
   field/analytic_fields.cc
   field/axis_interpolation.cc
   field/grid_locator.cc
@@ -46,4 +55,4 @@ add_library(zermelo::core ALIAS zermelo_core)
 target_include_directories(zermelo_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(zermelo_core
   PUBLIC Eigen3::Eigen Boost::headers
-  PRIVATE zermelo_warnings netCDF::netcdf PROJ::proj ${GeographicLib_LIBRARIES})
+  PRIVATE zermelo_warnings nlohmann_json::nlohmann_json netCDF::netcdf PROJ::proj ${GeographicLib_LIBRARIES})

@@ -13,13 +13,22 @@ add_executable(core_test
   core/departure_search_test.cc
   core/dive_profile_test.cc
   core/edge_cost_test.cc
+  core/export_csv_test.cc
+  core/export_geojson_test.cc
+  core/export_gpx_test.cc
+  core/export_kml_test.cc
+  core/export_plan_check_test.cc
+  core/export_seaglider_targets_test.cc
+  core/export_slocum_goto_test.cc
   core/export_svg_test.cc
+  core/export_webb_ddmm_test.cc
   core/grid_graph_test.cc
   core/grid_locator_test.cc
   core/gridded_field_schemes_test.cc
   core/gridded_field_test.cc
   core/land_obstacles_test.cc
   core/local_frame_test.cc
+  core/mission_test.cc
   core/netcdf_curvilinear_test.cc
   core/netcdf_reader_test.cc
   core/roms_vertical_test.cc
@@ -35,8 +44,7 @@ add_executable(core_test
   core/zermelo_shooting_test.cc
 )
 target_link_libraries(core_test PRIVATE zermelo::core Boost::headers GTest::gtest_main GTest::gmock zermelo_warnings
-  LibXml2::LibXml2
-  ${GeographicLib_LIBRARIES})
+  nlohmann_json::nlohmann_json LibXml2::LibXml2 ${GeographicLib_LIBRARIES})
 gtest_discover_tests(core_test DISCOVERY_TIMEOUT 60)
 
 # Forecast test files: tests/data/*.cdl -> .nc at build time with ncgen, plus a truncated copy.
