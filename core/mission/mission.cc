@@ -439,6 +439,8 @@ Result<MissionResult> PlanMission(const MissionRequest& request, ThreadPool* poo
   options.window_end = window.end;
   options.step = window.step;
   options.time_tolerance = window.time_tolerance > 0.0 ? window.time_tolerance : window.step / 100.0;
+  // Samples on a coarser graph only point to where to look: only the plan's own graph may win.
+  options.samples_are_candidates = sample_spacing == request.grid_spacing;
   // The departure search is most of the work: it reports the first 80 % of the mission.
   const DepartureProgressCallback on_sample = [&](const DepartureProgress& p) {
     const double done = p.evaluations_planned > 0

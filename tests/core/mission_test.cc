@@ -123,7 +123,9 @@ TEST(MissionTest, DepartureWindowPlansTheBestDeparture) {
   EXPECT_EQ(result.plan.depart_time, result.departure->best_depart_time);
   EXPECT_GE(result.departure->samples.size(), 5U);
   for (const DepartureSample& s : result.departure->samples) {
-    if (s.travel_time) EXPECT_LE(result.departure->best_travel_time, *s.travel_time + 1e-9);
+    if (s.travel_time) {
+      EXPECT_LE(result.departure->best_travel_time, *s.travel_time + 1e-9);
+    }
   }
   EXPECT_NEAR(result.plan.travel_time, result.departure->best_travel_time, 1e-9);
 }
@@ -147,7 +149,7 @@ TEST(MissionTest, GotoL90ThroughWcofsHoldsTheLastStepAndLoadsBack) {
     request.goals.emplace_back(goals->waypoints[k].lon_deg, goals->waypoints[k].lat_deg);
   }
   request.speed = 0.3;
-  request.grid_spacing = 2000.0;
+  request.grid_spacing = 4000.0;  // coarse, so that the test stays quick in Debug and under ASan
   request.smooth = true;
 
   const MissionResult failed = Planned(request);

@@ -84,7 +84,7 @@ set(wcofs "${PROJECT_SOURCE_DIR}/../shared/data/ocean/WCOFS_subset.nc")
 set(slocum "${PROJECT_SOURCE_DIR}/../shared/data/slocum")
 if(EXISTS "${wcofs}")
   set(out "${CMAKE_CURRENT_BINARY_DIR}/l90")
-  set(l90_case "--forecast|${wcofs}|--start|-124.3,44.7|--goals-file|${slocum}/goto_l90.ma|--smooth")
+  set(l90_case "--forecast|${wcofs}|--start|-124.3,44.7|--goals-file|${slocum}/goto_l90.ma|--smooth|--grid-m|4000")
   plan_cli(forecast_goals_file_past_end 3 "${l90_case}" STDOUT "reason: no route reaches goals\\[0\\] before the forecast ends at 2016-")
   file(MAKE_DIRECTORY ${out})
   plan_cli(forecast_goals_file_hold_last 0
