@@ -36,8 +36,9 @@ Result<std::string> WriteSeagliderTargets(const Plan& plan,
     out << "/ " << WaypointName(k) << " ETA " << FormatRfc3339(plan.waypoints[k].time)
         << (plan.waypoints[k].is_goal ? " goal" : "") << "\n";
   }
-  for (const std::string& warning : plan.warnings)
+  for (const std::string& warning : plan.warnings) {
     out << "/ Plan warning: " << OneLine(warning) << "\n";
+  }
   out << "/ NAME lat=DDMM.MMMM lon=DDDMM.MMMM radius=M goto=NEXT\n";
   for (std::size_t k = 1; k < n; ++k) {
     const LonLat& p = plan.waypoints[k].lon_lat;

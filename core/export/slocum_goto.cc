@@ -170,8 +170,9 @@ class GotoListParser {
       section_ = Section::kOutside;
       return OkStatus();
     }
-    if (text.front() == '<')
+    if (text.front() == '<') {
       return Error(line, "'" + std::string(text) + "' inside the b_arg block");
+    }
     if (!StartsWithIgnoreCase(text, "b_arg:")) {
       return Error(line, "expected 'b_arg: name(unit) value' (got '" + std::string(text) + "')");
     }
@@ -203,12 +204,14 @@ class GotoListParser {
       if (list_.num_waypoints < 1) {
         return Error(line, name + " must be at least 1 (got " + std::string(tokens[1]) + ")");
       }
-    } else if (EqualsIgnoreCase(name, "num_legs_to_run(nodim)")) {
-      return integer(list_.num_legs_to_run);
-    } else if (EqualsIgnoreCase(name, "initial_wpt(enum)")) {
+      return OkStatus();
+    }
+    if (EqualsIgnoreCase(name, "num_legs_to_run(nodim)")) return integer(list_.num_legs_to_run);
+    if (EqualsIgnoreCase(name, "initial_wpt(enum)")) {
       initial_wpt_line_ = line;
       return integer(list_.initial_wpt);
-    } else if (EqualsIgnoreCase(name, "list_when_wpt_dist(m)")) {
+    }
+    if (EqualsIgnoreCase(name, "list_when_wpt_dist(m)")) {
       if (*value <= 0.0) {
         return Error(line, name + " must be positive (got " + std::string(tokens[1]) + ")");
       }

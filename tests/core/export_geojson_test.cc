@@ -29,7 +29,7 @@ TEST(ExportGeoJsonTest, ParsesBackAsAFeatureCollectionInLonLatOrder) {
   const json& line = route.at("geometry").at("coordinates");
   ASSERT_EQ(line.size(), plan.waypoints.size());
   for (std::size_t k = 0; k < line.size(); ++k) {
-    ASSERT_EQ(line[k].size(), 2u);
+    ASSERT_EQ(line[k].size(), 2U);
     EXPECT_DOUBLE_EQ(line[k][0].get<double>(), plan.waypoints[k].lon_lat.lon_deg);
     EXPECT_DOUBLE_EQ(line[k][1].get<double>(), plan.waypoints[k].lon_lat.lat_deg);
     EXPECT_LT(line[k][0].get<double>(), -90.0);

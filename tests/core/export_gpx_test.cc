@@ -12,7 +12,7 @@
 namespace zermelo::core {
 namespace {
 
-constexpr char kGpxNs[] = "http://www.topografix.com/GPX/1/1";
+constexpr const char* kGpxNs = "http://www.topografix.com/GPX/1/1";
 constexpr double kSevenDecimalsTolDeg = 0.5e-7 + 1e-12;
 
 TEST(ExportGpxTest, IsWellFormedGpx11AndReadsBackTheRoutePoints) {
@@ -27,7 +27,7 @@ TEST(ExportGpxTest, IsWellFormedGpx11AndReadsBackTheRoutePoints) {
             std::vector<std::string>{"Zermelo plan over " + plan.field});
   const std::vector<std::string> desc =
       export_test::XPathStrings(doc.get(), kGpxNs, "/p:gpx/p:metadata/p:desc");
-  ASSERT_EQ(desc.size(), 1u);
+  ASSERT_EQ(desc.size(), 1U);
   EXPECT_NE(desc[0].find(FormatRfc3339(plan.arrival_time())), std::string::npos) << desc[0];
 
   const std::string rtept = "/p:gpx/p:rte/p:rtept";
@@ -61,7 +61,7 @@ TEST(ExportGpxTest, WritesLongitude180AsMinus180AndEscapesText) {
   ASSERT_NE(doc, nullptr) << *text;
   const std::vector<std::string> lons =
       export_test::XPathStrings(doc.get(), kGpxNs, "/p:gpx/p:rte/p:rtept/@lon");
-  ASSERT_EQ(lons.size(), 3u);
+  ASSERT_EQ(lons.size(), 3U);
   EXPECT_EQ(std::stod(lons[1]), -180.0);
   EXPECT_EQ(export_test::XPathStrings(doc.get(), kGpxNs, "/p:gpx/p:rte/p:name"),
             std::vector<std::string>{"Zermelo plan over <&>"});

@@ -13,7 +13,7 @@
 namespace zermelo::core {
 namespace {
 
-constexpr char kKmlNs[] = "http://www.opengis.net/kml/2.2";
+constexpr const char* kKmlNs = "http://www.opengis.net/kml/2.2";
 constexpr double kSevenDecimalsTolDeg = 0.5e-7 + 1e-12;
 
 // "lon,lat,alt" tuples separated by whitespace, as KML writes coordinates.
@@ -40,11 +40,11 @@ TEST(ExportKmlTest, IsWellFormedAndReadsBackTheRouteAndPlacemarks) {
 
   const std::vector<std::string> lines = export_test::XPathStrings(
       doc.get(), kKmlNs, "/p:kml/p:Document/p:Placemark/p:LineString/p:coordinates");
-  ASSERT_EQ(lines.size(), 1u);
+  ASSERT_EQ(lines.size(), 1U);
   const std::vector<std::vector<double>> route = Tuples(lines[0]);
   ASSERT_EQ(route.size(), plan.waypoints.size());
   for (std::size_t k = 0; k < route.size(); ++k) {
-    ASSERT_EQ(route[k].size(), 3u);
+    ASSERT_EQ(route[k].size(), 3U);
     EXPECT_NEAR(route[k][0], plan.waypoints[k].lon_lat.lon_deg, kSevenDecimalsTolDeg) << k;
     EXPECT_NEAR(route[k][1], plan.waypoints[k].lon_lat.lat_deg, kSevenDecimalsTolDeg) << k;
     EXPECT_EQ(route[k][2], 0.0);
@@ -61,11 +61,11 @@ TEST(ExportKmlTest, IsWellFormedAndReadsBackTheRouteAndPlacemarks) {
   ASSERT_EQ(names.size(), plan.waypoints.size());
   for (std::size_t k = 0; k < points.size(); ++k) {
     const std::vector<std::vector<double>> p = Tuples(points[k]);
-    ASSERT_EQ(p.size(), 1u);
+    ASSERT_EQ(p.size(), 1U);
     EXPECT_NEAR(p[0][0], plan.waypoints[k].lon_lat.lon_deg, kSevenDecimalsTolDeg) << k;
     EXPECT_NEAR(p[0][1], plan.waypoints[k].lon_lat.lat_deg, kSevenDecimalsTolDeg) << k;
     EXPECT_NEAR(*ParseRfc3339(whens[k]), plan.waypoints[k].time, 5e-4) << whens[k];
-    EXPECT_EQ(names[k].rfind(k < 10 ? "WP0" + std::to_string(k) : "WP" + std::to_string(k), 0), 0u)
+    EXPECT_EQ(names[k].rfind(k < 10 ? "WP0" + std::to_string(k) : "WP" + std::to_string(k), 0), 0U)
         << names[k];
     EXPECT_EQ(names[k].find("(goal)") != std::string::npos, plan.waypoints[k].is_goal) << names[k];
   }
@@ -81,11 +81,11 @@ TEST(ExportKmlTest, EscapesMarkupAndControlCharactersInText) {
   ASSERT_NE(doc, nullptr) << *text;
   const std::vector<std::string> name =
       export_test::XPathStrings(doc.get(), kKmlNs, "/p:kml/p:Document/p:name");
-  ASSERT_EQ(name.size(), 1u);
+  ASSERT_EQ(name.size(), 1U);
   EXPECT_EQ(name[0], "Zermelo plan over a<b>&\"c'?</name>");
   const std::vector<std::string> about =
       export_test::XPathStrings(doc.get(), kKmlNs, "/p:kml/p:Document/p:description");
-  ASSERT_EQ(about.size(), 1u);
+  ASSERT_EQ(about.size(), 1U);
   EXPECT_NE(about[0].find("Warning: ]]> <!-- & -->"), std::string::npos) << about[0];
 }
 

@@ -38,7 +38,7 @@ TEST(ExportPlanCheckTest, EveryLonLatWriterRefusesAPlanThatIsNotGeographic) {
     EXPECT_TRUE(write(geographic).ok()) << name << ": " << write(geographic).ToString();
     const Status s = write(analytic);
     EXPECT_EQ(s.code(), StatusCode::kInvalidArgument) << name;
-    EXPECT_EQ(s.message().rfind(name + " writer: plan.geographic: ", 0), 0u) << s.message();
+    EXPECT_EQ(s.message().rfind(name + " writer: plan.geographic: ", 0), 0U) << s.message();
   }
 }
 
@@ -47,16 +47,16 @@ TEST(ExportPlanCheckTest, NamesTheFieldOfAnInconsistentPlan) {
   EXPECT_TRUE(CheckExportablePlan(plan, "X").ok());
   Plan short_legs = plan;
   short_legs.legs.pop_back();
-  EXPECT_EQ(CheckExportablePlan(short_legs, "X").message().rfind("X writer: plan.legs: ", 0), 0u);
+  EXPECT_EQ(CheckExportablePlan(short_legs, "X").message().rfind("X writer: plan.legs: ", 0), 0U);
   Plan bad_lat = plan;
   bad_lat.waypoints[2].lon_lat.lat_deg = 91.0;
   EXPECT_EQ(CheckExportablePlan(bad_lat, "X").message().rfind("X writer: plan.waypoints[2]: ", 0),
-            0u);
+            0U);
   Plan nan_time = plan;
   nan_time.waypoints[1].time = std::nan("");
   EXPECT_EQ(
       CheckExportablePlan(nan_time, "X").message().rfind("X writer: plan.waypoints[1].time: ", 0),
-      0u);
+      0U);
 }
 
 }  // namespace

@@ -58,7 +58,7 @@ TEST(ExportSeagliderTargetsTest, EachTargetDecodesToItsWaypointAndGoesToTheNext)
     EXPECT_NEAR(t.lat_deg, p.lat_deg, 0.5e-4 / 60.0 + 1e-12) << t.name;
     EXPECT_NEAR(t.lon_deg, p.lon_deg, 0.5e-4 / 60.0 + 1e-12) << t.name;
     EXPECT_EQ(t.radius_m, 1500.0);
-    ASSERT_EQ(index.count(t.next), 1u) << t.next;
+    ASSERT_EQ(index.count(t.next), 1U) << t.next;
     EXPECT_EQ(index[t.next], k + 1 < targets.size() ? k + 1 : k) << t.name << " goto " << t.next;
   }
   for (std::size_t k = 1; k < plan.waypoints.size(); ++k) {
@@ -72,7 +72,7 @@ TEST(ExportSeagliderTargetsTest, RejectsANonPositiveRadius) {
   const Result<std::string> text = WriteSeagliderTargets(export_test::NewportPlan(3), options);
   ASSERT_FALSE(text.ok());
   EXPECT_EQ(text.status().code(), StatusCode::kInvalidArgument);
-  EXPECT_EQ(text.status().message().rfind("radius_m: ", 0), 0u) << text.status().message();
+  EXPECT_EQ(text.status().message().rfind("radius_m: ", 0), 0U) << text.status().message();
 }
 
 }  // namespace

@@ -83,7 +83,7 @@ TEST(ExportSlocumGotoTest, ReadsTheHandEditedNorwegianFile) {
   EXPECT_EQ(list->initial_wpt, -1);
   ASSERT_TRUE(list->capture_radius_m.has_value());
   EXPECT_EQ(*list->capture_radius_m, 100.0);
-  ASSERT_EQ(list->b_args.size(), 6u);
+  ASSERT_EQ(list->b_args.size(), 6U);
   EXPECT_EQ(list->b_args[1].first, "start_when(enum)");
   EXPECT_EQ(list->b_args[1].second, 0.0);
   EXPECT_EQ(list->b_args[2].first, "list_stop_when(enum)");
@@ -98,7 +98,7 @@ TEST(ExportSlocumGotoTest, RejectsFewerWaypointLinesThanNumWaypoints) {
   EXPECT_EQ(list.status().code(), StatusCode::kInvalidArgument);
   const std::string& message = list.status().message();
   // Line 20 is its <end:waypoints>; num_waypoints(nodim) 6 is on line 11.
-  EXPECT_EQ(message.rfind(path + ":20: ", 0), 0u) << message;
+  EXPECT_EQ(message.rfind(path + ":20: ", 0), 0U) << message;
   EXPECT_NE(message.find("has 4 lines"), std::string::npos) << message;
   EXPECT_NE(message.find("num_waypoints(nodim) on line 11 is 6"), std::string::npos) << message;
 }
@@ -128,13 +128,13 @@ TEST(ExportSlocumGotoTest, KeepsTheFirstNumWaypointsOfLongerListsWithAWarning) {
       "trailing text outside the blocks is ignored\r\n";
   const Result<GotoList> list = ParseGotoList(text, "goto_l10.ma");
   ASSERT_TRUE(list.ok()) << list.status().ToString();
-  ASSERT_EQ(list->waypoints.size(), 5u);
+  ASSERT_EQ(list->waypoints.size(), 5U);
   EXPECT_NEAR(list->waypoints[1].lon_deg, -(74.0 + 0.5 / 60.0), 1e-12);
   EXPECT_NEAR(list->waypoints[1].lat_deg, 39.0 + 5.25 / 60.0, 1e-12);
   EXPECT_NEAR(list->waypoints[4].lon_deg, -(73.0 + 30.0 / 60.0), 1e-12);
   EXPECT_EQ(list->num_legs_to_run, -1);  // left out: the firmware's loop
   EXPECT_EQ(*list->capture_radius_m, 1000.0);
-  ASSERT_EQ(list->warnings.size(), 1u);
+  ASSERT_EQ(list->warnings.size(), 1U);
   EXPECT_NE(list->warnings[0].find("goto_l10.ma:15: 8 waypoint lines"), std::string::npos)
       << list->warnings[0];
   EXPECT_NE(list->warnings[0].find("lines 15..17 are ignored"), std::string::npos)
@@ -179,7 +179,7 @@ TEST(ExportSlocumGotoTest, NamesTheLineAndReasonOfMalformedFiles) {
     ASSERT_FALSE(list.ok()) << c.text;
     EXPECT_EQ(list.status().code(), StatusCode::kInvalidArgument);
     const std::string& message = list.status().message();
-    EXPECT_EQ(message.rfind(c.message_start, 0), 0u) << message;
+    EXPECT_EQ(message.rfind(c.message_start, 0), 0U) << message;
     EXPECT_NE(message.find(c.reason), std::string::npos) << message;
   }
 }
@@ -199,7 +199,7 @@ TEST(ExportSlocumGotoTest, WrittenListsReadBackToTheEncodingsPrecision) {
     options.capture_radius_m = 250.0;
     const Result<std::vector<GotoFile>> files = WriteGotoLists(plan, options);
     ASSERT_TRUE(files.ok()) << files.status().ToString();
-    ASSERT_EQ(files->size(), 1u);
+    ASSERT_EQ(files->size(), 1U);
     const GotoFile& file = files->front();
     EXPECT_EQ(file.file_name, "goto_l42.ma");
     const Result<GotoList> list = ParseGotoList(file.text, file.file_name);
@@ -231,7 +231,7 @@ TEST(ExportSlocumGotoTest, SplitsLongPlansIntoConsecutiveLists) {
   options.max_waypoints_per_file = 5;
   const Result<std::vector<GotoFile>> files = WriteGotoLists(plan, options);
   ASSERT_TRUE(files.ok()) << files.status().ToString();
-  ASSERT_EQ(files->size(), 3u);
+  ASSERT_EQ(files->size(), 3U);
   const std::vector<std::string> names = {"goto_l20.ma", "goto_l21.ma", "goto_l22.ma"};
   const std::vector<std::size_t> sizes = {5, 5, 2};
   std::size_t next = 1;  // the plan waypoint the next file should start with
@@ -258,12 +258,12 @@ TEST(ExportSlocumGotoTest, SplitsLongPlansIntoConsecutiveLists) {
 TEST(ExportSlocumGotoTest, CommentsCannotBreakTheFile) {
   Plan plan = export_test::NewportPlan(3);
   plan.field = "evil\n<start:waypoints>\n-7410.0 3900.0";
-  plan.warnings.push_back("two\r\nlines");
+  plan.warnings.emplace_back("two\r\nlines");
   const Result<std::vector<GotoFile>> files = WriteGotoLists(plan, GotoListOptions());
   ASSERT_TRUE(files.ok()) << files.status().ToString();
   const Result<GotoList> list = ParseGotoList(files->front().text, "goto_l10.ma");
   ASSERT_TRUE(list.ok()) << list.status().ToString();
-  EXPECT_EQ(list->waypoints.size(), 2u);
+  EXPECT_EQ(list->waypoints.size(), 2U);
   EXPECT_TRUE(list->warnings.empty());
 }
 
@@ -295,7 +295,7 @@ TEST(ExportSlocumGotoTest, ValidatesOptionsNamingTheField) {
     const Result<std::vector<GotoFile>> files = WriteGotoLists(plan, c.options);
     ASSERT_FALSE(files.ok()) << c.field;
     EXPECT_EQ(files.status().code(), StatusCode::kInvalidArgument);
-    EXPECT_EQ(files.status().message().rfind(c.field, 0), 0u) << files.status().message();
+    EXPECT_EQ(files.status().message().rfind(c.field, 0), 0U) << files.status().message();
   }
   GotoListOptions looping;
   looping.num_legs_to_run = -1;

@@ -51,7 +51,7 @@ TEST(ExportWebbDdmmTest, RejectsTextThatIsNotOneNumber) {
   for (const char* bad : {"", "+", "12a", "1.2.3", "44 39", "nan", "inf", "--4439"}) {
     const Result<double> r = ParseWebbDdmm(bad, WebbAxis::kLatitude, "latitude");
     ASSERT_FALSE(r.ok()) << bad;
-    EXPECT_EQ(r.status().message().rfind("latitude", 0), 0u) << r.status().message();
+    EXPECT_EQ(r.status().message().rfind("latitude", 0), 0U) << r.status().message();
   }
 }
 
