@@ -57,6 +57,19 @@ std::optional<CurrentIntegral> IntegrateCurrent(const FlightContext& context, co
   return CurrentIntegral{Vec2(state[1], state[2]), state[0] - t0};
 }
 
+// The mean of the current at evenly spaced points of the leg, each taken when a glider at
+// constant ground speed would pass it.
+Vec2 SampledMeanCurrent(const FlightContext& context, const Vec2& a, const Vec2& b, double t0,
+                        double duration) {
+  constexpr int kSamples = 32;
+  Vec2 sum = Vec2::Zero();
+  for (int k = 0; k < kSamples; ++k) {
+    const double f = (k + 0.5) / kSamples;
+    sum += context.field->Velocity(a + f * (b - a), context.depth_m, t0 + f * duration);
+  }
+  return sum / kSamples;
+}
+
 }  // namespace
 
 Status ValidateFlightContext(const FlightContext& context) {
@@ -164,12 +177,13 @@ Result<std::vector<PlanLeg>> DescribeLegs(const std::vector<Vec2>& points, doubl
       leg.heading_deg = CompassDeg(-leg.mean_current);
     } else {
       const std::optional<CurrentIntegral> current = IntegrateCurrent(context, a, b, t);
-      if (!current || !(current->duration > 0.0)) {
-        return InvalidArgument(name + " cannot be flown (against the current)");
-      }
-      leg.mean_current = current->integral / current->duration;
-      const Vec2 water = ((b - a) - current->integral) / current->duration;
-      leg.heading_deg = CompassDeg(water);
+      // EdgeCost found the leg feasible at the points it samples; the tighter integration may
+      // still step into a sliver where the line cannot be held. The leg is flown all the same
+      // (its duration is EdgeCost's), so describe it by a plain mean of the current along it.
+      leg.mean_current = current && current->duration > 0.0
+                             ? Vec2(current->integral / current->duration)
+                             : SampledMeanCurrent(context, a, b, t, *duration);
+      leg.heading_deg = CompassDeg((b - a) / *duration - leg.mean_current);
     }
     legs.push_back(leg);
     t += *duration;

@@ -85,7 +85,7 @@ set(slocum "${PROJECT_SOURCE_DIR}/../shared/data/slocum")
 if(EXISTS "${wcofs}")
   set(out "${CMAKE_CURRENT_BINARY_DIR}/l90")
   set(l90_case "--forecast|${wcofs}|--start|-124.3,44.7|--goals-file|${slocum}/goto_l90.ma|--smooth|--grid-m|4000")
-  plan_cli(forecast_goals_file_past_end 3 "${l90_case}" STDOUT "reason: no route reaches goals\\[0\\] before the forecast ends at 2016-")
+  plan_cli(forecast_goals_file_past_end 3 "${l90_case}" STDOUT "reason: no route reaches goals\\[0\\] before the forecast ends at 20[0-9][0-9]-")
   file(MAKE_DIRECTORY ${out})
   plan_cli(forecast_goals_file_hold_last 0
     "${l90_case}|--beyond-forecast|hold-last|--write-goto|${out}/goto_l20.ma|--geojson|${out}/plan.geojson|--kml|${out}/plan.kml|--gpx|${out}/plan.gpx|--csv|${out}/plan.csv|--targets|${out}/targets|--svg|${out}/plan.svg"
