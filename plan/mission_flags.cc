@@ -1,5 +1,6 @@
 #include "plan/mission_flags.h"
 
+#include <filesystem>
 #include <string_view>
 #include <utility>
 
@@ -135,7 +136,8 @@ Result<core::MissionRequest> BuildMissionRequest(const ForecastSetup& setup,
                                                  const MissionFlags& flags) {
   core::MissionRequest request;
   // The setup's forecast is already averaged over the dive band: the request flies its one level.
-  request.source = core::ForecastSource{setup.path, setup.forecast, setup.field->interpolation()};
+  request.source = core::ForecastSource{std::filesystem::path(setup.path).filename().string(),
+                                        setup.forecast, setup.field->interpolation()};
   request.start = {setup.start.lon_deg, setup.start.lat_deg};
   request.goals = {{setup.goal.lon_deg, setup.goal.lat_deg}};
   const Result<std::vector<Vec2>> extra = ParseExtraGoals(flags, true);
