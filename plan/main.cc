@@ -45,8 +45,8 @@ struct CommandLine {
 constexpr std::array<std::string_view, 4> kAnalyticOnly = {"--field", "--t0", "--grid",
                                                            "--corridor"};
 constexpr std::array<std::string_view, 10> kForecastOnly = {
-    "--depart",  "--grid-m", "--dive-to",    "--climb-to",   "--interp",
-    "--u-var",   "--v-var",  "--corridor-m", "--goals-file", "--beyond-forecast"};
+    "--depart", "--grid-m", "--dive-to",    "--climb-to",   "--interp",
+    "--u-var",  "--v-var",  "--corridor-m", "--goals-file", "--beyond-forecast"};
 
 // Prints "zermelo-plan: <message>" as exactly one line on stderr.
 void PrintError(std::string_view message) {
@@ -220,8 +220,7 @@ std::optional<CommandLine> ParseCommandLine(int argc, char** argv, int& exit_cod
 }
 
 // Writes the requested files, then prints the plan (JSON with the files written, or the table).
-int Finish(const core::MissionResult& result, const CommandLine& cli,
-           nlohmann::ordered_json json) {
+int Finish(const core::MissionResult& result, const CommandLine& cli, nlohmann::ordered_json json) {
   std::vector<std::string> written;
   if (WantsOutputs(cli.outputs) && result.outcome == core::MissionOutcome::kReached) {
     core::Result<std::vector<std::string>> files = WriteOutputs(cli.outputs, result);

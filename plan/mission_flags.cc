@@ -1,5 +1,6 @@
 #include "plan/mission_flags.h"
 
+#include <array>
 #include <filesystem>
 #include <string_view>
 #include <utility>
@@ -29,7 +30,8 @@ std::optional<double> ParseDuration(std::string_view text) {
        {std::pair{std::string_view("min"), 60.0}, std::pair{std::string_view("h"), 3600.0},
         std::pair{std::string_view("s"), 1.0}}) {
     if (text.size() > unit.size() && text.substr(text.size() - unit.size()) == unit) {
-      const std::optional<double> value = ParseFiniteNumber(text.substr(0, text.size() - unit.size()));
+      const std::optional<double> value =
+          ParseFiniteNumber(text.substr(0, text.size() - unit.size()));
       if (value) return *value * seconds;
       return std::nullopt;
     }
@@ -55,9 +57,9 @@ Result<core::DepartureWindow> ParseWindow(const MissionFlags& flags, bool foreca
   const std::optional<double> step =
       forecast_mode ? ParseDuration(*flags.depart_step) : ParseFiniteNumber(*flags.depart_step);
   if (!step || !(*step > 0.0)) {
-    return FlagError("--depart-step",
-                     std::string("must be positive") + (forecast_mode ? " (seconds, or 30min, 1h)" : "") +
-                         " (got " + Quote(*flags.depart_step) + ")");
+    return FlagError("--depart-step", std::string("must be positive") +
+                                          (forecast_mode ? " (seconds, or 30min, 1h)" : "") +
+                                          " (got " + Quote(*flags.depart_step) + ")");
   }
   core::DepartureWindow window;
   window.begin = *begin;
@@ -170,14 +172,14 @@ Status NameFlag(const Status& status, bool forecast_mode, bool goals_from_file) 
       return {status.code(), "--goal: " + rest};
     }
   }
-  const std::pair<std::string_view, std::string> table[] = {
+  const std::array<std::pair<std::string_view, std::string>, 6> table = {{
       {"start:", "--start:"},
       {"depart_time:", forecast_mode ? "--depart:" : "--t0:"},
       {"grid_spacing:", forecast_mode ? "--grid-m:" : "--grid:"},
       {"departure_window:", "--depart-window:"},
       {"dive:", "--dive-to:"},
       {"beyond_forecast:", "--beyond-forecast:"},
-  };
+  }};
   for (const auto& [field, flag] : table) {
     if (message.rfind(field, 0) == 0) return renamed(field, flag);
   }

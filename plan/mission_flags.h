@@ -21,8 +21,8 @@ namespace zermelo::plan {
 struct MissionFlags {
   std::vector<std::string> extra_goals;  // --goal given more than once: the goals after the first
   bool smooth = false;
-  bool refine = false;                  // implies smoothing first
-  std::optional<std::string> corridor;  // --corridor W (analytic) or --corridor-m M (forecast)
+  bool refine = false;                       // implies smoothing first
+  std::optional<std::string> corridor;       // --corridor W (analytic) or --corridor-m M (forecast)
   std::optional<std::string> depart_window;  // A,B: numbers, or RFC 3339 times for forecasts
   std::optional<std::string> depart_step;    // a number; for forecasts seconds, or 30min, 1h
   std::optional<std::string> goals_file;     // goto_lNN.ma: its waypoints are the goals

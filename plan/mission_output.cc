@@ -11,14 +11,18 @@ namespace {
 
 using nlohmann::ordered_json;
 
-bool Geographic(const core::MissionResult& result) { return result.world && result.world->frame; }
+bool Geographic(const core::MissionResult& result) {
+  return result.world && result.world->frame;
+}
 
 ordered_json WaypointJson(const core::PlanWaypoint& w, bool geographic) {
-  if (!geographic) return {{"x", w.local.x()}, {"y", w.local.y()}, {"t", w.time}, {"goal", w.is_goal}};
-  return {{"lon", w.lon_lat.lon_deg}, {"lat", w.lon_lat.lat_deg},
-          {"time", core::FormatRfc3339(w.time)}, {"x_m", w.local.x()},
-          {"y_m", w.local.y()},       {"t", w.time},
-          {"goal", w.is_goal}};
+  if (!geographic) {
+    return {{"x", w.local.x()}, {"y", w.local.y()}, {"t", w.time}, {"goal", w.is_goal}};
+  }
+  return {
+      {"lon", w.lon_lat.lon_deg}, {"lat", w.lon_lat.lat_deg}, {"time", core::FormatRfc3339(w.time)},
+      {"x_m", w.local.x()},       {"y_m", w.local.y()},       {"t", w.time},
+      {"goal", w.is_goal}};
 }
 
 ordered_json LegJson(const core::PlanLeg& leg) {
@@ -76,7 +80,9 @@ void AddMissionJson(ordered_json& out, const core::MissionResult& result) {
   }
   out["warnings"] = plan.warnings;
   ordered_json waypoints = ordered_json::array();
-  for (const core::PlanWaypoint& w : plan.waypoints) waypoints.push_back(WaypointJson(w, geographic));
+  for (const core::PlanWaypoint& w : plan.waypoints) {
+    waypoints.push_back(WaypointJson(w, geographic));
+  }
   out["waypoints"] = std::move(waypoints);
   ordered_json legs = ordered_json::array();
   for (const core::PlanLeg& leg : plan.legs) legs.push_back(LegJson(leg));

@@ -1,5 +1,6 @@
 #include "plan/plan_writers.h"
 
+#include <array>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -37,8 +38,10 @@ Status WriteGoto(const std::string& path, const core::Plan& plan,
   std::smatch match;
   const std::string name = file.filename().string();
   if (!std::regex_match(name, match, kName)) {
-    return FlagError("--write-goto", "the file must be named goto_lNN.ma, NN the list number the "
-                                     "mission loads (got " + Quote(name) + ")");
+    return FlagError("--write-goto",
+                     "the file must be named goto_lNN.ma, NN the list number the "
+                     "mission loads (got " +
+                         Quote(name) + ")");
   }
   core::GotoListOptions options;
   options.list_number = std::stoi(match[1].str());
@@ -82,9 +85,13 @@ Result<std::vector<std::string>> WriteOutputs(const OutputFlags& outputs,
   if (outputs.goto_file) {
     if (Status s = WriteGoto(*outputs.goto_file, plan, written); !s.ok()) return s;
   }
-  const std::pair<std::string_view, const std::optional<std::string>*> flags[] = {
-      {"--geojson", &outputs.geojson}, {"--kml", &outputs.kml}, {"--gpx", &outputs.gpx},
-      {"--csv", &outputs.csv},         {"--targets", &outputs.targets}, {"--svg", &outputs.svg}};
+  const std::array<std::pair<std::string_view, const std::optional<std::string>*>, 6> flags = {
+      {{"--geojson", &outputs.geojson},
+       {"--kml", &outputs.kml},
+       {"--gpx", &outputs.gpx},
+       {"--csv", &outputs.csv},
+       {"--targets", &outputs.targets},
+       {"--svg", &outputs.svg}}};
   for (const auto& [flag, path] : flags) {
     if (!*path) continue;
     Result<std::string> text = core::InvalidArgument("unknown writer");

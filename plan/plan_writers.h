@@ -2,8 +2,8 @@
 // targets and the SVG map, each through core's exporters (core/export/).
 #pragma once
 
-#include <vector>
 #include <string>
+#include <vector>
 
 #include "core/common/status.h"
 #include "core/mission/mission.h"

@@ -29,7 +29,9 @@ std::string Positive(std::string_view field, double value) {
 }
 
 Status ValidateScalars(const MissionRequest& r) {
-  if (!(r.speed > 0.0) || !std::isfinite(r.speed)) return InvalidArgument(Positive("speed", r.speed));
+  if (!(r.speed > 0.0) || !std::isfinite(r.speed)) {
+    return InvalidArgument(Positive("speed", r.speed));
+  }
   if (!(r.grid_spacing > 0.0) || !std::isfinite(r.grid_spacing)) {
     return InvalidArgument(Positive("grid_spacing", r.grid_spacing));
   }
@@ -144,10 +146,11 @@ class MissionRun {
   EdgeCostOptions cost_;
 };
 
-std::string GoalName(std::size_t leg) { return "goals[" + std::to_string(leg) + "]"; }
+std::string GoalName(std::size_t leg) {
+  return "goals[" + std::to_string(leg) + "]";
+}
 
-Result<MissionRun::LegSearch> MissionRun::SearchLeg(std::size_t leg, double depart,
-                                                    double spacing,
+Result<MissionRun::LegSearch> MissionRun::SearchLeg(std::size_t leg, double depart, double spacing,
                                                     const StopCondition& stop) const {
   const Vec2 from = leg == 0 ? geometry_.start : geometry_.goals[leg - 1];
   const Vec2& to = geometry_.goals[leg];
@@ -185,9 +188,9 @@ Result<MissionRun::LegSearch> MissionRun::SearchLeg(std::size_t leg, double depa
 // Why a leg found no route: often only because every route outlasts the forecast. Searching
 // again with the last step held tells, and tells when the glider would arrive.
 std::string MissionRun::PastForecastReason(std::size_t leg, const SearchProblem& problem) const {
-  const std::string plain = "no route reaches " + GoalName(leg) + " from " +
-                            (leg == 0 ? std::string("the start") : GoalName(leg - 1)) +
-                            " at the glider's speed";
+  std::string plain = "no route reaches " + GoalName(leg) + " from " +
+                      (leg == 0 ? std::string("the start") : GoalName(leg - 1)) +
+                      " at the glider's speed";
   const double end = world().forecast_span.end;
   if (request_.beyond_forecast == BeyondForecast::kHoldLast || !std::isfinite(end)) return plain;
   const HoldLastField held(world().field);
@@ -259,11 +262,11 @@ Status MissionRun::Describe(const std::vector<PathPoint>& path,
     leg.mean_current = {c * w.x() - s * w.y(), s * w.x() + c * w.y()};
   }
   plan.waypoints.clear();
-  for (std::size_t k = 0; k < path.size(); ++k) {
+  for (const PathPoint& point : path) {
     PlanWaypoint wp;
-    wp.local = path[k].position;
+    wp.local = point.position;
     wp.lon_lat = ToRequestTerms(world(), wp.local);
-    wp.time = path[k].time;
+    wp.time = point.time;
     plan.waypoints.push_back(wp);
   }
   for (const std::size_t k : goal_index) plan.waypoints[k].is_goal = true;
@@ -290,7 +293,7 @@ Result<MissionResult> MissionRun::PlanFrom(double depart) {
   std::vector<PathPoint> path{{geometry_.start, depart}};
   std::vector<std::size_t> goal_index;
   const auto started = Clock::now();
-  const double legs = static_cast<double>(geometry_.goals.size());
+  const auto legs = static_cast<double>(geometry_.goals.size());
   for (std::size_t leg = 0; leg < geometry_.goals.size(); ++leg) {
     const std::string detail =
         "leg " + std::to_string(leg + 1) + " of " + std::to_string(geometry_.goals.size());
@@ -325,8 +328,7 @@ Result<MissionResult> MissionRun::PlanFrom(double depart) {
       leg_path = std::move(smoothed->path);
     }
     if (request_.refine) {
-      progress_.Report(MissionStage::kRefining, (static_cast<double>(leg) + 0.8) / legs, 0,
-                       detail);
+      progress_.Report(MissionStage::kRefining, (static_cast<double>(leg) + 0.8) / legs, 0, detail);
       Result<RefinedPath> refined = RefinePath(leg_path, Flight(), request_.refinement, stop_);
       if (!refined.ok()) return refined.status();
       leg_path = std::move(refined->path);
@@ -438,7 +440,8 @@ Result<MissionResult> PlanMission(const MissionRequest& request, ThreadPool* poo
   options.window_begin = window.begin;
   options.window_end = window.end;
   options.step = window.step;
-  options.time_tolerance = window.time_tolerance > 0.0 ? window.time_tolerance : window.step / 100.0;
+  options.time_tolerance =
+      window.time_tolerance > 0.0 ? window.time_tolerance : window.step / 100.0;
   // Samples on a coarser graph only point to where to look: only the plan's own graph may win.
   options.samples_are_candidates = sample_spacing == request.grid_spacing;
   // The departure search is most of the work: it reports the first 80 % of the mission.

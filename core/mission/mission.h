@@ -60,9 +60,9 @@ struct AnalyticSource {
 using MissionSource = std::variant<ForecastSource, AnalyticSource>;
 
 struct DepartureWindow {
-  double begin = 0.0;  // earliest departure, in the field's time
-  double end = 0.0;    // latest departure, >= begin
-  double step = 0.0;   // spacing of the sampled departures, > 0
+  double begin = 0.0;           // earliest departure, in the field's time
+  double end = 0.0;             // latest departure, >= begin
+  double step = 0.0;            // spacing of the sampled departures, > 0
   double time_tolerance = 0.0;  // Brent's tolerance on the departure; 0 = step / 100
   // Grid spacing of the sampling searches (the paper's coarser graph); 0 = the plan's own grid.
   double sample_grid_spacing = 0.0;
@@ -80,21 +80,21 @@ struct MissionRequest {
   MissionSource source;
   Vec2 start = Vec2::Zero();  // (lon_deg, lat_deg) for a forecast, (x, y) for an analytic field
   std::vector<Vec2> goals;    // visited in order; at least one
-  std::optional<double> depart_time;              // default: the field's first time (0 for analytic)
+  std::optional<double> depart_time;  // default: the field's first time (0 for analytic)
   std::optional<DepartureWindow> departure_window;  // instead of depart_time: find the best one
-  double speed = 0.3;                    // through the water, m/s (field units for analytic)
-  std::optional<DiveProfile> dive;       // forecasts only; none: the glider flies at the surface
-  double grid_spacing = 2000.0;          // m (field units for analytic)
+  double speed = 0.3;               // through the water, m/s (field units for analytic)
+  std::optional<DiveProfile> dive;  // forecasts only; none: the glider flies at the surface
+  double grid_spacing = 2000.0;     // m (field units for analytic)
   int sectors = 3;
-  SearchOptions search;                  // the method and its pruning
-  double tolerance = 1e-5;               // relative tolerance of every edge's time integration
+  SearchOptions search;     // the method and its pruning
+  double tolerance = 1e-5;  // relative tolerance of every edge's time integration
   bool smooth = true;
   bool refine = false;
   RefinementOptions refinement;
   std::optional<double> corridor_width;  // m (field units): the corridor search's half-width
   double corridor_coarse_spacing = 0.0;  // 0 = 4 x grid_spacing
   BeyondForecast beyond_forecast = BeyondForecast::kFail;
-  double max_vertices = 4.0e6;           // per leg graph: a limit on memory and time
+  double max_vertices = 4.0e6;  // per leg graph: a limit on memory and time
 };
 
 enum class MissionOutcome { kReached, kUnreachable, kStopped };
@@ -102,20 +102,20 @@ std::string_view MissionOutcomeName(MissionOutcome outcome);
 
 // The pieces a plan was flown through, kept for exports that draw it (the SVG map).
 struct MissionWorld {
-  std::optional<LocalFrame> frame;              // set for forecasts
-  std::shared_ptr<const CurrentField> field;    // as planned through (held past its end if asked)
-  std::shared_ptr<const ObstacleMap> obstacles; // land, or the analytic source's obstacles
+  std::optional<LocalFrame> frame;               // set for forecasts
+  std::shared_ptr<const CurrentField> field;     // as planned through (held past its end if asked)
+  std::shared_ptr<const ObstacleMap> obstacles;  // land, or the analytic source's obstacles
   std::shared_ptr<const GriddedCurrentField> gridded;  // forecasts only
-  double depth_m = 0.0;                         // the level the currents are taken at
+  double depth_m = 0.0;                                // the level the currents are taken at
   std::string name;
-  TimeWindow forecast_span;                     // the field's own span, before any holding
-  Box area;                                     // where the field is built (local frame)
+  TimeWindow forecast_span;  // the field's own span, before any holding
+  Box area;                  // where the field is built (local frame)
 };
 
 struct MissionResult {
   MissionOutcome outcome = MissionOutcome::kUnreachable;
-  std::string reason;  // why not reached; empty when reached
-  Plan plan;           // waypoints empty unless reached
+  std::string reason;                        // why not reached; empty when reached
+  Plan plan;                                 // waypoints empty unless reached
   std::optional<DepartureResult> departure;  // with a departure window
   std::shared_ptr<const MissionWorld> world;
 };

@@ -61,9 +61,9 @@ Status CheckGeographic(const MissionRequest& request) {
   for (std::size_t k = 0; k <= request.goals.size(); ++k) {
     const Vec2& p = k == 0 ? request.start : request.goals[k - 1];
     if (!(p.y() > -90.0 && p.y() < 90.0) || std::abs(p.x()) > 360.0) {
-      return InvalidArgument(PointName(k) +
-                             ": latitude must be inside (-90, 90) and longitude within +-360 (got " +
-                             FormatPoint(p) + ")");
+      return InvalidArgument(
+          PointName(k) + ": latitude must be inside (-90, 90) and longitude within +-360 (got " +
+          FormatPoint(p) + ")");
     }
   }
   return OkStatus();
@@ -98,7 +98,9 @@ Result<MissionGeometry> ForecastGeometry(const MissionRequest& request,
                                          const ForecastSource& source) {
   if (Status s = CheckGeographic(request); !s.ok()) return s;
   if (request.dive) {
-    if (Status s = request.dive->Validate(); !s.ok()) return InvalidArgument("dive: " + s.message());
+    if (Status s = request.dive->Validate(); !s.ok()) {
+      return InvalidArgument("dive: " + s.message());
+    }
   }
   Result<ForecastGrid> grid = BandAveraged(request, source);
   if (!grid.ok()) return grid.status();
@@ -109,10 +111,11 @@ Result<MissionGeometry> ForecastGeometry(const MissionRequest& request,
   MissionGeometry geometry;
   geometry.geographic = true;
   geometry.start = world->frame->ToLocal({request.start.x(), request.start.y()});
-  for (const Vec2& g : request.goals) geometry.goals.push_back(world->frame->ToLocal({g.x(), g.y()}));
-  world->area =
-      Widened(BoundingBox(geometry.start, geometry.goals),
-              std::max(0.5 * LongestLeg(geometry.start, geometry.goals), kMinMarginM));
+  for (const Vec2& g : request.goals) {
+    geometry.goals.push_back(world->frame->ToLocal({g.x(), g.y()}));
+  }
+  world->area = Widened(BoundingBox(geometry.start, geometry.goals),
+                        std::max(0.5 * LongestLeg(geometry.start, geometry.goals), kMinMarginM));
 
   Result<GriddedCurrentField> field = std::visit(
       [&](const auto& data) {

@@ -19,12 +19,12 @@
 namespace zermelo::core {
 namespace {
 
-using ::testing::HasSubstr;
 using test_util::kOceanDir;
+using ::testing::HasSubstr;
 
 const std::string kSlocumDir = ZERMELO_SHARED_DATA_DIR "/slocum/";
 
-MissionRequest JetRequest(Vec2 start = {1.2, -2.0}, Vec2 goal = {8.8, 2.0}) {
+MissionRequest JetRequest(const Vec2& start = {1.2, -2.0}, const Vec2& goal = {8.8, 2.0}) {
   MissionRequest request;
   request.source = AnalyticSource{"jet", std::make_shared<MeanderingJet>(), nullptr};
   request.start = start;
@@ -54,7 +54,7 @@ TEST(MissionTest, RejectionsNameTheRequestField) {
   r.goals.clear();
   EXPECT_THAT(message(r), HasSubstr("goals: needs at least one goal"));
   r = JetRequest();
-  r.goals.push_back({11.0, 0.0});
+  r.goals.emplace_back(11.0, 0.0);
   EXPECT_THAT(message(r), HasSubstr("goals[1]: (11, 0) is outside the field's domain"));
   r = JetRequest({std::nan(""), 0.0});
   EXPECT_THAT(message(r), HasSubstr("start: must be finite"));
@@ -70,7 +70,7 @@ TEST(MissionTest, RejectionsNameTheRequestField) {
 // one-goal mission from the first goal at that arrival time.
 TEST(MissionTest, LegsLeaveWhenThePreviousArrives) {
   MissionRequest two = JetRequest({1.2, -2.0}, {5.2, 0.0});
-  two.goals.push_back({8.8, 2.0});
+  two.goals.emplace_back(8.8, 2.0);
   const MissionResult both = Planned(two);
   ASSERT_EQ(both.outcome, MissionOutcome::kReached) << both.reason;
   const MissionResult first = Planned(JetRequest({1.2, -2.0}, {5.2, 0.0}));
@@ -163,8 +163,8 @@ TEST(MissionTest, GotoL90ThroughWcofsHoldsTheLastStepAndLoadsBack) {
   EXPECT_THAT(held.plan.warnings[0], HasSubstr("holds its last step"));
   const Plan& plan = held.plan;
   for (std::size_t k = 0; k + 1 < plan.waypoints.size(); ++k) {
-    EXPECT_FALSE(held.world->obstacles->SegmentBlocked(plan.waypoints[k].local,
-                                                       plan.waypoints[k + 1].local))
+    EXPECT_FALSE(
+        held.world->obstacles->SegmentBlocked(plan.waypoints[k].local, plan.waypoints[k + 1].local))
         << "leg " << k;
   }
   EXPECT_EQ(plan.waypoints.back().lon_lat.lon_deg, request.goals.back().x());

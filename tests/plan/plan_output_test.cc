@@ -38,7 +38,8 @@ struct Planned {
   core::MissionResult result;
 };
 
-Planned Plan(const char* field, const char* start, const char* goal, MissionFlags mission = {}) {
+Planned Plan(const char* field, const char* start, const char* goal,
+             const MissionFlags& mission = {}) {
   Planned p{MakeSetup(field, start, goal), {}, {}};
   core::Result<core::MissionRequest> request = BuildMissionRequest(p.setup, mission);
   EXPECT_TRUE(request.ok()) << request.status().message();
@@ -49,14 +50,17 @@ Planned Plan(const char* field, const char* start, const char* goal, MissionFlag
   return p;
 }
 
-nlohmann::ordered_json Json(const Planned& p) { return PlanToJson(p.setup, p.request, p.result); }
+nlohmann::ordered_json Json(const Planned& p) {
+  return PlanToJson(p.setup, p.request, p.result);
+}
 
 TEST(PlanToJsonTest, HasEveryKey) {
   const nlohmann::ordered_json plan = Json(Plan("jet", "1.2,-2", "8.8,2"));
-  for (const char* key : {"method", "field", "start", "goal", "goals", "t0", "grid", "sectors",
-                          "speed", "tolerance", "smooth", "refine", "corridor", "outcome",
-                          "reason", "travel_time", "warnings", "waypoints", "legs", "departure",
-                          "smoothing", "stats"}) {
+  for (const char* key :
+       {"method",   "field",     "start",     "goal",        "goals",    "t0",
+        "grid",     "sectors",   "speed",     "tolerance",   "smooth",   "refine",
+        "corridor", "outcome",   "reason",    "travel_time", "warnings", "waypoints",
+        "legs",     "departure", "smoothing", "stats"}) {
     EXPECT_TRUE(plan.contains(key)) << key;
   }
   for (const char* key : {"cfc", "cmc", "settled", "searches", "wall_s", "zermelo_fallback"}) {
