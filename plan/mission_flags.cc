@@ -115,23 +115,38 @@ Result<std::vector<Vec2>> ParseExtraGoals(const MissionFlags& flags, bool foreca
 
 }  // namespace
 
+namespace {
+
+// What both modes take from their validated single-leg setup, then the mission flags. `request`
+// arrives with its source, start and first goal set.
+Result<core::MissionRequest> CompleteRequest(core::MissionRequest request,
+                                             const core::SearchProblem& problem,
+                                             const core::GridGraph& graph,
+                                             const core::SearchOptions& options,
+                                             const MissionFlags& flags, bool forecast_mode) {
+  const Result<std::vector<Vec2>> extra = ParseExtraGoals(flags, forecast_mode);
+  if (!extra.ok()) return extra.status();
+  request.goals.insert(request.goals.end(), extra->begin(), extra->end());
+  request.depart_time = problem.depart_time;
+  request.speed = problem.cost.speed;
+  request.tolerance = problem.cost.relative_tolerance;
+  request.grid_spacing = graph.spacing();
+  request.sectors = graph.sectors();
+  request.search = options;
+  if (Status s = ApplyMissionFlags(flags, forecast_mode, request); !s.ok()) return s;
+  return request;
+}
+
+}  // namespace
+
 Result<core::MissionRequest> BuildMissionRequest(const PlanSetup& setup,
                                                  const MissionFlags& flags) {
   core::MissionRequest request;
   request.source = core::AnalyticSource{setup.field_spec, setup.field, nullptr};
   request.start = setup.problem.start;
   request.goals = {setup.problem.goal};
-  const Result<std::vector<Vec2>> extra = ParseExtraGoals(flags, false);
-  if (!extra.ok()) return extra.status();
-  request.goals.insert(request.goals.end(), extra->begin(), extra->end());
-  request.depart_time = setup.problem.depart_time;
-  request.speed = setup.problem.cost.speed;
-  request.tolerance = setup.problem.cost.relative_tolerance;
-  request.grid_spacing = setup.graph->spacing();
-  request.sectors = setup.graph->sectors();
-  request.search = setup.options;
-  if (Status s = ApplyMissionFlags(flags, false, request); !s.ok()) return s;
-  return request;
+  return CompleteRequest(std::move(request), setup.problem, *setup.graph, setup.options, flags,
+                         false);
 }
 
 Result<core::MissionRequest> BuildMissionRequest(const ForecastSetup& setup,
@@ -142,18 +157,9 @@ Result<core::MissionRequest> BuildMissionRequest(const ForecastSetup& setup,
                                         setup.forecast, setup.field->interpolation()};
   request.start = {setup.start.lon_deg, setup.start.lat_deg};
   request.goals = {{setup.goal.lon_deg, setup.goal.lat_deg}};
-  const Result<std::vector<Vec2>> extra = ParseExtraGoals(flags, true);
-  if (!extra.ok()) return extra.status();
-  request.goals.insert(request.goals.end(), extra->begin(), extra->end());
-  request.depart_time = setup.problem.depart_time;
-  request.speed = setup.problem.cost.speed;
-  request.tolerance = setup.problem.cost.relative_tolerance;
-  request.grid_spacing = setup.graph->spacing();
-  request.sectors = setup.graph->sectors();
-  request.search = setup.options;
   request.max_vertices = kMaxForecastVertices;
-  if (Status s = ApplyMissionFlags(flags, true, request); !s.ok()) return s;
-  return request;
+  return CompleteRequest(std::move(request), setup.problem, *setup.graph, setup.options, flags,
+                         true);
 }
 
 Status NameFlag(const Status& status, bool forecast_mode, bool goals_from_file) {

@@ -9,6 +9,7 @@
 
 #include "core/common/format.h"
 #include "core/common/utc_time.h"
+#include "core/export/export_text.h"
 #include "core/export/svg_text.h"
 
 namespace zermelo::core {
@@ -16,7 +17,6 @@ namespace {
 
 using svg::AppendPx;
 using svg::Fixed;
-using svg::XmlEscape;
 
 // Page layout, in px: room for the latitude labels on the left, the longitude labels under the
 // map, and the legend below them.

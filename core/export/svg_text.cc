@@ -28,36 +28,6 @@ std::string Fixed(double value, int decimals) {
   return error == std::errc() ? std::string(buffer.data(), end) : std::string("?");
 }
 
-std::string XmlEscape(std::string_view text) {
-  std::string out;
-  out.reserve(text.size());
-  for (const char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      case '\'':
-        out += "&apos;";
-        break;
-      default: {
-        const auto byte = static_cast<unsigned char>(c);
-        const bool forbidden = byte < 0x20 && c != '\t' && c != '\n' && c != '\r';
-        out += forbidden ? '?' : c;
-      }
-    }
-  }
-  return out;
-}
-
 std::string SpeedColour(double fraction) {
   // ColorBrewer YlGnBu from its fourth class on: pale enough for slack water, dark for the jet.
   static constexpr std::array<std::array<int, 3>, 6> kStops = {{{199, 233, 180},

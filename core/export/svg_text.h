@@ -1,9 +1,8 @@
-// Text pieces of the SVG writer: pixel numbers, XML-escaped strings, colours, and the "nice"
+// Text pieces of the SVG writer: pixel numbers, colours, and the "nice"
 // round steps of scale bars and graticules. Pure functions, safe from any thread.
 #pragma once
 
 #include <string>
-#include <string_view>
 
 namespace zermelo::core::svg {
 
@@ -11,9 +10,6 @@ namespace zermelo::core::svg {
 void AppendPx(std::string& out, double px);
 // `value` with `decimals` digits after the point ("0.30"); "?" if it does not fit.
 std::string Fixed(double value, int decimals);
-// Text escaped for XML content and attribute values (& < > " '); control characters that XML
-// 1.0 forbids become '?', so that any title leaves the document well-formed.
-std::string XmlEscape(std::string_view text);
 
 // "#rrggbb" of the sequential colour scale (yellow-green to dark blue) at `fraction` in [0, 1]
 // (clamped): the current arrows' colour by speed.
