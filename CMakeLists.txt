@@ -30,9 +30,15 @@ find_package(netCDF CONFIG REQUIRED)
 list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
 find_package(GeographicLib REQUIRED)
 find_package(PROJ CONFIG REQUIRED)
+# Debian ships no protobuf-config.cmake: the find module, then gRPC's own config.
+find_package(Protobuf REQUIRED)
+find_package(gRPC CONFIG REQUIRED)
 
 add_subdirectory(core)
 add_subdirectory(plan)
+add_subdirectory(proto)
+add_subdirectory(server)
+add_subdirectory(client)
 
 if(ZERMELO_BUILD_TESTS)
   enable_testing()

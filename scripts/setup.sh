@@ -10,6 +10,8 @@ packages=(
   libnetcdf-dev netcdf-bin libgeographiclib-dev libproj-dev proj-data
   libgtest-dev libgmock-dev libbenchmark-dev
   libxml2-dev
+  libgrpc++-dev libprotobuf-dev protobuf-compiler protobuf-compiler-grpc
+  python3-grpcio python3-grpc-tools python3-protobuf openssl
 )
 
 sudo_cmd=()
