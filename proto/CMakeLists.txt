@@ -3,7 +3,8 @@ add_library(zermelo_proto STATIC
   zermelo/v1/common.proto
   zermelo/v1/forecast.proto
   zermelo/v1/mission.proto
-  zermelo/v1/planner.proto)
+  zermelo/v1/planner.proto
+  grpc/health/v1/health.proto)
 add_library(zermelo::proto ALIAS zermelo_proto)
 target_link_libraries(zermelo_proto PUBLIC protobuf::libprotobuf gRPC::grpc++)
 target_include_directories(zermelo_proto SYSTEM PUBLIC ${CMAKE_CURRENT_BINARY_DIR})

@@ -20,6 +20,7 @@ enum class StatusCode {
   kCancelled,           // the caller cancelled and nothing usable was found
   kDeadlineExceeded,    // the deadline passed and nothing usable was found
   kNotFound,            // a named thing (file, forecast, variable) does not exist
+  kResourceExhausted,   // a bound is reached (work queue full, cache full of forecasts in use)
   kUnavailable,         // shutting down
   kInternal,            // a bug
 };
@@ -57,6 +58,12 @@ inline Status NotFound(std::string message) {
 }
 inline Status FailedPrecondition(std::string message) {
   return {StatusCode::kFailedPrecondition, std::move(message)};
+}
+inline Status ResourceExhausted(std::string message) {
+  return {StatusCode::kResourceExhausted, std::move(message)};
+}
+inline Status Unavailable(std::string message) {
+  return {StatusCode::kUnavailable, std::move(message)};
 }
 inline Status Internal(std::string message) {
   return {StatusCode::kInternal, std::move(message)};
