@@ -44,6 +44,7 @@ add_library(zermelo_core
   graph/obstacles.cc
   mission/mission.cc
   mission/mission_world.cc
+  mission/sample_currents.cc
   route/leg_flight.cc
   route/refinement.cc
   route/smoothing.cc

@@ -84,12 +84,14 @@ class ProgressReporter {
   explicit ProgressReporter(const MissionProgressCallback& callback)
       : callback_(callback), started_(Clock::now()) {}
 
-  void Report(MissionStage stage, double fraction, std::uint64_t settled, std::string detail) {
+  void Report(MissionStage stage, double fraction, std::uint64_t settled, std::string detail,
+              std::optional<DepartureProgress> departure = std::nullopt) {
     if (!callback_) return;
     const std::lock_guard lock(mutex_);
     settled_ += settled;
     callback_({stage, fraction, settled_,
-               std::chrono::duration<double>(Clock::now() - started_).count(), std::move(detail)});
+               std::chrono::duration<double>(Clock::now() - started_).count(), std::move(detail),
+               std::move(departure)});
   }
   void AddSettled(std::uint64_t settled) {
     const std::lock_guard lock(mutex_);
@@ -452,7 +454,8 @@ Result<MissionResult> PlanMission(const MissionRequest& request, ThreadPool* poo
     reporter.Report(MissionStage::kDeparture, 0.8 * std::min(done, 1.0), 0,
                     "departure " + run.FormatTime(p.sample.depart_time) + ": " +
                         (p.sample.travel_time ? FormatNumber(*p.sample.travel_time)
-                                              : "excluded, " + p.sample.excluded_reason));
+                                              : "excluded, " + p.sample.excluded_reason),
+                    p);
   };
   Result<DepartureResult> best = OptimizeDeparture(sample, refine, options, pool, on_sample, stop);
   if (!best.ok()) return best.status();

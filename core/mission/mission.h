@@ -129,6 +129,8 @@ struct MissionProgress {
   std::uint64_t settled_vertices = 0;
   double elapsed_s = 0.0;
   std::string detail;  // "leg 2 of 3", "departure 2024-10-29T06:00:00Z: 81.2 h"
+  // Set on kDeparture reports: the departure just evaluated (a window sample, or one of Brent's).
+  std::optional<DepartureProgress> departure;
 };
 // Called from the thread that runs PlanMission or from the pool's threads, never concurrently.
 using MissionProgressCallback = std::function<void(const MissionProgress&)>;
