@@ -98,3 +98,13 @@ add_test(NAME core_has_no_grpc
 
 add_subdirectory(bench)
 add_subdirectory(plan)
+
+# Tests of the server library (tests/server/*_test.cc).
+add_executable(server_test
+  server/forecast_catalog_test.cc
+)
+target_link_libraries(server_test PRIVATE zermelo_server_lib GTest::gtest_main zermelo_warnings)
+target_compile_definitions(server_test PRIVATE
+  ZERMELO_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
+  ZERMELO_DEPLOY_DIR="${PROJECT_SOURCE_DIR}/deploy")
+gtest_discover_tests(server_test DISCOVERY_TIMEOUT 60)
