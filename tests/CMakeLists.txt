@@ -101,6 +101,7 @@ add_subdirectory(plan)
 
 # Tests of the server library (tests/server/*_test.cc).
 add_executable(server_test
+  server/forecast_cache_test.cc
   server/forecast_catalog_test.cc
 )
 target_link_libraries(server_test PRIVATE zermelo_server_lib GTest::gtest_main zermelo_warnings)

@@ -1,0 +1,191 @@
+#include "server/forecast_cache.h"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cstdio>
+#include <exception>
+#include <utility>
+
+namespace zermelo::server {
+
+std::string DescribeBytes(std::size_t bytes) {
+  static constexpr std::array<const char*, 5> kUnits = {"B", "KiB", "MiB", "GiB", "TiB"};
+  auto value = static_cast<double>(bytes);
+  std::size_t unit = 0;
+  while (value >= 1024.0 && unit + 1 < kUnits.size()) {
+    value /= 1024.0;
+    ++unit;
+  }
+  std::array<char, 32> text{};
+  std::snprintf(text.data(), text.size(), unit == 0 ? "%.0f %s" : "%.1f %s", value,
+                kUnits.at(unit));
+  return std::string(text.data()) + " (" + std::to_string(bytes) + " bytes)";
+}
+
+ForecastCache::ForecastCache(std::size_t byte_limit, ForecastLoader loader)
+    : byte_limit_(std::max<std::size_t>(byte_limit, 1)),
+      loader_(loader ? std::move(loader) : ForecastLoader([](const CatalogEntry& entry) {
+        return core::LoadForecast(entry.path.string());
+      })) {}
+
+ForecastCache::~ForecastCache() = default;
+
+core::Result<core::ForecastGrid> ForecastCache::CallLoader(const CatalogEntry& entry) {
+  try {
+    return loader_(entry);
+  } catch (const std::exception& e) {
+    return core::Internal("loading forecast '" + entry.id + "' threw: " + e.what());
+  } catch (...) {
+    return core::Internal("loading forecast '" + entry.id + "' threw");
+  }
+}
+
+core::Result<CacheGetResult> ForecastCache::Get(const CatalogEntry& entry, bool reload) {
+  std::unique_lock lock(mutex_);
+  if (!reload) {
+    if (auto it = entries_.find(entry.id); it != entries_.end()) {
+      it->second.last_used = ++tick_;
+      return CacheGetResult{it->second.forecast, false, {}};
+    }
+  }
+  if (auto it = flights_.find(entry.id); it != flights_.end()) {
+    const std::shared_ptr<Flight> flight = it->second;
+    ++waiting_;
+    flight_done_.wait(lock, [&] { return flight->done; });
+    --waiting_;
+    return *flight->result;
+  }
+  auto flight = std::make_shared<Flight>();
+  flights_.emplace(entry.id, flight);
+  lock.unlock();
+
+  core::Result<core::ForecastGrid> grid = core::Internal("not loaded");
+  double load_s = 0.0;
+  {
+    const std::lock_guard load_lock(load_mutex_);
+    const auto start = std::chrono::steady_clock::now();
+    grid = CallLoader(entry);
+    load_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+
+  lock.lock();
+  ++loads_;
+  core::Result<CacheGetResult> result = core::Internal("not loaded");
+  if (grid.ok()) {
+    auto loaded = std::make_shared<CachedForecast>();
+    loaded->id = entry.id;
+    loaded->file_name = entry.file_name;
+    loaded->grid = std::move(grid).value();
+    loaded->bytes = core::BytesHeld(loaded->grid);
+    loaded->load_s = load_s;
+    result = Admit(std::move(loaded));
+  } else {
+    result = grid.status();
+  }
+  flight->result = result;
+  flight->done = true;
+  flights_.erase(entry.id);
+  lock.unlock();
+  flight_done_.notify_all();
+  return result;
+}
+
+core::Result<CacheGetResult> ForecastCache::Admit(std::shared_ptr<const CachedForecast> loaded) {
+  // An old copy of the same id (reload) gives way to the new one whatever holds it.
+  const auto old = entries_.find(loaded->id);
+  const std::size_t old_bytes = old != entries_.end() ? old->second.forecast->bytes : 0;
+  const std::size_t others = bytes_used_ - old_bytes;
+
+  std::size_t evictable = 0;
+  std::size_t in_use = 0;
+  std::vector<std::string> in_use_ids;
+  for (const auto& [id, cached] : entries_) {
+    if (old != entries_.end() && id == old->first) continue;
+    if (cached.forecast.use_count() == 1) {
+      evictable += cached.forecast->bytes;
+    } else {
+      in_use += cached.forecast->bytes;
+      in_use_ids.push_back(id);
+    }
+  }
+  if (loaded->bytes > byte_limit_ || others - evictable + loaded->bytes > byte_limit_) {
+    std::string message = "forecast '" + loaded->id + "' needs " + DescribeBytes(loaded->bytes) +
+                          " but the cache limit is " + DescribeBytes(byte_limit_) + ", of which " +
+                          DescribeBytes(in_use) + " is held by forecasts in use";
+    if (!in_use_ids.empty()) {
+      message += " (";
+      for (std::size_t i = 0; i < in_use_ids.size(); ++i) {
+        message += (i == 0 ? "" : ", ") + in_use_ids[i];
+      }
+      message += ")";
+    }
+    message += "; retry when they are done or raise --cache-bytes";
+    return core::ResourceExhausted(std::move(message));
+  }
+
+  CacheGetResult result;
+  result.loaded_now = true;
+  if (old != entries_.end()) {
+    bytes_used_ -= old_bytes;
+    entries_.erase(old);
+  }
+  while (bytes_used_ + loaded->bytes > byte_limit_) {
+    auto victim = entries_.end();
+    for (auto it = entries_.begin(); it != entries_.end(); ++it) {
+      if (it->second.forecast.use_count() != 1) continue;
+      if (victim == entries_.end() || it->second.last_used < victim->second.last_used) victim = it;
+    }
+    if (victim == entries_.end()) break;  // cannot happen: checked above
+    bytes_used_ -= victim->second.forecast->bytes;
+    result.evicted.push_back(victim->first);
+    entries_.erase(victim);
+  }
+  bytes_used_ += loaded->bytes;
+  result.forecast = loaded;
+  const std::string id = loaded->id;
+  entries_.insert_or_assign(id, Entry{std::move(loaded), ++tick_});
+  return result;
+}
+
+std::shared_ptr<const CachedForecast> ForecastCache::Find(std::string_view id) {
+  const std::lock_guard lock(mutex_);
+  const auto it = entries_.find(id);
+  if (it == entries_.end()) return nullptr;
+  it->second.last_used = ++tick_;
+  return it->second.forecast;
+}
+
+std::vector<std::shared_ptr<const CachedForecast>> ForecastCache::Loaded() const {
+  std::vector<std::pair<std::uint64_t, std::shared_ptr<const CachedForecast>>> by_use;
+  {
+    const std::lock_guard lock(mutex_);
+    by_use.reserve(entries_.size());
+    for (const auto& [id, cached] : entries_) {
+      by_use.emplace_back(cached.last_used, cached.forecast);
+    }
+  }
+  std::sort(by_use.begin(), by_use.end(),
+            [](const auto& a, const auto& b) { return a.first > b.first; });
+  std::vector<std::shared_ptr<const CachedForecast>> loaded;
+  loaded.reserve(by_use.size());
+  for (auto& [tick, forecast] : by_use) loaded.push_back(std::move(forecast));
+  return loaded;
+}
+
+std::size_t ForecastCache::bytes_used() const {
+  const std::lock_guard lock(mutex_);
+  return bytes_used_;
+}
+
+std::size_t ForecastCache::waiting() const {
+  const std::lock_guard lock(mutex_);
+  return waiting_;
+}
+
+std::uint64_t ForecastCache::loads() const {
+  const std::lock_guard lock(mutex_);
+  return loads_;
+}
+
+}  // namespace zermelo::server
