@@ -4,6 +4,7 @@
 add_library(zermelo_server_lib STATIC
   forecast_cache.cc
   forecast_catalog.cc
+  server_config.cc
   work_queue.cc
 )
 add_library(zermelo::server ALIAS zermelo_server_lib)

@@ -103,6 +103,7 @@ add_subdirectory(plan)
 add_executable(server_test
   server/forecast_cache_test.cc
   server/forecast_catalog_test.cc
+  server/server_config_test.cc
   server/work_queue_test.cc
 )
 target_link_libraries(server_test PRIVATE zermelo_server_lib GTest::gtest_main zermelo_warnings)
