@@ -2,6 +2,7 @@
 # authentication, and the service), linked by zermelo-server and server_test. Sources sorted, one
 # per line.
 add_library(zermelo_server_lib STATIC
+  auth.cc
   forecast_cache.cc
   forecast_catalog.cc
   server_config.cc
