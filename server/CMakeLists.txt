@@ -5,10 +5,18 @@ add_library(zermelo_server_lib STATIC
   auth.cc
   forecast_cache.cc
   forecast_catalog.cc
+  forecast_description.cc
+  planner_service.cc
+  request_conversion.cc
+  result_conversion.cc
   server_config.cc
+  status_mapping.cc
   work_queue.cc
 )
 add_library(zermelo::server ALIAS zermelo_server_lib)
 target_link_libraries(zermelo_server_lib
-  PUBLIC zermelo::core zermelo::proto gRPC::grpc++ CLI11::CLI11
+  PUBLIC zermelo::core zermelo::proto gRPC::grpc++ CLI11::CLI11 spdlog::spdlog
   PRIVATE zermelo_warnings)
+
+add_executable(zermelo-server main.cc)
+target_link_libraries(zermelo-server PRIVATE zermelo_server_lib gRPC::grpc++_reflection zermelo_warnings)

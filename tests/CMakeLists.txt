@@ -105,6 +105,7 @@ add_executable(server_test
   server/auth_test.cc
   server/forecast_cache_test.cc
   server/forecast_catalog_test.cc
+  server/planner_service_test.cc
   server/server_config_test.cc
   server/work_queue_test.cc
 )

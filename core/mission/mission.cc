@@ -93,6 +93,18 @@ class ProgressReporter {
                std::chrono::duration<double>(Clock::now() - started_).count(), std::move(detail),
                std::move(departure)});
   }
+  // A report from inside a search: `settled` so far in it, on top of those reported before; at
+  // most one per kLiveInterval so that a fast search does not flood the callback.
+  void ReportLive(MissionStage stage, double fraction, std::uint64_t settled,
+                  const std::string& detail) {
+    if (!callback_) return;
+    const std::lock_guard lock(mutex_);
+    const auto now = Clock::now();
+    if (now - last_live_ < kLiveInterval) return;
+    last_live_ = now;
+    callback_({stage, fraction, settled_ + settled,
+               std::chrono::duration<double>(now - started_).count(), detail, std::nullopt});
+  }
   void AddSettled(std::uint64_t settled) {
     const std::lock_guard lock(mutex_);
     settled_ += settled;
@@ -101,8 +113,10 @@ class ProgressReporter {
  private:
   const MissionProgressCallback& callback_;
   Clock::time_point started_;
+  static constexpr std::chrono::milliseconds kLiveInterval{100};
   std::mutex mutex_;
   std::uint64_t settled_ = 0;
+  Clock::time_point last_live_{};
 };
 
 // A mission being planned: its geometry and request, and how times read in messages.
@@ -133,7 +147,8 @@ class MissionRun {
     std::string unreachable_reason;
   };
   Result<LegSearch> SearchLeg(std::size_t leg, double depart, double spacing,
-                              const StopCondition& stop) const;
+                              const StopCondition& stop,
+                              std::function<void(std::uint64_t)> on_progress = {}) const;
   std::string PastForecastReason(std::size_t leg, const SearchProblem& problem) const;
   FlightContext Flight() const {
     return {world().field.get(), world().obstacles.get(), cost_, world().depth_m};
@@ -152,8 +167,9 @@ std::string GoalName(std::size_t leg) {
   return "goals[" + std::to_string(leg) + "]";
 }
 
-Result<MissionRun::LegSearch> MissionRun::SearchLeg(std::size_t leg, double depart, double spacing,
-                                                    const StopCondition& stop) const {
+Result<MissionRun::LegSearch> MissionRun::SearchLeg(
+    std::size_t leg, double depart, double spacing, const StopCondition& stop,
+    std::function<void(std::uint64_t)> on_progress) const {
   const Vec2 from = leg == 0 ? geometry_.start : geometry_.goals[leg - 1];
   const Vec2& to = geometry_.goals[leg];
   Result<GridGraph> graph =
@@ -168,6 +184,7 @@ Result<MissionRun::LegSearch> MissionRun::SearchLeg(std::size_t leg, double depa
   problem.depart_time = depart;
   problem.depth_m = world().depth_m;
   problem.cost = cost_;
+  problem.on_progress = std::move(on_progress);
   LegSearch out;
   if (request_.corridor_width) {
     CorridorOptions corridor;
@@ -300,7 +317,11 @@ Result<MissionResult> MissionRun::PlanFrom(double depart) {
     const std::string detail =
         "leg " + std::to_string(leg + 1) + " of " + std::to_string(geometry_.goals.size());
     const double t = path.back().time;
-    Result<LegSearch> search = SearchLeg(leg, t, request_.grid_spacing, stop_);
+    const double fraction = (static_cast<double>(leg) + 0.25) / legs;
+    Result<LegSearch> search =
+        SearchLeg(leg, t, request_.grid_spacing, stop_, [&](std::uint64_t settled) {
+          progress_.ReportLive(MissionStage::kSearching, fraction, settled, detail);
+        });
     if (!search.ok()) return search.status();
     const SearchResult& found = search->result;
     ++plan.stats.searches;

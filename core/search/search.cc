@@ -187,6 +187,7 @@ SearchResult TveSearch::Run() {
   while (!queue_.empty()) {
     if (--until_poll == 0) {
       until_poll = kStopPollInterval;
+      if (problem_.on_progress) problem_.on_progress(settled_);
       if (stop_.ShouldStop()) {
         result.outcome = SearchOutcome::kStopped;
         break;

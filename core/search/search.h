@@ -17,6 +17,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string_view>
 #include <vector>
@@ -64,6 +65,9 @@ struct SearchProblem {
   double depart_time = 0.0;
   double depth_m = 0.0;  // depth the current is sampled at
   EdgeCostOptions cost;
+  // Optional: called from the searching thread every few dozen settled vertices with the count
+  // settled so far in this search (for live progress; keep it cheap).
+  std::function<void(std::uint64_t settled)> on_progress;
 };
 
 enum class SearchOutcome { kReached, kUnreachable, kStopped };

@@ -1,0 +1,154 @@
+// zermelo-server: the planning service. Parses its configuration (flags, config file, ZERMELO_*
+// environment), serves zermelo.v1.Planner with health checking and reflection, reports
+// NOT_SERVING until the preload list is loaded, and on SIGTERM or SIGINT stops taking calls,
+// gives running ones the grace period to finish, then cancels what is left.
+#include <grpcpp/ext/proto_server_reflection_plugin.h>
+#include <grpcpp/grpcpp.h>
+#include <grpcpp/health_check_service_interface.h>
+#include <spdlog/cfg/env.h>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <pthread.h>
+#include <string>
+
+#include "server/auth.h"
+#include "server/forecast_cache.h"
+#include "server/forecast_catalog.h"
+#include "server/planner_service.h"
+#include "server/server_config.h"
+#include "server/work_queue.h"
+
+namespace zermelo::server {
+namespace {
+
+constexpr const char* kServiceName = "zermelo.v1.Planner";
+
+// The host part of host:port with the port the server actually bound (for --listen HOST:0).
+std::string BoundAddress(const std::string& listen, int port) {
+  const auto colon = listen.rfind(':');
+  return listen.substr(0, colon) + ":" + std::to_string(port);
+}
+
+int Preload(const ServerConfig& config, PlannerService& service) {
+  for (const std::string& id : config.preload) {
+    const auto started = std::chrono::steady_clock::now();
+    core::Result<ResolvedForecast> forecast = service.Resolve(id, "preload");
+    if (!forecast.ok()) {
+      spdlog::critical("preload {}: {}", id, forecast.status().ToString());
+      return 1;
+    }
+    spdlog::info("preloaded {} in {:.2f} s", id,
+                 std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count());
+  }
+  return 0;
+}
+
+int Serve(const ServerConfig& config) {
+  core::Result<std::vector<std::string>> tokens =
+      config.token_file.empty() ? std::vector<std::string>{} : ReadTokens(config.token_file);
+  if (!tokens.ok()) {
+    spdlog::critical("{}", tokens.status().message());
+    return 2;
+  }
+  core::Result<std::shared_ptr<grpc::ServerCredentials>> credentials =
+      BuildServerCredentials(config, *tokens);
+  if (!credentials.ok()) {
+    spdlog::critical("{}", credentials.status().message());
+    return 2;
+  }
+  ForecastCatalog catalog;
+  if (!config.forecast_dir.empty()) {
+    core::Result<ForecastCatalog> scanned = ForecastCatalog::Scan(config.forecast_dir);
+    if (!scanned.ok()) {
+      spdlog::critical("{}", scanned.status().message());
+      return 2;
+    }
+    catalog = std::move(*scanned);
+    spdlog::info("forecast directory {}: {} files", config.forecast_dir, catalog.List().size());
+  }
+
+  // Declared before the server: the queue must outlive Shutdown (its jobs finish the calls).
+  WorkQueue queue(config.ResolvedPoolThreads(), config.queue_size);
+  ForecastCache cache(config.cache_bytes);
+  PlannerService service(config, catalog, &cache, &queue);
+
+  grpc::EnableDefaultHealthCheckService(true);
+  grpc::reflection::InitProtoReflectionServerBuilderPlugin();
+  grpc::ServerBuilder builder;
+  int port = 0;
+  builder.AddListeningPort(config.listen, *credentials, &port);
+  builder.RegisterService(&service);
+  std::unique_ptr<grpc::Server> server = builder.BuildAndStart();
+  if (!server || port == 0) {
+    spdlog::critical("cannot listen on {} (address in use, or not an address?)", config.listen);
+    return 3;
+  }
+  grpc::HealthCheckServiceInterface* health = server->GetHealthCheckService();
+  health->SetServingStatus(false);
+  const std::string bound = BoundAddress(config.listen, port);
+  // The one line on stdout: scripts and tests read the port from it.
+  std::cout << "zermelo-server listening on " << bound << std::endl;
+  spdlog::info("listening on {} ({}), {} workers, queue {}, cache {} MB", bound,
+               config.tls_cert.empty() ? "plaintext" : "TLS", queue.threads(),
+               queue.queue_capacity(), config.cache_bytes >> 20);
+
+  if (int rc = Preload(config, service); rc != 0) {
+    server->Shutdown(std::chrono::system_clock::now());
+    return rc;
+  }
+  health->SetServingStatus(kServiceName, true);
+  health->SetServingStatus(true);
+  spdlog::info("serving");
+
+  // Signals were blocked before any thread started, so only this sigwait sees them.
+  sigset_t signals;
+  sigemptyset(&signals);
+  sigaddset(&signals, SIGTERM);
+  sigaddset(&signals, SIGINT);
+  int signal_number = 0;
+  sigwait(&signals, &signal_number);
+  spdlog::info("signal {}: shutting down, grace period {} s", signal_number,
+               config.grace_period_s);
+  health->SetServingStatus(false);
+  service.BeginShutdown();
+  queue.StopAdmitting();
+  const auto grace = std::chrono::duration_cast<std::chrono::system_clock::duration>(
+      std::chrono::duration<double>(config.grace_period_s));
+  // Waits for calls to finish; at the deadline gRPC cancels those left, which stops their work.
+  server->Shutdown(std::chrono::system_clock::now() + grace);
+  const bool drained = queue.WaitIdle(std::chrono::steady_clock::now() + std::chrono::seconds(5));
+  spdlog::info("stopped ({})", drained ? "all work finished" : "work still running at exit");
+  return 0;
+}
+
+}  // namespace
+}  // namespace zermelo::server
+
+int main(int argc, char** argv) {
+  // Block the stop signals in every thread (threads inherit the mask); main waits for them.
+  sigset_t signals;
+  sigemptyset(&signals);
+  sigaddset(&signals, SIGTERM);
+  sigaddset(&signals, SIGINT);
+  pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+
+  const zermelo::server::ParsedConfig parsed = zermelo::server::ParseServerConfig(argc, argv);
+  if (!parsed.config) {
+    if (!parsed.message.empty()) {
+      (parsed.exit_code == 0 ? std::cout : std::cerr) << parsed.message << "\n";
+    }
+    return parsed.exit_code;
+  }
+  auto logger = spdlog::stderr_color_mt("zermelo-server");
+  spdlog::set_default_logger(logger);
+  spdlog::set_pattern("%Y-%m-%dT%H:%M:%S.%e %^%l%$ %v");
+  spdlog::set_level(spdlog::level::from_str(parsed.config->log_level));
+  spdlog::cfg::load_env_levels();
+  return zermelo::server::Serve(*parsed.config);
+}

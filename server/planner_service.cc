@@ -1,0 +1,441 @@
+#include "server/planner_service.h"
+
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <chrono>
+#include <exception>
+#include <functional>
+#include <memory>
+#include <unordered_set>
+#include <utility>
+
+#include "core/field/analytic_fields.h"
+#include "core/mission/mission.h"
+#include "core/mission/sample_currents.h"
+#include "server/forecast_description.h"
+#include "server/request_conversion.h"
+#include "server/result_conversion.h"
+#include "server/status_mapping.h"
+#include "server/stream_reactor.h"
+
+namespace zermelo::server {
+
+using Clock = std::chrono::steady_clock;
+
+struct PlannerService::CallInfo {
+  const char* method = "";
+  std::uint64_t id = 0;
+  std::string peer;
+  Clock::time_point started;
+  Clock::time_point deadline;  // the client's, capped by config.max_deadline_s
+};
+
+namespace {
+
+void LogCall(const char* method, std::uint64_t id, const std::string& peer,
+             Clock::time_point started, const grpc::Status& status) {
+  const double latency_ms = std::chrono::duration<double, std::milli>(Clock::now() - started).count();
+  if (status.ok()) {
+    spdlog::info("rpc method={} id={} peer={} code=OK latency_ms={:.1f}", method, id, peer,
+                 latency_ms);
+  } else {
+    spdlog::info("rpc method={} id={} peer={} code={} latency_ms={:.1f} message=\"{}\"", method, id,
+                 peer, static_cast<int>(status.error_code()), latency_ms, status.error_message());
+  }
+}
+
+// gRPC cancels a call whose deadline passed, so a cancellation at the deadline is the deadline.
+grpc::Status StopStatus(const core::StopCondition& stop, Clock::time_point deadline) {
+  if (stop.Cancelled() && Clock::now() < deadline) {
+    return {grpc::StatusCode::CANCELLED, "the call was cancelled"};
+  }
+  return {grpc::StatusCode::DEADLINE_EXCEEDED, "the deadline passed before the work was done"};
+}
+
+// A core error as the client sees it; a stop that core reports as INVALID or INTERNAL is not.
+grpc::Status FromCore(const core::Status& status, const core::StopCondition& stop,
+                      Clock::time_point deadline) {
+  if ((status.code() == core::StatusCode::kCancelled ||
+       status.code() == core::StatusCode::kDeadlineExceeded) &&
+      stop.ShouldStop()) {
+    return StopStatus(stop, deadline);
+  }
+  if (status.code() == core::StatusCode::kInternal) {
+    spdlog::error("internal error: {}", status.message());
+  }
+  return ToGrpcStatus(status);
+}
+
+// Runs a worker's body; an escaping exception is a bug: INTERNAL, logged, never sent.
+grpc::Status Guarded(const char* method, std::uint64_t id,
+                     const std::function<grpc::Status()>& body) {
+  try {
+    return body();
+  } catch (const std::exception& e) {
+    spdlog::error("rpc method={} id={} threw: {}", method, id, e.what());
+  } catch (...) {
+    spdlog::error("rpc method={} id={} threw a non-standard exception", method, id);
+  }
+  return {grpc::StatusCode::INTERNAL, "internal error (logged by the server)"};
+}
+
+void SetElapsed(Clock::time_point started, v1::Progress* progress) {
+  const auto elapsed = Clock::now() - started;
+  const auto seconds = std::chrono::duration_cast<std::chrono::seconds>(elapsed);
+  progress->mutable_elapsed()->set_seconds(seconds.count());
+  progress->mutable_elapsed()->set_nanos(static_cast<int>(
+      std::chrono::duration_cast<std::chrono::nanoseconds>(elapsed - seconds).count()));
+}
+
+template <typename Event>
+void PostStage(StreamReactor<Event>* reactor, v1::Stage stage, Clock::time_point started,
+               const std::string& detail) {
+  Event event;
+  event.mutable_progress()->set_stage(stage);
+  event.mutable_progress()->set_detail(detail);
+  SetElapsed(started, event.mutable_progress());
+  reactor->Post(std::move(event), true);
+}
+
+grpc::Status Busy(const WorkQueue& queue) {
+  return {grpc::StatusCode::RESOURCE_EXHAUSTED,
+          "the server is busy: " + std::to_string(queue.running()) + " running and " +
+              std::to_string(queue.queued()) + " queued of " +
+              std::to_string(queue.threads() + queue.queue_capacity()) + " (retry later)"};
+}
+
+double FirstTime(const ResolvedForecast& forecast) {
+  if (forecast.analytic()) {
+    const core::TimeWindow span = forecast.builtin->field->Span();
+    return span.Contains(0.0) ? 0.0 : span.begin;
+  }
+  return core::TimeSteps(forecast.gridded->grid).front();
+}
+
+core::MissionSource SourceOf(const ResolvedForecast& forecast,
+                             const core::InterpolationOptions& interpolation) {
+  if (forecast.analytic()) {
+    return core::AnalyticSource{forecast.id, forecast.builtin->field, nullptr};
+  }
+  return core::ForecastSource{forecast.id, forecast.gridded->grid, interpolation};
+}
+
+}  // namespace
+
+PlannerService::PlannerService(ServerConfig config, ForecastCatalog catalog, ForecastCache* cache,
+                               WorkQueue* queue)
+    : config_(std::move(config)), catalog_(std::move(catalog)), cache_(cache), queue_(queue) {
+  if (config_.builtins) {
+    builtins_.push_back({"jet",
+                         "the meandering jet of DESIGN.md (dimensionless; x 0..10, y -4..4; "
+                         "speed 1, grid 0.4)",
+                         std::make_shared<core::MeanderingJet>()});
+  }
+}
+
+PlannerService::CallInfo PlannerService::StartCall(grpc::CallbackServerContext* context,
+                                                   const char* method) {
+  CallInfo call;
+  call.method = method;
+  call.id = next_request_id_.fetch_add(1);
+  call.peer = context->peer();
+  call.started = Clock::now();
+  const auto cap = std::chrono::duration_cast<Clock::duration>(
+      std::chrono::duration<double>(config_.max_deadline_s));
+  const auto client_deadline = context->deadline();
+  Clock::duration remaining = cap;
+  if (client_deadline != std::chrono::system_clock::time_point::max()) {
+    remaining = std::min(cap, std::chrono::duration_cast<Clock::duration>(
+                                  client_deadline - std::chrono::system_clock::now()));
+  }
+  call.deadline = call.started + remaining;
+  return call;
+}
+
+void PlannerService::FinishUnary(grpc::ServerUnaryReactor* reactor, const CallInfo& call,
+                                 const grpc::Status& status) {
+  LogCall(call.method, call.id, call.peer, call.started, status);
+  reactor->Finish(status);
+}
+
+grpc::Status PlannerService::Admission() const {
+  if (shutting_down_) return {grpc::StatusCode::UNAVAILABLE, "the server is shutting down"};
+  return grpc::Status::OK;
+}
+
+bool PlannerService::IsLoaded(const std::string& id) {
+  const bool builtin = std::any_of(builtins_.begin(), builtins_.end(),
+                                   [&](const BuiltinField& b) { return b.id == id; });
+  return builtin || cache_->Find(id) != nullptr;
+}
+
+core::Result<ResolvedForecast> PlannerService::Resolve(const std::string& id,
+                                                       std::string_view field) {
+  if (id.empty()) {
+    return core::InvalidArgument(std::string(field) +
+                                 ": missing (ListForecasts lists the forecasts)");
+  }
+  for (const BuiltinField& builtin : builtins_) {
+    if (builtin.id == id) return ResolvedForecast{id, nullptr, &builtin};
+  }
+  if (std::shared_ptr<const CachedForecast> loaded = cache_->Find(id)) {
+    return ResolvedForecast{id, std::move(loaded), nullptr};
+  }
+  if (!catalog_.configured()) {
+    return core::NotFound(std::string(field) + ": no forecast '" + id +
+                          "' (this server has no forecast directory; ListForecasts lists the "
+                          "built-in ones)");
+  }
+  core::Result<CatalogEntry> entry = catalog_.Resolve(id, field);
+  if (!entry.ok()) return entry.status();
+  core::Result<CacheGetResult> got = cache_->Get(*entry);
+  if (!got.ok()) return got.status();
+  return ResolvedForecast{entry->id, std::move(got->forecast), nullptr};
+}
+
+grpc::ServerUnaryReactor* PlannerService::ListForecasts(grpc::CallbackServerContext* context,
+                                                        const v1::ListForecastsRequest* /*request*/,
+                                                        v1::ListForecastsResponse* response) {
+  const CallInfo call = StartCall(context, "ListForecasts");
+  grpc::ServerUnaryReactor* reactor = context->DefaultReactor();
+  std::unordered_set<std::string> listed;
+  for (const BuiltinField& builtin : builtins_) {
+    DescribeBuiltin(builtin, response->add_forecasts());
+    listed.insert(builtin.id);
+  }
+  std::vector<std::shared_ptr<const CachedForecast>> loaded = cache_->Loaded();
+  std::sort(loaded.begin(), loaded.end(),
+            [](const auto& a, const auto& b) { return a->id < b->id; });
+  for (const auto& forecast : loaded) {
+    DescribeLoaded(*forecast, response->add_forecasts());
+    listed.insert(forecast->id);
+  }
+  if (catalog_.configured()) {
+    for (const CatalogEntry& entry : catalog_.List()) {
+      if (listed.insert(entry.id).second) DescribeLoadable(entry, response->add_forecasts());
+    }
+  }
+  response->set_cache_bytes_used(cache_->bytes_used());
+  response->set_cache_bytes_limit(cache_->byte_limit());
+  FinishUnary(reactor, call, grpc::Status::OK);
+  return reactor;
+}
+
+grpc::ServerUnaryReactor* PlannerService::LoadForecast(grpc::CallbackServerContext* context,
+                                                       const v1::LoadForecastRequest* request,
+                                                       v1::LoadForecastResponse* response) {
+  const CallInfo call = StartCall(context, "LoadForecast");
+  grpc::ServerUnaryReactor* reactor = context->DefaultReactor();
+  if (grpc::Status s = Admission(); !s.ok()) {
+    FinishUnary(reactor, call, s);
+    return reactor;
+  }
+  const bool admitted = queue_->TrySubmit([this, reactor, call, request, response] {
+    const grpc::Status status = Guarded(call.method, call.id, [&]() -> grpc::Status {
+      for (const BuiltinField& builtin : builtins_) {
+        if (builtin.id == request->id()) {
+          DescribeBuiltin(builtin, response->mutable_forecast());
+          return grpc::Status::OK;
+        }
+      }
+      if (!catalog_.configured()) {
+        return {grpc::StatusCode::NOT_FOUND,
+                "id: no forecast '" + request->id() + "' (this server has no forecast directory)"};
+      }
+      core::Result<CatalogEntry> entry = catalog_.Resolve(request->id(), "id");
+      if (!entry.ok()) return ToGrpcStatus(entry.status());
+      core::Result<CacheGetResult> got = cache_->Get(*entry, request->reload());
+      if (!got.ok()) return ToGrpcStatus(got.status());
+      DescribeLoaded(*got->forecast, response->mutable_forecast());
+      if (got->loaded_now) {
+        const double s = got->forecast->load_s;
+        response->mutable_load_time()->set_seconds(static_cast<std::int64_t>(s));
+        response->mutable_load_time()->set_nanos(
+            static_cast<int>((s - std::trunc(s)) * 1e9));
+      }
+      for (const std::string& id : got->evicted) response->add_evicted(id);
+      return grpc::Status::OK;
+    });
+    FinishUnary(reactor, call, status);
+  });
+  if (!admitted) FinishUnary(reactor, call, Busy(*queue_));
+  return reactor;
+}
+
+grpc::ServerUnaryReactor* PlannerService::SampleCurrents(grpc::CallbackServerContext* context,
+                                                         const v1::SampleCurrentsRequest* request,
+                                                         v1::SampleCurrentsResponse* response) {
+  const CallInfo call = StartCall(context, "SampleCurrents");
+  grpc::ServerUnaryReactor* reactor = context->DefaultReactor();
+  if (grpc::Status s = Admission(); !s.ok()) {
+    FinishUnary(reactor, call, s);
+    return reactor;
+  }
+  if (request->points_size() > config_.max_sample_points) {
+    FinishUnary(reactor, call,
+                {grpc::StatusCode::INVALID_ARGUMENT,
+                 "points: at most " + std::to_string(config_.max_sample_points) +
+                     " per call on this server (got " + std::to_string(request->points_size()) +
+                     ")"});
+    return reactor;
+  }
+  const bool admitted = queue_->TrySubmit([this, reactor, call, request, response] {
+    const grpc::Status status = Guarded(call.method, call.id, [&]() -> grpc::Status {
+      core::Result<ResolvedForecast> forecast = Resolve(request->forecast_id(), "forecast_id");
+      if (!forecast.ok()) return ToGrpcStatus(forecast.status());
+      const bool analytic = forecast->analytic();
+      std::vector<core::Vec2> points;
+      points.reserve(static_cast<std::size_t>(request->points_size()));
+      for (int k = 0; k < request->points_size(); ++k) {
+        core::Result<core::Vec2> p =
+            ToCorePoint(request->points(k), analytic, "points[" + std::to_string(k) + "]");
+        if (!p.ok()) return ToGrpcStatus(p.status());
+        points.push_back(*p);
+      }
+      double time = FirstTime(*forecast);
+      if (request->has_time()) {
+        core::Result<double> t = ToCoreTime(request->time(), analytic, "time");
+        if (!t.ok()) return ToGrpcStatus(t.status());
+        time = *t;
+      }
+      core::Result<std::vector<core::CurrentAtPoint>> samples = core::SampleCurrents(
+          SourceOf(*forecast, ToCoreInterpolation(request->interpolation())), points, time,
+          request->depth_m());
+      if (!samples.ok()) return ToGrpcStatus(samples.status());
+      for (std::size_t k = 0; k < samples->size(); ++k) {
+        v1::CurrentSample* out = response->add_samples();
+        *out->mutable_point() = request->points(static_cast<int>(k));
+        out->set_valid((*samples)[k].valid);
+        out->set_east_mps((*samples)[k].east);
+        out->set_north_mps((*samples)[k].north);
+      }
+      return grpc::Status::OK;
+    });
+    FinishUnary(reactor, call, status);
+  });
+  if (!admitted) FinishUnary(reactor, call, Busy(*queue_));
+  return reactor;
+}
+
+namespace {
+
+// The shared body of PlanMission and OptimizeDeparture: resolve, convert, plan, convert back.
+// `window` is set for OptimizeDeparture. Events go to `reactor`; the final one is built by
+// `finish` from the mission result.
+template <typename Event>
+grpc::Status RunMission(PlannerService& service, const ServerConfig& config, WorkQueue& queue,
+                        const v1::MissionRequest& request, const v1::DepartureWindow* window,
+                        Clock::time_point started, Clock::time_point deadline,
+                        StreamReactor<Event>* reactor,
+                        const std::function<grpc::Status(const core::MissionResult&, bool)>& finish) {
+  const core::StopCondition stop(reactor->stop_token(), deadline);
+  if (stop.ShouldStop()) return StopStatus(stop, deadline);
+  if (!service.IsLoaded(request.forecast_id())) {
+    PostStage(reactor, v1::STAGE_LOADING, started, request.forecast_id());
+  }
+  core::Result<ResolvedForecast> forecast = service.Resolve(request.forecast_id(), "forecast_id");
+  if (!forecast.ok()) return FromCore(forecast.status(), stop, deadline);
+  core::Result<core::MissionRequest> mission = ToCoreMission(request, *forecast, config);
+  if (!mission.ok()) return FromCore(mission.status(), stop, deadline);
+  const bool analytic = forecast->analytic();
+  if (window != nullptr) {
+    core::Result<core::DepartureWindow> w = ToCoreWindow(*window, *forecast, config);
+    if (!w.ok()) return FromCore(w.status(), stop, deadline);
+    mission->departure_window = *w;
+    mission->depart_time.reset();
+  }
+  const core::MissionProgressCallback progress = [&](const core::MissionProgress& p) {
+    if constexpr (std::is_same_v<Event, v1::OptimizeDepartureEvent>) {
+      if (p.departure) {
+        Event sample;
+        ToProtoSample(p.departure->sample, analytic,
+                      p.departure->stage == core::DepartureStage::kRefining,
+                      sample.mutable_sample());
+        reactor->Post(std::move(sample), false);
+      }
+    }
+    Event event;
+    ToProtoProgress(p, event.mutable_progress());
+    SetElapsed(started, event.mutable_progress());
+    reactor->Post(std::move(event), true);
+  };
+  core::Result<core::MissionResult> result =
+      core::PlanMission(*mission, queue.pool(), progress, stop);
+  if (!result.ok()) return FromCore(result.status(), stop, deadline);
+  if (result->outcome == core::MissionOutcome::kStopped) return StopStatus(stop, deadline);
+  PostStage(reactor, v1::STAGE_EXPORTING, started, "");
+  return finish(*result, analytic);
+}
+
+}  // namespace
+
+grpc::ServerWriteReactor<v1::PlanMissionEvent>* PlannerService::PlanMission(
+    grpc::CallbackServerContext* context, const v1::PlanMissionRequest* request) {
+  const CallInfo call = StartCall(context, "PlanMission");
+  auto* reactor = new StreamReactor<v1::PlanMissionEvent>([call](const grpc::Status& status) {
+    LogCall(call.method, call.id, call.peer, call.started, status);
+  });
+  if (grpc::Status s = Admission(); !s.ok()) {
+    reactor->Complete(s);
+    return reactor;
+  }
+  PostStage(reactor, v1::STAGE_QUEUED, call.started, "");
+  const bool admitted = queue_->TrySubmit([this, reactor, call, request] {
+    const grpc::Status status = Guarded(call.method, call.id, [&] {
+      return RunMission<v1::PlanMissionEvent>(
+          *this, config_, *queue_, request->mission(), nullptr, call.started, call.deadline,
+          reactor, [&](const core::MissionResult& result, bool analytic) -> grpc::Status {
+            v1::PlanMissionEvent event;
+            const core::Status s =
+                ToProtoResult(request->mission(), result, analytic, event.mutable_result());
+            if (!s.ok()) return ToGrpcStatus(s);
+            reactor->Post(std::move(event), false);
+            return grpc::Status::OK;
+          });
+    });
+    reactor->Complete(status);
+  });
+  if (!admitted) reactor->Complete(Busy(*queue_));
+  return reactor;
+}
+
+grpc::ServerWriteReactor<v1::OptimizeDepartureEvent>* PlannerService::OptimizeDeparture(
+    grpc::CallbackServerContext* context, const v1::OptimizeDepartureRequest* request) {
+  const CallInfo call = StartCall(context, "OptimizeDeparture");
+  auto* reactor = new StreamReactor<v1::OptimizeDepartureEvent>(
+      [call](const grpc::Status& status) {
+        LogCall(call.method, call.id, call.peer, call.started, status);
+      });
+  if (grpc::Status s = Admission(); !s.ok()) {
+    reactor->Complete(s);
+    return reactor;
+  }
+  if (!request->has_window()) {
+    reactor->Complete({grpc::StatusCode::INVALID_ARGUMENT, "window: missing"});
+    return reactor;
+  }
+  PostStage(reactor, v1::STAGE_QUEUED, call.started, "");
+  const bool admitted = queue_->TrySubmit([this, reactor, call, request] {
+    const grpc::Status status = Guarded(call.method, call.id, [&] {
+      return RunMission<v1::OptimizeDepartureEvent>(
+          *this, config_, *queue_, request->mission(), &request->window(), call.started,
+          call.deadline, reactor,
+          [&](const core::MissionResult& result, bool analytic) -> grpc::Status {
+            v1::OptimizeDepartureEvent event;
+            v1::DepartureResult* departure = event.mutable_result();
+            if (result.departure) ToProtoDeparture(*result.departure, analytic, departure);
+            const core::Status s =
+                ToProtoResult(request->mission(), result, analytic, departure->mutable_plan());
+            if (!s.ok()) return ToGrpcStatus(s);
+            reactor->Post(std::move(event), false);
+            return grpc::Status::OK;
+          });
+    });
+    reactor->Complete(status);
+  });
+  if (!admitted) reactor->Complete(Busy(*queue_));
+  return reactor;
+}
+
+}  // namespace zermelo::server

@@ -1,0 +1,71 @@
+// PlannerService: the zermelo.v1.Planner API over core (gRPC callback API, STYLE.md section 5).
+//
+// Reactions never block: anything that may take time (loading a forecast, sampling, planning)
+// runs as a job on the bounded WorkQueue, and a full queue answers RESOURCE_EXHAUSTED at once.
+// Each call's deadline (capped by config.max_deadline_s, which also applies to calls without
+// one) and its cancellation become the core::StopCondition the search polls, so a cancelled plan
+// frees its worker promptly. Forecasts come from the ForecastCache (loaded once, shared,
+// immutable) or are built in ("jet"). One info log line per call: method, request id, peer,
+// code, latency_ms. Thread-safe; must outlive the grpc::Server it is registered with.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "server/forecast_cache.h"
+#include "server/forecast_catalog.h"
+#include "server/resolved_forecast.h"
+#include "server/server_config.h"
+#include "server/work_queue.h"
+#include "zermelo/v1/planner.grpc.pb.h"
+
+namespace zermelo::server {
+
+class PlannerService final : public v1::Planner::CallbackService {
+ public:
+  // `cache` and `queue` must outlive the service.
+  PlannerService(ServerConfig config, ForecastCatalog catalog, ForecastCache* cache,
+                 WorkQueue* queue);
+
+  // New calls are refused with UNAVAILABLE from now on; calls under way go on.
+  void BeginShutdown() { shutting_down_ = true; }
+
+  // The forecast a request names: a built-in, or a file of the catalog through the cache (which
+  // may load it: call it from a worker, never from a reaction). `field` names it in errors.
+  core::Result<ResolvedForecast> Resolve(const std::string& id, std::string_view field);
+  bool IsLoaded(const std::string& id);  // a built-in, or in the cache now
+  const std::vector<BuiltinField>& builtins() const { return builtins_; }
+
+  grpc::ServerUnaryReactor* ListForecasts(grpc::CallbackServerContext* context,
+                                          const v1::ListForecastsRequest* request,
+                                          v1::ListForecastsResponse* response) override;
+  grpc::ServerUnaryReactor* LoadForecast(grpc::CallbackServerContext* context,
+                                         const v1::LoadForecastRequest* request,
+                                         v1::LoadForecastResponse* response) override;
+  grpc::ServerUnaryReactor* SampleCurrents(grpc::CallbackServerContext* context,
+                                           const v1::SampleCurrentsRequest* request,
+                                           v1::SampleCurrentsResponse* response) override;
+  grpc::ServerWriteReactor<v1::PlanMissionEvent>* PlanMission(
+      grpc::CallbackServerContext* context, const v1::PlanMissionRequest* request) override;
+  grpc::ServerWriteReactor<v1::OptimizeDepartureEvent>* OptimizeDeparture(
+      grpc::CallbackServerContext* context, const v1::OptimizeDepartureRequest* request) override;
+
+ private:
+  struct CallInfo;
+  CallInfo StartCall(grpc::CallbackServerContext* context, const char* method);
+  void FinishUnary(grpc::ServerUnaryReactor* reactor, const CallInfo& call,
+                   const grpc::Status& status);
+  grpc::Status Admission() const;
+
+  ServerConfig config_;
+  ForecastCatalog catalog_;
+  ForecastCache* cache_;
+  WorkQueue* queue_;
+  std::vector<BuiltinField> builtins_;
+  std::atomic<bool> shutting_down_{false};
+  std::atomic<std::uint64_t> next_request_id_{1};
+};
+
+}  // namespace zermelo::server

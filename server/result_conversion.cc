@@ -1,0 +1,229 @@
+#include "server/result_conversion.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/export/csv.h"
+#include "core/export/geojson.h"
+#include "core/export/gpx.h"
+#include "core/export/kml.h"
+#include "core/export/seaglider_targets.h"
+#include "core/export/slocum_goto.h"
+#include "core/export/svg_map.h"
+
+namespace zermelo::server {
+namespace {
+
+void SetPosition(const core::PlanWaypoint& w, bool analytic, v1::Position* out) {
+  if (analytic) {
+    out->mutable_frame()->set_x(w.lon_lat.lon_deg);
+    out->mutable_frame()->set_y(w.lon_lat.lat_deg);
+  } else {
+    out->mutable_geo()->set_lon_deg(w.lon_lat.lon_deg);
+    out->mutable_geo()->set_lat_deg(w.lon_lat.lat_deg);
+  }
+}
+
+v1::Stage ToStage(core::MissionStage stage) {
+  switch (stage) {
+    case core::MissionStage::kPreparing:
+      return v1::STAGE_PREPARING;
+    case core::MissionStage::kSearching:
+      return v1::STAGE_SEARCHING;
+    case core::MissionStage::kSmoothing:
+      return v1::STAGE_SMOOTHING;
+    case core::MissionStage::kRefining:
+      return v1::STAGE_REFINING;
+    case core::MissionStage::kDeparture:
+      return v1::STAGE_DEPARTURE;
+  }
+  return v1::STAGE_UNSPECIFIED;
+}
+
+core::Result<std::string> RenderSvg(const v1::MissionRequest& request,
+                                    const core::MissionResult& result) {
+  if (!result.world) return core::InvalidArgument("the plan has no field to draw");
+  core::SvgMapInput input;
+  input.plan = &result.plan;
+  input.field = result.world->field.get();
+  input.depth_m = result.world->depth_m;
+  input.land = result.world->obstacles.get();
+  input.frame = result.world->frame ? &*result.world->frame : nullptr;
+  core::SvgMapOptions options;
+  options.title = request.title().empty() ? result.plan.field : request.title();
+  return core::RenderSvgMap(input, options);
+}
+
+core::Status AddFile(v1::ExportFormat format, std::string name, core::Result<std::string> text,
+                     int index, v1::PlanResult* out) {
+  if (!text.ok()) {
+    return core::InvalidArgument("exports[" + std::to_string(index) +
+                                 "]: " + text.status().message());
+  }
+  v1::ExportedFile* file = out->add_exports();
+  file->set_format(format);
+  file->set_file_name(std::move(name));
+  file->set_content(std::move(*text));
+  return core::OkStatus();
+}
+
+core::Status AddGotoFiles(const v1::MissionRequest& request, const core::Plan& plan, int index,
+                          v1::PlanResult* out) {
+  core::GotoListOptions options;
+  const v1::GotoOptions& g = request.goto_options();
+  if (g.list_number() != 0 || g.max_waypoints_per_file() != 0 || g.capture_radius_m() != 0.0) {
+    options.list_number = g.list_number();
+  }
+  if (g.max_waypoints_per_file() != 0) options.max_waypoints_per_file = g.max_waypoints_per_file();
+  if (g.capture_radius_m() != 0.0) options.capture_radius_m = g.capture_radius_m();
+  if (core::Status s = options.Validate(); !s.ok()) {
+    return core::InvalidArgument("goto_options." + s.message());
+  }
+  core::Result<std::vector<core::GotoFile>> files = core::WriteGotoLists(plan, options);
+  if (!files.ok()) {
+    return core::InvalidArgument("exports[" + std::to_string(index) +
+                                 "]: " + files.status().message());
+  }
+  for (core::GotoFile& f : *files) {
+    v1::ExportedFile* file = out->add_exports();
+    file->set_format(v1::EXPORT_FORMAT_SLOCUM_GOTO);
+    file->set_file_name(f.file_name);
+    file->set_content(std::move(f.text));
+  }
+  return core::OkStatus();
+}
+
+core::Status AddExport(const v1::MissionRequest& request, const core::MissionResult& result,
+                       int index, v1::PlanResult* out) {
+  const v1::ExportFormat format = request.exports(index);
+  const core::Plan& plan = result.plan;
+  switch (format) {
+    case v1::EXPORT_FORMAT_SLOCUM_GOTO:
+      return AddGotoFiles(request, plan, index, out);
+    case v1::EXPORT_FORMAT_GEOJSON:
+      return AddFile(format, "plan.geojson", core::WriteGeoJson(plan), index, out);
+    case v1::EXPORT_FORMAT_KML:
+      return AddFile(format, "plan.kml", core::WriteKml(plan), index, out);
+    case v1::EXPORT_FORMAT_GPX:
+      return AddFile(format, "plan.gpx", core::WriteGpx(plan), index, out);
+    case v1::EXPORT_FORMAT_CSV:
+      return AddFile(format, "plan.csv", core::WriteCsv(plan), index, out);
+    case v1::EXPORT_FORMAT_SEAGLIDER_TARGETS:
+      return AddFile(format, "targets", core::WriteSeagliderTargets(plan, {}), index, out);
+    case v1::EXPORT_FORMAT_SVG:
+      return AddFile(format, "plan.svg", RenderSvg(request, result), index, out);
+    default:
+      break;
+  }
+  return core::InvalidArgument("exports[" + std::to_string(index) + "]: unknown format");
+}
+
+}  // namespace
+
+void SetTime(double t, bool analytic, v1::Time* out) {
+  if (analytic) {
+    out->set_field_time(t);
+    return;
+  }
+  const double seconds = std::floor(t);
+  auto* utc = out->mutable_utc();
+  utc->set_seconds(static_cast<std::int64_t>(seconds));
+  utc->set_nanos(std::min(999999999, static_cast<int>(std::lround((t - seconds) * 1e9))));
+}
+
+void SetSpan(double dt, bool analytic, v1::TimeSpan* out) {
+  if (analytic) {
+    out->set_field_time(dt);
+    return;
+  }
+  const double seconds = std::trunc(dt);
+  auto* duration = out->mutable_duration();
+  duration->set_seconds(static_cast<std::int64_t>(seconds));
+  duration->set_nanos(static_cast<int>(std::lround((dt - seconds) * 1e9)));
+}
+
+void ToProtoPlan(const core::Plan& plan, bool analytic, v1::Plan* out) {
+  out->set_forecast_id(plan.field);
+  for (const core::PlanWaypoint& w : plan.waypoints) {
+    v1::Waypoint* waypoint = out->add_waypoints();
+    SetPosition(w, analytic, waypoint->mutable_position());
+    SetTime(w.time, analytic, waypoint->mutable_arrival());
+    waypoint->set_is_goal(w.is_goal);
+  }
+  for (const core::PlanLeg& l : plan.legs) {
+    v1::Leg* leg = out->add_legs();
+    SetSpan(l.duration, analytic, leg->mutable_duration());
+    leg->set_distance_m(l.distance);
+    leg->set_heading_deg(l.heading_deg);
+    leg->set_course_deg(l.course_deg);
+    leg->set_current_east_mps(l.mean_current.x());
+    leg->set_current_north_mps(l.mean_current.y());
+  }
+  SetTime(plan.depart_time, analytic, out->mutable_depart());
+  SetTime(plan.arrival_time(), analytic, out->mutable_arrival());
+  SetSpan(plan.travel_time, analytic, out->mutable_travel_time());
+  out->set_speed_mps(plan.speed);
+  for (const std::string& warning : plan.warnings) out->add_warnings(warning);
+  v1::PlanStats* stats = out->mutable_stats();
+  stats->set_searches(static_cast<std::int64_t>(plan.stats.searches));
+  stats->set_graph_waypoints(static_cast<std::int64_t>(plan.stats.graph_waypoints));
+  SetSpan(plan.stats.graph_travel_time, analytic, stats->mutable_graph_travel_time());
+  stats->set_cost_function_calls(static_cast<std::int64_t>(plan.stats.cost_function_calls));
+  stats->set_current_model_calls(static_cast<std::int64_t>(plan.stats.current_model_calls));
+  stats->set_settled_vertices(static_cast<std::int64_t>(plan.stats.settled_vertices));
+  const double wall_s = std::trunc(plan.stats.wall_s);
+  stats->mutable_wall_time()->set_seconds(static_cast<std::int64_t>(wall_s));
+  stats->mutable_wall_time()->set_nanos(
+      static_cast<int>(std::lround((plan.stats.wall_s - wall_s) * 1e9)));
+}
+
+void ToProtoProgress(const core::MissionProgress& progress, v1::Progress* out) {
+  out->set_stage(ToStage(progress.stage));
+  out->set_fraction(progress.fraction);
+  out->set_settled_vertices(static_cast<std::int64_t>(progress.settled_vertices));
+  out->set_detail(progress.detail);
+}
+
+void ToProtoSample(const core::DepartureSample& sample, bool analytic, bool refinement,
+                   v1::DepartureSample* out) {
+  SetTime(sample.depart_time, analytic, out->mutable_depart());
+  if (sample.travel_time) SetSpan(*sample.travel_time, analytic, out->mutable_travel_time());
+  out->set_excluded_reason(sample.excluded_reason);
+  out->set_refinement(refinement);
+}
+
+core::Status ToProtoResult(const v1::MissionRequest& request, const core::MissionResult& result,
+                           bool analytic, v1::PlanResult* out) {
+  const bool reached = result.outcome == core::MissionOutcome::kReached;
+  out->set_outcome(reached ? v1::OUTCOME_REACHED : v1::OUTCOME_UNREACHABLE);
+  out->set_reason(result.reason);
+  ToProtoPlan(result.plan, analytic, out->mutable_plan());
+  if (!reached) return core::OkStatus();
+  for (int k = 0; k < request.exports_size(); ++k) {
+    if (core::Status s = AddExport(request, result, k, out); !s.ok()) return s;
+  }
+  return core::OkStatus();
+}
+
+void ToProtoDeparture(const core::DepartureResult& departure, bool analytic,
+                      v1::DepartureResult* out) {
+  SetTime(departure.best_depart_time, analytic, out->mutable_best_depart());
+  SetSpan(departure.best_travel_time, analytic, out->mutable_best_travel_time());
+  for (const core::DepartureSample& s : departure.samples) {
+    ToProtoSample(s, analytic, false, out->add_samples());
+  }
+  for (const core::DepartureSample& s : departure.refinements) {
+    ToProtoSample(s, analytic, true, out->add_samples());
+  }
+  for (const auto& [depart, travel] : departure.interpolant) {
+    v1::CurvePoint* point = out->add_curve();
+    SetTime(depart, analytic, point->mutable_depart());
+    SetSpan(travel, analytic, point->mutable_travel_time());
+  }
+  out->set_searches(departure.searches);
+}
+
+}  // namespace zermelo::server

@@ -1,0 +1,31 @@
+// Core results -> proto messages: plans, progress, departure samples and the files a request
+// asked for. Times are UTC Timestamps for gridded forecasts and field times for analytic ones.
+#pragma once
+
+#include "core/common/status.h"
+#include "core/departure/departure_search.h"
+#include "core/mission/mission.h"
+#include "zermelo/v1/planner.pb.h"
+
+namespace zermelo::server {
+
+void SetTime(double t, bool analytic, v1::Time* out);
+void SetSpan(double dt, bool analytic, v1::TimeSpan* out);
+
+void ToProtoPlan(const core::Plan& plan, bool analytic, v1::Plan* out);
+void ToProtoProgress(const core::MissionProgress& progress, v1::Progress* out);
+void ToProtoSample(const core::DepartureSample& sample, bool analytic, bool refinement,
+                   v1::DepartureSample* out);
+
+// Outcome, reason and plan, then the exports `request` lists (goto files with the request's
+// GotoOptions, GeoJSON, KML, GPX, CSV, Seaglider targets, the SVG map). INVALID_ARGUMENT naming
+// the export when a writer refuses the plan.
+core::Status ToProtoResult(const v1::MissionRequest& request, const core::MissionResult& result,
+                           bool analytic, v1::PlanResult* out);
+
+// The departure search's samples (then Brent's evaluations), curve and best departure; the plan
+// is filled by ToProtoResult.
+void ToProtoDeparture(const core::DepartureResult& departure, bool analytic,
+                      v1::DepartureResult* out);
+
+}  // namespace zermelo::server

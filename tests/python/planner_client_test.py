@@ -1,0 +1,112 @@
+#!/usr/bin/env python3
+"""An independent client: Debian's python3-grpcio and python3-grpc-tools calling zermelo-server.
+
+Starts the real server binary on a free loopback port, generates the Python stubs from
+proto/ with grpc_tools.protoc, and checks health, the forecast list, a streamed plan of the jet
+benchmark (against T* from optimal control), and the status of bad input.
+
+Usage: planner_client_test.py SERVER_BINARY PROTO_DIR OUT_DIR
+"""
+import math
+import os
+import signal
+import subprocess
+import sys
+import unittest
+
+SERVER, PROTO_DIR, OUT_DIR = sys.argv[1:4]
+del sys.argv[1:4]
+
+P1_OPTIMAL_TIME = 8.518127515  # DESIGN.md, from optimal control
+
+
+def generate_stubs():
+    from grpc_tools import protoc
+    os.makedirs(OUT_DIR, exist_ok=True)
+    protos = ["zermelo/v1/common.proto", "zermelo/v1/forecast.proto",
+              "zermelo/v1/mission.proto", "zermelo/v1/planner.proto",
+              "grpc/health/v1/health.proto"]
+    include = os.path.join(os.path.dirname(protoc.__file__), "_proto")
+    args = ["protoc", "-I" + PROTO_DIR, "-I" + include, "-I/usr/include",
+            "--python_out=" + OUT_DIR, "--grpc_python_out=" + OUT_DIR] + protos
+    if protoc.main(args) != 0:
+        raise RuntimeError("grpc_tools.protoc failed")
+    sys.path.insert(0, OUT_DIR)
+
+
+generate_stubs()
+import grpc  # noqa: E402
+from grpc.health.v1 import health_pb2, health_pb2_grpc  # noqa: E402
+from zermelo.v1 import planner_pb2, planner_pb2_grpc, mission_pb2  # noqa: E402
+
+
+class PlannerFromPython(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.server = subprocess.Popen([SERVER, "--listen", "127.0.0.1:0", "--log-level", "warn"],
+                                      stdout=subprocess.PIPE, text=True)
+        line = cls.server.stdout.readline()
+        if "listening on" not in line:
+            raise RuntimeError("server did not start: " + repr(line))
+        cls.address = line.split()[-1]
+        cls.channel = grpc.insecure_channel(cls.address)
+        grpc.channel_ready_future(cls.channel).result(timeout=30)
+        cls.stub = planner_pb2_grpc.PlannerStub(cls.channel)
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.channel.close()
+        cls.server.send_signal(signal.SIGTERM)
+        cls.exit_code = cls.server.wait(timeout=60)
+        assert cls.exit_code == 0, "server exit code %d after SIGTERM" % cls.exit_code
+
+    def jet_p1(self):
+        m = mission_pb2.MissionRequest(forecast_id="jet", speed_mps=0.5, grid_spacing_m=0.4)
+        m.start.frame.x, m.start.frame.y = 1.2, -2.0
+        goal = m.goals.add()
+        goal.frame.x, goal.frame.y = 8.8, 2.0
+        m.depart.field_time = 0.0
+        return m
+
+    def test_health_is_serving(self):
+        health = health_pb2_grpc.HealthStub(self.channel)
+        reply = health.Check(health_pb2.HealthCheckRequest(service="zermelo.v1.Planner"),
+                             timeout=10)
+        self.assertEqual(reply.status, health_pb2.HealthCheckResponse.SERVING)
+
+    def test_lists_the_jet(self):
+        reply = self.stub.ListForecasts(planner_pb2.ListForecastsRequest(), timeout=10)
+        ids = [f.id for f in reply.forecasts]
+        self.assertIn("jet", ids)
+
+    def test_streams_progress_then_a_plan_near_optimal_control(self):
+        events = list(self.stub.PlanMission(planner_pb2.PlanMissionRequest(mission=self.jet_p1()),
+                                            timeout=120))
+        self.assertTrue(all(e.HasField("progress") for e in events[:-1]))
+        self.assertTrue(events[-1].HasField("result"))
+        result = events[-1].result
+        self.assertEqual(result.outcome, mission_pb2.OUTCOME_REACHED)
+        travel = result.plan.travel_time.field_time
+        self.assertGreaterEqual(travel, P1_OPTIMAL_TIME * (1 - 1e-9))
+        self.assertLessEqual(travel, P1_OPTIMAL_TIME * 1.02)
+        last = result.plan.waypoints[-1].position.frame
+        self.assertTrue(math.hypot(last.x - 8.8, last.y - 2.0) < 1e-9)
+
+    def test_nan_start_is_invalid_argument_naming_the_field(self):
+        m = self.jet_p1()
+        m.start.frame.x = float("nan")
+        with self.assertRaises(grpc.RpcError) as caught:
+            list(self.stub.PlanMission(planner_pb2.PlanMissionRequest(mission=m), timeout=30))
+        self.assertEqual(caught.exception.code(), grpc.StatusCode.INVALID_ARGUMENT)
+        self.assertIn("start.frame.x", caught.exception.details())
+
+    def test_unknown_forecast_is_not_found(self):
+        m = self.jet_p1()
+        m.forecast_id = "atlantis"
+        with self.assertRaises(grpc.RpcError) as caught:
+            list(self.stub.PlanMission(planner_pb2.PlanMissionRequest(mission=m), timeout=30))
+        self.assertEqual(caught.exception.code(), grpc.StatusCode.NOT_FOUND)
+
+
+if __name__ == "__main__":
+    unittest.main(verbosity=2)
