@@ -1,1 +1,22 @@
-# placeholder
+# The thin CLI over the gRPC stub. It depends on the API (zermelo_proto) and never on core/:
+# the client_has_no_core ctest (tests/CMakeLists.txt) greps client/ for core includes.
+add_library(zermelo_client_lib STATIC
+  channel.cc
+  client_flags.cc
+  commands.cc
+  exit_codes.cc
+  forecast_text.cc
+  json_output.cc
+  output_files.cc
+  plan_table.cc
+  progress_bar.cc
+  text_table.cc
+  time_text.cc)
+add_library(zermelo::client_lib ALIAS zermelo_client_lib)
+target_include_directories(zermelo_client_lib PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(zermelo_client_lib
+  PUBLIC zermelo_proto gRPC::grpc++ CLI11::CLI11 nlohmann_json::nlohmann_json
+  PRIVATE zermelo_warnings)
+
+add_executable(zermelo main.cc)
+target_link_libraries(zermelo PRIVATE zermelo_client_lib zermelo_warnings)

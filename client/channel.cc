@@ -1,0 +1,76 @@
+#include "client/channel.h"
+
+#include <grpcpp/create_channel.h>
+#include <grpcpp/security/credentials.h>
+#include <grpcpp/support/channel_arguments.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "client/exit_codes.h"
+
+namespace zermelo::client {
+namespace {
+
+std::string ReadFile(const std::string& flag, const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw UsageError(flag + ": cannot read '" + path + "'");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+}  // namespace
+
+std::shared_ptr<grpc::Channel> MakeChannel(const CommonFlags& flags) {
+  if (flags.server.empty()) throw UsageError("--server: must be HOST:PORT");
+  grpc::ChannelArguments arguments;
+  if (!flags.tls) {
+    if (!flags.ca_file.empty() || !flags.cert_file.empty() || !flags.key_file.empty()) {
+      throw UsageError("--tls: needed with --ca, --cert and --key");
+    }
+    return grpc::CreateCustomChannel(flags.server, grpc::InsecureChannelCredentials(), arguments);
+  }
+  if (flags.cert_file.empty() != flags.key_file.empty()) {
+    throw UsageError(flags.cert_file.empty() ? "--cert: needed with --key"
+                                             : "--key: needed with --cert");
+  }
+  grpc::SslCredentialsOptions options;
+  if (!flags.ca_file.empty()) options.pem_root_certs = ReadFile("--ca", flags.ca_file);
+  if (!flags.cert_file.empty()) {
+    options.pem_cert_chain = ReadFile("--cert", flags.cert_file);
+    options.pem_private_key = ReadFile("--key", flags.key_file);
+  }
+  if (!flags.tls_name.empty()) arguments.SetSslTargetNameOverride(flags.tls_name);
+  return grpc::CreateCustomChannel(flags.server, grpc::SslCredentials(options), arguments);
+}
+
+std::string ReadToken(const CommonFlags& flags) {
+  std::string token;
+  if (!flags.token_file.empty()) {
+    token = ReadFile("--token-file", flags.token_file);
+  } else if (const char* env = std::getenv("ZERMELO_TOKEN"); env != nullptr) {
+    token = env;
+  }
+  while (!token.empty() && (token.back() == '\n' || token.back() == '\r' || token.back() == ' ')) {
+    token.pop_back();
+  }
+  if (token.find_first_of("\r\n") != std::string::npos) {
+    throw UsageError("--token-file: the token must be one line");
+  }
+  return token;
+}
+
+void PrepareContext(grpc::ClientContext* context, const std::string& token,
+                    std::optional<double> timeout_s) {
+  if (!token.empty()) context->AddMetadata("authorization", "Bearer " + token);
+  if (timeout_s) {
+    context->set_deadline(std::chrono::system_clock::now() +
+                          std::chrono::duration_cast<std::chrono::system_clock::duration>(
+                              std::chrono::duration<double>(*timeout_s)));
+  }
+}
+
+}  // namespace zermelo::client

@@ -1,0 +1,27 @@
+// The connection to the planning server: target, TLS (server CA, client certificate, name
+// override) and the bearer token each call carries.
+#pragma once
+
+#include <grpcpp/channel.h>
+#include <grpcpp/client_context.h>
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "client/client_flags.h"
+
+namespace zermelo::client {
+
+// A channel to flags.server: insecure, or TLS with the given PEM files. Throws UsageError
+// naming the flag when a file cannot be read or --cert comes without --key.
+std::shared_ptr<grpc::Channel> MakeChannel(const CommonFlags& flags);
+
+// The token from --token-file (trailing whitespace dropped), else env ZERMELO_TOKEN, else "".
+std::string ReadToken(const CommonFlags& flags);
+
+// Puts the token ("authorization: Bearer <token>", if any) and the deadline (if any) on a call.
+void PrepareContext(grpc::ClientContext* context, const std::string& token,
+                    std::optional<double> timeout_s);
+
+}  // namespace zermelo::client

@@ -1,0 +1,430 @@
+#include "client/client_flags.h"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+#include <utility>
+
+#include "client/exit_codes.h"
+#include "client/output_files.h"
+#include "client/time_text.h"
+
+namespace zermelo::client {
+namespace {
+
+namespace v1 = zermelo::v1;
+
+std::vector<std::string> Split(const std::string& text, char separator) {
+  std::vector<std::string> parts;
+  std::size_t begin = 0;
+  while (true) {
+    const std::size_t end = text.find(separator, begin);
+    parts.push_back(text.substr(begin, end == std::string::npos ? std::string::npos : end - begin));
+    if (end == std::string::npos) break;
+    begin = end + 1;
+  }
+  return parts;
+}
+
+std::string Quoted(const std::string& text) { return "'" + text + "'"; }
+
+double Number(const std::string& flag, const std::string& text, const std::string& what) {
+  const std::optional<double> value = ParseNumber(text);
+  if (!value) {
+    throw UsageError(flag + ": " + Quoted(text) + " is not a finite number (" + what + ")");
+  }
+  return *value;
+}
+
+double PositiveNumber(const std::string& flag, const std::string& text, const std::string& what) {
+  const double value = Number(flag, text, what);
+  if (value <= 0.0) throw UsageError(flag + ": must be > 0 (" + what + "), got " + text);
+  return value;
+}
+
+double NonNegativeNumber(const std::string& flag, const std::string& text,
+                         const std::string& what) {
+  const double value = Number(flag, text, what);
+  if (value < 0.0) throw UsageError(flag + ": must be >= 0 (" + what + "), got " + text);
+  return value;
+}
+
+v1::SpaceScheme SpaceSchemeFor(const std::string& flag, const std::string& name) {
+  if (name == "nearest") return v1::SPACE_SCHEME_NEAREST;
+  if (name == "bilinear") return v1::SPACE_SCHEME_BILINEAR;
+  if (name == "bicubic") return v1::SPACE_SCHEME_BICUBIC;
+  throw UsageError(flag + ": horizontal scheme " + Quoted(name) +
+                   " is not one of nearest, bilinear, bicubic");
+}
+
+v1::AxisScheme AxisSchemeFor(const std::string& flag, const std::string& name,
+                             const std::string& axis) {
+  if (name == "nearest") return v1::AXIS_SCHEME_NEAREST;
+  if (name == "linear") return v1::AXIS_SCHEME_LINEAR;
+  if (name == "cubic") return v1::AXIS_SCHEME_CUBIC;
+  if (name == "akima") return v1::AXIS_SCHEME_AKIMA;
+  throw UsageError(flag + ": " + axis + " scheme " + Quoted(name) +
+                   " is not one of nearest, linear, cubic, akima");
+}
+
+v1::SearchMethod MethodFor(const std::string& name) {
+  if (name.empty()) return v1::SEARCH_METHOD_UNSPECIFIED;
+  if (name == "tve") return v1::SEARCH_METHOD_TVE;
+  if (name == "itve") return v1::SEARCH_METHOD_ITVE;
+  if (name == "atve") return v1::SEARCH_METHOD_ASTAR_TVE;
+  if (name == "ztve") return v1::SEARCH_METHOD_ZTVE;
+  if (name == "zatve") return v1::SEARCH_METHOD_ZASTAR_TVE;
+  throw UsageError("--method: " + Quoted(name) + " is not one of tve, itve, atve, ztve, zatve");
+}
+
+v1::PathQuality PathFor(const std::string& name) {
+  if (name.empty()) return v1::PATH_QUALITY_UNSPECIFIED;
+  if (name == "graph") return v1::PATH_QUALITY_GRAPH;
+  if (name == "smooth") return v1::PATH_QUALITY_SMOOTHED;
+  if (name == "refine") return v1::PATH_QUALITY_REFINED;
+  throw UsageError("--path: " + Quoted(name) + " is not one of graph, smooth, refine");
+}
+
+v1::BeyondForecast BeyondFor(const std::string& name) {
+  if (name.empty()) return v1::BEYOND_FORECAST_UNSPECIFIED;
+  if (name == "fail") return v1::BEYOND_FORECAST_FAIL;
+  if (name == "hold-last") return v1::BEYOND_FORECAST_HOLD_LAST;
+  throw UsageError("--beyond-forecast: " + Quoted(name) + " is not one of fail, hold-last");
+}
+
+// NN of a file named goto_lNN.ma, if -o names one.
+std::optional<int> GotoListNumber(const std::string& path) {
+  const std::string name = path.substr(path.find_last_of('/') + 1);
+  if (name.size() < 10 || name.rfind("goto_l", 0) != 0 || name.substr(name.size() - 3) != ".ma") {
+    return std::nullopt;
+  }
+  const std::string digits = name.substr(6, name.size() - 9);
+  if (digits.empty() || digits.size() > 2) return std::nullopt;
+  for (const char c : digits) {
+    if (c < '0' || c > '9') return std::nullopt;
+  }
+  return std::stoi(digits);
+}
+
+}  // namespace
+
+void AddCommonFlags(CLI::App* command, CommonFlags* flags) {
+  command->add_option("--server", flags->server, "the planning server, HOST:PORT")
+      ->envname("ZERMELO_SERVER")
+      ->capture_default_str();
+  command->add_option("--timeout", flags->timeout,
+                      "give up on the call after this long (\"90s\", \"10min\", \"1h\", or "
+                      "seconds); 0 = never. Default: none for plan, departure and load; 30 s "
+                      "for forecasts and sample; 10 s for health");
+  command->add_flag("--tls", flags->tls, "connect with TLS");
+  command->add_option("--ca", flags->ca_file, "PEM file of the server's CA (with --tls)");
+  command->add_option("--cert", flags->cert_file, "PEM client certificate (with --tls and --key)");
+  command->add_option("--key", flags->key_file, "PEM private key of --cert");
+  command->add_option("--tls-name", flags->tls_name,
+                      "expect this name in the server's certificate (for tests)");
+  command->add_option("--token-file", flags->token_file,
+                      "file holding the bearer token (else env ZERMELO_TOKEN)");
+  command->add_flag("--json", flags->json, "print one JSON document on stdout, for scripts");
+  command->add_flag("--quiet,-q", flags->quiet, "no progress or sample lines on stderr");
+}
+
+void AddPlanFlags(CLI::App* command, PlanFlags* flags) {
+  command->add_option("--forecast", flags->forecast, "forecast id (see `zermelo forecasts`)")
+      ->capture_default_str();
+  command->add_option("--start", flags->start,
+                      "where the glider starts: LON,LAT in decimal degrees (analytic field: X,Y)")
+      ->type_name("LON,LAT")
+      ->required();
+  command->add_option("--goal", flags->goals,
+                      "a goal LON,LAT in decimal degrees (X,Y); repeat for several, in order")
+      ->type_name("LON,LAT");
+  command->add_option("--goals-file", flags->goals_file,
+                      "a Slocum goto_lNN.ma whose waypoints are goals, after any --goal");
+  command->add_option("--depart", flags->depart,
+                      "departure, RFC 3339 UTC (2024-10-29T00:00:00Z; analytic: its own time, a "
+                      "number); default: the forecast's first time")
+      ->type_name("TIME");
+  command->add_option("--speed", flags->speed, "glider speed through the water, m/s")
+      ->type_name("M/S")
+      ->capture_default_str();
+  command->add_option("--dive-to", flags->dive_to,
+                      "bottom of the yo, m below the surface (currents are averaged over the band)");
+  command->add_option("--climb-to", flags->climb_to, "top of the yo, m below the surface (0)");
+  command->add_option("--grid-m", flags->grid,
+                      "spacing of the planning grid, m (default 2000; analytic fields 0.4)");
+  command->add_option("--sectors", flags->sectors,
+                      "grid connectivity: 1 (8 neighbours), 2 (16) or 3 (32; default)")
+      ->check(CLI::Range(1, 3));
+  command->add_option("--method", flags->method,
+                      "search: tve, itve, atve, ztve or zatve (default zatve)");
+  command->add_option("--path", flags->path,
+                      "graph (as searched), smooth (default) or refine (closer to the optimum)");
+  command->add_option("--corridor-m", flags->corridor,
+                      "search a corridor this wide (m) around a coarse route first");
+  command->add_option("--beyond-forecast", flags->beyond_forecast,
+                      "a route past the forecast's end: fail (default) or hold-last (keep the "
+                      "last currents)");
+  command->add_option("--interp", flags->interp,
+                      "SPACE[,DEPTH[,TIME]]: nearest|bilinear|bicubic, then "
+                      "nearest|linear|cubic|akima");
+  command->add_option("-o,--goto", flags->outputs.goto_file,
+                      "write the Slocum goto file here (several: beside it, named by the server)");
+  command->add_option("--geojson", flags->outputs.geojson, "write the route as GeoJSON");
+  command->add_option("--kml", flags->outputs.kml, "write the route as KML (Google Earth)");
+  command->add_option("--gpx", flags->outputs.gpx, "write the route as GPX");
+  command->add_option("--csv", flags->outputs.csv, "write the waypoints as CSV");
+  command->add_option("--targets", flags->outputs.targets, "write a Seaglider targets file");
+  command->add_option("--svg", flags->outputs.svg, "write a map of the route over the currents");
+  command->add_option("--title", flags->title, "title of the SVG map");
+}
+
+void AddDepartureFlags(CLI::App* command, DepartureFlags* flags) {
+  command->add_option("--window", flags->window,
+                      "earliest and latest departure BEGIN,END, RFC 3339 UTC (analytic: numbers)")
+      ->required();
+  command->add_option("--step", flags->step,
+                      "between sampled departures: 1h, 30min, 600 (s); analytic: a number")
+      ->required();
+  command->add_option("--sample-grid-m", flags->sample_grid,
+                      "grid spacing of the sampling searches, m (coarser is faster; default: "
+                      "--grid-m)");
+}
+
+void AddSampleFlags(CLI::App* command, SampleFlags* flags) {
+  command->add_option("--forecast", flags->forecast, "forecast id")->capture_default_str();
+  command->add_option("--points", flags->points,
+                      "LON,LAT[;LON,LAT...] in decimal degrees (analytic: X,Y)");
+  command->add_option("--grid", flags->grid,
+                      "WEST,EAST,SOUTH,NORTH,N: an N x N lattice over the box (degrees)");
+  command->add_option("--time", flags->time,
+                      "RFC 3339 UTC (analytic: a number); default: the forecast's first time");
+  command->add_option("--depth", flags->depth, "m below the surface")->capture_default_str();
+  command->add_option("--interp", flags->interp, "SPACE[,DEPTH[,TIME]], as for plan");
+}
+
+std::optional<v1::GotoText> ReadGoalsFile(const std::string& path) {
+  if (path.empty()) return std::nullopt;
+  std::ifstream in(path);
+  if (!in) throw UsageError("--goals-file: cannot read " + Quoted(path));
+  std::ostringstream text;
+  text << in.rdbuf();
+  v1::GotoText goto_text;
+  goto_text.set_file_name(path.substr(path.find_last_of('/') + 1));
+  goto_text.set_text(text.str());
+  return goto_text;
+}
+
+v1::Position ParsePosition(const std::string& flag, const std::string& text, FieldKind kind) {
+  const std::vector<std::string> parts = Split(text, ',');
+  const bool analytic = kind == FieldKind::kAnalytic;
+  if (parts.size() != 2) {
+    throw UsageError(flag + ": " + Quoted(text) + " is not " + (analytic ? "X,Y" : "LON,LAT"));
+  }
+  const double first = Number(flag, parts[0], analytic ? "x" : "longitude, degrees");
+  const double second = Number(flag, parts[1], analytic ? "y" : "latitude, degrees");
+  v1::Position position;
+  if (analytic) {
+    position.mutable_frame()->set_x(first);
+    position.mutable_frame()->set_y(second);
+    return position;
+  }
+  if (kind == FieldKind::kGridded) {
+    if (std::fabs(first) > 180.0) {
+      throw UsageError(flag + ": longitude " + parts[0] + " is outside -180..180 degrees");
+    }
+    if (std::fabs(second) > 90.0) {
+      throw UsageError(flag + ": latitude " + parts[1] + " is outside -90..90 degrees");
+    }
+  }
+  position.mutable_geo()->set_lon_deg(first);
+  position.mutable_geo()->set_lat_deg(second);
+  return position;
+}
+
+v1::Time ParseTime(const std::string& flag, const std::string& text, FieldKind kind) {
+  v1::Time time;
+  const std::optional<double> number = ParseNumber(text);
+  const std::optional<google::protobuf::Timestamp> utc =
+      number ? std::nullopt : ParseRfc3339(text);
+  if (kind == FieldKind::kAnalytic) {
+    if (!number) {
+      throw UsageError(flag + ": " + Quoted(text) +
+                       " is not a number (an analytic field's own time, e.g. 4)");
+    }
+    time.set_field_time(*number);
+  } else if (utc) {
+    *time.mutable_utc() = *utc;
+  } else if (kind == FieldKind::kUnknown && number) {
+    time.set_field_time(*number);
+  } else {
+    throw UsageError(flag + ": " + Quoted(text) +
+                     " is not an RFC 3339 UTC time (e.g. 2024-10-29T00:00:00Z)");
+  }
+  return time;
+}
+
+v1::TimeSpan ParseTimeSpan(const std::string& flag, const std::string& text, FieldKind kind) {
+  v1::TimeSpan span;
+  if (kind == FieldKind::kAnalytic) {
+    span.set_field_time(PositiveNumber(flag, text, "the field's own time units"));
+    return span;
+  }
+  const std::optional<double> seconds = ParseDurationSeconds(text);
+  if (!seconds) {
+    throw UsageError(flag + ": " + Quoted(text) +
+                     " is not a duration (e.g. 1h, 30min, 90s, or seconds)");
+  }
+  if (*seconds <= 0.0) throw UsageError(flag + ": must be > 0, got " + text);
+  *span.mutable_duration() = ToDuration(*seconds);
+  return span;
+}
+
+v1::Interpolation ParseInterpolation(const std::string& flag, const std::string& text) {
+  v1::Interpolation interpolation;
+  if (text.empty()) return interpolation;
+  const std::vector<std::string> parts = Split(text, ',');
+  if (parts.size() > 3) throw UsageError(flag + ": " + Quoted(text) + " is not SPACE[,DEPTH[,TIME]]");
+  interpolation.set_space(SpaceSchemeFor(flag, parts[0]));
+  if (parts.size() > 1) interpolation.set_depth(AxisSchemeFor(flag, parts[1], "depth"));
+  if (parts.size() > 2) interpolation.set_time(AxisSchemeFor(flag, parts[2], "time"));
+  return interpolation;
+}
+
+v1::MissionRequest BuildMissionRequest(const PlanFlags& flags, FieldKind kind,
+                                       const std::optional<v1::GotoText>& goals) {
+  v1::MissionRequest request;
+  if (flags.forecast.empty()) throw UsageError("--forecast: must name a forecast");
+  request.set_forecast_id(flags.forecast);
+  *request.mutable_start() = ParsePosition("--start", flags.start, kind);
+  for (std::size_t i = 0; i < flags.goals.size(); ++i) {
+    *request.add_goals() =
+        ParsePosition("--goal[" + std::to_string(i) + "]", flags.goals[i], kind);
+  }
+  if (goals) *request.mutable_goals_goto() = *goals;
+  if (flags.goals.empty() && !goals) {
+    throw UsageError("--goal: give at least one goal (--goal LON,LAT or --goals-file FILE)");
+  }
+  if (!flags.depart.empty()) *request.mutable_depart() = ParseTime("--depart", flags.depart, kind);
+  request.set_speed_mps(PositiveNumber("--speed", flags.speed, "m/s through the water"));
+  if (!flags.dive_to.empty() || !flags.climb_to.empty()) {
+    if (kind == FieldKind::kAnalytic) {
+      throw UsageError(std::string(flags.dive_to.empty() ? "--climb-to" : "--dive-to") +
+                       ": forecast '" + flags.forecast + "' is analytic (2-D): no dive band");
+    }
+    if (flags.dive_to.empty()) throw UsageError("--dive-to: needed with --climb-to (m)");
+    const double dive_m = PositiveNumber("--dive-to", flags.dive_to, "m below the surface");
+    const double climb_m =
+        flags.climb_to.empty() ? 0.0
+                               : NonNegativeNumber("--climb-to", flags.climb_to,
+                                                   "m below the surface");
+    if (climb_m >= dive_m) {
+      throw UsageError("--climb-to: " + flags.climb_to + " m must be above --dive-to " +
+                       flags.dive_to + " m");
+    }
+    request.mutable_dive()->set_dive_to_m(dive_m);
+    request.mutable_dive()->set_climb_to_m(climb_m);
+  }
+  if (!flags.grid.empty()) {
+    request.set_grid_spacing_m(PositiveNumber("--grid-m", flags.grid, "m"));
+  } else {
+    request.set_grid_spacing_m(kind == FieldKind::kAnalytic ? 0.4 : 2000.0);
+  }
+  request.set_sectors(flags.sectors);
+  request.set_method(MethodFor(flags.method));
+  request.set_path(PathFor(flags.path));
+  if (!flags.corridor.empty()) {
+    request.set_corridor_width_m(PositiveNumber("--corridor-m", flags.corridor, "m"));
+  }
+  request.set_beyond_forecast(BeyondFor(flags.beyond_forecast));
+  *request.mutable_interpolation() = ParseInterpolation("--interp", flags.interp);
+  for (const v1::ExportFormat format : RequestedExports(flags.outputs)) request.add_exports(format);
+  if (const std::optional<int> list = GotoListNumber(flags.outputs.goto_file)) {
+    request.mutable_goto_options()->set_list_number(*list);
+  }
+  request.set_title(flags.title);
+  return request;
+}
+
+v1::DepartureWindow BuildDepartureWindow(const DepartureFlags& flags, FieldKind kind) {
+  v1::DepartureWindow window;
+  const std::vector<std::string> parts = Split(flags.window, ',');
+  if (parts.size() != 2) throw UsageError("--window: " + Quoted(flags.window) + " is not BEGIN,END");
+  *window.mutable_begin() = ParseTime("--window (BEGIN)", parts[0], kind);
+  *window.mutable_end() = ParseTime("--window (END)", parts[1], kind);
+  if (window.begin().kind_case() == window.end().kind_case()) {
+    const bool reversed =
+        window.begin().has_utc()
+            ? std::pair(window.end().utc().seconds(), window.end().utc().nanos()) <
+                  std::pair(window.begin().utc().seconds(), window.begin().utc().nanos())
+            : window.end().field_time() < window.begin().field_time();
+    if (reversed) throw UsageError("--window: END " + parts[1] + " is before BEGIN " + parts[0]);
+  } else {
+    throw UsageError("--window: BEGIN and END must be both times or both numbers");
+  }
+  const FieldKind step_kind =
+      kind == FieldKind::kUnknown && window.begin().kind_case() == v1::Time::kFieldTime
+          ? FieldKind::kAnalytic
+          : kind;
+  *window.mutable_step() = ParseTimeSpan("--step", flags.step, step_kind);
+  if (!flags.sample_grid.empty()) {
+    window.set_sample_grid_spacing_m(PositiveNumber("--sample-grid-m", flags.sample_grid, "m"));
+  }
+  return window;
+}
+
+v1::SampleCurrentsRequest BuildSampleRequest(const SampleFlags& flags, FieldKind kind) {
+  v1::SampleCurrentsRequest request;
+  request.set_forecast_id(flags.forecast);
+  if (flags.points.empty() == flags.grid.empty()) {
+    throw UsageError("--points: give either --points or --grid");
+  }
+  if (!flags.points.empty()) {
+    const std::vector<std::string> points = Split(flags.points, ';');
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      *request.add_points() =
+          ParsePosition("--points[" + std::to_string(i) + "]", points[i], kind);
+    }
+  } else {
+    const std::vector<std::string> parts = Split(flags.grid, ',');
+    if (parts.size() != 5) {
+      throw UsageError("--grid: " + Quoted(flags.grid) + " is not WEST,EAST,SOUTH,NORTH,N");
+    }
+    const double west = Number("--grid", parts[0], "west");
+    const double east = Number("--grid", parts[1], "east");
+    const double south = Number("--grid", parts[2], "south");
+    const double north = Number("--grid", parts[3], "north");
+    const double count = Number("--grid", parts[4], "N points a side");
+    if (count < 1.0 || count > 100.0 || count != std::floor(count)) {
+      throw UsageError("--grid: N must be a whole number 1..100, got " + parts[4]);
+    }
+    if (east < west || north < south) {
+      throw UsageError("--grid: the box must have WEST <= EAST and SOUTH <= NORTH");
+    }
+    const auto n = static_cast<int>(count);
+    for (int row = 0; row < n; ++row) {
+      for (int column = 0; column < n; ++column) {
+        const double fx = n == 1 ? 0.5 : column / static_cast<double>(n - 1);
+        const double fy = n == 1 ? 0.5 : row / static_cast<double>(n - 1);
+        const std::string text = std::to_string(west + fx * (east - west)) + "," +
+                                 std::to_string(south + fy * (north - south));
+        *request.add_points() = ParsePosition("--grid", text, kind);
+      }
+    }
+  }
+  if (!flags.time.empty()) *request.mutable_time() = ParseTime("--time", flags.time, kind);
+  request.set_depth_m(NonNegativeNumber("--depth", flags.depth, "m below the surface"));
+  *request.mutable_interpolation() = ParseInterpolation("--interp", flags.interp);
+  return request;
+}
+
+std::optional<double> ParseTimeout(const std::string& text, std::optional<double> default_s) {
+  if (text.empty()) return default_s;
+  const std::optional<double> seconds = ParseDurationSeconds(text);
+  if (!seconds || *seconds < 0.0) {
+    throw UsageError("--timeout: " + Quoted(text) + " is not a duration (e.g. 90s, 10min, 0)");
+  }
+  if (*seconds == 0.0) return std::nullopt;
+  return seconds;
+}
+
+}  // namespace zermelo::client

@@ -1,0 +1,325 @@
+#include "client/commands.h"
+
+#include <CLI/CLI.hpp>
+#include <grpcpp/grpcpp.h>
+
+#include <algorithm>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <utility>
+
+#include "client/channel.h"
+#include "client/client_flags.h"
+#include "client/exit_codes.h"
+#include "client/forecast_text.h"
+#include "client/json_output.h"
+#include "client/output_files.h"
+#include "client/plan_table.h"
+#include "client/progress_bar.h"
+#include "grpc/health/v1/health.grpc.pb.h"
+#include "zermelo/v1/planner.grpc.pb.h"
+
+namespace zermelo::client {
+namespace {
+
+namespace v1 = zermelo::v1;
+using grpc::health::v1::Health;
+using grpc::health::v1::HealthCheckRequest;
+using grpc::health::v1::HealthCheckResponse;
+
+constexpr double kListTimeoutS = 30.0;
+constexpr double kHealthTimeoutS = 10.0;
+
+constexpr const char* kFooter = R"(Exit codes:
+  0  success (health: SERVING)
+  1  anything else (INTERNAL, UNKNOWN, a file that cannot be written)
+  2  bad input: a flag error, INVALID_ARGUMENT, OUT_OF_RANGE, NOT_FOUND, FAILED_PRECONDITION
+  3  server unavailable (UNAVAILABLE, cannot connect)
+  4  no feasible route (the plan is UNREACHABLE); health: not serving
+  5  refused or stopped: RESOURCE_EXHAUSTED (busy, retry), DEADLINE_EXCEEDED, CANCELLED,
+     UNAUTHENTICATED, PERMISSION_DENIED)";
+
+// A call that ended with a non-OK status.
+class RpcFailure : public std::runtime_error {
+ public:
+  RpcFailure(std::string call, grpc::Status status)
+      : std::runtime_error(call), call_(std::move(call)), status_(std::move(status)) {}
+  const std::string& call() const { return call_; }
+  const grpc::Status& status() const { return status_; }
+
+ private:
+  std::string call_;
+  grpc::Status status_;
+};
+
+struct Io {
+  std::ostream& out;
+  std::ostream& err;
+  bool err_is_terminal;
+};
+
+class Session {
+ public:
+  explicit Session(const CommonFlags& flags)
+      : flags_(flags),
+        channel_(MakeChannel(flags)),
+        token_(ReadToken(flags)),
+        planner_(v1::Planner::NewStub(channel_)) {}
+
+  void Prepare(grpc::ClientContext* context, std::optional<double> default_timeout_s) const {
+    PrepareContext(context, token_, ParseTimeout(flags_.timeout, default_timeout_s));
+  }
+
+  // `call` names the command in an error line ("plan failed: ...").
+  v1::ListForecastsResponse ListForecasts(const std::string& call) const {
+    grpc::ClientContext context;
+    Prepare(&context, kListTimeoutS);
+    v1::ListForecastsResponse response;
+    const grpc::Status status = planner_->ListForecasts(&context, {}, &response);
+    if (!status.ok()) throw RpcFailure(call, status);
+    return response;
+  }
+
+  // The kind of forecast `id`; UsageError listing the ids if the server has none by that name.
+  FieldKind KindOf(const std::string& call, const std::string& flag, const std::string& id) const {
+    const v1::ListForecastsResponse list = ListForecasts(call);
+    std::string ids;
+    for (const v1::Forecast& forecast : list.forecasts()) {
+      if (forecast.id() == id) {
+        return forecast.kind() == v1::FORECAST_KIND_ANALYTIC ? FieldKind::kAnalytic
+                                                             : FieldKind::kGridded;
+      }
+      ids += (ids.empty() ? "" : ", ") + forecast.id();
+    }
+    throw UsageError(flag + ": the server has no forecast '" + id + "' (it has: " +
+                     (ids.empty() ? std::string("none") : ids) + ")");
+  }
+
+  v1::Planner::Stub& planner() const { return *planner_; }
+  const std::shared_ptr<grpc::Channel>& channel() const { return channel_; }
+  const CommonFlags& flags() const { return flags_; }
+
+ private:
+  CommonFlags flags_;
+  std::shared_ptr<grpc::Channel> channel_;
+  std::string token_;
+  std::unique_ptr<v1::Planner::Stub> planner_;
+};
+
+void PrintJson(const Io& io, const nlohmann::json& document) { io.out << document.dump(2) << '\n'; }
+
+int RunForecasts(const CommonFlags& common, const Io& io) {
+  const Session session(common);
+  const v1::ListForecastsResponse response = session.ListForecasts("forecasts");
+  if (common.json) {
+    PrintJson(io, MessageToJson(response));
+  } else {
+    io.out << FormatForecastList(response);
+  }
+  return 0;
+}
+
+int RunLoad(const CommonFlags& common, const std::string& id, bool reload, const Io& io) {
+  const Session session(common);
+  v1::LoadForecastRequest request;
+  request.set_id(id);
+  request.set_reload(reload);
+  grpc::ClientContext context;
+  session.Prepare(&context, std::nullopt);
+  v1::LoadForecastResponse response;
+  const grpc::Status status = session.planner().LoadForecast(&context, request, &response);
+  if (!status.ok()) throw RpcFailure("load", status);
+  if (common.json) {
+    PrintJson(io, MessageToJson(response));
+  } else {
+    io.out << FormatLoadResult(response);
+  }
+  return 0;
+}
+
+// Writes the files and prints the plan; the exit code follows the outcome.
+int FinishPlan(const CommonFlags& common, const PlanFlags& plan_flags,
+               const v1::PlanResult& plan_result, const google::protobuf::Message& whole,
+               const std::string& text, const Io& io) {
+  std::vector<std::string> written;
+  const bool reached = plan_result.outcome() == v1::OUTCOME_REACHED;
+  if (reached) written = WriteExports(plan_result, plan_flags.outputs);
+  if (common.json) {
+    PrintJson(io, PlanJson(whole, written));
+  } else {
+    io.out << text;
+    for (const std::string& path : written) io.out << "wrote " << path << '\n';
+  }
+  return static_cast<int>(reached ? ExitCode::kOk : ExitCode::kUnreachable);
+}
+
+int RunPlan(const CommonFlags& common, const PlanFlags& plan_flags, const Io& io) {
+  // Everything the client can check, before any call.
+  const std::optional<v1::GotoText> goals = ReadGoalsFile(plan_flags.goals_file);
+  (void)BuildMissionRequest(plan_flags, FieldKind::kUnknown, goals);
+  const Session session(common);
+  const FieldKind kind = session.KindOf("plan", "--forecast", plan_flags.forecast);
+  v1::PlanMissionRequest request;
+  *request.mutable_mission() = BuildMissionRequest(plan_flags, kind, goals);
+
+  grpc::ClientContext context;
+  session.Prepare(&context, std::nullopt);
+  ProgressBar bar(io.err, io.err_is_terminal, !common.quiet && !common.json);
+  std::unique_ptr<grpc::ClientReader<v1::PlanMissionEvent>> reader =
+      session.planner().PlanMission(&context, request);
+  v1::PlanMissionEvent event;
+  std::optional<v1::PlanResult> result;
+  while (reader->Read(&event)) {
+    if (event.has_progress()) bar.Update(event.progress());
+    if (event.has_result()) result = event.result();
+  }
+  bar.Finish();
+  const grpc::Status status = reader->Finish();
+  if (!status.ok()) throw RpcFailure("plan", status);
+  if (!result) throw RpcFailure("plan", {grpc::StatusCode::INTERNAL, "the stream had no result"});
+  return FinishPlan(common, plan_flags, *result, *result, FormatPlanResult(*result), io);
+}
+
+int RunDeparture(const CommonFlags& common, const PlanFlags& plan_flags,
+                 const DepartureFlags& departure_flags, const Io& io) {
+  const std::optional<v1::GotoText> goals = ReadGoalsFile(plan_flags.goals_file);
+  (void)BuildMissionRequest(plan_flags, FieldKind::kUnknown, goals);
+  (void)BuildDepartureWindow(departure_flags, FieldKind::kUnknown);
+  const Session session(common);
+  const FieldKind kind = session.KindOf("departure", "--forecast", plan_flags.forecast);
+  v1::OptimizeDepartureRequest request;
+  *request.mutable_mission() = BuildMissionRequest(plan_flags, kind, goals);
+  *request.mutable_window() = BuildDepartureWindow(departure_flags, kind);
+
+  grpc::ClientContext context;
+  session.Prepare(&context, std::nullopt);
+  ProgressBar bar(io.err, io.err_is_terminal, !common.quiet && !common.json);
+  std::unique_ptr<grpc::ClientReader<v1::OptimizeDepartureEvent>> reader =
+      session.planner().OptimizeDeparture(&context, request);
+  v1::OptimizeDepartureEvent event;
+  std::optional<v1::DepartureResult> result;
+  while (reader->Read(&event)) {
+    if (event.has_progress()) bar.Update(event.progress());
+    if (event.has_sample()) bar.PrintLine(FormatDepartureSample(event.sample()));
+    if (event.has_result()) result = event.result();
+  }
+  bar.Finish();
+  const grpc::Status status = reader->Finish();
+  if (!status.ok()) throw RpcFailure("departure", status);
+  if (!result) {
+    throw RpcFailure("departure", {grpc::StatusCode::INTERNAL, "the stream had no result"});
+  }
+  return FinishPlan(common, plan_flags, result->plan(), *result, FormatDepartureResult(*result),
+                    io);
+}
+
+int RunSample(const CommonFlags& common, const SampleFlags& sample_flags, const Io& io) {
+  (void)BuildSampleRequest(sample_flags, FieldKind::kUnknown);
+  const Session session(common);
+  const FieldKind kind = session.KindOf("sample", "--forecast", sample_flags.forecast);
+  const v1::SampleCurrentsRequest request = BuildSampleRequest(sample_flags, kind);
+  grpc::ClientContext context;
+  session.Prepare(&context, kListTimeoutS);
+  v1::SampleCurrentsResponse response;
+  const grpc::Status status = session.planner().SampleCurrents(&context, request, &response);
+  if (!status.ok()) throw RpcFailure("sample", status);
+  if (common.json) {
+    PrintJson(io, MessageToJson(response));
+  } else {
+    io.out << FormatSamples(response);
+  }
+  return 0;
+}
+
+int RunHealth(const CommonFlags& common, const std::string& service, const Io& io) {
+  const Session session(common);
+  std::unique_ptr<Health::Stub> health = Health::NewStub(session.channel());
+  HealthCheckRequest request;
+  request.set_service(service);
+  grpc::ClientContext context;
+  session.Prepare(&context, kHealthTimeoutS);
+  HealthCheckResponse response;
+  const grpc::Status status = health->Check(&context, request, &response);
+  if (!status.ok()) throw RpcFailure("health", status);
+  if (common.json) {
+    PrintJson(io, MessageToJson(response));
+  } else {
+    io.out << HealthCheckResponse::ServingStatus_Name(response.status()) << '\n';
+  }
+  return static_cast<int>(response.status() == HealthCheckResponse::SERVING
+                              ? ExitCode::kOk
+                              : ExitCode::kUnreachable);
+}
+
+}  // namespace
+
+int RunZermelo(const std::vector<std::string>& args, std::ostream& out, std::ostream& err,
+               bool err_is_terminal) {
+  const Io io{out, err, err_is_terminal};
+  CLI::App app{"zermelo: plans time-optimal glider routes on a Zermelo planning server.",
+               "zermelo"};
+  app.footer(kFooter);
+  app.require_subcommand(1);
+
+  CommonFlags common;
+  PlanFlags plan_flags;
+  DepartureFlags departure_flags;
+  SampleFlags sample_flags;
+  std::string load_id;
+  bool reload = false;
+  std::string service;
+
+  CLI::App* forecasts = app.add_subcommand(
+      "forecasts", "list the server's forecasts (area, time span, depths, memory) and cache use");
+  CLI::App* load = app.add_subcommand("load", "load a forecast into the server's cache");
+  load->add_option("ID", load_id, "the forecast's id or file name")->required();
+  load->add_flag("--reload", reload, "read the file again even if it is loaded");
+  CLI::App* plan = app.add_subcommand(
+      "plan", "plan a route from --start through each goal; print the waypoints and ETA");
+  CLI::App* departure = app.add_subcommand(
+      "departure", "find the departure in --window that arrives soonest, and plan it");
+  CLI::App* sample = app.add_subcommand(
+      "sample", "print the forecast's current (east, north, speed) at points or a lattice");
+  CLI::App* health =
+      app.add_subcommand("health", "ask whether the server is serving (exit 0) or not (exit 4)");
+  health->add_option("--service", service, "a service name (default: the whole server)");
+  AddPlanFlags(plan, &plan_flags);
+  AddPlanFlags(departure, &plan_flags);
+  AddDepartureFlags(departure, &departure_flags);
+  AddSampleFlags(sample, &sample_flags);
+  for (CLI::App* command : {forecasts, load, plan, departure, sample, health}) {
+    AddCommonFlags(command, &common);
+    command->footer(kFooter);
+  }
+
+  std::vector<std::string> reversed(args.rbegin(), args.rend());
+  try {
+    app.parse(reversed);
+  } catch (const CLI::ParseError& error) {
+    const int code = app.exit(error, out, err);
+    return code == 0 ? 0 : static_cast<int>(ExitCode::kBadInput);
+  }
+
+  try {
+    if (forecasts->parsed()) return RunForecasts(common, io);
+    if (load->parsed()) return RunLoad(common, load_id, reload, io);
+    if (plan->parsed()) return RunPlan(common, plan_flags, io);
+    if (departure->parsed()) return RunDeparture(common, plan_flags, departure_flags, io);
+    if (sample->parsed()) return RunSample(common, sample_flags, io);
+    if (health->parsed()) return RunHealth(common, service, io);
+  } catch (const RpcFailure& failure) {
+    err << FormatRpcError(failure.call(), failure.status(), common.server) << '\n';
+    return static_cast<int>(ExitCodeFor(failure.status().error_code()));
+  } catch (const UsageError& error) {
+    err << "zermelo: " << error.what() << '\n';
+    return static_cast<int>(ExitCode::kBadInput);
+  } catch (const std::exception& error) {
+    err << "zermelo: " << error.what() << '\n';
+    return static_cast<int>(ExitCode::kOther);
+  }
+  err << "zermelo: no command given (see zermelo --help)\n";
+  return static_cast<int>(ExitCode::kBadInput);
+}
+
+}  // namespace zermelo::client

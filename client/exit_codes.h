@@ -1,0 +1,47 @@
+// Exit codes of the `zermelo` command-line client, and how a gRPC status becomes one line on
+// stderr and one of them. Scripts rely on these numbers; `zermelo --help` lists them too.
+//
+//   0  success (health: SERVING)
+//   1  anything else: INTERNAL, UNKNOWN, DATA_LOSS, UNIMPLEMENTED, a file that cannot be written
+//   2  bad input: a flag error, INVALID_ARGUMENT, OUT_OF_RANGE, NOT_FOUND, FAILED_PRECONDITION,
+//      ALREADY_EXISTS
+//   3  server unavailable: UNAVAILABLE (cannot connect, shutting down)
+//   4  no feasible route: the plan's outcome is OUTCOME_UNREACHABLE (health: not serving)
+//   5  refused or stopped: RESOURCE_EXHAUSTED (busy: retry later), DEADLINE_EXCEEDED, CANCELLED,
+//      ABORTED, UNAUTHENTICATED, PERMISSION_DENIED
+#pragma once
+
+#include <grpcpp/support/status.h>
+
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+namespace zermelo::client {
+
+enum class ExitCode : int {
+  kOk = 0,
+  kOther = 1,
+  kBadInput = 2,
+  kUnavailable = 3,
+  kUnreachable = 4,
+  kRefused = 5,
+};
+
+// The exit code for a call that ended with `code` (kOk for OK). Exhaustive over the canonical codes.
+ExitCode ExitCodeFor(grpc::StatusCode code);
+
+// The canonical upper-case name: "INVALID_ARGUMENT"; "CODE_42" for a number outside the list.
+std::string StatusCodeName(grpc::StatusCode code);
+
+// "zermelo: plan failed: INVALID_ARGUMENT: goals[0]: ... (server 127.0.0.1:50051)", no newline.
+std::string FormatRpcError(std::string_view call, const grpc::Status& status,
+                           std::string_view server);
+
+// Bad input found by the client before any call (exit code 2); the message names the flag.
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+}  // namespace zermelo::client

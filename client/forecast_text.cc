@@ -1,0 +1,111 @@
+#include "client/forecast_text.h"
+
+#include <cmath>
+#include <vector>
+
+#include "client/plan_table.h"
+#include "client/text_table.h"
+#include "client/time_text.h"
+
+namespace zermelo::client {
+namespace {
+
+namespace v1 = zermelo::v1;
+
+constexpr double kBytesPerMb = 1024.0 * 1024.0;
+
+std::string Area(const v1::Forecast& forecast) {
+  if (!forecast.has_area()) return "-";
+  const v1::Area& a = forecast.area();
+  return Fixed(a.west_deg(), 2) + ".." + Fixed(a.east_deg(), 2) + " x " + Fixed(a.south_deg(), 2) +
+         ".." + Fixed(a.north_deg(), 2);
+}
+
+std::string Span(const v1::Forecast& forecast) {
+  if (!forecast.has_first_time()) return "-";
+  const std::string last = forecast.has_last_time() ? FormatTime(forecast.last_time()) : "...";
+  std::string text = FormatTime(forecast.first_time()) + " .. " + last;
+  if (forecast.time_steps() > 0) text += " (" + std::to_string(forecast.time_steps()) + " steps)";
+  return text;
+}
+
+std::string Depths(const v1::Forecast& forecast) {
+  const int count = forecast.depth_levels_m_size();
+  if (count == 0) return "-";
+  if (count == 1) return Fixed(forecast.depth_levels_m(0), 0) + " m";
+  return std::to_string(count) + " (" + Fixed(forecast.depth_levels_m(0), 0) + ".." +
+         Fixed(forecast.depth_levels_m(count - 1), 0) + " m)";
+}
+
+}  // namespace
+
+std::string KindName(v1::ForecastKind kind) {
+  switch (kind) {
+    case v1::FORECAST_KIND_REGULAR:
+      return "REGULAR";
+    case v1::FORECAST_KIND_CURVILINEAR:
+      return "CURVILINEAR";
+    case v1::FORECAST_KIND_ANALYTIC:
+      return "ANALYTIC";
+    default:
+      return "?";
+  }
+}
+
+std::string FormatForecastList(const v1::ListForecastsResponse& response) {
+  std::vector<std::vector<std::string>> rows;
+  for (const v1::Forecast& f : response.forecasts()) {
+    rows.push_back({f.id(), KindName(f.kind()), f.loaded() ? "yes" : "no", Area(f), Span(f),
+                    Depths(f), Fixed(static_cast<double>(f.bytes_in_memory()) / kBytesPerMb, 1)});
+  }
+  std::string text = FormatTable(
+      {"id", "kind", "loaded", "area (W..E x S..N)", "time span", "depth levels", "MB"}, rows,
+      {false, false, false, false, false, false, true});
+  text += "cache " + Fixed(static_cast<double>(response.cache_bytes_used()) / kBytesPerMb, 1) +
+          " of " + Fixed(static_cast<double>(response.cache_bytes_limit()) / kBytesPerMb, 1) +
+          " MB used\n";
+  return text;
+}
+
+std::string FormatLoadResult(const v1::LoadForecastResponse& response) {
+  const double seconds = ToSeconds(response.load_time());
+  std::string text = "loaded " + response.forecast().id() + ": " + response.forecast().description();
+  text += seconds > 0.0 ? " in " + Fixed(seconds, 1) + " s\n" : " (already loaded)\n";
+  if (!response.evicted().empty()) {
+    text += "evicted:";
+    for (const std::string& id : response.evicted()) text += " " + id;
+    text += "\n";
+  }
+  return text;
+}
+
+std::string FormatSamples(const v1::SampleCurrentsResponse& response) {
+  std::vector<std::vector<std::string>> rows;
+  bool analytic = false;
+  for (const v1::CurrentSample& sample : response.samples()) {
+    std::vector<std::string> row;
+    if (sample.point().has_frame()) {
+      analytic = true;
+      row = {Fixed(sample.point().frame().x(), 4), Fixed(sample.point().frame().y(), 4)};
+    } else {
+      row = {Fixed(sample.point().geo().lon_deg(), 5), Fixed(sample.point().geo().lat_deg(), 5)};
+    }
+    if (!sample.valid()) {
+      row.insert(row.end(), {"-", "-", "-", "-", "no current (land, off the grid or time)"});
+    } else {
+      const double east = sample.east_mps();
+      const double north = sample.north_mps();
+      double direction = std::atan2(east, north) * 180.0 / 3.14159265358979323846;
+      if (direction < 0.0) direction += 360.0;
+      row.insert(row.end(), {Fixed(east, 3), Fixed(north, 3), Fixed(std::hypot(east, north), 3),
+                             Fixed(direction, 0), ""});
+    }
+    rows.push_back(std::move(row));
+  }
+  const std::string unit = analytic ? "" : " m/s";
+  return FormatTable({analytic ? "x" : "lon", analytic ? "y" : "lat", "east" + unit,
+                      "north" + unit, "speed" + unit, "toward T", ""},
+                     rows, {true, true, true, true, true, true});
+}
+
+}  // namespace zermelo::client

@@ -1,0 +1,26 @@
+// The files a plan is written as: which exports the output flags ask the server for, and writing
+// what it returns. Several Slocum goto files (a plan longer than one file holds) are written
+// beside -o's path under the server's names.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "client/client_flags.h"
+#include "zermelo/v1/mission.pb.h"
+
+namespace zermelo::client {
+
+// One export format per set output flag, in a fixed order (goto, GeoJSON, KML, GPX, CSV,
+// targets, SVG).
+std::vector<zermelo::v1::ExportFormat> RequestedExports(const OutputFlags& outputs);
+
+// Writes the result's exports to the paths the flags give and returns the paths written, in
+// the order written. One goto file goes to -o's path; several go into -o's directory under the
+// server's file names (a name with a directory part or ".." is refused). Throws
+// std::runtime_error naming the path when a file cannot be written, or when an asked-for
+// export is missing from the result.
+std::vector<std::string> WriteExports(const zermelo::v1::PlanResult& result,
+                                      const OutputFlags& outputs);
+
+}  // namespace zermelo::client

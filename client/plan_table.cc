@@ -1,0 +1,175 @@
+#include "client/plan_table.h"
+
+#include <array>
+#include <cinttypes>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <vector>
+
+#include "client/text_table.h"
+#include "client/time_text.h"
+
+namespace zermelo::client {
+namespace {
+
+namespace v1 = zermelo::v1;
+
+constexpr double kPi = 3.14159265358979323846;
+
+// Clockwise from north, 0..360, of a vector (east, north).
+double DirectionDeg(double east, double north) {
+  const double degrees = std::atan2(east, north) * 180.0 / kPi;
+  return degrees < 0.0 ? degrees + 360.0 : degrees;
+}
+
+std::string Degrees3(double degrees) {
+  const double wrapped = std::fmod(std::fmod(degrees, 360.0) + 360.0, 360.0);
+  std::array<char, 16> buffer{};
+  std::snprintf(buffer.data(), buffer.size(), "%03.0f", std::round(wrapped) >= 360.0 ? 0.0 : wrapped);
+  return buffer.data();
+}
+
+bool IsAnalytic(const v1::Plan& plan) {
+  return !plan.waypoints().empty() && plan.waypoints(0).position().has_frame();
+}
+
+}  // namespace
+
+std::string FormatDdmm(double decimal_deg, bool latitude) {
+  constexpr std::int64_t kUnitsPerMinute = 10000;
+  constexpr std::int64_t kUnitsPerDegree = 60 * kUnitsPerMinute;
+  if (!std::isfinite(decimal_deg)) return "nan";
+  const std::int64_t units =
+      std::llround(std::fabs(decimal_deg) * static_cast<double>(kUnitsPerDegree));
+  const std::int64_t degrees = units / kUnitsPerDegree;
+  const std::int64_t minute_units = units % kUnitsPerDegree;
+  const bool negative = decimal_deg < 0.0 && units != 0;
+  std::array<char, 40> buffer{};
+  const int written =
+      std::snprintf(buffer.data(), buffer.size(), "%s%0*" PRId64 "%02" PRId64 ".%04" PRId64,
+                    negative ? "-" : "", latitude ? 2 : 3, degrees, minute_units / kUnitsPerMinute,
+                    minute_units % kUnitsPerMinute);
+  return {buffer.data(), static_cast<std::size_t>(written)};
+}
+
+std::string FormatTime(const v1::Time& time) {
+  switch (time.kind_case()) {
+    case v1::Time::kUtc:
+      return FormatRfc3339(time.utc());
+    case v1::Time::kFieldTime:
+      return "t=" + FormatFieldTime(time.field_time());
+    case v1::Time::KIND_NOT_SET:
+      break;
+  }
+  return "-";
+}
+
+std::string FormatSpan(const v1::TimeSpan& span) {
+  switch (span.kind_case()) {
+    case v1::TimeSpan::kDuration:
+      return FormatTravelTime(ToSeconds(span.duration()));
+    case v1::TimeSpan::kFieldTime:
+      return FormatFieldTime(span.field_time());
+    case v1::TimeSpan::KIND_NOT_SET:
+      break;
+  }
+  return "-";
+}
+
+std::string FormatWaypointTable(const v1::Plan& plan) {
+  const bool analytic = IsAnalytic(plan);
+  std::vector<std::string> header;
+  if (analytic) {
+    header = {"#", "x", "y", "time", "steer", "course", "leg", "current", "goal"};
+  } else {
+    header = {"#",       "lon",          "lat",           "lon DDMM", "lat DDMM", "arrival (UTC)",
+              "steer T", "course T",     "leg",           "current",  "goal"};
+  }
+  std::vector<std::vector<std::string>> rows;
+  for (int k = 0; k < plan.waypoints_size(); ++k) {
+    const v1::Waypoint& waypoint = plan.waypoints(k);
+    std::vector<std::string> row = {std::to_string(k)};
+    if (analytic) {
+      row.push_back(Fixed(waypoint.position().frame().x(), 4));
+      row.push_back(Fixed(waypoint.position().frame().y(), 4));
+      row.push_back(waypoint.arrival().has_field_time()
+                        ? FormatFieldTime(waypoint.arrival().field_time())
+                        : FormatTime(waypoint.arrival()));
+    } else {
+      const v1::GeoPoint& geo = waypoint.position().geo();
+      row.push_back(Fixed(geo.lon_deg(), 5));
+      row.push_back(Fixed(geo.lat_deg(), 5));
+      row.push_back(FormatDdmm(geo.lon_deg(), false));
+      row.push_back(FormatDdmm(geo.lat_deg(), true));
+      row.push_back(FormatTime(waypoint.arrival()));
+    }
+    if (k > 0 && k - 1 < plan.legs_size()) {
+      const v1::Leg& leg = plan.legs(k - 1);
+      const double current_mps = std::hypot(leg.current_east_mps(), leg.current_north_mps());
+      row.push_back(Degrees3(leg.heading_deg()));
+      row.push_back(Degrees3(leg.course_deg()));
+      row.push_back(FormatSpan(leg.duration()));
+      row.push_back(Fixed(current_mps, 2) + (analytic ? " to " : " m/s to ") +
+                    Degrees3(DirectionDeg(leg.current_east_mps(), leg.current_north_mps())));
+    } else {
+      row.insert(row.end(), {"", "", "", ""});
+    }
+    row.emplace_back(waypoint.is_goal() ? "*" : "");
+    rows.push_back(std::move(row));
+  }
+  const std::vector<bool> right =
+      analytic ? std::vector<bool>{true, true, true, true, true, true}
+               : std::vector<bool>{true, true, true, true, true, false, true, true};
+  return FormatTable(header, rows, right);
+}
+
+std::string FormatEtaLine(const v1::Plan& plan) {
+  return "ETA " + FormatTime(plan.arrival()) + " (travel " + FormatSpan(plan.travel_time()) +
+         ", " + std::to_string(plan.waypoints_size()) + " waypoints)";
+}
+
+std::string FormatPlanResult(const v1::PlanResult& result) {
+  std::string text;
+  if (result.outcome() != v1::OUTCOME_REACHED) {
+    text += "unreachable: " + (result.reason().empty() ? std::string("no reason given")
+                                                       : result.reason()) + "\n";
+  } else {
+    text += FormatWaypointTable(result.plan());
+    text += FormatEtaLine(result.plan()) + "\n";
+  }
+  for (const std::string& warning : result.plan().warnings()) text += "warning: " + warning + "\n";
+  return text;
+}
+
+std::string FormatDepartureSample(const v1::DepartureSample& sample) {
+  std::string line = "depart " + FormatTime(sample.depart());
+  if (sample.has_travel_time()) {
+    line += "  travel " + FormatSpan(sample.travel_time());
+  } else {
+    line += "  excluded: " +
+            (sample.excluded_reason().empty() ? std::string("no reason given")
+                                              : sample.excluded_reason());
+  }
+  if (sample.refinement()) line += "  (refinement)";
+  return line;
+}
+
+std::string FormatDepartureResult(const v1::DepartureResult& result) {
+  std::string text = "best departure " + FormatTime(result.best_depart()) + " (travel " +
+                     FormatSpan(result.best_travel_time()) + ", " +
+                     std::to_string(result.searches()) + " departures evaluated)\n";
+  std::vector<std::vector<std::string>> rows;
+  for (const v1::DepartureSample& sample : result.samples()) {
+    rows.push_back({FormatTime(sample.depart()),
+                    sample.has_travel_time() ? FormatSpan(sample.travel_time()) : "-",
+                    sample.has_travel_time()
+                        ? (sample.refinement() ? "refinement" : "")
+                        : "excluded: " + sample.excluded_reason()});
+  }
+  text += FormatTable({"depart", "travel", "note"}, rows, {false, true});
+  text += FormatPlanResult(result.plan());
+  return text;
+}
+
+}  // namespace zermelo::client

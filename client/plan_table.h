@@ -1,0 +1,42 @@
+// The plan as a pilot reads it: a waypoint table (decimal degrees and the glider's DDMM.MMMM,
+// arrival UTC, heading to steer and course over ground, leg duration, mean current, goal mark),
+// the ETA line, warnings and, when unreachable, the reason. Analytic fields print x, y and the
+// field's own times. The departure search's best departure and sample table are here too.
+#pragma once
+
+#include <string>
+
+#include "zermelo/v1/mission.pb.h"
+#include "zermelo/v1/planner.pb.h"
+
+namespace zermelo::client {
+
+// Slocum/Webb DDMM.MMMM as goto files write lon/lat: -124.5 -> "-12430.0000", 48.25 ->
+// "4815.0000" (3 degree digits for longitude, 2 for latitude; rounded once, never "60.0000").
+std::string FormatDdmm(double decimal_deg, bool latitude);
+
+// "2024-10-31T11:23:45Z" or, for an analytic field, "t=8.5183"; "-" when unset.
+std::string FormatTime(const zermelo::v1::Time& time);
+
+// "3 d 11 h 24 min" or, for an analytic field, "8.5183"; "-" when unset.
+std::string FormatSpan(const zermelo::v1::TimeSpan& span);
+
+// The waypoint table; row k's leg columns describe the leg that arrives at waypoint k (from
+// k - 1), so the start's are blank.
+std::string FormatWaypointTable(const zermelo::v1::Plan& plan);
+
+// "ETA 2024-10-31T11:23:45Z (travel 3 d 11 h 24 min, 12 waypoints)".
+std::string FormatEtaLine(const zermelo::v1::Plan& plan);
+
+// Everything `plan` prints on stdout for a result: the table, ETA and warnings when reached;
+// "unreachable: <reason>" otherwise.
+std::string FormatPlanResult(const zermelo::v1::PlanResult& result);
+
+// One streamed departure sample: "depart 2024-10-29T01:00:00Z  travel 3 d 2 h 5 min" or
+// "depart ... excluded: <why>", "(refinement)" for Brent's evaluations.
+std::string FormatDepartureSample(const zermelo::v1::DepartureSample& sample);
+
+// The best departure, the samples' table, then FormatPlanResult of its plan.
+std::string FormatDepartureResult(const zermelo::v1::DepartureResult& result);
+
+}  // namespace zermelo::client

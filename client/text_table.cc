@@ -1,0 +1,44 @@
+#include "client/text_table.h"
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+
+namespace zermelo::client {
+
+std::string FormatTable(const std::vector<std::string>& header,
+                        const std::vector<std::vector<std::string>>& rows,
+                        const std::vector<bool>& right_aligned) {
+  std::vector<std::size_t> widths(header.size(), 0);
+  for (std::size_t c = 0; c < header.size(); ++c) widths[c] = header[c].size();
+  for (const auto& row : rows) {
+    for (std::size_t c = 0; c < row.size() && c < widths.size(); ++c) {
+      widths[c] = std::max(widths[c], row[c].size());
+    }
+  }
+  const auto line = [&](const std::vector<std::string>& cells) {
+    std::string text;
+    for (std::size_t c = 0; c < widths.size(); ++c) {
+      const std::string cell = c < cells.size() ? cells[c] : "";
+      const std::string pad(widths[c] - std::min(widths[c], cell.size()), ' ');
+      const bool right = c < right_aligned.size() && right_aligned[c];
+      text += (c == 0 ? "" : "  ") + (right ? pad + cell : cell + pad);
+    }
+    while (!text.empty() && text.back() == ' ') text.pop_back();
+    return text + "\n";
+  };
+  std::string table = line(header);
+  std::size_t rule = 0;
+  for (const std::size_t width : widths) rule += width + 2;
+  table += std::string(rule > 2 ? rule - 2 : 0, '-') + "\n";
+  for (const auto& row : rows) table += line(row);
+  return table;
+}
+
+std::string Fixed(double value, int decimals) {
+  std::array<char, 64> buffer{};
+  const int written = std::snprintf(buffer.data(), buffer.size(), "%.*f", decimals, value);
+  return {buffer.data(), static_cast<std::size_t>(std::max(written, 0))};
+}
+
+}  // namespace zermelo::client

@@ -1,0 +1,18 @@
+// Plain-text tables for the terminal: columns padded to their widest cell, two spaces apart.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace zermelo::client {
+
+// The header, a rule of dashes, then the rows; every line ends in '\n'. Cells of columns
+// marked in `right_aligned` (by index) are right-aligned (numbers), the rest left-aligned.
+std::string FormatTable(const std::vector<std::string>& header,
+                        const std::vector<std::vector<std::string>>& rows,
+                        const std::vector<bool>& right_aligned = {});
+
+// printf-style "%.*f".
+std::string Fixed(double value, int decimals);
+
+}  // namespace zermelo::client
