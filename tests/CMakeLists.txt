@@ -98,3 +98,16 @@ add_test(NAME core_has_no_grpc
 
 add_subdirectory(bench)
 add_subdirectory(plan)
+
+# The command-line client (client/), against a fake Planner service; it never sees core.
+add_executable(client_test
+  client/client_flags_test.cc
+  client/commands_test.cc
+  client/exit_codes_test.cc
+  client/output_files_test.cc
+  client/plan_table_test.cc
+  client/time_text_test.cc)
+target_link_libraries(client_test PRIVATE zermelo_client_lib GTest::gtest_main zermelo_warnings)
+gtest_discover_tests(client_test DISCOVERY_TIMEOUT 60)
+add_test(NAME client_has_no_core
+  COMMAND sh -c "! grep -rEn '#include *\"core/' '${PROJECT_SOURCE_DIR}/client'")

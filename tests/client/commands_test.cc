@@ -1,0 +1,519 @@
+// The whole `zermelo` command line run against a fake Planner (and Health) service on
+// 127.0.0.1:0 with canned streams and errors: the server of issue 5 is written elsewhere.
+#include "client/commands.h"
+
+#include <grpcpp/grpcpp.h>
+#include <gtest/gtest.h>
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <condition_variable>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <mutex>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "client/time_text.h"
+#include "grpc/health/v1/health.grpc.pb.h"
+#include "zermelo/v1/planner.grpc.pb.h"
+
+namespace zermelo::client {
+namespace {
+
+namespace v1 = zermelo::v1;
+using grpc::health::v1::HealthCheckRequest;
+using grpc::health::v1::HealthCheckResponse;
+
+class FakePlanner final : public v1::Planner::Service {
+ public:
+  // What PlanMission and OptimizeDeparture answer: these events, then this status; with
+  // `wait_for_cancel`, the call is held open until the client's deadline cancels it.
+  void Answer(std::vector<v1::PlanMissionEvent> plan_events,
+              std::vector<v1::OptimizeDepartureEvent> departure_events, grpc::Status status,
+              bool wait_for_cancel) {
+    const std::lock_guard lock(mutex_);
+    plan_events_ = std::move(plan_events);
+    departure_events_ = std::move(departure_events);
+    status_ = std::move(status);
+    wait_for_cancel_ = wait_for_cancel;
+  }
+
+  grpc::Status ListForecasts(grpc::ServerContext* /*context*/,
+                             const v1::ListForecastsRequest* /*request*/,
+                             v1::ListForecastsResponse* response) override {
+    const std::lock_guard lock(mutex_);
+    ++list_calls_;
+    v1::Forecast& jet = *response->add_forecasts();
+    jet.set_id("jet");
+    jet.set_kind(v1::FORECAST_KIND_ANALYTIC);
+    jet.set_loaded(true);
+    jet.mutable_first_time()->set_field_time(0.0);
+    v1::Forecast& wcofs = *response->add_forecasts();
+    wcofs.set_id("wcofs");
+    wcofs.set_kind(v1::FORECAST_KIND_CURVILINEAR);
+    wcofs.set_loaded(true);
+    wcofs.mutable_area()->set_west_deg(-130.0);
+    wcofs.mutable_area()->set_east_deg(-120.0);
+    wcofs.mutable_area()->set_south_deg(40.0);
+    wcofs.mutable_area()->set_north_deg(50.0);
+    *wcofs.mutable_first_time()->mutable_utc() = *ParseRfc3339("2024-10-29T00:00:00Z");
+    *wcofs.mutable_last_time()->mutable_utc() = *ParseRfc3339("2024-11-01T00:00:00Z");
+    wcofs.set_time_steps(73);
+    wcofs.add_depth_levels_m(0.0);
+    wcofs.add_depth_levels_m(500.0);
+    wcofs.set_bytes_in_memory(64ULL * 1024 * 1024);
+    response->set_cache_bytes_used(64ULL * 1024 * 1024);
+    response->set_cache_bytes_limit(1024ULL * 1024 * 1024);
+    return grpc::Status::OK;
+  }
+
+  grpc::Status PlanMission(grpc::ServerContext* context, const v1::PlanMissionRequest* request,
+                           grpc::ServerWriter<v1::PlanMissionEvent>* writer) override {
+    std::vector<v1::PlanMissionEvent> events;
+    {
+      const std::lock_guard lock(mutex_);
+      ++plan_calls_;
+      last_mission_ = request->mission();
+      const auto token = context->client_metadata().find("authorization");
+      last_authorization_ = token == context->client_metadata().end()
+                                ? ""
+                                : std::string(token->second.data(), token->second.size());
+      events = plan_events_;
+    }
+    for (const v1::PlanMissionEvent& event : events) writer->Write(event);
+    return Finish(context);
+  }
+
+  grpc::Status OptimizeDeparture(grpc::ServerContext* context,
+                                 const v1::OptimizeDepartureRequest* request,
+                                 grpc::ServerWriter<v1::OptimizeDepartureEvent>* writer) override {
+    std::vector<v1::OptimizeDepartureEvent> events;
+    {
+      const std::lock_guard lock(mutex_);
+      last_departure_ = *request;
+      events = departure_events_;
+    }
+    for (const v1::OptimizeDepartureEvent& event : events) writer->Write(event);
+    return Finish(context);
+  }
+
+  // Waits (bounded) until a held call has seen its cancellation.
+  bool WaitForCancelSeen() {
+    std::unique_lock lock(mutex_);
+    return cancel_seen_changed_.wait_for(lock, std::chrono::seconds(60),
+                                         [this] { return cancel_seen_; });
+  }
+
+  int list_calls() {
+    const std::lock_guard lock(mutex_);
+    return list_calls_;
+  }
+  int plan_calls() {
+    const std::lock_guard lock(mutex_);
+    return plan_calls_;
+  }
+  v1::MissionRequest last_mission() {
+    const std::lock_guard lock(mutex_);
+    return last_mission_;
+  }
+  v1::OptimizeDepartureRequest last_departure() {
+    const std::lock_guard lock(mutex_);
+    return last_departure_;
+  }
+  std::string last_authorization() {
+    const std::lock_guard lock(mutex_);
+    return last_authorization_;
+  }
+
+ private:
+  grpc::Status Finish(grpc::ServerContext* context) {
+    bool wait = false;
+    grpc::Status status;
+    {
+      const std::lock_guard lock(mutex_);
+      wait = wait_for_cancel_;
+      status = status_;
+    }
+    if (wait) {
+      // The sync API has no cancellation callback: poll, bounded so nothing hangs.
+      const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+      while (!context->IsCancelled() && std::chrono::steady_clock::now() < give_up) {
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      }
+      const std::lock_guard lock(mutex_);
+      cancel_seen_ = context->IsCancelled();
+      cancel_seen_changed_.notify_all();
+      return grpc::Status::CANCELLED;
+    }
+    return status;
+  }
+
+  std::mutex mutex_;
+  std::condition_variable cancel_seen_changed_;
+  std::vector<v1::PlanMissionEvent> plan_events_;
+  std::vector<v1::OptimizeDepartureEvent> departure_events_;
+  grpc::Status status_;
+  bool wait_for_cancel_ = false;
+  bool cancel_seen_ = false;
+  int list_calls_ = 0;
+  int plan_calls_ = 0;
+  v1::MissionRequest last_mission_;
+  v1::OptimizeDepartureRequest last_departure_;
+  std::string last_authorization_;
+};
+
+class FakeHealth final : public grpc::health::v1::Health::Service {
+ public:
+  void Set(HealthCheckResponse::ServingStatus status) {
+    const std::lock_guard lock(mutex_);
+    status_ = status;
+  }
+  grpc::Status Check(grpc::ServerContext* /*context*/, const HealthCheckRequest* /*request*/,
+                     HealthCheckResponse* response) override {
+    const std::lock_guard lock(mutex_);
+    response->set_status(status_);
+    return grpc::Status::OK;
+  }
+
+ private:
+  std::mutex mutex_;
+  HealthCheckResponse::ServingStatus status_ = HealthCheckResponse::SERVING;
+};
+
+v1::PlanMissionEvent ProgressEvent(v1::Stage stage, double fraction) {
+  v1::PlanMissionEvent event;
+  event.mutable_progress()->set_stage(stage);
+  event.mutable_progress()->set_fraction(fraction);
+  event.mutable_progress()->set_settled_vertices(static_cast<std::int64_t>(fraction * 1000));
+  return event;
+}
+
+v1::PlanResult ReachedResult() {
+  v1::PlanResult result;
+  result.set_outcome(v1::OUTCOME_REACHED);
+  v1::Plan& plan = *result.mutable_plan();
+  plan.set_forecast_id("wcofs");
+  for (const double lon : {-124.5, -124.0}) {
+    v1::Waypoint& waypoint = *plan.add_waypoints();
+    waypoint.mutable_position()->mutable_geo()->set_lon_deg(lon);
+    waypoint.mutable_position()->mutable_geo()->set_lat_deg(48.25);
+    *waypoint.mutable_arrival()->mutable_utc() =
+        *ParseRfc3339(lon < -124.2 ? "2024-10-29T00:00:00Z" : "2024-10-29T10:30:00Z");
+    waypoint.set_is_goal(lon > -124.2);
+  }
+  v1::Leg& leg = *plan.add_legs();
+  *leg.mutable_duration()->mutable_duration() = ToDuration(10.5 * 3600);
+  leg.set_heading_deg(95.0);
+  leg.set_course_deg(90.0);
+  *plan.mutable_arrival()->mutable_utc() = *ParseRfc3339("2024-10-29T10:30:00Z");
+  *plan.mutable_travel_time()->mutable_duration() = ToDuration(10.5 * 3600);
+  for (const char* name : {"goto_l10.ma", "goto_l11.ma"}) {
+    v1::ExportedFile& file = *result.add_exports();
+    file.set_format(v1::EXPORT_FORMAT_SLOCUM_GOTO);
+    file.set_file_name(name);
+    file.set_content(std::string("contents of ") + name);
+  }
+  v1::ExportedFile& geojson = *result.add_exports();
+  geojson.set_format(v1::EXPORT_FORMAT_GEOJSON);
+  geojson.set_file_name("plan.geojson");
+  geojson.set_content("{\"type\": \"FeatureCollection\"}");
+  return result;
+}
+
+v1::PlanMissionEvent ResultEvent(const v1::PlanResult& result) {
+  v1::PlanMissionEvent event;
+  *event.mutable_result() = result;
+  return event;
+}
+
+struct CliRun {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+class CommandsTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    grpc::ServerBuilder builder;
+    builder.AddListeningPort("127.0.0.1:0", grpc::InsecureServerCredentials(), &port_);
+    builder.RegisterService(&planner_);
+    builder.RegisterService(&health_);
+    server_ = builder.BuildAndStart();
+    ASSERT_NE(server_, nullptr);
+    ASSERT_GT(port_, 0);
+    server_address_ = "127.0.0.1:" + std::to_string(port_);
+    std::string pattern = std::filesystem::temp_directory_path() / "zermelo_cli_XXXXXX";
+    ASSERT_NE(mkdtemp(pattern.data()), nullptr);
+    dir_ = pattern;
+  }
+  void TearDown() override {
+    server_->Shutdown(std::chrono::system_clock::now() + std::chrono::seconds(5));
+    std::filesystem::remove_all(dir_);
+  }
+
+  CliRun Zermelo(const std::string& command, std::vector<std::string> flags) {
+    std::vector<std::string> args = {command, "--server", server_address_};
+    args.insert(args.end(), flags.begin(), flags.end());
+    std::ostringstream out;
+    std::ostringstream err;
+    CliRun run;
+    run.exit_code = RunZermelo(args, out, err, /*err_is_terminal=*/false);
+    run.out = out.str();
+    run.err = err.str();
+    std::cout << "$ zermelo " << command << " ... -> " << run.exit_code << "\n" << run.out
+              << run.err;
+    return run;
+  }
+
+  std::vector<std::string> GeoPlanFlags() const {
+    return {"--forecast", "wcofs", "--start", "-124.5,48.25", "--goal", "-124,48.25", "--depart",
+            "2024-10-29T00:00:00Z"};
+  }
+
+  FakePlanner planner_;
+  FakeHealth health_;
+  std::unique_ptr<grpc::Server> server_;
+  int port_ = 0;
+  std::string server_address_;
+  std::string dir_;
+};
+
+TEST_F(CommandsTest, PlanShowsProgressThenTheTableAndWritesTheFiles) {
+  planner_.Answer({ProgressEvent(v1::STAGE_SEARCHING, 0.2), ProgressEvent(v1::STAGE_SEARCHING, 0.6),
+                   ProgressEvent(v1::STAGE_SMOOTHING, 0.9), ResultEvent(ReachedResult())},
+                  {}, grpc::Status::OK, false);
+  std::vector<std::string> flags = GeoPlanFlags();
+  flags.insert(flags.end(), {"-o", dir_ + "/goto_l10.ma", "--geojson", dir_ + "/route.geojson"});
+  const CliRun run = Zermelo("plan", flags);
+  EXPECT_EQ(run.exit_code, 0);
+  EXPECT_NE(run.err.find(" 20% searching"), std::string::npos);
+  EXPECT_EQ(run.err.find(" 60% searching"), std::string::npos);  // one line per stage
+  EXPECT_NE(run.err.find(" 90% smoothing"), std::string::npos);
+  EXPECT_NE(run.out.find("-12430.0000"), std::string::npos);
+  EXPECT_NE(run.out.find("ETA 2024-10-29T10:30:00Z (travel 10 h 30 min, 2 waypoints)"),
+            std::string::npos);
+  EXPECT_NE(run.out.find("wrote " + dir_ + "/goto_l11.ma"), std::string::npos);
+  EXPECT_TRUE(std::filesystem::exists(dir_ + "/goto_l10.ma"));
+  EXPECT_TRUE(std::filesystem::exists(dir_ + "/route.geojson"));
+
+  const v1::MissionRequest mission = planner_.last_mission();
+  EXPECT_EQ(mission.forecast_id(), "wcofs");
+  EXPECT_TRUE(mission.start().has_geo());
+  EXPECT_TRUE(mission.depart().has_utc());
+  ASSERT_EQ(mission.exports_size(), 2);
+  EXPECT_EQ(mission.exports(0), v1::EXPORT_FORMAT_SLOCUM_GOTO);
+  EXPECT_EQ(mission.exports(1), v1::EXPORT_FORMAT_GEOJSON);
+  EXPECT_EQ(mission.goto_options().list_number(), 10);
+  EXPECT_EQ(planner_.list_calls(), 1);
+}
+
+TEST_F(CommandsTest, AnalyticForecastSendsFramePositionsAndFieldTimes) {
+  v1::PlanResult result;
+  result.set_outcome(v1::OUTCOME_UNREACHABLE);
+  result.set_reason("no route before the field's end");
+  planner_.Answer({ResultEvent(result)}, {}, grpc::Status::OK, false);
+  const CliRun run =
+      Zermelo("plan", {"--start", "1.2,-2", "--goal", "8.8,2", "--depart", "0", "--speed", "1"});
+  const v1::MissionRequest mission = planner_.last_mission();
+  EXPECT_EQ(mission.forecast_id(), "jet");
+  EXPECT_TRUE(mission.start().has_frame());
+  EXPECT_TRUE(mission.goals(0).has_frame());
+  EXPECT_TRUE(mission.depart().has_field_time());
+  EXPECT_EQ(mission.grid_spacing_m(), 0.4);
+  EXPECT_EQ(run.exit_code, 4);
+}
+
+TEST_F(CommandsTest, UnreachableExitsWithFourAndTheReason) {
+  v1::PlanResult result;
+  result.set_outcome(v1::OUTCOME_UNREACHABLE);
+  result.set_reason("the current at the goal exceeds the glider's speed");
+  planner_.Answer({ProgressEvent(v1::STAGE_SEARCHING, 0.5), ResultEvent(result)}, {},
+                  grpc::Status::OK, false);
+  std::vector<std::string> flags = GeoPlanFlags();
+  flags.insert(flags.end(), {"-o", dir_ + "/goto_l10.ma"});
+  const CliRun run = Zermelo("plan", flags);
+  EXPECT_EQ(run.exit_code, 4);
+  EXPECT_NE(run.out.find("unreachable: the current at the goal exceeds the glider's speed"),
+            std::string::npos);
+  EXPECT_FALSE(std::filesystem::exists(dir_ + "/goto_l10.ma"));
+}
+
+TEST_F(CommandsTest, ErrorStatusIsOneLineAndItsExitCode) {
+  planner_.Answer({ProgressEvent(v1::STAGE_QUEUED, 0.0)}, {},
+                  grpc::Status(grpc::StatusCode::INVALID_ARGUMENT,
+                               "goals[0].geo: lat_deg must be within -90..90"),
+                  false);
+  const CliRun run = Zermelo("plan", GeoPlanFlags());
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("zermelo: plan failed: INVALID_ARGUMENT: goals[0].geo: lat_deg must be "
+                         "within -90..90 (server " +
+                         server_address_ + ")\n"),
+            std::string::npos);
+  EXPECT_TRUE(run.out.empty());
+
+  planner_.Answer({}, {}, grpc::Status(grpc::StatusCode::RESOURCE_EXHAUSTED, "queue full"), false);
+  EXPECT_EQ(Zermelo("plan", GeoPlanFlags()).exit_code, 5);
+  planner_.Answer({}, {}, grpc::Status(grpc::StatusCode::INTERNAL, "bug"), false);
+  EXPECT_EQ(Zermelo("plan", GeoPlanFlags()).exit_code, 1);
+  planner_.Answer({}, {}, grpc::Status::OK, false);  // a stream without a result
+  const CliRun empty = Zermelo("plan", GeoPlanFlags());
+  EXPECT_EQ(empty.exit_code, 1);
+  EXPECT_NE(empty.err.find("the stream had no result"), std::string::npos);
+}
+
+TEST_F(CommandsTest, DeadlineStopsTheCallWithFive) {
+  planner_.Answer({ProgressEvent(v1::STAGE_SEARCHING, 0.1)}, {}, grpc::Status::OK, true);
+  std::vector<std::string> flags = GeoPlanFlags();
+  flags.insert(flags.end(), {"--timeout", "0.5s"});
+  const CliRun run = Zermelo("plan", flags);
+  EXPECT_EQ(run.exit_code, 5);
+  EXPECT_NE(run.err.find("zermelo: plan failed: DEADLINE_EXCEEDED"), std::string::npos);
+  EXPECT_TRUE(planner_.WaitForCancelSeen());
+}
+
+TEST_F(CommandsTest, UnknownForecastListsTheIdsAndPlansNothing) {
+  const CliRun run = Zermelo("plan", {"--forecast", "hycom", "--start", "0,0", "--goal", "1,1"});
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("--forecast: the server has no forecast 'hycom' (it has: jet, wcofs)"),
+            std::string::npos);
+  EXPECT_EQ(planner_.plan_calls(), 0);
+}
+
+TEST_F(CommandsTest, BadInputIsRefusedBeforeAnyCall) {
+  const CliRun nan = Zermelo("plan", {"--start", "0,0", "--goal", "1,nan"});
+  EXPECT_EQ(nan.exit_code, 2);
+  EXPECT_NE(nan.err.find("--goal[0]: 'nan' is not a finite number"), std::string::npos);
+  const CliRun time = Zermelo("plan", {"--start", "0,0", "--goal", "1,1", "--depart", "noon"});
+  EXPECT_EQ(time.exit_code, 2);
+  EXPECT_NE(time.err.find("--depart: 'noon'"), std::string::npos);
+  const CliRun flag = Zermelo("plan", {"--start", "0,0", "--goal", "1,1", "--sectors", "4"});
+  EXPECT_EQ(flag.exit_code, 2);
+  EXPECT_NE(flag.err.find("--sectors"), std::string::npos);
+  EXPECT_EQ(planner_.list_calls(), 0);
+  EXPECT_EQ(planner_.plan_calls(), 0);
+}
+
+TEST_F(CommandsTest, TokenGoesAsBearerMetadata) {
+  planner_.Answer({ResultEvent(ReachedResult())}, {}, grpc::Status::OK, false);
+  const std::string token_file = dir_ + "/token";
+  std::ofstream(token_file) << "s3cret\n";
+  std::vector<std::string> flags = GeoPlanFlags();
+  flags.insert(flags.end(), {"--token-file", token_file, "--quiet"});
+  const CliRun run = Zermelo("plan", flags);
+  EXPECT_EQ(run.exit_code, 0);
+  EXPECT_EQ(planner_.last_authorization(), "Bearer s3cret");
+  EXPECT_TRUE(run.err.empty());
+}
+
+TEST_F(CommandsTest, JsonIsOneDocumentWithTheFilesWritten) {
+  planner_.Answer({ProgressEvent(v1::STAGE_SEARCHING, 0.5), ResultEvent(ReachedResult())}, {},
+                  grpc::Status::OK, false);
+  std::vector<std::string> flags = GeoPlanFlags();
+  flags.insert(flags.end(), {"--json", "--geojson", dir_ + "/r.geojson"});
+  const CliRun run = Zermelo("plan", flags);
+  EXPECT_EQ(run.exit_code, 0);
+  EXPECT_TRUE(run.err.empty());  // no progress with --json
+  const nlohmann::json document = nlohmann::json::parse(run.out);
+  EXPECT_EQ(document["result"]["outcome"], "OUTCOME_REACHED");
+  EXPECT_EQ(document["result"]["plan"]["waypoints"].size(), 2U);
+  ASSERT_EQ(document["files_written"].size(), 1U);
+  EXPECT_EQ(document["files_written"][0], dir_ + "/r.geojson");
+}
+
+TEST_F(CommandsTest, DepartureStreamsSamplesThenTheBestAndThePlan) {
+  v1::OptimizeDepartureEvent first;
+  *first.mutable_sample()->mutable_depart()->mutable_utc() = *ParseRfc3339("2024-10-29T00:00:00Z");
+  *first.mutable_sample()->mutable_travel_time()->mutable_duration() = ToDuration(11 * 3600);
+  v1::OptimizeDepartureEvent second;
+  *second.mutable_sample()->mutable_depart()->mutable_utc() = *ParseRfc3339("2024-10-29T06:00:00Z");
+  second.mutable_sample()->set_excluded_reason("past the forecast's end");
+  v1::OptimizeDepartureEvent last;
+  v1::DepartureResult& result = *last.mutable_result();
+  *result.mutable_best_depart()->mutable_utc() = *ParseRfc3339("2024-10-29T00:00:00Z");
+  *result.mutable_best_travel_time()->mutable_duration() = ToDuration(10.5 * 3600);
+  *result.add_samples() = first.sample();
+  *result.add_samples() = second.sample();
+  result.set_searches(2);
+  *result.mutable_plan() = ReachedResult();
+  v1::OptimizeDepartureEvent progress;
+  progress.mutable_progress()->set_stage(v1::STAGE_DEPARTURE);
+  progress.mutable_progress()->set_fraction(0.5);
+  planner_.Answer({}, {progress, first, second, last}, grpc::Status::OK, false);
+
+  std::vector<std::string> flags = GeoPlanFlags();
+  flags.insert(flags.end(), {"--window", "2024-10-29T00:00:00Z,2024-10-29T06:00:00Z", "--step",
+                             "6h", "-o", dir_ + "/goto_l10.ma"});
+  const CliRun run = Zermelo("departure", flags);
+  EXPECT_EQ(run.exit_code, 0);
+  EXPECT_NE(run.err.find("depart 2024-10-29T00:00:00Z  travel 11 h 0 min"), std::string::npos);
+  EXPECT_NE(run.err.find("depart 2024-10-29T06:00:00Z  excluded: past the forecast's end"),
+            std::string::npos);
+  EXPECT_NE(run.out.find("best departure 2024-10-29T00:00:00Z (travel 10 h 30 min"),
+            std::string::npos);
+  EXPECT_NE(run.out.find("ETA 2024-10-29T10:30:00Z"), std::string::npos);
+  EXPECT_TRUE(std::filesystem::exists(dir_ + "/goto_l11.ma"));
+  const v1::OptimizeDepartureRequest request = planner_.last_departure();
+  EXPECT_EQ(request.window().step().duration().seconds(), 6 * 3600);
+  EXPECT_TRUE(request.window().end().has_utc());
+}
+
+TEST_F(CommandsTest, ForecastsAndHealth) {
+  const CliRun list = Zermelo("forecasts", {});
+  EXPECT_EQ(list.exit_code, 0);
+  EXPECT_NE(list.out.find("ANALYTIC"), std::string::npos);
+  EXPECT_NE(list.out.find("2024-10-29T00:00:00Z .. 2024-11-01T00:00:00Z (73 steps)"),
+            std::string::npos);
+  EXPECT_NE(list.out.find("cache 64.0 of 1024.0 MB used"), std::string::npos);
+
+  const CliRun serving = Zermelo("health", {});
+  EXPECT_EQ(serving.exit_code, 0);
+  EXPECT_EQ(serving.out, "SERVING\n");
+  health_.Set(HealthCheckResponse::NOT_SERVING);
+  const CliRun not_serving = Zermelo("health", {});
+  EXPECT_EQ(not_serving.exit_code, 4);
+  EXPECT_EQ(not_serving.out, "NOT_SERVING\n");
+}
+
+TEST(CommandsNoServerTest, UnreachableServerExitsWithThree) {
+  // A port nothing listens on: bound to 127.0.0.1:0 to learn a free one, then closed.
+  const int socket_fd = socket(AF_INET, SOCK_STREAM, 0);
+  ASSERT_GE(socket_fd, 0);
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  socklen_t length = sizeof(address);
+  ASSERT_EQ(bind(socket_fd, reinterpret_cast<sockaddr*>(&address), length), 0);
+  ASSERT_EQ(getsockname(socket_fd, reinterpret_cast<sockaddr*>(&address), &length), 0);
+  const int port = ntohs(address.sin_port);
+  close(socket_fd);
+  std::ostringstream out;
+  std::ostringstream err;
+  const int code = RunZermelo({"health", "--server", "127.0.0.1:" + std::to_string(port)}, out,
+                              err, false);
+  std::cout << err.str();
+  EXPECT_EQ(code, 3);
+  EXPECT_NE(err.str().find("zermelo: health failed: UNAVAILABLE"), std::string::npos);
+}
+
+TEST(CommandsNoServerTest, HelpExplainsFlagsAndExitCodes) {
+  std::ostringstream out;
+  std::ostringstream err;
+  EXPECT_EQ(RunZermelo({"plan", "--help"}, out, err, false), 0);
+  EXPECT_NE(out.str().find("--speed"), std::string::npos);
+  EXPECT_NE(out.str().find("m/s"), std::string::npos);
+  EXPECT_NE(out.str().find("4  no feasible route"), std::string::npos);
+  std::ostringstream none;
+  EXPECT_EQ(RunZermelo({}, none, err, false), 2);
+}
+
+}  // namespace
+}  // namespace zermelo::client
