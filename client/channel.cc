@@ -1,13 +1,13 @@
 #include "client/channel.h"
 
-#include <grpcpp/create_channel.h>
-#include <grpcpp/security/credentials.h>
-#include <grpcpp/support/channel_arguments.h>
-
 #include <chrono>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+
+#include <grpcpp/create_channel.h>
+#include <grpcpp/security/credentials.h>
+#include <grpcpp/support/channel_arguments.h>
 
 #include "client/exit_codes.h"
 
@@ -51,8 +51,10 @@ std::string ReadToken(const CommonFlags& flags) {
   std::string token;
   if (!flags.token_file.empty()) {
     token = ReadFile("--token-file", flags.token_file);
-  } else if (const char* env = std::getenv("ZERMELO_TOKEN"); env != nullptr) {
-    token = env;
+  } else {
+    // Nothing in the client calls setenv, so this read cannot race a write.
+    const char* env = std::getenv("ZERMELO_TOKEN");  // NOLINT(concurrency-mt-unsafe)
+    if (env != nullptr) token = env;
   }
   while (!token.empty() && (token.back() == '\n' || token.back() == '\r' || token.back() == ' ')) {
     token.pop_back();

@@ -2,12 +2,12 @@
 // override) and the bearer token each call carries.
 #pragma once
 
-#include <grpcpp/channel.h>
-#include <grpcpp/client_context.h>
-
 #include <memory>
 #include <optional>
 #include <string>
+
+#include <grpcpp/channel.h>
+#include <grpcpp/client_context.h>
 
 #include "client/client_flags.h"
 

@@ -26,7 +26,9 @@ std::vector<std::string> Split(const std::string& text, char separator) {
   return parts;
 }
 
-std::string Quoted(const std::string& text) { return "'" + text + "'"; }
+std::string Quoted(const std::string& text) {
+  return "'" + text + "'";
+}
 
 double Number(const std::string& flag, const std::string& text, const std::string& what) {
   const std::optional<double> value = ParseNumber(text);
@@ -131,29 +133,34 @@ void AddCommonFlags(CLI::App* command, CommonFlags* flags) {
 void AddPlanFlags(CLI::App* command, PlanFlags* flags) {
   command->add_option("--forecast", flags->forecast, "forecast id (see `zermelo forecasts`)")
       ->capture_default_str();
-  command->add_option("--start", flags->start,
-                      "where the glider starts: LON,LAT in decimal degrees (analytic field: X,Y)")
+  command
+      ->add_option("--start", flags->start,
+                   "where the glider starts: LON,LAT in decimal degrees (analytic field: X,Y)")
       ->type_name("LON,LAT")
       ->required();
-  command->add_option("--goal", flags->goals,
-                      "a goal LON,LAT in decimal degrees (X,Y); repeat for several, in order")
+  command
+      ->add_option("--goal", flags->goals,
+                   "a goal LON,LAT in decimal degrees (X,Y); repeat for several, in order")
       ->type_name("LON,LAT");
   command->add_option("--goals-file", flags->goals_file,
                       "a Slocum goto_lNN.ma whose waypoints are goals, after any --goal");
-  command->add_option("--depart", flags->depart,
-                      "departure, RFC 3339 UTC (2024-10-29T00:00:00Z; analytic: its own time, a "
-                      "number); default: the forecast's first time")
+  command
+      ->add_option("--depart", flags->depart,
+                   "departure, RFC 3339 UTC (2024-10-29T00:00:00Z; analytic: its own time, a "
+                   "number); default: the forecast's first time")
       ->type_name("TIME");
   command->add_option("--speed", flags->speed, "glider speed through the water, m/s")
       ->type_name("M/S")
       ->capture_default_str();
-  command->add_option("--dive-to", flags->dive_to,
-                      "bottom of the yo, m below the surface (currents are averaged over the band)");
+  command->add_option(
+      "--dive-to", flags->dive_to,
+      "bottom of the yo, m below the surface (currents are averaged over the band)");
   command->add_option("--climb-to", flags->climb_to, "top of the yo, m below the surface (0)");
   command->add_option("--grid-m", flags->grid,
                       "spacing of the planning grid, m (default 2000; analytic fields 0.4)");
-  command->add_option("--sectors", flags->sectors,
-                      "grid connectivity: 1 (8 neighbours), 2 (16) or 3 (32; default)")
+  command
+      ->add_option("--sectors", flags->sectors,
+                   "grid connectivity: 1 (8 neighbours), 2 (16) or 3 (32; default)")
       ->check(CLI::Range(1, 3));
   command->add_option("--method", flags->method,
                       "search: tve, itve, atve, ztve or zatve (default zatve)");
@@ -179,11 +186,13 @@ void AddPlanFlags(CLI::App* command, PlanFlags* flags) {
 }
 
 void AddDepartureFlags(CLI::App* command, DepartureFlags* flags) {
-  command->add_option("--window", flags->window,
-                      "earliest and latest departure BEGIN,END, RFC 3339 UTC (analytic: numbers)")
+  command
+      ->add_option("--window", flags->window,
+                   "earliest and latest departure BEGIN,END, RFC 3339 UTC (analytic: numbers)")
       ->required();
-  command->add_option("--step", flags->step,
-                      "between sampled departures: 1h, 30min, 600 (s); analytic: a number")
+  command
+      ->add_option("--step", flags->step,
+                   "between sampled departures: 1h, 30min, 600 (s); analytic: a number")
       ->required();
   command->add_option("--sample-grid-m", flags->sample_grid,
                       "grid spacing of the sampling searches, m (coarser is faster; default: "
@@ -244,8 +253,7 @@ v1::Position ParsePosition(const std::string& flag, const std::string& text, Fie
 v1::Time ParseTime(const std::string& flag, const std::string& text, FieldKind kind) {
   v1::Time time;
   const std::optional<double> number = ParseNumber(text);
-  const std::optional<google::protobuf::Timestamp> utc =
-      number ? std::nullopt : ParseRfc3339(text);
+  const std::optional<google::protobuf::Timestamp> utc = number ? std::nullopt : ParseRfc3339(text);
   if (kind == FieldKind::kAnalytic) {
     if (!number) {
       throw UsageError(flag + ": " + Quoted(text) +
@@ -283,7 +291,9 @@ v1::Interpolation ParseInterpolation(const std::string& flag, const std::string&
   v1::Interpolation interpolation;
   if (text.empty()) return interpolation;
   const std::vector<std::string> parts = Split(text, ',');
-  if (parts.size() > 3) throw UsageError(flag + ": " + Quoted(text) + " is not SPACE[,DEPTH[,TIME]]");
+  if (parts.size() > 3) {
+    throw UsageError(flag + ": " + Quoted(text) + " is not SPACE[,DEPTH[,TIME]]");
+  }
   interpolation.set_space(SpaceSchemeFor(flag, parts[0]));
   if (parts.size() > 1) interpolation.set_depth(AxisSchemeFor(flag, parts[1], "depth"));
   if (parts.size() > 2) interpolation.set_time(AxisSchemeFor(flag, parts[2], "time"));
@@ -297,8 +307,7 @@ v1::MissionRequest BuildMissionRequest(const PlanFlags& flags, FieldKind kind,
   request.set_forecast_id(flags.forecast);
   *request.mutable_start() = ParsePosition("--start", flags.start, kind);
   for (std::size_t i = 0; i < flags.goals.size(); ++i) {
-    *request.add_goals() =
-        ParsePosition("--goal[" + std::to_string(i) + "]", flags.goals[i], kind);
+    *request.add_goals() = ParsePosition("--goal[" + std::to_string(i) + "]", flags.goals[i], kind);
   }
   if (goals) *request.mutable_goals_goto() = *goals;
   if (flags.goals.empty() && !goals) {
@@ -313,10 +322,9 @@ v1::MissionRequest BuildMissionRequest(const PlanFlags& flags, FieldKind kind,
     }
     if (flags.dive_to.empty()) throw UsageError("--dive-to: needed with --climb-to (m)");
     const double dive_m = PositiveNumber("--dive-to", flags.dive_to, "m below the surface");
-    const double climb_m =
-        flags.climb_to.empty() ? 0.0
-                               : NonNegativeNumber("--climb-to", flags.climb_to,
-                                                   "m below the surface");
+    const double climb_m = flags.climb_to.empty() ? 0.0
+                                                  : NonNegativeNumber("--climb-to", flags.climb_to,
+                                                                      "m below the surface");
     if (climb_m >= dive_m) {
       throw UsageError("--climb-to: " + flags.climb_to + " m must be above --dive-to " +
                        flags.dive_to + " m");
@@ -348,7 +356,9 @@ v1::MissionRequest BuildMissionRequest(const PlanFlags& flags, FieldKind kind,
 v1::DepartureWindow BuildDepartureWindow(const DepartureFlags& flags, FieldKind kind) {
   v1::DepartureWindow window;
   const std::vector<std::string> parts = Split(flags.window, ',');
-  if (parts.size() != 2) throw UsageError("--window: " + Quoted(flags.window) + " is not BEGIN,END");
+  if (parts.size() != 2) {
+    throw UsageError("--window: " + Quoted(flags.window) + " is not BEGIN,END");
+  }
   *window.mutable_begin() = ParseTime("--window (BEGIN)", parts[0], kind);
   *window.mutable_end() = ParseTime("--window (END)", parts[1], kind);
   if (window.begin().kind_case() == window.end().kind_case()) {
@@ -381,8 +391,7 @@ v1::SampleCurrentsRequest BuildSampleRequest(const SampleFlags& flags, FieldKind
   if (!flags.points.empty()) {
     const std::vector<std::string> points = Split(flags.points, ';');
     for (std::size_t i = 0; i < points.size(); ++i) {
-      *request.add_points() =
-          ParsePosition("--points[" + std::to_string(i) + "]", points[i], kind);
+      *request.add_points() = ParsePosition("--points[" + std::to_string(i) + "]", points[i], kind);
     }
   } else {
     const std::vector<std::string> parts = Split(flags.grid, ',');

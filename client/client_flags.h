@@ -3,11 +3,11 @@
 // function throws UsageError ("--start: latitude 95 is outside -90..90").
 #pragma once
 
-#include <CLI/CLI.hpp>
-
 #include <optional>
 #include <string>
 #include <vector>
+
+#include <CLI/CLI.hpp>
 
 #include "zermelo/v1/forecast.pb.h"
 #include "zermelo/v1/mission.pb.h"

@@ -1,13 +1,13 @@
 #include "client/commands.h"
 
-#include <CLI/CLI.hpp>
-#include <grpcpp/grpcpp.h>
-
 #include <algorithm>
 #include <memory>
 #include <optional>
 #include <stdexcept>
 #include <utility>
+
+#include <CLI/CLI.hpp>
+#include <grpcpp/grpcpp.h>
 
 #include "client/channel.h"
 #include "client/client_flags.h"
@@ -92,8 +92,8 @@ class Session {
       }
       ids += (ids.empty() ? "" : ", ") + forecast.id();
     }
-    throw UsageError(flag + ": the server has no forecast '" + id + "' (it has: " +
-                     (ids.empty() ? std::string("none") : ids) + ")");
+    throw UsageError(flag + ": the server has no forecast '" + id +
+                     "' (it has: " + (ids.empty() ? std::string("none") : ids) + ")");
   }
 
   v1::Planner::Stub& planner() const { return *planner_; }
@@ -107,7 +107,9 @@ class Session {
   std::unique_ptr<v1::Planner::Stub> planner_;
 };
 
-void PrintJson(const Io& io, const nlohmann::json& document) { io.out << document.dump(2) << '\n'; }
+void PrintJson(const Io& io, const nlohmann::json& document) {
+  io.out << document.dump(2) << '\n';
+}
 
 int RunForecasts(const CommonFlags& common, const Io& io) {
   const Session session(common);
@@ -247,9 +249,8 @@ int RunHealth(const CommonFlags& common, const std::string& service, const Io& i
   } else {
     io.out << HealthCheckResponse::ServingStatus_Name(response.status()) << '\n';
   }
-  return static_cast<int>(response.status() == HealthCheckResponse::SERVING
-                              ? ExitCode::kOk
-                              : ExitCode::kUnreachable);
+  return static_cast<int>(
+      response.status() == HealthCheckResponse::SERVING ? ExitCode::kOk : ExitCode::kUnreachable);
 }
 
 }  // namespace

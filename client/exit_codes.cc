@@ -75,8 +75,8 @@ std::string StatusCodeName(grpc::StatusCode code) {
 
 std::string FormatRpcError(std::string_view call, const grpc::Status& status,
                            std::string_view server) {
-  std::string line = "zermelo: " + std::string(call) + " failed: " +
-                     StatusCodeName(status.error_code());
+  std::string line =
+      "zermelo: " + std::string(call) + " failed: " + StatusCodeName(status.error_code());
   if (!status.error_message().empty()) line += ": " + status.error_message();
   if (status.error_code() == grpc::StatusCode::RESOURCE_EXHAUSTED) {
     line += " (the server is busy: retry later)";

@@ -11,11 +11,11 @@
 //      ABORTED, UNAUTHENTICATED, PERMISSION_DENIED
 #pragma once
 
-#include <grpcpp/support/status.h>
-
 #include <stdexcept>
 #include <string>
 #include <string_view>
+
+#include <grpcpp/support/status.h>
 
 namespace zermelo::client {
 
@@ -28,7 +28,8 @@ enum class ExitCode : int {
   kRefused = 5,
 };
 
-// The exit code for a call that ended with `code` (kOk for OK). Exhaustive over the canonical codes.
+// The exit code for a call that ended with `code` (kOk for OK). Exhaustive over the canonical
+// codes.
 ExitCode ExitCodeFor(grpc::StatusCode code);
 
 // The canonical upper-case name: "INVALID_ARGUMENT"; "CODE_42" for a number outside the list.

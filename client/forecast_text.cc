@@ -58,9 +58,9 @@ std::string FormatForecastList(const v1::ListForecastsResponse& response) {
     rows.push_back({f.id(), KindName(f.kind()), f.loaded() ? "yes" : "no", Area(f), Span(f),
                     Depths(f), Fixed(static_cast<double>(f.bytes_in_memory()) / kBytesPerMb, 1)});
   }
-  std::string text = FormatTable(
-      {"id", "kind", "loaded", "area (W..E x S..N)", "time span", "depth levels", "MB"}, rows,
-      {false, false, false, false, false, false, true});
+  std::string text =
+      FormatTable({"id", "kind", "loaded", "area (W..E x S..N)", "time span", "depth levels", "MB"},
+                  rows, {false, false, false, false, false, false, true});
   text += "cache " + Fixed(static_cast<double>(response.cache_bytes_used()) / kBytesPerMb, 1) +
           " of " + Fixed(static_cast<double>(response.cache_bytes_limit()) / kBytesPerMb, 1) +
           " MB used\n";
@@ -69,7 +69,8 @@ std::string FormatForecastList(const v1::ListForecastsResponse& response) {
 
 std::string FormatLoadResult(const v1::LoadForecastResponse& response) {
   const double seconds = ToSeconds(response.load_time());
-  std::string text = "loaded " + response.forecast().id() + ": " + response.forecast().description();
+  std::string text =
+      "loaded " + response.forecast().id() + ": " + response.forecast().description();
   text += seconds > 0.0 ? " in " + Fixed(seconds, 1) + " s\n" : " (already loaded)\n";
   if (!response.evicted().empty()) {
     text += "evicted:";
@@ -103,8 +104,8 @@ std::string FormatSamples(const v1::SampleCurrentsResponse& response) {
     rows.push_back(std::move(row));
   }
   const std::string unit = analytic ? "" : " m/s";
-  return FormatTable({analytic ? "x" : "lon", analytic ? "y" : "lat", "east" + unit,
-                      "north" + unit, "speed" + unit, "toward T", ""},
+  return FormatTable({analytic ? "x" : "lon", analytic ? "y" : "lat", "east" + unit, "north" + unit,
+                      "speed" + unit, "toward T", ""},
                      rows, {true, true, true, true, true, true});
 }
 

@@ -1,8 +1,8 @@
 #include "client/json_output.h"
 
-#include <google/protobuf/util/json_util.h>
-
 #include <stdexcept>
+
+#include <google/protobuf/util/json_util.h>
 
 namespace zermelo::client {
 
@@ -12,8 +12,8 @@ nlohmann::json MessageToJson(const google::protobuf::Message& message) {
   std::string text;
   const auto status = google::protobuf::util::MessageToJsonString(message, &text, options);
   if (!status.ok()) {
-    throw std::runtime_error("cannot convert " + message.GetTypeName() + " to JSON: " +
-                             std::string(status.message()));
+    throw std::runtime_error("cannot convert " + message.GetTypeName() +
+                             " to JSON: " + status.ToString());
   }
   return nlohmann::json::parse(text);
 }

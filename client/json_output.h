@@ -2,11 +2,11 @@
 // protobuf's JSON mapping keeping the .proto field names (snake_case, as documented there).
 #pragma once
 
-#include <google/protobuf/message.h>
-
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
+
+#include <google/protobuf/message.h>
+#include <nlohmann/json.hpp>
 
 namespace zermelo::client {
 

@@ -1,10 +1,10 @@
 // zermelo: the pilot's command-line client of the Zermelo planning server. Exit codes are listed
 // in client/exit_codes.h and in `zermelo --help`.
-#include <unistd.h>
-
 #include <iostream>
 #include <string>
 #include <vector>
+
+#include <unistd.h>
 
 #include "client/commands.h"
 

@@ -26,7 +26,8 @@ double DirectionDeg(double east, double north) {
 std::string Degrees3(double degrees) {
   const double wrapped = std::fmod(std::fmod(degrees, 360.0) + 360.0, 360.0);
   std::array<char, 16> buffer{};
-  std::snprintf(buffer.data(), buffer.size(), "%03.0f", std::round(wrapped) >= 360.0 ? 0.0 : wrapped);
+  std::snprintf(buffer.data(), buffer.size(), "%03.0f",
+                std::round(wrapped) >= 360.0 ? 0.0 : wrapped);
   return buffer.data();
 }
 
@@ -46,10 +47,9 @@ std::string FormatDdmm(double decimal_deg, bool latitude) {
   const std::int64_t minute_units = units % kUnitsPerDegree;
   const bool negative = decimal_deg < 0.0 && units != 0;
   std::array<char, 40> buffer{};
-  const int written =
-      std::snprintf(buffer.data(), buffer.size(), "%s%0*" PRId64 "%02" PRId64 ".%04" PRId64,
-                    negative ? "-" : "", latitude ? 2 : 3, degrees, minute_units / kUnitsPerMinute,
-                    minute_units % kUnitsPerMinute);
+  const int written = std::snprintf(
+      buffer.data(), buffer.size(), "%s%0*" PRId64 "%02" PRId64 ".%04" PRId64, negative ? "-" : "",
+      latitude ? 2 : 3, degrees, minute_units / kUnitsPerMinute, minute_units % kUnitsPerMinute);
   return {buffer.data(), static_cast<std::size_t>(written)};
 }
 
@@ -83,8 +83,8 @@ std::string FormatWaypointTable(const v1::Plan& plan) {
   if (analytic) {
     header = {"#", "x", "y", "time", "steer", "course", "leg", "current", "goal"};
   } else {
-    header = {"#",       "lon",          "lat",           "lon DDMM", "lat DDMM", "arrival (UTC)",
-              "steer T", "course T",     "leg",           "current",  "goal"};
+    header = {"#",       "lon",      "lat", "lon DDMM", "lat DDMM", "arrival (UTC)",
+              "steer T", "course T", "leg", "current",  "goal"};
   }
   std::vector<std::vector<std::string>> rows;
   for (int k = 0; k < plan.waypoints_size(); ++k) {
@@ -125,15 +125,15 @@ std::string FormatWaypointTable(const v1::Plan& plan) {
 }
 
 std::string FormatEtaLine(const v1::Plan& plan) {
-  return "ETA " + FormatTime(plan.arrival()) + " (travel " + FormatSpan(plan.travel_time()) +
-         ", " + std::to_string(plan.waypoints_size()) + " waypoints)";
+  return "ETA " + FormatTime(plan.arrival()) + " (travel " + FormatSpan(plan.travel_time()) + ", " +
+         std::to_string(plan.waypoints_size()) + " waypoints)";
 }
 
 std::string FormatPlanResult(const v1::PlanResult& result) {
   std::string text;
   if (result.outcome() != v1::OUTCOME_REACHED) {
-    text += "unreachable: " + (result.reason().empty() ? std::string("no reason given")
-                                                       : result.reason()) + "\n";
+    text += "unreachable: " +
+            (result.reason().empty() ? std::string("no reason given") : result.reason()) + "\n";
   } else {
     text += FormatWaypointTable(result.plan());
     text += FormatEtaLine(result.plan()) + "\n";
@@ -147,9 +147,8 @@ std::string FormatDepartureSample(const v1::DepartureSample& sample) {
   if (sample.has_travel_time()) {
     line += "  travel " + FormatSpan(sample.travel_time());
   } else {
-    line += "  excluded: " +
-            (sample.excluded_reason().empty() ? std::string("no reason given")
-                                              : sample.excluded_reason());
+    line += "  excluded: " + (sample.excluded_reason().empty() ? std::string("no reason given")
+                                                               : sample.excluded_reason());
   }
   if (sample.refinement()) line += "  (refinement)";
   return line;
@@ -163,9 +162,8 @@ std::string FormatDepartureResult(const v1::DepartureResult& result) {
   for (const v1::DepartureSample& sample : result.samples()) {
     rows.push_back({FormatTime(sample.depart()),
                     sample.has_travel_time() ? FormatSpan(sample.travel_time()) : "-",
-                    sample.has_travel_time()
-                        ? (sample.refinement() ? "refinement" : "")
-                        : "excluded: " + sample.excluded_reason()});
+                    sample.has_travel_time() ? (sample.refinement() ? "refinement" : "")
+                                             : "excluded: " + sample.excluded_reason()});
   }
   text += FormatTable({"depart", "travel", "note"}, rows, {false, true});
   text += FormatPlanResult(result.plan());

@@ -43,8 +43,7 @@ std::string FormatProgress(const zermelo::v1::Progress& progress) {
   std::array<char, 160> buffer{};
   std::snprintf(buffer.data(), buffer.size(), " %3d%% %s  %" PRId64 " settled  %.1f s",
                 static_cast<int>(std::lround(fraction * 100.0)),
-                StageName(progress.stage()).c_str(),
-                progress.settled_vertices(),
+                StageName(progress.stage()).c_str(), progress.settled_vertices(),
                 ToSeconds(progress.elapsed()));
   bar += buffer.data();
   if (!progress.detail().empty()) bar += "  " + progress.detail();

@@ -1,13 +1,13 @@
 #include "client/time_text.h"
 
-#include <google/protobuf/util/time_util.h>
-
 #include <array>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <system_error>
+
+#include <google/protobuf/util/time_util.h>
 
 namespace zermelo::client {
 namespace {

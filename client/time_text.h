@@ -3,12 +3,12 @@
 // seconds) and travel times ("3 d 11 h 24 min"). Pure functions, thread-safe.
 #pragma once
 
-#include <google/protobuf/duration.pb.h>
-#include <google/protobuf/timestamp.pb.h>
-
 #include <optional>
 #include <string>
 #include <string_view>
+
+#include <google/protobuf/duration.pb.h>
+#include <google/protobuf/timestamp.pb.h>
 
 namespace zermelo::client {
 

@@ -108,6 +108,6 @@ add_executable(client_test
   client/plan_table_test.cc
   client/time_text_test.cc)
 target_link_libraries(client_test PRIVATE zermelo_client_lib GTest::gtest_main zermelo_warnings)
-gtest_discover_tests(client_test DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(client_test TEST_PREFIX "client." DISCOVERY_TIMEOUT 60)
 add_test(NAME client_has_no_core
   COMMAND sh -c "! grep -rEn '#include *\"core/' '${PROJECT_SOURCE_DIR}/client'")

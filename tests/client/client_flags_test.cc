@@ -1,9 +1,9 @@
 #include "client/client_flags.h"
 
-#include <gtest/gtest.h>
-
 #include <string>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "client/exit_codes.h"
 
@@ -34,12 +34,38 @@ std::string UsageMessage(F&& build) {
 }
 
 TEST(MissionFlagsTest, GriddedForecastSendsGeoAndUtc) {
-  const PlanFlags flags = ParsePlan(
-      {"--forecast", "wcofs", "--start", "-124.5,48.25", "--goal", "-124,48.5", "--goal",
-       "-123.5,48.75", "--depart", "2024-10-29T00:00:00Z", "--speed", "0.35", "--dive-to", "200",
-       "--climb-to", "5", "--grid-m", "1500", "--sectors", "2", "--method", "atve", "--path",
-       "refine", "--corridor-m", "20000", "--beyond-forecast", "hold-last", "--interp",
-       "bicubic,akima,cubic", "--title", "run 7"});
+  const PlanFlags flags = ParsePlan({"--forecast",
+                                     "wcofs",
+                                     "--start",
+                                     "-124.5,48.25",
+                                     "--goal",
+                                     "-124,48.5",
+                                     "--goal",
+                                     "-123.5,48.75",
+                                     "--depart",
+                                     "2024-10-29T00:00:00Z",
+                                     "--speed",
+                                     "0.35",
+                                     "--dive-to",
+                                     "200",
+                                     "--climb-to",
+                                     "5",
+                                     "--grid-m",
+                                     "1500",
+                                     "--sectors",
+                                     "2",
+                                     "--method",
+                                     "atve",
+                                     "--path",
+                                     "refine",
+                                     "--corridor-m",
+                                     "20000",
+                                     "--beyond-forecast",
+                                     "hold-last",
+                                     "--interp",
+                                     "bicubic,akima,cubic",
+                                     "--title",
+                                     "run 7"});
   const v1::MissionRequest request = BuildMissionRequest(flags, FieldKind::kGridded, std::nullopt);
   EXPECT_EQ(request.forecast_id(), "wcofs");
   ASSERT_TRUE(request.start().has_geo());
@@ -86,8 +112,10 @@ TEST(MissionFlagsTest, AnalyticFieldSendsFrameAndFieldTime) {
 
 TEST(MissionFlagsTest, MethodsAndDefaults) {
   const std::vector<std::pair<std::string, v1::SearchMethod>> methods = {
-      {"tve", v1::SEARCH_METHOD_TVE},   {"itve", v1::SEARCH_METHOD_ITVE},
-      {"atve", v1::SEARCH_METHOD_ASTAR_TVE}, {"ztve", v1::SEARCH_METHOD_ZTVE},
+      {"tve", v1::SEARCH_METHOD_TVE},
+      {"itve", v1::SEARCH_METHOD_ITVE},
+      {"atve", v1::SEARCH_METHOD_ASTAR_TVE},
+      {"ztve", v1::SEARCH_METHOD_ZTVE},
       {"zatve", v1::SEARCH_METHOD_ZASTAR_TVE}};
   for (const auto& [name, method] : methods) {
     const PlanFlags flags = ParsePlan({"--start", "0,0", "--goal", "1,1", "--method", name});
@@ -112,9 +140,9 @@ TEST(MissionFlagsTest, ExportsFollowTheOutputFlags) {
   EXPECT_EQ(request.exports(2), v1::EXPORT_FORMAT_SVG);
   EXPECT_EQ(request.goto_options().list_number(), 12);  // from the goto_lNN.ma name
 
-  const PlanFlags all = ParsePlan({"--start", "0,0", "--goal", "1,1", "-o", "x.ma", "--geojson",
-                                   "a", "--kml", "b", "--gpx", "c", "--csv", "d", "--targets", "e",
-                                   "--svg", "f"});
+  const PlanFlags all =
+      ParsePlan({"--start", "0,0", "--goal", "1,1", "-o", "x.ma", "--geojson", "a", "--kml", "b",
+                 "--gpx", "c", "--csv", "d", "--targets", "e", "--svg", "f"});
   EXPECT_EQ(BuildMissionRequest(all, FieldKind::kGridded, std::nullopt).exports_size(), 7);
   EXPECT_FALSE(BuildMissionRequest(all, FieldKind::kGridded, std::nullopt).has_goto_options());
 }
@@ -128,8 +156,9 @@ TEST(MissionFlagsTest, GoalsFileTextGoesToGoalsGoto) {
   EXPECT_EQ(request.goals_size(), 0);
   EXPECT_EQ(request.goals_goto().file_name(), "goto_l90.ma");
   EXPECT_EQ(request.goals_goto().text(), "behavior_name=goto_list\n");
-  EXPECT_NE(UsageMessage([] { (void)ReadGoalsFile("/nonexistent/goto_l90.ma"); })
-                .find("--goals-file: cannot read"),
+  EXPECT_NE(UsageMessage([] {
+              (void)ReadGoalsFile("/nonexistent/goto_l90.ma");
+            }).find("--goals-file: cannot read"),
             std::string::npos);
 }
 
@@ -156,9 +185,9 @@ TEST(MissionFlagsTest, BadInputNamesTheFlag) {
             std::string::npos);
   EXPECT_EQ(message({"--start", "0,0", "--goal", "1,1", "--speed", "0"}, geo),
             "--speed: must be > 0 (m/s through the water), got 0");
-  EXPECT_EQ(message({"--start", "0,0", "--goal", "1,1", "--dive-to", "10", "--climb-to", "20"},
-                    geo),
-            "--climb-to: 20 m must be above --dive-to 10 m");
+  EXPECT_EQ(
+      message({"--start", "0,0", "--goal", "1,1", "--dive-to", "10", "--climb-to", "20"}, geo),
+      "--climb-to: 20 m must be above --dive-to 10 m");
   EXPECT_NE(message({"--start", "0,0", "--goal", "1,1", "--dive-to", "10"}, FieldKind::kAnalytic)
                 .find("--dive-to: forecast 'jet' is analytic"),
             std::string::npos);
@@ -169,8 +198,7 @@ TEST(MissionFlagsTest, BadInputNamesTheFlag) {
                 .find("--interp: depth scheme 'quadratic'"),
             std::string::npos);
   // Before the forecast's kind is known, either kind of time passes and malformed text fails.
-  EXPECT_EQ(message({"--start", "0,0", "--goal", "1,1", "--depart", "4"}, FieldKind::kUnknown),
-            "");
+  EXPECT_EQ(message({"--start", "0,0", "--goal", "1,1", "--depart", "4"}, FieldKind::kUnknown), "");
   EXPECT_NE(message({"--start", "0,0", "--goal", "1,1", "--depart", "4x"}, FieldKind::kUnknown),
             "");
 }
@@ -203,13 +231,15 @@ TEST(DepartureFlagsTest, WindowAndStep) {
 
   DepartureFlags reversed = flags;
   reversed.window = "2024-10-30T00:00:00Z,2024-10-29T00:00:00Z";
-  EXPECT_NE(UsageMessage([&] { (void)BuildDepartureWindow(reversed, FieldKind::kGridded); })
-                .find("--window: END"),
+  EXPECT_NE(UsageMessage([&] {
+              (void)BuildDepartureWindow(reversed, FieldKind::kGridded);
+            }).find("--window: END"),
             std::string::npos);
   DepartureFlags bad_step = flags;
   bad_step.step = "soon";
-  EXPECT_NE(UsageMessage([&] { (void)BuildDepartureWindow(bad_step, FieldKind::kGridded); })
-                .find("--step: 'soon' is not a duration"),
+  EXPECT_NE(UsageMessage([&] {
+              (void)BuildDepartureWindow(bad_step, FieldKind::kGridded);
+            }).find("--step: 'soon' is not a duration"),
             std::string::npos);
 }
 

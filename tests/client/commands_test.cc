@@ -2,24 +2,24 @@
 // 127.0.0.1:0 with canned streams and errors: the server of issue 5 is written elsewhere.
 #include "client/commands.h"
 
-#include <grpcpp/grpcpp.h>
-#include <gtest/gtest.h>
-#include <arpa/inet.h>
-#include <netinet/in.h>
-#include <sys/socket.h>
-#include <unistd.h>
-
 #include <chrono>
 #include <condition_variable>
 #include <filesystem>
 #include <fstream>
 #include <memory>
 #include <mutex>
-#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
+
+#include <arpa/inet.h>
+#include <grpcpp/grpcpp.h>
+#include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <nlohmann/json.hpp>
+#include <sys/socket.h>
+#include <unistd.h>
 
 #include "client/time_text.h"
 #include "grpc/health/v1/health.grpc.pb.h"
@@ -72,6 +72,36 @@ class FakePlanner final : public v1::Planner::Service {
     wcofs.set_bytes_in_memory(64ULL * 1024 * 1024);
     response->set_cache_bytes_used(64ULL * 1024 * 1024);
     response->set_cache_bytes_limit(1024ULL * 1024 * 1024);
+    return grpc::Status::OK;
+  }
+
+  grpc::Status LoadForecast(grpc::ServerContext* /*context*/,
+                            const v1::LoadForecastRequest* request,
+                            v1::LoadForecastResponse* response) override {
+    const std::lock_guard lock(mutex_);
+    last_load_ = *request;
+    if (request->id() != "wcofs") {
+      return {grpc::StatusCode::NOT_FOUND, "no file " + request->id() + ".nc"};
+    }
+    response->mutable_forecast()->set_id("wcofs");
+    response->mutable_forecast()->set_description("WCOFS subset");
+    *response->mutable_load_time() = ToDuration(2.5);
+    response->add_evicted("hycom");
+    return grpc::Status::OK;
+  }
+
+  grpc::Status SampleCurrents(grpc::ServerContext* /*context*/,
+                              const v1::SampleCurrentsRequest* request,
+                              v1::SampleCurrentsResponse* response) override {
+    const std::lock_guard lock(mutex_);
+    last_sample_ = *request;
+    for (int i = 0; i < request->points_size(); ++i) {
+      v1::CurrentSample& sample = *response->add_samples();
+      *sample.mutable_point() = request->points(i);
+      sample.set_valid(i == 0);
+      sample.set_east_mps(i == 0 ? 0.3 : 0.0);
+      sample.set_north_mps(i == 0 ? 0.4 : 0.0);
+    }
     return grpc::Status::OK;
   }
 
@@ -128,6 +158,14 @@ class FakePlanner final : public v1::Planner::Service {
     const std::lock_guard lock(mutex_);
     return last_departure_;
   }
+  v1::LoadForecastRequest last_load() {
+    const std::lock_guard lock(mutex_);
+    return last_load_;
+  }
+  v1::SampleCurrentsRequest last_sample() {
+    const std::lock_guard lock(mutex_);
+    return last_sample_;
+  }
   std::string last_authorization() {
     const std::lock_guard lock(mutex_);
     return last_authorization_;
@@ -167,6 +205,8 @@ class FakePlanner final : public v1::Planner::Service {
   int plan_calls_ = 0;
   v1::MissionRequest last_mission_;
   v1::OptimizeDepartureRequest last_departure_;
+  v1::LoadForecastRequest last_load_;
+  v1::SampleCurrentsRequest last_sample_;
   std::string last_authorization_;
 };
 
@@ -224,7 +264,7 @@ v1::PlanResult ReachedResult() {
   v1::ExportedFile& geojson = *result.add_exports();
   geojson.set_format(v1::EXPORT_FORMAT_GEOJSON);
   geojson.set_file_name("plan.geojson");
-  geojson.set_content("{\"type\": \"FeatureCollection\"}");
+  geojson.set_content(R"({"type": "FeatureCollection"})");
   return result;
 }
 
@@ -269,14 +309,14 @@ class CommandsTest : public ::testing::Test {
     run.exit_code = RunZermelo(args, out, err, /*err_is_terminal=*/false);
     run.out = out.str();
     run.err = err.str();
-    std::cout << "$ zermelo " << command << " ... -> " << run.exit_code << "\n" << run.out
-              << run.err;
+    std::cout << "$ zermelo " << command << " ... -> " << run.exit_code << "\n"
+              << run.out << run.err;
     return run;
   }
 
-  std::vector<std::string> GeoPlanFlags() const {
-    return {"--forecast", "wcofs", "--start", "-124.5,48.25", "--goal", "-124,48.25", "--depart",
-            "2024-10-29T00:00:00Z"};
+  static std::vector<std::string> GeoPlanFlags() {
+    return {"--forecast", "wcofs",      "--start",  "-124.5,48.25",
+            "--goal",     "-124,48.25", "--depart", "2024-10-29T00:00:00Z"};
   }
 
   FakePlanner planner_;
@@ -483,6 +523,41 @@ TEST_F(CommandsTest, ForecastsAndHealth) {
   EXPECT_EQ(not_serving.out, "NOT_SERVING\n");
 }
 
+TEST_F(CommandsTest, LoadAndSamplePrintWhatTheServerSays) {
+  const CliRun load = Zermelo("load", {"wcofs", "--reload"});
+  EXPECT_EQ(load.exit_code, 0);
+  EXPECT_EQ(load.out, "loaded wcofs: WCOFS subset in 2.5 s\nevicted: hycom\n");
+  EXPECT_TRUE(planner_.last_load().reload());
+
+  const CliRun sample = Zermelo(
+      "sample", {"--forecast", "wcofs", "--points", "-124.5,48.25;-124,48", "--depth", "50"});
+  EXPECT_EQ(sample.exit_code, 0);
+  for (const char* cell : {"east m/s", "0.300", "0.400", "0.500", "37"}) {
+    EXPECT_NE(sample.out.find(cell), std::string::npos) << cell;
+  }
+  EXPECT_NE(sample.out.find("no current"), std::string::npos);
+  ASSERT_EQ(planner_.last_sample().points_size(), 2);
+  EXPECT_TRUE(planner_.last_sample().points(0).has_geo());
+  EXPECT_EQ(planner_.last_sample().depth_m(), 50.0);
+
+  const CliRun missing = Zermelo("load", {"nope"});
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.err.find("zermelo: load failed: NOT_FOUND: no file nope.nc"),
+            std::string::npos);
+}
+
+TEST_F(CommandsTest, TlsFlagsAreCheckedBeforeConnecting) {
+  const CliRun no_key = Zermelo("health", {"--tls", "--cert", dir_ + "/client.pem"});
+  EXPECT_EQ(no_key.exit_code, 2);
+  EXPECT_NE(no_key.err.find("--key: needed with --cert"), std::string::npos);
+  const CliRun no_ca = Zermelo("health", {"--tls", "--ca", dir_ + "/missing-ca.pem"});
+  EXPECT_EQ(no_ca.exit_code, 2);
+  EXPECT_NE(no_ca.err.find("--ca: cannot read"), std::string::npos);
+  const CliRun no_tls = Zermelo("health", {"--ca", dir_ + "/ca.pem"});
+  EXPECT_EQ(no_tls.exit_code, 2);
+  EXPECT_NE(no_tls.err.find("--tls: needed with --ca"), std::string::npos);
+}
+
 TEST(CommandsNoServerTest, UnreachableServerExitsWithThree) {
   // A port nothing listens on: bound to 127.0.0.1:0 to learn a free one, then closed.
   const int socket_fd = socket(AF_INET, SOCK_STREAM, 0);
@@ -497,8 +572,8 @@ TEST(CommandsNoServerTest, UnreachableServerExitsWithThree) {
   close(socket_fd);
   std::ostringstream out;
   std::ostringstream err;
-  const int code = RunZermelo({"health", "--server", "127.0.0.1:" + std::to_string(port)}, out,
-                              err, false);
+  const int code =
+      RunZermelo({"health", "--server", "127.0.0.1:" + std::to_string(port)}, out, err, false);
   std::cout << err.str();
   EXPECT_EQ(code, 3);
   EXPECT_NE(err.str().find("zermelo: health failed: UNAVAILABLE"), std::string::npos);

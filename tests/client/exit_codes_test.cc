@@ -1,9 +1,9 @@
 #include "client/exit_codes.h"
 
-#include <gtest/gtest.h>
-
 #include <utility>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 namespace zermelo::client {
 namespace {

@@ -1,14 +1,14 @@
 #include "client/output_files.h"
 
-#include <gtest/gtest.h>
-#include <unistd.h>
-
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+
+#include <gtest/gtest.h>
+#include <unistd.h>
 
 namespace zermelo::client {
 namespace {

@@ -1,12 +1,12 @@
 #include "client/plan_table.h"
 
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <iostream>
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "client/progress_bar.h"
 #include "client/time_text.h"
@@ -68,7 +68,8 @@ v1::PlanResult SmallPlan() {
   second.set_current_north_mps(-0.2);
   *plan.mutable_depart() = Utc("2024-10-29T00:00:00Z");
   *plan.mutable_arrival() = Utc("2024-10-31T11:23:45Z");
-  *plan.mutable_travel_time()->mutable_duration() = ToDuration(2 * 86400 + 11 * 3600 + 23 * 60 + 45);
+  *plan.mutable_travel_time()->mutable_duration() =
+      ToDuration(2 * 86400 + 11 * 3600 + 23 * 60 + 45);
   plan.add_warnings("the last forecast step holds from 2024-10-31T00:00:00Z");
   return result;
 }
@@ -115,7 +116,7 @@ TEST(PlanTableTest, AnalyticPlanPrintsFrameAndFieldTimes) {
   plan.mutable_travel_time()->set_field_time(8.5183);
   const std::string text = FormatPlanResult(result);
   std::cout << text;
-  EXPECT_NE(text.find("x"), std::string::npos);
+  EXPECT_NE(text.find("  x  "), std::string::npos);
   EXPECT_EQ(text.find("DDMM"), std::string::npos);
   EXPECT_NE(text.find("8.8000"), std::string::npos);
   EXPECT_NE(text.find("ETA t=8.5183 (travel 8.5183, 2 waypoints)"), std::string::npos);

@@ -1,8 +1,8 @@
 #include "client/time_text.h"
 
-#include <gtest/gtest.h>
-
 #include <cmath>
+
+#include <gtest/gtest.h>
 
 namespace zermelo::client {
 namespace {
