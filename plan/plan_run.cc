@@ -71,6 +71,7 @@ ExitCode ExitCodeFor(const core::Status& status) {
       return kExitStopped;
     case core::StatusCode::kOk:
     case core::StatusCode::kFailedPrecondition:
+    case core::StatusCode::kResourceExhausted:
     case core::StatusCode::kUnavailable:
     case core::StatusCode::kInternal:
       return kExitError;

@@ -2,20 +2,20 @@
 // environment), serves zermelo.v1.Planner with health checking and reflection, reports
 // NOT_SERVING until the preload list is loaded, and on SIGTERM or SIGINT stops taking calls,
 // gives running ones the grace period to finish, then cancels what is left.
-#include <grpcpp/ext/proto_server_reflection_plugin.h>
-#include <grpcpp/grpcpp.h>
-#include <grpcpp/health_check_service_interface.h>
-#include <spdlog/cfg/env.h>
-#include <spdlog/sinks/stdout_color_sinks.h>
-#include <spdlog/spdlog.h>
-
 #include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <iostream>
 #include <memory>
-#include <pthread.h>
 #include <string>
+
+#include <grpcpp/ext/proto_server_reflection_plugin.h>
+#include <grpcpp/grpcpp.h>
+#include <grpcpp/health_check_service_interface.h>
+#include <pthread.h>
+#include <spdlog/cfg/env.h>
+#include <spdlog/sinks/stdout_color_sinks.h>
+#include <spdlog/spdlog.h>
 
 #include "server/auth.h"
 #include "server/forecast_cache.h"
@@ -113,8 +113,7 @@ int Serve(const ServerConfig& config) {
   sigaddset(&signals, SIGINT);
   int signal_number = 0;
   sigwait(&signals, &signal_number);
-  spdlog::info("signal {}: shutting down, grace period {} s", signal_number,
-               config.grace_period_s);
+  spdlog::info("signal {}: shutting down, grace period {} s", signal_number, config.grace_period_s);
   health->SetServingStatus(false);
   service.BeginShutdown();
   queue.StopAdmitting();

@@ -1,7 +1,5 @@
 #include "server/planner_service.h"
 
-#include <spdlog/spdlog.h>
-
 #include <algorithm>
 #include <chrono>
 #include <exception>
@@ -9,6 +7,8 @@
 #include <memory>
 #include <unordered_set>
 #include <utility>
+
+#include <spdlog/spdlog.h>
 
 #include "core/field/analytic_fields.h"
 #include "core/mission/mission.h"
@@ -35,7 +35,8 @@ namespace {
 
 void LogCall(const char* method, std::uint64_t id, const std::string& peer,
              Clock::time_point started, const grpc::Status& status) {
-  const double latency_ms = std::chrono::duration<double, std::milli>(Clock::now() - started).count();
+  const double latency_ms =
+      std::chrono::duration<double, std::milli>(Clock::now() - started).count();
   if (status.ok()) {
     spdlog::info("rpc method={} id={} peer={} code=OK latency_ms={:.1f}", method, id, peer,
                  latency_ms);
@@ -90,9 +91,10 @@ void SetElapsed(Clock::time_point started, v1::Progress* progress) {
 
 template <typename Event>
 void PostStage(StreamReactor<Event>* reactor, v1::Stage stage, Clock::time_point started,
-               const std::string& detail) {
+               const std::string& detail, double fraction = 0.0) {
   Event event;
   event.mutable_progress()->set_stage(stage);
+  event.mutable_progress()->set_fraction(fraction);
   event.mutable_progress()->set_detail(detail);
   SetElapsed(started, event.mutable_progress());
   reactor->Post(std::move(event), true);
@@ -251,8 +253,7 @@ grpc::ServerUnaryReactor* PlannerService::LoadForecast(grpc::CallbackServerConte
       if (got->loaded_now) {
         const double s = got->forecast->load_s;
         response->mutable_load_time()->set_seconds(static_cast<std::int64_t>(s));
-        response->mutable_load_time()->set_nanos(
-            static_cast<int>((s - std::trunc(s)) * 1e9));
+        response->mutable_load_time()->set_nanos(static_cast<int>((s - std::trunc(s)) * 1e9));
       }
       for (const std::string& id : got->evicted) response->add_evicted(id);
       return grpc::Status::OK;
@@ -273,11 +274,11 @@ grpc::ServerUnaryReactor* PlannerService::SampleCurrents(grpc::CallbackServerCon
     return reactor;
   }
   if (request->points_size() > config_.max_sample_points) {
-    FinishUnary(reactor, call,
-                {grpc::StatusCode::INVALID_ARGUMENT,
-                 "points: at most " + std::to_string(config_.max_sample_points) +
-                     " per call on this server (got " + std::to_string(request->points_size()) +
-                     ")"});
+    FinishUnary(
+        reactor, call,
+        {grpc::StatusCode::INVALID_ARGUMENT,
+         "points: at most " + std::to_string(config_.max_sample_points) +
+             " per call on this server (got " + std::to_string(request->points_size()) + ")"});
     return reactor;
   }
   const bool admitted = queue_->TrySubmit([this, reactor, call, request, response] {
@@ -299,9 +300,9 @@ grpc::ServerUnaryReactor* PlannerService::SampleCurrents(grpc::CallbackServerCon
         if (!t.ok()) return ToGrpcStatus(t.status());
         time = *t;
       }
-      core::Result<std::vector<core::CurrentAtPoint>> samples = core::SampleCurrents(
-          SourceOf(*forecast, ToCoreInterpolation(request->interpolation())), points, time,
-          request->depth_m());
+      core::Result<std::vector<core::CurrentAtPoint>> samples =
+          core::SampleCurrents(SourceOf(*forecast, ToCoreInterpolation(request->interpolation())),
+                               points, time, request->depth_m());
       if (!samples.ok()) return ToGrpcStatus(samples.status());
       for (std::size_t k = 0; k < samples->size(); ++k) {
         v1::CurrentSample* out = response->add_samples();
@@ -324,11 +325,11 @@ namespace {
 // `window` is set for OptimizeDeparture. Events go to `reactor`; the final one is built by
 // `finish` from the mission result.
 template <typename Event>
-grpc::Status RunMission(PlannerService& service, const ServerConfig& config, WorkQueue& queue,
-                        const v1::MissionRequest& request, const v1::DepartureWindow* window,
-                        Clock::time_point started, Clock::time_point deadline,
-                        StreamReactor<Event>* reactor,
-                        const std::function<grpc::Status(const core::MissionResult&, bool)>& finish) {
+grpc::Status RunMission(
+    PlannerService& service, const ServerConfig& config, WorkQueue& queue,
+    const v1::MissionRequest& request, const v1::DepartureWindow* window, Clock::time_point started,
+    Clock::time_point deadline, StreamReactor<Event>* reactor,
+    const std::function<grpc::Status(const core::MissionResult&, bool)>& finish) {
   const core::StopCondition stop(reactor->stop_token(), deadline);
   if (stop.ShouldStop()) return StopStatus(stop, deadline);
   if (!service.IsLoaded(request.forecast_id())) {
@@ -364,7 +365,7 @@ grpc::Status RunMission(PlannerService& service, const ServerConfig& config, Wor
       core::PlanMission(*mission, queue.pool(), progress, stop);
   if (!result.ok()) return FromCore(result.status(), stop, deadline);
   if (result->outcome == core::MissionOutcome::kStopped) return StopStatus(stop, deadline);
-  PostStage(reactor, v1::STAGE_EXPORTING, started, "");
+  PostStage(reactor, v1::STAGE_EXPORTING, started, "", 1.0);
   return finish(*result, analytic);
 }
 
@@ -403,10 +404,9 @@ grpc::ServerWriteReactor<v1::PlanMissionEvent>* PlannerService::PlanMission(
 grpc::ServerWriteReactor<v1::OptimizeDepartureEvent>* PlannerService::OptimizeDeparture(
     grpc::CallbackServerContext* context, const v1::OptimizeDepartureRequest* request) {
   const CallInfo call = StartCall(context, "OptimizeDeparture");
-  auto* reactor = new StreamReactor<v1::OptimizeDepartureEvent>(
-      [call](const grpc::Status& status) {
-        LogCall(call.method, call.id, call.peer, call.started, status);
-      });
+  auto* reactor = new StreamReactor<v1::OptimizeDepartureEvent>([call](const grpc::Status& status) {
+    LogCall(call.method, call.id, call.peer, call.started, status);
+  });
   if (grpc::Status s = Admission(); !s.ok()) {
     reactor->Complete(s);
     return reactor;

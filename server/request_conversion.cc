@@ -236,7 +236,8 @@ Result<double> ToCoreTime(const v1::Time& time, bool analytic, std::string_view 
       return static_cast<double>(t.seconds()) + 1e-9 * t.nanos();
     }
     case v1::Time::kFieldTime:
-      if (!analytic) return InvalidArgument(name + ": a gridded forecast takes utc, not field_time");
+      if (!analytic)
+        return InvalidArgument(name + ": a gridded forecast takes utc, not field_time");
       if (Status s = Finite(time.field_time(), name + ".field_time"); !s.ok()) return s;
       return time.field_time();
     case v1::Time::KIND_NOT_SET:
@@ -290,8 +291,8 @@ Result<core::MissionRequest> ToCoreMission(const v1::MissionRequest& r,
     m.depart_time = *depart;
   }
   if (!(std::isfinite(r.speed_mps()) && r.speed_mps() > 0.0)) {
-    return InvalidArgument("speed_mps: must be positive (got " +
-                           core::FormatNumber(r.speed_mps()) + ")");
+    return InvalidArgument("speed_mps: must be positive (got " + core::FormatNumber(r.speed_mps()) +
+                           ")");
   }
   m.speed = r.speed_mps();
   Result<std::optional<core::DiveProfile>> dive = ToDive(r, analytic);
@@ -314,8 +315,7 @@ Result<core::DepartureWindow> ToCoreWindow(const v1::DepartureWindow& w,
   if (!step.ok()) return step.status();
   if (*end < *begin) return InvalidArgument("window.end: must not be before window.begin");
   if (!(*step > 0.0)) {
-    return InvalidArgument("window.step: must be positive (got " + core::FormatNumber(*step) +
-                           ")");
+    return InvalidArgument("window.step: must be positive (got " + core::FormatNumber(*step) + ")");
   }
   const double samples = std::floor((*end - *begin) / *step) + 1.0;
   if (samples > config.max_departure_samples) {

@@ -127,3 +127,15 @@ target_link_libraries(client_test PRIVATE zermelo_client_lib GTest::gtest_main z
 gtest_discover_tests(client_test TEST_PREFIX "client." DISCOVERY_TIMEOUT 60)
 add_test(NAME client_has_no_core
   COMMAND sh -c "! grep -rEn '#include *\"core/' '${PROJECT_SOURCE_DIR}/client'")
+
+# End to end: the real zermelo-server driven by the real zermelo CLI over loopback.
+add_test(NAME e2e_cli_server
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/cli_server_e2e.sh $<TARGET_FILE:zermelo-server>
+    $<TARGET_FILE:zermelo> ${PROJECT_SOURCE_DIR}/../shared/data/ocean
+    ${PROJECT_SOURCE_DIR}/../shared/data/slocum ${CMAKE_CURRENT_BINARY_DIR}/e2e)
+
+# An independent client: Debian's python3-grpcio and python3-grpc-tools against zermelo-server.
+find_program(DEBIAN_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
+add_test(NAME python_grpc_client
+  COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/python/planner_client_test.py
+    $<TARGET_FILE:zermelo-server> ${PROJECT_SOURCE_DIR}/proto ${CMAKE_CURRENT_BINARY_DIR}/python)

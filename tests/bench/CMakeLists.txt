@@ -50,3 +50,11 @@ target_compile_definitions(zermelo-corridor-bench PRIVATE
 add_executable(zermelo-departure-bench departure_bench.cc text_table.cc)
 target_link_libraries(zermelo-departure-bench PRIVATE
   zermelo::core CLI11::CLI11 nlohmann_json::nlohmann_json Boost::headers zermelo_warnings)
+
+# zermelo-load-bench: the planning service under load against core called directly, the
+# departure search through the server on 1 and 2 workers, and how soon a stopped plan frees its
+# worker. Run by hand (release build).
+add_executable(zermelo-load-bench server_load_bench.cc)
+target_link_libraries(zermelo-load-bench PRIVATE zermelo_server_lib CLI11::CLI11 zermelo_warnings)
+target_compile_definitions(zermelo-load-bench PRIVATE
+  ZERMELO_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")

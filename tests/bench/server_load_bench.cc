@@ -7,8 +7,6 @@
 //     requests per second, p50/p99 latency, errors by code, and the overhead over (1);
 //  3. OptimizeDeparture through the server (P1, window 0..15.7, step 1) with 1 and 2 workers;
 //  4. how soon a cancelled and a deadline-expired plan free their worker.
-#include <grpcpp/grpcpp.h>
-
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -21,6 +19,7 @@
 #include <vector>
 
 #include <CLI/CLI.hpp>
+#include <grpcpp/grpcpp.h>
 
 #include "core/field/analytic_fields.h"
 #include "core/mission/mission.h"
@@ -53,8 +52,8 @@ LoadFigures RunFor(int threads, double seconds, One one) {
   LoadFigures figures;
   std::mutex mutex;
   const auto start = Clock::now();
-  const auto end = start + std::chrono::duration_cast<Clock::duration>(
-                               std::chrono::duration<double>(seconds));
+  const auto end =
+      start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
   std::vector<std::thread> workers;
   for (int t = 0; t < threads; ++t) {
     workers.emplace_back([&] {
@@ -81,8 +80,8 @@ void Print(const std::string& name, LoadFigures& f) {
   int errors = 0;
   for (const auto& [code, n] : f.errors) errors += n;
   std::cout << std::fixed << std::setprecision(1) << name << ": " << f.requests << " plans in "
-            << f.seconds << " s = " << f.rps() << " per s, p50 " << f.Percentile(0.5)
-            << " ms, p99 " << f.Percentile(0.99) << " ms, errors " << errors;
+            << f.seconds << " s = " << f.rps() << " per s, p50 " << f.Percentile(0.5) << " ms, p99 "
+            << f.Percentile(0.99) << " ms, errors " << errors;
   for (const auto& [code, n] : f.errors) std::cout << " " << code << "=" << n;
   std::cout << "\n";
 }
@@ -172,8 +171,8 @@ double StopToFreeMs(bool cancel) {
   if (cancel) {
     context.TryCancel();
   } else {
-    stopped += std::chrono::duration_cast<Clock::duration>(deadline -
-                                                           std::chrono::system_clock::now());
+    stopped +=
+        std::chrono::duration_cast<Clock::duration>(deadline - std::chrono::system_clock::now());
   }
   while (reader->Read(&event)) {
   }
@@ -208,8 +207,8 @@ int main(int argc, char** argv) {
     std::cerr << mission.status().ToString() << "\n";
     return 1;
   }
-  std::cout << "jet P1, grid 0.4, smoothed; " << threads << " threads, " << clients
-            << " clients, " << seconds << " s per phase\n";
+  std::cout << "jet P1, grid 0.4, smoothed; " << threads << " threads, " << clients << " clients, "
+            << seconds << " s per phase\n";
   bench::LoadFigures direct = bench::RunFor(threads, seconds, [&]() -> std::string {
     core::Result<core::MissionResult> r = core::PlanMission(*mission);
     return r.ok() && r->outcome == core::MissionOutcome::kReached ? "" : "failed";
@@ -226,8 +225,9 @@ int main(int argc, char** argv) {
   bench::LoadFigures served =
       bench::RunFor(clients, seconds, [&] { return bench::PlanOnce(*stub, request); });
   bench::Print("through server", served);
-  std::cout << std::setprecision(1) << "server overhead: "
-            << 100.0 * (direct.rps() / served.rps() - 1.0) << " % (throughput), "
+  std::cout << std::setprecision(1)
+            << "server overhead: " << 100.0 * (direct.rps() / served.rps() - 1.0)
+            << " % (throughput), "
             << 100.0 * (served.Percentile(0.5) / (direct.Percentile(0.5) * clients / threads) - 1.0)
             << " % (p50 latency against core's at the same load per worker)\n";
   own.reset();

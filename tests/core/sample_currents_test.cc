@@ -1,9 +1,9 @@
 #include "core/mission/sample_currents.h"
 
-#include <gtest/gtest.h>
-
 #include <filesystem>
 #include <memory>
+
+#include <gtest/gtest.h>
 
 #include "core/field/analytic_fields.h"
 #include "core/forecast/load_forecast.h"

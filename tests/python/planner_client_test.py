@@ -36,8 +36,12 @@ def generate_stubs():
 
 generate_stubs()
 import grpc  # noqa: E402
+
+# The health stubs live under grpc/health/v1 (the protocol's own package), beside the installed
+# grpc package: let that package find them (Debian has no python3-grpcio-health-checking).
+grpc.__path__.append(os.path.join(OUT_DIR, "grpc"))
 from grpc.health.v1 import health_pb2, health_pb2_grpc  # noqa: E402
-from zermelo.v1 import planner_pb2, planner_pb2_grpc, mission_pb2  # noqa: E402
+from zermelo.v1 import forecast_pb2, mission_pb2, planner_pb2, planner_pb2_grpc  # noqa: E402
 
 
 class PlannerFromPython(unittest.TestCase):
@@ -75,7 +79,7 @@ class PlannerFromPython(unittest.TestCase):
         self.assertEqual(reply.status, health_pb2.HealthCheckResponse.SERVING)
 
     def test_lists_the_jet(self):
-        reply = self.stub.ListForecasts(planner_pb2.ListForecastsRequest(), timeout=10)
+        reply = self.stub.ListForecasts(forecast_pb2.ListForecastsRequest(), timeout=10)
         ids = [f.id for f in reply.forecasts]
         self.assertIn("jet", ids)
 

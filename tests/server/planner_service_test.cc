@@ -1,11 +1,11 @@
 #include "server/planner_service.h"
 
-#include <google/protobuf/util/time_util.h>
-#include <gtest/gtest.h>
-
 #include <chrono>
 #include <cmath>
 #include <thread>
+
+#include <google/protobuf/util/time_util.h>
+#include <gtest/gtest.h>
 
 #include "core/export/slocum_goto.h"
 #include "core/mission/mission.h"
@@ -35,7 +35,8 @@ TEST(PlannerServiceTest, ListsTheBuiltInJetAndTheForecastDirectory) {
   if (test::HaveOceanData()) {
     bool rtofs = false;
     for (const v1::Forecast& f : response.forecasts()) {
-      if (f.id() == "wa_RTOFS_global") rtofs = !f.loaded() && f.source_file() == "wa_RTOFS_global.nc";
+      if (f.id() == "wa_RTOFS_global")
+        rtofs = !f.loaded() && f.source_file() == "wa_RTOFS_global.nc";
     }
     EXPECT_TRUE(rtofs) << "the forecast directory's RTOFS file is listed, not loaded";
   }
@@ -84,8 +85,7 @@ TEST(PlannerServiceTest, BadInputGetsAClearStatusNamingTheField) {
   const std::vector<BadMission> cases = {
       {"NaN start", [](auto& m) { m.mutable_start()->mutable_frame()->set_x(std::nan("")); },
        grpc::StatusCode::INVALID_ARGUMENT, "start.frame.x"},
-      {"geo point for the jet",
-       [](auto& m) { m.mutable_start()->mutable_geo()->set_lon_deg(1.0); },
+      {"geo point for the jet", [](auto& m) { m.mutable_start()->mutable_geo()->set_lon_deg(1.0); },
        grpc::StatusCode::INVALID_ARGUMENT, "start"},
       {"no goal", [](auto& m) { m.clear_goals(); }, grpc::StatusCode::INVALID_ARGUMENT, "goals"},
       {"zero speed", [](auto& m) { m.set_speed_mps(0.0); }, grpc::StatusCode::INVALID_ARGUMENT,
@@ -94,8 +94,7 @@ TEST(PlannerServiceTest, BadInputGetsAClearStatusNamingTheField) {
        grpc::StatusCode::NOT_FOUND, "nowhere"},
       {"oversize grid", [](auto& m) { m.set_grid_spacing_m(0.001); },
        grpc::StatusCode::INVALID_ARGUMENT, "vertices"},
-      {"GeoJSON of an analytic plan",
-       [](auto& m) { m.add_exports(v1::EXPORT_FORMAT_GEOJSON); },
+      {"GeoJSON of an analytic plan", [](auto& m) { m.add_exports(v1::EXPORT_FORMAT_GEOJSON); },
        grpc::StatusCode::INVALID_ARGUMENT, "exports[0]"},
       {"bad enum", [](auto& m) { m.set_method(static_cast<v1::SearchMethod>(42)); },
        grpc::StatusCode::INVALID_ARGUMENT, "method"},
@@ -104,7 +103,8 @@ TEST(PlannerServiceTest, BadInputGetsAClearStatusNamingTheField) {
     v1::MissionRequest mission = JetP1();
     c.edit(mission);
     const PlanStream stream = test::Plan(server.stub(), mission);
-    EXPECT_EQ(stream.status.error_code(), c.code) << c.name << ": " << stream.status.error_message();
+    EXPECT_EQ(stream.status.error_code(), c.code)
+        << c.name << ": " << stream.status.error_message();
     EXPECT_NE(stream.status.error_message().find(c.names), std::string::npos)
         << c.name << ": " << stream.status.error_message();
   }
@@ -154,7 +154,8 @@ TEST(PlannerServiceTest, ForecastPlanLoadsOnceAndReturnsExports) {
   core::Result<core::GotoList> list =
       core::ParseGotoList(result.exports(0).content(), "goto_l10.ma");
   ASSERT_TRUE(list.ok()) << list.status().ToString();
-  const v1::GeoPoint& last = result.plan().waypoints(result.plan().waypoints_size() - 1).position().geo();
+  const v1::GeoPoint& last =
+      result.plan().waypoints(result.plan().waypoints_size() - 1).position().geo();
   EXPECT_NEAR(list->waypoints.back().lon_deg, last.lon_deg(), 1e-4);
   EXPECT_NEAR(list->waypoints.back().lat_deg, last.lat_deg(), 1e-4);
   EXPECT_NE(result.exports(result.exports_size() - 1).content().find("<svg"), std::string::npos);
@@ -202,8 +203,7 @@ std::chrono::duration<double, std::milli> TimeUntilIdle(WorkQueue& queue) {
 
 TEST(PlannerServiceTest, DeadlineStopsTheSearchAndFreesTheWorker) {
   InProcessServer server;
-  const PlanStream stream =
-      test::Plan(server.stub(), HeavyJet(), std::chrono::milliseconds(300));
+  const PlanStream stream = test::Plan(server.stub(), HeavyJet(), std::chrono::milliseconds(300));
   EXPECT_EQ(stream.status.error_code(), grpc::StatusCode::DEADLINE_EXCEEDED);
   // The client sees DEADLINE_EXCEEDED even if the server ignored it: the worker must be free.
   const auto idle = TimeUntilIdle(server.queue());
@@ -230,7 +230,8 @@ TEST(PlannerServiceTest, CancelStopsTheSearchAndFreesTheWorker) {
   }
   EXPECT_EQ(reader->Finish().error_code(), grpc::StatusCode::CANCELLED);
   ASSERT_TRUE(server.queue().WaitIdle(cancelled + std::chrono::seconds(30)));
-  const std::chrono::duration<double, std::milli> freed = std::chrono::steady_clock::now() - cancelled;
+  const std::chrono::duration<double, std::milli> freed =
+      std::chrono::steady_clock::now() - cancelled;
   std::cout << "worker freed " << freed.count() << " ms after the cancel\n";
 }
 
@@ -259,8 +260,7 @@ TEST(PlannerServiceTest, FullQueueAnswersResourceExhaustedAtOnce) {
 TEST(PlannerServiceTest, ShuttingDownAnswersUnavailable) {
   InProcessServer server;
   server.service().BeginShutdown();
-  EXPECT_EQ(test::Plan(server.stub(), JetP1()).status.error_code(),
-            grpc::StatusCode::UNAVAILABLE);
+  EXPECT_EQ(test::Plan(server.stub(), JetP1()).status.error_code(), grpc::StatusCode::UNAVAILABLE);
 }
 
 TEST(PlannerServiceTest, DepartureStreamsEverySampleThenTheBest) {

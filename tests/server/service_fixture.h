@@ -2,13 +2,13 @@
 // shared ocean files (when present), reached through the server's in-process channel.
 #pragma once
 
-#include <grpcpp/grpcpp.h>
-
 #include <chrono>
 #include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
+
+#include <grpcpp/grpcpp.h>
 
 #include "server/forecast_cache.h"
 #include "server/forecast_catalog.h"

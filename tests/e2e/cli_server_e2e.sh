@@ -1,0 +1,99 @@
+#!/usr/bin/env bash
+# End to end: the real zermelo-server on a free loopback port, driven by the real zermelo CLI.
+# Checks exit codes (0 ok, 2 bad input, 3 unavailable, 4 unreachable), the waypoint table, the
+# files written, --json, and a clean exit on SIGTERM.
+# Usage: cli_server_e2e.sh SERVER CLIENT OCEAN_DIR SLOCUM_DIR WORK_DIR
+set -uo pipefail
+server_bin=$1 client_bin=$2 ocean=$3 slocum=$4 work=$5
+rm -rf "$work" && mkdir -p "$work"
+failures=0
+check() {  # check NAME EXPECTED_RC ACTUAL_RC
+  if [[ "$3" -ne "$2" ]]; then
+    echo "FAIL: $1: exit code $3, expected $2"
+    failures=$((failures + 1))
+  else
+    echo "ok: $1"
+  fi
+}
+contains() {  # contains NAME FILE TEXT
+  if grep -q -- "$3" "$2"; then echo "ok: $1"; else
+    echo "FAIL: $1: '$3' not in $2:"; cat "$2"; failures=$((failures + 1)); fi
+}
+
+args=(--listen 127.0.0.1:0 --log-level warn)
+[[ -d "$ocean" ]] && args+=(--forecast-dir "$ocean")
+"$server_bin" "${args[@]}" >"$work/server.out" 2>"$work/server.err" &
+server_pid=$!
+trap 'kill -9 $server_pid 2>/dev/null' EXIT
+for _ in $(seq 100); do
+  grep -q 'listening on' "$work/server.out" 2>/dev/null && break
+  sleep 0.1
+done
+address=$(awk '/listening on/ {print $NF}' "$work/server.out")
+[[ -n "$address" ]] || { echo "FAIL: the server did not start"; cat "$work/server.err"; exit 1; }
+z() {  # z SUBCOMMAND FLAGS...: the flags follow the subcommand
+  local command=$1
+  shift
+  "$client_bin" "$command" --server "$address" "$@"
+}
+
+z health >"$work/health.txt"
+check "health" 0 $?
+contains "health says SERVING" "$work/health.txt" SERVING
+
+z forecasts >"$work/forecasts.txt"
+check "forecasts" 0 $?
+contains "forecasts lists the jet" "$work/forecasts.txt" jet
+
+z plan --forecast jet --start 1.2,-2 --goal 8.8,2 --speed 0.5 --svg "$work/jet.svg" \
+  >"$work/jet.txt" 2>"$work/jet.err"
+check "plan the jet" 0 $?
+contains "the table has an ETA" "$work/jet.txt" "ETA t="
+contains "the SVG map was written" "$work/jet.svg" "<svg"
+
+z plan --forecast jet --start 1.2,-2 --goal 8.8,2 --speed 0.5 --json --quiet >"$work/jet.json"
+check "plan --json" 0 $?
+python3 -c "import json,sys; d=json.load(open(sys.argv[1])); assert d['result']['outcome']=='OUTCOME_REACHED'" \
+  "$work/jet.json"
+check "the JSON parses and says reached" 0 $?
+
+z plan --forecast jet --start 1.2,-2 --goal 8.8,2 --speed 0.05 --quiet >"$work/slow.txt"
+check "too slow for the jet: no feasible route" 4 $?
+
+z plan --forecast jet --start nan,-2 --goal 8.8,2 --quiet 2>"$work/nan.err"
+check "NaN start: bad input" 2 $?
+contains "the error names the flag" "$work/nan.err" "start"
+
+z plan --forecast atlantis --start 1,1 --goal 2,2 --quiet 2>"$work/unknown.err"
+check "unknown forecast: bad input" 2 $?
+
+z plan --forecast jet --start 1.2,-2 --goal 8.8,2 --grid-m 0.0005 --quiet 2>"$work/big.err"
+check "oversize grid: bad input" 2 $?
+contains "the server names the limit" "$work/big.err" "INVALID_ARGUMENT"
+
+if [[ -d "$ocean" ]]; then
+  z plan --forecast wa_RTOFS_global --start=-125.0,48.0 --goal=-124.3,48.3 \
+    --depart 2024-10-29T00:00:00Z --speed 0.3 --grid-m 4000 -o "$work/goto_l10.ma" \
+    --geojson "$work/rtofs.geojson" --quiet >"$work/rtofs.txt"
+  check "plan through RTOFS" 0 $?
+  contains "the goto file is a Slocum list" "$work/goto_l10.ma" "<start:waypoints>"
+  contains "the GeoJSON has the route" "$work/rtofs.geojson" "LineString"
+  z plan --forecast WCOFS_subset --start=-124.3,44.7 --goals-file "$slocum/goto_l90.ma" \
+    --beyond-forecast hold-last --grid-m 4000 --quiet >"$work/l90.txt"
+  check "goto_l90.ma re-planned through WCOFS" 0 $?
+  contains "the forecast's end is a warning" "$work/l90.txt" "warning: the forecast ends"
+  z plan --forecast ../ocean/wa_RTOFS_global --start=-125.0,48.0 --goal=-124.3,48.3 --quiet \
+    2>"$work/path.err"
+  check "a path as forecast id: bad input" 2 $?
+fi
+
+kill -TERM "$server_pid"
+wait "$server_pid"
+check "the server exits cleanly on SIGTERM" 0 $?
+trap - EXIT
+
+z health >/dev/null 2>&1
+check "a stopped server: unavailable" 3 $?
+
+[[ $failures -eq 0 ]] || { echo "$failures check(s) failed"; exit 1; }
+echo "all checks passed"
