@@ -27,10 +27,13 @@ def generate_stubs():
               "zermelo/v1/mission.proto", "zermelo/v1/planner.proto",
               "grpc/health/v1/health.proto"]
     include = os.path.join(os.path.dirname(protoc.__file__), "_proto")
-    args = ["protoc", "-I" + PROTO_DIR, "-I" + include, "-I/usr/include",
-            "--python_out=" + OUT_DIR, "--grpc_python_out=" + OUT_DIR] + protos
-    if protoc.main(args) != 0:
-        raise RuntimeError("grpc_tools.protoc failed")
+    test_protos = os.path.join(os.path.dirname(os.path.abspath(__file__)), "proto")
+    for root, files in ((PROTO_DIR, protos),
+                        (test_protos, ["grpc/reflection/v1alpha/reflection.proto"])):
+        args = ["protoc", "-I" + root, "-I" + include, "-I/usr/include",
+                "--python_out=" + OUT_DIR, "--grpc_python_out=" + OUT_DIR] + files
+        if protoc.main(args) != 0:
+            raise RuntimeError("grpc_tools.protoc failed on " + " ".join(files))
     sys.path.insert(0, OUT_DIR)
 
 
@@ -40,7 +43,9 @@ import grpc  # noqa: E402
 # The health stubs live under grpc/health/v1 (the protocol's own package), beside the installed
 # grpc package: let that package find them (Debian has no python3-grpcio-health-checking).
 grpc.__path__.append(os.path.join(OUT_DIR, "grpc"))
+from google.protobuf import descriptor_pb2  # noqa: E402
 from grpc.health.v1 import health_pb2, health_pb2_grpc  # noqa: E402
+from grpc.reflection.v1alpha import reflection_pb2, reflection_pb2_grpc  # noqa: E402
 from zermelo.v1 import forecast_pb2, mission_pb2, planner_pb2, planner_pb2_grpc  # noqa: E402
 
 
@@ -77,6 +82,23 @@ class PlannerFromPython(unittest.TestCase):
         reply = health.Check(health_pb2.HealthCheckRequest(service="zermelo.v1.Planner"),
                              timeout=10)
         self.assertEqual(reply.status, health_pb2.HealthCheckResponse.SERVING)
+
+    def test_reflection_lists_and_describes_the_service(self):
+        stub = reflection_pb2_grpc.ServerReflectionStub(self.channel)
+        requests = [reflection_pb2.ServerReflectionRequest(list_services=""),
+                    reflection_pb2.ServerReflectionRequest(
+                        file_containing_symbol="zermelo.v1.Planner")]
+        listed, described = list(stub.ServerReflectionInfo(iter(requests), timeout=10))
+        names = [s.name for s in listed.list_services_response.service]
+        self.assertIn("zermelo.v1.Planner", names)
+        self.assertIn("grpc.health.v1.Health", names)
+        files = [descriptor_pb2.FileDescriptorProto.FromString(b)
+                 for b in described.file_descriptor_response.file_descriptor_proto]
+        planner = [f for f in files if f.name == "zermelo/v1/planner.proto"]
+        self.assertEqual(len(planner), 1)
+        methods = [m.name for m in planner[0].service[0].method]
+        self.assertIn("PlanMission", methods)
+        self.assertIn("OptimizeDeparture", methods)
 
     def test_lists_the_jet(self):
         reply = self.stub.ListForecasts(forecast_pb2.ListForecastsRequest(), timeout=10)
