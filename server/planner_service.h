@@ -55,8 +55,8 @@ class PlannerService final : public v1::Planner::CallbackService {
  private:
   struct CallInfo;
   CallInfo StartCall(grpc::CallbackServerContext* context, const char* method);
-  void FinishUnary(grpc::ServerUnaryReactor* reactor, const CallInfo& call,
-                   const grpc::Status& status);
+  static void FinishUnary(grpc::ServerUnaryReactor* reactor, const CallInfo& call,
+                          const grpc::Status& status);
   grpc::Status Admission() const;
 
   ServerConfig config_;

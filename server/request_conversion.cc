@@ -236,8 +236,9 @@ Result<double> ToCoreTime(const v1::Time& time, bool analytic, std::string_view 
       return static_cast<double>(t.seconds()) + 1e-9 * t.nanos();
     }
     case v1::Time::kFieldTime:
-      if (!analytic)
+      if (!analytic) {
         return InvalidArgument(name + ": a gridded forecast takes utc, not field_time");
+      }
       if (Status s = Finite(time.field_time(), name + ".field_time"); !s.ok()) return s;
       return time.field_time();
     case v1::Time::KIND_NOT_SET:

@@ -55,6 +55,7 @@ LoadFigures RunFor(int threads, double seconds, One one) {
   const auto end =
       start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
   std::vector<std::thread> workers;
+  workers.reserve(static_cast<std::size_t>(threads));
   for (int t = 0; t < threads; ++t) {
     workers.emplace_back([&] {
       while (Clock::now() < end) {
@@ -181,11 +182,7 @@ double StopToFreeMs(bool cancel) {
   return std::chrono::duration<double, std::milli>(Clock::now() - stopped).count();
 }
 
-}  // namespace
-}  // namespace zermelo::bench
-
-int main(int argc, char** argv) {
-  using namespace zermelo;  // NOLINT(google-build-using-namespace)
+int Main(int argc, char** argv) {
   CLI::App app("zermelo-load-bench: the planning service under load (run a release build)");
   double seconds = 10.0;
   int clients = 8;
@@ -198,7 +195,7 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   v1::PlanMissionRequest request;
-  *request.mutable_mission() = bench::JetP1();
+  *request.mutable_mission() = JetP1();
   server::BuiltinField jet{"jet", "", std::make_shared<core::MeanderingJet>()};
   server::ResolvedForecast resolved{"jet", nullptr, &jet};
   core::Result<core::MissionRequest> mission =
@@ -209,22 +206,21 @@ int main(int argc, char** argv) {
   }
   std::cout << "jet P1, grid 0.4, smoothed; " << threads << " threads, " << clients << " clients, "
             << seconds << " s per phase\n";
-  bench::LoadFigures direct = bench::RunFor(threads, seconds, [&]() -> std::string {
+  LoadFigures direct = RunFor(threads, seconds, [&]() -> std::string {
     core::Result<core::MissionResult> r = core::PlanMission(*mission);
     return r.ok() && r->outcome == core::MissionOutcome::kReached ? "" : "failed";
   });
-  bench::Print("core directly  ", direct);
+  Print("core directly  ", direct);
 
-  std::unique_ptr<bench::TcpServer> own;
+  std::unique_ptr<TcpServer> own;
   if (address.empty()) {
-    own = std::make_unique<bench::TcpServer>(threads, clients);
+    own = std::make_unique<TcpServer>(threads, clients);
     address = own->address();
   }
   auto channel = grpc::CreateChannel(address, grpc::InsecureChannelCredentials());
   auto stub = v1::Planner::NewStub(channel);
-  bench::LoadFigures served =
-      bench::RunFor(clients, seconds, [&] { return bench::PlanOnce(*stub, request); });
-  bench::Print("through server", served);
+  LoadFigures served = RunFor(clients, seconds, [&] { return PlanOnce(*stub, request); });
+  Print("through server", served);
   std::cout << std::setprecision(1)
             << "server overhead: " << 100.0 * (direct.rps() / served.rps() - 1.0)
             << " % (throughput), "
@@ -233,15 +229,15 @@ int main(int argc, char** argv) {
   own.reset();
 
   std::cout << "OptimizeDeparture through the server (P1, window 0..15.7, step 1):\n";
-  const double one = bench::DepartureSeconds(1);
-  const double two = bench::DepartureSeconds(2);
+  const double one = DepartureSeconds(1);
+  const double two = DepartureSeconds(2);
   std::cout << std::setprecision(2) << "  speed-up 2 workers over 1: " << one / two << "x\n";
 
   std::vector<double> cancel_ms;
   std::vector<double> deadline_ms;
   for (int k = 0; k < 5; ++k) {
-    cancel_ms.push_back(bench::StopToFreeMs(true));
-    deadline_ms.push_back(bench::StopToFreeMs(false));
+    cancel_ms.push_back(StopToFreeMs(true));
+    deadline_ms.push_back(StopToFreeMs(false));
   }
   std::sort(cancel_ms.begin(), cancel_ms.end());
   std::sort(deadline_ms.begin(), deadline_ms.end());
@@ -249,4 +245,16 @@ int main(int argc, char** argv) {
             << " ms, max " << cancel_ms[4] << " ms; after a deadline: median " << deadline_ms[2]
             << " ms, max " << deadline_ms[4] << " ms (5 each)\n";
   return 0;
+}
+
+}  // namespace
+}  // namespace zermelo::bench
+
+int main(int argc, char** argv) {
+  try {
+    return zermelo::bench::Main(argc, argv);
+  } catch (const std::exception& e) {
+    std::cerr << "zermelo-load-bench: " << e.what() << '\n';
+    return 1;
+  }
 }

@@ -20,22 +20,28 @@ contains() {  # contains NAME FILE TEXT
     echo "FAIL: $1: '$3' not in $2:"; cat "$2"; failures=$((failures + 1)); fi
 }
 
-args=(--listen 127.0.0.1:0 --log-level warn)
-[[ -d "$ocean" ]] && args+=(--forecast-dir "$ocean")
-"$server_bin" "${args[@]}" >"$work/server.out" 2>"$work/server.err" &
-server_pid=$!
-trap 'kill -9 $server_pid 2>/dev/null' EXIT
-for _ in $(seq 100); do
-  grep -q 'listening on' "$work/server.out" 2>/dev/null && break
-  sleep 0.1
-done
-address=$(awk '/listening on/ {print $NF}' "$work/server.out")
-[[ -n "$address" ]] || { echo "FAIL: the server did not start"; cat "$work/server.err"; exit 1; }
+start_server() {  # start_server NAME FLAGS...: sets server_pid and address
+  local name=$1
+  shift
+  "$server_bin" --listen 127.0.0.1:0 --log-level warn "$@" >"$work/$name.out" 2>"$work/$name.err" &
+  server_pid=$!
+  trap 'kill -9 $server_pid 2>/dev/null' EXIT
+  for _ in $(seq 100); do
+    grep -q 'listening on' "$work/$name.out" 2>/dev/null && break
+    sleep 0.1
+  done
+  address=$(awk '/listening on/ {print $NF}' "$work/$name.out")
+  [[ -n "$address" ]] || { echo "FAIL: the server did not start"; cat "$work/$name.err"; exit 1; }
+}
 z() {  # z SUBCOMMAND FLAGS...: the flags follow the subcommand
   local command=$1
   shift
   "$client_bin" "$command" --server "$address" "$@"
 }
+
+args=()
+[[ -d "$ocean" ]] && args+=(--forecast-dir "$ocean")
+start_server server "${args[@]}"
 
 z health >"$work/health.txt"
 check "health" 0 $?
@@ -94,6 +100,50 @@ trap - EXIT
 
 z health >/dev/null 2>&1
 check "a stopped server: unavailable" 3 $?
+
+# SIGTERM with a plan running: the grace period passes, the plan is cancelled, the server exits.
+start_server busy --grace-period 0.5
+z plan --forecast jet --start 1.2,-2 --goal 8.8,2 --speed 0.5 --grid-m 0.02 --method tve \
+  --path graph >"$work/busy.txt" 2>"$work/busy.err" &
+client_pid=$!
+for _ in $(seq 100); do grep -q searching "$work/busy.err" 2>/dev/null && break; sleep 0.1; done
+started=$(date +%s%N)
+kill -TERM "$server_pid"
+wait "$server_pid"
+check "SIGTERM with a plan running: clean exit" 0 $?
+trap - EXIT
+stopped_ms=$((($(date +%s%N) - started) / 1000000))
+echo "   the server stopped ${stopped_ms} ms after SIGTERM (grace period 500 ms)"
+wait "$client_pid"
+rc=$?
+[[ $rc -eq 5 || $rc -eq 3 ]] && echo "ok: the running plan was stopped (exit $rc)" ||
+  { echo "FAIL: the running plan's client exited $rc"; cat "$work/busy.err"; failures=$((failures + 1)); }
+
+# TLS with a bearer token: the right token is served, a missing or wrong one is refused.
+if command -v openssl >/dev/null; then
+  openssl req -x509 -newkey ec -pkeyopt ec_paramgen_curve:prime256v1 -nodes -days 2 \
+    -subj /CN=localhost -addext subjectAltName=DNS:localhost -keyout "$work/server.key" \
+    -out "$work/server.crt" >/dev/null 2>&1
+  echo "e2e-token-$RANDOM$RANDOM" >"$work/tokens"
+  echo "not-the-token" >"$work/wrong-token"
+  start_server tls --tls-cert "$work/server.crt" --tls-key "$work/server.key" \
+    --token-file "$work/tokens"
+  tls=(--tls --ca "$work/server.crt" --tls-name localhost)
+  z forecasts "${tls[@]}" --token-file "$work/tokens" >/dev/null
+  check "TLS with the right token" 0 $?
+  z forecasts "${tls[@]}" >/dev/null 2>"$work/notoken.err"
+  check "TLS without a token: refused" 5 $?
+  contains "refused as unauthenticated" "$work/notoken.err" UNAUTHENTICATED
+  z forecasts "${tls[@]}" --token-file "$work/wrong-token" >/dev/null 2>&1
+  check "TLS with a wrong token: refused" 5 $?
+  z forecasts --token-file "$work/tokens" >/dev/null 2>&1
+  check "plaintext to a TLS server: unavailable" 3 $?
+  kill -TERM "$server_pid"
+  wait "$server_pid"
+  trap - EXIT
+else
+  echo "skipped: TLS checks (no openssl command)"
+fi
 
 [[ $failures -eq 0 ]] || { echo "$failures check(s) failed"; exit 1; }
 echo "all checks passed"

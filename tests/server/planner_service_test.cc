@@ -35,8 +35,9 @@ TEST(PlannerServiceTest, ListsTheBuiltInJetAndTheForecastDirectory) {
   if (test::HaveOceanData()) {
     bool rtofs = false;
     for (const v1::Forecast& f : response.forecasts()) {
-      if (f.id() == "wa_RTOFS_global")
+      if (f.id() == "wa_RTOFS_global") {
         rtofs = !f.loaded() && f.source_file() == "wa_RTOFS_global.nc";
+      }
     }
     EXPECT_TRUE(rtofs) << "the forecast directory's RTOFS file is listed, not loaded";
   }
@@ -167,13 +168,15 @@ TEST(PlannerServiceTest, ForecastPlanLoadsOnceAndReturnsExports) {
   EXPECT_EQ(second.result()->plan().travel_time().duration().seconds(),
             result.plan().travel_time().duration().seconds());
 
-  // Errors of forecast missions name the field.
+  // Errors of forecast missions name the field and the reason.
   v1::MissionRequest on_land = m;
-  on_land.mutable_start()->mutable_geo()->set_lon_deg(-123.5);
-  on_land.mutable_start()->mutable_geo()->set_lat_deg(47.5);
+  on_land.mutable_start()->mutable_geo()->set_lon_deg(-124.1);  // the Olympic Peninsula
+  on_land.mutable_start()->mutable_geo()->set_lat_deg(47.8);
   const PlanStream land = test::Plan(server.stub(), on_land);
-  EXPECT_FALSE(land.status.ok());
+  EXPECT_EQ(land.status.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
   EXPECT_NE(land.status.error_message().find("start"), std::string::npos)
+      << land.status.error_message();
+  EXPECT_NE(land.status.error_message().find("land"), std::string::npos)
       << land.status.error_message();
   v1::MissionRequest outside = m;
   outside.mutable_goals(0)->mutable_geo()->set_lon_deg(-140.0);
