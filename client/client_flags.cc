@@ -149,9 +149,10 @@ void AddPlanFlags(CLI::App* command, PlanFlags* flags) {
                    "departure, RFC 3339 UTC (2024-10-29T00:00:00Z; analytic: its own time, a "
                    "number); default: the forecast's first time")
       ->type_name("TIME");
-  command->add_option("--speed", flags->speed, "glider speed through the water, m/s")
-      ->type_name("M/S")
-      ->capture_default_str();
+  command
+      ->add_option("--speed", flags->speed,
+                   "glider speed through the water, m/s (default 0.3; analytic fields 0.5)")
+      ->type_name("M/S");
   command->add_option(
       "--dive-to", flags->dive_to,
       "bottom of the yo, m below the surface (currents are averaged over the band)");
@@ -314,7 +315,11 @@ v1::MissionRequest BuildMissionRequest(const PlanFlags& flags, FieldKind kind,
     throw UsageError("--goal: give at least one goal (--goal LON,LAT or --goals-file FILE)");
   }
   if (!flags.depart.empty()) *request.mutable_depart() = ParseTime("--depart", flags.depart, kind);
-  request.set_speed_mps(PositiveNumber("--speed", flags.speed, "m/s through the water"));
+  if (flags.speed.empty()) {
+    request.set_speed_mps(kind == FieldKind::kAnalytic ? 0.5 : 0.3);
+  } else {
+    request.set_speed_mps(PositiveNumber("--speed", flags.speed, "m/s through the water"));
+  }
   if (!flags.dive_to.empty() || !flags.climb_to.empty()) {
     if (kind == FieldKind::kAnalytic) {
       throw UsageError(std::string(flags.dive_to.empty() ? "--climb-to" : "--dive-to") +

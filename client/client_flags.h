@@ -48,10 +48,10 @@ struct PlanFlags {
   std::vector<std::string> goals;  // each LON,LAT, in order
   std::string goals_file;          // a Slocum goto_lNN.ma, visited after the goals
   std::string depart;              // RFC 3339 (analytic: a number)
-  std::string speed = "0.3";       // m/s through the water
-  std::string dive_to;             // m, positive down
-  std::string climb_to;            // m, positive down
-  std::string grid;                // m; empty: 2000 (analytic: 0.4)
+  std::string speed;    // m/s through the water; empty: 0.3 (analytic fields: 0.5, DESIGN.md's jet)
+  std::string dive_to;  // m, positive down
+  std::string climb_to;  // m, positive down
+  std::string grid;      // m; empty: 2000 (analytic: 0.4)
   int sectors = 0;
   std::string method;
   std::string path;

@@ -48,7 +48,7 @@ std::string KindName(v1::ForecastKind kind) {
     case v1::FORECAST_KIND_ANALYTIC:
       return "ANALYTIC";
     default:
-      return "?";
+      return "file";  // not loaded yet: the kind is known once the server has read it
   }
 }
 

@@ -139,3 +139,5 @@ find_program(DEBIAN_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
 add_test(NAME python_grpc_client
   COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/python/planner_client_test.py
     $<TARGET_FILE:zermelo-server> ${PROJECT_SOURCE_DIR}/proto ${CMAKE_CURRENT_BINARY_DIR}/python)
+# Under the sanitizers the real binaries run several times slower than the per-test default allows.
+set_tests_properties(e2e_cli_server python_grpc_client PROPERTIES TIMEOUT 900)

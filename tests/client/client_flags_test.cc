@@ -127,6 +127,9 @@ TEST(MissionFlagsTest, MethodsAndDefaults) {
   EXPECT_EQ(request.speed_mps(), 0.3);
   EXPECT_EQ(request.grid_spacing_m(), 2000.0);
   EXPECT_FALSE(request.has_depart());
+  const v1::MissionRequest jet = BuildMissionRequest(flags, FieldKind::kAnalytic, std::nullopt);
+  EXPECT_EQ(jet.speed_mps(), 0.5) << "DESIGN.md's jet benchmark speed";
+  EXPECT_EQ(jet.grid_spacing_m(), 0.4);
   EXPECT_EQ(request.sectors(), 0);
 }
 
