@@ -89,10 +89,11 @@ TEST(WorkQueueTest, WaitIdleGivesUpAtTheDeadline) {
 TEST(WorkQueueTest, StopAdmittingRefusesNewJobsButRunsAdmittedOnes) {
   std::atomic<int> ran{0};
   {
-    WorkQueue queue(1, 3);
+    // Declared before the queue: the queue's destructor runs the jobs that use them.
     std::latch started(1);
     std::promise<void> release;
     std::shared_future<void> released = release.get_future().share();
+    WorkQueue queue(1, 3);
     ASSERT_TRUE(queue.TrySubmit([&] {
       started.count_down();
       released.wait();
