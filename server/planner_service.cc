@@ -381,7 +381,6 @@ grpc::ServerWriteReactor<v1::PlanMissionEvent>* PlannerService::PlanMission(
     reactor->Complete(s);
     return reactor;
   }
-  PostStage(reactor, v1::STAGE_QUEUED, call.started, "");
   const bool admitted = queue_->TrySubmit([this, reactor, call, request] {
     const grpc::Status status = Guarded(call.method, call.id, [&] {
       return RunMission<v1::PlanMissionEvent>(
@@ -415,7 +414,6 @@ grpc::ServerWriteReactor<v1::OptimizeDepartureEvent>* PlannerService::OptimizeDe
     reactor->Complete({grpc::StatusCode::INVALID_ARGUMENT, "window: missing"});
     return reactor;
   }
-  PostStage(reactor, v1::STAGE_QUEUED, call.started, "");
   const bool admitted = queue_->TrySubmit([this, reactor, call, request] {
     const grpc::Status status = Guarded(call.method, call.id, [&] {
       return RunMission<v1::OptimizeDepartureEvent>(

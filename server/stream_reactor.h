@@ -2,10 +2,11 @@
 //
 // gRPC allows one write in flight per stream, so events queue here and go out one after another
 // from OnWriteDone. Progress events are droppable: a newer one replaces an unsent older one, so a
-// slow client never makes a search wait or the queue grow. The worker ends the call with
-// Complete() exactly once; the reactor finishes after the last queued event is written and
-// deletes itself in OnDone. OnCancel (client cancelled, deadline passed, or the server shutting
-// down past its grace period) requests the stop that the worker's search polls.
+// slow client never makes a search wait or the queue grow, and at most one goes out per
+// kProgressInterval (none for a call that finishes sooner: a small plan costs one write). The
+// worker ends the call with Complete() exactly once; the reactor finishes after the last queued
+// event is written and deletes itself in OnDone. OnCancel (client cancelled, deadline passed, or
+// the server shutting down past its grace period) requests the stop that the worker's search polls.
 #pragma once
 
 #include <chrono>
@@ -29,10 +30,18 @@ class StreamReactor : public grpc::ServerWriteReactor<Event> {
 
   std::stop_token stop_token() const { return stop_.get_token(); }
 
-  // Thread-safe. `droppable` events (progress) may be replaced by a later droppable one.
+  static constexpr std::chrono::milliseconds kProgressInterval{100};
+
+  // Thread-safe. `droppable` events (progress) may be replaced by a later droppable one, and are
+  // dropped when one was sent less than kProgressInterval ago.
   void Post(Event event, bool droppable) {
     std::unique_lock lock(mutex_);
     if (broken_ || finishing_) return;
+    if (droppable) {
+      const auto now = std::chrono::steady_clock::now();
+      if (now - last_progress_ < kProgressInterval) return;
+      last_progress_ = now;
+    }
     if (droppable && !pending_.empty() && pending_.back().second) {
       pending_.back().first = std::move(event);
       return;
@@ -100,6 +109,7 @@ class StreamReactor : public grpc::ServerWriteReactor<Event> {
   bool finished_ = false;
   bool broken_ = false;
   grpc::Status status_;
+  std::chrono::steady_clock::time_point last_progress_ = std::chrono::steady_clock::now();
 };
 
 }  // namespace zermelo::server

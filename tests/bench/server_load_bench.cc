@@ -4,22 +4,30 @@
 //  1. core: PlanMission on the jet (P1, grid 0.4, smoothed) on T threads for S seconds;
 //  2. server: C concurrent clients streaming the same plan through zermelo.v1.Planner over
 //     loopback TCP for S seconds (an in-process server with T workers, or --server ADDR):
-//     requests per second, p50/p99 latency, errors by code, and the overhead over (1);
-//  3. OptimizeDeparture through the server (P1, window 0..15.7, step 1) with 1 and 2 workers;
+//     requests per second, p50/p99 latency, errors by code, and the overhead over (1). The
+//     clients share the machine's cores with the server, so the throughput ratio charges the
+//     server with their work too; with --server-pid (a zermelo-server process) the bench also
+//     reads that process's CPU time, and compares CPU per plan in the server with core's;
+//  3. OptimizeDeparture through the server (P1, window 0..15.7, step 0.25) with 1 and 2 workers,
+//     best of 3 runs each;
 //  4. how soon a cancelled and a deadline-expired plan free their worker.
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <map>
 #include <mutex>
+#include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include <CLI/CLI.hpp>
 #include <grpcpp/grpcpp.h>
+#include <sys/resource.h>
+#include <unistd.h>
 
 #include "core/field/analytic_fields.h"
 #include "core/mission/mission.h"
@@ -87,6 +95,26 @@ void Print(const std::string& name, LoadFigures& f) {
   std::cout << "\n";
 }
 
+// CPU seconds (user + system) used so far by this process, or by process `pid` (from /proc).
+double CpuSeconds(int pid) {
+  if (pid == 0) {
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    return static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+           1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+  }
+  std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+  std::string text((std::istreambuf_iterator<char>(stat)), std::istreambuf_iterator<char>());
+  // Fields after the ")" closing the command name: state is field 3, utime 14, stime 15.
+  std::istringstream rest(text.substr(text.rfind(')') + 2));
+  std::string field;
+  double ticks = 0.0;
+  for (int k = 3; k <= 15 && rest >> field; ++k) {
+    if (k >= 14) ticks += std::stod(field);
+  }
+  return ticks / static_cast<double>(sysconf(_SC_CLK_TCK));
+}
+
 // A server on loopback TCP with the service, its queue and cache.
 class TcpServer {
  public:
@@ -133,7 +161,7 @@ double DepartureSeconds(int workers) {
   *request.mutable_mission() = JetP1();
   request.mutable_window()->mutable_begin()->set_field_time(0.0);
   request.mutable_window()->mutable_end()->set_field_time(15.7);
-  request.mutable_window()->mutable_step()->set_field_time(1.0);
+  request.mutable_window()->mutable_step()->set_field_time(0.25);
   grpc::ClientContext context;
   const auto start = Clock::now();
   auto reader = stub->OptimizeDeparture(&context, request);
@@ -192,6 +220,9 @@ int Main(int argc, char** argv) {
   app.add_option("--clients", clients, "concurrent clients")->capture_default_str();
   app.add_option("--threads", threads, "server workers and core threads")->capture_default_str();
   app.add_option("--server", address, "a running zermelo-server (default: one in-process)");
+  int server_pid = 0;
+  app.add_option("--server-pid", server_pid,
+                 "that server's process id: compare its CPU time per plan with core's");
   CLI11_PARSE(app, argc, argv);
 
   v1::PlanMissionRequest request;
@@ -206,10 +237,12 @@ int Main(int argc, char** argv) {
   }
   std::cout << "jet P1, grid 0.4, smoothed; " << threads << " threads, " << clients << " clients, "
             << seconds << " s per phase\n";
+  const double core_cpu_before = CpuSeconds(0);
   LoadFigures direct = RunFor(threads, seconds, [&]() -> std::string {
     core::Result<core::MissionResult> r = core::PlanMission(*mission);
     return r.ok() && r->outcome == core::MissionOutcome::kReached ? "" : "failed";
   });
+  const double core_cpu_ms = 1e3 * (CpuSeconds(0) - core_cpu_before) / direct.requests;
   Print("core directly  ", direct);
 
   std::unique_ptr<TcpServer> own;
@@ -219,19 +252,32 @@ int Main(int argc, char** argv) {
   }
   auto channel = grpc::CreateChannel(address, grpc::InsecureChannelCredentials());
   auto stub = v1::Planner::NewStub(channel);
+  const double server_cpu_before = CpuSeconds(server_pid);
   LoadFigures served = RunFor(clients, seconds, [&] { return PlanOnce(*stub, request); });
+  const double server_cpu_s = CpuSeconds(server_pid) - server_cpu_before;
   Print("through server", served);
   std::cout << std::setprecision(1)
             << "server overhead: " << 100.0 * (direct.rps() / served.rps() - 1.0)
             << " % (throughput), "
             << 100.0 * (served.Percentile(0.5) / (direct.Percentile(0.5) * clients / threads) - 1.0)
             << " % (p50 latency against core's at the same load per worker)\n";
+  if (server_pid != 0) {
+    const double server_cpu_ms = 1e3 * server_cpu_s / served.requests;
+    std::cout << std::setprecision(3) << "CPU per plan: core " << core_cpu_ms
+              << " ms, server process " << server_cpu_ms << " ms: server overhead "
+              << std::setprecision(1) << 100.0 * (server_cpu_ms / core_cpu_ms - 1.0) << " %\n";
+  }
   own.reset();
 
-  std::cout << "OptimizeDeparture through the server (P1, window 0..15.7, step 1):\n";
-  const double one = DepartureSeconds(1);
-  const double two = DepartureSeconds(2);
-  std::cout << std::setprecision(2) << "  speed-up 2 workers over 1: " << one / two << "x\n";
+  std::cout << "OptimizeDeparture through the server (P1, window 0..15.7, step 0.25):\n";
+  double one = 1e9;
+  double two = 1e9;
+  for (int k = 0; k < 3; ++k) {
+    one = std::min(one, DepartureSeconds(1));
+    two = std::min(two, DepartureSeconds(2));
+  }
+  std::cout << std::setprecision(2) << "  speed-up 2 workers over 1 (best of 3 each): " << one / two
+            << "x\n";
 
   std::vector<double> cancel_ms;
   std::vector<double> deadline_ms;

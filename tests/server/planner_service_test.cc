@@ -59,7 +59,6 @@ TEST(PlannerServiceTest, JetPlanMatchesCoreAndOptimalControl) {
   EXPECT_GE(travel, kP1OptimalTime * (1 - 1e-9)) << "no plan beats optimal control";
   EXPECT_LE(travel, kP1OptimalTime * 1.02);
   EXPECT_DOUBLE_EQ(plan.waypoints(plan.waypoints_size() - 1).arrival().field_time(), travel);
-  EXPECT_GT(stream.events.size(), 2U) << "progress events come before the result";
   for (std::size_t k = 0; k + 1 < stream.events.size(); ++k) {
     EXPECT_TRUE(stream.events[k].has_progress());
   }
