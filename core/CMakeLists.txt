@@ -43,6 +43,7 @@ add_library(zermelo_core
   graph/grid_graph.cc
   graph/obstacles.cc
   mission/mission.cc
+  mission/mission_map.cc
   mission/mission_world.cc
   mission/sample_currents.cc
   route/leg_flight.cc

@@ -14,7 +14,7 @@
 #include "core/export/kml.h"
 #include "core/export/seaglider_targets.h"
 #include "core/export/slocum_goto.h"
-#include "core/export/svg_map.h"
+#include "core/mission/mission_map.h"
 #include "plan/flag_parsing.h"
 
 namespace zermelo::plan {
@@ -55,19 +55,6 @@ Status WriteGoto(const std::string& path, const core::Plan& plan,
   return core::OkStatus();
 }
 
-Result<std::string> RenderSvg(const core::MissionResult& result) {
-  if (!result.world) return core::InvalidArgument("the plan has no field to draw");
-  core::SvgMapInput input;
-  input.plan = &result.plan;
-  input.field = result.world->field.get();
-  input.depth_m = result.world->depth_m;
-  input.land = result.world->obstacles.get();
-  input.frame = result.world->frame ? &*result.world->frame : nullptr;
-  core::SvgMapOptions options;
-  options.title = result.plan.field;
-  return core::RenderSvgMap(input, options);
-}
-
 }  // namespace
 
 bool WantsOutputs(const OutputFlags& o) {
@@ -100,7 +87,7 @@ Result<std::vector<std::string>> WriteOutputs(const OutputFlags& outputs,
     if (flag == "--gpx") text = core::WriteGpx(plan);
     if (flag == "--csv") text = core::WriteCsv(plan);
     if (flag == "--targets") text = core::WriteSeagliderTargets(plan, {});
-    if (flag == "--svg") text = RenderSvg(result);
+    if (flag == "--svg") text = core::RenderMissionMap(result);
     if (!text.ok()) return FlagError(flag, text.status().message());
     if (Status s = WriteFile(flag, **path, *text); !s.ok()) return s;
     written.push_back(**path);

@@ -82,11 +82,8 @@ grpc::Status Guarded(const char* method, std::uint64_t id,
 }
 
 void SetElapsed(Clock::time_point started, v1::Progress* progress) {
-  const auto elapsed = Clock::now() - started;
-  const auto seconds = std::chrono::duration_cast<std::chrono::seconds>(elapsed);
-  progress->mutable_elapsed()->set_seconds(seconds.count());
-  progress->mutable_elapsed()->set_nanos(static_cast<int>(
-      std::chrono::duration_cast<std::chrono::nanoseconds>(elapsed - seconds).count()));
+  *progress->mutable_elapsed() =
+      ToDuration(std::chrono::duration<double>(Clock::now() - started).count());
 }
 
 template <typename Event>
@@ -166,6 +163,46 @@ grpc::Status PlannerService::Admission() const {
   return grpc::Status::OK;
 }
 
+grpc::ServerUnaryReactor* PlannerService::SubmitUnary(grpc::CallbackServerContext* context,
+                                                      const char* method,
+                                                      const grpc::Status& refusal,
+                                                      std::function<grpc::Status()> job) {
+  const CallInfo call = StartCall(context, method);
+  grpc::ServerUnaryReactor* reactor = context->DefaultReactor();
+  grpc::Status refused = Admission();
+  if (refused.ok()) refused = refusal;
+  if (!refused.ok()) {
+    FinishUnary(reactor, call, refused);
+    return reactor;
+  }
+  const bool admitted = queue_->TrySubmit([reactor, call, job = std::move(job)] {
+    FinishUnary(reactor, call, Guarded(call.method, call.id, job));
+  });
+  if (!admitted) FinishUnary(reactor, call, Busy(*queue_));
+  return reactor;
+}
+
+template <typename Event>
+grpc::ServerWriteReactor<Event>* PlannerService::SubmitStream(
+    grpc::CallbackServerContext* context, const char* method, const grpc::Status& refusal,
+    std::function<grpc::Status(StreamReactor<Event>*, const CallInfo&)> job) {
+  const CallInfo call = StartCall(context, method);
+  auto* reactor = new StreamReactor<Event>([call](const grpc::Status& status) {
+    LogCall(call.method, call.id, call.peer, call.started, status);
+  });
+  grpc::Status refused = Admission();
+  if (refused.ok()) refused = refusal;
+  if (!refused.ok()) {
+    reactor->Complete(refused);
+    return reactor;
+  }
+  const bool admitted = queue_->TrySubmit([reactor, call, job = std::move(job)] {
+    reactor->Complete(Guarded(call.method, call.id, [&] { return job(reactor, call); }));
+  });
+  if (!admitted) reactor->Complete(Busy(*queue_));
+  return reactor;
+}
+
 bool PlannerService::IsLoaded(const std::string& id) {
   const bool builtin = std::any_of(builtins_.begin(), builtins_.end(),
                                    [&](const BuiltinField& b) { return b.id == id; });
@@ -227,96 +264,69 @@ grpc::ServerUnaryReactor* PlannerService::ListForecasts(grpc::CallbackServerCont
 grpc::ServerUnaryReactor* PlannerService::LoadForecast(grpc::CallbackServerContext* context,
                                                        const v1::LoadForecastRequest* request,
                                                        v1::LoadForecastResponse* response) {
-  const CallInfo call = StartCall(context, "LoadForecast");
-  grpc::ServerUnaryReactor* reactor = context->DefaultReactor();
-  if (grpc::Status s = Admission(); !s.ok()) {
-    FinishUnary(reactor, call, s);
-    return reactor;
-  }
-  const bool admitted = queue_->TrySubmit([this, reactor, call, request, response] {
-    const grpc::Status status = Guarded(call.method, call.id, [&]() -> grpc::Status {
-      for (const BuiltinField& builtin : builtins_) {
-        if (builtin.id == request->id()) {
-          DescribeBuiltin(builtin, response->mutable_forecast());
-          return grpc::Status::OK;
-        }
+  return SubmitUnary(context, "LoadForecast", grpc::Status::OK, [this, request, response] {
+    for (const BuiltinField& builtin : builtins_) {
+      if (builtin.id == request->id()) {
+        DescribeBuiltin(builtin, response->mutable_forecast());
+        return grpc::Status::OK;
       }
-      if (!catalog_.configured()) {
-        return {grpc::StatusCode::NOT_FOUND,
-                "id: no forecast '" + request->id() + "' (this server has no forecast directory)"};
-      }
-      core::Result<CatalogEntry> entry = catalog_.Resolve(request->id(), "id");
-      if (!entry.ok()) return ToGrpcStatus(entry.status());
-      core::Result<CacheGetResult> got = cache_->Get(*entry, request->reload());
-      if (!got.ok()) return ToGrpcStatus(got.status());
-      DescribeLoaded(*got->forecast, response->mutable_forecast());
-      if (got->loaded_now) {
-        const double s = got->forecast->load_s;
-        response->mutable_load_time()->set_seconds(static_cast<std::int64_t>(s));
-        response->mutable_load_time()->set_nanos(static_cast<int>((s - std::trunc(s)) * 1e9));
-      }
-      for (const std::string& id : got->evicted) response->add_evicted(id);
-      return grpc::Status::OK;
-    });
-    FinishUnary(reactor, call, status);
+    }
+    if (!catalog_.configured()) {
+      return grpc::Status(
+          grpc::StatusCode::NOT_FOUND,
+          "id: no forecast '" + request->id() + "' (this server has no forecast directory)");
+    }
+    core::Result<CatalogEntry> entry = catalog_.Resolve(request->id(), "id");
+    if (!entry.ok()) return ToGrpcStatus(entry.status());
+    core::Result<CacheGetResult> got = cache_->Get(*entry, request->reload());
+    if (!got.ok()) return ToGrpcStatus(got.status());
+    DescribeLoaded(*got->forecast, response->mutable_forecast());
+    if (got->loaded_now) *response->mutable_load_time() = ToDuration(got->forecast->load_s);
+    for (const std::string& id : got->evicted) response->add_evicted(id);
+    return grpc::Status::OK;
   });
-  if (!admitted) FinishUnary(reactor, call, Busy(*queue_));
-  return reactor;
 }
 
 grpc::ServerUnaryReactor* PlannerService::SampleCurrents(grpc::CallbackServerContext* context,
                                                          const v1::SampleCurrentsRequest* request,
                                                          v1::SampleCurrentsResponse* response) {
-  const CallInfo call = StartCall(context, "SampleCurrents");
-  grpc::ServerUnaryReactor* reactor = context->DefaultReactor();
-  if (grpc::Status s = Admission(); !s.ok()) {
-    FinishUnary(reactor, call, s);
-    return reactor;
-  }
+  grpc::Status refusal = grpc::Status::OK;
   if (request->points_size() > config_.max_sample_points) {
-    FinishUnary(
-        reactor, call,
-        {grpc::StatusCode::INVALID_ARGUMENT,
-         "points: at most " + std::to_string(config_.max_sample_points) +
-             " per call on this server (got " + std::to_string(request->points_size()) + ")"});
-    return reactor;
+    refusal = {grpc::StatusCode::INVALID_ARGUMENT,
+               "points: at most " + std::to_string(config_.max_sample_points) +
+                   " per call on this server (got " + std::to_string(request->points_size()) + ")"};
   }
-  const bool admitted = queue_->TrySubmit([this, reactor, call, request, response] {
-    const grpc::Status status = Guarded(call.method, call.id, [&]() -> grpc::Status {
-      core::Result<ResolvedForecast> forecast = Resolve(request->forecast_id(), "forecast_id");
-      if (!forecast.ok()) return ToGrpcStatus(forecast.status());
-      const bool analytic = forecast->analytic();
-      std::vector<core::Vec2> points;
-      points.reserve(static_cast<std::size_t>(request->points_size()));
-      for (int k = 0; k < request->points_size(); ++k) {
-        core::Result<core::Vec2> p =
-            ToCorePoint(request->points(k), analytic, "points[" + std::to_string(k) + "]");
-        if (!p.ok()) return ToGrpcStatus(p.status());
-        points.push_back(*p);
-      }
-      double time = FirstTime(*forecast);
-      if (request->has_time()) {
-        core::Result<double> t = ToCoreTime(request->time(), analytic, "time");
-        if (!t.ok()) return ToGrpcStatus(t.status());
-        time = *t;
-      }
-      core::Result<std::vector<core::CurrentAtPoint>> samples =
-          core::SampleCurrents(SourceOf(*forecast, ToCoreInterpolation(request->interpolation())),
-                               points, time, request->depth_m());
-      if (!samples.ok()) return ToGrpcStatus(samples.status());
-      for (std::size_t k = 0; k < samples->size(); ++k) {
-        v1::CurrentSample* out = response->add_samples();
-        *out->mutable_point() = request->points(static_cast<int>(k));
-        out->set_valid((*samples)[k].valid);
-        out->set_east_mps((*samples)[k].east);
-        out->set_north_mps((*samples)[k].north);
-      }
-      return grpc::Status::OK;
-    });
-    FinishUnary(reactor, call, status);
+  return SubmitUnary(context, "SampleCurrents", refusal, [this, request, response] {
+    core::Result<ResolvedForecast> forecast = Resolve(request->forecast_id(), "forecast_id");
+    if (!forecast.ok()) return ToGrpcStatus(forecast.status());
+    const bool analytic = forecast->analytic();
+    std::vector<core::Vec2> points;
+    points.reserve(static_cast<std::size_t>(request->points_size()));
+    for (int k = 0; k < request->points_size(); ++k) {
+      core::Result<core::Vec2> p =
+          ToCorePoint(request->points(k), analytic, "points[" + std::to_string(k) + "]");
+      if (!p.ok()) return ToGrpcStatus(p.status());
+      points.push_back(*p);
+    }
+    double time = FirstTime(*forecast);
+    if (request->has_time()) {
+      core::Result<double> t = ToCoreTime(request->time(), analytic, "time");
+      if (!t.ok()) return ToGrpcStatus(t.status());
+      time = *t;
+    }
+    core::Result<std::vector<core::CurrentAtPoint>> samples =
+        core::SampleCurrents(SourceOf(*forecast, ToCoreInterpolation(request->interpolation())),
+                             points, time, request->depth_m());
+    if (!samples.ok()) return ToGrpcStatus(samples.status());
+    for (std::size_t k = 0; k < samples->size(); ++k) {
+      v1::CurrentSample* out = response->add_samples();
+      *out->mutable_point() = request->points(static_cast<int>(k));
+      out->set_valid((*samples)[k].valid);
+      out->set_east_mps((*samples)[k].east);
+      out->set_north_mps((*samples)[k].north);
+    }
+    return grpc::Status::OK;
   });
-  if (!admitted) FinishUnary(reactor, call, Busy(*queue_));
-  return reactor;
 }
 
 namespace {
@@ -373,67 +383,44 @@ grpc::Status RunMission(
 
 grpc::ServerWriteReactor<v1::PlanMissionEvent>* PlannerService::PlanMission(
     grpc::CallbackServerContext* context, const v1::PlanMissionRequest* request) {
-  const CallInfo call = StartCall(context, "PlanMission");
-  auto* reactor = new StreamReactor<v1::PlanMissionEvent>([call](const grpc::Status& status) {
-    LogCall(call.method, call.id, call.peer, call.started, status);
-  });
-  if (grpc::Status s = Admission(); !s.ok()) {
-    reactor->Complete(s);
-    return reactor;
-  }
-  const bool admitted = queue_->TrySubmit([this, reactor, call, request] {
-    const grpc::Status status = Guarded(call.method, call.id, [&] {
-      return RunMission<v1::PlanMissionEvent>(
-          *this, config_, *queue_, request->mission(), nullptr, call.started, call.deadline,
-          reactor, [&](const core::MissionResult& result, bool analytic) -> grpc::Status {
-            v1::PlanMissionEvent event;
-            const core::Status s =
-                ToProtoResult(request->mission(), result, analytic, event.mutable_result());
-            if (!s.ok()) return ToGrpcStatus(s);
-            reactor->Post(std::move(event), false);
-            return grpc::Status::OK;
-          });
-    });
-    reactor->Complete(status);
-  });
-  if (!admitted) reactor->Complete(Busy(*queue_));
-  return reactor;
+  return SubmitStream<v1::PlanMissionEvent>(
+      context, "PlanMission", grpc::Status::OK,
+      [this, request](StreamReactor<v1::PlanMissionEvent>* reactor, const CallInfo& call) {
+        return RunMission<v1::PlanMissionEvent>(
+            *this, config_, *queue_, request->mission(), nullptr, call.started, call.deadline,
+            reactor, [&](const core::MissionResult& result, bool analytic) -> grpc::Status {
+              v1::PlanMissionEvent event;
+              const core::Status s =
+                  ToProtoResult(request->mission(), result, analytic, event.mutable_result());
+              if (!s.ok()) return ToGrpcStatus(s);
+              reactor->Post(std::move(event), false);
+              return grpc::Status::OK;
+            });
+      });
 }
 
 grpc::ServerWriteReactor<v1::OptimizeDepartureEvent>* PlannerService::OptimizeDeparture(
     grpc::CallbackServerContext* context, const v1::OptimizeDepartureRequest* request) {
-  const CallInfo call = StartCall(context, "OptimizeDeparture");
-  auto* reactor = new StreamReactor<v1::OptimizeDepartureEvent>([call](const grpc::Status& status) {
-    LogCall(call.method, call.id, call.peer, call.started, status);
-  });
-  if (grpc::Status s = Admission(); !s.ok()) {
-    reactor->Complete(s);
-    return reactor;
-  }
-  if (!request->has_window()) {
-    reactor->Complete({grpc::StatusCode::INVALID_ARGUMENT, "window: missing"});
-    return reactor;
-  }
-  const bool admitted = queue_->TrySubmit([this, reactor, call, request] {
-    const grpc::Status status = Guarded(call.method, call.id, [&] {
-      return RunMission<v1::OptimizeDepartureEvent>(
-          *this, config_, *queue_, request->mission(), &request->window(), call.started,
-          call.deadline, reactor,
-          [&](const core::MissionResult& result, bool analytic) -> grpc::Status {
-            v1::OptimizeDepartureEvent event;
-            v1::DepartureResult* departure = event.mutable_result();
-            if (result.departure) ToProtoDeparture(*result.departure, analytic, departure);
-            const core::Status s =
-                ToProtoResult(request->mission(), result, analytic, departure->mutable_plan());
-            if (!s.ok()) return ToGrpcStatus(s);
-            reactor->Post(std::move(event), false);
-            return grpc::Status::OK;
-          });
-    });
-    reactor->Complete(status);
-  });
-  if (!admitted) reactor->Complete(Busy(*queue_));
-  return reactor;
+  const grpc::Status refusal =
+      request->has_window() ? grpc::Status::OK
+                            : grpc::Status(grpc::StatusCode::INVALID_ARGUMENT, "window: missing");
+  return SubmitStream<v1::OptimizeDepartureEvent>(
+      context, "OptimizeDeparture", refusal,
+      [this, request](StreamReactor<v1::OptimizeDepartureEvent>* reactor, const CallInfo& call) {
+        return RunMission<v1::OptimizeDepartureEvent>(
+            *this, config_, *queue_, request->mission(), &request->window(), call.started,
+            call.deadline, reactor,
+            [&](const core::MissionResult& result, bool analytic) -> grpc::Status {
+              v1::OptimizeDepartureEvent event;
+              v1::DepartureResult* departure = event.mutable_result();
+              if (result.departure) ToProtoDeparture(*result.departure, analytic, departure);
+              const core::Status s =
+                  ToProtoResult(request->mission(), result, analytic, departure->mutable_plan());
+              if (!s.ok()) return ToGrpcStatus(s);
+              reactor->Post(std::move(event), false);
+              return grpc::Status::OK;
+            });
+      });
 }
 
 }  // namespace zermelo::server

@@ -11,6 +11,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,9 @@
 #include "zermelo/v1/planner.grpc.pb.h"
 
 namespace zermelo::server {
+
+template <typename Event>
+class StreamReactor;
 
 class PlannerService final : public v1::Planner::CallbackService {
  public:
@@ -58,6 +62,16 @@ class PlannerService final : public v1::Planner::CallbackService {
   static void FinishUnary(grpc::ServerUnaryReactor* reactor, const CallInfo& call,
                           const grpc::Status& status);
   grpc::Status Admission() const;
+  // A call's work as a job on the queue. Refused at once (UNAVAILABLE while shutting down, then
+  // `refusal` when it is not OK, RESOURCE_EXHAUSTED when the queue is full); otherwise `job` runs
+  // on a worker, an exception escaping it becomes INTERNAL, and its status finishes the call.
+  grpc::ServerUnaryReactor* SubmitUnary(grpc::CallbackServerContext* context, const char* method,
+                                        const grpc::Status& refusal,
+                                        std::function<grpc::Status()> job);
+  template <typename Event>
+  grpc::ServerWriteReactor<Event>* SubmitStream(
+      grpc::CallbackServerContext* context, const char* method, const grpc::Status& refusal,
+      std::function<grpc::Status(StreamReactor<Event>*, const CallInfo&)> job);
 
   ServerConfig config_;
   ForecastCatalog catalog_;

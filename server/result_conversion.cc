@@ -6,13 +6,15 @@
 #include <string>
 #include <vector>
 
+#include <google/protobuf/util/time_util.h>
+
 #include "core/export/csv.h"
 #include "core/export/geojson.h"
 #include "core/export/gpx.h"
 #include "core/export/kml.h"
 #include "core/export/seaglider_targets.h"
 #include "core/export/slocum_goto.h"
-#include "core/export/svg_map.h"
+#include "core/mission/mission_map.h"
 
 namespace zermelo::server {
 namespace {
@@ -41,20 +43,6 @@ v1::Stage ToStage(core::MissionStage stage) {
       return v1::STAGE_DEPARTURE;
   }
   return v1::STAGE_UNSPECIFIED;
-}
-
-core::Result<std::string> RenderSvg(const v1::MissionRequest& request,
-                                    const core::MissionResult& result) {
-  if (!result.world) return core::InvalidArgument("the plan has no field to draw");
-  core::SvgMapInput input;
-  input.plan = &result.plan;
-  input.field = result.world->field.get();
-  input.depth_m = result.world->depth_m;
-  input.land = result.world->obstacles.get();
-  input.frame = result.world->frame ? &*result.world->frame : nullptr;
-  core::SvgMapOptions options;
-  options.title = request.title().empty() ? result.plan.field : request.title();
-  return core::RenderSvgMap(input, options);
 }
 
 core::Status AddFile(v1::ExportFormat format, std::string name, core::Result<std::string> text,
@@ -113,8 +101,11 @@ core::Status AddExport(const v1::MissionRequest& request, const core::MissionRes
       return AddFile(format, "plan.csv", core::WriteCsv(plan), index, out);
     case v1::EXPORT_FORMAT_SEAGLIDER_TARGETS:
       return AddFile(format, "targets", core::WriteSeagliderTargets(plan, {}), index, out);
-    case v1::EXPORT_FORMAT_SVG:
-      return AddFile(format, "plan.svg", RenderSvg(request, result), index, out);
+    case v1::EXPORT_FORMAT_SVG: {
+      core::SvgMapOptions options;
+      options.title = request.title();
+      return AddFile(format, "plan.svg", core::RenderMissionMap(result, options), index, out);
+    }
     default:
       break;
   }
@@ -128,10 +119,13 @@ void SetTime(double t, bool analytic, v1::Time* out) {
     out->set_field_time(t);
     return;
   }
-  const double seconds = std::floor(t);
-  auto* utc = out->mutable_utc();
-  utc->set_seconds(static_cast<std::int64_t>(seconds));
-  utc->set_nanos(std::min(999999999, static_cast<int>(std::lround((t - seconds) * 1e9))));
+  *out->mutable_utc() = google::protobuf::util::TimeUtil::NanosecondsToTimestamp(
+      static_cast<std::int64_t>(std::llround(t * 1e9)));
+}
+
+google::protobuf::Duration ToDuration(double seconds) {
+  return google::protobuf::util::TimeUtil::NanosecondsToDuration(
+      static_cast<std::int64_t>(std::llround(seconds * 1e9)));
 }
 
 void SetSpan(double dt, bool analytic, v1::TimeSpan* out) {
@@ -139,10 +133,7 @@ void SetSpan(double dt, bool analytic, v1::TimeSpan* out) {
     out->set_field_time(dt);
     return;
   }
-  const double seconds = std::trunc(dt);
-  auto* duration = out->mutable_duration();
-  duration->set_seconds(static_cast<std::int64_t>(seconds));
-  duration->set_nanos(static_cast<int>(std::lround((dt - seconds) * 1e9)));
+  *out->mutable_duration() = ToDuration(dt);
 }
 
 void ToProtoPlan(const core::Plan& plan, bool analytic, v1::Plan* out) {
@@ -174,10 +165,7 @@ void ToProtoPlan(const core::Plan& plan, bool analytic, v1::Plan* out) {
   stats->set_cost_function_calls(static_cast<std::int64_t>(plan.stats.cost_function_calls));
   stats->set_current_model_calls(static_cast<std::int64_t>(plan.stats.current_model_calls));
   stats->set_settled_vertices(static_cast<std::int64_t>(plan.stats.settled_vertices));
-  const double wall_s = std::trunc(plan.stats.wall_s);
-  stats->mutable_wall_time()->set_seconds(static_cast<std::int64_t>(wall_s));
-  stats->mutable_wall_time()->set_nanos(
-      static_cast<int>(std::lround((plan.stats.wall_s - wall_s) * 1e9)));
+  *stats->mutable_wall_time() = ToDuration(plan.stats.wall_s);
 }
 
 void ToProtoProgress(const core::MissionProgress& progress, v1::Progress* out) {

@@ -10,6 +10,8 @@
 namespace zermelo::server {
 
 void SetTime(double t, bool analytic, v1::Time* out);
+// Seconds as a protobuf Duration, to the nanosecond.
+google::protobuf::Duration ToDuration(double seconds);
 void SetSpan(double dt, bool analytic, v1::TimeSpan* out);
 
 void ToProtoPlan(const core::Plan& plan, bool analytic, v1::Plan* out);

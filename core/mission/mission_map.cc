@@ -1,0 +1,19 @@
+#include "core/mission/mission_map.h"
+
+#include <utility>
+
+namespace zermelo::core {
+
+Result<std::string> RenderMissionMap(const MissionResult& result, SvgMapOptions options) {
+  if (!result.world) return InvalidArgument("the plan has no field to draw");
+  SvgMapInput input;
+  input.plan = &result.plan;
+  input.field = result.world->field.get();
+  input.depth_m = result.world->depth_m;
+  input.land = result.world->obstacles.get();
+  input.frame = result.world->frame ? &*result.world->frame : nullptr;
+  if (options.title.empty()) options.title = result.plan.field;
+  return RenderSvgMap(input, options);
+}
+
+}  // namespace zermelo::core
