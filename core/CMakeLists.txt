@@ -24,6 +24,7 @@ add_library(zermelo_core
   field/axis_interpolation.cc
   field/grid_locator.cc
   field/gridded_field.cc
+  field/velocity_records.cc
   field/land_obstacles.cc
   forecast/cf_time.cc
   forecast/curvilinear_forecast_data.cc

@@ -29,13 +29,6 @@ std::optional<AxisScheme> ParseAxisScheme(std::string_view name) {
   return std::nullopt;
 }
 
-AxisScheme EffectiveScheme(AxisScheme scheme, std::size_t n_nodes) {
-  if (scheme == AxisScheme::kAkima && n_nodes < 4) scheme = AxisScheme::kCubic;
-  if (scheme == AxisScheme::kCubic && n_nodes < 3) scheme = AxisScheme::kLinear;
-  if (scheme == AxisScheme::kLinear && n_nodes < 2) scheme = AxisScheme::kNearest;
-  return scheme;
-}
-
 void NodeSlopes(AxisScheme scheme, std::span<const double> x, std::span<const double> y,
                 std::span<double> slopes) {
   const std::size_t n = x.size();
@@ -75,55 +68,6 @@ InterpolationAxis::InterpolationAxis(std::vector<double> values) : values_(std::
   } else {
     inv_width_.push_back(0.0);
   }
-}
-
-void InterpolationAxis::Locate(double x, std::size_t& i, double& fraction) const {
-  const std::size_t n = values_.size();
-  if (n < 2) {
-    i = 0;
-    fraction = 0.0;
-    return;
-  }
-  // The first guess is exact on a uniform axis; the loops correct it on a non-uniform one.
-  double guess = (x - values_.front()) * inv_mean_step_;
-  const auto last_cell = static_cast<double>(n - 2);
-  if (!(guess > 0.0)) guess = 0.0;  // also NaN: never cast NaN to an integer
-  guess = std::min(guess, last_cell);
-  i = static_cast<std::size_t>(guess);
-  while (i + 2 < n && x > values_[i + 1]) ++i;
-  while (i > 0 && x < values_[i]) --i;
-  fraction = std::clamp((x - values_[i]) * inv_width_[i], 0.0, 1.0);
-}
-
-std::size_t InterpolationAxis::Nearest(double x) const {
-  std::size_t i = 0;
-  double fraction = 0.0;
-  Locate(x, i, fraction);
-  return (values_.size() > 1 && fraction >= 0.5) ? i + 1 : i;
-}
-
-AxisStencil InterpolationAxis::Stencil(double x, AxisScheme scheme) const {
-  AxisStencil stencil;
-  scheme = EffectiveScheme(scheme, values_.size());
-  if (scheme == AxisScheme::kNearest) {
-    stencil.first = Nearest(x);
-    return stencil;
-  }
-  double f = 0.0;
-  Locate(x, stencil.first, f);
-  stencil.count = 2;
-  stencil.linear_weight = {1.0 - f, f};
-  if (scheme == AxisScheme::kLinear) {
-    stencil.value_weight = stencil.linear_weight;
-    return stencil;
-  }
-  // Cubic Hermite basis on the cell, slopes scaled by its width.
-  const double width = values_[stencil.first + 1] - values_[stencil.first];
-  const double f2 = f * f;
-  const double f3 = f2 * f;
-  stencil.value_weight = {2.0 * f3 - 3.0 * f2 + 1.0, -2.0 * f3 + 3.0 * f2};
-  stencil.slope_weight = {width * (f3 - 2.0 * f2 + f), width * (f3 - f2)};
-  return stencil;
 }
 
 double InterpolationAxis::WidestCellAt(std::size_t i) const {

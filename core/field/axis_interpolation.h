@@ -14,8 +14,10 @@
 // cubic 3 (else linear), linear 2 (else the single value).
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <span>
 #include <string_view>
@@ -27,7 +29,12 @@ enum class AxisScheme { kNearest, kLinear, kCubic, kAkima };
 
 std::string_view AxisSchemeName(AxisScheme scheme);  // "nearest", "linear", "cubic", "akima"
 std::optional<AxisScheme> ParseAxisScheme(std::string_view name);
-AxisScheme EffectiveScheme(AxisScheme scheme, std::size_t n_nodes);
+inline AxisScheme EffectiveScheme(AxisScheme scheme, std::size_t n_nodes) {
+  if (scheme == AxisScheme::kAkima && n_nodes < 4) scheme = AxisScheme::kCubic;
+  if (scheme == AxisScheme::kCubic && n_nodes < 3) scheme = AxisScheme::kLinear;
+  if (scheme == AxisScheme::kLinear && n_nodes < 2) scheme = AxisScheme::kNearest;
+  return scheme;
+}
 inline bool IsHermite(AxisScheme scheme) {
   return scheme == AxisScheme::kCubic || scheme == AxisScheme::kAkima;
 }
@@ -46,7 +53,20 @@ struct AxisStencil {
   std::array<double, 2> linear_weight = {1.0, 0.0};  // plain linear blend of the same nodes
 };
 
-// A strictly increasing axis, clamping queries to its ends.
+// The cell [i, i + 1] holding x (in cell units, x >= 0, not NaN), at most last_cell, and the
+// offset x - i. Signed conversions: x86 converts unsigned 64-bit integers in several
+// instructions, and this runs a few times per current model call.
+struct CellSplit {
+  std::size_t i;
+  double fraction;
+};
+inline CellSplit SplitCell(double x, std::int64_t last_cell) {
+  const auto i = static_cast<std::int64_t>(std::min(x, static_cast<double>(last_cell)));
+  return {static_cast<std::size_t>(i), x - static_cast<double>(i)};
+}
+
+// A strictly increasing axis, clamping queries to its ends. Locate and Stencil are defined below,
+// inline: they run on every current model call.
 class InterpolationAxis {
  public:
   InterpolationAxis() = default;
@@ -70,5 +90,52 @@ class InterpolationAxis {
   std::vector<double> inv_width_;  // 1 / (values[i + 1] - values[i])
   double inv_mean_step_ = 0.0;     // first guess of the cell on a uniform axis
 };
+
+inline void InterpolationAxis::Locate(double x, std::size_t& i, double& fraction) const {
+  const std::size_t n = values_.size();
+  if (n < 2) {
+    i = 0;
+    fraction = 0.0;
+    return;
+  }
+  // The first guess is exact on a uniform axis; the loops correct it on a non-uniform one.
+  double guess = (x - values_.front()) * inv_mean_step_;
+  if (!(guess > 0.0)) guess = 0.0;  // also NaN: never cast NaN to an integer
+  i = SplitCell(guess, static_cast<std::int64_t>(n - 2)).i;
+  while (i + 2 < n && x > values_[i + 1]) ++i;
+  while (i > 0 && x < values_[i]) --i;
+  fraction = std::clamp((x - values_[i]) * inv_width_[i], 0.0, 1.0);
+}
+
+inline std::size_t InterpolationAxis::Nearest(double x) const {
+  std::size_t i = 0;
+  double fraction = 0.0;
+  Locate(x, i, fraction);
+  return (values_.size() > 1 && fraction >= 0.5) ? i + 1 : i;
+}
+
+inline AxisStencil InterpolationAxis::Stencil(double x, AxisScheme scheme) const {
+  AxisStencil stencil;
+  scheme = EffectiveScheme(scheme, values_.size());
+  if (scheme == AxisScheme::kNearest) {
+    stencil.first = Nearest(x);
+    return stencil;
+  }
+  double f = 0.0;
+  Locate(x, stencil.first, f);
+  stencil.count = 2;
+  stencil.linear_weight = {1.0 - f, f};
+  if (scheme == AxisScheme::kLinear) {
+    stencil.value_weight = stencil.linear_weight;
+    return stencil;
+  }
+  // Cubic Hermite basis on the cell, slopes scaled by its width.
+  const double width = values_[stencil.first + 1] - values_[stencil.first];
+  const double f2 = f * f;
+  const double f3 = f2 * f;
+  stencil.value_weight = {2.0 * f3 - 3.0 * f2 + 1.0, -2.0 * f3 + 3.0 * f2};
+  stencil.slope_weight = {width * (f3 - 2.0 * f2 + f), width * (f3 - f2)};
+  return stencil;
+}
 
 }  // namespace zermelo::core

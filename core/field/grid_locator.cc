@@ -13,14 +13,12 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr int kEdgeSamples = 64;
-constexpr std::size_t kMatrixStride =
-    8;  // lattice nodes between exact velocity matrices  // points per grid edge when bounding a
-        // regular grid's image
-// Index slack for a point on the grid's edge after the round-off of the lattice blend.
-constexpr double kIndexSlack = 1e-7;
-
+// A regular grid's axes with steps changing by at most this (relative) blend the index.
+constexpr double kLargestIndexBlendStepChange =
+    1e-3;  // points per grid edge when bounding a regular grid's image
 // A quarter of a grid cell, and at most 2 km: the blend's position error grows as the square of
-// the spacing over the Earth's radius, about 0.1 m at 2 km.
+// the spacing over the Earth's radius, about 0.1 m at 2 km, and a quarter cell keeps it well
+// below a cell's velocity change.
 double LatticeSpacing(double cell_m) {
   return std::min(0.25 * cell_m, 2000.0);
 }
@@ -29,6 +27,25 @@ double SmallestStep(const std::vector<double>& axis) {
   double step = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i + 1 < axis.size(); ++i) step = std::min(step, axis[i + 1] - axis[i]);
   return step;
+}
+
+// The largest relative change between neighbouring steps of an axis.
+double LargestStepChange(const std::vector<double>& axis) {
+  double largest = 0.0;
+  for (std::size_t i = 0; i + 2 < axis.size(); ++i) {
+    const double step = axis[i + 1] - axis[i];
+    largest = std::max(largest, std::abs((axis[i + 2] - axis[i + 1]) / step - 1.0));
+  }
+  return largest;
+}
+
+// x's fractional index on the axis, extrapolated past its ends with the end cells' widths (so
+// that a blend of it near the edge still tells inside from outside).
+double ExtrapolatedIndex(const InterpolationAxis& axis, double x) {
+  std::size_t i = 0;
+  double fraction = 0.0;
+  axis.Locate(x, i, fraction);
+  return static_cast<double>(i) + (x - axis.values()[i]) * axis.InverseWidth(i);
 }
 
 // (s, t) in the unit square with the bilinear blend of the quad's corners equal to q, by Newton
@@ -145,20 +162,27 @@ Result<GridLocator> GridLocator::ForRegular(const std::vector<double>& lon_deg,
   GridLocator locator = std::move(lattice).value();
   locator.max_fx_ = lon_deg.size() - 1;
   locator.max_fy_ = lat_deg.size() - 1;
-  locator.regular_ = true;
   locator.lon_ = InterpolationAxis(lon_deg);
   locator.lat_ = InterpolationAxis(lat_deg);
+  // Near-uniform axes (as the files' float-rounded 1/12 degree axes are) blend the index itself,
+  // as a curvilinear grid does: their kinks move a blended index by at most the relative step
+  // change times a quarter of the lattice spacing in cells, under 1e-4 * 0.25 / 4 cells here.
+  // Other axes blend lon/lat and locate each query on the axes, which keeps their kinks exact.
+  locator.blends_lon_lat_ = std::max(LargestStepChange(lon_deg), LargestStepChange(lat_deg)) >
+                            kLargestIndexBlendStepChange;
   // A grid node on the edge must survive the lattice blend's position error (about 0.1 m).
   locator.lon_slack_ = 1e-4 * SmallestStep(lon_deg);
   locator.lat_slack_ = 1e-4 * SmallestStep(lat_deg);
+  locator.index_slack_ = 1e-4;
   for (std::size_t row = 0; row < locator.n_rows_; ++row) {
     for (std::size_t col = 0; col < locator.n_cols_; ++col) {
       const LonLat ll = frame.ToGeographic(locator.NodePosition(col, row));
       Node& node = locator.nodes_[row * locator.n_cols_ + col];
-      node.gx = ll.lon_deg;
-      node.gy = ll.lat_deg;
+      node.gx = locator.blends_lon_lat_ ? ll.lon_deg : ExtrapolatedIndex(locator.lon_, ll.lon_deg);
+      node.gy = locator.blends_lon_lat_ ? ll.lat_deg : ExtrapolatedIndex(locator.lat_, ll.lat_deg);
     }
   }
+  locator.Finish();
   return locator;
 }
 
@@ -230,90 +254,38 @@ Result<GridLocator> GridLocator::ForCurvilinear(std::size_t n_x, std::size_t n_y
       }
     }
   }
+  locator.Finish();
   return locator;
 }
 
-bool GridLocator::Locate(const Vec2& p, bool derivatives, GridLocation& out) const {
-  const double lx = (p.x() - bounds_.min.x()) * inv_spacing_;  // in lattice cells
-  const double ly = (p.y() - bounds_.min.y()) * inv_spacing_;
-  const auto last_col = static_cast<double>(n_cols_ - 1);
-  const auto last_row = static_cast<double>(n_rows_ - 1);
-  if (!(lx >= 0.0 && lx <= last_col && ly >= 0.0 && ly <= last_row)) return false;
-  const std::size_t col = std::min(static_cast<std::size_t>(lx), n_cols_ - 2);
-  const std::size_t row = std::min(static_cast<std::size_t>(ly), n_rows_ - 2);
-  const double tx = lx - static_cast<double>(col);
-  const double ty = ly - static_cast<double>(row);
-  const Node& n00 = nodes_[row * n_cols_ + col];
-  const Node& n10 = nodes_[row * n_cols_ + col + 1];
-  const Node& n01 = nodes_[(row + 1) * n_cols_ + col];
-  const Node& n11 = nodes_[(row + 1) * n_cols_ + col + 1];
-  // NaN in any corner fails the range tests below.
-  const double w00 = (1.0 - tx) * (1.0 - ty);
-  const double w10 = tx * (1.0 - ty);
-  const double w01 = (1.0 - tx) * ty;
-  const double w11 = tx * ty;
-  const auto blend = [&](double Node::*member) {
-    return w00 * n00.*member + w10 * n10.*member + w01 * n01.*member + w11 * n11.*member;
-  };
-  const double gx = blend(&Node::gx);
-  const double gy = blend(&Node::gy);
-  std::size_t cell_x = 0;
-  std::size_t cell_y = 0;
-  double frac_x = 0.0;
-  double frac_y = 0.0;
-  if (regular_) {
-    // NaN fails these tests too.
-    if (!(gx >= lon_.front() - lon_slack_ && gx <= lon_.back() + lon_slack_ &&
-          gy >= lat_.front() - lat_slack_ && gy <= lat_.back() + lat_slack_)) {
-      return false;
+void GridLocator::Finish() {
+  limits_.last_col = static_cast<double>(n_cols_ - 1);
+  limits_.last_row = static_cast<double>(n_rows_ - 1);
+  limits_.last_cell_col = static_cast<std::int64_t>(n_cols_ - 2);
+  limits_.last_cell_row = static_cast<std::int64_t>(n_rows_ - 2);
+  limits_.last_matrix_col = static_cast<std::int64_t>(matrix_cols_ - 2);
+  limits_.last_matrix_row = static_cast<std::int64_t>(matrix_rows_ - 2);
+  limits_.max_fx = static_cast<double>(max_fx_);
+  limits_.max_fy = static_cast<double>(max_fy_);
+  index_box_ = {Vec2::Constant(std::numeric_limits<double>::infinity()),
+                Vec2::Constant(-std::numeric_limits<double>::infinity())};
+  // Every located point is a blend of finite nodes, and so lies within their clamped indices.
+  for (const Node& node : nodes_) {
+    if (!std::isfinite(node.gx) || !std::isfinite(node.gy)) continue;
+    Vec2 index(std::clamp(node.gx, 0.0, static_cast<double>(max_fx_)),
+               std::clamp(node.gy, 0.0, static_cast<double>(max_fy_)));
+    if (blends_lon_lat_) {
+      std::size_t cell_x = 0;
+      std::size_t cell_y = 0;
+      double frac_x = 0.0;
+      double frac_y = 0.0;
+      lon_.Locate(node.gx, cell_x, frac_x);
+      lat_.Locate(node.gy, cell_y, frac_y);
+      index = Vec2(static_cast<double>(cell_x) + frac_x, static_cast<double>(cell_y) + frac_y);
     }
-    lon_.Locate(gx, cell_x, frac_x);
-    lat_.Locate(gy, cell_y, frac_y);
-    out.fx = static_cast<double>(cell_x) + frac_x;
-    out.fy = static_cast<double>(cell_y) + frac_y;
-  } else {
-    const auto max_fx = static_cast<double>(max_fx_);
-    const auto max_fy = static_cast<double>(max_fy_);
-    if (!(gx >= -kIndexSlack && gx <= max_fx + kIndexSlack && gy >= -kIndexSlack &&
-          gy <= max_fy + kIndexSlack)) {
-      return false;
-    }
-    out.fx = std::clamp(gx, 0.0, max_fx);
-    out.fy = std::clamp(gy, 0.0, max_fy);
+    index_box_.min = index_box_.min.cwiseMin(index);
+    index_box_.max = index_box_.max.cwiseMax(index);
   }
-  const double mx = lx * (1.0 / static_cast<double>(kMatrixStride));
-  const double my = ly * (1.0 / static_cast<double>(kMatrixStride));
-  const std::size_t mc = std::min(static_cast<std::size_t>(mx), matrix_cols_ - 2);
-  const std::size_t mr = std::min(static_cast<std::size_t>(my), matrix_rows_ - 2);
-  const double ux = mx - static_cast<double>(mc);
-  const double uy = my - static_cast<double>(mr);
-  const Eigen::Matrix2d& m00 = matrices_[mr * matrix_cols_ + mc];
-  const Eigen::Matrix2d& m10 = matrices_[mr * matrix_cols_ + mc + 1];
-  const Eigen::Matrix2d& m01 = matrices_[(mr + 1) * matrix_cols_ + mc];
-  const Eigen::Matrix2d& m11 = matrices_[(mr + 1) * matrix_cols_ + mc + 1];
-  out.to_local =
-      (1.0 - ux) * (1.0 - uy) * m00 + ux * (1.0 - uy) * m10 + (1.0 - ux) * uy * m01 + ux * uy * m11;
-  if (!derivatives) return true;
-  // Derivatives of the bilinear blend along x (tx) and y (ty), per metre.
-  const auto along_x = [&](double Node::*member) {
-    return ((n10.*member - n00.*member) * (1.0 - ty) + (n11.*member - n01.*member) * ty) *
-           inv_spacing_;
-  };
-  const auto along_y = [&](double Node::*member) {
-    return ((n01.*member - n00.*member) * (1.0 - tx) + (n11.*member - n10.*member) * tx) *
-           inv_spacing_;
-  };
-  out.index_jacobian << along_x(&Node::gx), along_y(&Node::gx), along_x(&Node::gy),
-      along_y(&Node::gy);
-  if (regular_) {
-    // Degrees to index: the axis cell's inverse width.
-    out.index_jacobian.row(0) *= lon_.InverseWidth(cell_x);
-    out.index_jacobian.row(1) *= lat_.InverseWidth(cell_y);
-  }
-  const double per_matrix_cell = inv_spacing_ / static_cast<double>(kMatrixStride);
-  out.to_local_x = ((m10 - m00) * (1.0 - uy) + (m11 - m01) * uy) * per_matrix_cell;
-  out.to_local_y = ((m01 - m00) * (1.0 - ux) + (m11 - m10) * ux) * per_matrix_cell;
-  return true;
 }
 
 }  // namespace zermelo::core

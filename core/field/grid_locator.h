@@ -8,7 +8,8 @@
 // velocities. A query blends the four lattice nodes around it bilinearly: a few nanoseconds, and
 // continuous everywhere. What is blended is a smooth function of position: lon/lat for a
 // regular grid (turned into the fractional index by its axes afterwards, so that the kinks of a
-// non-uniform axis are kept exact), the fractional index itself for a curvilinear grid. The
+// non-uniform axis are kept exact), the fractional index itself for a curvilinear grid or a
+// regular one with near-uniform axes (see ForRegular). The
 // lattice spacing is a quarter of the smallest grid cell and at most 2 km (coarser only past
 // kMaxNodes), so the position error of the blend is about 0.1 m (measured in the tests).
 //
@@ -25,7 +26,9 @@
 // is const and safe to call from many threads at once.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -38,15 +41,17 @@
 
 namespace zermelo::core {
 
+// Filled by GridLocator::Locate; the matrices are left uninitialised until then (zeroing them on
+// every current model call would cost as much as the blend).
 struct GridLocation {
   double fx = 0.0;  // fractional column index, in [0, n_x - 1]
   double fy = 0.0;  // fractional row index, in [0, n_y - 1]
   // d(fx, fy) / d(x, y): row 0 is (d fx / dx, d fx / dy).
-  Eigen::Matrix2d index_jacobian = Eigen::Matrix2d::Zero();
+  Eigen::Matrix2d index_jacobian;
   // Local velocity = to_local * (east, north), and its derivatives along x and y.
-  Eigen::Matrix2d to_local = Eigen::Matrix2d::Identity();
-  Eigen::Matrix2d to_local_x = Eigen::Matrix2d::Zero();
-  Eigen::Matrix2d to_local_y = Eigen::Matrix2d::Zero();
+  Eigen::Matrix2d to_local;
+  Eigen::Matrix2d to_local_x;
+  Eigen::Matrix2d to_local_y;
 };
 
 class GridLocator {
@@ -68,11 +73,14 @@ class GridLocator {
                                             const std::optional<Box>& area = std::nullopt);
 
   // False outside the located area (or for a non-finite p). With derivatives = false only fx,
-  // fy and to_local are filled.
+  // fy and to_local are filled. Defined below, inline: it runs on every current model call.
   bool Locate(const Vec2& p, bool derivatives, GridLocation& out) const;
 
   // The lattice's extent: every located point lies inside it.
   Box Bounds() const { return bounds_; }
+  // The box in index space (fx, fy) that holds every located point's index; empty (min > max)
+  // when no lattice node lies on the grid.
+  Box IndexBox() const { return index_box_; }
   double spacing() const { return spacing_; }
   std::size_t BytesHeld() const {
     return nodes_.capacity() * sizeof(Node) + matrices_.capacity() * sizeof(Eigen::Matrix2d);
@@ -80,13 +88,11 @@ class GridLocator {
 
  private:
   struct Node {
-    double gx = 0.0;   // lon (regular grid) or fractional column (curvilinear); NaN: no data
-    double gy = 0.0;   // lat or fractional row
-    double a00 = 1.0;  // to_local, row-major
-    double a01 = 0.0;
-    double a10 = 0.0;
-    double a11 = 1.0;
+    double gx = 0.0;  // lon (regular grid) or fractional column (curvilinear); NaN: no data
+    double gy = 0.0;  // lat or fractional row
   };
+  // Index slack for a point on the grid's edge after the round-off of the lattice blend.
+  static constexpr double kIndexSlack = 1e-7;
 
   GridLocator() = default;
   // A lattice covering `bounds` at about `spacing` (widened to respect kMaxNodes), with the
@@ -94,15 +100,32 @@ class GridLocator {
   static Result<GridLocator> MakeLattice(Box bounds, const std::optional<Box>& area, double spacing,
                                          const LocalFrame& frame);
   Vec2 NodePosition(std::size_t col, std::size_t row) const;
+  // Fills limits_ and index_box_ once the nodes are set.
+  void Finish();
+
+  // Bounds of the hot path, precomputed in the types it compares and converts.
+  struct Limits {
+    double last_col = 0.0;  // n_cols_ - 1
+    double last_row = 0.0;
+    std::int64_t last_cell_col = 0;  // n_cols_ - 2
+    std::int64_t last_cell_row = 0;
+    std::int64_t last_matrix_col = 0;  // matrix_cols_ - 2
+    std::int64_t last_matrix_row = 0;
+    double max_fx = 0.0;  // max_fx_
+    double max_fy = 0.0;
+  };
 
   Box bounds_;
+  Box index_box_;
+  Limits limits_;
   double spacing_ = 0.0;
   double inv_spacing_ = 0.0;
   std::size_t n_cols_ = 0;
   std::size_t n_rows_ = 0;
   std::size_t max_fx_ = 0;  // n_x - 1 of the grid
   std::size_t max_fy_ = 0;
-  bool regular_ = false;  // nodes hold lon/lat, turned into indices by these axes
+  bool blends_lon_lat_ = false;       // nodes hold lon/lat, turned into indices by lon_ and lat_
+  double index_slack_ = kIndexSlack;  // how far past the grid's edge a blended index may lie
   InterpolationAxis lon_;
   InterpolationAxis lat_;
   double lon_slack_ = 0.0;
@@ -116,5 +139,80 @@ class GridLocator {
   std::size_t matrix_cols_ = 0;
   std::size_t matrix_rows_ = 0;
 };
+
+inline bool GridLocator::Locate(const Vec2& p, bool derivatives, GridLocation& out) const {
+  const double lx = (p.x() - bounds_.min.x()) * inv_spacing_;  // in lattice cells
+  const double ly = (p.y() - bounds_.min.y()) * inv_spacing_;
+  if (!(lx >= 0.0 && lx <= limits_.last_col && ly >= 0.0 && ly <= limits_.last_row)) return false;
+  const auto [col, tx] = SplitCell(lx, limits_.last_cell_col);
+  const auto [row, ty] = SplitCell(ly, limits_.last_cell_row);
+  const Node& n00 = nodes_[row * n_cols_ + col];
+  const Node& n10 = nodes_[row * n_cols_ + col + 1];
+  const Node& n01 = nodes_[(row + 1) * n_cols_ + col];
+  const Node& n11 = nodes_[(row + 1) * n_cols_ + col + 1];
+  // NaN in any corner fails the range tests below.
+  const double w00 = (1.0 - tx) * (1.0 - ty);
+  const double w10 = tx * (1.0 - ty);
+  const double w01 = (1.0 - tx) * ty;
+  const double w11 = tx * ty;
+  const auto blend = [&](double Node::*member) {
+    return w00 * n00.*member + w10 * n10.*member + w01 * n01.*member + w11 * n11.*member;
+  };
+  const double gx = blend(&Node::gx);
+  const double gy = blend(&Node::gy);
+  std::size_t cell_x = 0;
+  std::size_t cell_y = 0;
+  double frac_x = 0.0;
+  double frac_y = 0.0;
+  if (blends_lon_lat_) {
+    // NaN fails these tests too.
+    if (!(gx >= lon_.front() - lon_slack_ && gx <= lon_.back() + lon_slack_ &&
+          gy >= lat_.front() - lat_slack_ && gy <= lat_.back() + lat_slack_)) {
+      return false;
+    }
+    lon_.Locate(gx, cell_x, frac_x);
+    lat_.Locate(gy, cell_y, frac_y);
+    out.fx = static_cast<double>(cell_x) + frac_x;
+    out.fy = static_cast<double>(cell_y) + frac_y;
+  } else {
+    if (!(gx >= -index_slack_ && gx <= limits_.max_fx + index_slack_ && gy >= -index_slack_ &&
+          gy <= limits_.max_fy + index_slack_)) {
+      return false;
+    }
+    out.fx = std::clamp(gx, 0.0, limits_.max_fx);
+    out.fy = std::clamp(gy, 0.0, limits_.max_fy);
+  }
+  const auto [mc, ux] =
+      SplitCell(lx * (1.0 / static_cast<double>(kMatrixStride)), limits_.last_matrix_col);
+  const auto [mr, uy] =
+      SplitCell(ly * (1.0 / static_cast<double>(kMatrixStride)), limits_.last_matrix_row);
+  const Eigen::Matrix2d& m00 = matrices_[mr * matrix_cols_ + mc];
+  const Eigen::Matrix2d& m10 = matrices_[mr * matrix_cols_ + mc + 1];
+  const Eigen::Matrix2d& m01 = matrices_[(mr + 1) * matrix_cols_ + mc];
+  const Eigen::Matrix2d& m11 = matrices_[(mr + 1) * matrix_cols_ + mc + 1];
+  out.to_local =
+      (1.0 - ux) * (1.0 - uy) * m00 + ux * (1.0 - uy) * m10 + (1.0 - ux) * uy * m01 + ux * uy * m11;
+  if (!derivatives) return true;
+  // Derivatives of the bilinear blend along x (tx) and y (ty), per metre.
+  const auto along_x = [&](double Node::*member) {
+    return ((n10.*member - n00.*member) * (1.0 - ty) + (n11.*member - n01.*member) * ty) *
+           inv_spacing_;
+  };
+  const auto along_y = [&](double Node::*member) {
+    return ((n01.*member - n00.*member) * (1.0 - tx) + (n11.*member - n10.*member) * tx) *
+           inv_spacing_;
+  };
+  out.index_jacobian << along_x(&Node::gx), along_y(&Node::gx), along_x(&Node::gy),
+      along_y(&Node::gy);
+  if (blends_lon_lat_) {
+    // Degrees to index: the axis cell's inverse width.
+    out.index_jacobian.row(0) *= lon_.InverseWidth(cell_x);
+    out.index_jacobian.row(1) *= lat_.InverseWidth(cell_y);
+  }
+  const double per_matrix_cell = inv_spacing_ / static_cast<double>(kMatrixStride);
+  out.to_local_x = ((m10 - m00) * (1.0 - uy) + (m11 - m01) * uy) * per_matrix_cell;
+  out.to_local_y = ((m01 - m00) * (1.0 - ux) + (m11 - m10) * ux) * per_matrix_cell;
+  return true;
+}
 
 }  // namespace zermelo::core

@@ -38,8 +38,8 @@ void CatmullRom(double s, std::array<double, 4>& w, std::array<double, 4>& dw) {
         0.5 * (-9.0 * s2 + 8.0 * s + 1.0), 0.5 * (3.0 * s2 - 2.0 * s)};
 }
 
-// The spatial weights of one depth level: node offsets from the cell's (i, j) node and weights
-// with their derivatives along the column (fx) and row (fy) fractions.
+// The spatial weights of one depth level: record offsets (floats) from the cell's (i, j) node and
+// weights with their derivatives along the column (fx) and row (fy) fractions.
 // Filled up to `count` on every call: left uninitialised, because zeroing its 0.5 KB on each
 // current model call would cost more than the interpolation.
 struct SpatialStencil {
@@ -48,14 +48,6 @@ struct SpatialStencil {
   std::array<double, 16> w;               // NOLINT(cppcoreguidelines-pro-type-member-init)
   std::array<double, 16> w_x;             // NOLINT(cppcoreguidelines-pro-type-member-init)
   std::array<double, 16> w_y;             // NOLINT(cppcoreguidelines-pro-type-member-init)
-};
-
-// One array read of the blend: weight * array[base + node offset].
-struct Term {
-  const float* u;    // NOLINT(cppcoreguidelines-pro-type-member-init): set when used
-  const float* v;    // NOLINT(cppcoreguidelines-pro-type-member-init)
-  std::size_t base;  // NOLINT(cppcoreguidelines-pro-type-member-init)
-  double weight;     // NOLINT(cppcoreguidelines-pro-type-member-init)
 };
 
 double Norm(float u, float v) {
@@ -102,12 +94,12 @@ Result<GriddedCurrentField> GriddedCurrentField::Create(
   if (d.n_lat() > 0 && (d.lat_deg.front() <= -90.0 || d.lat_deg.back() >= 90.0)) {
     return InvalidArgument(where + "lat_deg must lie inside (-90, 90)");
   }
-  Arrays arrays{data,           d.path,   d.n_lon(), d.n_lat(),    &d.depth_m,
-                &d.time_unix_s, &d.u_mps, &d.v_mps,  &d.water_mask};
+  const Arrays arrays{d.path,         d.n_lon(), d.n_lat(), &d.depth_m,
+                      &d.time_unix_s, &d.u_mps,  &d.v_mps,  &d.water_mask};
   Result<GridLocator> locator = (d.n_lon() < 2 || d.n_lat() < 2)
                                     ? Result<GridLocator>(InvalidArgument("too small"))
                                     : GridLocator::ForRegular(d.lon_deg, d.lat_deg, frame, area);
-  return Build(std::move(arrays), std::move(locator), frame, options);
+  return Build(arrays, std::move(locator), frame, options);
 }
 
 Result<GriddedCurrentField> GriddedCurrentField::Create(
@@ -115,14 +107,15 @@ Result<GriddedCurrentField> GriddedCurrentField::Create(
     const InterpolationOptions& options, const std::optional<Box>& area) {
   if (data == nullptr) return InvalidArgument("GriddedCurrentField: no forecast data");
   const CurvilinearForecastData& d = *data;
-  Arrays arrays{data,           d.path,   d.n_x,    d.n_y,        &d.depth_m,
-                &d.time_unix_s, &d.u_mps, &d.v_mps, &d.water_mask};
+  const Arrays arrays{d.path,         d.n_x,    d.n_y,    &d.depth_m,
+                      &d.time_unix_s, &d.u_mps, &d.v_mps, &d.water_mask};
   Result<GridLocator> locator =
       GridLocator::ForCurvilinear(d.n_x, d.n_y, d.lon_deg, d.lat_deg, frame, area);
-  return Build(std::move(arrays), std::move(locator), frame, options);
+  return Build(arrays, std::move(locator), frame, options);
 }
 
-Result<GriddedCurrentField> GriddedCurrentField::Build(Arrays arrays, Result<GridLocator> locator,
+Result<GriddedCurrentField> GriddedCurrentField::Build(const Arrays& arrays,
+                                                       Result<GridLocator> locator,
                                                        const LocalFrame& frame,
                                                        const InterpolationOptions& options) {
   const std::string where = "forecast '" + arrays.path + "': ";
@@ -141,21 +134,15 @@ Result<GriddedCurrentField> GriddedCurrentField::Build(Arrays arrays, Result<Gri
     return InvalidArgument(where + "u_mps, v_mps or water_mask do not match the axes");
   }
   if (!locator.ok()) return InvalidArgument(where + locator.status().message());
-  GriddedCurrentField field(std::move(arrays), std::move(locator).value(), frame, options);
-  field.ComputeSlopes();
-  return field;
+  return GriddedCurrentField(arrays, std::move(locator).value(), frame, options);
 }
 
-GriddedCurrentField::GriddedCurrentField(Arrays arrays, GridLocator locator,
+GriddedCurrentField::GriddedCurrentField(const Arrays& arrays, GridLocator locator,
                                          const LocalFrame& frame,
                                          const InterpolationOptions& options)
-    : owner_(std::move(arrays.owner)),
-      path_(std::move(arrays.path)),
+    : path_(arrays.path),
       n_x_(arrays.n_x),
       n_y_(arrays.n_y),
-      u_(arrays.u->data()),
-      v_(arrays.v->data()),
-      mask_(arrays.mask->data()),
       frame_(frame),
       locator_(std::move(locator)),
       options_(options),
@@ -163,182 +150,172 @@ GriddedCurrentField::GriddedCurrentField(Arrays arrays, GridLocator locator,
       time_(*arrays.time_unix_s) {
   options_.depth = EffectiveScheme(options.depth, depth_.size());
   options_.time = EffectiveScheme(options.time, time_.size());
+  // The nodes the locator can reach, plus the bicubic stencil's reach and one node of slack:
+  // with kWindowMargin >= 3 a window cell has the same stencil as the grid's cell.
+  constexpr double kWindowMargin = 3.0;
+  const Box reach = locator_.IndexBox();
+  GridWindow window{0, 0, n_x_, n_y_};
+  if (reach.max.x() >= reach.min.x() && reach.max.y() >= reach.min.y()) {
+    const auto first = [](double lo) {
+      return static_cast<std::size_t>(std::max(std::floor(lo) - kWindowMargin, 0.0));
+    };
+    const auto last = [](double hi, std::size_t n) {
+      return std::min(static_cast<std::size_t>(std::ceil(hi) + kWindowMargin), n - 1);
+    };
+    window.x0 = first(reach.min.x());
+    window.y0 = first(reach.min.y());
+    window.n_x = last(reach.max.x(), n_x_) - window.x0 + 1;
+    window.n_y = last(reach.max.y(), n_y_) - window.y0 + 1;
+  }
+  const VelocitySource source{n_x_,
+                              n_y_,
+                              arrays.depth_m,
+                              arrays.time_unix_s,
+                              arrays.u->data(),
+                              arrays.v->data(),
+                              arrays.mask->data()};
+  records_ = VelocityRecords(source, window, options_.depth, options_.time);
+  window_origin_ = Vec2(static_cast<double>(window.x0), static_cast<double>(window.y0));
+  last_cell_x_ = static_cast<std::int64_t>(window.n_x - 2);
+  last_cell_y_ = static_cast<std::int64_t>(window.n_y - 2);
 }
 
-void GriddedCurrentField::ComputeSlopes() {
-  const std::size_t n_depth = depth_.size();
-  const std::size_t n_time = time_.size();
-  const std::size_t plane = n_x_ * n_y_;
-  const std::size_t total = plane * n_depth * n_time;
-  std::vector<double> series;
-  std::vector<double> slopes;
-  const auto index = [&](std::size_t n, std::size_t k, std::size_t cell) {
-    return (n * n_depth + k) * plane + cell;
-  };
-  if (IsHermite(options_.time)) {
-    u_time_slope_.assign(total, 0.0F);
-    v_time_slope_.assign(total, 0.0F);
-    series.resize(n_time);
-    slopes.resize(n_time);
-    for (std::size_t k = 0; k < n_depth; ++k) {
-      for (std::size_t cell = 0; cell < plane; ++cell) {
-        if (mask_[k * plane + cell] == 0) continue;
-        for (const auto& [in, out] :
-             {std::pair{u_, &u_time_slope_}, std::pair{v_, &v_time_slope_}}) {
-          for (std::size_t n = 0; n < n_time; ++n) series[n] = in[index(n, k, cell)];
-          NodeSlopes(options_.time, time_.values(), series, slopes);
-          for (std::size_t n = 0; n < n_time; ++n) {
-            (*out)[index(n, k, cell)] = static_cast<float>(slopes[n]);
-          }
+namespace {
+
+// Fills `st` with the weights of one level at window cell (i, j), fractions (sx, sy). `mask` is
+// the level's mask at node (i, j); `bicubic_fits` says the 4 x 4 stencil lies in the window.
+template <bool kWithGradient>
+void SpatialWeights(SpaceScheme space, const std::uint8_t* mask, std::ptrdiff_t nx,
+                    std::ptrdiff_t node_stride, bool bicubic_fits, double sx, double sy,
+                    SpatialStencil& st) {
+  st.count = 0;
+  if (space == SpaceScheme::kBicubic && bicubic_fits) {
+    bool all_water = true;
+    for (std::ptrdiff_t b = -1; b <= 2 && all_water; ++b) {
+      for (std::ptrdiff_t a = -1; a <= 2; ++a) {
+        if (mask[b * nx + a] == 0) {
+          all_water = false;
+          break;
         }
       }
     }
-  }
-  if (IsHermite(options_.depth)) {
-    u_depth_slope_.assign(total, 0.0F);
-    v_depth_slope_.assign(total, 0.0F);
-    for (std::size_t cell = 0; cell < plane; ++cell) {
-      // The column's water levels from the surface down: below the first land level the
-      // column has ended (sea floor), and those levels keep zero slopes.
-      std::size_t levels = 0;
-      while (levels < n_depth && mask_[levels * plane + cell] != 0) ++levels;
-      if (levels < 2) continue;
-      const std::span<const double> depths(depth_.values().data(), levels);
-      series.resize(levels);
-      slopes.resize(levels);
-      for (std::size_t n = 0; n < n_time; ++n) {
-        for (const auto& [in, out] :
-             {std::pair{u_, &u_depth_slope_}, std::pair{v_, &v_depth_slope_}}) {
-          for (std::size_t k = 0; k < levels; ++k) series[k] = in[index(n, k, cell)];
-          NodeSlopes(options_.depth, depths, series, slopes);
-          if (levels == 2) {
-            // Two water levels fall back to linear, as a two-node axis does: NodeSlopes gives
-            // zeros there, but the Hermite weights are in use, and with both slopes equal to
-            // the secant they are the straight line.
-            const double secant = (series[1] - series[0]) / (depths[1] - depths[0]);
-            slopes[0] = secant;
-            slopes[1] = secant;
-          }
-          for (std::size_t k = 0; k < levels; ++k) {
-            (*out)[index(n, k, cell)] = static_cast<float>(slopes[k]);
-          }
+    if (all_water) {
+      std::array<double, 4> wx{};
+      std::array<double, 4> dwx{};
+      std::array<double, 4> wy{};
+      std::array<double, 4> dwy{};
+      CatmullRom(sx, wx, dwx);
+      CatmullRom(sy, wy, dwy);
+      for (std::size_t b = 0; b < 4; ++b) {
+        for (std::size_t a = 0; a < 4; ++a) {
+          const auto c = static_cast<std::size_t>(st.count++);
+          st.offset[c] =
+              ((static_cast<std::ptrdiff_t>(b) - 1) * nx + static_cast<std::ptrdiff_t>(a) - 1) *
+              node_stride;
+          st.w[c] = wx[a] * wy[b];
+          st.w_x[c] = dwx[a] * wy[b];
+          st.w_y[c] = wx[a] * dwy[b];
         }
       }
+      return;
+    }
+  }
+  // Corners 0 = (i, j), 1 = (i + 1, j), 2 = (i, j + 1), 3 = (i + 1, j + 1).
+  const std::array<std::ptrdiff_t, 4> node = {0, 1, nx, nx + 1};
+  const std::array<double, 4> w = {(1.0 - sx) * (1.0 - sy), sx * (1.0 - sy), (1.0 - sx) * sy,
+                                   sx * sy};
+  if (space == SpaceScheme::kNearest) {
+    // The nearest water corner of the cell, constant across its part of the cell.
+    const std::array<double, 4> cx = {0.0, 1.0, 0.0, 1.0};
+    const std::array<double, 4> cy = {0.0, 0.0, 1.0, 1.0};
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t c = 0; c < 4; ++c) {
+      const double d2 = (sx - cx[c]) * (sx - cx[c]) + (sy - cy[c]) * (sy - cy[c]);
+      if (mask[node[c]] != 0 && d2 < best) {
+        best = d2;
+        st.count = 1;
+        st.offset[0] = node[c] * node_stride;
+        st.w[0] = 1.0;
+        st.w_x[0] = 0.0;
+        st.w_y[0] = 0.0;
+      }
+    }
+    return;
+  }
+  const std::array<double, 4> w_x = {-(1.0 - sy), 1.0 - sy, -sy, sy};
+  const std::array<double, 4> w_y = {-(1.0 - sx), -sx, 1.0 - sx, sx};
+  if (mask[node[0]] != 0 && mask[node[1]] != 0 && mask[node[2]] != 0 && mask[node[3]] != 0) {
+    // Open water, the common case: plain bilinear weights.
+    st.count = 4;
+    for (std::size_t c = 0; c < 4; ++c) {
+      st.offset[c] = node[c] * node_stride;
+      st.w[c] = w[c];
+      if constexpr (kWithGradient) {
+        st.w_x[c] = w_x[c];
+        st.w_y[c] = w_y[c];
+      }
+    }
+    return;
+  }
+  double sum = 0.0;
+  double sum_x = 0.0;
+  double sum_y = 0.0;
+  for (std::size_t c = 0; c < 4; ++c) {
+    if (mask[node[c]] == 0) continue;
+    sum += w[c];
+    sum_x += w_x[c];
+    sum_y += w_y[c];
+  }
+  // sum == 0: the point lies on an edge or node whose water corners have no weight.
+  if (!(sum > 0.0)) return;
+  const double inv_sum = 1.0 / sum;
+  for (std::size_t c = 0; c < 4; ++c) {
+    if (mask[node[c]] == 0) continue;
+    const auto k = static_cast<std::size_t>(st.count++);
+    st.offset[k] = node[c] * node_stride;
+    st.w[k] = w[c] * inv_sum;
+    if constexpr (kWithGradient) {
+      // d/df (w / S) = (w' - (w / S) S') / S.
+      st.w_x[k] = (w_x[c] - st.w[k] * sum_x) * inv_sum;
+      st.w_y[k] = (w_y[c] - st.w[k] * sum_y) * inv_sum;
     }
   }
 }
+
+}  // namespace
 
 template <bool kWithGradient>
 CurrentSample GriddedCurrentField::Sample(const Vec2& p, double depth_m, double t) const {
+  // The record layout as constants, so that the blend reads only the floats it needs.
+  const bool time_slopes = records_.time_slope_at() != 0;
+  const bool depth_slopes = records_.depth_slope_at() != 0;
+  if (time_slopes) {
+    return depth_slopes ? Sample<kWithGradient, true, true>(p, depth_m, t)
+                        : Sample<kWithGradient, true, false>(p, depth_m, t);
+  }
+  return depth_slopes ? Sample<kWithGradient, false, true>(p, depth_m, t)
+                      : Sample<kWithGradient, false, false>(p, depth_m, t);
+}
+
+template <bool kWithGradient, bool kTimeSlopes, bool kDepthSlopes>
+[[gnu::flatten]] CurrentSample GriddedCurrentField::Sample(const Vec2& p, double depth_m,
+                                                           double t) const {
   GridLocation loc;
   if (!locator_.Locate(p, kWithGradient, loc)) return NaNSample();
   if (!(t >= time_.front() && t <= time_.back())) return NaNSample();
   const AxisStencil ts = time_.Stencil(t, options_.time);
   const AxisStencil zs =
       depth_.Stencil(std::clamp(depth_m, depth_.front(), depth_.back()), options_.depth);
-  const std::size_t i = std::min(static_cast<std::size_t>(loc.fx), n_x_ - 2);
-  const std::size_t j = std::min(static_cast<std::size_t>(loc.fy), n_y_ - 2);
-  const double sx = loc.fx - static_cast<double>(i);
-  const double sy = loc.fy - static_cast<double>(j);
-  const auto nx = static_cast<std::ptrdiff_t>(n_x_);
-  const std::size_t plane = n_x_ * n_y_;
-
+  const GridWindow& window = records_.window();
+  // The cell in the window (which holds every located index, see the constructor).
+  const auto [i, sx] = SplitCell(std::max(loc.fx - window_origin_.x(), 0.0), last_cell_x_);
+  const auto [j, sy] = SplitCell(std::max(loc.fy - window_origin_.y(), 0.0), last_cell_y_);
+  const auto nx = static_cast<std::ptrdiff_t>(window.n_x);
+  const auto node_stride = static_cast<std::ptrdiff_t>(records_.node_stride());
+  const bool bicubic_fits = i >= 1 && i + 2 < window.n_x && j >= 1 && j + 2 < window.n_y;
   const auto spatial = [&](std::size_t level, SpatialStencil& st) {
-    st.count = 0;
-    const std::uint8_t* mask = mask_ + level * plane + j * n_x_ + i;
-    if (options_.space == SpaceScheme::kBicubic && i >= 1 && i + 2 < n_x_ && j >= 1 &&
-        j + 2 < n_y_) {
-      bool all_water = true;
-      for (std::ptrdiff_t b = -1; b <= 2 && all_water; ++b) {
-        for (std::ptrdiff_t a = -1; a <= 2; ++a) {
-          if (mask[b * nx + a] == 0) {
-            all_water = false;
-            break;
-          }
-        }
-      }
-      if (all_water) {
-        std::array<double, 4> wx{};
-        std::array<double, 4> dwx{};
-        std::array<double, 4> wy{};
-        std::array<double, 4> dwy{};
-        CatmullRom(sx, wx, dwx);
-        CatmullRom(sy, wy, dwy);
-        for (std::size_t b = 0; b < 4; ++b) {
-          for (std::size_t a = 0; a < 4; ++a) {
-            const auto c = static_cast<std::size_t>(st.count++);
-            st.offset[c] =
-                (static_cast<std::ptrdiff_t>(b) - 1) * nx + static_cast<std::ptrdiff_t>(a) - 1;
-            st.w[c] = wx[a] * wy[b];
-            st.w_x[c] = dwx[a] * wy[b];
-            st.w_y[c] = wx[a] * dwy[b];
-          }
-        }
-        return;
-      }
-    }
-    // Corners 0 = (i, j), 1 = (i + 1, j), 2 = (i, j + 1), 3 = (i + 1, j + 1).
-    const std::array<std::ptrdiff_t, 4> offset = {0, 1, nx, nx + 1};
-    const std::array<double, 4> w = {(1.0 - sx) * (1.0 - sy), sx * (1.0 - sy), (1.0 - sx) * sy,
-                                     sx * sy};
-    if (options_.space == SpaceScheme::kNearest) {
-      // The nearest water corner of the cell, constant across its part of the cell.
-      const std::array<double, 4> cx = {0.0, 1.0, 0.0, 1.0};
-      const std::array<double, 4> cy = {0.0, 0.0, 1.0, 1.0};
-      double best = std::numeric_limits<double>::infinity();
-      for (std::size_t c = 0; c < 4; ++c) {
-        const double d2 = (sx - cx[c]) * (sx - cx[c]) + (sy - cy[c]) * (sy - cy[c]);
-        if (mask[offset[c]] != 0 && d2 < best) {
-          best = d2;
-          st.count = 1;
-          st.offset[0] = offset[c];
-          st.w[0] = 1.0;
-          st.w_x[0] = 0.0;
-          st.w_y[0] = 0.0;
-        }
-      }
-      return;
-    }
-    const std::array<double, 4> w_x = {-(1.0 - sy), 1.0 - sy, -sy, sy};
-    const std::array<double, 4> w_y = {-(1.0 - sx), -sx, 1.0 - sx, sx};
-    if (mask[offset[0]] != 0 && mask[offset[1]] != 0 && mask[offset[2]] != 0 &&
-        mask[offset[3]] != 0) {
-      // Open water, the common case: plain bilinear weights.
-      st.count = 4;
-      for (std::size_t c = 0; c < 4; ++c) {
-        st.offset[c] = offset[c];
-        st.w[c] = w[c];
-        if constexpr (kWithGradient) {
-          st.w_x[c] = w_x[c];
-          st.w_y[c] = w_y[c];
-        }
-      }
-      return;
-    }
-    double sum = 0.0;
-    double sum_x = 0.0;
-    double sum_y = 0.0;
-    for (std::size_t c = 0; c < 4; ++c) {
-      if (mask[offset[c]] == 0) continue;
-      sum += w[c];
-      sum_x += w_x[c];
-      sum_y += w_y[c];
-    }
-    // sum == 0: the point lies on an edge or node whose water corners have no weight.
-    if (!(sum > 0.0)) return;
-    const double inv_sum = 1.0 / sum;
-    for (std::size_t c = 0; c < 4; ++c) {
-      if (mask[offset[c]] == 0) continue;
-      const auto k = static_cast<std::size_t>(st.count++);
-      st.offset[k] = offset[c];
-      st.w[k] = w[c] * inv_sum;
-      if constexpr (kWithGradient) {
-        // d/df (w / S) = (w' - (w / S) S') / S.
-        st.w_x[k] = (w_x[c] - st.w[k] * sum_x) * inv_sum;
-        st.w_y[k] = (w_y[c] - st.w[k] * sum_y) * inv_sum;
-      }
-    }
-    return;
+    SpatialWeights<kWithGradient>(options_.space, records_.Mask(level) + j * window.n_x + i, nx,
+                                  node_stride, bicubic_fits, sx, sy, st);
   };
 
   // The depth levels in use, with their value, slope and linear weights.
@@ -383,60 +360,57 @@ CurrentSample GriddedCurrentField::Sample(const Vec2& p, double depth_m, double 
     return NaNSample();
   }
 
-  const std::size_t n_depth = depth_.size();
-  double u = 0.0;
-  double v = 0.0;
-  double u_fx = 0.0;
-  double u_fy = 0.0;
-  double v_fx = 0.0;
-  double v_fy = 0.0;
+  // Which floats of a record hold the slopes; the dispatch in Sample makes these constants.
+  constexpr std::size_t kTimeSlopeAt = 2;
+  constexpr std::size_t kDepthSlopeAt = kTimeSlopes ? 4 : 2;
+  constexpr std::size_t kStride = 2 + (kTimeSlopes ? 2 : 0) + (kDepthSlopes ? 2 : 0);
+  // The second time step's record, or the first again when time is nearest.
+  const std::size_t next = ts.count == 2 ? kStride : 0;
+  const float* cell = records_.At(i, j, 0, ts.first);
+  // (u, v) pairs as 2-vectors: one conversion and one multiply-add for both components.
+  const auto pair = [](const float* record) {
+    return Eigen::Map<const Eigen::Vector2f>(record).cast<double>();
+  };
+  Vec2 east_north = Vec2::Zero();
+  Vec2 d_fx = Vec2::Zero();  // along the column fraction
+  Vec2 d_fy = Vec2::Zero();
   for (std::size_t l = first_level; l < first_level + n_levels; ++l) {
     const Level& level = levels[l];
-    std::array<Term, 6> terms;  // NOLINT(cppcoreguidelines-pro-type-member-init): up to n_terms
-    std::size_t n_terms = 0;
-    for (int s = 0; s < ts.count; ++s) {
-      const auto us = static_cast<std::size_t>(s);
-      const std::size_t base = ((ts.first + us) * n_depth + level.k) * plane + j * n_x_ + i;
-      terms[n_terms++] = {u_, v_, base, ts.value_weight[us] * level.value_weight};
-      if (level.slope_weight != 0.0 && !u_depth_slope_.empty()) {
-        terms[n_terms++] = {u_depth_slope_.data(), v_depth_slope_.data(), base,
-                            ts.value_weight[us] * level.slope_weight};
-      }
-      if (ts.slope_weight[us] != 0.0 && !u_time_slope_.empty()) {
-        terms[n_terms++] = {u_time_slope_.data(), v_time_slope_.data(), base,
-                            ts.slope_weight[us] * level.linear_weight};
-      }
-    }
+    // The weights of the two records' values, depth slopes and time slopes.
+    const double a0 = ts.value_weight[0] * level.value_weight;
+    const double a1 = ts.value_weight[1] * level.value_weight;
+    const double b0 = ts.value_weight[0] * level.slope_weight;
+    const double b1 = ts.value_weight[1] * level.slope_weight;
+    const double c0 = ts.slope_weight[0] * level.linear_weight;
+    const double c1 = ts.slope_weight[1] * level.linear_weight;
+    const float* series = cell + level.k * records_.level_stride();
     const SpatialStencil& st = level.stencil;
     for (int c = 0; c < st.count; ++c) {
       const auto uc = static_cast<std::size_t>(c);
-      double node_u = 0.0;
-      double node_v = 0.0;
-      for (std::size_t term = 0; term < n_terms; ++term) {
-        const Term& tm = terms[term];
-        const auto at =
-            static_cast<std::size_t>(static_cast<std::ptrdiff_t>(tm.base) + st.offset[uc]);
-        node_u += tm.weight * static_cast<double>(tm.u[at]);
-        node_v += tm.weight * static_cast<double>(tm.v[at]);
+      const float* r0 = series + st.offset[uc];
+      const float* r1 = r0 + next;
+      Vec2 node = a0 * pair(r0) + a1 * pair(r1);
+      if constexpr (kTimeSlopes) {
+        node += c0 * pair(r0 + kTimeSlopeAt) + c1 * pair(r1 + kTimeSlopeAt);
       }
-      u += st.w[uc] * node_u;
-      v += st.w[uc] * node_v;
+      if constexpr (kDepthSlopes) {
+        node += b0 * pair(r0 + kDepthSlopeAt) + b1 * pair(r1 + kDepthSlopeAt);
+      }
+      east_north += st.w[uc] * node;
       if constexpr (kWithGradient) {
-        u_fx += st.w_x[uc] * node_u;
-        u_fy += st.w_y[uc] * node_u;
-        v_fx += st.w_x[uc] * node_v;
-        v_fy += st.w_y[uc] * node_v;
+        d_fx += st.w_x[uc] * node;
+        d_fy += st.w_y[uc] * node;
       }
     }
   }
-  const Vec2 east_north(u, v);
   CurrentSample out;
   out.velocity = loc.to_local * east_north;
   if constexpr (kWithGradient) {
     // d(east, north) / d(x, y) by the chain rule through the index, then the product rule with
     // the velocity matrix.
     Eigen::Matrix2d d_index;
-    d_index << u_fx, u_fy, v_fx, v_fy;
+    d_index.col(0) = d_fx;
+    d_index.col(1) = d_fy;
     const Eigen::Matrix2d d_en = d_index * loc.index_jacobian;
     const Vec2 d_x = loc.to_local_x * east_north + loc.to_local * d_en.col(0);
     const Vec2 d_y = loc.to_local_y * east_north + loc.to_local * d_en.col(1);
@@ -452,6 +426,14 @@ Vec2 GriddedCurrentField::Velocity(const Vec2& p, double depth_m, double t) cons
 CurrentSample GriddedCurrentField::VelocityAndGradient(const Vec2& p, double depth_m,
                                                        double t) const {
   return Sample<true>(p, depth_m, t);
+}
+
+bool GriddedCurrentField::IsWaterNode(std::size_t level, std::size_t x, std::size_t y) const {
+  const GridWindow& window = records_.window();
+  if (x < window.x0 || y < window.y0) return false;
+  x -= window.x0;
+  y -= window.y0;
+  return x < window.n_x && y < window.n_y && records_.IsWater(level, x, y);
 }
 
 bool GriddedCurrentField::LocateIndex(const Vec2& p, double& fx, double& fy) const {
@@ -498,13 +480,17 @@ double GriddedCurrentField::SpeedBound(const Box& area, const TimeWindow& window
     }
   }
   if (!(fx_max >= fx_min)) return 0.0;  // the area holds no located point
-  const auto widen = [](double lo, double hi, std::size_t n) {
-    const auto first = static_cast<std::size_t>(std::max(std::floor(lo) - 2.0, 0.0));
-    const auto last = std::min(static_cast<std::size_t>(std::ceil(hi) + 2.0), n - 1);
-    return std::pair<std::size_t, std::size_t>(first, last);
+  // Window nodes within two cells of the located indices (the bicubic stencil's reach).
+  const GridWindow& grid = records_.window();
+  const auto widen = [](double lo, double hi, std::size_t origin, std::size_t n) {
+    const double first = std::max(std::floor(lo) - 2.0 - static_cast<double>(origin), 0.0);
+    const double last = std::ceil(hi) + 2.0 - static_cast<double>(origin);
+    return std::pair<std::size_t, std::size_t>(
+        static_cast<std::size_t>(first),
+        std::min(static_cast<std::size_t>(std::max(last, 0.0)), n - 1));
   };
-  const auto [x0, x1] = widen(fx_min, fx_max, n_x_);
-  const auto [y0, y1] = widen(fy_min, fy_max, n_y_);
+  const auto [x0, x1] = widen(fx_min, fx_max, grid.x0, grid.n_x);
+  const auto [y0, y1] = widen(fy_min, fy_max, grid.y0, grid.n_y);
   std::size_t n0 = 0;
   std::size_t n1 = 0;
   double fraction = 0.0;
@@ -514,28 +500,29 @@ double GriddedCurrentField::SpeedBound(const Box& area, const TimeWindow& window
                fraction);
   n1 = std::min(n1 + 1, time_.size() - 1);
 
-  const std::size_t n_depth = depth_.size();
-  const std::size_t plane = n_x_ * n_y_;
+  const std::size_t time_slope_at = records_.time_slope_at();
+  const std::size_t depth_slope_at = records_.depth_slope_at();
   double max_speed = 0.0;
   double max_time_term = 0.0;
   double max_depth_term = 0.0;
-  for (std::size_t n = n0; n <= n1; ++n) {
-    for (std::size_t k = 0; k < n_depth; ++k) {
-      for (std::size_t y = y0; y <= y1; ++y) {
-        for (std::size_t x = x0; x <= x1; ++x) {
-          if (!IsWaterNode(k, x, y)) continue;
-          const std::size_t at = (n * n_depth + k) * plane + y * n_x_ + x;
-          max_speed = std::max(max_speed, Norm(u_[at], v_[at]));
+  for (std::size_t y = y0; y <= y1; ++y) {
+    for (std::size_t x = x0; x <= x1; ++x) {
+      for (std::size_t k = 0; k < depth_.size(); ++k) {
+        if (!records_.IsWater(k, x, y)) continue;
+        for (std::size_t n = n0; n <= n1; ++n) {
+          const float* record = records_.At(x, y, k, n);
+          max_speed = std::max(max_speed, Norm(record[0], record[1]));
           // A cubic Hermite cell exceeds its end values by at most width / 4 times the larger
           // end slope.
-          if (!u_time_slope_.empty()) {
-            max_time_term = std::max(max_time_term, 0.25 * time_.WidestCellAt(n) *
-                                                        Norm(u_time_slope_[at], v_time_slope_[at]));
+          if (time_slope_at != 0) {
+            max_time_term =
+                std::max(max_time_term, 0.25 * time_.WidestCellAt(n) *
+                                            Norm(record[time_slope_at], record[time_slope_at + 1]));
           }
-          if (!u_depth_slope_.empty()) {
-            max_depth_term =
-                std::max(max_depth_term, 0.25 * depth_.WidestCellAt(k) *
-                                             Norm(u_depth_slope_[at], v_depth_slope_[at]));
+          if (depth_slope_at != 0) {
+            max_depth_term = std::max(max_depth_term,
+                                      0.25 * depth_.WidestCellAt(k) *
+                                          Norm(record[depth_slope_at], record[depth_slope_at + 1]));
           }
         }
       }
@@ -547,9 +534,7 @@ double GriddedCurrentField::SpeedBound(const Box& area, const TimeWindow& window
 }
 
 std::size_t GriddedCurrentField::BytesHeld() const {
-  const std::size_t slopes = u_time_slope_.capacity() + v_time_slope_.capacity() +
-                             u_depth_slope_.capacity() + v_depth_slope_.capacity();
-  return locator_.BytesHeld() + slopes * sizeof(float) + path_.capacity();
+  return locator_.BytesHeld() + records_.BytesHeld() + path_.capacity();
 }
 
 }  // namespace zermelo::core

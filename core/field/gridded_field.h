@@ -3,12 +3,15 @@
 // the frame's centre).
 //
 // A query is located in the grid by a GridLocator (a lattice in local metres, built at Create;
-// no projection maths per call) and interpolated in the grid's index space:
+// no projection maths per call) and interpolated in the grid's index space, over the field's own
+// copy of the velocities of the nodes it can reach (VelocityRecords: node-major, time innermost,
+// so that one query reads a few adjacent floats per corner):
 //   space  nearest (the nearest water node of the cell), bilinear, or bicubic (Catmull-Rom, which
 //          reproduces quadratics; where any of its 16 nodes is land or off the grid, the cell
 //          falls back to bilinear);
 //   depth, time  nearest, linear, cubic or Akima (axis_interpolation.h), with the Hermite slopes
 //          precomputed per node at Create.
+// The field does not keep the forecast data alive: Create copies what it needs.
 // Land-aware: a land node gets no weight and the bilinear weights are renormalised over the water
 // nodes, so near the coast the value is a convex combination of water nodes, never pulled toward
 // zero. Depth is clamped to the first and last level; where the deeper level of a pair has no
@@ -35,6 +38,7 @@
 #include "core/field/axis_interpolation.h"
 #include "core/field/current_field.h"
 #include "core/field/grid_locator.h"
+#include "core/field/velocity_records.h"
 #include "core/forecast/curvilinear_forecast_data.h"
 #include "core/forecast/forecast_data.h"
 #include "core/geo/local_frame.h"
@@ -56,7 +60,7 @@ class GriddedCurrentField final : public CurrentField {
   // INVALID_ARGUMENT (naming the data's path) when data is null, has fewer than 2 x 2 cells, no
   // depth or time, non-increasing axes, or arrays that do not match the axes. With `area` (local
   // metres) the field covers only its overlap with the grid (GridLocator), which keeps the
-  // locator small when a mission uses a corner of a large file.
+  // locator and the copied velocities small when a mission uses a corner of a large file.
   static Result<GriddedCurrentField> Create(const std::shared_ptr<const ForecastData>& data,
                                             const LocalFrame& frame,
                                             const InterpolationOptions& options = {},
@@ -84,9 +88,9 @@ class GriddedCurrentField final : public CurrentField {
   bool IsWater(const Vec2& p, double depth_m) const;
   // p's fractional (column, row) in the grid; false off the grid.
   bool LocateIndex(const Vec2& p, double& fx, double& fy) const;
-  bool IsWaterNode(std::size_t level, std::size_t x, std::size_t y) const {
-    return mask_[(level * n_y_ + y) * n_x_ + x] != 0;
-  }
+  // Whether grid node (x, y) is water at `level`; false outside the nodes the field holds (which
+  // include every node of every cell a located point lies in).
+  bool IsWaterNode(std::size_t level, std::size_t x, std::size_t y) const;
   std::size_t NearestLevel(double depth_m) const { return depth_.Nearest(depth_m); }
   std::size_t n_x() const { return n_x_; }
   std::size_t n_y() const { return n_y_; }
@@ -96,13 +100,12 @@ class GriddedCurrentField final : public CurrentField {
   const std::vector<double>& depths_m() const { return depth_.values(); }
   // The schemes in use after the fall-backs for short axes (Akima on 3 time steps is cubic).
   const InterpolationOptions& interpolation() const { return options_; }
-  // Heap bytes this field adds to its data: the locator lattice and the Hermite slopes.
+  // Heap bytes the field holds: the locator lattice and its velocity records.
   std::size_t BytesHeld() const;
 
  private:
   // The arrays of either data type, [time][depth][y][x] and [depth][y][x].
   struct Arrays {
-    std::shared_ptr<const void> owner;
     std::string path;
     std::size_t n_x = 0;
     std::size_t n_y = 0;
@@ -112,32 +115,29 @@ class GriddedCurrentField final : public CurrentField {
     const std::vector<float>* v = nullptr;
     const std::vector<std::uint8_t>* mask = nullptr;
   };
-  static Result<GriddedCurrentField> Build(Arrays arrays, Result<GridLocator> locator,
+  static Result<GriddedCurrentField> Build(const Arrays& arrays, Result<GridLocator> locator,
                                            const LocalFrame& frame,
                                            const InterpolationOptions& options);
-  GriddedCurrentField(Arrays arrays, GridLocator locator, const LocalFrame& frame,
+  GriddedCurrentField(const Arrays& arrays, GridLocator locator, const LocalFrame& frame,
                       const InterpolationOptions& options);
-  void ComputeSlopes();
   template <bool kWithGradient>
   CurrentSample Sample(const Vec2& p, double depth_m, double t) const;
+  template <bool kWithGradient, bool kTimeSlopes, bool kDepthSlopes>
+  CurrentSample Sample(const Vec2& p, double depth_m, double t) const;
 
-  std::shared_ptr<const void> owner_;  // keeps the arrays below alive
   std::string path_;
-  std::size_t n_x_ = 0;
+  std::size_t n_x_ = 0;  // the file's grid
   std::size_t n_y_ = 0;
-  const float* u_ = nullptr;
-  const float* v_ = nullptr;
-  const std::uint8_t* mask_ = nullptr;
   LocalFrame frame_;
   GridLocator locator_;
   InterpolationOptions options_;
   InterpolationAxis depth_;
   InterpolationAxis time_;
-  // Hermite node slopes, same layout as u and v; empty when the axis scheme needs none.
-  std::vector<float> u_time_slope_;
-  std::vector<float> v_time_slope_;
-  std::vector<float> u_depth_slope_;
-  std::vector<float> v_depth_slope_;
+  VelocityRecords records_;
+  // The window's first node and last cell, in the types the hot path uses.
+  Vec2 window_origin_ = Vec2::Zero();
+  std::int64_t last_cell_x_ = 0;
+  std::int64_t last_cell_y_ = 0;
 };
 
 }  // namespace zermelo::core
