@@ -8,6 +8,9 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 option(ZERMELO_WERROR "Treat compiler warnings as errors" OFF)
 option(ZERMELO_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(ZERMELO_BUILD_TESTS "Build the tests and benchmarks" ON)
+# OFF leaves the benchmark programs (tests/bench) out of the default build, except the one a ctest
+# runs; they can still be built by name. The asan preset sets it: nothing there runs them.
+option(ZERMELO_BUILD_BENCHMARKS "Build the benchmark programs by default" ON)
 
 # Warning flags for the project's own code; never linked into generated code.
 add_library(zermelo_warnings INTERFACE)

@@ -58,3 +58,14 @@ add_executable(zermelo-load-bench server_load_bench.cc)
 target_link_libraries(zermelo-load-bench PRIVATE zermelo_server_lib CLI11::CLI11 zermelo_warnings)
 target_compile_definitions(zermelo-load-bench PRIVATE
   ZERMELO_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+
+# Without ZERMELO_BUILD_BENCHMARKS the programs above are built only when asked for by name, except
+# zermelo-forecast-bench wherever its ctest (forecast_bench_json) runs.
+if(NOT ZERMELO_BUILD_BENCHMARKS)
+  set_target_properties(zermelo-bench zermelo-route-bench zermelo-corridor-bench
+    zermelo-departure-bench zermelo-load-bench PROPERTIES EXCLUDE_FROM_ALL TRUE)
+  get_test_property(forecast_bench_json DISABLED forecast_bench_disabled)
+  if(forecast_bench_disabled)
+    set_target_properties(zermelo-forecast-bench PROPERTIES EXCLUDE_FROM_ALL TRUE)
+  endif()
+endif()
