@@ -140,4 +140,6 @@ add_test(NAME python_grpc_client
   COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/python/planner_client_test.py
     $<TARGET_FILE:zermelo-server> ${PROJECT_SOURCE_DIR}/proto ${CMAKE_CURRENT_BINARY_DIR}/python)
 # Under the sanitizers the real binaries run several times slower than the per-test default allows.
-set_tests_properties(e2e_cli_server python_grpc_client PROPERTIES TIMEOUT 900)
+# They are the longest tests: a high COST starts them first under ctest -j, so that they do not
+# run alone at the end (ctest has no timings of its own on a fresh build tree).
+set_tests_properties(e2e_cli_server python_grpc_client PROPERTIES TIMEOUT 900 COST 1000)

@@ -23,7 +23,7 @@ add_test(NAME forecast_bench_json
     -DDATA_DIR=${zermelo_ocean_data_dir}
     -DFILES=wa_RTOFS_global.nc|dataset_french_coast.nc|WCOFS_subset.nc|Nordic_subset.nc|Arctic20_1to5Feb_2016.nc
     -P ${CMAKE_CURRENT_SOURCE_DIR}/check_forecast_bench.cmake)
-set_tests_properties(forecast_bench_json PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED:")
+set_tests_properties(forecast_bench_json PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED:" COST 1000)
 # Unoptimised, building the 35 fields (each a GridLocator lattice of up to a million nodes) takes
 # about 20 s apiece for the two large files, some 10 minutes in all: in a Debug build the test
 # is listed but disabled (ctest reports it "Not Run"); it runs in 15-30 s in release and ci.
