@@ -23,7 +23,7 @@ add_test(NAME forecast_bench_json
     -DDATA_DIR=${zermelo_ocean_data_dir}
     -DFILES=wa_RTOFS_global.nc|dataset_french_coast.nc|WCOFS_subset.nc|Nordic_subset.nc|Arctic20_1to5Feb_2016.nc
     -P ${CMAKE_CURRENT_SOURCE_DIR}/check_forecast_bench.cmake)
-set_tests_properties(forecast_bench_json PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED:")
+set_tests_properties(forecast_bench_json PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED:" COST 1000)
 # Unoptimised, building the 35 fields (each a GridLocator lattice of up to a million nodes) takes
 # about 20 s apiece for the two large files, some 10 minutes in all: in a Debug build the test
 # is listed but disabled (ctest reports it "Not Run"); it runs in 15-30 s in release and ci.
@@ -58,3 +58,14 @@ add_executable(zermelo-load-bench server_load_bench.cc)
 target_link_libraries(zermelo-load-bench PRIVATE zermelo_server_lib CLI11::CLI11 zermelo_warnings)
 target_compile_definitions(zermelo-load-bench PRIVATE
   ZERMELO_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+
+# Without ZERMELO_BUILD_BENCHMARKS the programs above are built only when asked for by name, except
+# zermelo-forecast-bench wherever its ctest (forecast_bench_json) runs.
+if(NOT ZERMELO_BUILD_BENCHMARKS)
+  set_target_properties(zermelo-bench zermelo-route-bench zermelo-corridor-bench
+    zermelo-departure-bench zermelo-load-bench PROPERTIES EXCLUDE_FROM_ALL TRUE)
+  get_test_property(forecast_bench_json DISABLED forecast_bench_disabled)
+  if(forecast_bench_disabled)
+    set_target_properties(zermelo-forecast-bench PROPERTIES EXCLUDE_FROM_ALL TRUE)
+  endif()
+endif()
