@@ -1,6 +1,7 @@
 #include "core/field/axis_interpolation.h"
 
 #include <algorithm>
+#include <cmath>
 #include <utility>
 
 #include <boost/math/interpolators/makima.hpp>
@@ -59,14 +60,29 @@ void NodeSlopes(AxisScheme scheme, std::span<const double> x, std::span<const do
 }
 
 InterpolationAxis::InterpolationAxis(std::vector<double> values) : values_(std::move(values)) {
-  if (values_.size() > 1) {
-    inv_width_.reserve(values_.size() - 1);
-    for (std::size_t i = 0; i + 1 < values_.size(); ++i) {
-      inv_width_.push_back(1.0 / (values_[i + 1] - values_[i]));
-    }
-    inv_mean_step_ = static_cast<double>(values_.size() - 1) / (values_.back() - values_.front());
-  } else {
+  if (values_.size() < 2) {
     inv_width_.push_back(0.0);
+    bin_cell_.push_back(0);
+    return;
+  }
+  inv_width_.reserve(values_.size() - 1);
+  double smallest = values_.back() - values_.front();
+  for (std::size_t i = 0; i + 1 < values_.size(); ++i) {
+    inv_width_.push_back(1.0 / (values_[i + 1] - values_[i]));
+    smallest = std::min(smallest, values_[i + 1] - values_[i]);
+  }
+  // Bins no wider than the smallest cell, so that each bin's first cell is at most one cell
+  // from the answer (a bin meets at most two cells), up to kMaxBins.
+  const double span = values_.back() - values_.front();
+  const double bins = std::min(std::ceil(span / smallest), static_cast<double>(kMaxBins));
+  inv_bin_width_ = bins / span;
+  const auto n_bins = static_cast<std::size_t>(bins);
+  bin_cell_.resize(n_bins + 1);
+  std::size_t cell = 0;
+  for (std::size_t b = 0; b <= n_bins; ++b) {
+    const double x = values_.front() + static_cast<double>(b) / inv_bin_width_;
+    while (cell + 2 < values_.size() && x >= values_[cell + 1]) ++cell;
+    bin_cell_[b] = static_cast<std::uint32_t>(cell);
   }
 }
 

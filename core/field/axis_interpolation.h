@@ -88,7 +88,11 @@ class InterpolationAxis {
  private:
   std::vector<double> values_;
   std::vector<double> inv_width_;  // 1 / (values[i + 1] - values[i])
-  double inv_mean_step_ = 0.0;     // first guess of the cell on a uniform axis
+  // A table from equal bins of the axis to the first cell each meets: an O(1) first guess on
+  // non-uniform axes too (ocean depth levels thicken with depth).
+  static constexpr std::size_t kMaxBins = 4096;
+  double inv_bin_width_ = 0.0;
+  std::vector<std::uint32_t> bin_cell_;
 };
 
 inline void InterpolationAxis::Locate(double x, std::size_t& i, double& fraction) const {
@@ -98,10 +102,10 @@ inline void InterpolationAxis::Locate(double x, std::size_t& i, double& fraction
     fraction = 0.0;
     return;
   }
-  // The first guess is exact on a uniform axis; the loops correct it on a non-uniform one.
-  double guess = (x - values_.front()) * inv_mean_step_;
-  if (!(guess > 0.0)) guess = 0.0;  // also NaN: never cast NaN to an integer
-  i = SplitCell(guess, static_cast<std::int64_t>(n - 2)).i;
+  // The bin's first cell is exact or one short; the loops correct it (and clamp to the ends).
+  double bin = (x - values_.front()) * inv_bin_width_;
+  if (!(bin > 0.0)) bin = 0.0;  // also NaN: never cast NaN to an integer
+  i = bin_cell_[SplitCell(bin, static_cast<std::int64_t>(bin_cell_.size() - 1)).i];
   while (i + 2 < n && x > values_[i + 1]) ++i;
   while (i > 0 && x < values_[i]) --i;
   fraction = std::clamp((x - values_[i]) * inv_width_[i], 0.0, 1.0);

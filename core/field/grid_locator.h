@@ -144,8 +144,13 @@ inline bool GridLocator::Locate(const Vec2& p, bool derivatives, GridLocation& o
   const double lx = (p.x() - bounds_.min.x()) * inv_spacing_;  // in lattice cells
   const double ly = (p.y() - bounds_.min.y()) * inv_spacing_;
   if (!(lx >= 0.0 && lx <= limits_.last_col && ly >= 0.0 && ly <= limits_.last_row)) return false;
-  const auto [col, tx] = SplitCell(lx, limits_.last_cell_col);
-  const auto [row, ty] = SplitCell(ly, limits_.last_cell_row);
+  // Plain locals, not structured bindings: clang 14 cannot capture those in the lambdas below.
+  const CellSplit lattice_x = SplitCell(lx, limits_.last_cell_col);
+  const CellSplit lattice_y = SplitCell(ly, limits_.last_cell_row);
+  const std::size_t col = lattice_x.i;
+  const std::size_t row = lattice_y.i;
+  const double tx = lattice_x.fraction;
+  const double ty = lattice_y.fraction;
   const Node& n00 = nodes_[row * n_cols_ + col];
   const Node& n10 = nodes_[row * n_cols_ + col + 1];
   const Node& n01 = nodes_[(row + 1) * n_cols_ + col];
@@ -182,10 +187,14 @@ inline bool GridLocator::Locate(const Vec2& p, bool derivatives, GridLocation& o
     out.fx = std::clamp(gx, 0.0, limits_.max_fx);
     out.fy = std::clamp(gy, 0.0, limits_.max_fy);
   }
-  const auto [mc, ux] =
+  const CellSplit matrix_x =
       SplitCell(lx * (1.0 / static_cast<double>(kMatrixStride)), limits_.last_matrix_col);
-  const auto [mr, uy] =
+  const CellSplit matrix_y =
       SplitCell(ly * (1.0 / static_cast<double>(kMatrixStride)), limits_.last_matrix_row);
+  const std::size_t mc = matrix_x.i;
+  const std::size_t mr = matrix_y.i;
+  const double ux = matrix_x.fraction;
+  const double uy = matrix_y.fraction;
   const Eigen::Matrix2d& m00 = matrices_[mr * matrix_cols_ + mc];
   const Eigen::Matrix2d& m10 = matrices_[mr * matrix_cols_ + mc + 1];
   const Eigen::Matrix2d& m01 = matrices_[(mr + 1) * matrix_cols_ + mc];

@@ -44,10 +44,13 @@ void CatmullRom(double s, std::array<double, 4>& w, std::array<double, 4>& dw) {
 // current model call would cost more than the interpolation.
 struct SpatialStencil {
   int count;  // NOLINT(cppcoreguidelines-pro-type-member-init): 0 means the level is dry here
-  std::array<std::ptrdiff_t, 16> offset;  // NOLINT(cppcoreguidelines-pro-type-member-init)
-  std::array<double, 16> w;               // NOLINT(cppcoreguidelines-pro-type-member-init)
-  std::array<double, 16> w_x;             // NOLINT(cppcoreguidelines-pro-type-member-init)
-  std::array<double, 16> w_y;             // NOLINT(cppcoreguidelines-pro-type-member-init)
+  // Every node is water and the weights are the scheme's own (not renormalised around land): a
+  // level whose same nodes are all water has the same stencil.
+  bool plain;                    // NOLINT(cppcoreguidelines-pro-type-member-init)
+  const std::ptrdiff_t* offset;  // NOLINT(cppcoreguidelines-pro-type-member-init): count of them
+  std::array<double, 16> w;      // NOLINT(cppcoreguidelines-pro-type-member-init)
+  std::array<double, 16> w_x;    // NOLINT(cppcoreguidelines-pro-type-member-init)
+  std::array<double, 16> w_y;    // NOLINT(cppcoreguidelines-pro-type-member-init)
 };
 
 double Norm(float u, float v) {
@@ -178,22 +181,33 @@ GriddedCurrentField::GriddedCurrentField(const Arrays& arrays, GridLocator locat
   window_origin_ = Vec2(static_cast<double>(window.x0), static_cast<double>(window.y0));
   last_cell_x_ = static_cast<std::int64_t>(window.n_x - 2);
   last_cell_y_ = static_cast<std::int64_t>(window.n_y - 2);
+  const auto nx = static_cast<std::ptrdiff_t>(window.n_x);
+  const auto node_stride = static_cast<std::ptrdiff_t>(records_.node_stride());
+  offsets_.corners = {0, node_stride, nx * node_stride, (nx + 1) * node_stride};
+  for (std::ptrdiff_t b = 0; b < 4; ++b) {
+    for (std::ptrdiff_t a = 0; a < 4; ++a) {
+      offsets_.bicubic[static_cast<std::size_t>(b * 4 + a)] = ((b - 1) * nx + a - 1) * node_stride;
+    }
+  }
 }
 
 namespace {
 
-// Fills `st` with the weights of one level at window cell (i, j), fractions (sx, sy). `mask` is
-// the level's mask at node (i, j); `bicubic_fits` says the 4 x 4 stencil lies in the window.
+// Fills `st` with the weights of one level at window cell (i, j), fractions (sx, sy): the 16
+// nodes of the bicubic stencil where they are all water, else the cell's 4 corners, with zero
+// weight on land corners (whose records hold zeros), or for nearest the one nearest water corner.
+// `mask` is the level's mask at node (i, j); `bicubic_fits` says the 4 x 4 stencil lies in the
+// window; `corners` (4) and `bicubic` (16) are the field's record offsets from node (i, j).
 template <bool kWithGradient>
-void SpatialWeights(SpaceScheme space, const std::uint8_t* mask, std::ptrdiff_t nx,
-                    std::ptrdiff_t node_stride, bool bicubic_fits, double sx, double sy,
+void SpatialWeights(SpaceScheme space, const std::uint8_t* mask, std::ptrdiff_t mask_col,
+                    std::ptrdiff_t mask_row, const std::ptrdiff_t* corners,
+                    const std::ptrdiff_t* bicubic, bool bicubic_fits, double sx, double sy,
                     SpatialStencil& st) {
-  st.count = 0;
   if (space == SpaceScheme::kBicubic && bicubic_fits) {
     bool all_water = true;
     for (std::ptrdiff_t b = -1; b <= 2 && all_water; ++b) {
       for (std::ptrdiff_t a = -1; a <= 2; ++a) {
-        if (mask[b * nx + a] == 0) {
+        if (mask[b * mask_row + a * mask_col] == 0) {
           all_water = false;
           break;
         }
@@ -206,22 +220,25 @@ void SpatialWeights(SpaceScheme space, const std::uint8_t* mask, std::ptrdiff_t 
       std::array<double, 4> dwy{};
       CatmullRom(sx, wx, dwx);
       CatmullRom(sy, wy, dwy);
+      st.count = 16;
+      st.plain = true;
+      st.offset = bicubic;
       for (std::size_t b = 0; b < 4; ++b) {
         for (std::size_t a = 0; a < 4; ++a) {
-          const auto c = static_cast<std::size_t>(st.count++);
-          st.offset[c] =
-              ((static_cast<std::ptrdiff_t>(b) - 1) * nx + static_cast<std::ptrdiff_t>(a) - 1) *
-              node_stride;
-          st.w[c] = wx[a] * wy[b];
-          st.w_x[c] = dwx[a] * wy[b];
-          st.w_y[c] = wx[a] * dwy[b];
+          st.w[b * 4 + a] = wx[a] * wy[b];
+          st.w_x[b * 4 + a] = dwx[a] * wy[b];
+          st.w_y[b * 4 + a] = wx[a] * dwy[b];
         }
       }
       return;
     }
   }
   // Corners 0 = (i, j), 1 = (i + 1, j), 2 = (i, j + 1), 3 = (i + 1, j + 1).
-  const std::array<std::ptrdiff_t, 4> node = {0, 1, nx, nx + 1};
+  st.count = 4;
+  st.plain = false;
+  st.offset = corners;
+  const std::array<bool, 4> water = {mask[0] != 0, mask[mask_col] != 0, mask[mask_row] != 0,
+                                     mask[mask_row + mask_col] != 0};
   const std::array<double, 4> w = {(1.0 - sx) * (1.0 - sy), sx * (1.0 - sy), (1.0 - sx) * sy,
                                    sx * sy};
   if (space == SpaceScheme::kNearest) {
@@ -229,26 +246,31 @@ void SpatialWeights(SpaceScheme space, const std::uint8_t* mask, std::ptrdiff_t 
     const std::array<double, 4> cx = {0.0, 1.0, 0.0, 1.0};
     const std::array<double, 4> cy = {0.0, 0.0, 1.0, 1.0};
     double best = std::numeric_limits<double>::infinity();
+    std::size_t nearest = 4;
     for (std::size_t c = 0; c < 4; ++c) {
       const double d2 = (sx - cx[c]) * (sx - cx[c]) + (sy - cy[c]) * (sy - cy[c]);
-      if (mask[node[c]] != 0 && d2 < best) {
+      if (water[c] && d2 < best) {
         best = d2;
-        st.count = 1;
-        st.offset[0] = node[c] * node_stride;
-        st.w[0] = 1.0;
-        st.w_x[0] = 0.0;
-        st.w_y[0] = 0.0;
+        nearest = c;
       }
     }
+    if (nearest == 4) {
+      st.count = 0;
+      return;
+    }
+    st.count = 1;
+    st.offset = corners + nearest;
+    st.w[0] = 1.0;
+    st.w_x[0] = 0.0;
+    st.w_y[0] = 0.0;
     return;
   }
   const std::array<double, 4> w_x = {-(1.0 - sy), 1.0 - sy, -sy, sy};
   const std::array<double, 4> w_y = {-(1.0 - sx), -sx, 1.0 - sx, sx};
-  if (mask[node[0]] != 0 && mask[node[1]] != 0 && mask[node[2]] != 0 && mask[node[3]] != 0) {
+  if (water[0] && water[1] && water[2] && water[3]) {
     // Open water, the common case: plain bilinear weights.
-    st.count = 4;
+    st.plain = true;
     for (std::size_t c = 0; c < 4; ++c) {
-      st.offset[c] = node[c] * node_stride;
       st.w[c] = w[c];
       if constexpr (kWithGradient) {
         st.w_x[c] = w_x[c];
@@ -261,25 +283,39 @@ void SpatialWeights(SpaceScheme space, const std::uint8_t* mask, std::ptrdiff_t 
   double sum_x = 0.0;
   double sum_y = 0.0;
   for (std::size_t c = 0; c < 4; ++c) {
-    if (mask[node[c]] == 0) continue;
+    if (!water[c]) continue;
     sum += w[c];
     sum_x += w_x[c];
     sum_y += w_y[c];
   }
   // sum == 0: the point lies on an edge or node whose water corners have no weight.
-  if (!(sum > 0.0)) return;
+  if (!(sum > 0.0)) {
+    st.count = 0;
+    return;
+  }
   const double inv_sum = 1.0 / sum;
   for (std::size_t c = 0; c < 4; ++c) {
-    if (mask[node[c]] == 0) continue;
-    const auto k = static_cast<std::size_t>(st.count++);
-    st.offset[k] = node[c] * node_stride;
-    st.w[k] = w[c] * inv_sum;
+    st.w[c] = water[c] ? w[c] * inv_sum : 0.0;
     if constexpr (kWithGradient) {
       // d/df (w / S) = (w' - (w / S) S') / S.
-      st.w_x[k] = (w_x[c] - st.w[k] * sum_x) * inv_sum;
-      st.w_y[k] = (w_y[c] - st.w[k] * sum_y) * inv_sum;
+      st.w_x[c] = water[c] ? (w_x[c] - st.w[c] * sum_x) * inv_sum : 0.0;
+      st.w_y[c] = water[c] ? (w_y[c] - st.w[c] * sum_y) * inv_sum : 0.0;
     }
   }
+}
+
+// Whether the nodes of a plain stencil built at a level are all water at the level whose mask
+// at node (i, j) is `mask` (the same layout as SpatialWeights').
+bool AllWater(const SpatialStencil& st, const std::uint8_t* mask, std::ptrdiff_t mask_col,
+              std::ptrdiff_t mask_row) {
+  const std::ptrdiff_t first = st.count == 16 ? -1 : 0;
+  const std::ptrdiff_t last = st.count == 16 ? 2 : 1;
+  for (std::ptrdiff_t b = first; b <= last; ++b) {
+    for (std::ptrdiff_t a = first; a <= last; ++a) {
+      if (mask[b * mask_row + a * mask_col] == 0) return false;
+    }
+  }
+  return true;
 }
 
 }  // namespace
@@ -304,18 +340,27 @@ template <bool kWithGradient, bool kTimeSlopes, bool kDepthSlopes>
   if (!locator_.Locate(p, kWithGradient, loc)) return NaNSample();
   if (!(t >= time_.front() && t <= time_.back())) return NaNSample();
   const AxisStencil ts = time_.Stencil(t, options_.time);
+  // A surface-only file has one level: the default stencil, without locating depth_m.
   const AxisStencil zs =
-      depth_.Stencil(std::clamp(depth_m, depth_.front(), depth_.back()), options_.depth);
+      depth_.size() == 1
+          ? AxisStencil{}
+          : depth_.Stencil(std::clamp(depth_m, depth_.front(), depth_.back()), options_.depth);
   const GridWindow& window = records_.window();
   // The cell in the window (which holds every located index, see the constructor).
-  const auto [i, sx] = SplitCell(std::max(loc.fx - window_origin_.x(), 0.0), last_cell_x_);
-  const auto [j, sy] = SplitCell(std::max(loc.fy - window_origin_.y(), 0.0), last_cell_y_);
-  const auto nx = static_cast<std::ptrdiff_t>(window.n_x);
-  const auto node_stride = static_cast<std::ptrdiff_t>(records_.node_stride());
-  const bool bicubic_fits = i >= 1 && i + 2 < window.n_x && j >= 1 && j + 2 < window.n_y;
+  const CellSplit cell_x = SplitCell(std::max(loc.fx - window_origin_.x(), 0.0), last_cell_x_);
+  const CellSplit cell_y = SplitCell(std::max(loc.fy - window_origin_.y(), 0.0), last_cell_y_);
+  const std::size_t i = cell_x.i;
+  const std::size_t j = cell_y.i;
+  const double sx = cell_x.fraction;
+  const double sy = cell_y.fraction;
+  const auto mask_col = static_cast<std::ptrdiff_t>(records_.n_depth());
+  const auto mask_row = static_cast<std::ptrdiff_t>(window.n_x) * mask_col;
+  const bool bicubic_fits = options_.space == SpaceScheme::kBicubic && i >= 1 &&
+                            i + 2 < window.n_x && j >= 1 && j + 2 < window.n_y;
   const auto spatial = [&](std::size_t level, SpatialStencil& st) {
-    SpatialWeights<kWithGradient>(options_.space, records_.Mask(level) + j * window.n_x + i, nx,
-                                  node_stride, bicubic_fits, sx, sy, st);
+    SpatialWeights<kWithGradient>(options_.space, records_.MaskAt(i, j, level), mask_col, mask_row,
+                                  offsets_.corners.data(), offsets_.bicubic.data(), bicubic_fits,
+                                  sx, sy, st);
   };
 
   // The depth levels in use, with their value, slope and linear weights.
@@ -324,29 +369,33 @@ template <bool kWithGradient, bool kTimeSlopes, bool kDepthSlopes>
     double value_weight;
     double slope_weight;
     double linear_weight;
-    SpatialStencil stencil;
+    const SpatialStencil* stencil;
   };
+  std::array<SpatialStencil, 2> stencils;  // NOLINT(cppcoreguidelines-pro-type-member-init)
   std::array<Level, 2> levels;  // NOLINT(cppcoreguidelines-pro-type-member-init): set below
   std::size_t first_level = 0;
   std::size_t n_levels = 1;
-  levels[0].k = zs.first;
-  levels[0].value_weight = zs.value_weight[0];
-  levels[0].slope_weight = zs.slope_weight[0];
-  levels[0].linear_weight = zs.linear_weight[0];
-  spatial(zs.first, levels[0].stencil);
+  levels[0] = {zs.first, zs.value_weight[0], zs.slope_weight[0], zs.linear_weight[0], &stencils[0]};
+  spatial(zs.first, stencils[0]);
   const auto whole_weight = [](Level& level) {
     level.value_weight = 1.0;
     level.slope_weight = 0.0;
     level.linear_weight = 1.0;
   };
   if (zs.count == 2) {
-    levels[1].k = zs.first + 1;
-    levels[1].value_weight = zs.value_weight[1];
-    levels[1].slope_weight = zs.slope_weight[1];
-    levels[1].linear_weight = zs.linear_weight[1];
-    spatial(zs.first + 1, levels[1].stencil);
-    const bool dry0 = levels[0].stencil.count == 0;
-    const bool dry1 = levels[1].stencil.count == 0;
+    levels[1] = {zs.first + 1, zs.value_weight[1], zs.slope_weight[1], zs.linear_weight[1],
+                 &stencils[0]};
+    // Open water at both levels (the usual case away from the coast and the sea floor): the
+    // second level has the first one's weights. (A bilinear fall-back of bicubic is not reused:
+    // the second level might have all 16 nodes.)
+    const bool same_shape = stencils[0].count == 16 || !bicubic_fits;
+    if (!stencils[0].plain || !same_shape ||
+        !AllWater(stencils[0], records_.MaskAt(i, j, zs.first + 1), mask_col, mask_row)) {
+      spatial(zs.first + 1, stencils[1]);
+      levels[1].stencil = &stencils[1];
+    }
+    const bool dry0 = levels[0].stencil->count == 0;
+    const bool dry1 = levels[1].stencil->count == 0;
     if (dry0 && (dry1 || levels[0].linear_weight > 0.0)) return NaNSample();
     if (dry0) {
       first_level = 1;  // exactly on the lower level
@@ -356,7 +405,7 @@ template <bool kWithGradient, bool kTimeSlopes, bool kDepthSlopes>
     } else {
       n_levels = 2;
     }
-  } else if (levels[0].stencil.count == 0) {
+  } else if (levels[0].stencil->count == 0) {
     return NaNSample();
   }
 
@@ -384,7 +433,7 @@ template <bool kWithGradient, bool kTimeSlopes, bool kDepthSlopes>
     const double c0 = ts.slope_weight[0] * level.linear_weight;
     const double c1 = ts.slope_weight[1] * level.linear_weight;
     const float* series = cell + level.k * records_.level_stride();
-    const SpatialStencil& st = level.stencil;
+    const SpatialStencil& st = *level.stencil;
     for (int c = 0; c < st.count; ++c) {
       const auto uc = static_cast<std::size_t>(c);
       const float* r0 = series + st.offset[uc];

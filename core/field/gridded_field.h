@@ -27,6 +27,7 @@
 // threads at once.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
@@ -134,6 +135,13 @@ class GriddedCurrentField final : public CurrentField {
   InterpolationAxis depth_;
   InterpolationAxis time_;
   VelocityRecords records_;
+  // Record offsets (floats) from a cell's (i, j) node to its 4 corners, (i, j), (i + 1, j),
+  // (i, j + 1), (i + 1, j + 1), and to its 4 x 4 bicubic stencil from (i - 1, j - 1), row by row.
+  struct CellOffsets {
+    std::array<std::ptrdiff_t, 4> corners{};
+    std::array<std::ptrdiff_t, 16> bicubic{};
+  };
+  CellOffsets offsets_;
   // The window's first node and last cell, in the types the hot path uses.
   Vec2 window_origin_ = Vec2::Zero();
   std::int64_t last_cell_x_ = 0;

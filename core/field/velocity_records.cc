@@ -24,7 +24,9 @@ VelocityRecords::VelocityRecords(const VelocitySource& source, const GridWindow&
     for (std::size_t x = 0; x < window_.n_x; ++x) {
       const std::size_t cell = (window_.y0 + y) * source.n_x + window_.x0 + x;
       for (std::size_t k = 0; k < n_depth_; ++k) {
-        mask_[(k * window_.n_y + y) * window_.n_x + x] = source.mask[k * plane + cell];
+        const std::uint8_t water = source.mask[k * plane + cell];
+        mask_[(y * window_.n_x + x) * n_depth_ + k] = water;
+        if (water == 0) continue;  // land keeps zeros, so a zero weight on it adds nothing
         for (std::size_t n = 0; n < n_time_; ++n) {
           float* record = MutableAt(x, y, k, n);
           const std::size_t at = (n * n_depth_ + k) * plane + cell;

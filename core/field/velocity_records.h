@@ -69,13 +69,12 @@ class VelocityRecords {
   const float* At(std::size_t x, std::size_t y, std::size_t k, std::size_t n) const {
     return records_.data() + (y * window_.n_x + x) * node_stride_ + k * level_stride_ + n * stride_;
   }
-  // Level k's mask, [y][x] over the window.
-  const std::uint8_t* Mask(std::size_t k) const {
-    return mask_.data() + k * window_.n_x * window_.n_y;
+  // The mask at window node (x, y), level k; the next node along x is n_depth() bytes on, along
+  // y n_x * n_depth() (the levels of one node are adjacent, as a depth blend reads two of them).
+  const std::uint8_t* MaskAt(std::size_t x, std::size_t y, std::size_t k) const {
+    return mask_.data() + (y * window_.n_x + x) * n_depth_ + k;
   }
-  bool IsWater(std::size_t k, std::size_t x, std::size_t y) const {
-    return Mask(k)[y * window_.n_x + x] != 0;
-  }
+  bool IsWater(std::size_t k, std::size_t x, std::size_t y) const { return *MaskAt(x, y, k) != 0; }
   std::size_t BytesHeld() const {
     return records_.capacity() * sizeof(float) + mask_.capacity() * sizeof(std::uint8_t);
   }

@@ -8,8 +8,10 @@
 // inside Domain(), times in Span(), depths within the file's levels) before any timing, and times
 // Velocity() and VelocityAndGradient() over them on one thread (best of --repeat), called through
 // CurrentField& as the planner does. A checksum of the results keeps the calls alive. --sorted
-// orders the queries in raster order to show how much of the cost is memory latency; the
-// harness alone (the loop with no field call) is timed too.
+// orders the queries in raster order to show how much of the cost is memory latency;
+// --mission-km builds each field over a mission-sized area only, as the planner does (smaller
+// lattice and velocity copy, so fewer cache misses). The harness alone (the loop with no field
+// call) is timed too.
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -179,6 +181,10 @@ struct BenchConfig {
   std::size_t calls = kDefaultCalls;
   int repeat = 3;
   bool sorted = false;  // queries in raster order (bands of kSortBandM) instead of random order
+  // > 0: each field covers only a mission area of this side (km) around the surface water node
+  // nearest the grid's middle, as a planner builds it, and the queries lie in it; 0: the whole
+  // file.
+  double mission_km = 0.0;
 };
 
 core::LonLat GridCentre(const Loaded& loaded) {
@@ -192,11 +198,54 @@ core::LonLat GridCentre(const Loaded& loaded) {
   return {d.lon_deg[cell], d.lat_deg[cell]};
 }
 
+// The surface water node nearest (in index space) to the grid's middle node: a mission area
+// centred on the grid's centre could lie on land (the French coast file's centre is inland).
+template <typename Data, typename LonLatAt>
+core::LonLat WaterNearMiddle(const Data& d, std::size_t n_x, std::size_t n_y, LonLatAt lon_lat) {
+  std::size_t best_x = n_x / 2;
+  std::size_t best_y = n_y / 2;
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t y = 0; y < n_y; ++y) {
+    for (std::size_t x = 0; x < n_x; ++x) {
+      if (!d.IsWater(0, y, x)) continue;
+      const double dx = static_cast<double>(x) - 0.5 * static_cast<double>(n_x);
+      const double dy = static_cast<double>(y) - 0.5 * static_cast<double>(n_y);
+      if (dx * dx + dy * dy < best) {
+        best = dx * dx + dy * dy;
+        best_x = x;
+        best_y = y;
+      }
+    }
+  }
+  return lon_lat(best_x, best_y);
+}
+
+core::LonLat MissionCentre(const Loaded& loaded) {
+  if (loaded.regular) {
+    const core::ForecastData& d = *loaded.regular;
+    return WaterNearMiddle(d, d.n_lon(), d.n_lat(), [&d](std::size_t x, std::size_t y) {
+      return core::LonLat{d.lon_deg[x], d.lat_deg[y]};
+    });
+  }
+  const core::CurvilinearForecastData& d = *loaded.curvilinear;
+  return WaterNearMiddle(d, d.n_x, d.n_y, [&d](std::size_t x, std::size_t y) {
+    return core::LonLat{d.lon_deg[d.CellIndex(y, x)], d.lat_deg[d.CellIndex(y, x)]};
+  });
+}
+
 core::Result<core::GriddedCurrentField> MakeField(const Loaded& loaded,
                                                   const core::LocalFrame& frame,
-                                                  const InterpolationOptions& options) {
-  if (loaded.regular) return core::GriddedCurrentField::Create(loaded.regular, frame, options);
-  return core::GriddedCurrentField::Create(loaded.curvilinear, frame, options);
+                                                  const InterpolationOptions& options,
+                                                  double mission_km) {
+  std::optional<core::Box> area;
+  if (mission_km > 0.0) {
+    const double half_m = 500.0 * mission_km;
+    area = core::Box{core::Vec2(-half_m, -half_m), core::Vec2(half_m, half_m)};
+  }
+  if (loaded.regular) {
+    return core::GriddedCurrentField::Create(loaded.regular, frame, options, area);
+  }
+  return core::GriddedCurrentField::Create(loaded.curvilinear, frame, options, area);
 }
 
 // Uniform water points of the field's domain, uniform depths over its levels, uniform times over
@@ -354,13 +403,15 @@ FileFigures BenchFile(const BenchConfig& config, std::string_view name) {
     figures.data_bytes = d.BytesHeld();
   }
 
-  const core::LocalFrame frame(GridCentre(*loaded));
+  const core::LocalFrame frame(config.mission_km > 0.0 ? MissionCentre(*loaded)
+                                                       : GridCentre(*loaded));
   std::vector<Query> queries;
   for (const InterpolationOptions& combo : kCombos) {
     SchemeFigures scheme;
     scheme.requested = combo;
     const Clock::time_point start = Clock::now();
-    core::Result<core::GriddedCurrentField> field = MakeField(*loaded, frame, combo);
+    core::Result<core::GriddedCurrentField> field =
+        MakeField(*loaded, frame, combo, config.mission_km);
     scheme.build_ms = MsSince(start);
     if (!field.ok()) {
       figures.error = ComboName(combo) + ": " + field.status().ToString();
@@ -424,12 +475,15 @@ void PrintSummary(const std::vector<FileFigures>& files, const BenchConfig& conf
                          return Fixed(s.velocity_ns, 1) + (s.fell_back ? "*" : " ");
                        }});
   }
-  PrintTextTable("Velocity() ns per call, single thread, " + std::to_string(config.calls) +
-                     (config.sorted ? " sorted" : " random") + " water queries, best of " +
-                     std::to_string(config.repeat) +
-                     " (space-depth-time: n nearest, bl bilinear, bc bicubic, l linear, c cubic, "
-                     "a akima; * = a short axis made the effective schemes differ, see below)",
-                 columns, files.size());
+  PrintTextTable(
+      "Velocity() ns per call, single thread, " + std::to_string(config.calls) +
+          (config.sorted ? " sorted" : " random") + " water queries" +
+          (config.mission_km > 0.0 ? " in a " + Fixed(config.mission_km, 0) + " km mission area"
+                                   : std::string()) +
+          ", best of " + std::to_string(config.repeat) +
+          " (space-depth-time: n nearest, bl bilinear, bc bicubic, l linear, c cubic, "
+          "a akima; * = a short axis made the effective schemes differ, see below)",
+      columns, files.size());
 }
 
 // One line per file and combination.
@@ -549,6 +603,11 @@ int Main(int argc, char** argv) {
   app.add_flag("--sorted", config.sorted,
                "Queries in raster order (5 km bands) instead of random order: the memory-latency "
                "share of the cost");
+  app.add_option("--mission-km", config.mission_km,
+                 "Build each field over a square mission area of this side (km) around the water "
+                 "node nearest the grid's middle, as a planner does, and query inside it "
+                 "(default: the whole file)")
+      ->check(CLI::NonNegativeNumber);
   app.add_flag("--json", json, "Print one JSON object instead of tables");
   CLI11_PARSE(app, argc, argv);
   if (calls_option->count() == 0) config.calls = quick ? kQuickCalls : kDefaultCalls;
@@ -579,6 +638,7 @@ int Main(int argc, char** argv) {
                           {"repeat", config.repeat},
                           {"quick", quick},
                           {"query_order", config.sorted ? "sorted" : "random"},
+                          {"mission_km", config.mission_km},
                           {"threads", 1},
                           {"peak_rss_bytes", peak_rss}};
     nlohmann::json& list = out["files"] = nlohmann::json::array();
