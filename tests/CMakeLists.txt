@@ -42,6 +42,7 @@ add_executable(core_test
   core/thread_pool_test.cc
   core/travel_time_curve_test.cc
   core/utc_time_test.cc
+  core/velocity_records_test.cc
   core/zermelo_shooting_test.cc
 )
 target_link_libraries(core_test PRIVATE zermelo::core Boost::headers GTest::gtest_main GTest::gmock zermelo_warnings

@@ -341,10 +341,13 @@ template <bool kWithGradient, bool kTimeSlopes, bool kDepthSlopes>
   if (!(t >= time_.front() && t <= time_.back())) return NaNSample();
   const AxisStencil ts = time_.Stencil(t, options_.time);
   // A surface-only file has one level: the default stencil, without locating depth_m.
-  const AxisStencil zs =
+  AxisStencil zs =
       depth_.size() == 1
           ? AxisStencil{}
           : depth_.Stencil(std::clamp(depth_m, depth_.front(), depth_.back()), options_.depth);
+  // On a level (the surface query of a file whose first level is the shallowest depth, clamped
+  // to it) the second level has no weight, value or slope: blend one.
+  if (zs.count == 2 && zs.linear_weight[1] == 0.0) zs.count = 1;
   const GridWindow& window = records_.window();
   // The cell in the window (which holds every located index, see the constructor).
   const CellSplit cell_x = SplitCell(std::max(loc.fx - window_origin_.x(), 0.0), last_cell_x_);
@@ -375,7 +378,8 @@ template <bool kWithGradient, bool kTimeSlopes, bool kDepthSlopes>
   std::array<Level, 2> levels;  // NOLINT(cppcoreguidelines-pro-type-member-init): set below
   std::size_t first_level = 0;
   std::size_t n_levels = 1;
-  levels[0] = {zs.first, zs.value_weight[0], zs.slope_weight[0], zs.linear_weight[0], &stencils[0]};
+  levels[0] = {zs.first, zs.value_weight[0], zs.slope_weight[0], zs.linear_weight[0],
+               stencils.data()};
   spatial(zs.first, stencils[0]);
   const auto whole_weight = [](Level& level) {
     level.value_weight = 1.0;
@@ -384,7 +388,7 @@ template <bool kWithGradient, bool kTimeSlopes, bool kDepthSlopes>
   };
   if (zs.count == 2) {
     levels[1] = {zs.first + 1, zs.value_weight[1], zs.slope_weight[1], zs.linear_weight[1],
-                 &stencils[0]};
+                 stencils.data()};
     // Open water at both levels (the usual case away from the coast and the sea floor): the
     // second level has the first one's weights. (A bilinear fall-back of bicubic is not reused:
     // the second level might have all 16 nodes.)
