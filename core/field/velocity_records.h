@@ -67,7 +67,7 @@ class VelocityRecords {
 
   // The record of window node (x, y) at level k and time step n.
   const float* At(std::size_t x, std::size_t y, std::size_t k, std::size_t n) const {
-    return records_.data() + (y * window_.n_x + x) * node_stride_ + k * level_stride_ + n * stride_;
+    return records_.data() + Offset(x, y, k, n);
   }
   // The mask at window node (x, y), level k; the next node along x is n_depth() bytes on, along
   // y n_x * n_depth() (the levels of one node are adjacent, as a depth blend reads two of them).
@@ -83,7 +83,10 @@ class VelocityRecords {
   void ComputeTimeSlopes(AxisScheme scheme, const std::vector<double>& time_s);
   void ComputeDepthSlopes(AxisScheme scheme, const std::vector<double>& depth_m);
   float* MutableAt(std::size_t x, std::size_t y, std::size_t k, std::size_t n) {
-    return records_.data() + (y * window_.n_x + x) * node_stride_ + k * level_stride_ + n * stride_;
+    return records_.data() + Offset(x, y, k, n);
+  }
+  std::size_t Offset(std::size_t x, std::size_t y, std::size_t k, std::size_t n) const {
+    return (y * window_.n_x + x) * node_stride_ + k * level_stride_ + n * stride_;
   }
 
   GridWindow window_;
