@@ -89,10 +89,18 @@ add_custom_command(OUTPUT ${ZERMELO_TEST_NC_DIR}/forecast_truncated.nc
 list(APPEND forecast_test_files ${ZERMELO_TEST_NC_DIR}/forecast_truncated.nc)
 add_custom_target(forecast_test_data DEPENDS ${forecast_test_files})
 add_dependencies(core_test forecast_test_data)
-target_compile_definitions(core_test PRIVATE
+
+# The data folders, compiled into one small source: every other test source stays free of
+# absolute paths, so that a clone in another folder compiles it to the same object (ccache hits).
+add_library(zermelo_test_paths STATIC support/test_paths.cc)
+target_compile_definitions(zermelo_test_paths PRIVATE
   ZERMELO_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
   ZERMELO_TEST_NC_DIR="${ZERMELO_TEST_NC_DIR}"
-  ZERMELO_TEST_CDL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  ZERMELO_TEST_CDL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+  ZERMELO_DEPLOY_DIR="${PROJECT_SOURCE_DIR}/deploy")
+target_include_directories(zermelo_test_paths PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(zermelo_test_paths PRIVATE zermelo_warnings)
+target_link_libraries(core_test PRIVATE zermelo_test_paths)
 
 # Core must stay free of gRPC and protobuf (DESIGN.md): grep its sources for their headers.
 add_test(NAME core_has_no_grpc
@@ -110,10 +118,8 @@ add_executable(server_test
   server/server_config_test.cc
   server/work_queue_test.cc
 )
-target_link_libraries(server_test PRIVATE zermelo_server_lib GTest::gtest_main zermelo_warnings)
-target_compile_definitions(server_test PRIVATE
-  ZERMELO_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
-  ZERMELO_DEPLOY_DIR="${PROJECT_SOURCE_DIR}/deploy")
+target_link_libraries(server_test PRIVATE zermelo_server_lib zermelo_test_paths GTest::gtest_main
+  zermelo_warnings)
 gtest_discover_tests(server_test DISCOVERY_TIMEOUT 60)
 
 # The command-line client (client/), against a fake Planner service; it never sees core.
@@ -144,3 +150,6 @@ add_test(NAME python_grpc_client
 # They are the longest tests: a high COST starts them first under ctest -j, so that they do not
 # run alone at the end (ctest has no timings of its own on a fresh build tree).
 set_tests_properties(e2e_cli_server python_grpc_client PROPERTIES TIMEOUT 900 COST 1000)
+if(ZERMELO_SANITIZE)
+  set_tests_properties(e2e_cli_server PROPERTIES ENVIRONMENT ZERMELO_E2E_GRID_M=8000)
+endif()

@@ -15,8 +15,7 @@ set(zermelo_ocean_data_dir "${PROJECT_SOURCE_DIR}/../shared/data/ocean")
 add_executable(zermelo-forecast-bench forecast_bench.cc text_table.cc)
 target_link_libraries(zermelo-forecast-bench PRIVATE
   zermelo::core CLI11::CLI11 nlohmann_json::nlohmann_json Boost::headers zermelo_warnings)
-target_compile_definitions(zermelo-forecast-bench PRIVATE
-  ZERMELO_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+target_link_libraries(zermelo-forecast-bench PRIVATE zermelo_test_paths)
 
 add_test(NAME forecast_bench_json
   COMMAND ${CMAKE_COMMAND} -DBIN=$<TARGET_FILE:zermelo-forecast-bench>
@@ -42,8 +41,7 @@ target_link_libraries(zermelo-route-bench PRIVATE
 add_executable(zermelo-corridor-bench corridor_bench.cc text_table.cc)
 target_link_libraries(zermelo-corridor-bench PRIVATE
   zermelo_plan_lib CLI11::CLI11 zermelo_warnings)
-target_compile_definitions(zermelo-corridor-bench PRIVATE
-  ZERMELO_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+target_link_libraries(zermelo-corridor-bench PRIVATE zermelo_test_paths)
 
 # zermelo-departure-bench: the optimal departure time on the jet (P1) against a brute-force scan,
 # and its speed-up on 2 threads. Run by hand (release build).
@@ -56,8 +54,7 @@ target_link_libraries(zermelo-departure-bench PRIVATE
 # worker. Run by hand (release build).
 add_executable(zermelo-load-bench server_load_bench.cc)
 target_link_libraries(zermelo-load-bench PRIVATE zermelo_server_lib CLI11::CLI11 zermelo_warnings)
-target_compile_definitions(zermelo-load-bench PRIVATE
-  ZERMELO_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+target_link_libraries(zermelo-load-bench PRIVATE zermelo_test_paths)
 
 # Without ZERMELO_BUILD_BENCHMARKS the programs above are built only when asked for by name, except
 # zermelo-forecast-bench wherever its ctest (forecast_bench_json) runs.

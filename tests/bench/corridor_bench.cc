@@ -27,6 +27,7 @@
 #include "core/search/search.h"
 #include "plan/forecast_options.h"
 #include "tests/bench/text_table.h"
+#include "tests/support/test_paths.h"
 
 namespace zermelo::bench {
 namespace {
@@ -199,7 +200,7 @@ int Main(int argc, char** argv) {
   std::vector<double> grids = {0.1, 0.2};
   std::vector<double> widths = {0.25, 0.5, 1.0, 2.0};
   bool skip_forecast = false;
-  std::string data_dir = ZERMELO_SHARED_DATA_DIR;
+  std::string data_dir = test_paths::SharedDataDir();
   app.add_option("--repeat", repeat, "Runs per timing; the best is kept")
       ->check(CLI::PositiveNumber);
   app.add_option("--grids", grids, "Fine grid spacings of the jet runs");

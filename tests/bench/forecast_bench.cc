@@ -48,6 +48,7 @@
 #include "core/forecast/netcdf_reader.h"
 #include "core/geo/local_frame.h"
 #include "tests/bench/text_table.h"
+#include "tests/support/test_paths.h"
 
 namespace zermelo::bench {
 namespace {
@@ -586,7 +587,7 @@ std::size_t PeakRssBytes() {
 int Main(int argc, char** argv) {
   CLI::App app{"Load time, memory and ns per current model call on the real forecast files"};
   BenchConfig config;
-  config.data_dir = ZERMELO_SHARED_DATA_DIR "/ocean";
+  config.data_dir = test_paths::SharedDataDir() + "/ocean";
   std::vector<std::string> names;
   bool quick = false;
   bool json = false;

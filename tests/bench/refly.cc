@@ -41,11 +41,21 @@ double FlyLeg(const core::CurrentField& field, const core::Vec2& a, const core::
 double ReflyArrivalTime(const core::CurrentField& field, const std::vector<core::PathPoint>& path,
                         double speed, double tolerance) {
   if (path.size() < 2) return kNaN;
-  double t = path.front().time;
+  return ReflyArrivalTimes(field, path, speed, tolerance).back();
+}
+
+std::vector<double> ReflyArrivalTimes(const core::CurrentField& field,
+                                      const std::vector<core::PathPoint>& path, double speed,
+                                      double tolerance) {
+  std::vector<double> times;
+  if (path.empty()) return times;
+  times.reserve(path.size());
+  times.push_back(path.front().time);
   for (std::size_t i = 0; i + 1 < path.size(); ++i) {
-    t += FlyLeg(field, path[i].position, path[i + 1].position, t, speed, tolerance);
+    const double t = times.back();
+    times.push_back(t + FlyLeg(field, path[i].position, path[i + 1].position, t, speed, tolerance));
   }
-  return t;
+  return times;
 }
 
 }  // namespace zermelo::bench

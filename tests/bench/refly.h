@@ -17,4 +17,11 @@ namespace zermelo::bench {
 double ReflyArrivalTime(const core::CurrentField& field, const std::vector<core::PathPoint>& path,
                         double speed, double tolerance = 1e-12);
 
+// The same flight, with the arrival time at every point of `path` (the first is its own time):
+// element n equals ReflyArrivalTime of the path's first n + 1 points, in one pass. From the first
+// leg that cannot be held on, the times are NaN.
+std::vector<double> ReflyArrivalTimes(const core::CurrentField& field,
+                                      const std::vector<core::PathPoint>& path, double speed,
+                                      double tolerance = 1e-12);
+
 }  // namespace zermelo::bench

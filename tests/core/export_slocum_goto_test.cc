@@ -8,6 +8,7 @@
 #include "core/common/utc_time.h"
 #include "core/export/slocum_goto.h"
 #include "tests/core/export_test_plans.h"
+#include "tests/support/test_paths.h"
 
 namespace zermelo::core {
 namespace {
@@ -17,7 +18,7 @@ namespace {
 constexpr double kDdmmTolDeg = 0.5e-4 / 60.0 + 1e-12;
 
 std::string SlocumFile(const std::string& name) {
-  return std::string(ZERMELO_SHARED_DATA_DIR) + "/slocum/" + name;
+  return test_paths::SharedDataDir() + "/slocum/" + name;
 }
 
 struct Expected {

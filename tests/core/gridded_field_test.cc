@@ -18,11 +18,12 @@
 
 #include "core/forecast/netcdf_reader.h"
 #include "tests/core/gridded_test_util.h"
+#include "tests/support/test_paths.h"
 
 namespace zermelo::core {
 namespace {
 
-const std::string kOceanDir = ZERMELO_SHARED_DATA_DIR "/ocean/";
+const std::string kOceanDir = test_paths::SharedDataDir() + "/ocean/";
 constexpr double kT0 = 1730084400.0;  // 2024-10-28T03:00:00Z
 
 // u = a + b lon + c lat + d (t - t0) + e z, v likewise: bilinear/linear interpolation of a field

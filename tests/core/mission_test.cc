@@ -15,6 +15,8 @@
 #include "core/field/analytic_fields.h"
 #include "core/forecast/load_forecast.h"
 #include "ocean_data.h"
+#include "tests/support/sanitizers.h"
+#include "tests/support/test_paths.h"
 
 namespace zermelo::core {
 namespace {
@@ -22,7 +24,7 @@ namespace {
 using test_util::kOceanDir;
 using ::testing::HasSubstr;
 
-const std::string kSlocumDir = ZERMELO_SHARED_DATA_DIR "/slocum/";
+const std::string kSlocumDir = test_paths::SharedDataDir() + "/slocum/";
 
 MissionRequest JetRequest(const Vec2& start = {1.2, -2.0}, const Vec2& goal = {8.8, 2.0}) {
   MissionRequest request;
@@ -149,7 +151,8 @@ TEST(MissionTest, GotoL90ThroughWcofsHoldsTheLastStepAndLoadsBack) {
     request.goals.emplace_back(goals->waypoints[k].lon_deg, goals->waypoints[k].lat_deg);
   }
   request.speed = 0.3;
-  request.grid_spacing = 4000.0;  // coarse, so that the test stays quick in Debug and under ASan
+  // Coarse, so that the test stays quick in Debug; coarser still under the sanitizers.
+  request.grid_spacing = test_support::SanitizerSpacing(4000.0);
   request.smooth = true;
 
   const MissionResult failed = Planned(request);

@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "tests/core/ocean_data.h"
+#include "tests/support/test_paths.h"
 
 namespace zermelo::core {
 namespace {
@@ -170,8 +171,8 @@ TEST(NetcdfReaderTest, RejectsMissingTruncatedAndNonNetcdfFilesNamingThem) {
   const std::string missing = kTestNcDir + "no_such_file.nc";
   EXPECT_EQ(ReadForecast(missing).status().code(), StatusCode::kNotFound);
   EXPECT_NE(ReadForecast(missing).status().message().find(missing), std::string::npos);
-  for (const std::string& path : {kTestNcDir + "forecast_truncated.nc",
-                                  std::string(ZERMELO_TEST_CDL_DIR) + "/forecast_packed.cdl"}) {
+  for (const std::string& path :
+       {kTestNcDir + "forecast_truncated.nc", test_paths::TestCdlDir() + "/forecast_packed.cdl"}) {
     const auto data = ReadForecast(path);
     ASSERT_FALSE(data.ok()) << path;
     EXPECT_EQ(data.status().code(), StatusCode::kInvalidArgument);

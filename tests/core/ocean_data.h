@@ -10,10 +10,12 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/support/test_paths.h"
+
 namespace zermelo::core::test_util {
 
-inline const std::string kOceanDir = ZERMELO_SHARED_DATA_DIR "/ocean/";
-inline const std::string kTestNcDir = ZERMELO_TEST_NC_DIR "/";
+inline const std::string kOceanDir = test_paths::SharedDataDir() + "/ocean/";
+inline const std::string kTestNcDir = test_paths::TestNcDir() + "/";
 
 // Reads `name` from kOceanDir with `read` and prints its size and load time; nullopt when the
 // file is absent (the caller skips).

@@ -42,15 +42,20 @@ TEST(ThreadPoolTest, RunsEveryTaskOnItsWorkers) {
 
 TEST(ThreadPoolTest, DestructionWaitsForQueuedTasks) {
   std::atomic<int> finished{0};
+  std::promise<void> open;
+  const std::shared_future<void> gate = open.get_future().share();
   {
     ThreadPool pool(2);
     for (int i = 0; i < 8; ++i) {
       pool.Submit([&] {
+        gate.wait();
         std::this_thread::sleep_for(std::chrono::milliseconds(5));
         ++finished;
       });
     }
-    EXPECT_LT(finished.load(), 8);  // 8 tasks of 5 ms on 2 threads cannot all be done yet
+    EXPECT_EQ(finished.load(), 0);  // none can finish before the gate opens, however fast
+    // Opened just before the destructor: 8 tasks of 5 ms on 2 threads are still queued then.
+    open.set_value();
   }
   EXPECT_EQ(finished.load(), 8);
 }

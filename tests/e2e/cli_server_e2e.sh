@@ -5,6 +5,8 @@
 # Usage: cli_server_e2e.sh SERVER CLIENT OCEAN_DIR SLOCUM_DIR WORK_DIR
 set -uo pipefail
 server_bin=$1 client_bin=$2 ocean=$3 slocum=$4 work=$5
+# The forecast missions' graph spacing: the sanitizer build (10 to 30 times slower) sets 8000.
+grid_m=${ZERMELO_E2E_GRID_M:-4000}
 rm -rf "$work" && mkdir -p "$work"
 failures=0
 check() {  # check NAME EXPECTED_RC ACTUAL_RC
@@ -26,8 +28,9 @@ start_server() {  # start_server NAME FLAGS...: sets server_pid and address
   "$server_bin" --listen 127.0.0.1:0 --log-level warn "$@" >"$work/$name.out" 2>"$work/$name.err" &
   server_pid=$!
   trap 'kill -9 $server_pid 2>/dev/null' EXIT
-  for _ in $(seq 100); do
+  for _ in $(seq 600); do  # up to 60 s: a sanitizer build on a slow machine starts slowly
     grep -q 'listening on' "$work/$name.out" 2>/dev/null && break
+    kill -0 "$server_pid" 2>/dev/null || break
     sleep 0.1
   done
   address=$(awk '/listening on/ {print $NF}' "$work/$name.out")
@@ -79,13 +82,13 @@ contains "the server names the limit" "$work/big.err" "INVALID_ARGUMENT"
 
 if [[ -d "$ocean" ]]; then
   z plan --forecast wa_RTOFS_global --start=-125.0,48.0 --goal=-124.3,48.3 \
-    --depart 2024-10-29T00:00:00Z --speed 0.3 --grid-m 4000 -o "$work/goto_l10.ma" \
+    --depart 2024-10-29T00:00:00Z --speed 0.3 --grid-m "$grid_m" -o "$work/goto_l10.ma" \
     --geojson "$work/rtofs.geojson" --quiet >"$work/rtofs.txt"
   check "plan through RTOFS" 0 $?
   contains "the goto file is a Slocum list" "$work/goto_l10.ma" "<start:waypoints>"
   contains "the GeoJSON has the route" "$work/rtofs.geojson" "LineString"
   z plan --forecast WCOFS_subset --start=-124.3,44.7 --goals-file "$slocum/goto_l90.ma" \
-    --beyond-forecast hold-last --grid-m 4000 --quiet >"$work/l90.txt"
+    --beyond-forecast hold-last --grid-m "$grid_m" --quiet >"$work/l90.txt"
   check "goto_l90.ma re-planned through WCOFS" 0 $?
   contains "the forecast's end is a warning" "$work/l90.txt" "warning: the forecast ends"
   z plan --forecast ../ocean/wa_RTOFS_global --start=-125.0,48.0 --goal=-124.3,48.3 --quiet \

@@ -8,9 +8,7 @@ add_executable(plan_test
   ${PROJECT_SOURCE_DIR}/tests/bench/refly.cc
 )
 target_link_libraries(plan_test PRIVATE
-  zermelo_plan_lib Boost::headers GTest::gtest_main GTest::gmock zermelo_warnings)
-target_compile_definitions(plan_test PRIVATE
-  ZERMELO_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+  zermelo_plan_lib zermelo_test_paths Boost::headers GTest::gtest_main GTest::gmock zermelo_warnings)
 gtest_discover_tests(plan_test TEST_PREFIX "plan_test." DISCOVERY_TIMEOUT 60)
 
 # plan_cli(NAME RC ARGS [STDOUT regex] [STDERR regex]): run zermelo-plan with ARGS ('|'-separated).
@@ -84,7 +82,13 @@ set(wcofs "${PROJECT_SOURCE_DIR}/../shared/data/ocean/WCOFS_subset.nc")
 set(slocum "${PROJECT_SOURCE_DIR}/../shared/data/slocum")
 if(EXISTS "${wcofs}")
   set(out "${CMAKE_CURRENT_BINARY_DIR}/l90")
-  set(l90_case "--forecast|${wcofs}|--start|-124.3,44.7|--goals-file|${slocum}/goto_l90.ma|--smooth|--grid-m|4000")
+  # Under the sanitizers (10 to 30 times slower) the same mission on a graph twice as coarse.
+  if(ZERMELO_SANITIZE)
+    set(l90_grid_m 8000)
+  else()
+    set(l90_grid_m 4000)
+  endif()
+  set(l90_case "--forecast|${wcofs}|--start|-124.3,44.7|--goals-file|${slocum}/goto_l90.ma|--smooth|--grid-m|${l90_grid_m}")
   plan_cli(forecast_goals_file_past_end 3 "${l90_case}" STDOUT "reason: no route reaches goals\\[0\\] before the forecast ends at 20[0-9][0-9]-")
   file(MAKE_DIRECTORY ${out})
   plan_cli(forecast_goals_file_hold_last 0

@@ -18,11 +18,13 @@
 #include "plan/forecast_options.h"
 #include "plan/plan_run.h"
 #include "tests/bench/refly.h"
+#include "tests/support/sanitizers.h"
+#include "tests/support/test_paths.h"
 
 namespace zermelo::plan {
 namespace {
 
-const std::string kOceanDir = ZERMELO_SHARED_DATA_DIR "/ocean/";
+const std::string kOceanDir = test_paths::SharedDataDir() + "/ocean/";
 
 struct Planned {
   ForecastSetup setup;
@@ -53,14 +55,13 @@ void ExpectReflyMatches(const Planned& planned) {
   const std::vector<core::PathPoint>& path = planned.result.path;
   ASSERT_GE(path.size(), 2U);
   const double speed = planned.setup.problem.cost.speed;
+  const std::vector<double> reflown =
+      bench::ReflyArrivalTimes(*planned.setup.field, path, speed, 1e-10);
   double worst = 0.0;
   for (std::size_t n = 1; n < path.size(); ++n) {
-    const std::vector<core::PathPoint> prefix(path.begin(),
-                                              path.begin() + static_cast<std::ptrdiff_t>(n + 1));
-    const double reflown = bench::ReflyArrivalTime(*planned.setup.field, prefix, speed, 1e-10);
-    ASSERT_FALSE(std::isnan(reflown)) << "leg " << n << " cannot be held when re-flown";
+    ASSERT_FALSE(std::isnan(reflown[n])) << "leg " << n << " cannot be held when re-flown";
     const double elapsed = path[n].time - path.front().time;
-    worst = std::max(worst, std::abs(reflown - path[n].time) / elapsed);
+    worst = std::max(worst, std::abs(reflown[n] - path[n].time) / elapsed);
   }
   std::cout << planned.setup.path << ": " << path.size() << " waypoints, travel "
             << planned.result.travel_time / 3600.0 << " h, worst re-flight error " << worst
@@ -74,6 +75,7 @@ TEST(ForecastPlanTest, RtofsRouteStaysOnWaterAndReflies) {
   // Into the Strait of Juan de Fuca: land to the north and south of the route's end.
   ForecastFlags flags = Flags(file, "-125.0,48.0", "-124.3,48.3");
   flags.depart = "2024-10-29T00:00:00Z";
+  flags.grid_m = test_support::kSanitized ? "4000" : "2000";  // the flag's default, coarser there
   const std::optional<Planned> planned = Plan(flags);
   ASSERT_TRUE(planned.has_value());
   ASSERT_EQ(planned->result.outcome, core::SearchOutcome::kReached);

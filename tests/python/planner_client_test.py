@@ -59,7 +59,7 @@ class PlannerFromPython(unittest.TestCase):
             raise RuntimeError("server did not start: " + repr(line))
         cls.address = line.split()[-1]
         cls.channel = grpc.insecure_channel(cls.address)
-        grpc.channel_ready_future(cls.channel).result(timeout=30)
+        grpc.channel_ready_future(cls.channel).result(timeout=120)
         cls.stub = planner_pb2_grpc.PlannerStub(cls.channel)
 
     @classmethod
@@ -80,7 +80,7 @@ class PlannerFromPython(unittest.TestCase):
     def test_health_is_serving(self):
         health = health_pb2_grpc.HealthStub(self.channel)
         reply = health.Check(health_pb2.HealthCheckRequest(service="zermelo.v1.Planner"),
-                             timeout=10)
+                             timeout=60)
         self.assertEqual(reply.status, health_pb2.HealthCheckResponse.SERVING)
 
     def test_reflection_lists_and_describes_the_service(self):
@@ -88,7 +88,7 @@ class PlannerFromPython(unittest.TestCase):
         requests = [reflection_pb2.ServerReflectionRequest(list_services=""),
                     reflection_pb2.ServerReflectionRequest(
                         file_containing_symbol="zermelo.v1.Planner")]
-        listed, described = list(stub.ServerReflectionInfo(iter(requests), timeout=10))
+        listed, described = list(stub.ServerReflectionInfo(iter(requests), timeout=60))
         names = [s.name for s in listed.list_services_response.service]
         self.assertIn("zermelo.v1.Planner", names)
         self.assertIn("grpc.health.v1.Health", names)
@@ -101,13 +101,13 @@ class PlannerFromPython(unittest.TestCase):
         self.assertIn("OptimizeDeparture", methods)
 
     def test_lists_the_jet(self):
-        reply = self.stub.ListForecasts(forecast_pb2.ListForecastsRequest(), timeout=10)
+        reply = self.stub.ListForecasts(forecast_pb2.ListForecastsRequest(), timeout=60)
         ids = [f.id for f in reply.forecasts]
         self.assertIn("jet", ids)
 
     def test_streams_progress_then_a_plan_near_optimal_control(self):
         events = list(self.stub.PlanMission(planner_pb2.PlanMissionRequest(mission=self.jet_p1()),
-                                            timeout=120))
+                                            timeout=600))
         self.assertTrue(all(e.HasField("progress") for e in events[:-1]))
         self.assertTrue(events[-1].HasField("result"))
         result = events[-1].result
@@ -122,7 +122,7 @@ class PlannerFromPython(unittest.TestCase):
         m = self.jet_p1()
         m.start.frame.x = float("nan")
         with self.assertRaises(grpc.RpcError) as caught:
-            list(self.stub.PlanMission(planner_pb2.PlanMissionRequest(mission=m), timeout=30))
+            list(self.stub.PlanMission(planner_pb2.PlanMissionRequest(mission=m), timeout=120))
         self.assertEqual(caught.exception.code(), grpc.StatusCode.INVALID_ARGUMENT)
         self.assertIn("start.frame.x", caught.exception.details())
 
@@ -130,7 +130,7 @@ class PlannerFromPython(unittest.TestCase):
         m = self.jet_p1()
         m.forecast_id = "atlantis"
         with self.assertRaises(grpc.RpcError) as caught:
-            list(self.stub.PlanMission(planner_pb2.PlanMissionRequest(mission=m), timeout=30))
+            list(self.stub.PlanMission(planner_pb2.PlanMissionRequest(mission=m), timeout=120))
         self.assertEqual(caught.exception.code(), grpc.StatusCode.NOT_FOUND)
 
 

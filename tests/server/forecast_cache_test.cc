@@ -17,6 +17,7 @@
 
 #include "core/forecast/forecast_data.h"
 #include "server/forecast_catalog.h"
+#include "tests/support/test_paths.h"
 
 namespace zermelo::server {
 namespace {
@@ -333,7 +334,7 @@ TEST(ForecastCacheTest, LoadedForecastsDoNotWaitForAnotherFilesLoad) {
 }
 
 TEST(ForecastCacheTest, LoadsARealForecastFile) {
-  const std::filesystem::path dir = ZERMELO_SHARED_DATA_DIR "/ocean";
+  const std::filesystem::path dir = test_paths::SharedDataDir() + "/ocean";
   if (!std::filesystem::exists(dir / "wa_RTOFS_global.nc")) {
     GTEST_SKIP() << "shared ocean data not found at " << dir << " (see DESIGN.md)";
   }

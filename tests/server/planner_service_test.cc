@@ -11,6 +11,7 @@
 #include "core/mission/mission.h"
 #include "server/request_conversion.h"
 #include "tests/server/service_fixture.h"
+#include "tests/support/sanitizers.h"
 
 namespace zermelo::server {
 namespace {
@@ -140,7 +141,7 @@ TEST(PlannerServiceTest, ForecastPlanLoadsOnceAndReturnsExports) {
   *m.mutable_depart()->mutable_utc() =
       google::protobuf::util::TimeUtil::SecondsToTimestamp(1730160000);  // 2024-10-29T00:00:00Z
   m.set_speed_mps(0.3);
-  m.set_grid_spacing_m(4000);
+  m.set_grid_spacing_m(test_support::SanitizerSpacing(4000));
   m.add_exports(v1::EXPORT_FORMAT_SLOCUM_GOTO);
   m.add_exports(v1::EXPORT_FORMAT_GEOJSON);
   m.add_exports(v1::EXPORT_FORMAT_SVG);

@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include "tests/server/temp_dir.h"
+#include "tests/support/test_paths.h"
 
 namespace zermelo::server {
 namespace {
@@ -201,7 +202,7 @@ TEST(ServerConfigTest, EnvironmentFillsWhatFlagsLeaveOut) {
 }
 
 TEST(ServerConfigTest, ReadsTheExampleConfigFile) {
-  const std::string file = ZERMELO_DEPLOY_DIR "/zermelo-server.toml";
+  const std::string file = test_paths::DeployDir() + "/zermelo-server.toml";
   ASSERT_TRUE(std::filesystem::exists(file)) << file;
   const ParsedConfig parsed = Parse({"--config", file});
   ASSERT_TRUE(parsed.config.has_value()) << parsed.message;

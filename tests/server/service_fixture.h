@@ -15,11 +15,12 @@
 #include "server/planner_service.h"
 #include "server/server_config.h"
 #include "server/work_queue.h"
+#include "tests/support/test_paths.h"
 #include "zermelo/v1/planner.grpc.pb.h"
 
 namespace zermelo::server::test {
 
-inline const std::string kOceanDir = ZERMELO_SHARED_DATA_DIR "/ocean";
+inline const std::string kOceanDir = test_paths::SharedDataDir() + "/ocean";
 
 inline bool HaveOceanData() {
   return std::filesystem::exists(kOceanDir + "/wa_RTOFS_global.nc");
