@@ -287,7 +287,7 @@ std::optional<Exploration> Explore(Shooter& shooter, const Vec2& start, const Ve
   // 2. Adaptive refinement, breadth first so that a budget cut leaves the coarse levels done.
   Exploration result;
   std::deque<Interval> queue;
-  for (int i = 0; i < n; ++i) queue.push_back({scan[i], scan[i + 1], 0});
+  for (std::size_t i = 0; i + 1 < scan.size(); ++i) queue.push_back({scan[i], scan[i + 1], 0});
   while (!queue.empty()) {
     const Interval interval = queue.front();
     queue.pop_front();

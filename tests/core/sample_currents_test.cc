@@ -19,7 +19,7 @@ TEST(SampleCurrentsTest, AnalyticFieldAnswersItsOwnVelocity) {
   const Result<std::vector<CurrentAtPoint>> samples = SampleCurrents(source, points, 3.5, 0.0);
   ASSERT_TRUE(samples.ok()) << samples.status().ToString();
   ASSERT_EQ(samples->size(), 3U);
-  for (int k = 0; k < 2; ++k) {
+  for (std::size_t k = 0; k < 2; ++k) {
     const Vec2 expected = jet->Velocity(points[k], 0.0, 3.5);
     EXPECT_TRUE((*samples)[k].valid);
     EXPECT_DOUBLE_EQ((*samples)[k].east, expected.x());
