@@ -12,6 +12,14 @@ option(ZERMELO_BUILD_TESTS "Build the tests and benchmarks" ON)
 # runs; they can still be built by name. The asan preset sets it: nothing there runs them.
 option(ZERMELO_BUILD_BENCHMARKS "Build the benchmark programs by default" ON)
 
+# Compiles go through ccache where it is installed (scripts/lib/ci_env.sh sets where its cache
+# lives and how a clone in another folder hits it). It only saves time: the result is the same.
+option(ZERMELO_CCACHE "Compile through ccache when it is installed" ON)
+find_program(ZERMELO_CCACHE_PROGRAM ccache)
+if(ZERMELO_CCACHE AND ZERMELO_CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${ZERMELO_CCACHE_PROGRAM})
+endif()
+
 # Warning flags for the project's own code; never linked into generated code.
 add_library(zermelo_warnings INTERFACE)
 target_compile_options(zermelo_warnings INTERFACE

@@ -4,8 +4,8 @@
 set -euo pipefail
 
 packages=(
-  build-essential cmake ninja-build pkg-config
-  clang-format clang-tidy
+  build-essential cmake ninja-build pkg-config ccache python3
+  clang libclang-rt-14-dev clang-format clang-tidy
   libeigen3-dev libspdlog-dev libfmt-dev libcli11-dev nlohmann-json3-dev libboost-dev
   libnetcdf-dev netcdf-bin libgeographiclib-dev libproj-dev proj-data
   libgtest-dev libgmock-dev libbenchmark-dev

@@ -1,0 +1,251 @@
+#!/usr/bin/env python3
+"""clang-tidy over translation units, re-linting only those whose inputs changed.
+
+A translation unit's result (clang-tidy's output and exit code) is stored under a key that hashes
+everything the result depends on:
+  - the tool: `clang-tidy --version` and the bytes of the binary it resolves to;
+  - the configuration: every tracked .clang-tidy file, and .clang-format (FormatStyle: file);
+  - the compile command, with the source tree's root written as a placeholder;
+  - the translation unit as clang's preprocessor sees it (`clang++ -E` with the same command, so
+    every header it includes, generated protobuf headers among them, is in the text), with the
+    root written as the same placeholder, and the placeholder's own path-filter verdict.
+A fresh clone in another folder therefore hits the entries a clone elsewhere stored, and the
+stored output gets the new root back. Anything that fails on the way (no clang++, preprocessing
+fails, an entry that does not parse or whose checksum is wrong) is a miss: clang-tidy runs.
+The cache only saves time; it never changes what is reported.
+
+Usage: tidy_cached.py -p BUILD_DIR [-j N] [--cache-dir DIR] [--mode use|recache|off] FILE...
+Exits 1 if any translation unit has a finding (the configuration makes every warning an error).
+"""
+
+import argparse
+import concurrent.futures
+import hashlib
+import json
+import os
+import re
+import shlex
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+
+PLACEHOLDER = "@ZERMELO_ROOT@"
+FORMAT = 1  # bump when the key or the entry layout changes
+
+
+def sha256(data: bytes) -> str:
+    return hashlib.sha256(data).hexdigest()
+
+
+def tool_identity(clang_tidy: str) -> bytes:
+    path = os.path.realpath(shutil.which(clang_tidy) or clang_tidy)
+    version = subprocess.run([clang_tidy, "--version"], capture_output=True, check=True).stdout
+    with open(path, "rb") as binary:
+        return version + sha256(binary.read()).encode()
+
+
+def config_identity(root: str) -> tuple[bytes, str]:
+    """The tracked .clang-tidy and .clang-format files' bytes, and the root HeaderFilterRegex."""
+    listed = subprocess.run(["git", "-C", root, "ls-files", "*.clang-tidy", ".clang-tidy",
+                             "*.clang-format", ".clang-format"],
+                            capture_output=True, text=True, check=False).stdout.split()
+    blob = b""
+    header_filter = ""
+    for name in sorted(set(listed)):
+        with open(os.path.join(root, name), "rb") as config:
+            text = config.read()
+        blob += name.encode() + b"\0" + text + b"\0"
+        if name == ".clang-tidy":
+            match = re.search(rb"^HeaderFilterRegex:\s*'([^']*)'", text, re.MULTILINE)
+            header_filter = match.group(1).decode() if match else ""
+    return blob, header_filter
+
+
+def command_arguments(entry: dict) -> list[str]:
+    if "arguments" in entry:
+        return list(entry["arguments"])
+    return shlex.split(entry["command"])
+
+
+def preprocess_arguments(arguments: list[str], clangxx: str) -> list[str]:
+    """The compile command turned into clang's preprocessor writing to stdout."""
+    result = [clangxx]
+    skip = False
+    for argument in arguments[1:]:
+        if skip:
+            skip = False
+            continue
+        if argument in ("-o", "-MF", "-MT", "-MQ"):
+            skip = True
+            continue
+        if argument in ("-c", "-MD", "-MMD") or argument.startswith("-Werror"):
+            continue
+        result.append(argument)
+    return result + ["-E", "-w", "-Wno-unknown-warning-option", "-o", "-"]
+
+
+class Cache:
+    def __init__(self, directory: str, mode: str):
+        self.directory = directory
+        self.mode = mode
+        if mode != "off":
+            os.makedirs(directory, exist_ok=True)
+
+    def path(self, key: str) -> str:
+        return os.path.join(self.directory, key[:2], key + ".json")
+
+    def load(self, key: str):
+        if self.mode != "use":
+            return None
+        try:
+            with open(self.path(key), encoding="utf-8") as stored:
+                entry = json.load(stored)
+            body = json.dumps([entry["returncode"], entry["output"]]).encode()
+            if entry.get("format") != FORMAT or entry.get("checksum") != sha256(body):
+                return None
+            os.utime(self.path(key))  # recently used: kept by prune()
+            return int(entry["returncode"]), str(entry["output"])
+        except (OSError, ValueError, KeyError, TypeError):
+            return None
+
+    def store(self, key: str, returncode: int, output: str) -> None:
+        if self.mode == "off":
+            return
+        body = json.dumps([returncode, output]).encode()
+        entry = {"format": FORMAT, "returncode": returncode, "output": output,
+                 "checksum": sha256(body)}
+        target = self.path(key)
+        try:
+            os.makedirs(os.path.dirname(target), exist_ok=True)
+            handle, temporary = tempfile.mkstemp(dir=os.path.dirname(target), suffix=".tmp")
+            with os.fdopen(handle, "w", encoding="utf-8") as out:
+                json.dump(entry, out)
+            os.replace(temporary, target)  # atomic: a reader sees the old entry or the new one
+        except OSError as error:
+            print(f"tidy cache: cannot store {key}: {error}", file=sys.stderr)
+
+
+    def prune(self, keep: int) -> None:
+        """Deletes the least recently used entries beyond `keep`."""
+        if self.mode == "off":
+            return
+        entries = []
+        day_ago = time.time() - 86400
+        for folder, _, names in os.walk(self.directory):
+            entries += [os.path.join(folder, n) for n in names if n.endswith(".json")]
+            for name in names:  # left by a run that was killed while storing
+                path = os.path.join(folder, name)
+                try:
+                    if name.endswith(".tmp") and os.stat(path).st_mtime < day_ago:
+                        os.remove(path)
+                except OSError:
+                    pass
+        if len(entries) <= keep:
+            return
+        def last_used(path):
+            try:
+                return os.stat(path).st_mtime
+            except OSError:
+                return 0.0
+        entries.sort(key=last_used)
+        for stale in entries[:len(entries) - keep]:
+            try:
+                os.remove(stale)
+            except OSError:
+                pass
+
+
+def lint(source, entry, args, root, base_key, cache):
+    """Returns (source, returncode, output, hit, seconds clang-tidy ran)."""
+    arguments = command_arguments(entry)
+    directory = entry["directory"]
+    key = None
+    if cache.mode != "off":
+        pre = subprocess.run(preprocess_arguments(arguments, args.clangxx), cwd=directory,
+                             capture_output=True, check=False)
+        if pre.returncode == 0:
+            normalised = pre.stdout.replace(root.encode(), PLACEHOLDER.encode())
+            command = "\0".join(arguments).replace(root, PLACEHOLDER).encode()
+            where = os.path.relpath(source, root).encode()
+            key = sha256(base_key + b"\0" + where + b"\0" + command + b"\0" + normalised)
+            stored = cache.load(key)
+            if stored is not None:
+                returncode, output = stored
+                return source, returncode, output.replace(PLACEHOLDER, root), True, 0.0
+    start = time.monotonic()
+    run = subprocess.run([args.clang_tidy, "-p", args.build_dir, "--quiet", source],
+                         capture_output=True, text=True, check=False)
+    seconds = time.monotonic() - start
+    output = run.stdout + run.stderr
+    if key is not None:
+        cache.store(key, run.returncode, output.replace(root, PLACEHOLDER))
+    return source, run.returncode, output, False, seconds
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("-p", dest="build_dir", required=True)
+    parser.add_argument("-j", dest="jobs", type=int, default=os.cpu_count() or 1)
+    parser.add_argument("--cache-dir", default=os.path.join(
+        os.environ.get("XDG_CACHE_HOME", os.path.expanduser("~/.cache")), "zermelo", "tidy"))
+    parser.add_argument("--mode", choices=["use", "recache", "off"], default="use")
+    parser.add_argument("--clang-tidy", default="clang-tidy")
+    parser.add_argument("--clangxx", default="clang++")
+    parser.add_argument("--slowest", type=int, default=0,
+                        help="list the N translation units clang-tidy took longest on")
+    parser.add_argument("files", nargs="+")
+    args = parser.parse_args()
+
+    root = subprocess.run(["git", "rev-parse", "--show-toplevel"], capture_output=True,
+                          text=True, check=True).stdout.strip()
+    args.build_dir = os.path.abspath(args.build_dir)
+    with open(os.path.join(args.build_dir, "compile_commands.json"), encoding="utf-8") as db:
+        entries = {os.path.realpath(os.path.join(e["directory"], e["file"])): e for e in json.load(db)}
+    if shutil.which(args.clangxx) is None and args.mode != "off":
+        print(f"tidy cache: {args.clangxx} not found, linting without the cache", file=sys.stderr)
+        args.mode = "off"
+    cache = Cache(args.cache_dir, args.mode)
+
+    config, header_filter = config_identity(root)
+    # The header filter is matched against absolute paths: where the root itself matches it, the
+    # same placeholder text would be filtered differently, so the verdict is part of the key.
+    root_matches = bool(header_filter) and re.search(header_filter, root + "/") is not None
+    base_key = (f"format {FORMAT}\0".encode() + tool_identity(args.clang_tidy) + b"\0" + config +
+                f"\0root-matches-filter {root_matches}".encode())
+
+    missing = [f for f in args.files if os.path.realpath(f) not in entries]
+    if missing:
+        print("tidy: not in the compile database: " + " ".join(missing), file=sys.stderr)
+        return 1
+    failed = []
+    timings = []
+    hits = 0
+    with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
+        jobs = [pool.submit(lint, os.path.realpath(f), entries[os.path.realpath(f)], args, root,
+                            base_key, cache) for f in args.files]
+        for job in concurrent.futures.as_completed(jobs):
+            source, returncode, output, hit, seconds = job.result()
+            hits += hit
+            if not hit:
+                timings.append((seconds, source))
+            if returncode != 0:
+                failed.append((source, output))
+    cache.prune(keep=max(4000, 20 * len(args.files)))
+    for source, output in sorted(failed):
+        print(f"== {os.path.relpath(source, root)}")
+        print(output.rstrip())
+    if args.slowest and timings:
+        print(f"tidy: {sum(t for t, _ in timings):.0f} s of clang-tidy in all; the slowest:")
+        for seconds, source in sorted(timings, reverse=True)[:args.slowest]:
+            print(f"  {seconds:6.1f} s  {os.path.relpath(source, root)}")
+    total = len(args.files)
+    print(f"tidy: {total} translation units, {total - len(failed)} clean, {len(failed)} with "
+          f"findings; cache {args.mode}: {hits} hits, {total - hits} misses "
+          f"({100.0 * hits / total:.0f} % hit rate)")
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
