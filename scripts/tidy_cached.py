@@ -6,8 +6,9 @@ everything the result depends on:
   - the tool: `clang-tidy --version` and the bytes of the binary it resolves to;
   - the configuration: every tracked .clang-tidy file, and .clang-format (FormatStyle: file);
   - the compile command, with the source tree's root written as a placeholder;
-  - the translation unit as clang's preprocessor sees it (`clang++ -E` with the same command, so
-    every header it includes, generated protobuf headers among them, is in the text), with the
+  - the translation unit as clang's preprocessor sees it, comments kept (`clang++ -E -C` with the
+    same command, so every header it includes, generated protobuf headers among them, and every
+    NOLINT comment is in the text), with the
     root written as the same placeholder, and the placeholder's own path-filter verdict.
 A fresh clone in another folder therefore hits the entries a clone elsewhere stored, and the
 stored output gets the new root back. Anything that fails on the way (no clang++, preprocessing
@@ -32,7 +33,7 @@ import tempfile
 import time
 
 PLACEHOLDER = "@ZERMELO_ROOT@"
-FORMAT = 1  # bump when the key or the entry layout changes
+FORMAT = 2  # bump when the key or the entry layout changes
 
 
 def sha256(data: bytes) -> str:
@@ -83,7 +84,9 @@ def preprocess_arguments(arguments: list[str], clangxx: str) -> list[str]:
         if argument in ("-c", "-MD", "-MMD") or argument.startswith("-Werror"):
             continue
         result.append(argument)
-    return result + ["-E", "-w", "-Wno-unknown-warning-option", "-o", "-"]
+    # -C keeps the comments: a NOLINT changes what clang-tidy reports, and a finding quotes its
+    # source line, comments and all.
+    return result + ["-E", "-C", "-w", "-Wno-unknown-warning-option", "-o", "-"]
 
 
 class Cache:

@@ -19,7 +19,7 @@ ccache_counters() {  # prints "HITS MISSES" since the last zeroing
   command -v ccache >/dev/null || { echo "0 0"; return; }
   ccache --print-stats 2>/dev/null | awk '
     $1 == "direct_cache_hit" || $1 == "preprocessed_cache_hit" {hits += $2}
-    $1 == "cache_miss" {misses += $2}
+    $1 == "cache_miss" || $1 == "recache" {misses += $2}
     END {print hits + 0, misses + 0}'
 }
 
