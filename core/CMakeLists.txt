@@ -2,6 +2,7 @@
 # core_has_no_grpc test).
 add_library(zermelo_core
   common/format.cc
+  common/safe_text.cc
   common/status.cc
   common/thread_pool.cc
   common/utc_time.cc

@@ -35,6 +35,7 @@ add_executable(core_test
   core/route_leg_flight_test.cc
   core/route_refinement_test.cc
   core/route_smoothing_test.cc
+  core/safe_text_test.cc
   core/sample_currents_test.cc
   core/search_reference_test.cc
   core/search_test.cc
