@@ -13,7 +13,8 @@
 #include <utility>
 
 #include <boost/math/tools/toms748_solve.hpp>
-#include <boost/numeric/odeint.hpp>
+#include <boost/numeric/odeint/stepper/generation.hpp>
+#include <boost/numeric/odeint/stepper/runge_kutta_dopri5.hpp>
 
 #include "core/common/format.h"
 #include "core/control/zermelo_dynamics.h"

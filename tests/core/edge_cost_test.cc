@@ -3,7 +3,9 @@
 #include <cmath>
 #include <cstdio>
 
-#include <boost/numeric/odeint.hpp>
+#include <boost/numeric/odeint/integrate/integrate_adaptive.hpp>
+#include <boost/numeric/odeint/stepper/generation.hpp>
+#include <boost/numeric/odeint/stepper/runge_kutta_dopri5.hpp>
 #include <gtest/gtest.h>
 
 #include "core/field/analytic_fields.h"
