@@ -1,310 +1,52 @@
-// zermelo-plan: the offline plan command. Parses flags, plans the mission through core's mission
-// API (core/mission/mission.h), prints the plan and writes the files asked for.
-// Two modes: an analytic field (--field, X,Y in its frame) or a forecast file (--forecast,
-// LON,LAT and RFC 3339 times); each rejects the other's flags.
-//
-// Exit codes (plan/plan_run.h): 0 reached, 1 internal error, 2 bad arguments (one line on
-// stderr, nothing on stdout), 3 unreachable, 4 stopped by --timeout-s. With 3 and 4 the plan is
-// still printed, without waypoints.
-#include <array>
+// zermelo-plan: the offline plan command (plan/plan_command.h), or with --missions a batch of
+// plans, one shard of a missions file (plan/plan_batch.h).
+#include <algorithm>
 #include <exception>
 #include <iostream>
-#include <optional>
 #include <string>
-#include <string_view>
-#include <utility>
 #include <vector>
 
 #include <CLI/CLI.hpp>
 
-#include "core/export/slocum_goto.h"
-#include "core/mission/mission.h"
-#include "plan/flag_parsing.h"
-#include "plan/forecast_options.h"
-#include "plan/forecast_output.h"
-#include "plan/mission_flags.h"
-#include "plan/mission_output.h"
-#include "plan/plan_options.h"
-#include "plan/plan_output.h"
+#include "plan/plan_batch.h"
+#include "plan/plan_command.h"
 #include "plan/plan_run.h"
-#include "plan/plan_writers.h"
 
 namespace zermelo::plan {
 namespace {
 
-struct CommandLine {
-  PlanFlags flags;
-  ForecastFlags forecast;
-  MissionFlags mission;
-  OutputFlags outputs;
-  std::vector<std::string> goals;
-  bool forecast_mode = false;
-  bool json = false;
-};
-
-constexpr std::array<std::string_view, 4> kAnalyticOnly = {"--field", "--t0", "--grid",
-                                                           "--corridor"};
-constexpr std::array<std::string_view, 10> kForecastOnly = {
-    "--depart", "--grid-m", "--dive-to",    "--climb-to",   "--interp",
-    "--u-var",  "--v-var",  "--corridor-m", "--goals-file", "--beyond-forecast"};
-
-// Prints "zermelo-plan: <message>" as exactly one line on stderr.
-void PrintError(std::string_view message) {
-  std::string line(message);
-  for (char& c : line) {
-    if (c == '\n' || c == '\r') c = ' ';
-  }
-  std::cerr << "zermelo-plan: " << line << '\n';
+bool IsBatch(const std::vector<std::string>& args) {
+  return std::ranges::any_of(args, [](const std::string& arg) {
+    return arg == "--missions" || arg.starts_with("--missions=");
+  });
 }
 
-void AddOptions(CLI::App& app, CommandLine& cli, std::string& speed, std::string& tolerance,
-                std::string& timeout_s) {
-  PlanFlags& f = cli.flags;
-  app.add_option("--field", f.field, "jet, uniform:U,V or shear:U0,S")
-      ->type_name("SPEC")
-      ->capture_default_str();
-  app.add_option("--start", f.start, "start X,Y in the field's frame, or LON,LAT with --forecast")
-      ->type_name("X,Y")
+int BatchMain(const std::vector<std::string>& args) {
+  CLI::App app("zermelo-plan --missions: plan one shard of a missions file", "zermelo-plan");
+  BatchFlags flags;
+  app.add_option("--missions", flags.missions_file, "the missions file (JSON)")
+      ->type_name("FILE")
       ->required();
-  app.add_option("--goal", cli.goals,
-                 "goal X,Y, or LON,LAT with --forecast; repeat it for a mission of several legs")
-      ->type_name("X,Y");
-  app.add_option("--t0", f.t0, "departure time")->type_name("NUM")->capture_default_str();
-  app.add_option("--grid", f.grid, "grid spacing")->type_name("NUM")->capture_default_str();
-  app.add_option("--sectors", f.sectors, "grid connectivity, 1..8")
-      ->type_name("INT")
+  app.add_option("--out-dir", flags.out_dir, "where each mission's ID.json goes")
+      ->type_name("DIR")
+      ->required();
+  app.add_option("--shard-index", flags.shard_index, "this shard, 0-based")
+      ->type_name("I")
       ->capture_default_str();
-  app.add_option("--method", f.method, "tve, itve, atve, ztve or zatve")
-      ->type_name("NAME")
+  app.add_option("--shard-count", flags.shard_count, "how many shards share the missions")
+      ->type_name("N")
       ->capture_default_str();
-  app.add_option("--speed", speed, "speed through the water (default 0.5)")->type_name("NUM");
-  app.add_option("--tolerance", tolerance, "edge integration relative tolerance (default 1e-5)")
-      ->type_name("NUM");
-  app.add_option("--timeout-s", timeout_s, "wall-clock budget of the search in seconds")
-      ->type_name("NUM");
-  app.add_flag("--json", cli.json, "print one JSON object");
-}
-
-// Smoothing, refinement, corridor, departure window, and the files to write.
-void AddMissionOptions(CLI::App& app, MissionFlags& m, OutputFlags& o) {
-  app.add_flag("--smooth", m.smooth, "smooth the graph path into legs a glider flies (paper 4)");
-  app.add_flag("--refine", m.refine, "smooth, then move the waypoints toward the optimum");
-  app.add_option("--corridor", m.corridor, "corridor search: half-width in the field's units")
-      ->type_name("W");
-  app.add_option("--corridor-m", m.corridor, "corridor search: half-width in metres")
-      ->type_name("M");
-  app.add_option("--depart-window", m.depart_window,
-                 "search the best departure in A,B (RFC 3339 with --forecast)")
-      ->type_name("A,B");
-  app.add_option("--depart-step", m.depart_step,
-                 "spacing of the sampled departures (with --forecast: seconds, 30min, 1h)")
-      ->type_name("S");
-  app.add_option("--goals-file", m.goals_file, "the goals: a Slocum goto_lNN.ma file's waypoints")
-      ->type_name("FILE");
-  app.add_option("--beyond-forecast", m.beyond_forecast,
-                 "fail (default) or hold-last: hold the last step past the forecast's end")
-      ->type_name("WHAT");
-  app.add_option("--write-goto", o.goto_file, "write Slocum goto_lNN.ma file(s)")
-      ->type_name("FILE");
-  app.add_option("--geojson", o.geojson, "write the plan as GeoJSON")->type_name("FILE");
-  app.add_option("--kml", o.kml, "write the plan as KML")->type_name("FILE");
-  app.add_option("--gpx", o.gpx, "write the plan as a GPX route")->type_name("FILE");
-  app.add_option("--csv", o.csv, "write the waypoints as CSV")->type_name("FILE");
-  app.add_option("--targets", o.targets, "write a Seaglider targets file")->type_name("FILE");
-  app.add_option("--svg", o.svg, "draw the plan over the currents as an SVG map")
-      ->type_name("FILE");
-}
-
-void AddForecastOptions(CLI::App& app, ForecastFlags& f, std::string& depart, std::string& dive_to,
-                        std::string& climb_to, std::string& u_var, std::string& v_var) {
-  app.add_option("--forecast", f.forecast, "netCDF forecast file (then --start/--goal are LON,LAT)")
-      ->type_name("FILE");
-  app.add_option("--depart", depart, "departure time, RFC 3339 (default: the forecast's start)")
-      ->type_name("TIME");
-  app.add_option("--grid-m", f.grid_m, "graph spacing in metres")
-      ->type_name("M")
-      ->capture_default_str();
-  app.add_option("--dive-to", dive_to, "deepest depth of the yo in metres (default: surface)")
-      ->type_name("M");
-  app.add_option("--climb-to", climb_to, "shallowest depth of the yo in metres (default 0)")
-      ->type_name("M");
-  app.add_option("--interp", f.interpolation,
-                 "SPACE,DEPTH,TIME: nearest|bilinear|bicubic, nearest|linear|cubic|akima x2")
-      ->type_name("S,D,T")
-      ->capture_default_str();
-  app.add_option("--u-var", u_var, "eastward velocity variable, for files that name nothing")
-      ->type_name("NAME");
-  app.add_option("--v-var", v_var, "northward velocity variable")->type_name("NAME");
-}
-
-// The first flag given that belongs to the other mode, if any.
-std::optional<std::string_view> WrongModeFlag(const CLI::App& app, bool forecast_mode) {
-  if (forecast_mode) {
-    for (std::string_view flag : kAnalyticOnly) {
-      if (app.count(std::string(flag)) > 0) return flag;
-    }
-    return std::nullopt;
-  }
-  for (std::string_view flag : kForecastOnly) {
-    if (app.count(std::string(flag)) > 0) return flag;
-  }
-  return std::nullopt;
-}
-
-// The command line, or the exit code when parsing ends the run (--help, a CLI11 error).
-std::optional<CommandLine> ParseCommandLine(int argc, char** argv, int& exit_code) {
-  CLI::App app(
-      "zermelo-plan: a time-optimal glider route over an analytic current field or a forecast",
-      "zermelo-plan");
-  CommandLine cli;
-  std::string speed;
-  std::string tolerance;
-  std::string timeout_s;
-  std::string depart;
-  std::string dive_to;
-  std::string climb_to;
-  std::string u_var;
-  std::string v_var;
-  AddOptions(app, cli, speed, tolerance, timeout_s);
-  AddForecastOptions(app, cli.forecast, depart, dive_to, climb_to, u_var, v_var);
-  AddMissionOptions(app, cli.mission, cli.outputs);
+  app.add_flag("--resume", flags.resume, "keep the result files that exist already");
   try {
-    app.parse(argc, argv);
+    std::vector<std::string> reversed(args.rbegin(), args.rend());
+    app.parse(reversed);
   } catch (const CLI::ParseError& e) {
-    if (e.get_exit_code() == 0) {
-      exit_code = app.exit(e);  // --help: the usage text on stdout
-    } else {
-      PrintError(e.what());
-      exit_code = kExitBadArguments;
-    }
-    return std::nullopt;
-  }
-  cli.forecast_mode = app.count("--forecast") > 0;
-  if (const auto wrong = WrongModeFlag(app, cli.forecast_mode)) {
-    PrintError(std::string(*wrong) +
-               (cli.forecast_mode ? ": not used with --forecast" : ": needs --forecast"));
-    exit_code = kExitBadArguments;
-    return std::nullopt;
-  }
-  if (cli.goals.empty() && !cli.mission.goals_file) {
-    PrintError("--goal is required (or --goals-file with --forecast)");
-    exit_code = kExitBadArguments;
-    return std::nullopt;
-  }
-  if (!cli.goals.empty() && cli.mission.goals_file) {
-    PrintError("--goal: not used with --goals-file");
-    exit_code = kExitBadArguments;
-    return std::nullopt;
-  }
-  if (!cli.goals.empty()) {
-    cli.flags.goal = cli.goals.front();
-    cli.mission.extra_goals.assign(cli.goals.begin() + 1, cli.goals.end());
-  }
-  if (app.count("--speed") > 0) cli.flags.speed = speed;
-  if (app.count("--tolerance") > 0) cli.flags.tolerance = tolerance;
-  if (app.count("--timeout-s") > 0) cli.flags.timeout_s = timeout_s;
-  ForecastFlags& f = cli.forecast;
-  f.start = cli.flags.start;
-  f.goal = cli.flags.goal;
-  f.sectors = cli.flags.sectors;
-  f.method = cli.flags.method;
-  f.tolerance = cli.flags.tolerance;
-  f.timeout_s = cli.flags.timeout_s;
-  if (app.count("--speed") > 0) f.speed = speed;
-  if (app.count("--depart") > 0) f.depart = depart;
-  if (app.count("--dive-to") > 0) f.dive_to = dive_to;
-  if (app.count("--climb-to") > 0) f.climb_to = climb_to;
-  if (app.count("--u-var") > 0) f.u_variable = u_var;
-  if (app.count("--v-var") > 0) f.v_variable = v_var;
-  return cli;
-}
-
-// Writes the requested files, then prints the plan (JSON with the files written, or the table).
-int Finish(const core::MissionResult& result, const CommandLine& cli, nlohmann::ordered_json json) {
-  std::vector<std::string> written;
-  if (WantsOutputs(cli.outputs) && result.outcome == core::MissionOutcome::kReached) {
-    core::Result<std::vector<std::string>> files = WriteOutputs(cli.outputs, result);
-    if (!files.ok()) {
-      PrintError(files.status().message());
-      return kExitBadArguments;
-    }
-    written = std::move(files).value();
-  }
-  if (cli.json) {
-    json["files"] = written;
-    std::cout << json.dump() << '\n';
-  } else {
-    WriteMissionTable(std::cout, result);
-    for (const std::string& path : written) std::cout << "wrote " << path << '\n';
-  }
-  return ExitCodeFor(result.outcome);
-}
-
-// --goals-file: the goals are the file's waypoints, the first standing in for --goal.
-core::Status ReadGoalsFile(CommandLine& cli) {
-  if (!cli.mission.goals_file) return core::OkStatus();
-  const core::Result<core::GotoList> list = core::ReadGotoList(*cli.mission.goals_file);
-  if (!list.ok()) return FlagError("--goals-file", list.status().message());
-  if (list->waypoints.empty()) return FlagError("--goals-file", "the file has no waypoints");
-  std::vector<std::string> goals;
-  for (const core::LonLat& p : list->waypoints) {
-    goals.push_back(FormatNumber(p.lon_deg) + "," + FormatNumber(p.lat_deg));
-  }
-  cli.forecast.goal = goals.front();
-  cli.mission.extra_goals.assign(goals.begin() + 1, goals.end());
-  return core::OkStatus();
-}
-
-// Errors in the user's input (flags, the file) exit 2; a file that cannot be read as asked is the
-// user's input too.
-int ForecastMain(CommandLine& cli) {
-  if (core::Status s = ReadGoalsFile(cli); !s.ok()) {
-    PrintError(s.message());
+    if (e.get_exit_code() == 0) return app.exit(e);
+    std::cerr << "zermelo-plan: " << e.what()
+              << " (with --missions, the other flags go in the file's defaults)\n";
     return kExitBadArguments;
   }
-  const core::Result<ForecastSetup> setup = BuildForecastSetup(cli.forecast);
-  if (!setup.ok()) {
-    PrintError(setup.status().message());
-    return setup.status().code() == core::StatusCode::kInternal ? kExitError : kExitBadArguments;
-  }
-  const core::Result<core::MissionRequest> request = BuildMissionRequest(*setup, cli.mission);
-  if (!request.ok()) {
-    PrintError(request.status().message());
-    return kExitBadArguments;
-  }
-  const core::Result<core::MissionResult> result = RunMission(*request, setup->timeout_s);
-  if (!result.ok()) {
-    PrintError(NameFlag(result.status(), true, cli.mission.goals_file.has_value()).message());
-    return ExitCodeFor(result.status());
-  }
-  return Finish(*result, cli, ForecastPlanToJson(*setup, *request, *result));
-}
-
-int AnalyticMain(const CommandLine& cli) {
-  const core::Result<PlanSetup> setup = BuildPlanSetup(cli.flags);
-  if (!setup.ok()) {
-    PrintError(setup.status().message());
-    return kExitBadArguments;
-  }
-  const core::Result<core::MissionRequest> request = BuildMissionRequest(*setup, cli.mission);
-  if (!request.ok()) {
-    PrintError(request.status().message());
-    return kExitBadArguments;
-  }
-  const core::Result<core::MissionResult> result = RunMission(*request, setup->timeout_s);
-  if (!result.ok()) {
-    PrintError(NameFlag(result.status(), false, false).message());
-    return ExitCodeFor(result.status());
-  }
-  return Finish(*result, cli, PlanToJson(*setup, *request, *result));
-}
-
-int Main(int argc, char** argv) {
-  int exit_code = 0;
-  std::optional<CommandLine> cli = ParseCommandLine(argc, argv, exit_code);
-  if (!cli) return exit_code;
-  if (cli->forecast_mode) return ForecastMain(*cli);
-  return AnalyticMain(*cli);
+  return RunBatch(flags, std::cout, std::cerr);
 }
 
 }  // namespace
@@ -312,9 +54,11 @@ int Main(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   try {
-    return zermelo::plan::Main(argc, argv);
+    const std::vector<std::string> args(argv + 1, argv + argc);
+    if (zermelo::plan::IsBatch(args)) return zermelo::plan::BatchMain(args);
+    return zermelo::plan::RunPlanCommand(args, std::cout, std::cerr);
   } catch (const std::exception& e) {
-    zermelo::plan::PrintError(std::string("internal error: ") + e.what());
+    std::cerr << "zermelo-plan: internal error: " << e.what() << '\n';
     return zermelo::plan::kExitError;
   }
 }

@@ -3,6 +3,7 @@
 
 add_executable(plan_test
   forecast_plan_test.cc
+  plan_batch_test.cc
   plan_options_test.cc
   plan_output_test.cc
   ${PROJECT_SOURCE_DIR}/tests/bench/refly.cc
@@ -36,6 +37,13 @@ plan_cli(start_trailing_comma 2 "--start|1,|--goal|8.8,2" STDERR "^zermelo-plan:
 plan_cli(start_nan 2 "--start|nan,0|--goal|8.8,2" STDERR "^zermelo-plan: --start: ")
 plan_cli(goal_inf 2 "--start|1,0|--goal|inf,0" STDERR "^zermelo-plan: --goal: ")
 plan_cli(unknown_method 2 "${jet_case}|--method|dijkstra" STDERR "^zermelo-plan: --method: unknown method")
+# Batch planning (--missions): its own flags only; the missions' flags go in the file.
+plan_cli(missions_without_out_dir 2 "--missions|m.json"
+  STDERR "^zermelo-plan: --out-dir is required")
+plan_cli(missions_with_plan_flags 2 "--missions|m.json|--out-dir|o|--field|jet"
+  STDERR "^zermelo-plan: The following arguments were not expected: .*--field.*the file.s defaults")
+plan_cli(missions_file_missing 2 "--missions=/nonexistent/m.json|--out-dir|o"
+  STDERR "^zermelo-plan: --missions: cannot read '/nonexistent/m.json'")
 plan_cli(unknown_field 2 "${jet_case}|--field|gulfstream" STDERR "^zermelo-plan: --field: unknown field")
 plan_cli(zero_grid 2 "${jet_case}|--grid|0" STDERR "^zermelo-plan: --grid: must be positive")
 plan_cli(negative_speed 2 "${jet_case}|--speed|-0.5" STDERR "^zermelo-plan: --speed: must be positive")
