@@ -3,6 +3,7 @@
 add_library(zermelo_core
   common/format.cc
   common/safe_text.cc
+  common/usable_cpus.cc
   common/status.cc
   common/thread_pool.cc
   common/utc_time.cc

@@ -1,10 +1,9 @@
 #include "plan/plan_run.h"
 
-#include <algorithm>
 #include <chrono>
-#include <thread>
 
 #include "core/common/stop_condition.h"
+#include "core/common/usable_cpus.h"
 
 namespace zermelo::plan {
 
@@ -25,7 +24,7 @@ core::Result<core::MissionResult> RunMission(const core::MissionRequest& request
   const core::StopCondition stop = StopAfter(timeout_s);
   std::optional<core::ThreadPool> pool;
   if (request.departure_window) {
-    pool.emplace(static_cast<int>(std::max(1U, std::thread::hardware_concurrency())));
+    pool.emplace(core::UsableCpus());  // the container's CPU quota, not the host's cores
   }
   return core::PlanMission(request, pool ? &*pool : nullptr, progress, stop);
 }

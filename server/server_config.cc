@@ -17,6 +17,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "core/common/usable_cpus.h"
+
 namespace zermelo::server {
 namespace {
 
@@ -131,7 +133,7 @@ bool IsLoopback(std::string_view listen_address) {
 
 int ServerConfig::ResolvedPoolThreads() const {
   if (pool_threads > 0) return pool_threads;
-  return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  return core::UsableCpus();  // the container's CPU quota, not the host's cores
 }
 
 core::Status ServerConfig::Validate() const {
@@ -259,7 +261,7 @@ ParsedConfig ParseServerConfig(int argc, const char* const* argv, std::ostream& 
   env(app.add_option("--cache-bytes", cache_bytes,
                      "bound on loaded forecasts' memory: 512M, 4G, 1048576 [default: 4G]"));
   env(app.add_option("--pool-threads", config.pool_threads,
-                     "planning threads; 0 = one per hardware thread")
+                     "planning threads; 0 = one per usable CPU (affinity mask, cgroup CPU quota)")
           ->capture_default_str());
   env(app.add_option("--queue-size", config.queue_size,
                      "requests that may wait beyond those running (more: RESOURCE_EXHAUSTED)")

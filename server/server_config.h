@@ -20,7 +20,7 @@ struct ServerConfig {
   std::string forecast_dir;                // empty: built-ins only
   std::vector<std::string> preload;        // ids loaded at start, before SERVING
   std::size_t cache_bytes = 4ULL << 30;    // flag accepts 512M, 4G, 1048576 (K/M/G/T are 1024^n)
-  int pool_threads = 0;                    // 0 = std::thread::hardware_concurrency()
+  int pool_threads = 0;                    // 0 = core::UsableCpus() (cgroup CPU quota)
   int queue_size = 16;                     // jobs waiting beyond those running; 0 = none wait
   double max_grid_vertices = 4.0e6;        // per leg graph (core MissionRequest::max_vertices)
   int max_departure_samples = 2000;        // (window length / step) + 1

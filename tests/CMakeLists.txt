@@ -42,6 +42,7 @@ add_executable(core_test
   core/status_test.cc
   core/thread_pool_test.cc
   core/travel_time_curve_test.cc
+  core/usable_cpus_test.cc
   core/utc_time_test.cc
   core/velocity_records_test.cc
   core/zermelo_shooting_test.cc
