@@ -24,6 +24,11 @@ constexpr std::array<std::string_view, 7> kLogLevels = {"trace", "debug",    "in
                                                         "error", "critical", "off"};
 constexpr int kMaxPoolThreads = 4096;
 constexpr int kMaxQueueSize = 1000000;
+// Durations in seconds. A deadline below a second fails every plan at once while health says
+// SERVING; past a day it is a typo (and near 1e10 s it overflows the clocks' nanoseconds).
+constexpr double kMinDeadlineS = 1;
+constexpr double kMaxDeadlineS = 86400;
+constexpr double kMaxGracePeriodS = 3600;  // a supervisor kills a server that drains for longer
 
 std::string Lower(std::string_view text) {
   std::string lower(text);
@@ -206,21 +211,22 @@ core::Status ServerConfig::Validate() const {
                                    std::to_string(value) + ")");
     }
   }
-  for (const auto& [value, field, flag] :
-       {std::tuple{max_grid_vertices, "max_grid_vertices", "max-grid-vertices"},
-        std::tuple{max_deadline_s, "max_deadline_s", "max-deadline"}}) {
-    if (!std::isfinite(value) || value <= 0) {
-      std::ostringstream got;
-      got << value;
-      return core::InvalidArgument(Name(field, flag) + "must be finite and positive (got " +
-                                   got.str() + ")");
-    }
-  }
-  if (!std::isfinite(grace_period_s) || grace_period_s < 0) {
+  if (!std::isfinite(max_grid_vertices) || max_grid_vertices <= 0) {
     std::ostringstream got;
-    got << grace_period_s;
-    return core::InvalidArgument(Name("grace_period_s", "grace-period") +
-                                 "must be finite and not negative (got " + got.str() + ")");
+    got << max_grid_vertices;
+    return core::InvalidArgument(Name("max_grid_vertices", "max-grid-vertices") +
+                                 "must be finite and positive (got " + got.str() + ")");
+  }
+  for (const auto& [value, field, flag, low, high] :
+       {std::tuple{max_deadline_s, "max_deadline_s", "max-deadline", kMinDeadlineS, kMaxDeadlineS},
+        std::tuple{grace_period_s, "grace_period_s", "grace-period", 0.0, kMaxGracePeriodS}}) {
+    // Written so that NaN fails too.
+    if (!(value >= low && value <= high)) {
+      std::ostringstream message;
+      message << Name(field, flag) << value << " s is outside the allowed range " << low << " to "
+              << high << " s";
+      return core::InvalidArgument(message.str());
+    }
   }
   if (std::find(kLogLevels.begin(), kLogLevels.end(), log_level) == kLogLevels.end()) {
     return core::InvalidArgument(Name("log_level", "log-level") + "'" + log_level +
@@ -275,10 +281,11 @@ ParsedConfig ParseServerConfig(int argc, const char* const* argv, std::ostream& 
                      "most points in one SampleCurrents call")
           ->capture_default_str());
   env(app.add_option("--max-deadline", config.max_deadline_s,
-                     "seconds: cap on a call's deadline, and the deadline of calls without one")
+                     "seconds (1 to 86400): cap on a call's deadline, and the deadline of calls "
+                     "without one")
           ->capture_default_str());
   env(app.add_option("--grace-period", config.grace_period_s,
-                     "seconds given to running work at SIGTERM before it is cancelled")
+                     "seconds (0 to 3600) given to running work at SIGTERM before it is cancelled")
           ->capture_default_str());
   env(app.add_option("--tls-cert", config.tls_cert, "server certificate chain (PEM)"));
   env(app.add_option("--tls-key", config.tls_key, "server private key (PEM)"));

@@ -26,8 +26,8 @@ struct ServerConfig {
   int max_departure_samples = 2000;        // (window length / step) + 1
   int max_goals = 100;
   int max_sample_points = 10000;
-  double max_deadline_s = 600;     // cap on a call's deadline; also used when it has none
-  double grace_period_s = 10;      // SIGTERM: time to finish work before cancelling it (>= 0)
+  double max_deadline_s = 600;     // cap on a call's deadline, also used when it has none; 1..86400
+  double grace_period_s = 10;      // SIGTERM: time to finish work before cancelling it; 0..3600
   std::string tls_cert, tls_key;   // PEM files; both or neither
   std::string tls_client_ca;       // PEM: require and verify client certificates
   std::string token_file;          // bearer tokens, one per line ('#' comments); needs TLS

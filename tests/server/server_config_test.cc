@@ -365,6 +365,7 @@ TEST(ServerConfigTest, ValidateLimits) {
   check([&](ServerConfig& c) { c.max_deadline_s = inf; }, "max_deadline_s (--max-deadline)");
   check([](ServerConfig& c) { c.max_deadline_s = 0; }, "max_deadline_s (--max-deadline)");
   check([](ServerConfig& c) { c.grace_period_s = -1; }, "grace_period_s (--grace-period)");
+  check([&](ServerConfig& c) { c.grace_period_s = nan; }, "grace_period_s (--grace-period)");
   check([](ServerConfig& c) { c.log_level = "verbose"; }, "log_level (--log-level)");
   check([](ServerConfig& c) { c.preload = {"a"}; }, "preload (--preload)");
   check(
@@ -373,6 +374,30 @@ TEST(ServerConfigTest, ValidateLimits) {
         c.preload = {"a", ""};
       },
       "preload[1]");
+}
+
+// 1e10 s overflowed the nanosecond clocks: every call then failed at once while health said
+// SERVING. Each duration flag has a range, named in the message with the value.
+TEST(ServerConfigTest, DurationFlagsHaveARange) {
+  for (const auto& [args, part] : std::vector<std::pair<std::vector<std::string>, std::string>>{
+           {{"--max-deadline", "1e10"},
+            "max_deadline_s (--max-deadline): 1e+10 s is outside the "
+            "allowed range 1 to 86400 s"},
+           {{"--max-deadline", "0.5"}, "max_deadline_s (--max-deadline): 0.5 s is outside"},
+           {{"--grace-period", "3601"},
+            "grace_period_s (--grace-period): 3601 s is outside the "
+            "allowed range 0 to 3600 s"},
+       }) {
+    const ParsedConfig parsed = Parse(args);
+    EXPECT_FALSE(parsed.config.has_value()) << args[0];
+    EXPECT_EQ(parsed.exit_code, 2);
+    EXPECT_TRUE(Has(parsed.message, part)) << parsed.message;
+  }
+  for (const auto& args : std::vector<std::vector<std::string>>{
+           {"--max-deadline", "1"}, {"--max-deadline", "86400"}, {"--grace-period", "3600"}}) {
+    const ParsedConfig parsed = Parse(args);
+    EXPECT_TRUE(parsed.config.has_value()) << args[0] << " " << args[1] << ": " << parsed.message;
+  }
 }
 
 TEST(ServerConfigTest, LoopbackAddresses) {
