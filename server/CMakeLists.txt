@@ -6,17 +6,22 @@ add_library(zermelo_server_lib STATIC
   forecast_cache.cc
   forecast_catalog.cc
   forecast_description.cc
+  listen_failure.cc
   planner_service.cc
   request_conversion.cc
   result_conversion.cc
   server_config.cc
+  signal_watcher.cc
   status_mapping.cc
+  tls_files.cc
   work_queue.cc
 )
 add_library(zermelo::server ALIAS zermelo_server_lib)
+# OpenSSL (libssl-dev, which libgrpc-dev pulls in) reads the TLS files at start (tls_files.cc).
+find_package(OpenSSL REQUIRED)
 target_link_libraries(zermelo_server_lib
   PUBLIC zermelo::core zermelo::proto gRPC::grpc++ CLI11::CLI11 spdlog::spdlog
-  PRIVATE zermelo_warnings)
+  PRIVATE zermelo_warnings OpenSSL::Crypto)
 
 add_executable(zermelo-server main.cc)
 target_link_libraries(zermelo-server PRIVATE zermelo_server_lib gRPC::grpc++_reflection zermelo_warnings)

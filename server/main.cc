@@ -1,9 +1,11 @@
 // zermelo-server: the planning service. Parses its configuration (flags, config file, ZERMELO_*
 // environment), serves zermelo.v1.Planner with health checking and reflection, reports
 // NOT_SERVING until the preload list is loaded, and on SIGTERM or SIGINT stops taking calls,
-// gives running ones the grace period to finish, then cancels what is left.
+// gives running ones the grace period to finish, then cancels what is left. A second SIGTERM or
+// SIGINT exits at once (128 + the signal); SIGHUP rescans the forecast directory; SIGUSR1,
+// SIGUSR2 and SIGPIPE are ignored. Exit codes: 0 stopped, 1 preload failed, 2 bad configuration,
+// 3 cannot listen.
 #include <chrono>
-#include <csignal>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -12,7 +14,6 @@
 #include <grpcpp/ext/proto_server_reflection_plugin.h>
 #include <grpcpp/grpcpp.h>
 #include <grpcpp/health_check_service_interface.h>
-#include <pthread.h>
 #include <spdlog/cfg/env.h>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
@@ -20,8 +21,11 @@
 #include "server/auth.h"
 #include "server/forecast_cache.h"
 #include "server/forecast_catalog.h"
+#include "server/listen_failure.h"
 #include "server/planner_service.h"
 #include "server/server_config.h"
+#include "server/signal_watcher.h"
+#include "server/tls_files.h"
 #include "server/work_queue.h"
 
 namespace zermelo::server {
@@ -49,7 +53,24 @@ int Preload(const ServerConfig& config, PlannerService& service) {
   return 0;
 }
 
+// SIGHUP: the catalog reads the directory at every call, so a rescan is a listing for the log.
+// Logs go to stderr, which has nothing to reopen.
+void LogRescan(const ServerConfig& config, const ForecastCatalog& catalog) {
+  if (!catalog.configured()) {
+    spdlog::info("SIGHUP: no forecast directory to rescan; logging to stderr, nothing to reopen");
+    return;
+  }
+  spdlog::info(
+      "SIGHUP: forecast directory {} rescanned: {} forecast files (loaded forecasts stay "
+      "until reloaded); logging to stderr, nothing to reopen",
+      config.forecast_dir, catalog.List().size());
+}
+
 int Serve(const ServerConfig& config) {
+  if (core::Status tls = CheckTlsFiles(config); !tls.ok()) {
+    spdlog::critical("{}", tls.message());
+    return 2;
+  }
   core::Result<std::vector<std::string>> tokens =
       config.token_file.empty() ? std::vector<std::string>{} : ReadTokens(config.token_file);
   if (!tokens.ok()) {
@@ -82,11 +103,15 @@ int Serve(const ServerConfig& config) {
   grpc::reflection::InitProtoReflectionServerBuilderPlugin();
   grpc::ServerBuilder builder;
   int port = 0;
+  // gRPC sets SO_REUSEPORT by default: a second server on a busy port would start and take part
+  // of the first one's calls. Without it the bind fails.
+  builder.AddChannelArgument(GRPC_ARG_ALLOW_REUSEPORT, 0);
   builder.AddListeningPort(config.listen, *credentials, &port);
   builder.RegisterService(&service);
   std::unique_ptr<grpc::Server> server = builder.BuildAndStart();
   if (!server || port == 0) {
-    spdlog::critical("cannot listen on {} (address in use, or not an address?)", config.listen);
+    spdlog::critical("cannot listen on {}: {}", config.listen,
+                     DescribeListenFailure(config.listen));
     return 3;
   }
   grpc::HealthCheckServiceInterface* health = server->GetHealthCheckService();
@@ -98,6 +123,8 @@ int Serve(const ServerConfig& config) {
                config.tls_cert.empty() ? "plaintext" : "TLS", queue.threads(),
                queue.queue_capacity(), config.cache_bytes >> 20);
 
+  // From here signals are handled; one that came earlier is still pending and seen now.
+  SignalWatcher signals([&] { LogRescan(config, catalog); });
   if (int rc = Preload(config, service); rc != 0) {
     server->Shutdown(std::chrono::system_clock::now());
     return rc;
@@ -106,14 +133,9 @@ int Serve(const ServerConfig& config) {
   health->SetServingStatus(true);
   spdlog::info("serving");
 
-  // Signals were blocked before any thread started, so only this sigwait sees them.
-  sigset_t signals;
-  sigemptyset(&signals);
-  sigaddset(&signals, SIGTERM);
-  sigaddset(&signals, SIGINT);
-  int signal_number = 0;
-  sigwait(&signals, &signal_number);
-  spdlog::info("signal {}: shutting down, grace period {} s", signal_number, config.grace_period_s);
+  const int signal_number = signals.WaitForStop();
+  spdlog::info("{}: shutting down, grace period {} s (a second one exits at once)",
+               SignalName(signal_number), config.grace_period_s);
   health->SetServingStatus(false);
   service.BeginShutdown();
   queue.StopAdmitting();
@@ -130,18 +152,13 @@ int Serve(const ServerConfig& config) {
 }  // namespace zermelo::server
 
 int main(int argc, char** argv) {
-  // Block the stop signals in every thread (threads inherit the mask); main waits for them.
-  sigset_t signals;
-  sigemptyset(&signals);
-  sigaddset(&signals, SIGTERM);
-  sigaddset(&signals, SIGINT);
-  pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+  // Before any thread starts, so that every thread inherits the mask.
+  zermelo::server::BlockServerSignals();
 
+  // Prints --help's usage itself; an error is left to print here.
   const zermelo::server::ParsedConfig parsed = zermelo::server::ParseServerConfig(argc, argv);
   if (!parsed.config) {
-    if (!parsed.message.empty()) {
-      (parsed.exit_code == 0 ? std::cout : std::cerr) << parsed.message << "\n";
-    }
+    if (parsed.exit_code != 0) std::cerr << parsed.message << "\n";
     return parsed.exit_code;
   }
   auto logger = spdlog::stderr_color_mt("zermelo-server");

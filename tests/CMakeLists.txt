@@ -103,6 +103,20 @@ target_include_directories(zermelo_test_paths PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(zermelo_test_paths PRIVATE zermelo_warnings)
 target_link_libraries(core_test PRIVATE zermelo_test_paths)
 
+# Real programs run by tests: a child-process helper and the binaries' paths (compiled into
+# binary_paths.cc alone, like test_paths.cc).
+add_library(zermelo_test_process STATIC support/binary_paths.cc support/child_process.cc)
+target_compile_definitions(zermelo_test_process PRIVATE
+  ZERMELO_SERVER_BIN="$<TARGET_FILE:zermelo-server>" ZERMELO_CLIENT_BIN="$<TARGET_FILE:zermelo>")
+target_include_directories(zermelo_test_process PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(zermelo_test_process PRIVATE zermelo_warnings)
+
+# TLS certificates and keys made at run time (OpenSSL), for the server's and the client's tests.
+find_package(OpenSSL REQUIRED)
+add_library(zermelo_test_pem STATIC support/test_pem.cc)
+target_include_directories(zermelo_test_pem PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(zermelo_test_pem PUBLIC OpenSSL::Crypto PRIVATE zermelo_warnings)
+
 # Core must stay free of gRPC and protobuf (DESIGN.md): grep its sources for their headers.
 add_test(NAME core_has_no_grpc
   COMMAND sh -c "! grep -rEn '#include *[<\"](grpc|grpcpp|google/protobuf)' '${PROJECT_SOURCE_DIR}/core'")
@@ -117,11 +131,19 @@ add_executable(server_test
   server/forecast_catalog_test.cc
   server/planner_service_test.cc
   server/server_config_test.cc
+  server/tls_files_test.cc
   server/work_queue_test.cc
 )
-target_link_libraries(server_test PRIVATE zermelo_server_lib zermelo_test_paths GTest::gtest_main
-  zermelo_warnings)
+target_link_libraries(server_test PRIVATE zermelo_server_lib zermelo_test_paths zermelo_test_pem
+  GTest::gtest_main zermelo_warnings)
 gtest_discover_tests(server_test DISCOVERY_TIMEOUT 60)
+
+# The real zermelo-server process (signals, a busy port, TLS files, --help), with the real CLI.
+add_executable(server_process_test server/server_process_test.cc)
+target_link_libraries(server_process_test PRIVATE zermelo_test_process zermelo_test_pem
+  GTest::gtest_main zermelo_warnings)
+add_dependencies(server_process_test zermelo-server zermelo)
+gtest_discover_tests(server_process_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 # The command-line client (client/), against a fake Planner service; it never sees core.
 add_executable(client_test
