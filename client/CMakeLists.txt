@@ -1,5 +1,6 @@
 # The thin CLI over the gRPC stub. It depends on the API (zermelo_proto) and never on core/:
-# the client_has_no_core ctest (tests/CMakeLists.txt) greps client/ for core includes.
+# the client_has_no_core ctest (tests/CMakeLists.txt) greps client/ for core includes. The one
+# exception is core/common/safe_text.h, whose small library (not core) escapes server text.
 add_library(zermelo_client_lib STATIC
   channel.cc
   client_flags.cc
@@ -16,7 +17,7 @@ add_library(zermelo::client_lib ALIAS zermelo_client_lib)
 target_include_directories(zermelo_client_lib PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(zermelo_client_lib
   PUBLIC zermelo_proto gRPC::grpc++ CLI11::CLI11 nlohmann_json::nlohmann_json
-  PRIVATE zermelo_warnings)
+  PRIVATE zermelo::safe_text zermelo_warnings)
 
 add_executable(zermelo main.cc)
 target_link_libraries(zermelo PRIVATE zermelo_client_lib zermelo_warnings)

@@ -59,8 +59,18 @@ std::string ReadToken(const CommonFlags& flags) {
   while (!token.empty() && (token.back() == '\n' || token.back() == '\r' || token.back() == ' ')) {
     token.pop_back();
   }
+  const std::string source = flags.token_file.empty() ? "ZERMELO_TOKEN" : "--token-file";
   if (token.find_first_of("\r\n") != std::string::npos) {
-    throw UsageError("--token-file: the token must be one line");
+    throw UsageError(source + ": the token must be one line");
+  }
+  // No opt-out, not even on loopback: a server never checks tokens without TLS (it refuses
+  // --token-file without it), so a token sent in plaintext can only leak.
+  if (!token.empty() && !flags.tls) {
+    throw UsageError(source +
+                     ": a bearer token is sent only over TLS: add --tls (and --ca for a "
+                     "private CA), or " +
+                     (flags.token_file.empty() ? "unset ZERMELO_TOKEN" : "drop --token-file") +
+                     " for a plaintext server");
   }
   return token;
 }

@@ -18,6 +18,8 @@ namespace zermelo::client {
 std::shared_ptr<grpc::Channel> MakeChannel(const CommonFlags& flags);
 
 // The token from --token-file (trailing whitespace dropped), else env ZERMELO_TOKEN, else "".
+// Throws UsageError naming its source when it is more than one line, or when there is a token
+// and no --tls: over plaintext anyone on the path could read it.
 std::string ReadToken(const CommonFlags& flags);
 
 // Puts the token ("authorization: Bearer <token>", if any) and the deadline (if any) on a call.

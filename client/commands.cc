@@ -17,6 +17,7 @@
 #include "client/output_files.h"
 #include "client/plan_table.h"
 #include "client/progress_bar.h"
+#include "client/shown_text.h"
 #include "grpc/health/v1/health.grpc.pb.h"
 #include "zermelo/v1/planner.grpc.pb.h"
 
@@ -92,6 +93,7 @@ class Session {
       }
       ids += (ids.empty() ? "" : ", ") + forecast.id();
     }
+    // RunZermelo's catch shows the message escaped.
     throw UsageError(flag + ": the server has no forecast '" + id +
                      "' (it has: " + (ids.empty() ? std::string("none") : ids) + ")");
   }
@@ -107,8 +109,10 @@ class Session {
   std::unique_ptr<v1::Planner::Stub> planner_;
 };
 
+// ensure_ascii: nlohmann escapes C0 controls itself, and with this every byte past ASCII too (C1
+// controls such as U+009B, CSI to some terminals): the document is printable ASCII.
 void PrintJson(const Io& io, const nlohmann::json& document) {
-  io.out << document.dump(2) << '\n';
+  io.out << document.dump(2, ' ', /*ensure_ascii=*/true) << '\n';
 }
 
 int RunForecasts(const CommonFlags& common, const Io& io) {
@@ -151,7 +155,7 @@ int FinishPlan(const CommonFlags& common, const PlanFlags& plan_flags,
     PrintJson(io, PlanJson(whole, written));
   } else {
     io.out << text;
-    for (const std::string& path : written) io.out << "wrote " << path << '\n';
+    for (const std::string& path : written) io.out << "wrote " << Shown(path) << '\n';
   }
   return static_cast<int>(reached ? ExitCode::kOk : ExitCode::kUnreachable);
 }
@@ -313,10 +317,11 @@ int RunZermelo(const std::vector<std::string>& args, std::ostream& out, std::ost
     err << FormatRpcError(failure.call(), failure.status(), common.server) << '\n';
     return static_cast<int>(ExitCodeFor(failure.status().error_code()));
   } catch (const UsageError& error) {
-    err << "zermelo: " << error.what() << '\n';
+    // Escaped here once: messages quote the server's ids and names, and the user's flags.
+    err << "zermelo: " << Shown(error.what()) << '\n';
     return static_cast<int>(ExitCode::kBadInput);
   } catch (const std::exception& error) {
-    err << "zermelo: " << error.what() << '\n';
+    err << "zermelo: " << Shown(error.what()) << '\n';
     return static_cast<int>(ExitCode::kOther);
   }
   err << "zermelo: no command given (see zermelo --help)\n";

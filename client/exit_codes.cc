@@ -1,5 +1,7 @@
 #include "client/exit_codes.h"
 
+#include "client/shown_text.h"
+
 namespace zermelo::client {
 
 ExitCode ExitCodeFor(grpc::StatusCode code) {
@@ -77,11 +79,11 @@ std::string FormatRpcError(std::string_view call, const grpc::Status& status,
                            std::string_view server) {
   std::string line =
       "zermelo: " + std::string(call) + " failed: " + StatusCodeName(status.error_code());
-  if (!status.error_message().empty()) line += ": " + status.error_message();
+  if (!status.error_message().empty()) line += ": " + Shown(status.error_message());
   if (status.error_code() == grpc::StatusCode::RESOURCE_EXHAUSTED) {
     line += " (the server is busy: retry later)";
   }
-  line += " (server " + std::string(server) + ")";
+  line += " (server " + Shown(server) + ")";
   return line;
 }
 

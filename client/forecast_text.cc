@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "client/plan_table.h"
+#include "client/shown_text.h"
 #include "client/text_table.h"
 #include "client/time_text.h"
 
@@ -70,11 +71,11 @@ std::string FormatForecastList(const v1::ListForecastsResponse& response) {
 std::string FormatLoadResult(const v1::LoadForecastResponse& response) {
   const double seconds = ToSeconds(response.load_time());
   std::string text =
-      "loaded " + response.forecast().id() + ": " + response.forecast().description();
+      "loaded " + Shown(response.forecast().id()) + ": " + Shown(response.forecast().description());
   text += seconds > 0.0 ? " in " + Fixed(seconds, 1) + " s\n" : " (already loaded)\n";
   if (!response.evicted().empty()) {
     text += "evicted:";
-    for (const std::string& id : response.evicted()) text += " " + id;
+    for (const std::string& id : response.evicted()) text += " " + Shown(id);
     text += "\n";
   }
   return text;

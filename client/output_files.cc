@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include "client/shown_text.h"
+
 namespace zermelo::client {
 namespace {
 
@@ -65,7 +67,10 @@ std::vector<std::string> WriteExports(const v1::PlanResult& result, const Output
     }
     for (const v1::ExportedFile* file : files) {
       const std::string& name = file->file_name();
-      if (name.empty() || name.find('/') != std::string::npos || name == "." || name == "..") {
+      // Beside the user's file, under a name the user can see: no path, no hidden file, nothing
+      // that is not printable (the caller shows the message escaped).
+      if (name.empty() || name.find('/') != std::string::npos || name.front() == '.' ||
+          Shown(name) != name) {
         throw std::runtime_error("the server named a goto file " + std::string("'") + name +
                                  "', which is not a plain file name");
       }

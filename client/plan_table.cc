@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <vector>
 
+#include "client/shown_text.h"
 #include "client/text_table.h"
 #include "client/time_text.h"
 
@@ -133,12 +134,15 @@ std::string FormatPlanResult(const v1::PlanResult& result) {
   std::string text;
   if (result.outcome() != v1::OUTCOME_REACHED) {
     text += "unreachable: " +
-            (result.reason().empty() ? std::string("no reason given") : result.reason()) + "\n";
+            (result.reason().empty() ? std::string("no reason given") : Shown(result.reason())) +
+            "\n";
   } else {
     text += FormatWaypointTable(result.plan());
     text += FormatEtaLine(result.plan()) + "\n";
   }
-  for (const std::string& warning : result.plan().warnings()) text += "warning: " + warning + "\n";
+  for (const std::string& warning : result.plan().warnings()) {
+    text += "warning: " + Shown(warning) + "\n";
+  }
   return text;
 }
 
@@ -148,7 +152,7 @@ std::string FormatDepartureSample(const v1::DepartureSample& sample) {
     line += "  travel " + FormatSpan(sample.travel_time());
   } else {
     line += "  excluded: " + (sample.excluded_reason().empty() ? std::string("no reason given")
-                                                               : sample.excluded_reason());
+                                                               : Shown(sample.excluded_reason()));
   }
   if (sample.refinement()) line += "  (refinement)";
   return line;

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "client/shown_text.h"
 #include "client/time_text.h"
 
 namespace zermelo::client {
@@ -46,7 +47,7 @@ std::string FormatProgress(const zermelo::v1::Progress& progress) {
                 StageName(progress.stage()).c_str(), progress.settled_vertices(),
                 ToSeconds(progress.elapsed()));
   bar += buffer.data();
-  if (!progress.detail().empty()) bar += "  " + progress.detail();
+  if (!progress.detail().empty()) bar += "  " + Shown(progress.detail());
   return bar;
 }
 

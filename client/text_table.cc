@@ -4,14 +4,24 @@
 #include <array>
 #include <cstdio>
 
+#include "client/shown_text.h"
+
 namespace zermelo::client {
 
 std::string FormatTable(const std::vector<std::string>& header,
                         const std::vector<std::vector<std::string>>& rows,
                         const std::vector<bool>& right_aligned) {
+  // Every cell on one line, whatever the server sent.
+  std::vector<std::vector<std::string>> shown;
+  shown.reserve(rows.size());
+  for (const auto& row : rows) {
+    std::vector<std::string>& cells = shown.emplace_back();
+    cells.reserve(row.size());
+    for (const std::string& cell : row) cells.push_back(Shown(cell));
+  }
   std::vector<std::size_t> widths(header.size(), 0);
   for (std::size_t c = 0; c < header.size(); ++c) widths[c] = header[c].size();
-  for (const auto& row : rows) {
+  for (const auto& row : shown) {
     for (std::size_t c = 0; c < row.size() && c < widths.size(); ++c) {
       widths[c] = std::max(widths[c], row[c].size());
     }
@@ -31,7 +41,7 @@ std::string FormatTable(const std::vector<std::string>& header,
   std::size_t rule = 0;
   for (const std::size_t width : widths) rule += width + 2;
   table += std::string(rule > 2 ? rule - 2 : 0, '-') + "\n";
-  for (const auto& row : rows) table += line(row);
+  for (const auto& row : shown) table += line(row);
   return table;
 }
 

@@ -1,8 +1,14 @@
 # zermelo_core: the planner as a pure C++ library. No gRPC or protobuf here (checked by the
 # core_has_no_grpc test).
+# safe_text has a library of its own: the CLI escapes the server's text with the same function,
+# and client/ must not link core (client_has_no_core allows this one header).
+add_library(zermelo_safe_text STATIC common/safe_text.cc)
+add_library(zermelo::safe_text ALIAS zermelo_safe_text)
+target_include_directories(zermelo_safe_text PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(zermelo_safe_text PRIVATE zermelo_warnings)
+
 add_library(zermelo_core
   common/format.cc
-  common/safe_text.cc
   common/status.cc
   common/thread_pool.cc
   common/utc_time.cc
@@ -58,5 +64,5 @@ add_library(zermelo_core
 add_library(zermelo::core ALIAS zermelo_core)
 target_include_directories(zermelo_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(zermelo_core
-  PUBLIC Eigen3::Eigen Boost::headers
+  PUBLIC zermelo::safe_text Eigen3::Eigen Boost::headers
   PRIVATE zermelo_warnings nlohmann_json::nlohmann_json netCDF::netcdf PROJ::proj ${GeographicLib_LIBRARIES})

@@ -152,11 +152,14 @@ add_executable(client_test
   client/exit_codes_test.cc
   client/output_files_test.cc
   client/plan_table_test.cc
+  client/shown_text_test.cc
   client/time_text_test.cc)
-target_link_libraries(client_test PRIVATE zermelo_client_lib GTest::gtest_main zermelo_warnings)
+target_link_libraries(client_test PRIVATE zermelo_client_lib zermelo_test_pem GTest::gtest_main
+  zermelo_warnings)
 gtest_discover_tests(client_test TEST_PREFIX "client." DISCOVERY_TIMEOUT 60)
+# The one core header the client may use: safe_text, linked as its own small library.
 add_test(NAME client_has_no_core
-  COMMAND sh -c "! grep -rEn '#include *\"core/' '${PROJECT_SOURCE_DIR}/client'")
+  COMMAND sh -c "! grep -rEn '#include *\"core/' '${PROJECT_SOURCE_DIR}/client' | grep -v '#include \"core/common/safe_text.h\"$'")
 
 # End to end: the real zermelo-server driven by the real zermelo CLI over loopback.
 add_test(NAME e2e_cli_server

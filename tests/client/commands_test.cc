@@ -2,6 +2,7 @@
 // 127.0.0.1:0 with canned streams and errors: the server of issue 5 is written elsewhere.
 #include "client/commands.h"
 
+#include <algorithm>
 #include <chrono>
 #include <condition_variable>
 #include <filesystem>
@@ -23,6 +24,7 @@
 
 #include "client/time_text.h"
 #include "grpc/health/v1/health.grpc.pb.h"
+#include "tests/support/test_pem.h"
 #include "zermelo/v1/planner.grpc.pb.h"
 
 namespace zermelo::client {
@@ -70,6 +72,7 @@ class FakePlanner final : public v1::Planner::Service {
     wcofs.add_depth_levels_m(0.0);
     wcofs.add_depth_levels_m(500.0);
     wcofs.set_bytes_in_memory(64ULL * 1024 * 1024);
+    if (!extra_id_.empty()) response->add_forecasts()->set_id(extra_id_);
     response->set_cache_bytes_used(64ULL * 1024 * 1024);
     response->set_cache_bytes_limit(1024ULL * 1024 * 1024);
     return grpc::Status::OK;
@@ -133,6 +136,12 @@ class FakePlanner final : public v1::Planner::Service {
     }
     for (const v1::OptimizeDepartureEvent& event : events) writer->Write(event);
     return Finish(context);
+  }
+
+  // A third forecast in ListForecasts, with this id.
+  void AddForecast(std::string id) {
+    const std::lock_guard lock(mutex_);
+    extra_id_ = std::move(id);
   }
 
   // Waits (bounded) until a held call has seen its cancellation.
@@ -208,6 +217,7 @@ class FakePlanner final : public v1::Planner::Service {
   v1::LoadForecastRequest last_load_;
   v1::SampleCurrentsRequest last_sample_;
   std::string last_authorization_;
+  std::string extra_id_;
 };
 
 class FakeHealth final : public grpc::health::v1::Health::Service {
@@ -283,17 +293,21 @@ struct CliRun {
 class CommandsTest : public ::testing::Test {
  protected:
   void SetUp() override {
+    std::string pattern = std::filesystem::temp_directory_path() / "zermelo_cli_XXXXXX";
+    ASSERT_NE(mkdtemp(pattern.data()), nullptr);
+    dir_ = pattern;
     grpc::ServerBuilder builder;
-    builder.AddListeningPort("127.0.0.1:0", grpc::InsecureServerCredentials(), &port_);
+    builder.AddListeningPort("127.0.0.1:0", ServerCredentials(), &port_);
     builder.RegisterService(&planner_);
     builder.RegisterService(&health_);
     server_ = builder.BuildAndStart();
     ASSERT_NE(server_, nullptr);
     ASSERT_GT(port_, 0);
     server_address_ = "127.0.0.1:" + std::to_string(port_);
-    std::string pattern = std::filesystem::temp_directory_path() / "zermelo_cli_XXXXXX";
-    ASSERT_NE(mkdtemp(pattern.data()), nullptr);
-    dir_ = pattern;
+  }
+  // The fake server's credentials (dir_ exists when this is called).
+  virtual std::shared_ptr<grpc::ServerCredentials> ServerCredentials() {
+    return grpc::InsecureServerCredentials();
   }
   void TearDown() override {
     server_->Shutdown(std::chrono::system_clock::now() + std::chrono::seconds(5));
@@ -442,16 +456,85 @@ TEST_F(CommandsTest, BadInputIsRefusedBeforeAnyCall) {
   EXPECT_EQ(planner_.plan_calls(), 0);
 }
 
-TEST_F(CommandsTest, TokenGoesAsBearerMetadata) {
+// The fake server over TLS, with a certificate for "localhost" made for the test.
+class TlsCommandsTest : public CommandsTest {
+ protected:
+  std::shared_ptr<grpc::ServerCredentials> ServerCredentials() override {
+    const test_support::PemPair pair = test_support::SelfSignedLocalhost();
+    EXPECT_FALSE(pair.certificate.empty());
+    std::ofstream(dir_ + "/ca.pem") << pair.certificate;
+    grpc::SslServerCredentialsOptions options;
+    options.pem_key_cert_pairs.push_back({pair.private_key, pair.certificate});
+    return grpc::SslServerCredentials(options);
+  }
+  std::vector<std::string> TlsFlags() const {
+    return {"--tls", "--ca", dir_ + "/ca.pem", "--tls-name", "localhost"};
+  }
+};
+
+TEST_F(TlsCommandsTest, TokenGoesAsBearerMetadata) {
+  planner_.Answer({ResultEvent(ReachedResult())}, {}, grpc::Status::OK, false);
+  const std::string token_file = dir_ + "/token";
+  std::ofstream(token_file) << "s3cret\n";
+  std::vector<std::string> flags = GeoPlanFlags();
+  flags.insert(flags.end(), {"--token-file", token_file, "--quiet"});
+  const std::vector<std::string> tls = TlsFlags();
+  flags.insert(flags.end(), tls.begin(), tls.end());
+  const CliRun run = Zermelo("plan", flags);
+  EXPECT_EQ(run.exit_code, 0);
+  EXPECT_EQ(planner_.last_authorization(), "Bearer s3cret");
+  EXPECT_TRUE(run.err.empty());
+}
+
+// The server refuses --token-file without TLS; the client refuses to send one the same way,
+// before any call, from the file or from the environment.
+TEST_F(CommandsTest, TokenOverPlaintextIsRefusedBeforeAnyCall) {
   planner_.Answer({ResultEvent(ReachedResult())}, {}, grpc::Status::OK, false);
   const std::string token_file = dir_ + "/token";
   std::ofstream(token_file) << "s3cret\n";
   std::vector<std::string> flags = GeoPlanFlags();
   flags.insert(flags.end(), {"--token-file", token_file, "--quiet"});
   const CliRun run = Zermelo("plan", flags);
-  EXPECT_EQ(run.exit_code, 0);
-  EXPECT_EQ(planner_.last_authorization(), "Bearer s3cret");
-  EXPECT_TRUE(run.err.empty());
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("zermelo: --token-file: a bearer token is sent only over TLS: add --tls"),
+            std::string::npos);
+
+  // NOLINTNEXTLINE(concurrency-mt-unsafe): nothing reads the environment while it changes
+  setenv("ZERMELO_TOKEN", "s3cret", 1);
+  const CliRun from_env = Zermelo("forecasts", {});
+  unsetenv("ZERMELO_TOKEN");  // NOLINT(concurrency-mt-unsafe)
+  EXPECT_EQ(from_env.exit_code, 2);
+  EXPECT_NE(from_env.err.find("zermelo: ZERMELO_TOKEN: a bearer token is sent only over TLS"),
+            std::string::npos);
+  EXPECT_NE(from_env.err.find("unset ZERMELO_TOKEN"), std::string::npos);
+  EXPECT_EQ(planner_.list_calls(), 0);
+  EXPECT_EQ(planner_.plan_calls(), 0);
+  EXPECT_EQ(planner_.last_authorization(), "");
+}
+
+// A hostile id in the list: the table keeps one row per forecast, the terminal gets no escape
+// sequence, and --json is printable ASCII that still holds the id exactly.
+TEST_F(CommandsTest, ServerTextReachesTheTerminalEscaped) {
+  const std::string hostile = "evil\x1b[2J\nforged\xc2\x9b";
+  planner_.AddForecast(hostile);
+  const CliRun table = Zermelo("forecasts", {});
+  EXPECT_EQ(table.exit_code, 0);
+  EXPECT_EQ(std::count(table.out.begin(), table.out.end(), '\n'), 6) << table.out;
+  EXPECT_EQ(table.out.find('\x1b'), std::string::npos);
+  EXPECT_NE(table.out.find("evil\\x1b[2J\\nforged\\xc2\\x9b"), std::string::npos);
+
+  const CliRun json = Zermelo("forecasts", {"--json"});
+  EXPECT_EQ(json.exit_code, 0);
+  EXPECT_TRUE(std::all_of(json.out.begin(), json.out.end(), [](char c) {
+    return (c >= 0x20 && c < 0x7f) || c == '\n';
+  })) << json.out;
+  EXPECT_EQ(nlohmann::json::parse(json.out)["forecasts"][2]["id"], hostile);
+
+  const CliRun unknown =
+      Zermelo("plan", {"--forecast", "hycom", "--start", "0,0", "--goal", "1,1"});
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_EQ(std::count(unknown.err.begin(), unknown.err.end(), '\n'), 1) << unknown.err;
+  EXPECT_EQ(unknown.err.find('\x1b'), std::string::npos);
 }
 
 TEST_F(CommandsTest, JsonIsOneDocumentWithTheFilesWritten) {

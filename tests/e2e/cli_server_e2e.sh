@@ -139,7 +139,10 @@ if command -v openssl >/dev/null; then
   contains "refused as unauthenticated" "$work/notoken.err" UNAUTHENTICATED
   z forecasts "${tls[@]}" --token-file "$work/wrong-token" >/dev/null 2>&1
   check "TLS with a wrong token: refused" 5 $?
-  z forecasts --token-file "$work/tokens" >/dev/null 2>&1
+  z forecasts --token-file "$work/tokens" >/dev/null 2>"$work/plaintext-token.err"
+  check "a token without --tls: refused before any call" 2 $?
+  contains "the refusal names --tls" "$work/plaintext-token.err" "only over TLS"
+  z forecasts >/dev/null 2>&1
   check "plaintext to a TLS server: unavailable" 3 $?
   kill -TERM "$server_pid"
   wait "$server_pid"
