@@ -154,3 +154,18 @@ set_tests_properties(e2e_cli_server python_grpc_client PROPERTIES TIMEOUT 900 CO
 if(ZERMELO_SANITIZE)
   set_tests_properties(e2e_cli_server PROPERTIES ENVIRONMENT ZERMELO_E2E_GRID_M=8000)
 endif()
+
+# Soak and faults (issue 14): the real zermelo-server under mixed traffic and injected faults,
+# driven by Python's grpcio (tests/soak/). The soak here is short: it judges status codes, the
+# answers, health within 1 s and a clean exit, and reports (without judging) RSS, which a short
+# run cannot judge; `scripts/soak.sh` runs the 10-minute soak that judges RSS growth too.
+set(soak_args)
+if(ZERMELO_SANITIZE)
+  set(soak_args --coarse)
+endif()
+add_test(NAME soak_short
+  COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/soak/soak.py
+    --server $<TARGET_FILE:zermelo-server> --proto ${PROJECT_SOURCE_DIR}/proto
+    --out ${CMAKE_CURRENT_BINARY_DIR}/soak --forecast-dir ${PROJECT_SOURCE_DIR}/../shared/data/ocean
+    --seconds 40 ${soak_args})
+set_tests_properties(soak_short PROPERTIES TIMEOUT 900 COST 1000)
