@@ -169,3 +169,21 @@ add_test(NAME soak_short
     --out ${CMAKE_CURRENT_BINARY_DIR}/soak --forecast-dir ${PROJECT_SOURCE_DIR}/../shared/data/ocean
     --seconds 40 ${soak_args})
 set_tests_properties(soak_short PROPERTIES TIMEOUT 900 COST 1000)
+# Faults, one test each (tests/soak/faults.py says what each asserts). Those marked NEEDS_FIX
+# assert the behaviour the fixes of issue 14 bring and fail before them: they are disabled here,
+# to be enabled once the fix named beside them is merged.
+set(fault_cases replaced deleted truncated_nc4 stalled_reader idle_connections cache_bound)
+set(fault_cases_needing_fixes
+  truncated_classic      # defect 2: classic netCDF files shorter than their header says
+  truncated_during_load  # a file that shrinks while it is read (classic and netCDF-4)
+  replaced_in_place)     # the same, by a rewrite in place
+foreach(case IN LISTS fault_cases fault_cases_needing_fixes)
+  add_test(NAME faults_${case}
+    COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/soak/faults.py
+      $<TARGET_FILE:zermelo-server> ${PROJECT_SOURCE_DIR}/proto ${CMAKE_CURRENT_BINARY_DIR}/faults
+      ${PROJECT_SOURCE_DIR}/../shared/data/ocean ${case})
+  set_tests_properties(faults_${case} PROPERTIES TIMEOUT 900 COST 500)
+endforeach()
+foreach(case IN LISTS fault_cases_needing_fixes)
+  set_tests_properties(faults_${case} PROPERTIES DISABLED TRUE)
+endforeach()
