@@ -222,16 +222,38 @@ def samples_of(stub, req):
                                      stub.SampleCurrents(req, timeout=TIMEOUT_S).samples])
 
 
-def storm(case, seconds, loaders, planners, fault, load_ids, plan_names):
-    """Runs `fault()` in a loop for `seconds` while loader threads reload load_ids and planner
-    threads plan plan_names; returns (load outcomes, plan outcomes) as lists of (id, code,
-    details, value)."""
-    end_at = time.monotonic() + seconds
+class Until:
+    """True once `seconds` have passed and at least min_loads loads and min_plans plans have
+    ended (so that a slow machine, or a sanitizer build, still injects enough), or after the hang
+    guard MAX_STORM_S."""
+
+    def __init__(self, seconds, loads, plans, min_loads, min_plans):
+        self.started = time.monotonic()
+        self.seconds, self.loads, self.plans = seconds, loads, plans
+        self.min_loads, self.min_plans = min_loads, min_plans
+
+    def __call__(self):
+        elapsed = time.monotonic() - self.started
+        if elapsed >= MAX_STORM_S:
+            return True
+        return elapsed >= self.seconds and len(self.loads) >= self.min_loads and \
+            len(self.plans) >= self.min_plans
+
+
+MAX_STORM_S = 300.0
+
+
+def storm(case, seconds, loaders, planners, fault, load_ids, plan_names, min_loads=20,
+          min_plans=6):
+    """Runs `fault()` in a loop while loader threads reload load_ids and planner threads plan
+    plan_names, for `seconds` and at least min_loads loads and min_plans plans; returns (load
+    outcomes, plan outcomes) as lists of (id, code, details, value)."""
     loads, plans = [], []
+    done = Until(seconds, loads, plans, min_loads if loaders else 0, min_plans if planners else 0)
 
     def loader(i):
         rng = random.Random(i)
-        while time.monotonic() < end_at:
+        while not done():
             fid = rng.choice(load_ids)
             code, details, reply = case.load(fid, reload=True)
             loads.append((fid, code, details, reply))
@@ -240,14 +262,14 @@ def storm(case, seconds, loaders, planners, fault, load_ids, plan_names):
         rng = random.Random(100 + i)
         chan = h.channel(case.server.address)
         stub = h.planner_pb2_grpc.PlannerStub(chan)
-        while time.monotonic() < end_at:
+        while not done():
             name = rng.choice(plan_names)
             code, details, sig = case.plan(name, stub)
             plans.append((name, code, details, sig))
         chan.close()
 
     def faulter():
-        while time.monotonic() < end_at:
+        while not done():
             fault()
 
     threads = [threading.Thread(target=loader, args=(i,), daemon=True) for i in range(loaders)]

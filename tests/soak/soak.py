@@ -138,10 +138,11 @@ class Client:
 
     def load(self):
         name = self.rng.choice(h.OCEAN_FILES)
-        reload = self.rng.random() < 0.15
-        # The largest file takes most of a second: reload it seldom.
-        if name.startswith("dataset_french") and self.rng.random() < 0.8:
-            reload = False
+        # The French coast (35 MB in memory, a quarter of the server's RSS) is loaded, never
+        # reloaded: each reload's transient copies (the old one lives on while requests hold it)
+        # and the reader's buffers move RSS by 25 % or more, which would drown the 5 % leak
+        # criterion. The other four (0.1 to 3.3 MB) are reloaded.
+        reload = self.rng.random() < 0.15 and not name.startswith("dataset_french")
 
         def call():
             r = self.stub.LoadForecast(h.forecast_pb2.LoadForecastRequest(id=name[:-3],
@@ -372,8 +373,11 @@ def client_main(index, address, out_dir, refs, coarse, end_at, seed, results):
         client = Client(address, refs, coarse, rng)
         kinds = sorted(KINDS)
         weights = [KINDS[k][0] for k in kinds]
+        # Every kind once first (in a random order), so that even a short run on a slow machine
+        # makes each kind's call; then kinds drawn by weight.
+        first = rng.sample(kinds, len(kinds))
         while time.time() < end_at:
-            kind = rng.choices(kinds, weights)[0]
+            kind = first.pop() if first else rng.choices(kinds, weights)[0]
             started = time.monotonic()
             code, problem, variant = KINDS[kind][1](client)
             records.append((kind, variant, code, time.monotonic() - started, problem))
@@ -568,13 +572,17 @@ def judge_rss(args, elapsed, rss_samples, failures):
     if not rss_samples:
         failures.append("RSS: no sample")
         return
+    with open(os.path.join(args.out, "rss.csv"), "w") as f:
+        f.write("seconds,vmrss_kib\n")
+        f.writelines("%.1f,%d\n" % s for s in rss_samples)
     warmup = args.warmup if args.warmup is not None else 0.2 * args.seconds
     window = max(10.0, min(60.0, 0.1 * args.seconds))
     points = sorted({0.0, warmup} | {warmup + k * (elapsed - warmup) / 4 for k in range(1, 5)})
     print("\nRSS (VmRSS, MiB) at:", ", ".join(
         "%.0f s %.1f" % (t, nearest(rss_samples, t) / 1024) for t in points))
-    print("RSS max %.1f MiB over %d samples" % (max(r for _, r in rss_samples) / 1024,
-                                                len(rss_samples)))
+    print("RSS max %.1f MiB over %d samples (all in %s)" % (
+        max(r for _, r in rss_samples) / 1024, len(rss_samples),
+        os.path.join(args.out, "rss.csv")))
     early = [r for t, r in rss_samples if warmup <= t < warmup + window]
     late = [r for t, r in rss_samples if t >= elapsed - window]
     if not early or not late:
