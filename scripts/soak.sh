@@ -15,8 +15,7 @@ source scripts/lib/ci_env.sh
 cmake --preset "$preset" >/dev/null
 cmake --build --preset "$preset" --target zermelo-server
 out="build/$preset/soak"
-extra=()
-[[ "$preset" == asan ]] && extra+=(--coarse)
+# Sanitizer builds run 10 to 200 times slower: coarser graphs, longer hang guards.
+[[ "$preset" == asan ]] && export ZERMELO_SANITIZE=1
 exec /usr/bin/python3 tests/soak/soak.py --server "build/$preset/server/zermelo-server" \
-  --proto proto --out "$out" --forecast-dir ../shared/data/ocean --seconds "$seconds" \
-  "${extra[@]}" "$@"
+  --proto proto --out "$out" --forecast-dir ../shared/data/ocean --seconds "$seconds" "$@"

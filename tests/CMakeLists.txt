@@ -159,19 +159,18 @@ endif()
 # driven by Python's grpcio (tests/soak/). The soak here is short: it judges status codes, the
 # answers, health within 1 s and a clean exit, and reports (without judging) RSS, which a short
 # run cannot judge; `scripts/soak.sh` runs the 10-minute soak that judges RSS growth too.
-set(soak_args)
-if(ZERMELO_SANITIZE)
-  set(soak_args --coarse)
-endif()
 add_test(NAME soak_short
   COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/soak/soak.py
     --server $<TARGET_FILE:zermelo-server> --proto ${PROJECT_SOURCE_DIR}/proto
     --out ${CMAKE_CURRENT_BINARY_DIR}/soak --forecast-dir ${PROJECT_SOURCE_DIR}/../shared/data/ocean
-    --seconds 40 ${soak_args})
+    --seconds 40)
 set_tests_properties(soak_short PROPERTIES TIMEOUT 900 COST 1000)
-# Faults, one test each (tests/soak/faults.py says what each asserts). Those marked NEEDS_FIX
-# assert the behaviour the fixes of issue 14 bring and fail before them: they are disabled here,
-# to be enabled once the fix named beside them is merged.
+if(ZERMELO_SANITIZE)  # coarser graphs and longer hang guards (tests/soak/soak.py)
+  set_tests_properties(soak_short PROPERTIES ENVIRONMENT ZERMELO_SANITIZE=1)
+endif()
+# Faults, one test each (tests/soak/faults.py says what each asserts). Those in
+# fault_cases_needing_fixes assert the behaviour fixes of issue 14 bring, and fail before them:
+# disabled here, to be enabled once the fix named beside each is merged.
 set(fault_cases replaced deleted truncated_nc4 stalled_reader idle_connections cache_bound)
 set(fault_cases_needing_fixes
   truncated_classic      # defect 2: classic netCDF files shorter than their header says
@@ -183,6 +182,9 @@ foreach(case IN LISTS fault_cases fault_cases_needing_fixes)
       $<TARGET_FILE:zermelo-server> ${PROJECT_SOURCE_DIR}/proto ${CMAKE_CURRENT_BINARY_DIR}/faults
       ${PROJECT_SOURCE_DIR}/../shared/data/ocean ${case})
   set_tests_properties(faults_${case} PROPERTIES TIMEOUT 900 COST 500)
+  if(ZERMELO_SANITIZE)
+    set_tests_properties(faults_${case} PROPERTIES ENVIRONMENT ZERMELO_SANITIZE=1)
+  endif()
 endforeach()
 foreach(case IN LISTS fault_cases_needing_fixes)
   set_tests_properties(faults_${case} PROPERTIES DISABLED TRUE)

@@ -50,7 +50,8 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import harness as h  # noqa: E402
 import soak  # noqa: E402 (the missions and their signatures)
 
-TIMEOUT_S = 120.0  # hang guard on each call
+COARSE = soak.SANITIZED  # sanitizer builds: coarser graphs (soak.valid_mission)
+TIMEOUT_S = soak.CALL_TIMEOUT_S  # hang guard on each call
 FAULT_S = 8.0      # how long each fault runs
 # Codes a failed load may end with: each names the file (NOT_FOUND, INVALID_ARGUMENT,
 # FAILED_PRECONDITION are core's load errors; DATA_LOSS would fit a short file as well).
@@ -103,7 +104,7 @@ class Monitor(threading.Thread):
         except h.grpc.RpcError as e:
             self.failures.append("health: %s %s" % (e.code().name, e.details()))
         try:
-            result, _ = h.plan(stub, soak.valid_mission("jet_0.4_zatve", False), TIMEOUT_S)
+            result, _ = h.plan(stub, soak.valid_mission("jet_0.4_zatve", COARSE), TIMEOUT_S)
             if soak.result_signature(result) != self.jet_ref:
                 self.failures.append("jet plan %s, expected %s" % (
                     soak.result_signature(result), self.jet_ref))
@@ -147,7 +148,7 @@ class Case:
         self.channel = h.channel(self.server.address)
         h.wait_ready(self.channel)
         self.stub = h.planner_pb2_grpc.PlannerStub(self.channel)
-        result, _ = h.plan(self.stub, soak.valid_mission("jet_0.4_zatve", False), TIMEOUT_S)
+        result, _ = h.plan(self.stub, soak.valid_mission("jet_0.4_zatve", COARSE), TIMEOUT_S)
         self.jet_ref = soak.result_signature(result)
 
     def path(self, file_name):
@@ -166,7 +167,7 @@ class Case:
     def plan(self, name, stub=None):
         stub = stub or self.stub
         return code_and_details(lambda: soak.result_signature(
-            h.plan(stub, soak.valid_mission(name, False), TIMEOUT_S)[0]))
+            h.plan(stub, soak.valid_mission(name, COARSE), TIMEOUT_S)[0]))
 
     def monitor(self):
         m = Monitor(self.server.address, self.jet_ref)
@@ -586,13 +587,14 @@ def truncated_during_load(args):
 
 def stalled_reader(args):
     """Clients that stop reading a stream whose result (about 80 KB: a plan with every export)
-    is bigger than HTTP/2's initial 64 KB flow-control window, so the server cannot send it."""
+    is bigger than their receive window, so the server cannot send it."""
     case = Case(args, "stalled_reader", ["wa_RTOFS_global.nc"], extra=["--pool-threads", "2"])
     c = case.checks
     ref = case.plan("rtofs_exports")[2]
-    mission = soak.valid_mission("rtofs_exports", False)
+    mission = soak.valid_mission("rtofs_exports", COARSE)
     size = h.plan(case.stub, mission, TIMEOUT_S)[0].ByteSize()
-    c.check(size > 65535, "the result is bigger than the flow-control window (%d bytes)" % size)
+    c.check(size > 2 * 16384, "the result (%d bytes) is bigger than the stalled clients' 16 KB "
+            "receive window" % size)
     monitor = case.monitor()
     rss_before = h.rss_kib(case.server.pid)
 

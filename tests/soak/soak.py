@@ -34,7 +34,10 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import harness as h  # noqa: E402
 
 T_STAR_P1 = 8.518127515  # the jet benchmark's optimum from optimal control (DESIGN.md)
-CALL_TIMEOUT_S = 120.0   # hang guard on every call that is not about deadlines
+# Sanitizer builds (ZERMELO_SANITIZE=1 in the environment, as CMake sets it for these tests, or
+# --coarse) run the server 10 to 200 times slower: coarser graphs and a longer hang guard.
+SANITIZED = os.environ.get("ZERMELO_SANITIZE") == "1"
+CALL_TIMEOUT_S = 300.0 if SANITIZED else 120.0  # hang guard on calls not about deadlines
 
 # ---- The valid requests, each with a reference answer computed before the load starts -------
 
@@ -46,12 +49,12 @@ JET_VARIANTS = {  # name: (grid, method)
 
 
 def valid_mission(name, coarse):
-    """The valid missions by name; `coarse` doubles the graph spacing of the forecast missions
-    (sanitizer builds)."""
-    scale = 2.0 if coarse else 1.0
+    """The valid missions by name; `coarse` (sanitizer builds) makes the forecast missions' graph
+    spacing 4 times wider and the jet's at least 0.2."""
+    scale = 4.0 if coarse else 1.0
     if name in JET_VARIANTS:
         grid, method = JET_VARIANTS[name]
-        m = h.jet_mission(grid=grid)
+        m = h.jet_mission(grid=max(grid, 0.2) if coarse else grid)
         m.method = method
         return m
     if name == "rtofs":
@@ -245,7 +248,7 @@ class Client:
         return code_of(lambda: h.plan(self.stub, m, CALL_TIMEOUT_S) and None) + (variant,)
 
     def long_jet(self):
-        m = h.jet_mission(grid=0.01)
+        m = h.jet_mission(grid=0.01)  # seconds of work even for a fast build: it is stopped
         m.method = h.mission_pb2.SEARCH_METHOD_TVE
         m.path = h.mission_pb2.PATH_QUALITY_GRAPH
         return m
@@ -436,8 +439,9 @@ def main():
     parser.add_argument("--rss-min-seconds", type=float, default=300.0,
                         help="shorter runs report RSS without judging it")
     parser.add_argument("--health-bound", type=float, default=1.0, help="seconds")
-    parser.add_argument("--coarse", action="store_true",
-                        help="twice as coarse forecast graphs (sanitizer builds)")
+    parser.add_argument("--coarse", action="store_true", default=SANITIZED,
+                        help="coarser graphs, for sanitizer builds (default when "
+                        "ZERMELO_SANITIZE=1)")
     parser.add_argument("--seed", type=int, default=14)
     args = parser.parse_args()
     if not os.path.isdir(args.forecast_dir):
