@@ -71,6 +71,11 @@ class Checks:
         return ok
 
 
+def reached(signature):
+    """A plan's signature (soak.result_signature) that reached its goal."""
+    return bool(signature) and signature[0] == "OUTCOME_REACHED"
+
+
 def code_and_details(fn):
     """(code name, details, value) of a call."""
     try:
@@ -244,8 +249,8 @@ class Until:
 MAX_STORM_S = 300.0
 
 
-def storm(case, seconds, loaders, planners, fault, load_ids, plan_names, min_loads=20,
-          min_plans=6):
+def storm(case, seconds, loaders, planners, fault, load_ids, plan_names,
+          min_loads=8 if COARSE else 20, min_plans=4 if COARSE else 6):
     """Runs `fault()` in a loop while loader threads reload load_ids and planner threads plan
     plan_names, for `seconds` and at least min_loads loads and min_plans plans; returns (load
     outcomes, plan outcomes) as lists of (id, code, details, value)."""
@@ -302,7 +307,8 @@ def case_replaced(args):
     refs = {name: case.plan(name)[2] for name in ("rtofs", "wcofs")}
     rtofs_area = case.load("wa_RTOFS_global")[2].forecast.area
     wcofs_area = case.load("WCOFS_subset")[2].forecast.area
-    c.check(all(refs.values()), "reference plans through RTOFS and WCOFS")
+    c.check(all(reached(r) for r in refs.values()), "reference plans through RTOFS and WCOFS "
+            "reach their goals: %s" % refs)
     monitor = case.monitor()
 
     # 1. Atomic replacement by an identical copy: every load and plan succeeds, unchanged.
@@ -368,7 +374,7 @@ def replaced_in_place(args):
     case = Case(args, "replaced_in_place", ["WCOFS_subset.nc"])
     c = case.checks
     refs = {"wcofs": case.plan("wcofs")[2]}
-    c.check(refs["wcofs"] is not None, "reference plan through WCOFS")
+    c.check(reached(refs["wcofs"]), "reference plan through WCOFS: %s" % (refs["wcofs"],))
     monitor = case.monitor()
 
     def in_place():
@@ -410,7 +416,8 @@ def case_deleted(args):
     case = Case(args, "deleted", ["wa_RTOFS_global.nc", "WCOFS_subset.nc"])
     c = case.checks
     refs = {name: case.plan(name)[2] for name in ("rtofs", "wcofs")}
-    c.check(all(refs.values()), "reference plans through RTOFS and WCOFS")
+    c.check(all(reached(r) for r in refs.values()), "reference plans through RTOFS and WCOFS "
+            "reach their goals: %s" % refs)
     monitor = case.monitor()
 
     # A loaded forecast whose file is deleted keeps being served from the cache.
@@ -462,6 +469,7 @@ def truncated_nc4(args):
     case = Case(args, "truncated_nc4", ["WCOFS_subset.nc", "Nordic_subset.nc"])
     c = case.checks
     ref = case.plan("wcofs")[2]
+    c.check(reached(ref), "reference plan through WCOFS: %s" % (ref,))
     nordic_bytes = case.load("Nordic_subset")[2].forecast.bytes_in_memory
     monitor = case.monitor()
     for name, cut in (("WCOFS_subset.nc", 100), ("WCOFS_subset.nc", 200000),
@@ -492,7 +500,8 @@ def truncated_classic(args):
     ref_plan = case.plan("rtofs")[2]
     samples_req = rtofs_samples_request(RTOFS_LAST)
     ref_samples = samples_of(case.stub, samples_req)[2]
-    c.check(ref_plan is not None and ref_samples is not None, "reference plan and samples")
+    c.check(reached(ref_plan) and ref_samples is not None, "reference plan (%s) and samples"
+            % (ref_plan,))
     monitor = case.monitor()
     name = "wa_RTOFS_global.nc"
     for cut in (100, 5000):
@@ -540,7 +549,8 @@ def truncated_during_load(args):
         "WCOFS_subset": lambda: case.plan("wcofs"),
     }
     refs = {fid: f()[2] for fid, f in fingerprints.items()}
-    c.check(all(refs.values()), "reference samples of RTOFS and plan through WCOFS")
+    c.check(refs["wa_RTOFS_global"] is not None and reached(refs["WCOFS_subset"]),
+            "reference samples of RTOFS and plan through WCOFS")
     monitor = case.monitor()
     served_wrong, loads = [], []
     end_at = time.monotonic() + 2 * FAULT_S
@@ -591,6 +601,7 @@ def stalled_reader(args):
     case = Case(args, "stalled_reader", ["wa_RTOFS_global.nc"], extra=["--pool-threads", "2"])
     c = case.checks
     ref = case.plan("rtofs_exports")[2]
+    c.check(reached(ref), "reference plan with every export: %s" % (ref,))
     mission = soak.valid_mission("rtofs_exports", COARSE)
     size = h.plan(case.stub, mission, TIMEOUT_S)[0].ByteSize()
     c.check(size > 2 * 16384, "the result (%d bytes) is bigger than the stalled clients' 16 KB "
@@ -725,7 +736,8 @@ def cache_bound(args):
     refs = {}
     for name in ("rtofs", "wcofs", "arctic_dive"):
         refs[name] = case.plan(name)[2]
-    c.check(all(refs.values()), "reference plans through RTOFS, WCOFS and Arctic, one at a time")
+    c.check(all(reached(r) for r in refs.values()), "reference plans through RTOFS, WCOFS and "
+            "Arctic, one at a time, reach their goals: %s" % refs)
     sizes = {}
     for f in files:
         code, details, reply = case.load(f[:-3])
@@ -750,7 +762,9 @@ def cache_bound(args):
 
     listing = threading.Thread(target=lister, daemon=True)
     listing.start()
-    ids = [f[:-3] for f in files]
+    # Sanitizer builds take a minute or more to read the French coast (only to refuse it), and
+    # reads are serialised: the storm there loads the four that can fit.
+    ids = [f[:-3] for f in files if not (COARSE and f.startswith("dataset_french"))]
     loads, plans = storm(case, FAULT_S, 4, 3, lambda: time.sleep(0.1), ids,
                          ["rtofs", "wcofs", "arctic_dive"])
     stop_listing.set()

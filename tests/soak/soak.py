@@ -50,8 +50,9 @@ JET_VARIANTS = {  # name: (grid, method)
 
 def valid_mission(name, coarse):
     """The valid missions by name; `coarse` (sanitizer builds) makes the forecast missions' graph
-    spacing 4 times wider and the jet's at least 0.2."""
-    scale = 4.0 if coarse else 1.0
+    spacing twice as wide (as the end-to-end test does; 3 times leaves RTOFS's goal behind land)
+    and the jet's at least 0.2."""
+    scale = 2.0 if coarse else 1.0
     if name in JET_VARIANTS:
         grid, method = JET_VARIANTS[name]
         m = h.jet_mission(grid=max(grid, 0.2) if coarse else grid)
