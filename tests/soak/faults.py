@@ -138,10 +138,14 @@ class Monitor(threading.Thread):
                          "" if not self.failures else ": " + "; ".join(self.failures[:5])))
 
 
+LIVE_CASES = []  # cleaned up by main() when a case ends with an exception
+
+
 class Case:
     """A server over a temporary copy of `files`; `stub` on a connection of its own."""
 
     def __init__(self, args, name, files, extra=(), log_level="info"):
+        LIVE_CASES.append(self)
         self.server_bin, self.proto, self.out, self.ocean = args
         self.name = name
         self.checks = Checks()
@@ -186,6 +190,8 @@ class Case:
         self.checks.check(alive and code == 0, "the server ran throughout and exits 0 on SIGTERM "
                           "(alive %s, exit %s)" % (alive, code))
         shutil.rmtree(self.work, ignore_errors=True)
+        if self in LIVE_CASES:
+            LIVE_CASES.remove(self)
         if self.checks.failures:
             print("%d check(s) failed; server log: %s" % (len(self.checks.failures),
                                                           self.server.log_path))
@@ -392,6 +398,10 @@ def replaced_in_place(args):
     loads, plans = storm(case, FAULT_S, 2, 2, in_place, ["WCOFS_subset"], ["wcofs"])
     summarize("WCOFS rewritten in place: loads", loads)
     summarize("plans", plans)
+    if not c.check(case.server.alive(), "the server survived the rewrites (exit %s; the log's "
+                   "last line: %s)" % (case.server.process.returncode,
+                                       case.server.log_text().strip().splitlines()[-1:])):
+        return case.end()
     ref_bytes = case.load("WCOFS_subset")[2].forecast.bytes_in_memory
     bad_loads = [(code, d[:100]) for _, code, d, reply in loads
                  if not ((code == "OK" and reply.forecast.bytes_in_memory == ref_bytes and
@@ -820,8 +830,15 @@ def main():
         return CASES[name]((server, proto, out, ocean))
     except Exception:  # noqa: BLE001 (a broken case is a failed test, with its trace)
         traceback.print_exc()
+        for case in LIVE_CASES:
+            print("FAIL: %s: the case broke off; server %s (log %s)" % (
+                case.name, "alive" if case.server.alive() else
+                "DEAD, exit %s" % case.server.process.returncode, case.server.log_path))
         return 1
     finally:
+        for case in LIVE_CASES:
+            case.server.stop()
+            shutil.rmtree(case.work, ignore_errors=True)
         shutil.rmtree(stubs, ignore_errors=True)
 
 
