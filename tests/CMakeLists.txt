@@ -180,3 +180,49 @@ set_tests_properties(e2e_cli_server python_grpc_client PROPERTIES TIMEOUT 900 CO
 if(ZERMELO_SANITIZE)
   set_tests_properties(e2e_cli_server PROPERTIES ENVIRONMENT ZERMELO_E2E_GRID_M=8000)
 endif()
+
+# Soak and faults (issue 14): the real zermelo-server under mixed traffic and injected faults,
+# driven by Python's grpcio (tests/soak/). The soak here is short: it judges status codes, the
+# answers, health within 1 s and a clean exit, and reports (without judging) RSS, which a short
+# run cannot judge; `scripts/soak.sh` runs the 10-minute soak that judges RSS growth too.
+add_test(NAME soak_short
+  COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/soak/soak.py
+    --server $<TARGET_FILE:zermelo-server> --proto ${PROJECT_SOURCE_DIR}/proto
+    --out ${CMAKE_CURRENT_BINARY_DIR}/soak --forecast-dir ${PROJECT_SOURCE_DIR}/../shared/data/ocean
+    --seconds 40)
+set_tests_properties(soak_short PROPERTIES TIMEOUT 900 COST 1000)
+if(ZERMELO_SANITIZE)  # coarser graphs and longer hang guards (tests/soak/soak.py)
+  set_tests_properties(soak_short PROPERTIES ENVIRONMENT ZERMELO_SANITIZE=1)
+endif()
+# Faults, one test each (tests/soak/faults.py says what each asserts). Those in
+# fault_cases_needing_fixes assert the behaviour fixes of issue 14 bring, and fail before them:
+# disabled here, to be enabled once the fix named beside each is merged.
+set(fault_cases replaced deleted truncated_nc4 stalled_reader idle_connections cache_bound)
+set(fault_cases_needing_fixes
+  truncated_classic      # defect 2: classic netCDF files shorter than their header says
+  truncated_during_load  # a file that shrinks while it is read (classic and netCDF-4)
+  replaced_in_place)     # the same, by a rewrite in place
+foreach(case IN LISTS fault_cases fault_cases_needing_fixes)
+  add_test(NAME faults_${case}
+    COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/soak/faults.py
+      $<TARGET_FILE:zermelo-server> ${PROJECT_SOURCE_DIR}/proto ${CMAKE_CURRENT_BINARY_DIR}/faults
+      ${PROJECT_SOURCE_DIR}/../shared/data/ocean ${case})
+  set_tests_properties(faults_${case} PROPERTIES TIMEOUT 900 COST 500)
+  if(ZERMELO_SANITIZE)
+    set_tests_properties(faults_${case} PROPERTIES ENVIRONMENT ZERMELO_SANITIZE=1)
+  endif()
+endforeach()
+foreach(case IN LISTS fault_cases_needing_fixes)
+  set_tests_properties(faults_${case} PROPERTIES DISABLED TRUE)
+endforeach()
+# Under the sanitizers the server plans 10 to 200 times slower: on the shared 2-core machine
+# these tests were written on (load average 30), one plan with every export took 80 s and the
+# soak's references 5 minutes, so their verdicts there are not yet known. With ZERMELO_SANITIZE=1
+# they use coarser graphs and 300 s hang guards; they stay disabled in the asan build until they
+# are sized on a quiet machine (remove this block to run them).
+if(ZERMELO_SANITIZE)
+  foreach(case IN LISTS fault_cases)
+    set_tests_properties(faults_${case} PROPERTIES DISABLED TRUE)
+  endforeach()
+  set_tests_properties(soak_short PROPERTIES DISABLED TRUE)
+endif()
