@@ -28,6 +28,7 @@ add_executable(core_test
   core/gridded_field_test.cc
   core/land_obstacles_test.cc
   core/local_frame_test.cc
+  core/mission_limits_test.cc
   core/mission_test.cc
   core/netcdf_curvilinear_test.cc
   core/netcdf_reader_test.cc

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <utility>
 
@@ -13,8 +14,9 @@ Status EdgeCostOptions::Validate() const {
   if (!(speed > 0.0) || !std::isfinite(speed)) {
     return InvalidArgument("speed must be a positive number (got " + FormatNumber(speed) + ")");
   }
-  if (!(relative_tolerance > 0.0) || !(relative_tolerance < 1e-1)) {
-    return InvalidArgument("edge relative_tolerance must be in (0, 0.1) (got " +
+  if (!(relative_tolerance >= kMinRelativeTolerance) || !(relative_tolerance < 1e-1)) {
+    return InvalidArgument("edge relative_tolerance must be in [" +
+                           FormatNumber(kMinRelativeTolerance) + ", 0.1) (got " +
                            FormatNumber(relative_tolerance) + ")");
   }
   if (max_halvings < 1 || max_halvings > 60) {
@@ -33,6 +35,10 @@ std::optional<double> GroundSpeed(const Vec2& direction, const Vec2& w, double s
 }
 
 namespace {
+
+// The rounding an error estimate carries, in units of epsilon times |t|: t is rounded in each of
+// the three RK4 steps it is compared through.
+constexpr double kRoundingUlps = 16.0;
 
 // dt/ds along one edge: the time the vehicle needs per unit distance at (s, t). A point where the
 // vehicle cannot hold the line marks the whole edge infeasible.
@@ -99,14 +105,18 @@ std::optional<double> EdgeCost::TravelTime(const Vec2& a, const Vec2& b, double 
     if (pace.infeasible()) break;
     const double error = std::abs(t_halves - t_full);
     const double segment_time = t_halves - t;
-    if (error <= tol * segment_time || h <= min_step) {
+    // Far from time 0 (Unix seconds are 1.7e9) a double resolves only ~ulp(t): an error within
+    // the rounding of t is met, else the step halves to min_step on every segment.
+    const double allowed = std::max(
+        tol * segment_time, kRoundingUlps * std::numeric_limits<double>::epsilon() * std::abs(t));
+    if (error <= allowed || h <= min_step) {
       t = t_halves + (t_halves - t_full) / 15.0;  // Richardson: both are fourth order
       done += h;
       if (t - t0 > max_time) return std::nullopt;
       if (done >= length) return t - t0;
       pace_start = pace.At(done, t);
       // Local error ~ h^5: grow toward the step that would just meet the tolerance.
-      const double ratio = error > 0.0 ? tol * segment_time / error : 32.0;
+      const double ratio = error > 0.0 ? allowed / error : 32.0;
       h = std::max(min_step, h * std::clamp(0.9 * std::pow(ratio, 0.2), 0.5, 4.0));
     } else {
       h = std::max(min_step, 0.5 * h);

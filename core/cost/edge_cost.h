@@ -27,6 +27,11 @@
 
 namespace zermelo::core {
 
+// The tightest relative_tolerance accepted: a segment's error estimate is the difference of two
+// times that each carry a few roundings of epsilon (2.2e-16) relative to their size, so below
+// about 1e-13 it is rounding noise that no step size can meet; 1e-12 keeps a margin of ten.
+inline constexpr double kMinRelativeTolerance = 1e-12;
+
 struct EdgeCostOptions {
   double speed = 0.5;                // vehicle speed through the water (field units / time unit)
   double relative_tolerance = 1e-5;  // per segment: |T(full) - T(halves)| <= tol * T(halves)

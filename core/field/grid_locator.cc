@@ -88,7 +88,7 @@ Result<GridLocator> GridLocator::MakeLattice(Box bounds, const std::optional<Box
     bounds.min = bounds.min.cwiseMax(area->min);
     bounds.max = bounds.max.cwiseMin(area->max);
     if (!(bounds.max.x() > bounds.min.x() && bounds.max.y() > bounds.min.y())) {
-      return InvalidArgument("the mission area does not overlap the forecast grid");
+      return InvalidArgument("the mission area " + std::string(kNoOverlapReason));
     }
   }
   GridLocator locator;

@@ -30,6 +30,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <string_view>
 #include <vector>
 
 #include <Eigen/Core>
@@ -53,6 +54,10 @@ struct GridLocation {
   Eigen::Matrix2d to_local_x;
   Eigen::Matrix2d to_local_y;
 };
+
+// The reason Create refuses an area that no cell of the grid reaches (callers that treat that
+// as "no data here" rather than an error look for it).
+inline constexpr std::string_view kNoOverlapReason = "does not overlap the forecast grid";
 
 class GridLocator {
  public:

@@ -6,7 +6,9 @@
 #include <mutex>
 #include <numbers>
 #include <string>
+#include <string_view>
 #include <utility>
+#include <variant>
 #include <vector>
 
 #include <Eigen/LU>
@@ -28,6 +30,38 @@ std::string Positive(std::string_view field, double value) {
   return std::string(field) + ": must be positive (got " + FormatNumber(value) + ")";
 }
 
+Status WithinAnalyticTime(double t, std::string_view field) {
+  if (std::abs(t) <= kMaxAnalyticTime) return OkStatus();
+  return InvalidArgument(
+      std::string(field) + ": must be within +-" + FormatNumber(kMaxAnalyticTime) +
+      " for an analytic field, where double precision holds (got " + FormatNumber(t) + ")");
+}
+
+Status CheckAnalyticTimes(const MissionRequest& r) {
+  if (r.depart_time) {
+    if (Status s = WithinAnalyticTime(*r.depart_time, "depart_time"); !s.ok()) return s;
+  }
+  if (const auto& w = r.departure_window) {
+    if (Status s = WithinAnalyticTime(w->begin, "departure_window.begin"); !s.ok()) return s;
+    if (Status s = WithinAnalyticTime(w->end, "departure_window.end"); !s.ok()) return s;
+  }
+  return OkStatus();
+}
+
+// A goal where the glider already is leaves nothing to plan: most likely a wrong goto list.
+Status CheckGoalsMove(const MissionRequest& r) {
+  for (std::size_t k = 0; k < r.goals.size(); ++k) {
+    const Vec2& before = k == 0 ? r.start : r.goals[k - 1];
+    if (r.goals[k] == before) {
+      return InvalidArgument(
+          "goals[" + std::to_string(k) + "]: the same point as " +
+          (k == 0 ? std::string("the start") : "goals[" + std::to_string(k - 1) + "]") +
+          " (nothing to plan)");
+    }
+  }
+  return OkStatus();
+}
+
 Status ValidateScalars(const MissionRequest& r) {
   if (!(r.speed > 0.0) || !std::isfinite(r.speed)) {
     return InvalidArgument(Positive("speed", r.speed));
@@ -39,8 +73,14 @@ Status ValidateScalars(const MissionRequest& r) {
     return InvalidArgument("sectors: must be between 1 and 8 (got " + std::to_string(r.sectors) +
                            ")");
   }
-  if (!(r.tolerance > 0.0) || !(r.tolerance < 1.0)) {
-    return InvalidArgument("tolerance: must be in (0, 1) (got " + FormatNumber(r.tolerance) + ")");
+  if (std::holds_alternative<ForecastSource>(r.source) && r.speed > kMaxForecastSpeedMps) {
+    return InvalidArgument("speed: at most " + FormatNumber(kMaxForecastSpeedMps) +
+                           " m/s through the water (got " + FormatNumber(r.speed) + ")");
+  }
+  if (!(r.tolerance >= kMinRelativeTolerance) || !(r.tolerance < 0.1)) {
+    return InvalidArgument("tolerance: must be within [" + FormatNumber(kMinRelativeTolerance) +
+                           ", 0.1): tighter than that a double cannot tell (got " +
+                           FormatNumber(r.tolerance) + ")");
   }
   if (Status s = r.search.Validate(); !s.ok()) return InvalidArgument("search: " + s.message());
   if (r.refine) {
@@ -75,7 +115,10 @@ Status ValidateScalars(const MissionRequest& r) {
           "departure_window: time_tolerance and sample_grid_spacing must be 0 or positive");
     }
   }
-  return OkStatus();
+  if (std::holds_alternative<AnalyticSource>(r.source)) {
+    if (Status s = CheckAnalyticTimes(r); !s.ok()) return s;
+  }
+  return CheckGoalsMove(r);
 }
 
 // Serialises progress reports from the mission's thread and the pool's.

@@ -11,7 +11,8 @@
 // the caller's thread pool, then plans that departure.
 //
 // Errors: INVALID_ARGUMENT naming the request field ("goals[1]: (-124.2, 48.3) is on land in
-// wa_RTOFS_global.nc", "speed: must be positive (got 0)"); OUT_OF_RANGE for a time outside the
+// wa_RTOFS_global.nc", "speed: must be positive (got 0)", "goals[0]: the same point as the
+// start"); OUT_OF_RANGE for a time outside the
 // forecast; CANCELLED / DEADLINE_EXCEEDED when `stop` fires before anything usable. A route that
 // does not exist is not an error but an outcome (kUnreachable, with the reason). Thread-safe: the
 // request's field is only read, so many missions may run at once over one loaded forecast.
@@ -59,6 +60,14 @@ struct AnalyticSource {
 
 using MissionSource = std::variant<ForecastSource, AnalyticSource>;
 
+// Times of an analytic field are bounded where a double still resolves a plan: at |t| <= 1e6 the
+// spacing of doubles is 1.2e-10, 1e-11 of the jet's travel times; at 1e16 it is 2, and a travel
+// time of 8.5 rounds away.
+inline constexpr double kMaxAnalyticTime = 1e6;
+// Speed through the water over a forecast, m/s: ocean gliders fly 0.2 to 0.5, propeller AUVs up
+// to 2 or 3; a higher figure is a unit mistake (knots, km/h, cm/s), not a vehicle.
+inline constexpr double kMaxForecastSpeedMps = 5.0;
+
 struct DepartureWindow {
   double begin = 0.0;           // earliest departure, in the field's time
   double end = 0.0;             // latest departure, >= begin
@@ -86,8 +95,9 @@ struct MissionRequest {
   std::optional<DiveProfile> dive;  // forecasts only; none: the glider flies at the surface
   double grid_spacing = 2000.0;     // m (field units for analytic)
   int sectors = 3;
-  SearchOptions search;     // the method and its pruning
-  double tolerance = 1e-5;  // relative tolerance of every edge's time integration
+  SearchOptions search;  // the method and its pruning
+  // Relative tolerance of every edge's time integration, in [kMinRelativeTolerance, 0.1).
+  double tolerance = 1e-5;
   bool smooth = true;
   bool refine = false;
   RefinementOptions refinement;

@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <string_view>
 #include <variant>
 
 #include "core/common/format.h"
+#include "core/field/grid_locator.h"
 #include "core/geo/local_frame.h"
 
 namespace zermelo::core {
@@ -85,6 +87,11 @@ Result<std::vector<CurrentAtPoint>> SampleForecast(const ForecastSource& source,
         return GriddedCurrentField::Create(data, frame, source.interpolation, area);
       },
       source.grid);
+  // Points with no water of the grid near them are samples with valid = false, like a point
+  // on land, not a failed call: a map's corner may lie off the forecast.
+  if (!field.ok() && field.status().message().find(kNoOverlapReason) != std::string::npos) {
+    return std::vector<CurrentAtPoint>(points.size());
+  }
   if (!field.ok()) return field.status();
   std::vector<CurrentAtPoint> samples;
   samples.reserve(points.size());
