@@ -3,12 +3,14 @@
 #include <cctype>
 #include <fstream>
 #include <iterator>
+#include <optional>
 #include <sstream>
 #include <string_view>
 #include <utility>
 
 #include <grpcpp/security/auth_context.h>
 #include <grpcpp/support/status.h>
+#include <spdlog/spdlog.h>
 
 namespace zermelo::server {
 namespace {
@@ -71,8 +73,20 @@ grpc::Status BearerTokenProcessor::Process(const InputMetadata& auth_metadata,
       return grpc::Status::OK;
     }
   }
-  return {grpc::StatusCode::UNAUTHENTICATED,
-          presented ? "invalid bearer token" : "missing bearer token"};
+  return Refuse(presented);
+}
+
+grpc::Status BearerTokenProcessor::Refuse(bool presented) {
+  const char* reason = presented ? "invalid bearer token" : "missing bearer token";
+  const std::uint64_t total = ++failures_;
+  if (const std::optional<std::uint64_t> events =
+          failure_log_.Record(RateLimitedLog::Clock::now())) {
+    spdlog::warn(
+        "auth: refused {} call(s) since the last such line, the latest for a {} ({} "
+        "refused since start)",
+        *events, reason, total);
+  }
+  return {grpc::StatusCode::UNAUTHENTICATED, reason};
 }
 
 core::Result<std::shared_ptr<grpc::ServerCredentials>> BuildServerCredentials(

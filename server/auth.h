@@ -2,6 +2,9 @@
 // certificates) and bearer tokens checked by an AuthMetadataProcessor before any handler runs.
 #pragma once
 
+#include <atomic>
+#include <chrono>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -10,6 +13,7 @@
 #include <grpcpp/security/server_credentials.h>
 
 #include "core/common/status.h"
+#include "server/rate_limited_log.h"
 #include "server/server_config.h"
 
 namespace zermelo::server {
@@ -27,12 +31,19 @@ core::Result<std::shared_ptr<grpc::ServerCredentials>> BuildServerCredentials(
 // UNAUTHENTICATED ("missing bearer token" / "invalid bearer token"). It never logs a token, and
 // consumes the authorization metadata so handlers do not see it. On success it adds the auth
 // context property "zermelo.token_index" (the token's line among the non-comment lines, from 0)
-// so a server can say which client called without naming the token. Non-blocking, thread-safe.
+// so a server can say which client called without naming the token. Failed authentications are
+// counted and logged at warn level, at most one line per kFailureLogInterval (saying how many it
+// stands for), so that a client looping on a bad token cannot flood the log. Non-blocking,
+// thread-safe.
 class BearerTokenProcessor : public grpc::AuthMetadataProcessor {
  public:
   static constexpr const char* kTokenIndexProperty = "zermelo.token_index";
+  static constexpr std::chrono::seconds kFailureLogInterval{10};
 
   explicit BearerTokenProcessor(std::vector<std::string> tokens);
+
+  // Calls refused since start.
+  std::uint64_t failures() const { return failures_.load(); }
 
   bool IsBlocking() const override { return false; }
   grpc::Status Process(const InputMetadata& auth_metadata, grpc::AuthContext* context,
@@ -40,7 +51,11 @@ class BearerTokenProcessor : public grpc::AuthMetadataProcessor {
                        OutputMetadata* response_metadata) override;
 
  private:
+  grpc::Status Refuse(bool presented);
+
   const std::vector<std::string> tokens_;
+  std::atomic<std::uint64_t> failures_{0};
+  RateLimitedLog failure_log_{kFailureLogInterval};
 };
 
 // True when a and b are equal, in time that depends only on b's length.

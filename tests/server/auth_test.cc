@@ -13,7 +13,9 @@
 #include <gtest/gtest.h>
 
 #include "grpc/health/v1/health.grpc.pb.h"
+#include "server/rate_limited_log.h"
 #include "server/server_config.h"
+#include "tests/server/log_capture.h"
 #include "tests/server/temp_dir.h"
 #include "zermelo/v1/planner.grpc.pb.h"
 
@@ -253,6 +255,36 @@ TEST(AuthTest, ConstantTimeEquals) {
   EXPECT_FALSE(ConstantTimeEquals("ab", "abc"));
   EXPECT_FALSE(ConstantTimeEquals("abcd", "abc"));
   EXPECT_FALSE(ConstantTimeEquals(std::string("ab\0", 3), "ab"));
+}
+
+// Refusals are counted, and logged at once but not once per attempt.
+TEST(AuthTest, FailedAuthenticationsAreCountedAndLoggedRateLimited) {
+  test::LogCapture log;
+  BearerTokenProcessor processor({"s3cret"});
+  grpc::AuthMetadataProcessor::InputMetadata metadata;
+  const std::string bad = "Bearer wrong";
+  metadata.insert({grpc::string_ref("authorization"), grpc::string_ref(bad)});
+  for (int i = 0; i < 5; ++i) {
+    grpc::AuthMetadataProcessor::OutputMetadata consumed;
+    grpc::AuthMetadataProcessor::OutputMetadata response;
+    EXPECT_EQ(processor.Process(metadata, nullptr, &consumed, &response).error_code(),
+              grpc::StatusCode::UNAUTHENTICATED);
+  }
+  EXPECT_EQ(processor.failures(), 5U);
+  const std::vector<std::string> lines = log.LinesWith("auth: refused");
+  ASSERT_EQ(lines.size(), 1U) << "one line per interval, however many attempts";
+  EXPECT_NE(lines[0].find("invalid bearer token"), std::string::npos) << lines[0];
+  EXPECT_EQ(lines[0].find("wrong"), std::string::npos) << "never the token";
+}
+
+TEST(RateLimitedLogTest, HeldBackEventsAreCountedInTheNextLine) {
+  using Clock = RateLimitedLog::Clock;
+  RateLimitedLog limiter(std::chrono::seconds(10));
+  const Clock::time_point t0{};
+  EXPECT_EQ(limiter.Record(t0 + std::chrono::hours(1)), 1U) << "the first is logged at once";
+  EXPECT_FALSE(limiter.Record(t0 + std::chrono::hours(1) + std::chrono::seconds(1)));
+  EXPECT_FALSE(limiter.Record(t0 + std::chrono::hours(1) + std::chrono::seconds(9)));
+  EXPECT_EQ(limiter.Record(t0 + std::chrono::hours(1) + std::chrono::seconds(10)), 3U);
 }
 
 }  // namespace
