@@ -20,6 +20,7 @@
 #include "server/auth.h"
 #include "server/forecast_cache.h"
 #include "server/forecast_catalog.h"
+#include "server/message_limits.h"
 #include "server/planner_service.h"
 #include "server/server_config.h"
 #include "server/work_queue.h"
@@ -83,6 +84,7 @@ int Serve(const ServerConfig& config) {
   grpc::ServerBuilder builder;
   int port = 0;
   builder.AddListeningPort(config.listen, *credentials, &port);
+  builder.SetMaxSendMessageSize(static_cast<int>(kMaxSendMessageBytes));
   builder.RegisterService(&service);
   std::unique_ptr<grpc::Server> server = builder.BuildAndStart();
   if (!server || port == 0) {

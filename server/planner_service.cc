@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <exception>
+#include <filesystem>
 #include <functional>
 #include <memory>
 #include <unordered_set>
@@ -10,14 +11,17 @@
 
 #include <spdlog/spdlog.h>
 
+#include "core/common/safe_text.h"
 #include "core/field/analytic_fields.h"
 #include "core/mission/mission.h"
 #include "core/mission/sample_currents.h"
 #include "server/forecast_description.h"
+#include "server/message_limits.h"
 #include "server/request_conversion.h"
 #include "server/result_conversion.h"
 #include "server/status_mapping.h"
 #include "server/stream_reactor.h"
+#include "server/unary_reactor.h"
 
 namespace zermelo::server {
 
@@ -33,16 +37,18 @@ struct PlannerService::CallInfo {
 
 namespace {
 
+// The message echoes client input (ids, file names): escaped, so that it stays one log line.
 void LogCall(const char* method, std::uint64_t id, const std::string& peer,
              Clock::time_point started, const grpc::Status& status) {
   const double latency_ms =
       std::chrono::duration<double, std::milli>(Clock::now() - started).count();
   if (status.ok()) {
-    spdlog::info("rpc method={} id={} peer={} code=OK latency_ms={:.1f}", method, id, peer,
-                 latency_ms);
+    spdlog::info("rpc method={} id={} peer={} code=OK latency_ms={:.1f}", method, id,
+                 core::EscapeText(peer), latency_ms);
   } else {
     spdlog::info("rpc method={} id={} peer={} code={} latency_ms={:.1f} message=\"{}\"", method, id,
-                 peer, static_cast<int>(status.error_code()), latency_ms, status.error_message());
+                 core::EscapeText(peer), CodeName(status.error_code()), latency_ms,
+                 core::EscapeText(status.error_message(), kMaxStatusMessageBytes));
   }
 }
 
@@ -62,9 +68,6 @@ grpc::Status FromCore(const core::Status& status, const core::StopCondition& sto
       stop.ShouldStop()) {
     return StopStatus(stop, deadline);
   }
-  if (status.code() == core::StatusCode::kInternal) {
-    spdlog::error("internal error: {}", status.message());
-  }
   return ToGrpcStatus(status);
 }
 
@@ -74,7 +77,7 @@ grpc::Status Guarded(const char* method, std::uint64_t id,
   try {
     return body();
   } catch (const std::exception& e) {
-    spdlog::error("rpc method={} id={} threw: {}", method, id, e.what());
+    spdlog::error("rpc method={} id={} threw: {}", method, id, core::EscapeText(e.what(), 4096));
   } catch (...) {
     spdlog::error("rpc method={} id={} threw a non-standard exception", method, id);
   }
@@ -97,6 +100,9 @@ void PostStage(StreamReactor<Event>* reactor, v1::Stage stage, Clock::time_point
   reactor->Post(std::move(event), true);
 }
 
+// What a final event may hold: the send bound less room for the event's own framing.
+constexpr std::size_t kResultBytes = kMaxSendMessageBytes - 1024;
+
 grpc::Status Busy(const WorkQueue& queue) {
   return {grpc::StatusCode::RESOURCE_EXHAUSTED,
           "the server is busy: " + std::to_string(queue.running()) + " running and " +
@@ -112,6 +118,25 @@ double FirstTime(const ResolvedForecast& forecast) {
   return core::TimeSteps(forecast.gridded->grid).front();
 }
 
+// Core and load errors name a forecast file by its path on the server; the client named it by id
+// or file name, and the server's layout is none of its business: the directory is cut out.
+grpc::Status WithoutServerPaths(const grpc::Status& status,
+                                const std::vector<std::string>& directories) {
+  if (status.ok()) return status;
+  std::string message = status.error_message();
+  for (const std::string& directory : directories) {
+    if (directory.size() < 2 || directory.front() != '/') continue;  // "/", relative: not a path
+    for (const auto& [from, to] : {std::pair{directory + "/", std::string()},
+                                   std::pair{directory, std::string("the forecast directory")}}) {
+      for (std::size_t at = message.find(from); at != std::string::npos;
+           at = message.find(from, at + to.size())) {
+        message.replace(at, from.size(), to);
+      }
+    }
+  }
+  return {status.error_code(), message};
+}
+
 core::MissionSource SourceOf(const ResolvedForecast& forecast,
                              const core::InterpolationOptions& interpolation) {
   if (forecast.analytic()) {
@@ -125,6 +150,8 @@ core::MissionSource SourceOf(const ResolvedForecast& forecast,
 PlannerService::PlannerService(ServerConfig config, ForecastCatalog catalog, ForecastCache* cache,
                                WorkQueue* queue)
     : config_(std::move(config)), catalog_(std::move(catalog)), cache_(cache), queue_(queue) {
+  // Canonical first: it is the longer one when the configured path is relative or a symlink.
+  server_dirs_ = {catalog_.directory().string(), config_.forecast_dir};
   if (config_.builtins) {
     builtins_.push_back({"jet",
                          "the meandering jet of DESIGN.md (dimensionless; x 0..10, y -4..4; "
@@ -152,10 +179,11 @@ PlannerService::CallInfo PlannerService::StartCall(grpc::CallbackServerContext* 
   return call;
 }
 
-void PlannerService::FinishUnary(grpc::ServerUnaryReactor* reactor, const CallInfo& call,
-                                 const grpc::Status& status) {
-  LogCall(call.method, call.id, call.peer, call.started, status);
-  reactor->Finish(status);
+UnaryReactor* PlannerService::NewUnaryReactor(grpc::CallbackServerContext* context,
+                                              const CallInfo& call) {
+  return new UnaryReactor(context, [call](const grpc::Status& status) {
+    LogCall(call.method, call.id, call.peer, call.started, status);
+  });
 }
 
 grpc::Status PlannerService::Admission() const {
@@ -168,17 +196,21 @@ grpc::ServerUnaryReactor* PlannerService::SubmitUnary(grpc::CallbackServerContex
                                                       const grpc::Status& refusal,
                                                       std::function<grpc::Status()> job) {
   const CallInfo call = StartCall(context, method);
-  grpc::ServerUnaryReactor* reactor = context->DefaultReactor();
+  UnaryReactor* reactor = NewUnaryReactor(context, call);
   grpc::Status refused = Admission();
   if (refused.ok()) refused = refusal;
   if (!refused.ok()) {
-    FinishUnary(reactor, call, refused);
+    reactor->Complete(refused);
     return reactor;
   }
-  const bool admitted = queue_->TrySubmit([reactor, call, job = std::move(job)] {
-    FinishUnary(reactor, call, Guarded(call.method, call.id, job));
+  const bool admitted = queue_->TrySubmit([this, reactor, call, job = std::move(job)] {
+    // A call that waited in the queue past its deadline, or was cancelled there, does no work.
+    const core::StopCondition stop(reactor->stop_token(), call.deadline);
+    reactor->Complete(stop.ShouldStop()
+                          ? StopStatus(stop, call.deadline)
+                          : WithoutServerPaths(Guarded(call.method, call.id, job), server_dirs_));
   });
-  if (!admitted) FinishUnary(reactor, call, Busy(*queue_));
+  if (!admitted) reactor->Complete(Busy(*queue_));
   return reactor;
 }
 
@@ -187,7 +219,7 @@ grpc::ServerWriteReactor<Event>* PlannerService::SubmitStream(
     grpc::CallbackServerContext* context, const char* method, const grpc::Status& refusal,
     std::function<grpc::Status(StreamReactor<Event>*, const CallInfo&)> job) {
   const CallInfo call = StartCall(context, method);
-  auto* reactor = new StreamReactor<Event>([call](const grpc::Status& status) {
+  auto* reactor = new StreamReactor<Event>(context, [call](const grpc::Status& status) {
     LogCall(call.method, call.id, call.peer, call.started, status);
   });
   grpc::Status refused = Admission();
@@ -196,8 +228,9 @@ grpc::ServerWriteReactor<Event>* PlannerService::SubmitStream(
     reactor->Complete(refused);
     return reactor;
   }
-  const bool admitted = queue_->TrySubmit([reactor, call, job = std::move(job)] {
-    reactor->Complete(Guarded(call.method, call.id, [&] { return job(reactor, call); }));
+  const bool admitted = queue_->TrySubmit([this, reactor, call, job = std::move(job)] {
+    reactor->Complete(WithoutServerPaths(
+        Guarded(call.method, call.id, [&] { return job(reactor, call); }), server_dirs_));
   });
   if (!admitted) reactor->Complete(Busy(*queue_));
   return reactor;
@@ -215,6 +248,7 @@ core::Result<ResolvedForecast> PlannerService::Resolve(const std::string& id,
     return core::InvalidArgument(std::string(field) +
                                  ": missing (ListForecasts lists the forecasts)");
   }
+  if (core::Status s = CheckForecastId(id, field); !s.ok()) return s;
   for (const BuiltinField& builtin : builtins_) {
     if (builtin.id == id) return ResolvedForecast{id, nullptr, &builtin};
   }
@@ -222,8 +256,8 @@ core::Result<ResolvedForecast> PlannerService::Resolve(const std::string& id,
     return ResolvedForecast{id, std::move(loaded), nullptr};
   }
   if (!catalog_.configured()) {
-    return core::NotFound(std::string(field) + ": no forecast '" + id +
-                          "' (this server has no forecast directory; ListForecasts lists the "
+    return core::NotFound(std::string(field) + ": no forecast " + core::QuoteText(id) +
+                          " (this server has no forecast directory; ListForecasts lists the "
                           "built-in ones)");
   }
   core::Result<CatalogEntry> entry = catalog_.Resolve(id, field);
@@ -237,7 +271,7 @@ grpc::ServerUnaryReactor* PlannerService::ListForecasts(grpc::CallbackServerCont
                                                         const v1::ListForecastsRequest* /*request*/,
                                                         v1::ListForecastsResponse* response) {
   const CallInfo call = StartCall(context, "ListForecasts");
-  grpc::ServerUnaryReactor* reactor = context->DefaultReactor();
+  UnaryReactor* reactor = NewUnaryReactor(context, call);
   std::unordered_set<std::string> listed;
   for (const BuiltinField& builtin : builtins_) {
     DescribeBuiltin(builtin, response->add_forecasts());
@@ -257,34 +291,36 @@ grpc::ServerUnaryReactor* PlannerService::ListForecasts(grpc::CallbackServerCont
   }
   response->set_cache_bytes_used(cache_->bytes_used());
   response->set_cache_bytes_limit(cache_->byte_limit());
-  FinishUnary(reactor, call, grpc::Status::OK);
+  reactor->Complete(grpc::Status::OK);
   return reactor;
 }
 
 grpc::ServerUnaryReactor* PlannerService::LoadForecast(grpc::CallbackServerContext* context,
                                                        const v1::LoadForecastRequest* request,
                                                        v1::LoadForecastResponse* response) {
-  return SubmitUnary(context, "LoadForecast", grpc::Status::OK, [this, request, response] {
-    for (const BuiltinField& builtin : builtins_) {
-      if (builtin.id == request->id()) {
-        DescribeBuiltin(builtin, response->mutable_forecast());
-        return grpc::Status::OK;
-      }
-    }
-    if (!catalog_.configured()) {
-      return grpc::Status(
-          grpc::StatusCode::NOT_FOUND,
-          "id: no forecast '" + request->id() + "' (this server has no forecast directory)");
-    }
-    core::Result<CatalogEntry> entry = catalog_.Resolve(request->id(), "id");
-    if (!entry.ok()) return ToGrpcStatus(entry.status());
-    core::Result<CacheGetResult> got = cache_->Get(*entry, request->reload());
-    if (!got.ok()) return ToGrpcStatus(got.status());
-    DescribeLoaded(*got->forecast, response->mutable_forecast());
-    if (got->loaded_now) *response->mutable_load_time() = ToDuration(got->forecast->load_s);
-    for (const std::string& id : got->evicted) response->add_evicted(id);
-    return grpc::Status::OK;
-  });
+  return SubmitUnary(context, "LoadForecast", ToGrpcStatus(CheckForecastId(request->id(), "id")),
+                     [this, request, response] {
+                       for (const BuiltinField& builtin : builtins_) {
+                         if (builtin.id == request->id()) {
+                           DescribeBuiltin(builtin, response->mutable_forecast());
+                           return grpc::Status::OK;
+                         }
+                       }
+                       if (!catalog_.configured()) {
+                         return grpc::Status(grpc::StatusCode::NOT_FOUND,
+                                             "id: no forecast " + core::QuoteText(request->id()) +
+                                                 " (this server has no forecast directory)");
+                       }
+                       core::Result<CatalogEntry> entry = catalog_.Resolve(request->id(), "id");
+                       if (!entry.ok()) return ToGrpcStatus(entry.status());
+                       core::Result<CacheGetResult> got = cache_->Get(*entry, request->reload());
+                       if (!got.ok()) return ToGrpcStatus(got.status());
+                       DescribeLoaded(*got->forecast, response->mutable_forecast());
+                       if (got->loaded_now)
+                         *response->mutable_load_time() = ToDuration(got->forecast->load_s);
+                       for (const std::string& id : got->evicted) response->add_evicted(id);
+                       return grpc::Status::OK;
+                     });
 }
 
 grpc::ServerUnaryReactor* PlannerService::SampleCurrents(grpc::CallbackServerContext* context,
@@ -308,6 +344,9 @@ grpc::ServerUnaryReactor* PlannerService::SampleCurrents(grpc::CallbackServerCon
       if (!p.ok()) return ToGrpcStatus(p.status());
       points.push_back(*p);
     }
+    core::Result<core::InterpolationOptions> interpolation =
+        ToCoreInterpolation(request->interpolation(), "interpolation");
+    if (!interpolation.ok()) return ToGrpcStatus(interpolation.status());
     double time = FirstTime(*forecast);
     if (request->has_time()) {
       core::Result<double> t = ToCoreTime(request->time(), analytic, "time");
@@ -315,8 +354,7 @@ grpc::ServerUnaryReactor* PlannerService::SampleCurrents(grpc::CallbackServerCon
       time = *t;
     }
     core::Result<std::vector<core::CurrentAtPoint>> samples =
-        core::SampleCurrents(SourceOf(*forecast, ToCoreInterpolation(request->interpolation())),
-                             points, time, request->depth_m());
+        core::SampleCurrents(SourceOf(*forecast, *interpolation), points, time, request->depth_m());
     if (!samples.ok()) return ToGrpcStatus(samples.status());
     for (std::size_t k = 0; k < samples->size(); ++k) {
       v1::CurrentSample* out = response->add_samples();
@@ -335,11 +373,12 @@ namespace {
 // `window` is set for OptimizeDeparture. Events go to `reactor`; the final one is built by
 // `finish` from the mission result.
 template <typename Event>
-grpc::Status RunMission(
-    PlannerService& service, const ServerConfig& config, WorkQueue& queue,
-    const v1::MissionRequest& request, const v1::DepartureWindow* window, Clock::time_point started,
-    Clock::time_point deadline, StreamReactor<Event>* reactor,
-    const std::function<grpc::Status(const core::MissionResult&, bool)>& finish) {
+grpc::Status RunMission(PlannerService& service, const ServerConfig& config, WorkQueue& queue,
+                        const v1::MissionRequest& request, const v1::DepartureWindow* window,
+                        Clock::time_point started, Clock::time_point deadline,
+                        StreamReactor<Event>* reactor,
+                        const std::function<grpc::Status(const core::MissionResult&, bool,
+                                                         const core::StopCondition&)>& finish) {
   const core::StopCondition stop(reactor->stop_token(), deadline);
   if (stop.ShouldStop()) return StopStatus(stop, deadline);
   if (!service.IsLoaded(request.forecast_id())) {
@@ -376,7 +415,7 @@ grpc::Status RunMission(
   if (!result.ok()) return FromCore(result.status(), stop, deadline);
   if (result->outcome == core::MissionOutcome::kStopped) return StopStatus(stop, deadline);
   PostStage(reactor, v1::STAGE_EXPORTING, started, "", 1.0);
-  return finish(*result, analytic);
+  return finish(*result, analytic, stop);
 }
 
 }  // namespace
@@ -388,11 +427,13 @@ grpc::ServerWriteReactor<v1::PlanMissionEvent>* PlannerService::PlanMission(
       [this, request](StreamReactor<v1::PlanMissionEvent>* reactor, const CallInfo& call) {
         return RunMission<v1::PlanMissionEvent>(
             *this, config_, *queue_, request->mission(), nullptr, call.started, call.deadline,
-            reactor, [&](const core::MissionResult& result, bool analytic) -> grpc::Status {
+            reactor,
+            [&](const core::MissionResult& result, bool analytic,
+                const core::StopCondition& stop) -> grpc::Status {
               v1::PlanMissionEvent event;
-              const core::Status s =
-                  ToProtoResult(request->mission(), result, analytic, event.mutable_result());
-              if (!s.ok()) return ToGrpcStatus(s);
+              const core::Status s = ToProtoResult(request->mission(), result, analytic, stop,
+                                                   kResultBytes, event.mutable_result());
+              if (!s.ok()) return FromCore(s, stop, call.deadline);
               reactor->Post(std::move(event), false);
               return grpc::Status::OK;
             });
@@ -410,13 +451,17 @@ grpc::ServerWriteReactor<v1::OptimizeDepartureEvent>* PlannerService::OptimizeDe
         return RunMission<v1::OptimizeDepartureEvent>(
             *this, config_, *queue_, request->mission(), &request->window(), call.started,
             call.deadline, reactor,
-            [&](const core::MissionResult& result, bool analytic) -> grpc::Status {
+            [&](const core::MissionResult& result, bool analytic,
+                const core::StopCondition& stop) -> grpc::Status {
               v1::OptimizeDepartureEvent event;
               v1::DepartureResult* departure = event.mutable_result();
               if (result.departure) ToProtoDeparture(*result.departure, analytic, departure);
-              const core::Status s =
-                  ToProtoResult(request->mission(), result, analytic, departure->mutable_plan());
-              if (!s.ok()) return ToGrpcStatus(s);
+              const std::size_t samples_bytes = departure->ByteSizeLong();
+              const std::size_t budget =
+                  kResultBytes > samples_bytes ? kResultBytes - samples_bytes : 0;
+              const core::Status s = ToProtoResult(request->mission(), result, analytic, stop,
+                                                   budget, departure->mutable_plan());
+              if (!s.ok()) return FromCore(s, stop, call.deadline);
               reactor->Post(std::move(event), false);
               return grpc::Status::OK;
             });

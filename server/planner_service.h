@@ -26,6 +26,7 @@ namespace zermelo::server {
 
 template <typename Event>
 class StreamReactor;
+class UnaryReactor;
 
 class PlannerService final : public v1::Planner::CallbackService {
  public:
@@ -59,8 +60,8 @@ class PlannerService final : public v1::Planner::CallbackService {
  private:
   struct CallInfo;
   CallInfo StartCall(grpc::CallbackServerContext* context, const char* method);
-  static void FinishUnary(grpc::ServerUnaryReactor* reactor, const CallInfo& call,
-                          const grpc::Status& status);
+  // A reactor that logs the call (with the status the client saw) when it is over.
+  static UnaryReactor* NewUnaryReactor(grpc::CallbackServerContext* context, const CallInfo& call);
   grpc::Status Admission() const;
   // A call's work as a job on the queue. Refused at once (UNAVAILABLE while shutting down, then
   // `refusal` when it is not OK, RESOURCE_EXHAUSTED when the queue is full); otherwise `job` runs
@@ -78,6 +79,7 @@ class PlannerService final : public v1::Planner::CallbackService {
   ForecastCache* cache_;
   WorkQueue* queue_;
   std::vector<BuiltinField> builtins_;
+  std::vector<std::string> server_dirs_;  // the forecast directory's names, cut from statuses
   std::atomic<bool> shutting_down_{false};
   std::atomic<std::uint64_t> next_request_id_{1};
 };

@@ -1,11 +1,16 @@
 #include "server/request_conversion.h"
 
+#include <algorithm>
 #include <cmath>
+#include <map>
 #include <string>
 #include <utility>
 
+#include <google/protobuf/util/time_util.h>
+
 #include "core/common/format.h"
-#include "core/export/slocum_goto.h"
+#include "core/common/safe_text.h"
+#include "core/cost/edge_cost.h"
 
 namespace zermelo::server {
 namespace {
@@ -13,6 +18,7 @@ namespace {
 using core::InvalidArgument;
 using core::Result;
 using core::Status;
+using google::protobuf::util::TimeUtil;
 
 std::string Field(std::string_view parent, std::string_view child) {
   std::string name(parent);
@@ -30,6 +36,14 @@ Status Finite(double value, const std::string& field) {
   return InvalidArgument(field + ": must be finite (got " + core::FormatNumber(value) + ")");
 }
 
+// Analytic field times: within +-bound, where a double resolves a plan (core::kMaxAnalyticTime).
+Status AnalyticTime(double value, double bound, const std::string& field) {
+  if (Status s = Finite(value, field); !s.ok()) return s;
+  if (std::abs(value) <= bound) return core::OkStatus();
+  return InvalidArgument(field + ": must be within +-" + core::FormatNumber(bound) +
+                         ", where double precision holds (got " + core::FormatNumber(value) + ")");
+}
+
 Status PositiveOrUnset(double value, const std::string& field) {
   if (value == 0.0 || (std::isfinite(value) && value > 0.0)) return core::OkStatus();
   return InvalidArgument(field + ": must be positive, or 0 for the default (got " +
@@ -44,9 +58,13 @@ core::AxisScheme ToAxis(v1::AxisScheme scheme) {
       return core::AxisScheme::kCubic;
     case v1::AXIS_SCHEME_AKIMA:
       return core::AxisScheme::kAkima;
-    default:
+    default:  // UNSPECIFIED and LINEAR; unknown values are refused before
       return core::AxisScheme::kLinear;
   }
+}
+
+Status UnknownEnum(const std::string& field, int value) {
+  return InvalidArgument(field + ": unknown value " + std::to_string(value));
 }
 
 core::SearchMethod ToMethod(v1::SearchMethod method) {
@@ -65,20 +83,41 @@ core::SearchMethod ToMethod(v1::SearchMethod method) {
 }
 
 Status CheckEnums(const v1::MissionRequest& r) {
-  if (!v1::SearchMethod_IsValid(r.method())) {
-    return InvalidArgument("method: unknown value " + std::to_string(r.method()));
-  }
-  if (!v1::PathQuality_IsValid(r.path())) {
-    return InvalidArgument("path: unknown value " + std::to_string(r.path()));
-  }
+  if (!v1::SearchMethod_IsValid(r.method())) return UnknownEnum("method", r.method());
+  if (!v1::PathQuality_IsValid(r.path())) return UnknownEnum("path", r.path());
   if (!v1::BeyondForecast_IsValid(r.beyond_forecast())) {
-    return InvalidArgument("beyond_forecast: unknown value " + std::to_string(r.beyond_forecast()));
+    return UnknownEnum("beyond_forecast", r.beyond_forecast());
   }
+  if (Status s = ToCoreInterpolation(r.interpolation(), "interpolation").status(); !s.ok()) {
+    return s;
+  }
+  std::map<int, int> first_of;  // format -> its first index
   for (int k = 0; k < r.exports_size(); ++k) {
     const v1::ExportFormat format = r.exports(k);
     if (format == v1::EXPORT_FORMAT_UNSPECIFIED || !v1::ExportFormat_IsValid(format)) {
       return InvalidArgument(Indexed("exports", k) + ": unknown format " + std::to_string(format));
     }
+    // Each export is rendered in full: a repeated one multiplies the work and the answer's size.
+    const auto [it, added] = first_of.emplace(format, k);
+    if (!added) {
+      return InvalidArgument(Indexed("exports", k) + ": " + v1::ExportFormat_Name(format) +
+                             " is already asked for at " + Indexed("exports", it->second) +
+                             " (at most one export per format)");
+    }
+  }
+  return core::OkStatus();
+}
+
+// Echoed strings are bounded so that a request cannot make a large answer or status.
+Status CheckTexts(const v1::MissionRequest& r) {
+  if (r.title().size() > kMaxTitleBytes) {
+    return InvalidArgument("title: at most " + std::to_string(kMaxTitleBytes) + " bytes (got " +
+                           std::to_string(r.title().size()) + ")");
+  }
+  if (r.goals_goto().file_name().size() > kMaxFileNameBytes) {
+    return InvalidArgument("goals_goto.file_name: at most " + std::to_string(kMaxFileNameBytes) +
+                           " bytes (got " + std::to_string(r.goals_goto().file_name().size()) +
+                           ")");
   }
   return core::OkStatus();
 }
@@ -88,15 +127,16 @@ Status CheckExportsFit(const v1::MissionRequest& r, const ResolvedForecast& fore
   for (int k = 0; k < r.exports_size(); ++k) {
     if (r.exports(k) != v1::EXPORT_FORMAT_SVG) {
       return InvalidArgument(Indexed("exports", k) + ": " + v1::ExportFormat_Name(r.exports(k)) +
-                             " writes lon/lat, but '" + forecast.id +
-                             "' is an analytic field in its own frame (only EXPORT_FORMAT_SVG)");
+                             " writes lon/lat, but " + core::QuoteText(forecast.id) +
+                             " is an analytic field in its own frame (only EXPORT_FORMAT_SVG)");
     }
   }
   return core::OkStatus();
 }
 
 Status AddGotoGoals(const v1::GotoText& goto_text, std::vector<core::Vec2>& goals) {
-  const std::string name = goto_text.file_name().empty() ? "goals_goto" : goto_text.file_name();
+  const std::string name =
+      goto_text.file_name().empty() ? "goals_goto" : core::QuoteText(goto_text.file_name());
   Result<core::GotoList> list = core::ParseGotoList(goto_text.text(), name);
   if (!list.ok()) return InvalidArgument("goals_goto: " + list.status().message());
   for (const core::LonLat& p : list->waypoints) goals.emplace_back(p.lon_deg, p.lat_deg);
@@ -113,8 +153,9 @@ Result<std::vector<core::Vec2>> ToGoals(const v1::MissionRequest& r, bool analyt
   }
   if (r.has_goals_goto()) {
     if (analytic) {
-      return InvalidArgument("goals_goto: a goto list holds lon/lat, but '" + forecast.id +
-                             "' is an analytic field in its own frame");
+      return InvalidArgument("goals_goto: a goto list holds lon/lat, but " +
+                             core::QuoteText(forecast.id) +
+                             " is an analytic field in its own frame");
     }
     if (Status s = AddGotoGoals(r.goals_goto(), goals); !s.ok()) return s;
   }
@@ -143,6 +184,18 @@ Result<std::optional<core::DiveProfile>> ToDive(const v1::MissionRequest& r, boo
 Status ApplyPlanner(const v1::MissionRequest& r, bool analytic, core::MissionRequest& m) {
   if (Status s = PositiveOrUnset(r.grid_spacing_m(), "grid_spacing_m"); !s.ok()) return s;
   if (Status s = PositiveOrUnset(r.tolerance(), "tolerance"); !s.ok()) return s;
+  if (r.tolerance() != 0.0 &&
+      !(r.tolerance() >= core::kMinRelativeTolerance && r.tolerance() < kMaxTolerance)) {
+    return InvalidArgument("tolerance: must be within [" +
+                           core::FormatNumber(core::kMinRelativeTolerance) + ", " +
+                           core::FormatNumber(kMaxTolerance) +
+                           "), or 0 for 1e-5: tighter than that a double cannot tell (got " +
+                           core::FormatNumber(r.tolerance()) + ")");
+  }
+  if (r.sectors() < 0 || r.sectors() > kMaxSectors) {
+    return InvalidArgument("sectors: must be 1, 2 or 3, or 0 for 3 (got " +
+                           std::to_string(r.sectors()) + ")");
+  }
   if (!std::isfinite(r.corridor_width_m()) || r.corridor_width_m() < 0.0) {
     return InvalidArgument("corridor_width_m: must be >= 0 (got " +
                            core::FormatNumber(r.corridor_width_m()) + ")");
@@ -166,7 +219,46 @@ Status ApplyPlanner(const v1::MissionRequest& r, bool analytic, core::MissionReq
 
 }  // namespace
 
-core::InterpolationOptions ToCoreInterpolation(const v1::Interpolation& interpolation) {
+Status CheckForecastId(std::string_view id, std::string_view field) {
+  if (id.size() > kMaxFileNameBytes) {
+    return InvalidArgument(std::string(field) + ": at most " + std::to_string(kMaxFileNameBytes) +
+                           " bytes (got " + std::to_string(id.size()) + ": " + core::QuoteText(id) +
+                           ")");
+  }
+  const bool control = std::any_of(id.begin(), id.end(), [](char c) {
+    const auto byte = static_cast<unsigned char>(c);
+    return byte < 0x20 || byte == 0x7F;
+  });
+  if (control || !core::IsValidUtf8(id)) {
+    return InvalidArgument(std::string(field) + ": " + core::QuoteText(id) +
+                           " holds control characters or is not UTF-8 (no forecast id does)");
+  }
+  return core::OkStatus();
+}
+
+Result<core::GotoListOptions> ToGotoOptions(const v1::GotoOptions& g) {
+  core::GotoListOptions options;
+  // list_number 0 means 10 only when nothing else is set (a zero list number is a real list).
+  if (g.list_number() != 0 || g.max_waypoints_per_file() != 0 || g.capture_radius_m() != 0.0) {
+    options.list_number = g.list_number();
+  }
+  if (g.max_waypoints_per_file() != 0) options.max_waypoints_per_file = g.max_waypoints_per_file();
+  if (g.capture_radius_m() != 0.0) options.capture_radius_m = g.capture_radius_m();
+  if (Status s = options.Validate(); !s.ok()) return InvalidArgument("goto_options." + s.message());
+  return options;
+}
+
+Result<core::InterpolationOptions> ToCoreInterpolation(const v1::Interpolation& interpolation,
+                                                       std::string_view field) {
+  if (!v1::SpaceScheme_IsValid(interpolation.space())) {
+    return UnknownEnum(Field(field, "space"), interpolation.space());
+  }
+  if (!v1::AxisScheme_IsValid(interpolation.depth())) {
+    return UnknownEnum(Field(field, "depth"), interpolation.depth());
+  }
+  if (!v1::AxisScheme_IsValid(interpolation.time())) {
+    return UnknownEnum(Field(field, "time"), interpolation.time());
+  }
   core::InterpolationOptions options;
   switch (interpolation.space()) {
     case v1::SPACE_SCHEME_NEAREST:
@@ -175,7 +267,7 @@ core::InterpolationOptions ToCoreInterpolation(const v1::Interpolation& interpol
     case v1::SPACE_SCHEME_BICUBIC:
       options.space = core::SpaceScheme::kBicubic;
       break;
-    default:
+    default:  // UNSPECIFIED and BILINEAR
       options.space = core::SpaceScheme::kBilinear;
       break;
   }
@@ -233,13 +325,21 @@ Result<double> ToCoreTime(const v1::Time& time, bool analytic, std::string_view 
       if (t.nanos() < 0 || t.nanos() > 999999999) {
         return InvalidArgument(name + ".utc.nanos: must be within 0..999999999");
       }
+      if (t.seconds() < TimeUtil::kTimestampMinSeconds ||
+          t.seconds() > TimeUtil::kTimestampMaxSeconds) {
+        return InvalidArgument(name + ".utc.seconds: must be within years 0001 to 9999 (got " +
+                               std::to_string(t.seconds()) + ")");
+      }
       return static_cast<double>(t.seconds()) + 1e-9 * t.nanos();
     }
     case v1::Time::kFieldTime:
       if (!analytic) {
         return InvalidArgument(name + ": a gridded forecast takes utc, not field_time");
       }
-      if (Status s = Finite(time.field_time(), name + ".field_time"); !s.ok()) return s;
+      if (Status s = AnalyticTime(time.field_time(), core::kMaxAnalyticTime, name + ".field_time");
+          !s.ok()) {
+        return s;
+      }
       return time.field_time();
     case v1::Time::KIND_NOT_SET:
       break;
@@ -254,12 +354,30 @@ Result<double> ToCoreSpan(const v1::TimeSpan& span, bool analytic, std::string_v
       if (analytic) {
         return InvalidArgument(name + ": an analytic field takes field_time, not duration");
       }
-      return static_cast<double>(span.duration().seconds()) + 1e-9 * span.duration().nanos();
+      {
+        const auto& d = span.duration();
+        const bool valid = d.seconds() >= TimeUtil::kDurationMinSeconds &&
+                           d.seconds() <= TimeUtil::kDurationMaxSeconds &&
+                           d.nanos() > -1000000000 && d.nanos() < 1000000000 &&
+                           !(d.seconds() > 0 && d.nanos() < 0) &&
+                           !(d.seconds() < 0 && d.nanos() > 0);
+        if (!valid) {
+          return InvalidArgument(name + ".duration: not a valid Duration (seconds within +-" +
+                                 std::to_string(TimeUtil::kDurationMaxSeconds) +
+                                 ", nanos within +-999999999 and of the same sign)");
+        }
+        return static_cast<double>(d.seconds()) + 1e-9 * d.nanos();
+      }
     case v1::TimeSpan::kFieldTime:
       if (!analytic) {
         return InvalidArgument(name + ": a gridded forecast takes duration, not field_time");
       }
-      if (Status s = Finite(span.field_time(), name + ".field_time"); !s.ok()) return s;
+      // A span between two bounded times.
+      if (Status s =
+              AnalyticTime(span.field_time(), 2.0 * core::kMaxAnalyticTime, name + ".field_time");
+          !s.ok()) {
+        return s;
+      }
       return span.field_time();
     case v1::TimeSpan::KIND_NOT_SET:
       break;
@@ -272,13 +390,16 @@ Result<core::MissionRequest> ToCoreMission(const v1::MissionRequest& r,
                                            const ServerConfig& config) {
   const bool analytic = forecast.analytic();
   if (Status s = CheckEnums(r); !s.ok()) return s;
+  if (Status s = CheckTexts(r); !s.ok()) return s;
   if (Status s = CheckExportsFit(r, forecast); !s.ok()) return s;
+  // Checked before planning, so that a bad option does not cost a whole plan.
+  if (Status s = ToGotoOptions(r.goto_options()).status(); !s.ok()) return s;
   core::MissionRequest m;
   if (analytic) {
     m.source = core::AnalyticSource{forecast.id, forecast.builtin->field, nullptr};
   } else {
     m.source = core::ForecastSource{forecast.id, forecast.gridded->grid,
-                                    ToCoreInterpolation(r.interpolation())};
+                                    *ToCoreInterpolation(r.interpolation(), "interpolation")};
   }
   Result<core::Vec2> start = ToCorePoint(r.start(), analytic, "start");
   if (!start.ok()) return start.status();
@@ -294,6 +415,11 @@ Result<core::MissionRequest> ToCoreMission(const v1::MissionRequest& r,
   if (!(std::isfinite(r.speed_mps()) && r.speed_mps() > 0.0)) {
     return InvalidArgument("speed_mps: must be positive (got " + core::FormatNumber(r.speed_mps()) +
                            ")");
+  }
+  if (!analytic && r.speed_mps() > core::kMaxForecastSpeedMps) {
+    return InvalidArgument("speed_mps: at most " + core::FormatNumber(core::kMaxForecastSpeedMps) +
+                           " m/s through the water (got " + core::FormatNumber(r.speed_mps()) +
+                           "; a glider flies 0.2 to 0.5)");
   }
   m.speed = r.speed_mps();
   Result<std::optional<core::DiveProfile>> dive = ToDive(r, analytic);

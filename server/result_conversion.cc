@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -15,6 +16,7 @@
 #include "core/export/seaglider_targets.h"
 #include "core/export/slocum_goto.h"
 #include "core/mission/mission_map.h"
+#include "server/request_conversion.h"
 
 namespace zermelo::server {
 namespace {
@@ -60,17 +62,9 @@ core::Status AddFile(v1::ExportFormat format, std::string name, core::Result<std
 
 core::Status AddGotoFiles(const v1::MissionRequest& request, const core::Plan& plan, int index,
                           v1::PlanResult* out) {
-  core::GotoListOptions options;
-  const v1::GotoOptions& g = request.goto_options();
-  if (g.list_number() != 0 || g.max_waypoints_per_file() != 0 || g.capture_radius_m() != 0.0) {
-    options.list_number = g.list_number();
-  }
-  if (g.max_waypoints_per_file() != 0) options.max_waypoints_per_file = g.max_waypoints_per_file();
-  if (g.capture_radius_m() != 0.0) options.capture_radius_m = g.capture_radius_m();
-  if (core::Status s = options.Validate(); !s.ok()) {
-    return core::InvalidArgument("goto_options." + s.message());
-  }
-  core::Result<std::vector<core::GotoFile>> files = core::WriteGotoLists(plan, options);
+  core::Result<core::GotoListOptions> options = ToGotoOptions(request.goto_options());
+  if (!options.ok()) return options.status();
+  core::Result<std::vector<core::GotoFile>> files = core::WriteGotoLists(plan, *options);
   if (!files.ok()) {
     return core::InvalidArgument("exports[" + std::to_string(index) +
                                  "]: " + files.status().message());
@@ -110,6 +104,13 @@ core::Status AddExport(const v1::MissionRequest& request, const core::MissionRes
       break;
   }
   return core::InvalidArgument("exports[" + std::to_string(index) + "]: unknown format");
+}
+
+core::Status TooLarge(const std::string& field, std::size_t bytes, std::size_t max_bytes) {
+  return core::InvalidArgument(field + ": the result would be " + std::to_string(bytes) +
+                               " bytes or more, above the " + std::to_string(max_bytes) +
+                               " bytes this server sends in one message (ask for fewer exports "
+                               "or a shorter plan)");
 }
 
 }  // namespace
@@ -184,14 +185,23 @@ void ToProtoSample(const core::DepartureSample& sample, bool analytic, bool refi
 }
 
 core::Status ToProtoResult(const v1::MissionRequest& request, const core::MissionResult& result,
-                           bool analytic, v1::PlanResult* out) {
+                           bool analytic, const core::StopCondition& stop, std::size_t max_bytes,
+                           v1::PlanResult* out) {
   const bool reached = result.outcome == core::MissionOutcome::kReached;
   out->set_outcome(reached ? v1::OUTCOME_REACHED : v1::OUTCOME_UNREACHABLE);
   out->set_reason(result.reason);
   ToProtoPlan(result.plan, analytic, out->mutable_plan());
+  if (out->ByteSizeLong() > max_bytes) return TooLarge("plan", out->ByteSizeLong(), max_bytes);
   if (!reached) return core::OkStatus();
   for (int k = 0; k < request.exports_size(); ++k) {
+    if (stop.ShouldStop()) {
+      return {stop.Cancelled() ? core::StatusCode::kCancelled : core::StatusCode::kDeadlineExceeded,
+              "stopped while writing the exports"};
+    }
     if (core::Status s = AddExport(request, result, k, out); !s.ok()) return s;
+    if (out->ByteSizeLong() > max_bytes) {
+      return TooLarge("exports[" + std::to_string(k) + "]", out->ByteSizeLong(), max_bytes);
+    }
   }
   return core::OkStatus();
 }

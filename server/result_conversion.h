@@ -2,7 +2,10 @@
 // asked for. Times are UTC Timestamps for gridded forecasts and field times for analytic ones.
 #pragma once
 
+#include <cstddef>
+
 #include "core/common/status.h"
+#include "core/common/stop_condition.h"
 #include "core/departure/departure_search.h"
 #include "core/mission/mission.h"
 #include "zermelo/v1/planner.pb.h"
@@ -21,9 +24,11 @@ void ToProtoSample(const core::DepartureSample& sample, bool analytic, bool refi
 
 // Outcome, reason and plan, then the exports `request` lists (goto files with the request's
 // GotoOptions, GeoJSON, KML, GPX, CSV, Seaglider targets, the SVG map). INVALID_ARGUMENT naming
-// the export when a writer refuses the plan.
+// the export when a writer refuses the plan, and naming the plan or the export that takes the
+// result past `max_bytes`; CANCELLED / DEADLINE_EXCEEDED when `stop` fires between exports.
 core::Status ToProtoResult(const v1::MissionRequest& request, const core::MissionResult& result,
-                           bool analytic, v1::PlanResult* out);
+                           bool analytic, const core::StopCondition& stop, std::size_t max_bytes,
+                           v1::PlanResult* out);
 
 // The departure search's samples (then Brent's evaluations), curve and best departure; the plan
 // is filled by ToProtoResult.

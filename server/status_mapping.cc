@@ -1,5 +1,11 @@
 #include "server/status_mapping.h"
 
+#include <string>
+
+#include <spdlog/spdlog.h>
+
+#include "core/common/safe_text.h"
+
 namespace zermelo::server {
 
 grpc::Status ToGrpcStatus(const core::Status& status) {
@@ -23,9 +29,72 @@ grpc::Status ToGrpcStatus(const core::Status& status) {
     case core::StatusCode::kUnavailable:
       return {grpc::StatusCode::UNAVAILABLE, status.message()};
     case core::StatusCode::kInternal:
+      spdlog::error("internal error: {}", core::EscapeText(status.message(), 4096));
       return {grpc::StatusCode::INTERNAL, "internal error (logged by the server)"};
   }
   return {grpc::StatusCode::UNKNOWN, status.message()};
+}
+
+std::string_view CodeName(grpc::StatusCode code) {
+  switch (code) {
+    case grpc::StatusCode::OK:
+      return "OK";
+    case grpc::StatusCode::CANCELLED:
+      return "CANCELLED";
+    case grpc::StatusCode::UNKNOWN:
+      return "UNKNOWN";
+    case grpc::StatusCode::INVALID_ARGUMENT:
+      return "INVALID_ARGUMENT";
+    case grpc::StatusCode::DEADLINE_EXCEEDED:
+      return "DEADLINE_EXCEEDED";
+    case grpc::StatusCode::NOT_FOUND:
+      return "NOT_FOUND";
+    case grpc::StatusCode::ALREADY_EXISTS:
+      return "ALREADY_EXISTS";
+    case grpc::StatusCode::PERMISSION_DENIED:
+      return "PERMISSION_DENIED";
+    case grpc::StatusCode::RESOURCE_EXHAUSTED:
+      return "RESOURCE_EXHAUSTED";
+    case grpc::StatusCode::FAILED_PRECONDITION:
+      return "FAILED_PRECONDITION";
+    case grpc::StatusCode::ABORTED:
+      return "ABORTED";
+    case grpc::StatusCode::OUT_OF_RANGE:
+      return "OUT_OF_RANGE";
+    case grpc::StatusCode::UNIMPLEMENTED:
+      return "UNIMPLEMENTED";
+    case grpc::StatusCode::INTERNAL:
+      return "INTERNAL";
+    case grpc::StatusCode::UNAVAILABLE:
+      return "UNAVAILABLE";
+    case grpc::StatusCode::DATA_LOSS:
+      return "DATA_LOSS";
+    case grpc::StatusCode::UNAUTHENTICATED:
+      return "UNAUTHENTICATED";
+    case grpc::StatusCode::DO_NOT_USE:
+      break;
+  }
+  return "UNKNOWN";
+}
+
+grpc::Status LimitStatus(grpc::Status status) {
+  const std::string& message = status.error_message();
+  if (message.size() <= kMaxStatusMessageBytes) return status;
+  std::size_t cut = kMaxStatusMessageBytes;
+  // Back to the start of a UTF-8 sequence (continuation bytes are 10xxxxxx).
+  while (cut > 0 && (static_cast<unsigned char>(message[cut]) & 0xC0U) == 0x80U) --cut;
+  return {status.error_code(),
+          message.substr(0, cut) + "...(" + std::to_string(message.size() - cut) + " more bytes)"};
+}
+
+grpc::Status SeenStatus(const grpc::Status& sent, bool cancelled, bool deadline_passed) {
+  if (!cancelled) return sent;
+  const std::string unsent =
+      " (the server's " + std::string(CodeName(sent.error_code())) + " was not delivered)";
+  if (deadline_passed) {
+    return {grpc::StatusCode::DEADLINE_EXCEEDED, "the client's deadline passed" + unsent};
+  }
+  return {grpc::StatusCode::CANCELLED, "the call was cancelled" + unsent};
 }
 
 }  // namespace zermelo::server

@@ -7,6 +7,7 @@
 // worker ends the call with Complete() exactly once; the reactor finishes after the last queued
 // event is written and deletes itself in OnDone. OnCancel (client cancelled, deadline passed, or
 // the server shutting down past its grace period) requests the stop that the worker's search polls.
+// The call is logged with the status the client saw: after a cancellation, not the worker's.
 #pragma once
 
 #include <chrono>
@@ -19,14 +20,18 @@
 
 #include <grpcpp/grpcpp.h>
 
+#include "server/status_mapping.h"
+
 namespace zermelo::server {
 
 template <typename Event>
 class StreamReactor : public grpc::ServerWriteReactor<Event> {
  public:
-  // `on_done` runs once when the call is over (for the per-RPC log line), with the status sent.
+  // `on_done` runs once when the call is over (for the per-RPC log line), with the status the
+  // client saw. `context` must be the call's: gRPC keeps it alive until OnDone returns.
   using DoneCallback = std::function<void(const grpc::Status&)>;
-  explicit StreamReactor(DoneCallback on_done) : on_done_(std::move(on_done)) {}
+  StreamReactor(grpc::CallbackServerContext* context, DoneCallback on_done)
+      : context_(context), on_done_(std::move(on_done)) {}
 
   std::stop_token stop_token() const { return stop_.get_token(); }
 
@@ -54,7 +59,7 @@ class StreamReactor : public grpc::ServerWriteReactor<Event> {
   void Complete(grpc::Status status) {
     std::unique_lock lock(mutex_);
     finishing_ = true;
-    status_ = std::move(status);
+    status_ = LimitStatus(std::move(status));
     if (!writing_) FinishLocked(lock);
   }
 
@@ -77,7 +82,8 @@ class StreamReactor : public grpc::ServerWriteReactor<Event> {
   void OnCancel() override { stop_.request_stop(); }
 
   void OnDone() override {
-    on_done_(status_);
+    on_done_(SeenStatus(status_, context_->IsCancelled(),
+                        std::chrono::system_clock::now() >= context_->deadline()));
     delete this;
   }
 
@@ -99,6 +105,7 @@ class StreamReactor : public grpc::ServerWriteReactor<Event> {
     this->Finish(status);
   }
 
+  grpc::CallbackServerContext* context_;
   DoneCallback on_done_;
   std::stop_source stop_;
   std::mutex mutex_;

@@ -116,8 +116,11 @@ add_executable(server_test
   server/auth_test.cc
   server/forecast_cache_test.cc
   server/forecast_catalog_test.cc
+  server/hostile_request_test.cc
   server/planner_service_test.cc
+  server/result_conversion_test.cc
   server/server_config_test.cc
+  server/status_mapping_test.cc
   server/work_queue_test.cc
 )
 target_link_libraries(server_test PRIVATE zermelo_server_lib zermelo_test_paths GTest::gtest_main

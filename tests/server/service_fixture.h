@@ -12,6 +12,7 @@
 
 #include "server/forecast_cache.h"
 #include "server/forecast_catalog.h"
+#include "server/message_limits.h"
 #include "server/planner_service.h"
 #include "server/server_config.h"
 #include "server/work_queue.h"
@@ -35,6 +36,7 @@ class InProcessServer {
         cache_(config_.cache_bytes),
         service_(config_, Catalog(config_), &cache_, &queue_) {
     grpc::ServerBuilder builder;
+    builder.SetMaxSendMessageSize(static_cast<int>(kMaxSendMessageBytes));
     builder.RegisterService(&service_);
     server_ = builder.BuildAndStart();
     channel_ = server_->InProcessChannel(grpc::ChannelArguments());

@@ -1,0 +1,259 @@
+// Requests a hostile review sent (issue 14): each is refused with a status naming the field and
+// the reason, bounded in size, and the server keeps serving.
+#include <chrono>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <google/protobuf/util/time_util.h>
+#include <gtest/gtest.h>
+
+#include "core/mission/mission.h"
+#include "server/planner_service.h"
+#include "server/request_conversion.h"
+#include "tests/server/log_capture.h"
+#include "tests/server/service_fixture.h"
+#include "tests/server/temp_dir.h"
+
+namespace zermelo::server {
+namespace {
+
+using test::InProcessServer;
+using test::JetP1;
+using test::PlanStream;
+
+struct Refused {
+  const char* name;
+  std::function<void(v1::MissionRequest&)> edit;
+  const char* names;  // expected in the INVALID_ARGUMENT message
+};
+
+void ExpectRefused(InProcessServer& server, const v1::MissionRequest& base,
+                   const std::vector<Refused>& cases) {
+  for (const Refused& c : cases) {
+    v1::MissionRequest mission = base;
+    c.edit(mission);
+    const PlanStream stream = test::Plan(server.stub(), mission);
+    EXPECT_EQ(stream.status.error_code(), grpc::StatusCode::INVALID_ARGUMENT)
+        << c.name << ": " << stream.status.error_message();
+    EXPECT_NE(stream.status.error_message().find(c.names), std::string::npos)
+        << c.name << ": " << stream.status.error_message();
+  }
+  EXPECT_TRUE(test::Plan(server.stub(), base).status.ok()) << "the server keeps serving";
+}
+
+TEST(HostileRequestTest, RepeatedExportsAndLongTitlesAreRefused) {
+  InProcessServer server;
+  ExpectRefused(server, JetP1(),
+                {{"the same export twice",
+                  [](auto& m) {
+                    m.add_exports(v1::EXPORT_FORMAT_SVG);
+                    m.add_exports(v1::EXPORT_FORMAT_SVG);
+                  },
+                  "exports[1]: EXPORT_FORMAT_SVG is already asked for at exports[0]"},
+                 {"a title past its limit",
+                  [](auto& m) { m.set_title(std::string(kMaxTitleBytes + 1, 'x')); }, "title"},
+                 {"a goto file name past its limit",
+                  [](auto& m) { m.mutable_goals_goto()->set_file_name(std::string(1 << 20, 'g')); },
+                  "goals_goto.file_name"}});
+  v1::MissionRequest titled = JetP1();
+  titled.set_title(std::string(kMaxTitleBytes, 'x'));
+  titled.add_exports(v1::EXPORT_FORMAT_SVG);
+  EXPECT_TRUE(test::Plan(server.stub(), titled).status.ok()) << "a title at the limit is fine";
+}
+
+TEST(HostileRequestTest, UnknownEnumValuesAndSectorsOutsideTheApiAreRefused) {
+  InProcessServer server;
+  ExpectRefused(
+      server, JetP1(),
+      {{"space scheme",
+        [](auto& m) { m.mutable_interpolation()->set_space(static_cast<v1::SpaceScheme>(42)); },
+        "interpolation.space: unknown value 42"},
+       {"depth scheme",
+        [](auto& m) { m.mutable_interpolation()->set_depth(static_cast<v1::AxisScheme>(-1)); },
+        "interpolation.depth"},
+       {"time scheme",
+        [](auto& m) { m.mutable_interpolation()->set_time(static_cast<v1::AxisScheme>(9)); },
+        "interpolation.time"},
+       {"4 sectors", [](auto& m) { m.set_sectors(4); }, "sectors: must be 1, 2 or 3"},
+       {"8 sectors", [](auto& m) { m.set_sectors(8); }, "sectors"},
+       {"-1 sectors", [](auto& m) { m.set_sectors(-1); }, "sectors"}});
+  grpc::ClientContext context;
+  v1::SampleCurrentsRequest request;
+  request.set_forecast_id("jet");
+  request.mutable_interpolation()->set_space(static_cast<v1::SpaceScheme>(42));
+  v1::SampleCurrentsResponse response;
+  const grpc::Status status = server.stub().SampleCurrents(&context, request, &response);
+  EXPECT_EQ(status.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+  EXPECT_NE(status.error_message().find("interpolation.space"), std::string::npos)
+      << status.error_message();
+}
+
+TEST(HostileRequestTest, TimesAndTolerancesBeyondDoublePrecisionAreRefused) {
+  InProcessServer server;
+  ExpectRefused(server, JetP1(),
+                {{"departure at 1e16", [](auto& m) { m.mutable_depart()->set_field_time(1e16); },
+                  "depart.field_time: must be within +-"},
+                 {"departure at -1e7", [](auto& m) { m.mutable_depart()->set_field_time(-1e7); },
+                  "depart.field_time"},
+                 {"tolerance 1e-300", [](auto& m) { m.set_tolerance(1e-300); },
+                  "tolerance: must be within [1e-12"},
+                 {"tolerance 0.5", [](auto& m) { m.set_tolerance(0.5); }, "tolerance"}});
+  v1::MissionRequest late = JetP1();
+  late.mutable_depart()->set_field_time(core::kMaxAnalyticTime);
+  EXPECT_TRUE(test::Plan(server.stub(), late).status.ok()) << "the bound itself is planned";
+
+  grpc::ClientContext context;
+  v1::OptimizeDepartureRequest request;
+  *request.mutable_mission() = JetP1();
+  request.mutable_window()->mutable_begin()->set_field_time(1e16);
+  request.mutable_window()->mutable_end()->set_field_time(1e16 + 10);
+  request.mutable_window()->mutable_step()->set_field_time(1.0);
+  auto reader = server.stub().OptimizeDeparture(&context, request);
+  v1::OptimizeDepartureEvent event;
+  while (reader->Read(&event)) {
+  }
+  const grpc::Status status = reader->Finish();
+  EXPECT_EQ(status.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+  EXPECT_NE(status.error_message().find("window.begin.field_time"), std::string::npos)
+      << status.error_message();
+}
+
+TEST(HostileRequestTest, AGoalAtTheStartIsRefusedNamingTheGoal) {
+  InProcessServer server;
+  ExpectRefused(server, JetP1(),
+                {{"goal at the start", [](auto& m) { *m.mutable_goals(0) = m.start(); },
+                  "goals[0]: the same point as the start"},
+                 {"a goal twice in a row", [](auto& m) { *m.add_goals() = m.goals(0); },
+                  "goals[1]: the same point as goals[0]"}});
+}
+
+// Bad goto options fail before any search runs, not after the whole plan.
+TEST(HostileRequestTest, GotoOptionsAreCheckedBeforePlanning) {
+  InProcessServer server;
+  v1::MissionRequest mission = JetP1();
+  mission.mutable_goto_options()->set_list_number(100);
+  const PlanStream stream = test::Plan(server.stub(), mission);
+  EXPECT_EQ(stream.status.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+  EXPECT_NE(stream.status.error_message().find("goto_options.list_number"), std::string::npos)
+      << stream.status.error_message();
+  for (const v1::PlanMissionEvent& event : stream.events) {
+    EXPECT_NE(event.progress().stage(), v1::STAGE_SEARCHING) << "no search ran";
+  }
+}
+
+v1::MissionRequest RtofsMission() {
+  v1::MissionRequest m;
+  m.set_forecast_id("wa_RTOFS_global");
+  m.mutable_start()->mutable_geo()->set_lon_deg(-125.0);
+  m.mutable_start()->mutable_geo()->set_lat_deg(48.0);
+  auto* goal = m.add_goals()->mutable_geo();
+  goal->set_lon_deg(-124.3);
+  goal->set_lat_deg(48.3);
+  *m.mutable_depart()->mutable_utc() =
+      google::protobuf::util::TimeUtil::SecondsToTimestamp(1730160000);  // 2024-10-29T00:00:00Z
+  m.set_speed_mps(0.3);
+  m.set_grid_spacing_m(8000);
+  return m;
+}
+
+TEST(HostileRequestTest, SpeedsNoGliderFliesAreRefused) {
+  if (!test::HaveOceanData()) GTEST_SKIP() << "no shared ocean data";
+  InProcessServer server;
+  ExpectRefused(server, RtofsMission(),
+                {{"6 m/s", [](auto& m) { m.set_speed_mps(6.0); }, "speed_mps: at most 5 m/s"},
+                 {"1e300 m/s", [](auto& m) { m.set_speed_mps(1e300); }, "speed_mps"}});
+}
+
+// Points off the grid are samples with valid=false, not a failed call.
+TEST(HostileRequestTest, SampleCurrentsOffTheGridAnswersInvalidPerPoint) {
+  if (!test::HaveOceanData()) GTEST_SKIP() << "no shared ocean data";
+  InProcessServer server;
+  grpc::ClientContext context;
+  v1::SampleCurrentsRequest request;
+  request.set_forecast_id("wa_RTOFS_global");
+  for (const double lon : {0.0, 10.0}) {
+    auto* p = request.add_points()->mutable_geo();
+    p->set_lon_deg(lon);
+    p->set_lat_deg(0.0);
+  }
+  v1::SampleCurrentsResponse response;
+  const grpc::Status status = server.stub().SampleCurrents(&context, request, &response);
+  ASSERT_TRUE(status.ok()) << status.error_message();
+  ASSERT_EQ(response.samples_size(), 2);
+  for (const v1::CurrentSample& sample : response.samples()) EXPECT_FALSE(sample.valid());
+}
+
+// Outside text in statuses and log lines: escaped, cut, and never a server path.
+TEST(HostileRequestTest, EchoedInputIsEscapedAndBounded) {
+  InProcessServer server;
+  test::LogCapture log;
+  v1::MissionRequest forged = JetP1();
+  forged.set_forecast_id("x\nrpc method=Forged code=OK");
+  const PlanStream stream = test::Plan(server.stub(), forged);
+  EXPECT_EQ(stream.status.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+  EXPECT_EQ(stream.status.error_message().find('\n'), std::string::npos)
+      << stream.status.error_message();
+  EXPECT_NE(stream.status.error_message().find("'x\\nrpc method=Forged"), std::string::npos)
+      << stream.status.error_message();
+  const std::string line = log.WaitForLine("rpc method=PlanMission");
+  EXPECT_NE(line.find("x\\\\nrpc method=Forged"), std::string::npos) << line;
+  for (const std::string& logged : log.LinesWith("Forged")) {
+    EXPECT_EQ(logged.find('\n'), std::string::npos) << "a forged log line: " << logged;
+  }
+
+  v1::MissionRequest huge = JetP1();
+  huge.set_forecast_id(std::string(1 << 20, 'f'));
+  const PlanStream big = test::Plan(server.stub(), huge);
+  EXPECT_EQ(big.status.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+  EXPECT_LT(big.status.error_message().size(), 1024U);
+}
+
+TEST(HostileRequestTest, LoadErrorsNameTheFileNotItsServerPath) {
+  test_util::TempDir dir;
+  dir.Write("broken.nc", "this is not a netCDF file");
+  ServerConfig config = InProcessServer::DefaultConfig();
+  config.forecast_dir = dir.path().string();
+  InProcessServer server(config);
+  grpc::ClientContext context;
+  v1::LoadForecastRequest request;
+  request.set_id("broken");
+  v1::LoadForecastResponse response;
+  const grpc::Status status = server.stub().LoadForecast(&context, request, &response);
+  EXPECT_FALSE(status.ok());
+  EXPECT_EQ(status.error_message().find(dir.path().string()), std::string::npos)
+      << status.error_message();
+}
+
+// A call the client saw fail is logged with the status it saw, not the one the worker returned.
+TEST(HostileRequestTest, ACallPastItsDeadlineIsLoggedAsTheClientSawIt) {
+  InProcessServer server(InProcessServer::DefaultConfig(), 1, 4);
+  test::LogCapture log;
+  grpc::ClientContext busy_context;
+  v1::PlanMissionRequest busy;
+  *busy.mutable_mission() = JetP1();
+  busy.mutable_mission()->set_grid_spacing_m(0.02);
+  busy.mutable_mission()->set_method(v1::SEARCH_METHOD_TVE);
+  auto busy_reader = server.stub().PlanMission(&busy_context, busy);
+  v1::PlanMissionEvent event;
+  while (busy_reader->Read(&event)) {
+    if (event.has_progress() && event.progress().stage() == v1::STAGE_SEARCHING) break;
+  }
+  // Queued behind the busy worker until its deadline passes.
+  grpc::ClientContext context;
+  context.set_deadline(std::chrono::system_clock::now() + std::chrono::milliseconds(200));
+  v1::LoadForecastRequest request;
+  request.set_id("jet");
+  v1::LoadForecastResponse response;
+  EXPECT_EQ(server.stub().LoadForecast(&context, request, &response).error_code(),
+            grpc::StatusCode::DEADLINE_EXCEEDED);
+  busy_context.TryCancel();
+  while (busy_reader->Read(&event)) {
+  }
+  (void)busy_reader->Finish();
+  const std::string line = log.WaitForLine("rpc method=LoadForecast");
+  EXPECT_NE(line.find("code=DEADLINE_EXCEEDED"), std::string::npos) << line;
+}
+
+}  // namespace
+}  // namespace zermelo::server
