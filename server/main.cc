@@ -22,6 +22,7 @@
 #include "server/forecast_cache.h"
 #include "server/forecast_catalog.h"
 #include "server/listen_failure.h"
+#include "server/message_limits.h"
 #include "server/planner_service.h"
 #include "server/server_config.h"
 #include "server/signal_watcher.h"
@@ -107,6 +108,7 @@ int Serve(const ServerConfig& config) {
   // of the first one's calls. Without it the bind fails.
   builder.AddChannelArgument(GRPC_ARG_ALLOW_REUSEPORT, 0);
   builder.AddListeningPort(config.listen, *credentials, &port);
+  builder.SetMaxSendMessageSize(static_cast<int>(kMaxSendMessageBytes));
   builder.RegisterService(&service);
   std::unique_ptr<grpc::Server> server = builder.BuildAndStart();
   if (!server || port == 0) {

@@ -28,6 +28,7 @@ add_executable(core_test
   core/gridded_field_test.cc
   core/land_obstacles_test.cc
   core/local_frame_test.cc
+  core/mission_limits_test.cc
   core/mission_test.cc
   core/netcdf_curvilinear_test.cc
   core/netcdf_reader_test.cc
@@ -130,8 +131,11 @@ add_executable(server_test
   server/auth_test.cc
   server/forecast_cache_test.cc
   server/forecast_catalog_test.cc
+  server/hostile_request_test.cc
   server/planner_service_test.cc
+  server/result_conversion_test.cc
   server/server_config_test.cc
+  server/status_mapping_test.cc
   server/tls_files_test.cc
   server/work_queue_test.cc
 )
