@@ -1,18 +1,35 @@
 #!/usr/bin/env bash
 # Installs everything Zermelo needs to build, test and run, from Debian's packages only.
 # Safe to run again: apt-get skips what is already installed.
+#   bash scripts/setup.sh               everything: build, tests, lint, CI
+#   bash scripts/setup.sh --build-only  only what `cmake --preset release -DZERMELO_BUILD_TESTS=OFF`
+#                                       and the three programs need (the container's builder stage)
 set -euo pipefail
 
+build_only=0
+case "${1:-}" in
+  "") ;;
+  --build-only) build_only=1 ;;
+  *) echo "setup.sh: unknown option '$1' (--build-only)" >&2; exit 2 ;;
+esac
+
 packages=(
-  build-essential cmake ninja-build pkg-config ccache python3
-  clang libclang-rt-14-dev clang-format clang-tidy
+  build-essential cmake ninja-build pkg-config ccache
   libeigen3-dev libspdlog-dev libfmt-dev libcli11-dev nlohmann-json3-dev libboost-dev
-  libnetcdf-dev netcdf-bin libgeographiclib-dev libproj-dev proj-data
-  libgtest-dev libgmock-dev libbenchmark-dev
-  libxml2-dev
+  libnetcdf-dev libgeographiclib-dev libproj-dev proj-data
   libgrpc++-dev libprotobuf-dev protobuf-compiler protobuf-compiler-grpc
-  python3-grpcio python3-grpc-tools python3-protobuf openssl
 )
+if [[ $build_only == 0 ]]; then
+  packages+=(
+    python3 clang libclang-rt-14-dev clang-format clang-tidy netcdf-bin
+    libgtest-dev libgmock-dev libbenchmark-dev
+    libxml2-dev
+    python3-grpcio python3-grpc-tools python3-protobuf openssl
+  )
+  # The Kubernetes manifests' schema test (deploy/kubernetes/validate) runs on Node.js and
+  # installs its packages with npm; a machine that has both already (from any source) keeps them.
+  if ! command -v node >/dev/null || ! command -v npm >/dev/null; then packages+=(nodejs npm); fi
+fi
 
 sudo_cmd=()
 if [ "$(id -u)" -ne 0 ]; then sudo_cmd=(sudo); fi
