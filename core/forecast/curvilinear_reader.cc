@@ -389,12 +389,10 @@ struct CentreVelocity {
   }
 };
 
-}  // namespace
-
-Result<CurvilinearForecastData> ReadCurvilinearForecast(const std::string& path,
-                                                        const ReadOptions& options) {
-  auto file = NcFile::Open(path);
+// ReadCurvilinearForecast's body, for a file opened from a path or from memory.
+Result<CurvilinearForecastData> ReadOpened(const Result<NcFile>& file, const ReadOptions& options) {
   if (!file.ok()) return file.status();
+  const std::string& path = file->path();
   auto vars = FindVelocityVariables(*file, options.u_variable, options.v_variable);
   if (!vars.ok()) return vars.status();
   auto layout = DetectLayout(*file, *vars);
@@ -551,6 +549,19 @@ Result<CurvilinearForecastData> ReadCurvilinearForecast(const std::string& path,
   }
   data.water_mask = MaskLandAtAnyTime(data.u_mps, data.v_mps, data.n_depth() * data.n_y * data.n_x);
   return data;
+}
+
+}  // namespace
+
+Result<CurvilinearForecastData> ReadCurvilinearForecast(const std::string& path,
+                                                        const ReadOptions& options) {
+  return ReadOpened(NcFile::Open(path), options);
+}
+
+Result<CurvilinearForecastData> ReadCurvilinearForecastFromMemory(const std::string& name,
+                                                                  std::string_view bytes,
+                                                                  const ReadOptions& options) {
+  return ReadOpened(NcFile::OpenMemory(name, bytes), options);
 }
 
 }  // namespace zermelo::core

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 
 #include "core/common/status.h"
 #include "core/forecast/curvilinear_forecast_data.h"
@@ -40,5 +41,10 @@ namespace zermelo::core {
 // reason).
 Result<CurvilinearForecastData> ReadCurvilinearForecast(const std::string& path,
                                                         const ReadOptions& options = {});
+
+// The same over a netCDF file's bytes in memory (nc_open_mem), named `name` as a path would be.
+Result<CurvilinearForecastData> ReadCurvilinearForecastFromMemory(const std::string& name,
+                                                                  std::string_view bytes,
+                                                                  const ReadOptions& options = {});
 
 }  // namespace zermelo::core

@@ -7,16 +7,34 @@
 
 namespace zermelo::core {
 
-Result<ForecastGrid> LoadForecast(const std::string& path, const ReadOptions& options) {
-  Result<ForecastData> regular = ReadForecast(path, options);
+namespace {
+
+// The regular reader first; the curvilinear one when the file says it is curvilinear.
+template <typename ReadRegular, typename ReadCurvilinear>
+Result<ForecastGrid> LoadEither(const ReadRegular& read_regular,
+                                const ReadCurvilinear& read_curvilinear) {
+  Result<ForecastData> regular = read_regular();
   if (regular.ok()) {
     return ForecastGrid(std::make_shared<const ForecastData>(std::move(regular).value()));
   }
   if (regular.status().code() != StatusCode::kFailedPrecondition) return regular.status();
-  Result<CurvilinearForecastData> curvilinear = ReadCurvilinearForecast(path, options);
+  Result<CurvilinearForecastData> curvilinear = read_curvilinear();
   if (!curvilinear.ok()) return curvilinear.status();
   return ForecastGrid(
       std::make_shared<const CurvilinearForecastData>(std::move(curvilinear).value()));
+}
+
+}  // namespace
+
+Result<ForecastGrid> LoadForecast(const std::string& path, const ReadOptions& options) {
+  return LoadEither([&] { return ReadForecast(path, options); },
+                    [&] { return ReadCurvilinearForecast(path, options); });
+}
+
+Result<ForecastGrid> LoadForecastFromMemory(const std::string& name, std::string_view bytes,
+                                            const ReadOptions& options) {
+  return LoadEither([&] { return ReadForecastFromMemory(name, bytes, options); },
+                    [&] { return ReadCurvilinearForecastFromMemory(name, bytes, options); });
 }
 
 Result<ForecastGrid> AverageOverDiveBand(const ForecastGrid& grid, const DiveProfile& profile) {

@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <variant>
 #include <vector>
 
@@ -25,6 +26,10 @@ using ForecastGrid = std::variant<std::shared_ptr<const ForecastData>,
 
 // Errors as the readers give them, naming the file.
 Result<ForecastGrid> LoadForecast(const std::string& path, const ReadOptions& options = {});
+// The same over a netCDF file's bytes in memory (nc_open_mem), named `name` as a path would be:
+// the fuzz target's way in (fuzz/), through the readers' one code path.
+Result<ForecastGrid> LoadForecastFromMemory(const std::string& name, std::string_view bytes,
+                                            const ReadOptions& options = {});
 
 // The forecast averaged over the dive band (dive_profile.h), of the same grid kind.
 Result<ForecastGrid> AverageOverDiveBand(const ForecastGrid& grid, const DiveProfile& profile);

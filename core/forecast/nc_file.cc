@@ -6,6 +6,7 @@
 #include <utility>
 
 #include <netcdf.h>
+#include <netcdf_mem.h>
 
 namespace zermelo::core {
 
@@ -26,14 +27,30 @@ Result<NcFile> NcFile::Open(const std::string& path) {
   return NcFile(ncid, path);
 }
 
+Result<NcFile> NcFile::OpenMemory(const std::string& name, std::string_view bytes) {
+  // A copy: nc_open_mem takes a mutable buffer, and netCDF-C reads it until nc_close (a moved
+  // vector keeps its buffer).
+  std::vector<char> memory(bytes.begin(), bytes.end());
+  int ncid = -1;
+  const int rc = nc_open_mem(name.c_str(), NC_NOWRITE, memory.size(), memory.data(), &ncid);
+  if (rc != NC_NOERR) {
+    return InvalidArgument(name + ": cannot open as netCDF (not a netCDF file, truncated or " +
+                           "unreadable): " + nc_strerror(rc));
+  }
+  return NcFile(ncid, name, std::move(memory));
+}
+
 NcFile::NcFile(NcFile&& other) noexcept
-    : ncid_(std::exchange(other.ncid_, -1)), path_(std::move(other.path_)) {}
+    : ncid_(std::exchange(other.ncid_, -1)),
+      path_(std::move(other.path_)),
+      memory_(std::move(other.memory_)) {}
 
 NcFile& NcFile::operator=(NcFile&& other) noexcept {
   if (this != &other) {
     if (ncid_ >= 0) nc_close(ncid_);
     ncid_ = std::exchange(other.ncid_, -1);
     path_ = std::move(other.path_);
+    memory_ = std::move(other.memory_);
   }
   return *this;
 }

@@ -18,6 +18,9 @@ class NcFile {
  public:
   // NOT_FOUND if `path` does not exist; INVALID_ARGUMENT if it is not a readable netCDF file.
   static Result<NcFile> Open(const std::string& path);
+  // The same over a netCDF file's bytes held in memory (nc_open_mem; the NcFile keeps its own
+  // copy), named `name` in messages as a path would be. INVALID_ARGUMENT if they are not netCDF.
+  static Result<NcFile> OpenMemory(const std::string& name, std::string_view bytes);
 
   NcFile(NcFile&& other) noexcept;
   NcFile& operator=(NcFile&& other) noexcept;
@@ -57,10 +60,12 @@ class NcFile {
                  const std::vector<std::size_t>& count, double* out) const;
 
  private:
-  NcFile(int ncid, std::string path) : ncid_(ncid), path_(std::move(path)) {}
+  NcFile(int ncid, std::string path, std::vector<char> memory = {})
+      : ncid_(ncid), path_(std::move(path)), memory_(std::move(memory)) {}
 
   int ncid_ = -1;
   std::string path_;
+  std::vector<char> memory_;  // OpenMemory's bytes: netCDF-C reads them until nc_close
 };
 
 }  // namespace zermelo::core

@@ -58,11 +58,10 @@ Status ReadComponent(const NcFile& file, int varid, const GridAxes& grid, std::v
   return OkStatus();
 }
 
-}  // namespace
-
-Result<ForecastData> ReadForecast(const std::string& path, const ReadOptions& options) {
-  auto file = NcFile::Open(path);
+// ReadForecast's body, for a file opened from a path or from memory.
+Result<ForecastData> ReadOpened(const Result<NcFile>& file, const ReadOptions& options) {
   if (!file.ok()) return file.status();
+  const std::string& path = file->path();
   auto vars = FindVelocityVariables(*file, options.u_variable, options.v_variable);
   if (!vars.ok()) return vars.status();
   auto grid = ReadGridAxes(*file, vars->u_id);  // first: it explains staggered (C-grid) u/v
@@ -86,6 +85,17 @@ Result<ForecastData> ReadForecast(const std::string& path, const ReadOptions& op
   data.water_mask =
       MaskLandAtAnyTime(data.u_mps, data.v_mps, data.n_depth() * data.n_lat() * data.n_lon());
   return data;
+}
+
+}  // namespace
+
+Result<ForecastData> ReadForecast(const std::string& path, const ReadOptions& options) {
+  return ReadOpened(NcFile::Open(path), options);
+}
+
+Result<ForecastData> ReadForecastFromMemory(const std::string& name, std::string_view bytes,
+                                            const ReadOptions& options) {
+  return ReadOpened(NcFile::OpenMemory(name, bytes), options);
 }
 
 }  // namespace zermelo::core

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 
 #include "core/common/status.h"
 #include "core/forecast/forecast_data.h"
@@ -29,5 +30,11 @@ struct ReadOptions {
 // (not netCDF, truncated, mismatched dimensions, bad axes), FAILED_PRECONDITION (curvilinear,
 // projected or grid-relative data: use ReadCurvilinearForecast).
 Result<ForecastData> ReadForecast(const std::string& path, const ReadOptions& options = {});
+
+// The same over a netCDF file's bytes in memory (nc_open_mem), named `name` in messages and in
+// ForecastData::path: one code path for files and memory, so the fuzz target (fuzz/) reads as
+// the server does.
+Result<ForecastData> ReadForecastFromMemory(const std::string& name, std::string_view bytes,
+                                            const ReadOptions& options = {});
 
 }  // namespace zermelo::core
