@@ -11,6 +11,9 @@ option(ZERMELO_BUILD_TESTS "Build the tests and benchmarks" ON)
 # OFF leaves the benchmark programs (tests/bench) out of the default build, except the one a ctest
 # runs; they can still be built by name. The asan preset sets it: nothing there runs them.
 option(ZERMELO_BUILD_BENCHMARKS "Build the benchmark programs by default" ON)
+# The libFuzzer targets of fuzz/ (clang only): everything compiles with libFuzzer's coverage
+# (-fsanitize=fuzzer-no-link); see fuzz/CMakeLists.txt and scripts/fuzz.sh.
+option(ZERMELO_FUZZ "Build the libFuzzer targets (clang)" OFF)
 
 # Compiles go through ccache where it is installed (scripts/lib/ci_env.sh sets where its cache
 # lives and how a clone in another folder hits it). It only saves time: the result is the same.
@@ -29,6 +32,12 @@ target_compile_options(zermelo_warnings INTERFACE
 if(ZERMELO_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(ZERMELO_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "ZERMELO_FUZZ needs clang (libFuzzer): set CMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -54,4 +63,8 @@ add_subdirectory(client)
 if(ZERMELO_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(ZERMELO_FUZZ)
+  enable_testing()
+  add_subdirectory(fuzz)
 endif()
