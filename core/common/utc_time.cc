@@ -6,8 +6,14 @@
 #include <cstdint>
 #include <cstdio>
 
+#include "core/common/format.h"
+
 namespace zermelo::core {
 namespace {
+
+// RFC 3339 writes the years 0000..9999: 0000-01-01T00:00:00Z and 10000-01-01T00:00:00Z.
+constexpr double kFirstFormattableS = -62167219200.0;
+constexpr double kEndFormattableS = 253402300800.0;
 
 // Exactly `digits` decimal digits.
 std::optional<int> TakeDigits(std::string_view& s, std::size_t digits) {
@@ -82,6 +88,11 @@ std::optional<double> ParseRfc3339(std::string_view text) {
 
 std::string FormatRfc3339(double unix_s) {
   const double millis_total = std::round(unix_s * 1000.0);
+  // A time read from a file can be anything: beyond the four-digit years (or NaN) it is written
+  // as the number it is, rather than cast past int64's range (undefined behaviour).
+  if (!(millis_total >= kFirstFormattableS * 1000.0 && millis_total < kEndFormattableS * 1000.0)) {
+    return FormatNumber(unix_s) + " s since 1970-01-01T00:00:00Z (outside years 0000..9999)";
+  }
   const auto whole_s = static_cast<std::int64_t>(std::floor(millis_total / 1000.0));
   const auto millis = static_cast<int>(millis_total - static_cast<double>(whole_s) * 1000.0);
   const std::chrono::sys_seconds time{std::chrono::seconds(whole_s)};

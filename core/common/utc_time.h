@@ -15,6 +15,8 @@ std::optional<double> ParseRfc3339(std::string_view text);
 
 // "2024-10-28T03:00:00Z", or with milliseconds ("...:00.250Z") when the time is not a whole second
 // (rounded to the millisecond).
+// Outside the years 0000..9999 that RFC 3339 can write, and for NaN, the number itself:
+// "3e+300 s since 1970-01-01T00:00:00Z (outside years 0000..9999)".
 std::string FormatRfc3339(double unix_s);
 
 }  // namespace zermelo::core

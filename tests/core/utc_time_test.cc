@@ -1,5 +1,6 @@
 #include "core/common/utc_time.h"
 
+#include <cmath>
 #include <optional>
 
 #include <gtest/gtest.h>
@@ -34,6 +35,18 @@ TEST(UtcTimeTest, FormatsWholeSecondsAndMillisecondsAndRoundTrips) {
   for (double t : {0.0, 951782400.0, 1454328000.0, 1730303759.077}) {
     EXPECT_NEAR(*ParseRfc3339(FormatRfc3339(t)), t, 5e-4) << t;
   }
+}
+
+// Found by fuzz/rfc3339_fuzz.cc: a time axis of 3e300 s reached a cast past int64's range.
+TEST(UtcTimeTest, WritesTimesBeyondTheFourDigitYearsAsNumbers) {
+  EXPECT_EQ(FormatRfc3339(3e300), "3e+300 s since 1970-01-01T00:00:00Z (outside years 0000..9999)");
+  EXPECT_EQ(FormatRfc3339(-1e20), "-1e+20 s since 1970-01-01T00:00:00Z (outside years 0000..9999)");
+  EXPECT_EQ(FormatRfc3339(std::nan("")),
+            "nan s since 1970-01-01T00:00:00Z (outside years 0000..9999)");
+  EXPECT_EQ(FormatRfc3339(-62167219200.0), "0000-01-01T00:00:00Z");
+  EXPECT_EQ(FormatRfc3339(253402300799.999), "9999-12-31T23:59:59.999Z");
+  EXPECT_EQ(FormatRfc3339(253402300800.0),
+            "253402300800 s since 1970-01-01T00:00:00Z (outside years 0000..9999)");
 }
 
 }  // namespace
