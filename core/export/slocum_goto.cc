@@ -12,6 +12,7 @@
 #include <system_error>
 
 #include "core/common/format.h"
+#include "core/common/safe_text.h"
 #include "core/common/utc_time.h"
 #include "core/export/export_text.h"
 #include "core/export/plan_check.h"
@@ -159,7 +160,7 @@ class GotoListParser {
         !EqualsIgnoreCase(Trim(text.substr(0, eq)), "behavior_name") ||
         !EqualsIgnoreCase(Trim(text.substr(eq + 1)), "goto_list")) {
       return Error(line,
-                   "expected the header behavior_name=goto_list (got '" + std::string(text) + "')");
+                   "expected the header behavior_name=goto_list (got " + QuoteText(text) + ")");
     }
     section_ = Section::kOutside;
     return OkStatus();
@@ -171,29 +172,31 @@ class GotoListParser {
       return OkStatus();
     }
     if (text.front() == '<') {
-      return Error(line, "'" + std::string(text) + "' inside the b_arg block");
+      return Error(line, QuoteText(text) + " inside the b_arg block");
     }
     if (!StartsWithIgnoreCase(text, "b_arg:")) {
-      return Error(line, "expected 'b_arg: name(unit) value' (got '" + std::string(text) + "')");
+      return Error(line, "expected 'b_arg: name(unit) value' (got " + QuoteText(text) + ")");
     }
     const std::vector<std::string_view> tokens = SplitWhitespace(text.substr(6));
     if (tokens.size() != 2 || tokens[0].find('(') == std::string_view::npos ||
         tokens[0].back() != ')') {
-      return Error(line, "expected 'b_arg: name(unit) value' (got '" + std::string(text) + "')");
+      return Error(line, "expected 'b_arg: name(unit) value' (got " + QuoteText(text) + ")");
     }
     const std::string name(tokens[0]);
+    const std::string shown_name = EscapeText(name);  // outside text: escaped and bounded
+    const std::string shown_value = EscapeText(tokens[1]);
     const std::optional<double> value = ParseDouble(tokens[1]);
     if (!value) {
-      return Error(line, name + ": value '" + std::string(tokens[1]) + "' is not a number");
+      return Error(line, shown_name + ": value " + QuoteText(tokens[1]) + " is not a number");
     }
     for (const auto& [seen, ignored] : list_.b_args) {
-      if (EqualsIgnoreCase(seen, name)) return Error(line, name + " given twice");
+      if (EqualsIgnoreCase(seen, name)) return Error(line, shown_name + " given twice");
     }
     list_.b_args.emplace_back(name, *value);
 
     const auto integer = [&](int& out) -> Status {
       if (*value != std::floor(*value) || std::fabs(*value) > 1e6) {
-        return Error(line, name + " must be an integer (got " + std::string(tokens[1]) + ")");
+        return Error(line, shown_name + " must be an integer (got " + shown_value + ")");
       }
       out = static_cast<int>(*value);
       return OkStatus();
@@ -202,7 +205,7 @@ class GotoListParser {
       num_waypoints_line_ = line;
       if (Status s = integer(list_.num_waypoints); !s.ok()) return s;
       if (list_.num_waypoints < 1) {
-        return Error(line, name + " must be at least 1 (got " + std::string(tokens[1]) + ")");
+        return Error(line, name + " must be at least 1 (got " + shown_value + ")");
       }
       return OkStatus();
     }
@@ -213,7 +216,7 @@ class GotoListParser {
     }
     if (EqualsIgnoreCase(name, "list_when_wpt_dist(m)")) {
       if (*value <= 0.0) {
-        return Error(line, name + " must be positive (got " + std::string(tokens[1]) + ")");
+        return Error(line, name + " must be positive (got " + shown_value + ")");
       }
       list_.capture_radius_m = *value;
     }
@@ -227,12 +230,12 @@ class GotoListParser {
       return OkStatus();
     }
     if (text.front() == '<') {
-      return Error(line, "'" + std::string(text) + "' inside the waypoints block");
+      return Error(line, QuoteText(text) + " inside the waypoints block");
     }
     const std::vector<std::string_view> tokens = SplitWhitespace(text);
     if (tokens.size() != 2) {
-      return Error(
-          line, "a waypoint line must be 'longitude latitude' (got '" + std::string(text) + "')");
+      return Error(line,
+                   "a waypoint line must be 'longitude latitude' (got " + QuoteText(text) + ")");
     }
     const Result<double> lon = ParseWebbDdmm(tokens[0], WebbAxis::kLongitude, "longitude");
     if (!lon.ok()) return Error(line, lon.status().message());

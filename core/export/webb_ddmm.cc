@@ -9,6 +9,7 @@
 #include <system_error>
 
 #include "core/common/format.h"
+#include "core/common/safe_text.h"
 
 namespace zermelo::core {
 namespace {
@@ -63,8 +64,7 @@ Result<double> ParseWebbDdmm(std::string_view token, WebbAxis axis, std::string_
   const char* const end = digits.data() + digits.size();
   const auto [stop, error] = std::from_chars(digits.data(), end, value);
   if (digits.empty() || error != std::errc() || stop != end) {
-    return InvalidArgument(std::string(what) + " '" + std::string(token) +
-                           "': not a decimal number");
+    return InvalidArgument(std::string(what) + " " + QuoteText(token) + ": not a decimal number");
   }
   return DecodeWebbDdmm(value, axis, what);
 }

@@ -312,5 +312,24 @@ TEST(ExportSlocumGotoTest, ValidatesOptionsNamingTheField) {
       << none.status().message();
 }
 
+// Found by fuzz/goto_list_fuzz.cc: a line's text went into the message raw (a tab, an escape
+// sequence, a megabyte line). It is now escaped and cut, as core/common/safe_text.h does.
+TEST(ExportSlocumGotoTest, ErrorsEchoTheFileEscapedAndBounded) {
+  const std::string long_token(100000, '7');
+  for (const std::string& text :
+       {std::string("behavior_name=goto_list\n<start:b_arg>\nb_arg: x\x1b[31m\tred\n"),
+        "behavior_name=goto_list\n<start:b_arg>\nb_arg: n(nodim) " + long_token + "x\n",
+        "behavior_name=goto_list\n<start:b_arg>\nb_arg: num_waypoints(nodim) 1\n<end:b_arg>\n"
+        "<start:waypoints>\n" +
+            long_token + "\t1\n"}) {
+    const Result<GotoList> list = ParseGotoList(text, "f.ma");
+    ASSERT_FALSE(list.ok());
+    const std::string& message = list.status().message();
+    EXPECT_LT(message.size(), 1000U) << message.substr(0, 200);
+    EXPECT_EQ(message.find_first_of("\t\n\x1b"), std::string::npos) << message;
+    EXPECT_TRUE(message.starts_with("f.ma:3: ") || message.starts_with("f.ma:6: ")) << message;
+  }
+}
+
 }  // namespace
 }  // namespace zermelo::core
