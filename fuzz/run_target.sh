@@ -22,7 +22,8 @@ for dir in "$@"; do [[ -d $dir ]] && seeds+=("$dir"); done
 name=$(basename "$exe" _fuzz)
 [[ $fresh == 1 ]] && rm -rf "$work/corpus"
 mkdir -p "$work/corpus" "$work/findings"
-findings_before=$(find "$work/findings" -type f | wc -l)
+count_findings() { find "$work/findings" -type f \( -name 'crash-*' -o -name 'leak-*' -o -name 'timeout-*' -o -name 'oom-*' \) | wc -l; }
+findings_before=$(count_findings)
 start=$(date +%s)
 "$exe" -print_final_stats=1 -timeout=30 -artifact_prefix="$work/findings/" "${flags[@]}" \
   "$work/corpus" "${seeds[@]}" >"$work/log" 2>&1
@@ -34,8 +35,9 @@ execs=$(awk -F': *' '/^stat::number_of_executed_units/ {print $2}' "$work/log" |
 # The last status line ("#N DONE cov: C ft: F ...", or INITED/NEW/pulse when cut short).
 cov=$(grep -Eo 'cov: [0-9]+' "$work/log" | tail -1 | cut -d' ' -f2)
 ft=$(grep -Eo 'ft: [0-9]+' "$work/log" | tail -1 | cut -d' ' -f2)
-# Crash, leak, timeout and out-of-memory inputs this run wrote (-fork mode keeps going after one).
-crashes=$(($(find "$work/findings" -type f | wc -l) - findings_before))
+# Crash, leak, timeout and out-of-memory inputs this run wrote (-fork mode keeps going after one;
+# slow-unit-* files are only slow).
+crashes=$(($(count_findings) - findings_before))
 printf '%-20s %10s execs  cov: %-6s ft: %-7s crashes: %s  (%s s)\n' "$name" "${execs:-?}" \
   "${cov:-?}" "${ft:-?}" "$crashes" "$seconds"
 if [[ $status -ne 0 || $crashes -ne 0 ]]; then
