@@ -1,9 +1,10 @@
 # An Indexed Job: pod i of N (its JOB_COMPLETION_INDEX, 0 to N-1) plans shard i of the missions
 # in missions.json (zermelo-plan splits the list by --shard-index and --shard-count) and writes
-# one JSON result per mission to /results. A pod that fails is retried with the same index, so
-# the Job completes when every shard has been planned.
-# The zermelo-plan flags --missions, --shard-index, --shard-count and --out-dir come with issue
-# 13 item 3's zermelo-plan changes. Change completions and --shard-count together.
+# one JSON result per mission to /results (README.md, "A fleet's missions in one batch"). A pod
+# that fails is retried with the same index and --resume keeps the results it already wrote, so
+# the Job completes when every shard has been planned. Exit code 2 (a bad missions file or
+# mission flags) fails the Job at once: a retry cannot help. Change completions and
+# --shard-count together.
 apiVersion: batch/v1
 kind: Job
 metadata:
@@ -15,6 +16,13 @@ spec:
   completions: 8
   parallelism: 4
   backoffLimit: 16
+  podFailurePolicy:
+    rules:
+      - action: FailJob
+        onExitCodes:
+          containerName: zermelo-plan
+          operator: In
+          values: [2]
   activeDeadlineSeconds: 21600
   ttlSecondsAfterFinished: 86400
   template:
@@ -45,6 +53,7 @@ spec:
             - "8"
             - --out-dir
             - /results
+            - --resume
           env:
             # The Job controller sets this too; declaring it makes $(JOB_COMPLETION_INDEX) in
             # args expand on every Kubernetes version that has Indexed Jobs.
