@@ -34,6 +34,7 @@ add_library(zermelo_core
   forecast/forecast_data.cc
   forecast/grid_axes.cc
   forecast/grid_projection.cc
+  forecast/hdf5_errors.cc
   forecast/load_forecast.cc
   forecast/roms_vertical.cc
   forecast/nc_file.cc
@@ -56,7 +57,12 @@ add_library(zermelo_core
   search/zermelo_course.cc
 )
 add_library(zermelo::core ALIAS zermelo_core)
+# HDF5 itself (beside netCDF-C, which uses it): core/forecast/hdf5_errors.cc takes over its error
+# reports on every loading thread.
+# pkg-config rather than FindHDF5, which needs the C language enabled.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)
 target_include_directories(zermelo_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(zermelo_core
   PUBLIC Eigen3::Eigen Boost::headers
-  PRIVATE zermelo_warnings nlohmann_json::nlohmann_json netCDF::netcdf PROJ::proj ${GeographicLib_LIBRARIES})
+  PRIVATE zermelo_warnings nlohmann_json::nlohmann_json netCDF::netcdf PkgConfig::HDF5 PROJ::proj ${GeographicLib_LIBRARIES})

@@ -121,6 +121,7 @@ add_executable(server_test
 )
 target_link_libraries(server_test PRIVATE zermelo_server_lib zermelo_test_paths GTest::gtest_main
   zermelo_warnings)
+add_dependencies(server_test forecast_test_data)
 gtest_discover_tests(server_test DISCOVERY_TIMEOUT 60)
 
 # The command-line client (client/), against a fake Planner service; it never sees core.

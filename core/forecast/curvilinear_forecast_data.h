@@ -16,7 +16,7 @@
 namespace zermelo::core {
 
 struct CurvilinearForecastData {
-  std::string path;        // the file it came from
+  std::string path;        // the file it came from, as ReadOptions::source_name names it
   std::string u_variable;  // the netCDF variable names used for u and v (maybe grid-relative)
   std::string v_variable;
 

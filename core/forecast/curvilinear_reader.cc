@@ -119,7 +119,7 @@ Result<Layout> DetectLayout(const NcFile& file, const VelocityVariables& vars) {
                     LastTwoDimNames(file, v_dims) == std::vector<std::string>{"eta_v", "xi_v"};
   if (roms) {
     if (!lon_rho || !lat_rho || file.VariableDims(*lon_rho).size() != 2) {
-      return FailedPrecondition(file.path() + ": ROMS C-grid velocity without 2-D lon_rho/lat_rho");
+      return FailedPrecondition(file.name() + ": ROMS C-grid velocity without 2-D lon_rho/lat_rho");
     }
     const std::vector<int> rho_dims = file.VariableDims(*lon_rho);
     layout.staggering = Staggering::kRomsCGrid;
@@ -134,7 +134,7 @@ Result<Layout> DetectLayout(const NcFile& file, const VelocityVariables& vars) {
   const auto lat = Find2dCoordinate(file, horizontal, false);
   if (u_dims != v_dims || !lon || !lat) {
     return FailedPrecondition(
-        file.path() + ": '" + vars.u_name +
+        file.name() + ": '" + vars.u_name +
         "' is neither on a ROMS C-grid nor on 2-D longitude/latitude (for regular lon/lat grids "
         "use ReadForecast)");
   }
@@ -163,7 +163,7 @@ struct Vertical {
 Result<int> RequireSigmaVariable(const NcFile& file, const std::string& name) {
   const auto id = file.FindVariable(name);
   if (!id) {
-    return FailedPrecondition(file.path() + ": ROMS sigma levels (s_rho) cannot be converted to " +
+    return FailedPrecondition(file.name() + ": ROMS sigma levels (s_rho) cannot be converted to " +
                               "depths: the file has no '" + name + "' variable");
   }
   return *id;
@@ -209,7 +209,7 @@ Result<Sigma> ReadSigma(const NcFile& file, int s_rho_id, const Layout& layout) 
   if (!vtransform.ok()) return vtransform.status();
   sigma.grid.vtransform = static_cast<int>(std::lround(*vtransform));
   if (Status s = ValidateRomsSigmaGrid(sigma.grid); !s.ok()) {
-    return Status(s.code(), file.path() + ": " + s.message());
+    return Status(s.code(), file.name() + ": " + s.message());
   }
   // CF names the transform too (ocean_s_coordinate_g1 is Vtransform 1, _g2 is 2): a file whose
   // two statements disagree cannot be trusted either way.
@@ -319,7 +319,7 @@ Result<std::vector<double>> ReadRotation(const NcFile& file, const VelocityVaria
   const auto y_var = file.CoordinateVariable(dims[dims.size() - 2]);
   if (mapping_id < 0 || !x_var || !y_var || layout.staggering != Staggering::kCollocated) {
     return FailedPrecondition(
-        file.path() + ": velocity '" + vars.u_name +
+        file.name() + ": velocity '" + vars.u_name +
         "' is grid-relative (x/y) but the file has no 'angle' variable, nor a grid_mapping "
         "variable with 1-D x/y coordinates to derive the rotation from");
   }
@@ -393,7 +393,7 @@ struct CentreVelocity {
 
 Result<CurvilinearForecastData> ReadCurvilinearForecast(const std::string& path,
                                                         const ReadOptions& options) {
-  auto file = NcFile::Open(path);
+  auto file = NcFile::Open(path, options.source_name);
   if (!file.ok()) return file.status();
   auto vars = FindVelocityVariables(*file, options.u_variable, options.v_variable);
   if (!vars.ok()) return vars.status();
@@ -425,7 +425,7 @@ Result<CurvilinearForecastData> ReadCurvilinearForecast(const std::string& path,
   if (!mask_v.ok()) return mask_v.status();
 
   CurvilinearForecastData data;
-  data.path = path;
+  data.path = file->name();
   data.u_variable = vars->u_name;
   data.v_variable = vars->v_name;
   data.n_x = l.n_x;

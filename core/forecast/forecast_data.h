@@ -15,7 +15,7 @@
 namespace zermelo::core {
 
 struct ForecastData {
-  std::string path;        // the file it came from
+  std::string path;        // the file it came from, as ReadOptions::source_name names it
   std::string u_variable;  // the netCDF variable names used for u (east) and v (north)
   std::string v_variable;
 

@@ -70,7 +70,7 @@ AxisRole Classify(const NcFile& file, int dimid) {
 }
 
 Status NotYetSupported(const NcFile& file, const std::string& what) {
-  return FailedPrecondition(file.path() + ": " + what +
+  return FailedPrecondition(file.name() + ": " + what +
                             " is not supported by ReadForecast, which handles regular lon/lat "
                             "grids only: use ReadCurvilinearForecast");
 }

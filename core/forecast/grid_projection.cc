@@ -191,7 +191,7 @@ Result<std::string> ProjStringFromGridMapping(const NcFile& file, int mapping_id
   }
   const std::string kind = file.TextAttribute(mapping_id, "grid_mapping_name").value_or("");
   if (kind != "polar_stereographic") {
-    return FailedPrecondition(file.path() + ": grid mapping '" + name +
+    return FailedPrecondition(file.name() + ": grid mapping '" + name +
                               "' has no proj4_string, and its grid_mapping_name ('" + kind +
                               "') is not one translated from CF attributes (polar_stereographic)");
   }
@@ -201,7 +201,7 @@ Result<std::string> ProjStringFromGridMapping(const NcFile& file, int mapping_id
   const auto lon_0 = number("straight_vertical_longitude_from_pole");
   const auto lat_0 = number("latitude_of_projection_origin");
   if (!lon_0 || !lat_0 || std::abs(*lat_0) != 90.0) {
-    return FailedPrecondition(file.path() + ": polar_stereographic grid mapping '" + name +
+    return FailedPrecondition(file.name() + ": polar_stereographic grid mapping '" + name +
                               "' needs straight_vertical_longitude_from_pole and "
                               "latitude_of_projection_origin = +-90");
   }
@@ -212,7 +212,7 @@ Result<std::string> ProjStringFromGridMapping(const NcFile& file, int mapping_id
   } else if (const auto k_0 = number("scale_factor_at_projection_origin")) {
     proj += " +k_0=" + FormatNumber(*k_0);
   } else {
-    return FailedPrecondition(file.path() + ": polar_stereographic grid mapping '" + name +
+    return FailedPrecondition(file.name() + ": polar_stereographic grid mapping '" + name +
                               "' has neither standard_parallel nor "
                               "scale_factor_at_projection_origin");
   }
@@ -270,7 +270,7 @@ Result<ProjectedGrid> ReadProjectedGrid(const NcFile& file, int mapping_id, int 
   if (!definition.ok()) return definition.status();
   auto projection = GridProjection::Create(*definition);
   if (!projection.ok()) {
-    return Status(projection.status().code(), file.path() + ": grid mapping '" +
+    return Status(projection.status().code(), file.name() + ": grid mapping '" +
                                                   file.VariableName(mapping_id) +
                                                   "': " + projection.status().message());
   }

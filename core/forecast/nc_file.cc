@@ -2,96 +2,151 @@
 
 #include <array>
 #include <filesystem>
+#include <mutex>
 #include <system_error>
 #include <utility>
 
 #include <netcdf.h>
 
-namespace zermelo::core {
+#include "core/common/safe_text.h"
+#include "core/forecast/hdf5_errors.h"
 
-Result<NcFile> NcFile::Open(const std::string& path) {
+namespace zermelo::core {
+namespace {
+
+// Serialises every netCDF-C call in the process (netcdf-c#1373).
+std::mutex& NetcdfMutex() {
+  static std::mutex mutex;
+  return mutex;
+}
+
+// Runs `call` (netCDF-C calls only, never another NcFile method) with the netCDF mutex held and
+// HDF5's errors captured on this thread.
+template <typename Call>
+auto Locked(Call&& call) {
+  const std::lock_guard lock(NetcdfMutex());
+  CaptureHdf5Errors();
+  return call();
+}
+
+// nc_strerror(rc), plus HDF5's innermost cause (netCDF-C says only "HDF error"), with the path
+// replaced by `name`: HDF5 quotes file names in some of its messages.
+std::string Describe(int rc, const std::string& hdf5_cause, const std::string& path,
+                     const std::string& name) {
+  std::string text = nc_strerror(rc);
+  if (hdf5_cause.empty()) return text;
+  std::string cause = hdf5_cause;
+  for (std::size_t at = cause.find(path); !path.empty() && at != std::string::npos;
+       at = cause.find(path, at + name.size())) {
+    cause.replace(at, path.size(), name);
+  }
+  return text + " (HDF5: " + EscapeText(cause) + ")";
+}
+
+}  // namespace
+
+Result<NcFile> NcFile::Open(const std::string& path, const std::string& name) {
+  const std::string shown = name.empty() ? path : name;
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) {
-    return NotFound(path + ": forecast file not found");
+    return NotFound(shown + ": forecast file not found");
   }
   if (std::filesystem::is_directory(path, ec)) {
-    return InvalidArgument(path + ": is a directory, not a netCDF file");
+    return InvalidArgument(shown + ": is a directory, not a netCDF file");
   }
   int ncid = -1;
-  const int rc = nc_open(path.c_str(), NC_NOWRITE, &ncid);
+  std::string hdf5_cause;
+  const int rc = Locked([&] {
+    const int result = nc_open(path.c_str(), NC_NOWRITE, &ncid);
+    hdf5_cause = LastHdf5Error();
+    return result;
+  });
   if (rc != NC_NOERR) {
-    return InvalidArgument(path + ": cannot open as netCDF (not a netCDF file, truncated or " +
-                           "unreadable): " + nc_strerror(rc));
+    return InvalidArgument(shown + ": cannot open as netCDF (not a netCDF file, truncated or " +
+                           "unreadable): " + Describe(rc, hdf5_cause, path, shown));
   }
-  return NcFile(ncid, path);
+  return NcFile(ncid, path, shown);
 }
 
 NcFile::NcFile(NcFile&& other) noexcept
-    : ncid_(std::exchange(other.ncid_, -1)), path_(std::move(other.path_)) {}
+    : ncid_(std::exchange(other.ncid_, -1)),
+      path_(std::move(other.path_)),
+      name_(std::move(other.name_)) {}
 
 NcFile& NcFile::operator=(NcFile&& other) noexcept {
   if (this != &other) {
-    if (ncid_ >= 0) nc_close(ncid_);
+    if (ncid_ >= 0) Locked([this] { return nc_close(ncid_); });
     ncid_ = std::exchange(other.ncid_, -1);
     path_ = std::move(other.path_);
+    name_ = std::move(other.name_);
   }
   return *this;
 }
 
 NcFile::~NcFile() {
-  if (ncid_ >= 0) nc_close(ncid_);
+  if (ncid_ >= 0) Locked([this] { return nc_close(ncid_); });
 }
 
-Status NcFile::Check(int rc, std::string_view what) const {
+Status NcFile::Check(int rc, std::string_view what, const std::string& hdf5_cause) const {
   if (rc == NC_NOERR) return OkStatus();
-  return InvalidArgument(path_ + ": " + std::string(what) + ": " + nc_strerror(rc));
+  return InvalidArgument(name_ + ": " + std::string(what) + ": " +
+                         Describe(rc, hdf5_cause, path_, name_));
 }
 
 Status NcFile::Error(std::string_view reason) const {
-  return InvalidArgument(path_ + ": " + std::string(reason));
+  return InvalidArgument(name_ + ": " + std::string(reason));
 }
 
 int NcFile::NumVariables() const {
   int n = 0;
-  if (nc_inq_nvars(ncid_, &n) != NC_NOERR) return 0;
+  if (Locked([&] { return nc_inq_nvars(ncid_, &n); }) != NC_NOERR) return 0;
   return n;
 }
 
 std::string NcFile::VariableName(int varid) const {
   std::array<char, NC_MAX_NAME + 1> name{};
-  if (nc_inq_varname(ncid_, varid, name.data()) != NC_NOERR) return {};
+  if (Locked([&] { return nc_inq_varname(ncid_, varid, name.data()); }) != NC_NOERR) return {};
   return name.data();
 }
 
 std::vector<int> NcFile::VariableDims(int varid) const {
-  int ndims = 0;
-  if (nc_inq_varndims(ncid_, varid, &ndims) != NC_NOERR || ndims <= 0) return {};
-  std::vector<int> dims(static_cast<std::size_t>(ndims));
-  if (nc_inq_vardimid(ncid_, varid, dims.data()) != NC_NOERR) return {};
-  return dims;
+  return Locked([&] {
+    int ndims = 0;
+    if (nc_inq_varndims(ncid_, varid, &ndims) != NC_NOERR || ndims <= 0) return std::vector<int>{};
+    std::vector<int> dims(static_cast<std::size_t>(ndims));
+    if (nc_inq_vardimid(ncid_, varid, dims.data()) != NC_NOERR) return std::vector<int>{};
+    return dims;
+  });
+}
+
+int NcFile::VariableType(int varid) const {
+  nc_type type = NC_NAT;
+  if (Locked([&] { return nc_inq_vartype(ncid_, varid, &type); }) != NC_NOERR) return NC_NAT;
+  return type;
 }
 
 bool NcFile::IsNumeric(int varid) const {
-  nc_type type = NC_NAT;
-  if (nc_inq_vartype(ncid_, varid, &type) != NC_NOERR) return false;
+  const int type = VariableType(varid);
   return type >= NC_BYTE && type <= NC_UINT64 && type != NC_CHAR;
 }
 
 std::string NcFile::DimName(int dimid) const {
   std::array<char, NC_MAX_NAME + 1> name{};
-  if (nc_inq_dimname(ncid_, dimid, name.data()) != NC_NOERR) return {};
+  if (Locked([&] { return nc_inq_dimname(ncid_, dimid, name.data()); }) != NC_NOERR) return {};
   return name.data();
 }
 
 std::size_t NcFile::DimLength(int dimid) const {
   std::size_t length = 0;
-  if (nc_inq_dimlen(ncid_, dimid, &length) != NC_NOERR) return 0;
+  if (Locked([&] { return nc_inq_dimlen(ncid_, dimid, &length); }) != NC_NOERR) return 0;
   return length;
 }
 
 std::optional<int> NcFile::FindVariable(const std::string& name) const {
   int varid = -1;
-  if (nc_inq_varid(ncid_, name.c_str(), &varid) != NC_NOERR) return std::nullopt;
+  if (Locked([&] { return nc_inq_varid(ncid_, name.c_str(), &varid); }) != NC_NOERR) {
+    return std::nullopt;
+  }
   return varid;
 }
 
@@ -104,29 +159,33 @@ std::optional<int> NcFile::CoordinateVariable(int dimid) const {
 }
 
 std::optional<std::string> NcFile::TextAttribute(int varid, const char* name) const {
-  nc_type type = NC_NAT;
-  std::size_t length = 0;
-  if (nc_inq_att(ncid_, varid, name, &type, &length) != NC_NOERR || type != NC_CHAR) {
-    return std::nullopt;
-  }
-  std::string text(length, '\0');
-  if (length > 0 && nc_get_att_text(ncid_, varid, name, text.data()) != NC_NOERR) {
-    return std::nullopt;
-  }
-  while (!text.empty() && (text.back() == '\0' || text.back() == ' ')) text.pop_back();
-  return text;
+  return Locked([&]() -> std::optional<std::string> {
+    nc_type type = NC_NAT;
+    std::size_t length = 0;
+    if (nc_inq_att(ncid_, varid, name, &type, &length) != NC_NOERR || type != NC_CHAR) {
+      return std::nullopt;
+    }
+    std::string text(length, '\0');
+    if (length > 0 && nc_get_att_text(ncid_, varid, name, text.data()) != NC_NOERR) {
+      return std::nullopt;
+    }
+    while (!text.empty() && (text.back() == '\0' || text.back() == ' ')) text.pop_back();
+    return text;
+  });
 }
 
 std::optional<double> NcFile::NumberAttribute(int varid, const char* name) const {
-  nc_type type = NC_NAT;
-  std::size_t length = 0;
-  if (nc_inq_att(ncid_, varid, name, &type, &length) != NC_NOERR || length == 0 ||
-      type == NC_CHAR || type == NC_STRING) {
-    return std::nullopt;
-  }
-  std::vector<double> values(length);
-  if (nc_get_att_double(ncid_, varid, name, values.data()) != NC_NOERR) return std::nullopt;
-  return values[0];
+  return Locked([&]() -> std::optional<double> {
+    nc_type type = NC_NAT;
+    std::size_t length = 0;
+    if (nc_inq_att(ncid_, varid, name, &type, &length) != NC_NOERR || length == 0 ||
+        type == NC_CHAR || type == NC_STRING) {
+      return std::nullopt;
+    }
+    std::vector<double> values(length);
+    if (nc_get_att_double(ncid_, varid, name, values.data()) != NC_NOERR) return std::nullopt;
+    return values[0];
+  });
 }
 
 Result<std::vector<double>> NcFile::ReadAxis(int varid) const {
@@ -134,11 +193,13 @@ Result<std::vector<double>> NcFile::ReadAxis(int varid) const {
   if (dims.size() != 1) return Error("variable '" + VariableName(varid) + "' is not 1-D");
   std::vector<double> values(DimLength(dims[0]));
   if (values.empty()) return Error("coordinate '" + VariableName(varid) + "' is empty");
-  if (Status s = Check(nc_get_var_double(ncid_, varid, values.data()),
-                       "reading '" + VariableName(varid) + "'");
-      !s.ok()) {
-    return s;
-  }
+  std::string cause;
+  const int rc = Locked([&] {
+    const int result = nc_get_var_double(ncid_, varid, values.data());
+    cause = LastHdf5Error();
+    return result;
+  });
+  if (Status s = Check(rc, "reading '" + VariableName(varid) + "'", cause); !s.ok()) return s;
   const double scale = NumberAttribute(varid, "scale_factor").value_or(1.0);
   const double offset = NumberAttribute(varid, "add_offset").value_or(0.0);
   for (double& v : values) v = v * scale + offset;
@@ -147,8 +208,13 @@ Result<std::vector<double>> NcFile::ReadAxis(int varid) const {
 
 Status NcFile::ReadRaw(int varid, const std::vector<std::size_t>& start,
                        const std::vector<std::size_t>& count, double* out) const {
-  return Check(nc_get_vara_double(ncid_, varid, start.data(), count.data(), out),
-               "reading '" + VariableName(varid) + "'");
+  std::string cause;
+  const int rc = Locked([&] {
+    const int result = nc_get_vara_double(ncid_, varid, start.data(), count.data(), out);
+    cause = LastHdf5Error();
+    return result;
+  });
+  return Check(rc, "reading '" + VariableName(varid) + "'", cause);
 }
 
 }  // namespace zermelo::core

@@ -1,13 +1,16 @@
 // NcFile: a read-only netCDF-C file handle that turns return codes into Status.
 //
-// Internal to core/forecast. netCDF-C is not thread-safe (netcdf-c#1373): use an NcFile only
-// while loading, from one thread, and never on request threads.
+// Internal to core/forecast. netCDF-C is not thread-safe (netcdf-c#1373): every NcFile call holds
+// one process-wide mutex for its netCDF-C calls, so loads of different files may run on
+// different threads (their netCDF-C calls take turns; decoding between them runs in parallel).
+// One NcFile is still used from one thread at a time; never on request threads.
 #pragma once
 
 #include <cstddef>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "core/common/status.h"
@@ -17,7 +20,9 @@ namespace zermelo::core {
 class NcFile {
  public:
   // NOT_FOUND if `path` does not exist; INVALID_ARGUMENT if it is not a readable netCDF file.
-  static Result<NcFile> Open(const std::string& path);
+  // Messages name the file `name` (empty: `path`), so that a server can keep its directories
+  // out of what it tells clients.
+  static Result<NcFile> Open(const std::string& path, const std::string& name = {});
 
   NcFile(NcFile&& other) noexcept;
   NcFile& operator=(NcFile&& other) noexcept;
@@ -26,10 +31,10 @@ class NcFile {
   ~NcFile();
 
   const std::string& path() const { return path_; }
+  // How messages name the file.
+  const std::string& name() const { return name_; }
 
-  // OK if `rc` is NC_NOERR, else INVALID_ARGUMENT "<path>: <what>: <nc_strerror>".
-  Status Check(int rc, std::string_view what) const;
-  // INVALID_ARGUMENT "<path>: <reason>".
+  // INVALID_ARGUMENT "<name>: <reason>".
   Status Error(std::string_view reason) const;
 
   int NumVariables() const;
@@ -38,6 +43,8 @@ class NcFile {
   std::vector<int> VariableDims(int varid) const;
   // True for the numeric netCDF types (not char or string).
   bool IsNumeric(int varid) const;
+  // The netCDF type (NC_FLOAT, ...), NC_NAT if unknown.
+  int VariableType(int varid) const;
   std::string DimName(int dimid) const;
   std::size_t DimLength(int dimid) const;
   // The id of a variable by name, if it exists.
@@ -57,10 +64,16 @@ class NcFile {
                  const std::vector<std::size_t>& count, double* out) const;
 
  private:
-  NcFile(int ncid, std::string path) : ncid_(ncid), path_(std::move(path)) {}
+  NcFile(int ncid, std::string path, std::string name)
+      : ncid_(ncid), path_(std::move(path)), name_(std::move(name)) {}
+
+  // OK if `rc` is NC_NOERR, else INVALID_ARGUMENT "<name>: <what>: <nc_strerror>" plus HDF5's
+  // own cause (LastHdf5Error, taken under the same lock as the call), when it gave one.
+  Status Check(int rc, std::string_view what, const std::string& hdf5_cause) const;
 
   int ncid_ = -1;
   std::string path_;
+  std::string name_;
 };
 
 }  // namespace zermelo::core

@@ -61,7 +61,7 @@ Status ReadComponent(const NcFile& file, int varid, const GridAxes& grid, std::v
 }  // namespace
 
 Result<ForecastData> ReadForecast(const std::string& path, const ReadOptions& options) {
-  auto file = NcFile::Open(path);
+  auto file = NcFile::Open(path, options.source_name);
   if (!file.ok()) return file.status();
   auto vars = FindVelocityVariables(*file, options.u_variable, options.v_variable);
   if (!vars.ok()) return vars.status();
@@ -69,12 +69,12 @@ Result<ForecastData> ReadForecast(const std::string& path, const ReadOptions& op
   if (!grid.ok()) return grid.status();
   if (Status s = CheckSameDims(*file, *vars); !s.ok()) return s;
   if (vars->grid_relative) {
-    return FailedPrecondition(path + ": velocity '" + vars->u_name +
+    return FailedPrecondition(file->name() + ": velocity '" + vars->u_name +
                               "' is grid-relative (x/y), which ReadForecast does not rotate: "
                               "use ReadCurvilinearForecast");
   }
   ForecastData data;
-  data.path = path;
+  data.path = file->name();
   data.u_variable = vars->u_name;
   data.v_variable = vars->v_name;
   data.lon_deg = grid->lon_deg.values;

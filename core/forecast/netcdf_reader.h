@@ -20,6 +20,9 @@ struct ReadOptions {
   // standard_name, then by known model names. Set both or neither.
   std::string u_variable;
   std::string v_variable;
+  // How messages and ForecastData::path name the file; empty: the path. A server passes the file
+  // name, so that no message shows where its files live.
+  std::string source_name;
 };
 
 // Reads the whole forecast in `path`: unpacks scale_factor/add_offset, turns _FillValue,

@@ -57,7 +57,7 @@ Result<VelocityVariables> FromOverrides(const NcFile& file, const std::string& u
   const auto u = file.FindVariable(u_name);
   const auto v = file.FindVariable(v_name);
   if (!u || !v) {
-    return NotFound(file.path() + ": variable '" + (u ? v_name : u_name) + "' not found");
+    return NotFound(file.name() + ": variable '" + (u ? v_name : u_name) + "' not found");
   }
   return Make(file, *u, *v, false);
 }
@@ -81,7 +81,7 @@ Result<VelocityVariables> FindVelocityVariables(const NcFile& file, const std::s
       return Make(file, *u, *v, pair.grid_relative);
     }
   }
-  return NotFound(file.path() +
+  return NotFound(file.name() +
                   ": no velocity variables found (looked for standard_name "
                   "eastward/northward_sea_water_velocity and names uo/vo, water_u/water_v, u/v, "
                   "vozocrtx/vomecrty; set ReadOptions::u_variable/v_variable to choose)");

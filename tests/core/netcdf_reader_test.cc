@@ -8,6 +8,8 @@
 #include <iostream>
 #include <optional>
 #include <string>
+#include <thread>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -158,12 +160,18 @@ TEST(NetcdfReaderTest, ReportsMissingVelocityVariables) {
 
 TEST(NetcdfReaderTest, HonoursVariableOverrides) {
   const std::string path = kTestNcDir + "forecast_no_velocity.nc";
-  const auto both = ReadForecast(path, {.u_variable = "thetao", .v_variable = "thetao"});
+  const auto names = [](std::string u, std::string v) {
+    ReadOptions options;
+    options.u_variable = std::move(u);
+    options.v_variable = std::move(v);
+    return options;
+  };
+  const auto both = ReadForecast(path, names("thetao", "thetao"));
   ASSERT_TRUE(both.ok()) << both.status().ToString();
   EXPECT_EQ(both->u_variable, "thetao");
-  const auto one = ReadForecast(path, {.u_variable = "thetao", .v_variable = ""});
+  const auto one = ReadForecast(path, names("thetao", ""));
   EXPECT_EQ(one.status().code(), StatusCode::kInvalidArgument);
-  const auto absent = ReadForecast(path, {.u_variable = "uo", .v_variable = "vo"});
+  const auto absent = ReadForecast(path, names("uo", "vo"));
   EXPECT_EQ(absent.status().code(), StatusCode::kNotFound);
 }
 
@@ -179,6 +187,38 @@ TEST(NetcdfReaderTest, RejectsMissingTruncatedAndNonNetcdfFilesNamingThem) {
     EXPECT_NE(data.status().message().find(path), std::string::npos);
     EXPECT_NE(data.status().message().find("cannot open as netCDF"), std::string::npos)
         << data.status().message();
+  }
+}
+
+// Debian's HDF5 is thread-safe, so its error printing is per thread and netCDF-C silenced only
+// the thread that initialised it: a truncated netCDF-4 file read on a second thread printed
+// "HDF5-DIAG: Error detected ..." to stderr, and the status said only "NetCDF: HDF error".
+TEST(NetcdfReaderTest, Hdf5ErrorsOnAnyThreadComeBackInTheStatusNotOnStderr) {
+  ASSERT_TRUE(ReadForecast(kTestNcDir + "forecast_packed.nc").ok());  // initialises netCDF-C here
+  std::string message;
+  std::string printed;
+  std::thread other([&] {
+    testing::internal::CaptureStderr();
+    message = ReadForecast(kTestNcDir + "forecast_truncated.nc").status().message();
+    printed = testing::internal::GetCapturedStderr();
+  });
+  other.join();
+  EXPECT_EQ(printed, "");
+  EXPECT_NE(message.find("HDF5: truncated file"), std::string::npos) << message;
+}
+
+// A server names its files by file name: no message may show the directory they live in.
+TEST(NetcdfReaderTest, MessagesNameTheFileBySourceNameNotPath) {
+  ReadOptions options;
+  options.source_name = "shown.nc";
+  for (const char* file : {"no_such_file.nc", "forecast_truncated.nc", "forecast_no_velocity.nc",
+                           "forecast_polar_bad_proj.nc"}) {
+    const std::string path = kTestNcDir + std::string(file);
+    const Status status = ReadForecast(path, options).status();
+    ASSERT_FALSE(status.ok()) << file;
+    EXPECT_EQ(status.message().find(test_paths::TestNcDir()), std::string::npos)
+        << status.message();
+    EXPECT_TRUE(status.message().starts_with("shown.nc: ")) << status.message();
   }
 }
 

@@ -333,6 +333,21 @@ TEST(ForecastCacheTest, LoadedForecastsDoNotWaitForAnotherFilesLoad) {
   EXPECT_EQ(cache.loads(), 2U);
 }
 
+// Load errors reach clients: they name the file by its name in the catalog, never by the
+// server's path to it.
+TEST(ForecastCacheTest, LoadErrorsNameTheFileNotTheServerPath) {
+  ForecastCache cache(std::size_t{1} << 20);
+  const core::Status missing = cache.Get(Entry("gone")).status();
+  EXPECT_EQ(missing.code(), StatusCode::kNotFound);
+  EXPECT_EQ(missing.message(), "gone.nc: forecast file not found");
+  const std::string truncated = test_paths::TestNcDir() + "/forecast_truncated.nc";
+  const core::Status bad =
+      cache.Get({"forecast_truncated", "forecast_truncated.nc", truncated}).status();
+  EXPECT_EQ(bad.code(), StatusCode::kInvalidArgument);
+  EXPECT_TRUE(bad.message().starts_with("forecast_truncated.nc: ")) << bad.message();
+  EXPECT_EQ(bad.message().find(test_paths::TestNcDir()), std::string::npos) << bad.message();
+}
+
 TEST(ForecastCacheTest, LoadsARealForecastFile) {
   const std::filesystem::path dir = test_paths::SharedDataDir() + "/ocean";
   if (!std::filesystem::exists(dir / "wa_RTOFS_global.nc")) {
