@@ -28,6 +28,7 @@ add_library(zermelo_core
   field/velocity_records.cc
   field/land_obstacles.cc
   forecast/cf_time.cc
+  forecast/classic_extent.cc
   forecast/curvilinear_forecast_data.cc
   forecast/curvilinear_reader.cc
   forecast/dive_profile.cc

@@ -7,6 +7,7 @@ add_executable(core_test
   core/analytic_fields_test.cc
   core/axis_interpolation_test.cc
   core/cf_time_test.cc
+  core/classic_extent_test.cc
   core/corridor_obstacles_test.cc
   core/corridor_search_test.cc
   core/departure_search_jet_test.cc
@@ -88,6 +89,21 @@ add_custom_command(OUTPUT ${ZERMELO_TEST_NC_DIR}/forecast_truncated.nc
   WORKING_DIRECTORY ${ZERMELO_TEST_NC_DIR}
   DEPENDS ${ZERMELO_TEST_NC_DIR}/forecast_packed.nc VERBATIM)
 list(APPEND forecast_test_files ${ZERMELO_TEST_NC_DIR}/forecast_truncated.nc)
+# Classic-format copies of forecast_packed (CDF-1, CDF-2 64-bit offset, CDF-5; "_rec" with time
+# unlimited, so u and v are record variables), each whole and one byte short ("_short"): netCDF-C
+# reads past the end of a classic file as zeros, so only the reader's size check refuses them.
+foreach(kind 1 2 5)
+  foreach(layout fixed rec)
+    set(out ${ZERMELO_TEST_NC_DIR}/forecast_packed_cdf${kind}_${layout})
+    add_custom_command(OUTPUT ${out}.nc ${out}_short.nc
+      COMMAND ${CMAKE_COMMAND} -E make_directory ${ZERMELO_TEST_NC_DIR}
+      COMMAND sh -c "if [ ${layout} = rec ]; then sed 's/time = 2 ;/time = UNLIMITED ;/'; else cat; fi < '${CMAKE_CURRENT_SOURCE_DIR}/data/forecast_packed.cdl' > '${out}.cdl'"
+      COMMAND ${NCGEN} -k ${kind} -o ${out}.nc ${out}.cdl
+      COMMAND sh -c "head -c $(( $(wc -c < '${out}.nc') - 1 )) '${out}.nc' > '${out}_short.nc'"
+      DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/forecast_packed.cdl VERBATIM)
+    list(APPEND forecast_test_files ${out}.nc ${out}_short.nc)
+  endforeach()
+endforeach()
 add_custom_target(forecast_test_data DEPENDS ${forecast_test_files})
 add_dependencies(core_test forecast_test_data)
 

@@ -9,6 +9,7 @@
 #include <netcdf.h>
 
 #include "core/common/safe_text.h"
+#include "core/forecast/classic_extent.h"
 #include "core/forecast/hdf5_errors.h"
 
 namespace zermelo::core {
@@ -65,7 +66,16 @@ Result<NcFile> NcFile::Open(const std::string& path, const std::string& name) {
     return InvalidArgument(shown + ": cannot open as netCDF (not a netCDF file, truncated or " +
                            "unreadable): " + Describe(rc, hdf5_cause, path, shown));
   }
-  return NcFile(ncid, path, shown);
+  NcFile file(ncid, path, shown);
+  int format = 0;
+  if (Locked([&] { return nc_inq_format(ncid, &format); }) != NC_NOERR) {
+    return file.Error("cannot tell its netCDF format");
+  }
+  // netCDF-C reads past the end of a short classic file as zeros, without an error.
+  if (format == NC_FORMAT_CLASSIC || format == NC_FORMAT_64BIT_OFFSET || format == NC_FORMAT_CDF5) {
+    if (Status s = CheckClassicFileSize(path, shown); !s.ok()) return s;
+  }
+  return file;
 }
 
 NcFile::NcFile(NcFile&& other) noexcept

@@ -19,7 +19,8 @@ namespace zermelo::core {
 
 class NcFile {
  public:
-  // NOT_FOUND if `path` does not exist; INVALID_ARGUMENT if it is not a readable netCDF file.
+  // NOT_FOUND if `path` does not exist; INVALID_ARGUMENT if it is not a readable netCDF file or
+  // is a classic-format file shorter than its header says (classic_extent.h).
   // Messages name the file `name` (empty: `path`), so that a server can keep its directories
   // out of what it tells clients.
   static Result<NcFile> Open(const std::string& path, const std::string& name = {});
