@@ -31,6 +31,7 @@ add_library(zermelo_core
   forecast/classic_extent.cc
   forecast/curvilinear_forecast_data.cc
   forecast/curvilinear_reader.cc
+  forecast/decoded_size.cc
   forecast/dive_profile.cc
   forecast/forecast_data.cc
   forecast/grid_axes.cc

@@ -25,12 +25,16 @@ std::string DescribeBytes(std::size_t bytes) {
 
 ForecastCache::ForecastCache(std::size_t byte_limit, ForecastLoader loader)
     : byte_limit_(std::max<std::size_t>(byte_limit, 1)),
-      loader_(loader ? std::move(loader) : ForecastLoader([](const CatalogEntry& entry) {
-        // Named by file name: load errors reach clients, the server's directories must not.
-        core::ReadOptions options;
-        options.source_name = entry.file_name;
-        return core::LoadForecast(entry.path.string(), options);
-      })) {}
+      loader_(loader ? std::move(loader)
+                     : ForecastLoader([limit = std::max<std::size_t>(byte_limit, 1)](
+                                          const CatalogEntry& entry) {
+                         // Named by file name: load errors reach clients, the server's directories
+                         // must not.
+                         core::ReadOptions options;
+                         options.source_name = entry.file_name;
+                         options.max_bytes = limit;  // refuse what can never fit, before reading it
+                         return core::LoadForecast(entry.path.string(), options);
+                       })) {}
 
 ForecastCache::~ForecastCache() = default;
 

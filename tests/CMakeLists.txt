@@ -7,6 +7,7 @@ add_executable(core_test
   core/analytic_fields_test.cc
   core/axis_interpolation_test.cc
   core/cf_time_test.cc
+  core/decoded_size_test.cc
   core/classic_extent_test.cc
   core/corridor_obstacles_test.cc
   core/corridor_search_test.cc
@@ -104,6 +105,22 @@ foreach(kind 1 2 5)
     list(APPEND forecast_test_files ${out}.nc ${out}_short.nc)
   endforeach()
 endforeach()
+# The review's case: a small netCDF-4 file whose header declares a 20000 x 4000 grid (no data).
+set(out ${ZERMELO_TEST_NC_DIR}/forecast_huge_grid)
+add_custom_command(OUTPUT ${out}.nc
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${ZERMELO_TEST_NC_DIR}
+  COMMAND sh -c "sh '${CMAKE_CURRENT_SOURCE_DIR}/data/huge_grid.sh' 20000 4000 > '${out}.cdl'"
+  COMMAND ${NCGEN} -k nc4 -o ${out}.nc ${out}.cdl
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/huge_grid.sh VERBATIM)
+list(APPEND forecast_test_files ${out}.nc)
+# A dimension one point longer than core's kMaxAxisPoints (decoded_size.h).
+set(out ${ZERMELO_TEST_NC_DIR}/forecast_long_axis)
+add_custom_command(OUTPUT ${out}.nc
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${ZERMELO_TEST_NC_DIR}
+  COMMAND sh -c "sh '${CMAKE_CURRENT_SOURCE_DIR}/data/huge_grid.sh' 2 200001 > '${out}.cdl'"
+  COMMAND ${NCGEN} -k nc4 -o ${out}.nc ${out}.cdl
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/huge_grid.sh VERBATIM)
+list(APPEND forecast_test_files ${out}.nc)
 add_custom_target(forecast_test_data DEPENDS ${forecast_test_files})
 add_dependencies(core_test forecast_test_data)
 

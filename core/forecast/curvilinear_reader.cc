@@ -5,12 +5,14 @@
 #include <cstddef>
 #include <cstdlib>
 #include <limits>
+#include <new>
 #include <numbers>
 #include <optional>
 #include <utility>
 #include <vector>
 
 #include "core/common/format.h"
+#include "core/forecast/decoded_size.h"
 #include "core/forecast/decoder.h"
 #include "core/forecast/grid_axes.h"
 #include "core/forecast/grid_projection.h"
@@ -389,10 +391,30 @@ struct CentreVelocity {
   }
 };
 
-}  // namespace
+// The decoded size with `n_depth` levels (the file's own before the sigma levels are known).
+Status CheckSize(const NcFile& file, const VelocityVariables& vars, const Layout& layout,
+                 std::size_t n_depth, std::size_t max_bytes) {
+  GridShape shape;
+  shape.n_time = file.DimLength(file.VariableDims(vars.u_id)[0]);
+  shape.n_depth = n_depth;
+  shape.n_y = layout.n_y;
+  shape.n_x = layout.n_x;
+  shape.curvilinear = true;
+  return CheckDecodedBytes(file, shape, max_bytes);
+}
 
-Result<CurvilinearForecastData> ReadCurvilinearForecast(const std::string& path,
-                                                        const ReadOptions& options) {
+// The axis caps of u, v and the cell positions, then the size with the file's levels.
+Status CheckHeaderSize(const NcFile& file, const VelocityVariables& vars, const Layout& layout,
+                       std::size_t max_bytes) {
+  for (const int id : {vars.u_id, vars.v_id, layout.lon_id, layout.lat_id}) {
+    if (Status s = CheckAxisLengths(file, id); !s.ok()) return s;
+  }
+  const std::vector<int> dims = file.VariableDims(vars.u_id);
+  const std::size_t levels = dims.size() == 4 ? file.DimLength(dims[1]) : 1;
+  return CheckSize(file, vars, layout, levels, max_bytes);
+}
+
+Result<CurvilinearForecastData> Read(const std::string& path, const ReadOptions& options) {
   auto file = NcFile::Open(path, options.source_name);
   if (!file.ok()) return file.status();
   auto vars = FindVelocityVariables(*file, options.u_variable, options.v_variable);
@@ -400,6 +422,7 @@ Result<CurvilinearForecastData> ReadCurvilinearForecast(const std::string& path,
   auto layout = DetectLayout(*file, *vars);
   if (!layout.ok()) return layout.status();
   const Layout& l = *layout;
+  if (Status s = CheckHeaderSize(*file, *vars, l, options.max_bytes); !s.ok()) return s;
   auto lon = ReadFinite(*file, l.lon_id, l.n_y, l.n_x);
   if (!lon.ok()) return lon.status();
   auto lat = ReadFinite(*file, l.lat_id, l.n_y, l.n_x);
@@ -446,6 +469,7 @@ Result<CurvilinearForecastData> ReadCurvilinearForecast(const std::string& path,
   } else {
     data.depth_m = vertical->depth_m.values;
   }
+  if (Status s = CheckSize(*file, *vars, l, data.n_depth(), options.max_bytes); !s.ok()) return s;
   data.u_mps.assign(data.n_time() * data.n_depth() * l.n_y * l.n_x, 0.0F);
   data.v_mps.assign(data.u_mps.size(), 0.0F);
   std::vector<double> cos_beta(beta->size());
@@ -551,6 +575,19 @@ Result<CurvilinearForecastData> ReadCurvilinearForecast(const std::string& path,
   }
   data.water_mask = MaskLandAtAnyTime(data.u_mps, data.v_mps, data.n_depth() * data.n_y * data.n_x);
   return data;
+}
+
+}  // namespace
+
+Result<CurvilinearForecastData> ReadCurvilinearForecast(const std::string& path,
+                                                        const ReadOptions& options) {
+  try {
+    return Read(path, options);
+  } catch (const std::bad_alloc&) {
+    // The size check bounds what a header can ask for; this is what is left: the machine itself.
+    return ResourceExhausted((options.source_name.empty() ? path : options.source_name) +
+                             ": out of memory while reading the forecast");
+  }
 }
 
 }  // namespace zermelo::core

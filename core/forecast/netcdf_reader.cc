@@ -2,10 +2,12 @@
 
 #include <cmath>
 #include <limits>
+#include <new>
 #include <optional>
 #include <utility>
 #include <vector>
 
+#include "core/forecast/decoded_size.h"
 #include "core/forecast/decoder.h"
 #include "core/forecast/grid_axes.h"
 #include "core/forecast/nc_file.h"
@@ -58,13 +60,26 @@ Status ReadComponent(const NcFile& file, int varid, const GridAxes& grid, std::v
   return OkStatus();
 }
 
-}  // namespace
+// The axis caps and the decoded size, from the header: before any axis or array is allocated.
+Status CheckSize(const NcFile& file, const VelocityVariables& vars, std::size_t max_bytes) {
+  if (Status s = CheckAxisLengths(file, vars.u_id); !s.ok()) return s;
+  if (Status s = CheckAxisLengths(file, vars.v_id); !s.ok()) return s;
+  const std::vector<int> dims = file.VariableDims(vars.u_id);
+  if (dims.size() < 3 || dims.size() > 4) return OkStatus();  // ReadGridAxes explains the layout
+  GridShape shape;
+  shape.n_time = file.DimLength(dims[0]);
+  if (dims.size() == 4) shape.n_depth = file.DimLength(dims[1]);
+  shape.n_y = file.DimLength(dims[dims.size() - 2]);
+  shape.n_x = file.DimLength(dims.back());
+  return CheckDecodedBytes(file, shape, max_bytes);
+}
 
-Result<ForecastData> ReadForecast(const std::string& path, const ReadOptions& options) {
+Result<ForecastData> Read(const std::string& path, const ReadOptions& options) {
   auto file = NcFile::Open(path, options.source_name);
   if (!file.ok()) return file.status();
   auto vars = FindVelocityVariables(*file, options.u_variable, options.v_variable);
   if (!vars.ok()) return vars.status();
+  if (Status s = CheckSize(*file, *vars, options.max_bytes); !s.ok()) return s;
   auto grid = ReadGridAxes(*file, vars->u_id);  // first: it explains staggered (C-grid) u/v
   if (!grid.ok()) return grid.status();
   if (Status s = CheckSameDims(*file, *vars); !s.ok()) return s;
@@ -86,6 +101,18 @@ Result<ForecastData> ReadForecast(const std::string& path, const ReadOptions& op
   data.water_mask =
       MaskLandAtAnyTime(data.u_mps, data.v_mps, data.n_depth() * data.n_lat() * data.n_lon());
   return data;
+}
+
+}  // namespace
+
+Result<ForecastData> ReadForecast(const std::string& path, const ReadOptions& options) {
+  try {
+    return Read(path, options);
+  } catch (const std::bad_alloc&) {
+    // The size check bounds what a header can ask for; this is what is left: the machine itself.
+    return ResourceExhausted((options.source_name.empty() ? path : options.source_name) +
+                             ": out of memory while reading the forecast");
+  }
 }
 
 }  // namespace zermelo::core

@@ -8,6 +8,7 @@
 // never from two threads at once.
 #pragma once
 
+#include <cstddef>
 #include <string>
 
 #include "core/common/status.h"
@@ -23,14 +24,20 @@ struct ReadOptions {
   // How messages and ForecastData::path name the file; empty: the path. A server passes the file
   // name, so that no message shows where its files live.
   std::string source_name;
+  // Refuse, from the header and before reading the data, a forecast whose decoded arrays would
+  // hold more than this many bytes (RESOURCE_EXHAUSTED); 0: no bound. A server passes its cache
+  // bound.
+  std::size_t max_bytes = 0;
 };
 
 // Reads the whole forecast in `path`: unpacks scale_factor/add_offset, turns _FillValue,
 // missing_value, out-of-valid-range and NaN cells into land (water_mask 0, velocity NaN),
 // normalises longitudes to -180..180 and depths to metres positive down.
 // Errors name the file: NOT_FOUND (no such file, or no velocity variables), INVALID_ARGUMENT
-// (not netCDF, truncated, mismatched dimensions, bad axes), FAILED_PRECONDITION (curvilinear,
-// projected or grid-relative data: use ReadCurvilinearForecast).
+// (not netCDF, truncated, mismatched dimensions, bad axes, a dimension longer than
+// kMaxAxisPoints), RESOURCE_EXHAUSTED (more than max_bytes decoded, or memory ran out),
+// FAILED_PRECONDITION (curvilinear, projected or grid-relative data: use
+// ReadCurvilinearForecast).
 Result<ForecastData> ReadForecast(const std::string& path, const ReadOptions& options = {});
 
 }  // namespace zermelo::core

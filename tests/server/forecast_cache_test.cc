@@ -348,6 +348,19 @@ TEST(ForecastCacheTest, LoadErrorsNameTheFileNotTheServerPath) {
   EXPECT_EQ(bad.message().find(test_paths::TestNcDir()), std::string::npos) << bad.message();
 }
 
+// The default loader passes the cache bound to the reader, which refuses a grid that can never
+// fit from its header (before, the 20000 x 4000 grid was read in full, then refused by Admit).
+TEST(ForecastCacheTest, RefusesAGridLargerThanTheBoundFromItsHeader) {
+  ForecastCache cache(std::size_t{64} << 20);
+  const std::string path = test_paths::TestNcDir() + "/forecast_huge_grid.nc";
+  const core::Status status = cache.Get({"huge", "huge.nc", path}).status();
+  EXPECT_EQ(status.code(), StatusCode::kResourceExhausted);
+  EXPECT_TRUE(status.message().starts_with("huge.nc: its grid (1 times x 1 levels x 20000 x 4000"))
+      << status.message();
+  EXPECT_NE(status.message().find("refused before reading it"), std::string::npos);
+  EXPECT_EQ(cache.bytes_used(), 0U);
+}
+
 TEST(ForecastCacheTest, LoadsARealForecastFile) {
   const std::filesystem::path dir = test_paths::SharedDataDir() + "/ocean";
   if (!std::filesystem::exists(dir / "wa_RTOFS_global.nc")) {
