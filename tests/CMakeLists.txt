@@ -67,11 +67,12 @@ foreach(name forecast_packed forecast_lon360 forecast_depth_up forecast_no_veloc
 endforeach()
 # Variants of forecast_roms_sigma, each "suffix=sed script": without one of the variables the
 # sigma-to-depth conversion needs (the lines marked "drop-NAME"), with an unsupported Vtransform,
-# and with an s_rho standard_name that contradicts Vtransform.
+# with an s_rho standard_name that contradicts Vtransform, and with a sea floor 1e30 m deep.
 foreach(variant
     "no_Cs_r=/drop-Cs_r$/d" "no_hc=/drop-hc$/d" "no_Vtransform=/drop-Vtransform$/d" "no_h=/drop-h$/d"
     "vtransform3=s/Vtransform = 1 ;/Vtransform = 3 ;/"
-    "g2_name=s/ocean_s_coordinate_g1/ocean_s_coordinate_g2/")
+    "g2_name=s/ocean_s_coordinate_g1/ocean_s_coordinate_g2/"
+    "h_1e30=s/h = 5, 5, 5, 5, 5, 30,/h = 5, 5, 5, 5, 5, 1e30,/")
   string(FIND "${variant}" "=" at)
   string(SUBSTRING "${variant}" 0 ${at} suffix)
   math(EXPR at "${at} + 1")
@@ -104,6 +105,24 @@ foreach(kind 1 2 5)
       DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/forecast_packed.cdl VERBATIM)
     list(APPEND forecast_test_files ${out}.nc ${out}_short.nc)
   endforeach()
+endforeach()
+# Variants of forecast_packed, each "suffix=sed script": time axes outside 1900..2199 (3e300 hours,
+# and 1.9 million hours before 2024), a scale_factor that makes u 1e36 m/s, and u without its
+# _FillValue attribute (its raw -32767 is then netCDF's default short fill: still no data).
+foreach(variant
+    "time_3e300=s/time = 0, 6 ;/time = 0, 3e300 ;/" "time_1807=s/time = 0, 6 ;/time = -1900000, 6 ;/"
+    "u_1e36=s/u:scale_factor = 0.001 ;/u:scale_factor = 1e34 ;/" "u_no_fill_attr=/u:_FillValue/d")
+  string(FIND "${variant}" "=" at)
+  string(SUBSTRING "${variant}" 0 ${at} suffix)
+  math(EXPR at "${at} + 1")
+  string(SUBSTRING "${variant}" ${at} -1 script)
+  set(out ${ZERMELO_TEST_NC_DIR}/forecast_packed_${suffix})
+  add_custom_command(OUTPUT ${out}.nc
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${ZERMELO_TEST_NC_DIR}
+    COMMAND sh -c "sed '${script}' '${CMAKE_CURRENT_SOURCE_DIR}/data/forecast_packed.cdl' > '${out}.cdl'"
+    COMMAND ${NCGEN} -o ${out}.nc ${out}.cdl
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/forecast_packed.cdl VERBATIM)
+  list(APPEND forecast_test_files ${out}.nc)
 endforeach()
 # The review's case: a small netCDF-4 file whose header declares a 20000 x 4000 grid (no data).
 set(out ${ZERMELO_TEST_NC_DIR}/forecast_huge_grid)

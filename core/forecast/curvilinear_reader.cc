@@ -18,6 +18,7 @@
 #include "core/forecast/grid_projection.h"
 #include "core/forecast/nc_file.h"
 #include "core/forecast/roms_vertical.h"
+#include "core/forecast/velocity_bound.h"
 #include "core/forecast/velocity_variables.h"
 #include "core/forecast/water_mask.h"
 
@@ -25,6 +26,7 @@ namespace zermelo::core {
 namespace {
 
 constexpr double kDegToRad = std::numbers::pi / 180.0;
+constexpr double kMaxSeaFloorM = 12000.0;
 
 enum class Staggering { kRomsCGrid, kCollocated };
 
@@ -225,6 +227,14 @@ Result<Sigma> ReadSigma(const NcFile& file, int s_rho_id, const Layout& layout) 
   if (!h_id.ok()) return h_id.status();
   auto h = ReadDecoded(file, *h_id, layout.n_y, layout.n_x);
   if (!h.ok()) return h.status();
+  // The deepest ocean is 10.9 km; a deeper h is corrupt, and the fixed levels made down to it
+  // (every 500 m past the glider's levels) would be counted by the billion.
+  for (const double depth : *h) {
+    if (depth > kMaxSeaFloorM) {
+      return file.Error("'h' (bathymetry) holds " + FormatNumber(depth) + " m, deeper than " +
+                        FormatNumber(kMaxSeaFloorM) + " m, which no ocean is");
+    }
+  }
   sigma.h_m = std::move(h).value();
   sigma.zeta_id = file.FindVariable("zeta");
   return sigma;
@@ -572,6 +582,12 @@ Result<CurvilinearForecastData> Read(const std::string& path, const ReadOptions&
         data.v_mps[data.Index(t, k, 0, 0) + cell] = static_cast<float>(n[k]);
       }
     }
+  }
+  // After the rotation, which keeps each vector's length: east/north is what gets planned on.
+  if (Status s = CheckVelocityBound(file->name(), data.u_variable, data.u_mps, data.v_variable,
+                                    data.v_mps);
+      !s.ok()) {
+    return s;
   }
   data.water_mask = MaskLandAtAnyTime(data.u_mps, data.v_mps, data.n_depth() * data.n_y * data.n_x);
   return data;

@@ -7,6 +7,7 @@
 #include <string>
 #include <string_view>
 
+#include "core/common/format.h"
 #include "core/forecast/cf_time.h"
 
 namespace zermelo::core {
@@ -180,7 +181,16 @@ Result<OrderedAxis> ReadTimeAxis(const NcFile& file, int dimid) {
   auto values = file.ReadAxis(var);
   if (!values.ok()) return values.status();
   std::vector<double> unix_s = *values;
-  for (double& t : unix_s) t = parsed->ToUnixSeconds(t);
+  for (std::size_t i = 0; i < unix_s.size(); ++i) {
+    unix_s[i] = parsed->ToUnixSeconds(unix_s[i]);
+    // Forecasts are of the modern ocean; times far outside it are corrupt or mis-unitted, and
+    // past +-1e300 s they overflow every conversion to a calendar time downstream.
+    if (!(unix_s[i] >= kEarliestForecastUnixS && unix_s[i] < kLatestForecastUnixS)) {
+      return file.Error("time '" + name + "' value " + FormatNumber((*values)[i]) + " (index " +
+                        std::to_string(i) + ", units '" + *units +
+                        "') is outside the years 1900 to 2199 that a forecast may cover");
+    }
+  }
   return Order(file, name, *values, std::move(unix_s));
 }
 

@@ -31,8 +31,14 @@ struct GridAxes {
 // INVALID_ARGUMENT naming the file for other layouts, bad units or non-monotonic axes.
 Result<GridAxes> ReadGridAxes(const NcFile& file, int varid);
 
+// The window forecast times must lie in: 1900-01-01T00:00:00Z (inclusive) to
+// 2200-01-01T00:00:00Z (exclusive), in Unix seconds.
+inline constexpr double kEarliestForecastUnixS = -2208988800.0;
+inline constexpr double kLatestForecastUnixS = 7258118400.0;
+
 // The axis of dimension `dimid` from its 1-D coordinate variable (which must exist): time in
-// Unix seconds (CF units), or depth in metres positive down. INVALID_ARGUMENT naming the file.
+// Unix seconds (CF units; INVALID_ARGUMENT naming the variable for a time outside the window
+// above), or depth in metres positive down. INVALID_ARGUMENT naming the file.
 Result<OrderedAxis> ReadTimeAxis(const NcFile& file, int dimid);
 Result<OrderedAxis> ReadDepthAxis(const NcFile& file, int dimid);
 

@@ -11,6 +11,7 @@
 #include "core/forecast/decoder.h"
 #include "core/forecast/grid_axes.h"
 #include "core/forecast/nc_file.h"
+#include "core/forecast/velocity_bound.h"
 #include "core/forecast/velocity_variables.h"
 #include "core/forecast/water_mask.h"
 
@@ -98,6 +99,11 @@ Result<ForecastData> Read(const std::string& path, const ReadOptions& options) {
   data.time_unix_s = grid->time_unix_s.values;
   if (Status s = ReadComponent(*file, vars->u_id, *grid, data.u_mps); !s.ok()) return s;
   if (Status s = ReadComponent(*file, vars->v_id, *grid, data.v_mps); !s.ok()) return s;
+  if (Status s = CheckVelocityBound(file->name(), data.u_variable, data.u_mps, data.v_variable,
+                                    data.v_mps);
+      !s.ok()) {
+    return s;
+  }
   data.water_mask =
       MaskLandAtAnyTime(data.u_mps, data.v_mps, data.n_depth() * data.n_lat() * data.n_lon());
   return data;

@@ -572,5 +572,14 @@ TEST(NetcdfCurvilinearTest, RejectsRegularGridsNamingTheFile) {
       << data.status().ToString();
 }
 
+// Before, GliderDepthLevels made a level every 500 m down to 1e30 m: no end, no memory.
+TEST(NetcdfCurvilinearTest, RefusesABathymetryDeeperThanAnyOcean) {
+  const Status status =
+      ReadCurvilinearForecast(kTestNcDir + "forecast_roms_sigma_h_1e30.nc").status();
+  EXPECT_EQ(status.code(), StatusCode::kInvalidArgument);
+  EXPECT_NE(status.message().find("'h' (bathymetry) holds 1e+30 m"), std::string::npos)
+      << status.message();
+}
+
 }  // namespace
 }  // namespace zermelo::core

@@ -222,5 +222,36 @@ TEST(NetcdfReaderTest, MessagesNameTheFileBySourceNameNotPath) {
   }
 }
 
+// Times up to 3e300 s loaded and overflowed the Timestamp conversion downstream.
+TEST(NetcdfReaderTest, RefusesTimesOutsideTheYears1900To2199NamingTheVariable) {
+  for (const char* variant : {"forecast_packed_time_3e300", "forecast_packed_time_1807"}) {
+    const Status status = ReadForecast(kTestNcDir + variant + ".nc").status();
+    EXPECT_EQ(status.code(), StatusCode::kInvalidArgument) << variant;
+    EXPECT_NE(status.message().find("time 'time' value "), std::string::npos) << status.message();
+    EXPECT_NE(status.message().find("outside the years 1900 to 2199"), std::string::npos)
+        << status.message();
+  }
+}
+
+// A file of 1e36 m/s loaded and was planned through.
+TEST(NetcdfReaderTest, RefusesVelocitiesNoOceanReachesNamingTheVariable) {
+  const Status status = ReadForecast(kTestNcDir + "forecast_packed_u_1e36.nc").status();
+  EXPECT_EQ(status.code(), StatusCode::kInvalidArgument);
+  EXPECT_NE(status.message().find("velocity 'u' is "), std::string::npos) << status.message();
+  EXPECT_NE(status.message().find("beyond 20 m/s"), std::string::npos) << status.message();
+}
+
+// Without a _FillValue attribute, values equal to netCDF's default fill are no data, not
+// -32.3 m/s of current (which the bound above would then refuse).
+TEST(NetcdfReaderTest, DefaultFillValueIsNoDataWhenNoneIsDeclared) {
+  const Result<ForecastData> declared = ReadForecast(kTestNcDir + "forecast_packed.nc");
+  const Result<ForecastData> undeclared =
+      ReadForecast(kTestNcDir + "forecast_packed_u_no_fill_attr.nc");
+  ASSERT_TRUE(declared.ok()) << declared.status().ToString();
+  ASSERT_TRUE(undeclared.ok()) << undeclared.status().ToString();
+  EXPECT_EQ(undeclared->water_mask, declared->water_mask);
+  EXPECT_TRUE(std::isnan(undeclared->u_mps[undeclared->Index(0, 0, 0, 2)]));
+}
+
 }  // namespace
 }  // namespace zermelo::core

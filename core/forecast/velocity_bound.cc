@@ -1,0 +1,33 @@
+#include "core/forecast/velocity_bound.h"
+
+#include <cmath>
+#include <cstddef>
+
+#include "core/common/format.h"
+
+namespace zermelo::core {
+namespace {
+
+Status Check(const std::string& file, const std::string& name, std::span<const float> values) {
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    const double value = values[i];
+    if (std::isnan(value) || std::abs(value) <= kMaxCurrentMps) continue;
+    return InvalidArgument(file + ": velocity '" + name + "' is " + FormatNumber(value) +
+                           " m/s at index " + std::to_string(i) + " of the decoded grid, beyond " +
+                           FormatNumber(kMaxCurrentMps) +
+                           " m/s, which no ocean current reaches (a wrong scale_factor or units, "
+                           "or a fill value the file does not declare?)");
+  }
+  return OkStatus();
+}
+
+}  // namespace
+
+Status CheckVelocityBound(const std::string& file, const std::string& u_name,
+                          std::span<const float> u, const std::string& v_name,
+                          std::span<const float> v) {
+  if (Status s = Check(file, u_name, u); !s.ok()) return s;
+  return Check(file, v_name, v);
+}
+
+}  // namespace zermelo::core
