@@ -1,8 +1,14 @@
 #include "server/forecast_catalog.h"
 
 #include <algorithm>
+#include <mutex>
+#include <set>
 #include <system_error>
 #include <utility>
+
+#include <spdlog/spdlog.h>
+
+#include "core/common/safe_text.h"
 
 namespace zermelo::server {
 namespace {
@@ -36,7 +42,10 @@ core::Status ValidateForecastName(std::string_view name, std::string_view field)
   if (name.find('\0') != std::string_view::npos) {
     return core::InvalidArgument(prefix + "a forecast name must not hold a NUL character");
   }
-  const std::string quoted = "'" + std::string(name) + "'";
+  const std::string quoted = core::QuoteText(name);
+  if (!core::IsValidUtf8(name)) {
+    return core::InvalidArgument(prefix + "forecast " + quoted + " is not valid UTF-8");
+  }
   if (name.find('/') != std::string_view::npos || name.find('\\') != std::string_view::npos) {
     return core::InvalidArgument(prefix + "forecast " + quoted +
                                  " is a path: name a file of the forecast directory by its id "
@@ -75,10 +84,15 @@ core::Result<ForecastCatalog> ForecastCatalog::Scan(const fs::path& dir) {
   return ForecastCatalog(std::move(canonical));
 }
 
+bool ForecastCatalog::WarnedNames::Add(const std::string& name) {
+  const std::lock_guard lock(mutex);
+  return names.insert(name).second;
+}
+
 core::Result<CatalogEntry> ForecastCatalog::Check(const std::string& file_name,
                                                   std::string_view field) const {
   const std::string name_quoted =
-      "'" + file_name.substr(0, file_name.size() - kExtension.size()) + "'";
+      core::QuoteText(file_name.substr(0, file_name.size() - kExtension.size()));
   const core::Status not_found = core::NotFound(std::string(field) + ": no forecast " +
                                                 name_quoted + " in the forecast directory");
   if (!configured()) {
@@ -113,7 +127,17 @@ std::vector<CatalogEntry> ForecastCatalog::List() const {
   for (fs::directory_iterator it(directory_, error), end; !error && it != end;
        it.increment(error)) {
     const std::string file_name = it->path().filename().string();
-    if (!HasExtension(file_name) || !ValidateForecastName(file_name, "file").ok()) continue;
+    if (!HasExtension(file_name)) continue;
+    // Ids go into protobuf strings, which must be UTF-8: one such name would fail the whole
+    // listing for every client. Said once per name, escaped (it may hold control characters).
+    if (!core::IsValidUtf8(file_name)) {
+      if (warned_->Add(file_name)) {
+        spdlog::warn("forecast directory: skipping {}: its name is not valid UTF-8",
+                     core::QuoteText(file_name));
+      }
+      continue;
+    }
+    if (!ValidateForecastName(file_name, "file").ok()) continue;
     core::Result<CatalogEntry> entry = Check(file_name, "file");
     if (entry.ok()) entries.push_back(std::move(entry).value());
   }

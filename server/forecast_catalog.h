@@ -7,6 +7,9 @@
 #pragma once
 
 #include <filesystem>
+#include <memory>
+#include <mutex>
+#include <set>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -33,12 +36,13 @@ class ForecastCatalog {
 
   // `name` is an id or a file name. INVALID_ARGUMENT naming `field` (e.g. "id" or
   // "mission.forecast_id") when name is empty, holds '/', '\\' or a NUL, is "." or "..", starts
-  // with '.', or is longer than 255 bytes; NOT_FOUND ("no forecast 'x' in the forecast
-  // directory") when the directory holds no such regular file (or none is configured);
+  // with '.', is not valid UTF-8, or is longer than 255 bytes; NOT_FOUND ("no forecast 'x' in the
+  // forecast directory") when the directory holds no such regular file (or none is configured);
   // INVALID_ARGUMENT when the file resolves (through a symlink) to outside the directory.
   core::Result<CatalogEntry> Resolve(std::string_view name, std::string_view field) const;
 
-  // The loadable files by id, rescanned on each call (files Resolve would refuse are left out).
+  // The loadable files by id, rescanned on each call (files Resolve would refuse are left out;
+  // a name that is not valid UTF-8 is also logged, once, as a warning).
   std::vector<CatalogEntry> List() const;
 
   bool configured() const { return !directory_.empty(); }
@@ -46,12 +50,20 @@ class ForecastCatalog {
   const std::filesystem::path& directory() const { return directory_; }
 
  private:
+  // The names List skipped and logged, shared by the copies of a catalog (logged once each).
+  struct WarnedNames {
+    std::mutex mutex;
+    std::set<std::string> names;
+    bool Add(const std::string& name);  // true the first time
+  };
+
   explicit ForecastCatalog(std::filesystem::path directory) : directory_(std::move(directory)) {}
 
   // The entry for file_name when it is a regular file inside the directory.
   core::Result<CatalogEntry> Check(const std::string& file_name, std::string_view field) const;
 
   std::filesystem::path directory_;
+  std::shared_ptr<WarnedNames> warned_ = std::make_shared<WarnedNames>();
 };
 
 // INVALID_ARGUMENT naming `field` when `name` cannot name a file in the forecast directory (the

@@ -1,10 +1,14 @@
 #include "server/forecast_catalog.h"
 
 #include <filesystem>
+#include <memory>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <spdlog/sinks/ostream_sink.h>
+#include <spdlog/spdlog.h>
 
 #include "tests/server/temp_dir.h"
 
@@ -140,6 +144,34 @@ TEST(ForecastCatalogTest, RefusesSymlinkPointingOutOfTheDirectory) {
   ASSERT_TRUE(alias.ok()) << alias.status().ToString();
   EXPECT_EQ(alias->path, fs::canonical(inner));
   EXPECT_EQ(Ids(catalog->List()), (std::vector<std::string>{"alias", "inner"}));
+}
+
+// One file name that is not UTF-8 made ListForecasts fail for every client (protobuf refuses
+// the string): it is skipped, logged once (escaped), and the others are listed.
+TEST(ForecastCatalogTest, SkipsNamesThatAreNotUtf8WithOneEscapedLogLine) {
+  const TempDir dir;
+  ASSERT_FALSE(dir.path().empty());
+  dir.Write("good.nc", "x");
+  dir.Write("bad\xff\n.nc", "x");
+  std::ostringstream log;
+  const auto previous = spdlog::default_logger();
+  spdlog::set_default_logger(std::make_shared<spdlog::logger>(
+      "test", std::make_shared<spdlog::sinks::ostream_sink_st>(log)));
+  const core::Result<ForecastCatalog> catalog = ForecastCatalog::Scan(dir.path());
+  ASSERT_TRUE(catalog.ok()) << catalog.status().ToString();
+  const std::vector<std::string> first = Ids(catalog->List());
+  const ForecastCatalog copy = *catalog;
+  const std::vector<std::string> second = Ids(copy.List());
+  spdlog::set_default_logger(previous);
+  EXPECT_EQ(first, std::vector<std::string>{"good"});
+  EXPECT_EQ(second, std::vector<std::string>{"good"});
+  const std::string text = log.str();
+  EXPECT_NE(text.find("skipping 'bad\\xff\\n.nc': its name is not valid UTF-8"), std::string::npos)
+      << text;
+  EXPECT_EQ(text.find('\n'), text.rfind('\n')) << "more than one line:\n" << text;
+  const core::Status refused = catalog->Resolve("bad\xff", "id").status();
+  EXPECT_EQ(refused.code(), StatusCode::kInvalidArgument);
+  EXPECT_EQ(refused.message(), "id: forecast 'bad\\xff' is not valid UTF-8");
 }
 
 TEST(ForecastCatalogTest, EmptyCatalogHasNothing) {
