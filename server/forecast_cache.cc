@@ -70,7 +70,8 @@ core::Result<CacheGetResult> ForecastCache::Get(const CatalogEntry& entry, bool 
   core::Result<core::ForecastGrid> grid = core::Internal("not loaded");
   double load_s = 0.0;
   {
-    const std::lock_guard load_lock(load_mutex_);
+    // No cache-wide lock: loads of different forecasts run side by side (core's NcFile takes
+    // turns for the netCDF-C calls themselves); only Get()s of this id wait, on its flight.
     const auto start = std::chrono::steady_clock::now();
     grid = CallLoader(entry);
     load_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

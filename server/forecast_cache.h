@@ -1,10 +1,11 @@
 // ForecastCache: loaded forecasts, immutable and shared by every request, bounded by bytes.
 //
-// netCDF-C is not thread-safe, so every file read goes through one load mutex; requests for a
-// forecast already loaded never wait for it. Concurrent requests for one forecast read its file
-// once (single flight). Memory is bounded by evicting least-recently-used forecasts that no
-// request holds; a forecast in use is never evicted, so a request's grid stays valid however long
-// it runs.
+// Locks are per forecast: a load of one file never holds up Get()s of another, loaded or not
+// (netCDF-C is not thread-safe, so core's NcFile serialises its calls, but not the decoding
+// between them). Concurrent requests for one forecast read its file once (single flight); the
+// others wait for that read, in their own thread. Memory is bounded by evicting least-recently-used
+// forecasts that no request holds; a forecast in use is never evicted, so a request's grid stays
+// valid however long it runs.
 #pragma once
 
 #include <condition_variable>
@@ -33,7 +34,8 @@ struct CachedForecast {
   double load_s = 0.0;      // time spent reading the file
 };
 
-// Reads one file of the catalog; called with the cache's load mutex held (one at a time).
+// Reads one file of the catalog. Called for different entries from several threads at once
+// (never twice at once for one id), so it must be thread-safe; core::LoadForecast is.
 using ForecastLoader = std::function<core::Result<core::ForecastGrid>(const CatalogEntry&)>;
 
 struct CacheGetResult {
@@ -94,8 +96,6 @@ class ForecastCache {
 
   const std::size_t byte_limit_;
   const ForecastLoader loader_;
-
-  std::mutex load_mutex_;  // serialises file reads (netCDF-C is not thread-safe)
 
   mutable std::mutex mutex_;  // guards everything below; never held during a read
   std::condition_variable flight_done_;

@@ -10,6 +10,7 @@
 #include <string>
 #include <thread>
 #include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -251,6 +252,33 @@ TEST(NetcdfReaderTest, DefaultFillValueIsNoDataWhenNoneIsDeclared) {
   ASSERT_TRUE(undeclared.ok()) << undeclared.status().ToString();
   EXPECT_EQ(undeclared->water_mask, declared->water_mask);
   EXPECT_TRUE(std::isnan(undeclared->u_mps[undeclared->Index(0, 0, 0, 2)]));
+}
+
+// The cache no longer serialises loads: NcFile's own mutex must keep netCDF-C (classic and
+// HDF5 files alike) to one call at a time while loads of different files overlap.
+TEST(NetcdfReaderTest, LoadsDifferentFilesFromSeveralThreadsAtOnce) {
+  const std::array<std::string, 3> files = {kTestNcDir + "forecast_packed.nc",
+                                            kTestNcDir + "forecast_depth_up.nc",
+                                            kTestNcDir + "forecast_truncated.nc"};
+  std::array<std::string, 3> expected;
+  for (std::size_t f = 0; f < files.size(); ++f) {
+    const Result<ForecastData> data = ReadForecast(files[f]);
+    expected[f] = data.ok() ? std::to_string(data->u_mps.size()) : data.status().message();
+  }
+  std::array<int, 3> mismatches{};
+  std::vector<std::thread> threads;
+  for (std::size_t f = 0; f < files.size(); ++f) {
+    threads.emplace_back([&, f] {
+      for (int round = 0; round < 30; ++round) {
+        const Result<ForecastData> data = ReadForecast(files[f]);
+        const std::string got =
+            data.ok() ? std::to_string(data->u_mps.size()) : data.status().message();
+        if (got != expected[f]) ++mismatches[f];
+      }
+    });
+  }
+  for (std::thread& thread : threads) thread.join();
+  EXPECT_EQ(mismatches, (std::array<int, 3>{}));
 }
 
 }  // namespace

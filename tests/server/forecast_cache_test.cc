@@ -361,6 +361,35 @@ TEST(ForecastCacheTest, RefusesAGridLargerThanTheBoundFromItsHeader) {
   EXPECT_EQ(cache.bytes_used(), 0U);
 }
 
+// One cache-wide load lock made a slow read of one file stall the first use of every other
+// forecast. A gated loader holds "slow" mid-read; "other", not loaded yet, must load meanwhile.
+// (Before, this Get blocked on the load lock until the gate opened: the watchdog fails it.)
+TEST(ForecastCacheTest, LoadOfOneForecastDoesNotWaitForAnotherOnesLoad) {
+  std::promise<void> release;
+  std::shared_future<void> released = release.get_future().share();
+  std::latch slow_started(1);
+  ForecastCache cache(10 * BytesOf(kFloats), [&](const CatalogEntry& entry) {
+    if (entry.id == "slow") {
+      slow_started.count_down();
+      released.wait();
+    }
+    return core::Result<core::ForecastGrid>(MakeGrid(kFloats));
+  });
+  std::thread slow([&] { (void)cache.Get(Entry("slow")); });
+  slow_started.wait();
+  auto other = std::async(std::launch::async, [&] { return cache.Get(Entry("other")); });
+  // A watchdog, not a timing: the load of "other" waits on nothing once the fix is in.
+  const bool loaded = other.wait_for(std::chrono::seconds(60)) == std::future_status::ready;
+  EXPECT_EQ(cache.waiting(), 0U);  // nobody queued behind the slow load
+  release.set_value();
+  slow.join();
+  ASSERT_TRUE(loaded) << "the load of 'other' waited for the load of 'slow'";
+  const core::Result<CacheGetResult> result = other.get();
+  ASSERT_TRUE(result.ok()) << result.status().ToString();
+  EXPECT_TRUE(result->loaded_now);
+  EXPECT_EQ(cache.loads(), 2U);
+}
+
 TEST(ForecastCacheTest, LoadsARealForecastFile) {
   const std::filesystem::path dir = test_paths::SharedDataDir() + "/ocean";
   if (!std::filesystem::exists(dir / "wa_RTOFS_global.nc")) {
