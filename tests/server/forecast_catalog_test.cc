@@ -160,7 +160,8 @@ TEST(ForecastCatalogTest, SkipsNamesThatAreNotUtf8WithOneEscapedLogLine) {
   const core::Result<ForecastCatalog> catalog = ForecastCatalog::Scan(dir.path());
   ASSERT_TRUE(catalog.ok()) << catalog.status().ToString();
   const std::vector<std::string> first = Ids(catalog->List());
-  const ForecastCatalog copy = *catalog;
+  // The service holds its own copy of the catalog: the copy must share the names already logged.
+  const ForecastCatalog copy = *catalog;  // NOLINT(performance-unnecessary-copy-initialization)
   const std::vector<std::string> second = Ids(copy.List());
   spdlog::set_default_logger(previous);
   EXPECT_EQ(first, std::vector<std::string>{"good"});
