@@ -35,16 +35,20 @@ add_library(zermelo_core
   field/velocity_records.cc
   field/land_obstacles.cc
   forecast/cf_time.cc
+  forecast/classic_extent.cc
   forecast/curvilinear_forecast_data.cc
   forecast/curvilinear_reader.cc
+  forecast/decoded_size.cc
   forecast/dive_profile.cc
   forecast/forecast_data.cc
   forecast/grid_axes.cc
   forecast/grid_projection.cc
+  forecast/hdf5_errors.cc
   forecast/load_forecast.cc
   forecast/roms_vertical.cc
   forecast/nc_file.cc
   forecast/netcdf_reader.cc
+  forecast/velocity_bound.cc
   forecast/velocity_variables.cc
   forecast/water_mask.cc
   geo/local_frame.cc
@@ -63,7 +67,12 @@ add_library(zermelo_core
   search/zermelo_course.cc
 )
 add_library(zermelo::core ALIAS zermelo_core)
+# HDF5 itself (beside netCDF-C, which uses it): core/forecast/hdf5_errors.cc takes over its error
+# reports on every loading thread.
+# pkg-config rather than FindHDF5, which needs the C language enabled.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)
 target_include_directories(zermelo_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(zermelo_core
   PUBLIC zermelo::safe_text Eigen3::Eigen Boost::headers
-  PRIVATE zermelo_warnings nlohmann_json::nlohmann_json netCDF::netcdf PROJ::proj ${GeographicLib_LIBRARIES})
+  PRIVATE zermelo_warnings nlohmann_json::nlohmann_json netCDF::netcdf PkgConfig::HDF5 PROJ::proj ${GeographicLib_LIBRARIES})

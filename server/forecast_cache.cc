@@ -25,9 +25,16 @@ std::string DescribeBytes(std::size_t bytes) {
 
 ForecastCache::ForecastCache(std::size_t byte_limit, ForecastLoader loader)
     : byte_limit_(std::max<std::size_t>(byte_limit, 1)),
-      loader_(loader ? std::move(loader) : ForecastLoader([](const CatalogEntry& entry) {
-        return core::LoadForecast(entry.path.string());
-      })) {}
+      loader_(loader ? std::move(loader)
+                     : ForecastLoader([limit = std::max<std::size_t>(byte_limit, 1)](
+                                          const CatalogEntry& entry) {
+                         // Named by file name: load errors reach clients, the server's directories
+                         // must not.
+                         core::ReadOptions options;
+                         options.source_name = entry.file_name;
+                         options.max_bytes = limit;  // refuse what can never fit, before reading it
+                         return core::LoadForecast(entry.path.string(), options);
+                       })) {}
 
 ForecastCache::~ForecastCache() = default;
 
@@ -63,7 +70,8 @@ core::Result<CacheGetResult> ForecastCache::Get(const CatalogEntry& entry, bool 
   core::Result<core::ForecastGrid> grid = core::Internal("not loaded");
   double load_s = 0.0;
   {
-    const std::lock_guard load_lock(load_mutex_);
+    // No cache-wide lock: loads of different forecasts run side by side (core's NcFile takes
+    // turns for the netCDF-C calls themselves); only Get()s of this id wait, on its flight.
     const auto start = std::chrono::steady_clock::now();
     grid = CallLoader(entry);
     load_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

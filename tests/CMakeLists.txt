@@ -7,6 +7,8 @@ add_executable(core_test
   core/analytic_fields_test.cc
   core/axis_interpolation_test.cc
   core/cf_time_test.cc
+  core/decoded_size_test.cc
+  core/classic_extent_test.cc
   core/corridor_obstacles_test.cc
   core/corridor_search_test.cc
   core/departure_search_jet_test.cc
@@ -68,11 +70,12 @@ foreach(name forecast_packed forecast_lon360 forecast_depth_up forecast_no_veloc
 endforeach()
 # Variants of forecast_roms_sigma, each "suffix=sed script": without one of the variables the
 # sigma-to-depth conversion needs (the lines marked "drop-NAME"), with an unsupported Vtransform,
-# and with an s_rho standard_name that contradicts Vtransform.
+# with an s_rho standard_name that contradicts Vtransform, and with a sea floor 1e30 m deep.
 foreach(variant
     "no_Cs_r=/drop-Cs_r$/d" "no_hc=/drop-hc$/d" "no_Vtransform=/drop-Vtransform$/d" "no_h=/drop-h$/d"
     "vtransform3=s/Vtransform = 1 ;/Vtransform = 3 ;/"
-    "g2_name=s/ocean_s_coordinate_g1/ocean_s_coordinate_g2/")
+    "g2_name=s/ocean_s_coordinate_g1/ocean_s_coordinate_g2/"
+    "h_1e30=s/h = 5, 5, 5, 5, 5, 30,/h = 5, 5, 5, 5, 5, 1e30,/")
   string(FIND "${variant}" "=" at)
   string(SUBSTRING "${variant}" 0 ${at} suffix)
   math(EXPR at "${at} + 1")
@@ -91,6 +94,55 @@ add_custom_command(OUTPUT ${ZERMELO_TEST_NC_DIR}/forecast_truncated.nc
   WORKING_DIRECTORY ${ZERMELO_TEST_NC_DIR}
   DEPENDS ${ZERMELO_TEST_NC_DIR}/forecast_packed.nc VERBATIM)
 list(APPEND forecast_test_files ${ZERMELO_TEST_NC_DIR}/forecast_truncated.nc)
+# Classic-format copies of forecast_packed (CDF-1, CDF-2 64-bit offset, CDF-5; "_rec" with time
+# unlimited, so u and v are record variables), each whole and one byte short ("_short"): netCDF-C
+# reads past the end of a classic file as zeros, so only the reader's size check refuses them.
+foreach(kind 1 2 5)
+  foreach(layout fixed rec)
+    set(out ${ZERMELO_TEST_NC_DIR}/forecast_packed_cdf${kind}_${layout})
+    add_custom_command(OUTPUT ${out}.nc ${out}_short.nc
+      COMMAND ${CMAKE_COMMAND} -E make_directory ${ZERMELO_TEST_NC_DIR}
+      COMMAND sh -c "if [ ${layout} = rec ]; then sed 's/time = 2 ;/time = UNLIMITED ;/'; else cat; fi < '${CMAKE_CURRENT_SOURCE_DIR}/data/forecast_packed.cdl' > '${out}.cdl'"
+      COMMAND ${NCGEN} -k ${kind} -o ${out}.nc ${out}.cdl
+      COMMAND sh -c "head -c $(( $(wc -c < '${out}.nc') - 1 )) '${out}.nc' > '${out}_short.nc'"
+      DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/forecast_packed.cdl VERBATIM)
+    list(APPEND forecast_test_files ${out}.nc ${out}_short.nc)
+  endforeach()
+endforeach()
+# Variants of forecast_packed, each "suffix=sed script": time axes outside 1900..2199 (3e300 hours,
+# and 1.9 million hours before 2024), a scale_factor that makes u 1e36 m/s, and u without its
+# _FillValue attribute (its raw -32767 is then netCDF's default short fill: still no data).
+foreach(variant
+    "time_3e300=s/time = 0, 6 ;/time = 0, 3e300 ;/" "time_1807=s/time = 0, 6 ;/time = -1900000, 6 ;/"
+    "u_1e36=s/u:scale_factor = 0.001 ;/u:scale_factor = 1e34 ;/" "u_no_fill_attr=/u:_FillValue/d")
+  string(FIND "${variant}" "=" at)
+  string(SUBSTRING "${variant}" 0 ${at} suffix)
+  math(EXPR at "${at} + 1")
+  string(SUBSTRING "${variant}" ${at} -1 script)
+  set(out ${ZERMELO_TEST_NC_DIR}/forecast_packed_${suffix})
+  add_custom_command(OUTPUT ${out}.nc
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${ZERMELO_TEST_NC_DIR}
+    COMMAND sh -c "sed '${script}' '${CMAKE_CURRENT_SOURCE_DIR}/data/forecast_packed.cdl' > '${out}.cdl'"
+    COMMAND ${NCGEN} -o ${out}.nc ${out}.cdl
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/forecast_packed.cdl VERBATIM)
+  list(APPEND forecast_test_files ${out}.nc)
+endforeach()
+# The review's case: a small netCDF-4 file whose header declares a 20000 x 4000 grid (no data).
+set(out ${ZERMELO_TEST_NC_DIR}/forecast_huge_grid)
+add_custom_command(OUTPUT ${out}.nc
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${ZERMELO_TEST_NC_DIR}
+  COMMAND sh -c "sh '${CMAKE_CURRENT_SOURCE_DIR}/data/huge_grid.sh' 20000 4000 > '${out}.cdl'"
+  COMMAND ${NCGEN} -k nc4 -o ${out}.nc ${out}.cdl
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/huge_grid.sh VERBATIM)
+list(APPEND forecast_test_files ${out}.nc)
+# A dimension one point longer than core's kMaxAxisPoints (decoded_size.h).
+set(out ${ZERMELO_TEST_NC_DIR}/forecast_long_axis)
+add_custom_command(OUTPUT ${out}.nc
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${ZERMELO_TEST_NC_DIR}
+  COMMAND sh -c "sh '${CMAKE_CURRENT_SOURCE_DIR}/data/huge_grid.sh' 2 200001 > '${out}.cdl'"
+  COMMAND ${NCGEN} -k nc4 -o ${out}.nc ${out}.cdl
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/huge_grid.sh VERBATIM)
+list(APPEND forecast_test_files ${out}.nc)
 add_custom_target(forecast_test_data DEPENDS ${forecast_test_files})
 add_dependencies(core_test forecast_test_data)
 
@@ -142,6 +194,7 @@ add_executable(server_test
 )
 target_link_libraries(server_test PRIVATE zermelo_server_lib zermelo_test_paths zermelo_test_pem
   GTest::gtest_main zermelo_warnings)
+add_dependencies(server_test forecast_test_data)
 gtest_discover_tests(server_test DISCOVERY_TIMEOUT 60)
 
 # The real zermelo-server process (signals, a busy port, TLS files, --help), with the real CLI.

@@ -5,17 +5,20 @@
 #include <cstddef>
 #include <cstdlib>
 #include <limits>
+#include <new>
 #include <numbers>
 #include <optional>
 #include <utility>
 #include <vector>
 
 #include "core/common/format.h"
+#include "core/forecast/decoded_size.h"
 #include "core/forecast/decoder.h"
 #include "core/forecast/grid_axes.h"
 #include "core/forecast/grid_projection.h"
 #include "core/forecast/nc_file.h"
 #include "core/forecast/roms_vertical.h"
+#include "core/forecast/velocity_bound.h"
 #include "core/forecast/velocity_variables.h"
 #include "core/forecast/water_mask.h"
 
@@ -23,6 +26,7 @@ namespace zermelo::core {
 namespace {
 
 constexpr double kDegToRad = std::numbers::pi / 180.0;
+constexpr double kMaxSeaFloorM = 12000.0;
 
 enum class Staggering { kRomsCGrid, kCollocated };
 
@@ -119,7 +123,7 @@ Result<Layout> DetectLayout(const NcFile& file, const VelocityVariables& vars) {
                     LastTwoDimNames(file, v_dims) == std::vector<std::string>{"eta_v", "xi_v"};
   if (roms) {
     if (!lon_rho || !lat_rho || file.VariableDims(*lon_rho).size() != 2) {
-      return FailedPrecondition(file.path() + ": ROMS C-grid velocity without 2-D lon_rho/lat_rho");
+      return FailedPrecondition(file.name() + ": ROMS C-grid velocity without 2-D lon_rho/lat_rho");
     }
     const std::vector<int> rho_dims = file.VariableDims(*lon_rho);
     layout.staggering = Staggering::kRomsCGrid;
@@ -134,7 +138,7 @@ Result<Layout> DetectLayout(const NcFile& file, const VelocityVariables& vars) {
   const auto lat = Find2dCoordinate(file, horizontal, false);
   if (u_dims != v_dims || !lon || !lat) {
     return FailedPrecondition(
-        file.path() + ": '" + vars.u_name +
+        file.name() + ": '" + vars.u_name +
         "' is neither on a ROMS C-grid nor on 2-D longitude/latitude (for regular lon/lat grids "
         "use ReadForecast)");
   }
@@ -163,7 +167,7 @@ struct Vertical {
 Result<int> RequireSigmaVariable(const NcFile& file, const std::string& name) {
   const auto id = file.FindVariable(name);
   if (!id) {
-    return FailedPrecondition(file.path() + ": ROMS sigma levels (s_rho) cannot be converted to " +
+    return FailedPrecondition(file.name() + ": ROMS sigma levels (s_rho) cannot be converted to " +
                               "depths: the file has no '" + name + "' variable");
   }
   return *id;
@@ -209,7 +213,7 @@ Result<Sigma> ReadSigma(const NcFile& file, int s_rho_id, const Layout& layout) 
   if (!vtransform.ok()) return vtransform.status();
   sigma.grid.vtransform = static_cast<int>(std::lround(*vtransform));
   if (Status s = ValidateRomsSigmaGrid(sigma.grid); !s.ok()) {
-    return Status(s.code(), file.path() + ": " + s.message());
+    return Status(s.code(), file.name() + ": " + s.message());
   }
   // CF names the transform too (ocean_s_coordinate_g1 is Vtransform 1, _g2 is 2): a file whose
   // two statements disagree cannot be trusted either way.
@@ -223,6 +227,14 @@ Result<Sigma> ReadSigma(const NcFile& file, int s_rho_id, const Layout& layout) 
   if (!h_id.ok()) return h_id.status();
   auto h = ReadDecoded(file, *h_id, layout.n_y, layout.n_x);
   if (!h.ok()) return h.status();
+  // The deepest ocean is 10.9 km; a deeper h is corrupt, and the fixed levels made down to it
+  // (every 500 m past the glider's levels) would be counted by the billion.
+  for (const double depth : *h) {
+    if (depth > kMaxSeaFloorM) {
+      return file.Error("'h' (bathymetry) holds " + FormatNumber(depth) + " m, deeper than " +
+                        FormatNumber(kMaxSeaFloorM) + " m, which no ocean is");
+    }
+  }
   sigma.h_m = std::move(h).value();
   sigma.zeta_id = file.FindVariable("zeta");
   return sigma;
@@ -319,7 +331,7 @@ Result<std::vector<double>> ReadRotation(const NcFile& file, const VelocityVaria
   const auto y_var = file.CoordinateVariable(dims[dims.size() - 2]);
   if (mapping_id < 0 || !x_var || !y_var || layout.staggering != Staggering::kCollocated) {
     return FailedPrecondition(
-        file.path() + ": velocity '" + vars.u_name +
+        file.name() + ": velocity '" + vars.u_name +
         "' is grid-relative (x/y) but the file has no 'angle' variable, nor a grid_mapping "
         "variable with 1-D x/y coordinates to derive the rotation from");
   }
@@ -389,15 +401,38 @@ struct CentreVelocity {
   }
 };
 
+// The decoded size with `n_depth` levels (the file's own before the sigma levels are known).
+Status CheckSize(const NcFile& file, const VelocityVariables& vars, const Layout& layout,
+                 std::size_t n_depth, std::size_t max_bytes) {
+  GridShape shape;
+  shape.n_time = file.DimLength(file.VariableDims(vars.u_id)[0]);
+  shape.n_depth = n_depth;
+  shape.n_y = layout.n_y;
+  shape.n_x = layout.n_x;
+  shape.curvilinear = true;
+  return CheckDecodedBytes(file, shape, max_bytes);
+}
+
+// The axis caps of u, v and the cell positions, then the size with the file's levels.
+Status CheckHeaderSize(const NcFile& file, const VelocityVariables& vars, const Layout& layout,
+                       std::size_t max_bytes) {
+  for (const int id : {vars.u_id, vars.v_id, layout.lon_id, layout.lat_id}) {
+    if (Status s = CheckAxisLengths(file, id); !s.ok()) return s;
+  }
+  const std::vector<int> dims = file.VariableDims(vars.u_id);
+  const std::size_t levels = dims.size() == 4 ? file.DimLength(dims[1]) : 1;
+  return CheckSize(file, vars, layout, levels, max_bytes);
+}
+
 // ReadCurvilinearForecast's body, for a file opened from a path or from memory.
 Result<CurvilinearForecastData> ReadOpened(const Result<NcFile>& file, const ReadOptions& options) {
   if (!file.ok()) return file.status();
-  const std::string& path = file->path();
   auto vars = FindVelocityVariables(*file, options.u_variable, options.v_variable);
   if (!vars.ok()) return vars.status();
   auto layout = DetectLayout(*file, *vars);
   if (!layout.ok()) return layout.status();
   const Layout& l = *layout;
+  if (Status s = CheckHeaderSize(*file, *vars, l, options.max_bytes); !s.ok()) return s;
   auto lon = ReadFinite(*file, l.lon_id, l.n_y, l.n_x);
   if (!lon.ok()) return lon.status();
   auto lat = ReadFinite(*file, l.lat_id, l.n_y, l.n_x);
@@ -423,7 +458,7 @@ Result<CurvilinearForecastData> ReadOpened(const Result<NcFile>& file, const Rea
   if (!mask_v.ok()) return mask_v.status();
 
   CurvilinearForecastData data;
-  data.path = path;
+  data.path = file->name();
   data.u_variable = vars->u_name;
   data.v_variable = vars->v_name;
   data.n_x = l.n_x;
@@ -444,6 +479,7 @@ Result<CurvilinearForecastData> ReadOpened(const Result<NcFile>& file, const Rea
   } else {
     data.depth_m = vertical->depth_m.values;
   }
+  if (Status s = CheckSize(*file, *vars, l, data.n_depth(), options.max_bytes); !s.ok()) return s;
   data.u_mps.assign(data.n_time() * data.n_depth() * l.n_y * l.n_x, 0.0F);
   data.v_mps.assign(data.u_mps.size(), 0.0F);
   std::vector<double> cos_beta(beta->size());
@@ -547,21 +583,42 @@ Result<CurvilinearForecastData> ReadOpened(const Result<NcFile>& file, const Rea
       }
     }
   }
+  // After the rotation, which keeps each vector's length: east/north is what gets planned on.
+  if (Status s = CheckVelocityBound(file->name(), data.u_variable, data.u_mps, data.v_variable,
+                                    data.v_mps);
+      !s.ok()) {
+    return s;
+  }
   data.water_mask = MaskLandAtAnyTime(data.u_mps, data.v_mps, data.n_depth() * data.n_y * data.n_x);
   return data;
+}
+
+// Runs `read`, turning an allocation failure into RESOURCE_EXHAUSTED: the size check bounds what
+// a header can ask for; what is left is the machine itself.
+template <typename Read>
+Result<CurvilinearForecastData> ReadGuarded(const std::string& path, const ReadOptions& options,
+                                            Read&& read) {
+  try {
+    return read();
+  } catch (const std::bad_alloc&) {
+    return ResourceExhausted((options.source_name.empty() ? path : options.source_name) +
+                             ": out of memory while reading the forecast");
+  }
 }
 
 }  // namespace
 
 Result<CurvilinearForecastData> ReadCurvilinearForecast(const std::string& path,
                                                         const ReadOptions& options) {
-  return ReadOpened(NcFile::Open(path), options);
+  return ReadGuarded(path, options,
+                     [&] { return ReadOpened(NcFile::Open(path, options.source_name), options); });
 }
 
 Result<CurvilinearForecastData> ReadCurvilinearForecastFromMemory(const std::string& name,
                                                                   std::string_view bytes,
                                                                   const ReadOptions& options) {
-  return ReadOpened(NcFile::OpenMemory(name, bytes), options);
+  return ReadGuarded(name, options,
+                     [&] { return ReadOpened(NcFile::OpenMemory(name, bytes), options); });
 }
 
 }  // namespace zermelo::core

@@ -1,13 +1,16 @@
 // NcFile: a read-only netCDF-C file handle that turns return codes into Status.
 //
-// Internal to core/forecast. netCDF-C is not thread-safe (netcdf-c#1373): use an NcFile only
-// while loading, from one thread, and never on request threads.
+// Internal to core/forecast. netCDF-C is not thread-safe (netcdf-c#1373): every NcFile call holds
+// one process-wide mutex for its netCDF-C calls, so loads of different files may run on
+// different threads (their netCDF-C calls take turns; decoding between them runs in parallel).
+// One NcFile is still used from one thread at a time; never on request threads.
 #pragma once
 
 #include <cstddef>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "core/common/status.h"
@@ -16,10 +19,14 @@ namespace zermelo::core {
 
 class NcFile {
  public:
-  // NOT_FOUND if `path` does not exist; INVALID_ARGUMENT if it is not a readable netCDF file.
-  static Result<NcFile> Open(const std::string& path);
+  // NOT_FOUND if `path` does not exist; INVALID_ARGUMENT if it is not a readable netCDF file or
+  // is a classic-format file shorter than its header says (classic_extent.h).
+  // Messages name the file `name` (empty: `path`), so that a server can keep its directories
+  // out of what it tells clients.
+  static Result<NcFile> Open(const std::string& path, const std::string& name = {});
   // The same over a netCDF file's bytes held in memory (nc_open_mem; the NcFile keeps its own
-  // copy), named `name` in messages as a path would be. INVALID_ARGUMENT if they are not netCDF.
+  // copy), named `name` in messages. INVALID_ARGUMENT if they are not netCDF, or are a classic
+  // file shorter than its header says.
   static Result<NcFile> OpenMemory(const std::string& name, std::string_view bytes);
 
   NcFile(NcFile&& other) noexcept;
@@ -29,10 +36,10 @@ class NcFile {
   ~NcFile();
 
   const std::string& path() const { return path_; }
+  // How messages name the file.
+  const std::string& name() const { return name_; }
 
-  // OK if `rc` is NC_NOERR, else INVALID_ARGUMENT "<path>: <what>: <nc_strerror>".
-  Status Check(int rc, std::string_view what) const;
-  // INVALID_ARGUMENT "<path>: <reason>".
+  // INVALID_ARGUMENT "<name>: <reason>".
   Status Error(std::string_view reason) const;
 
   int NumVariables() const;
@@ -41,6 +48,8 @@ class NcFile {
   std::vector<int> VariableDims(int varid) const;
   // True for the numeric netCDF types (not char or string).
   bool IsNumeric(int varid) const;
+  // The netCDF type (NC_FLOAT, ...), NC_NAT if unknown.
+  int VariableType(int varid) const;
   std::string DimName(int dimid) const;
   std::size_t DimLength(int dimid) const;
   // The id of a variable by name, if it exists.
@@ -60,12 +69,15 @@ class NcFile {
                  const std::vector<std::size_t>& count, double* out) const;
 
  private:
-  NcFile(int ncid, std::string path, std::vector<char> memory = {})
-      : ncid_(ncid), path_(std::move(path)), memory_(std::move(memory)) {}
-
-  int ncid_ = -1;
-  std::string path_;
-  std::vector<char> memory_;  // OpenMemory's bytes: netCDF-C reads them until nc_close
+  // NOT_FOUND if `path` does not exist; INVALID_ARGUMENT if it is not a readable netCDF file or
+  // is a classic-format file shorter than its header says (classic_extent.h).
+  // Messages name the file `name` (empty: `path`), so that a server can keep its directories
+  // out of what it tells clients.
+  static Result<NcFile> Open(const std::string& path, const std::string& name = {});
+  // The same over a netCDF file's bytes held in memory (nc_open_mem; the NcFile keeps its own
+  // copy), named `name` in messages. INVALID_ARGUMENT if they are not netCDF, or are a classic
+  // file shorter than its header says.
+  static Result<NcFile> OpenMemory(const std::string& name, std::string_view bytes);
 };
 
 }  // namespace zermelo::core

@@ -2,13 +2,16 @@
 
 #include <cmath>
 #include <limits>
+#include <new>
 #include <optional>
 #include <utility>
 #include <vector>
 
+#include "core/forecast/decoded_size.h"
 #include "core/forecast/decoder.h"
 #include "core/forecast/grid_axes.h"
 #include "core/forecast/nc_file.h"
+#include "core/forecast/velocity_bound.h"
 #include "core/forecast/velocity_variables.h"
 #include "core/forecast/water_mask.h"
 
@@ -58,22 +61,36 @@ Status ReadComponent(const NcFile& file, int varid, const GridAxes& grid, std::v
   return OkStatus();
 }
 
+// The axis caps and the decoded size, from the header: before any axis or array is allocated.
+Status CheckSize(const NcFile& file, const VelocityVariables& vars, std::size_t max_bytes) {
+  if (Status s = CheckAxisLengths(file, vars.u_id); !s.ok()) return s;
+  if (Status s = CheckAxisLengths(file, vars.v_id); !s.ok()) return s;
+  const std::vector<int> dims = file.VariableDims(vars.u_id);
+  if (dims.size() < 3 || dims.size() > 4) return OkStatus();  // ReadGridAxes explains the layout
+  GridShape shape;
+  shape.n_time = file.DimLength(dims[0]);
+  if (dims.size() == 4) shape.n_depth = file.DimLength(dims[1]);
+  shape.n_y = file.DimLength(dims[dims.size() - 2]);
+  shape.n_x = file.DimLength(dims.back());
+  return CheckDecodedBytes(file, shape, max_bytes);
+}
+
 // ReadForecast's body, for a file opened from a path or from memory.
 Result<ForecastData> ReadOpened(const Result<NcFile>& file, const ReadOptions& options) {
   if (!file.ok()) return file.status();
-  const std::string& path = file->path();
   auto vars = FindVelocityVariables(*file, options.u_variable, options.v_variable);
   if (!vars.ok()) return vars.status();
+  if (Status s = CheckSize(*file, *vars, options.max_bytes); !s.ok()) return s;
   auto grid = ReadGridAxes(*file, vars->u_id);  // first: it explains staggered (C-grid) u/v
   if (!grid.ok()) return grid.status();
   if (Status s = CheckSameDims(*file, *vars); !s.ok()) return s;
   if (vars->grid_relative) {
-    return FailedPrecondition(path + ": velocity '" + vars->u_name +
+    return FailedPrecondition(file->name() + ": velocity '" + vars->u_name +
                               "' is grid-relative (x/y), which ReadForecast does not rotate: "
                               "use ReadCurvilinearForecast");
   }
   ForecastData data;
-  data.path = path;
+  data.path = file->name();
   data.u_variable = vars->u_name;
   data.v_variable = vars->v_name;
   data.lon_deg = grid->lon_deg.values;
@@ -82,20 +99,39 @@ Result<ForecastData> ReadOpened(const Result<NcFile>& file, const ReadOptions& o
   data.time_unix_s = grid->time_unix_s.values;
   if (Status s = ReadComponent(*file, vars->u_id, *grid, data.u_mps); !s.ok()) return s;
   if (Status s = ReadComponent(*file, vars->v_id, *grid, data.v_mps); !s.ok()) return s;
+  if (Status s = CheckVelocityBound(file->name(), data.u_variable, data.u_mps, data.v_variable,
+                                    data.v_mps);
+      !s.ok()) {
+    return s;
+  }
   data.water_mask =
       MaskLandAtAnyTime(data.u_mps, data.v_mps, data.n_depth() * data.n_lat() * data.n_lon());
   return data;
 }
 
+// Runs `read`, turning an allocation failure into RESOURCE_EXHAUSTED: the size check bounds what
+// a header can ask for; what is left is the machine itself.
+template <typename Read>
+Result<ForecastData> ReadGuarded(const std::string& path, const ReadOptions& options, Read&& read) {
+  try {
+    return read();
+  } catch (const std::bad_alloc&) {
+    return ResourceExhausted((options.source_name.empty() ? path : options.source_name) +
+                             ": out of memory while reading the forecast");
+  }
+}
+
 }  // namespace
 
 Result<ForecastData> ReadForecast(const std::string& path, const ReadOptions& options) {
-  return ReadOpened(NcFile::Open(path), options);
+  return ReadGuarded(path, options,
+                     [&] { return ReadOpened(NcFile::Open(path, options.source_name), options); });
 }
 
 Result<ForecastData> ReadForecastFromMemory(const std::string& name, std::string_view bytes,
                                             const ReadOptions& options) {
-  return ReadOpened(NcFile::OpenMemory(name, bytes), options);
+  return ReadGuarded(name, options,
+                     [&] { return ReadOpened(NcFile::OpenMemory(name, bytes), options); });
 }
 
 }  // namespace zermelo::core

@@ -8,6 +8,9 @@
 #include <iostream>
 #include <optional>
 #include <string>
+#include <thread>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -158,12 +161,18 @@ TEST(NetcdfReaderTest, ReportsMissingVelocityVariables) {
 
 TEST(NetcdfReaderTest, HonoursVariableOverrides) {
   const std::string path = kTestNcDir + "forecast_no_velocity.nc";
-  const auto both = ReadForecast(path, {.u_variable = "thetao", .v_variable = "thetao"});
+  const auto names = [](std::string u, std::string v) {
+    ReadOptions options;
+    options.u_variable = std::move(u);
+    options.v_variable = std::move(v);
+    return options;
+  };
+  const auto both = ReadForecast(path, names("thetao", "thetao"));
   ASSERT_TRUE(both.ok()) << both.status().ToString();
   EXPECT_EQ(both->u_variable, "thetao");
-  const auto one = ReadForecast(path, {.u_variable = "thetao", .v_variable = ""});
+  const auto one = ReadForecast(path, names("thetao", ""));
   EXPECT_EQ(one.status().code(), StatusCode::kInvalidArgument);
-  const auto absent = ReadForecast(path, {.u_variable = "uo", .v_variable = "vo"});
+  const auto absent = ReadForecast(path, names("uo", "vo"));
   EXPECT_EQ(absent.status().code(), StatusCode::kNotFound);
 }
 
@@ -180,6 +189,96 @@ TEST(NetcdfReaderTest, RejectsMissingTruncatedAndNonNetcdfFilesNamingThem) {
     EXPECT_NE(data.status().message().find("cannot open as netCDF"), std::string::npos)
         << data.status().message();
   }
+}
+
+// Debian's HDF5 is thread-safe, so its error printing is per thread and netCDF-C silenced only
+// the thread that initialised it: a truncated netCDF-4 file read on a second thread printed
+// "HDF5-DIAG: Error detected ..." to stderr, and the status said only "NetCDF: HDF error".
+TEST(NetcdfReaderTest, Hdf5ErrorsOnAnyThreadComeBackInTheStatusNotOnStderr) {
+  ASSERT_TRUE(ReadForecast(kTestNcDir + "forecast_packed.nc").ok());  // initialises netCDF-C here
+  std::string message;
+  std::string printed;
+  std::thread other([&] {
+    testing::internal::CaptureStderr();
+    message = ReadForecast(kTestNcDir + "forecast_truncated.nc").status().message();
+    printed = testing::internal::GetCapturedStderr();
+  });
+  other.join();
+  EXPECT_EQ(printed, "");
+  EXPECT_NE(message.find("HDF5: truncated file"), std::string::npos) << message;
+}
+
+// A server names its files by file name: no message may show the directory they live in.
+TEST(NetcdfReaderTest, MessagesNameTheFileBySourceNameNotPath) {
+  ReadOptions options;
+  options.source_name = "shown.nc";
+  for (const char* file : {"no_such_file.nc", "forecast_truncated.nc", "forecast_no_velocity.nc",
+                           "forecast_polar_bad_proj.nc"}) {
+    const std::string path = kTestNcDir + std::string(file);
+    const Status status = ReadForecast(path, options).status();
+    ASSERT_FALSE(status.ok()) << file;
+    EXPECT_EQ(status.message().find(test_paths::TestNcDir()), std::string::npos)
+        << status.message();
+    EXPECT_TRUE(status.message().starts_with("shown.nc: ")) << status.message();
+  }
+}
+
+// Times up to 3e300 s loaded and overflowed the Timestamp conversion downstream.
+TEST(NetcdfReaderTest, RefusesTimesOutsideTheYears1900To2199NamingTheVariable) {
+  for (const char* variant : {"forecast_packed_time_3e300", "forecast_packed_time_1807"}) {
+    const Status status = ReadForecast(kTestNcDir + variant + ".nc").status();
+    EXPECT_EQ(status.code(), StatusCode::kInvalidArgument) << variant;
+    EXPECT_NE(status.message().find("time 'time' value "), std::string::npos) << status.message();
+    EXPECT_NE(status.message().find("outside the years 1900 to 2199"), std::string::npos)
+        << status.message();
+  }
+}
+
+// A file of 1e36 m/s loaded and was planned through.
+TEST(NetcdfReaderTest, RefusesVelocitiesNoOceanReachesNamingTheVariable) {
+  const Status status = ReadForecast(kTestNcDir + "forecast_packed_u_1e36.nc").status();
+  EXPECT_EQ(status.code(), StatusCode::kInvalidArgument);
+  EXPECT_NE(status.message().find("velocity 'u' is "), std::string::npos) << status.message();
+  EXPECT_NE(status.message().find("beyond 20 m/s"), std::string::npos) << status.message();
+}
+
+// Without a _FillValue attribute, values equal to netCDF's default fill are no data, not
+// -32.3 m/s of current (which the bound above would then refuse).
+TEST(NetcdfReaderTest, DefaultFillValueIsNoDataWhenNoneIsDeclared) {
+  const Result<ForecastData> declared = ReadForecast(kTestNcDir + "forecast_packed.nc");
+  const Result<ForecastData> undeclared =
+      ReadForecast(kTestNcDir + "forecast_packed_u_no_fill_attr.nc");
+  ASSERT_TRUE(declared.ok()) << declared.status().ToString();
+  ASSERT_TRUE(undeclared.ok()) << undeclared.status().ToString();
+  EXPECT_EQ(undeclared->water_mask, declared->water_mask);
+  EXPECT_TRUE(std::isnan(undeclared->u_mps[undeclared->Index(0, 0, 0, 2)]));
+}
+
+// The cache no longer serialises loads: NcFile's own mutex must keep netCDF-C (classic and
+// HDF5 files alike) to one call at a time while loads of different files overlap.
+TEST(NetcdfReaderTest, LoadsDifferentFilesFromSeveralThreadsAtOnce) {
+  const std::array<std::string, 3> files = {kTestNcDir + "forecast_packed.nc",
+                                            kTestNcDir + "forecast_depth_up.nc",
+                                            kTestNcDir + "forecast_truncated.nc"};
+  std::array<std::string, 3> expected;
+  for (std::size_t f = 0; f < files.size(); ++f) {
+    const Result<ForecastData> data = ReadForecast(files[f]);
+    expected[f] = data.ok() ? std::to_string(data->u_mps.size()) : data.status().message();
+  }
+  std::array<int, 3> mismatches{};
+  std::vector<std::thread> threads;
+  for (std::size_t f = 0; f < files.size(); ++f) {
+    threads.emplace_back([&, f] {
+      for (int round = 0; round < 30; ++round) {
+        const Result<ForecastData> data = ReadForecast(files[f]);
+        const std::string got =
+            data.ok() ? std::to_string(data->u_mps.size()) : data.status().message();
+        if (got != expected[f]) ++mismatches[f];
+      }
+    });
+  }
+  for (std::thread& thread : threads) thread.join();
+  EXPECT_EQ(mismatches, (std::array<int, 3>{}));
 }
 
 }  // namespace

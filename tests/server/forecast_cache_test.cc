@@ -333,6 +333,63 @@ TEST(ForecastCacheTest, LoadedForecastsDoNotWaitForAnotherFilesLoad) {
   EXPECT_EQ(cache.loads(), 2U);
 }
 
+// Load errors reach clients: they name the file by its name in the catalog, never by the
+// server's path to it.
+TEST(ForecastCacheTest, LoadErrorsNameTheFileNotTheServerPath) {
+  ForecastCache cache(std::size_t{1} << 20);
+  const core::Status missing = cache.Get(Entry("gone")).status();
+  EXPECT_EQ(missing.code(), StatusCode::kNotFound);
+  EXPECT_EQ(missing.message(), "gone.nc: forecast file not found");
+  const std::string truncated = test_paths::TestNcDir() + "/forecast_truncated.nc";
+  const core::Status bad =
+      cache.Get({"forecast_truncated", "forecast_truncated.nc", truncated}).status();
+  EXPECT_EQ(bad.code(), StatusCode::kInvalidArgument);
+  EXPECT_TRUE(bad.message().starts_with("forecast_truncated.nc: ")) << bad.message();
+  EXPECT_EQ(bad.message().find(test_paths::TestNcDir()), std::string::npos) << bad.message();
+}
+
+// The default loader passes the cache bound to the reader, which refuses a grid that can never
+// fit from its header (before, the 20000 x 4000 grid was read in full, then refused by Admit).
+TEST(ForecastCacheTest, RefusesAGridLargerThanTheBoundFromItsHeader) {
+  ForecastCache cache(std::size_t{64} << 20);
+  const std::string path = test_paths::TestNcDir() + "/forecast_huge_grid.nc";
+  const core::Status status = cache.Get({"huge", "huge.nc", path}).status();
+  EXPECT_EQ(status.code(), StatusCode::kResourceExhausted);
+  EXPECT_TRUE(status.message().starts_with("huge.nc: its grid (1 times x 1 levels x 20000 x 4000"))
+      << status.message();
+  EXPECT_NE(status.message().find("refused before reading it"), std::string::npos);
+  EXPECT_EQ(cache.bytes_used(), 0U);
+}
+
+// One cache-wide load lock made a slow read of one file stall the first use of every other
+// forecast. A gated loader holds "slow" mid-read; "other", not loaded yet, must load meanwhile.
+// (Before, this Get blocked on the load lock until the gate opened: the watchdog fails it.)
+TEST(ForecastCacheTest, LoadOfOneForecastDoesNotWaitForAnotherOnesLoad) {
+  std::promise<void> release;
+  std::shared_future<void> released = release.get_future().share();
+  std::latch slow_started(1);
+  ForecastCache cache(10 * BytesOf(kFloats), [&](const CatalogEntry& entry) {
+    if (entry.id == "slow") {
+      slow_started.count_down();
+      released.wait();
+    }
+    return core::Result<core::ForecastGrid>(MakeGrid(kFloats));
+  });
+  std::thread slow([&] { (void)cache.Get(Entry("slow")); });
+  slow_started.wait();
+  auto other = std::async(std::launch::async, [&] { return cache.Get(Entry("other")); });
+  // A watchdog, not a timing: the load of "other" waits on nothing once the fix is in.
+  const bool loaded = other.wait_for(std::chrono::seconds(60)) == std::future_status::ready;
+  EXPECT_EQ(cache.waiting(), 0U);  // nobody queued behind the slow load
+  release.set_value();
+  slow.join();
+  ASSERT_TRUE(loaded) << "the load of 'other' waited for the load of 'slow'";
+  const core::Result<CacheGetResult> result = other.get();
+  ASSERT_TRUE(result.ok()) << result.status().ToString();
+  EXPECT_TRUE(result->loaded_now);
+  EXPECT_EQ(cache.loads(), 2U);
+}
+
 TEST(ForecastCacheTest, LoadsARealForecastFile) {
   const std::filesystem::path dir = test_paths::SharedDataDir() + "/ocean";
   if (!std::filesystem::exists(dir / "wa_RTOFS_global.nc")) {
