@@ -255,9 +255,9 @@ endif()
 # Faults, one test each (tests/soak/faults.py says what each asserts). Those in
 # fault_cases_needing_fixes assert the behaviour fixes of issue 14 bring, and fail before them:
 # disabled here, to be enabled once the fix named beside each is merged.
-set(fault_cases replaced deleted truncated_nc4 stalled_reader idle_connections cache_bound)
+set(fault_cases replaced deleted truncated_nc4 truncated_classic stalled_reader idle_connections
+  cache_bound)
 set(fault_cases_needing_fixes
-  truncated_classic      # defect 2: classic netCDF files shorter than their header says
   truncated_during_load  # a file that shrinks while it is read (classic and netCDF-4)
   replaced_in_place)     # the same, by a rewrite in place
 foreach(case IN LISTS fault_cases fault_cases_needing_fixes)

@@ -69,15 +69,17 @@ class NcFile {
                  const std::vector<std::size_t>& count, double* out) const;
 
  private:
-  // NOT_FOUND if `path` does not exist; INVALID_ARGUMENT if it is not a readable netCDF file or
-  // is a classic-format file shorter than its header says (classic_extent.h).
-  // Messages name the file `name` (empty: `path`), so that a server can keep its directories
-  // out of what it tells clients.
-  static Result<NcFile> Open(const std::string& path, const std::string& name = {});
-  // The same over a netCDF file's bytes held in memory (nc_open_mem; the NcFile keeps its own
-  // copy), named `name` in messages. INVALID_ARGUMENT if they are not netCDF, or are a classic
-  // file shorter than its header says.
-  static Result<NcFile> OpenMemory(const std::string& name, std::string_view bytes);
+  NcFile(int ncid, std::string path, std::string name, std::vector<char> memory = {})
+      : ncid_(ncid), path_(std::move(path)), name_(std::move(name)), memory_(std::move(memory)) {}
+
+  // OK if `rc` is NC_NOERR, else INVALID_ARGUMENT "<name>: <what>: <nc_strerror>" plus HDF5's
+  // own cause (LastHdf5Error, taken under the same lock as the call), when it gave one.
+  Status Check(int rc, std::string_view what, const std::string& hdf5_cause) const;
+
+  int ncid_ = -1;
+  std::string path_;
+  std::string name_;
+  std::vector<char> memory_;  // OpenMemory's bytes: netCDF-C reads them until nc_close
 };
 
 }  // namespace zermelo::core

@@ -128,6 +128,11 @@ class Monitor(threading.Thread):
         chan.close()
 
     def finish(self, checks, during):
+        # A fault that ends quickly (a refusal at open) must still overlap rounds of the
+        # monitor: wait for two before the last one, however fast the machine is.
+        waited = time.monotonic() + 2 * TIMEOUT_S
+        while self.rounds < 2 and self.is_alive() and time.monotonic() < waited:
+            time.sleep(0.05)
         self.halt.set()
         self.join(timeout=2 * TIMEOUT_S)
         checks.check(self.rounds >= 3, "the monitor ran %d rounds of health and a jet plan %s"
