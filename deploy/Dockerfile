@@ -36,7 +36,7 @@ FROM debian:bookworm-slim
 RUN apt-get update \
  && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends \
       libgrpc++1.51 libgrpc29 libprotobuf32 libabsl20220623 \
-      libnetcdf19 libproj25 libgeographiclib23 libspdlog1.10 libfmt9 \
+      libnetcdf19 libhdf5-103-1 libssl3 libproj25 libgeographiclib23 libspdlog1.10 libfmt9 \
       libstdc++6 libgcc-s1 libc6 \
  && rm -rf /var/lib/apt/lists/* /var/cache/apt/* /var/log/apt /var/log/dpkg.log
 # A system user with a fixed numeric id (Kubernetes' runAsNonRoot checks the number) and no

@@ -16,7 +16,7 @@ esac
 packages=(
   build-essential cmake ninja-build pkg-config ccache
   libeigen3-dev libspdlog-dev libfmt-dev libcli11-dev nlohmann-json3-dev libboost-dev
-  libnetcdf-dev libgeographiclib-dev libproj-dev proj-data
+  libnetcdf-dev libhdf5-dev libgeographiclib-dev libproj-dev proj-data libssl-dev
   libgrpc++-dev libprotobuf-dev protobuf-compiler protobuf-compiler-grpc
 )
 if [[ $build_only == 0 ]]; then
