@@ -24,6 +24,7 @@ add_executable(core_test
   core/export_slocum_goto_test.cc
   core/export_svg_test.cc
   core/export_webb_ddmm_test.cc
+  core/file_identity_test.cc
   core/forecast_memory_test.cc
   core/grid_graph_test.cc
   core/grid_locator_test.cc
@@ -257,9 +258,13 @@ endif()
 # disabled here, to be enabled once the fix named beside each is merged.
 set(fault_cases replaced deleted truncated_nc4 truncated_classic stalled_reader idle_connections
   cache_bound)
+# A file truncated or rewritten in place while it is read: the load's fstat check
+# (core/forecast/file_identity.h) refuses most, but a change and its undoing within one tick of
+# the kernel's file clock go unseen, and netCDF-C/HDF5 can crash on the changing bytes (SIGSEGV,
+# SIGABRT seen). Writers must replace forecast files atomically (write, then rename).
 set(fault_cases_needing_fixes
-  truncated_during_load  # a file that shrinks while it is read (classic and netCDF-4)
-  replaced_in_place)     # the same, by a rewrite in place
+  truncated_during_load
+  replaced_in_place)
 foreach(case IN LISTS fault_cases fault_cases_needing_fixes)
   add_test(NAME faults_${case}
     COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/soak/faults.py

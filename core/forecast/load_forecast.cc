@@ -4,6 +4,7 @@
 #include <utility>
 
 #include "core/forecast/curvilinear_reader.h"
+#include "core/forecast/file_identity.h"
 
 namespace zermelo::core {
 
@@ -27,8 +28,14 @@ Result<ForecastGrid> LoadEither(const ReadRegular& read_regular,
 }  // namespace
 
 Result<ForecastGrid> LoadForecast(const std::string& path, const ReadOptions& options) {
-  return LoadEither([&] { return ReadForecast(path, options); },
-                    [&] { return ReadCurvilinearForecast(path, options); });
+  // The file must be the same before the first open and after the last read: both readers may
+  // open it, and what a writer changes in between would be read as zeros or a mix.
+  const WatchedFile watched(path);
+  Result<ForecastGrid> grid = LoadEither([&] { return ReadForecast(path, options); },
+                                         [&] { return ReadCurvilinearForecast(path, options); });
+  const std::string& name = options.source_name.empty() ? path : options.source_name;
+  if (Status s = watched.CheckUnchanged(name); !s.ok()) return s;
+  return grid;
 }
 
 Result<ForecastGrid> LoadForecastFromMemory(const std::string& name, std::string_view bytes,

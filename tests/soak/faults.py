@@ -55,7 +55,8 @@ TIMEOUT_S = soak.CALL_TIMEOUT_S  # hang guard on each call
 FAULT_S = 8.0      # how long each fault runs
 # Codes a failed load may end with: each names the file (NOT_FOUND, INVALID_ARGUMENT,
 # FAILED_PRECONDITION are core's load errors; DATA_LOSS would fit a short file as well).
-LOAD_ERRORS = {"NOT_FOUND", "INVALID_ARGUMENT", "FAILED_PRECONDITION", "DATA_LOSS"}
+# UNAVAILABLE: the file changed while it was read (core/forecast/file_identity.h); a retry works.
+LOAD_ERRORS = {"NOT_FOUND", "INVALID_ARGUMENT", "FAILED_PRECONDITION", "DATA_LOSS", "UNAVAILABLE"}
 
 
 class Checks:
