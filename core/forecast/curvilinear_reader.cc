@@ -17,6 +17,7 @@
 #include "core/forecast/grid_axes.h"
 #include "core/forecast/grid_projection.h"
 #include "core/forecast/nc_file.h"
+#include "core/forecast/read_guarded.h"
 #include "core/forecast/roms_vertical.h"
 #include "core/forecast/velocity_bound.h"
 #include "core/forecast/velocity_variables.h"
@@ -593,32 +594,18 @@ Result<CurvilinearForecastData> ReadOpened(const Result<NcFile>& file, const Rea
   return data;
 }
 
-// Runs `read`, turning an allocation failure into RESOURCE_EXHAUSTED: the size check bounds what
-// a header can ask for; what is left is the machine itself.
-template <typename Read>
-Result<CurvilinearForecastData> ReadGuarded(const std::string& path, const ReadOptions& options,
-                                            Read&& read) {
-  try {
-    return read();
-  } catch (const std::bad_alloc&) {
-    return ResourceExhausted((options.source_name.empty() ? path : options.source_name) +
-                             ": out of memory while reading the forecast");
-  }
-}
-
 }  // namespace
 
 Result<CurvilinearForecastData> ReadCurvilinearForecast(const std::string& path,
                                                         const ReadOptions& options) {
-  return ReadGuarded(path, options,
+  return ReadGuarded(options.source_name.empty() ? path : options.source_name,
                      [&] { return ReadOpened(NcFile::Open(path, options.source_name), options); });
 }
 
 Result<CurvilinearForecastData> ReadCurvilinearForecastFromMemory(const std::string& name,
                                                                   std::string_view bytes,
                                                                   const ReadOptions& options) {
-  return ReadGuarded(name, options,
-                     [&] { return ReadOpened(NcFile::OpenMemory(name, bytes), options); });
+  return ReadGuarded(name, [&] { return ReadOpened(NcFile::OpenMemory(name, bytes), options); });
 }
 
 }  // namespace zermelo::core
