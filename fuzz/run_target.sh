@@ -25,6 +25,7 @@ mkdir -p "$work/corpus" "$work/findings"
 count_findings() { find "$work/findings" -type f \( -name 'crash-*' -o -name 'leak-*' -o -name 'timeout-*' -o -name 'oom-*' \) | wc -l; }
 findings_before=$(count_findings)
 start=$(date +%s)
+export LSAN_OPTIONS="suppressions=$(dirname "$0")/lsan.supp${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
 "$exe" -print_final_stats=1 -timeout=30 -artifact_prefix="$work/findings/" "${flags[@]}" \
   "$work/corpus" "${seeds[@]}" >"$work/log" 2>&1
 status=$?

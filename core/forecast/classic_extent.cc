@@ -97,7 +97,9 @@ struct Variable {
 }  // namespace
 
 Result<std::uint64_t> ClassicDataEnd(std::istream& in, const std::string& name) {
-  const Status bad = InvalidArgument(name + ": not a readable classic netCDF header");
+  const Status bad = InvalidArgument(name +
+                                     ": cannot open as netCDF (not a netCDF file, truncated or "
+                                     "unreadable): its classic header does not parse");
   std::array<char, 4> magic{};
   if (!in.read(magic.data(), magic.size()) || magic[0] != 'C' || magic[1] != 'D' ||
       magic[2] != 'F' || (magic[3] != 1 && magic[3] != 2 && magic[3] != 5)) {

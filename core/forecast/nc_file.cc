@@ -2,6 +2,7 @@
 
 #include <array>
 #include <filesystem>
+#include <fstream>
 #include <mutex>
 #include <sstream>
 #include <system_error>
@@ -46,6 +47,19 @@ std::string Describe(int rc, const std::string& hdf5_cause, const std::string& p
   return text + " (HDF5: " + EscapeText(cause) + ")";
 }
 
+// "CDF" and a classic version byte (1, 2 or 5): CDF-1, CDF-2 (64-bit offset), CDF-5.
+bool IsClassicMagic(std::string_view bytes) {
+  return bytes.size() >= 4 && bytes.substr(0, 3) == "CDF" &&
+         (bytes[3] == '\x01' || bytes[3] == '\x02' || bytes[3] == '\x05');
+}
+
+bool StartsClassic(const std::string& path) {
+  std::ifstream file(path, std::ios::binary);
+  std::array<char, 4> magic{};
+  return file.read(magic.data(), magic.size()) &&
+         IsClassicMagic(std::string_view(magic.data(), magic.size()));
+}
+
 }  // namespace
 
 Result<NcFile> NcFile::Open(const std::string& path, const std::string& name) {
@@ -56,6 +70,11 @@ Result<NcFile> NcFile::Open(const std::string& path, const std::string& name) {
   }
   if (std::filesystem::is_directory(path, ec)) {
     return InvalidArgument(shown + ": is a directory, not a netCDF file");
+  }
+  // Before netCDF-C sees it: it allocates what a classic header's counts ask for, and reads
+  // past the end of a short classic file as zeros.
+  if (StartsClassic(path)) {
+    if (Status s = CheckClassicFileSize(path, shown); !s.ok()) return s;
   }
   int ncid = -1;
   std::string hdf5_cause;
@@ -68,19 +87,21 @@ Result<NcFile> NcFile::Open(const std::string& path, const std::string& name) {
     return InvalidArgument(shown + ": cannot open as netCDF (not a netCDF file, truncated or " +
                            "unreadable): " + Describe(rc, hdf5_cause, path, shown));
   }
-  NcFile file(ncid, path, shown);
-  int format = 0;
-  if (Locked([&] { return nc_inq_format(ncid, &format); }) != NC_NOERR) {
-    return file.Error("cannot tell its netCDF format");
-  }
-  // netCDF-C reads past the end of a short classic file as zeros, without an error.
-  if (format == NC_FORMAT_CLASSIC || format == NC_FORMAT_64BIT_OFFSET || format == NC_FORMAT_CDF5) {
-    if (Status s = CheckClassicFileSize(path, shown); !s.ok()) return s;
-  }
-  return file;
+  return NcFile(ncid, path, shown);
 }
 
 Result<NcFile> NcFile::OpenMemory(const std::string& name, std::string_view bytes) {
+  // The same checks as Open, before netCDF-C sees the bytes.
+  if (IsClassicMagic(bytes)) {
+    std::istringstream in(std::string(bytes), std::ios::binary);
+    const Result<std::uint64_t> end = ClassicDataEnd(in, name);
+    if (!end.ok()) return end.status();
+    if (*end > bytes.size()) {
+      return InvalidArgument(name + ": truncated: its header declares data up to byte " +
+                             std::to_string(*end) + " but it has " + std::to_string(bytes.size()) +
+                             " bytes (" + std::to_string(*end - bytes.size()) + " missing)");
+    }
+  }
   // A copy: nc_open_mem takes a mutable buffer, and netCDF-C reads it until nc_close (a moved
   // vector keeps its buffer).
   std::vector<char> memory(bytes.begin(), bytes.end());
@@ -95,23 +116,7 @@ Result<NcFile> NcFile::OpenMemory(const std::string& name, std::string_view byte
     return InvalidArgument(name + ": cannot open as netCDF (not a netCDF file, truncated or " +
                            "unreadable): " + Describe(rc, hdf5_cause, name, name));
   }
-  NcFile file(ncid, name, name, std::move(memory));
-  int format = 0;
-  if (Locked([&] { return nc_inq_format(ncid, &format); }) != NC_NOERR) {
-    return file.Error("cannot tell its netCDF format");
-  }
-  // The same check as Open: netCDF-C reads past the end of short classic bytes as zeros.
-  if (format == NC_FORMAT_CLASSIC || format == NC_FORMAT_64BIT_OFFSET || format == NC_FORMAT_CDF5) {
-    std::istringstream in(std::string(bytes), std::ios::binary);
-    const Result<std::uint64_t> end = ClassicDataEnd(in, name);
-    if (!end.ok()) return end.status();
-    if (*end > bytes.size()) {
-      return InvalidArgument(name + ": truncated: its header declares data up to byte " +
-                             std::to_string(*end) + " but it has " + std::to_string(bytes.size()) +
-                             " bytes (" + std::to_string(*end - bytes.size()) + " missing)");
-    }
-  }
-  return file;
+  return NcFile(ncid, name, name, std::move(memory));
 }
 
 NcFile::NcFile(NcFile&& other) noexcept

@@ -81,7 +81,10 @@ TEST(ClassicExtentTest, RefusesWhatIsNotAClassicHeader) {
     std::istringstream in(bytes);
     const Result<std::uint64_t> end = ClassicDataEnd(in, "x.nc");
     EXPECT_EQ(end.status().code(), StatusCode::kInvalidArgument);
-    EXPECT_EQ(end.status().message(), "x.nc: not a readable classic netCDF header");
+    EXPECT_EQ(
+        end.status().message(),
+        "x.nc: cannot open as netCDF (not a netCDF file, truncated or unreadable): its classic "
+        "header does not parse");
   }
 }
 
