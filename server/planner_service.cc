@@ -316,8 +316,9 @@ grpc::ServerUnaryReactor* PlannerService::LoadForecast(grpc::CallbackServerConte
                        core::Result<CacheGetResult> got = cache_->Get(*entry, request->reload());
                        if (!got.ok()) return ToGrpcStatus(got.status());
                        DescribeLoaded(*got->forecast, response->mutable_forecast());
-                       if (got->loaded_now)
+                       if (got->loaded_now) {
                          *response->mutable_load_time() = ToDuration(got->forecast->load_s);
+                       }
                        for (const std::string& id : got->evicted) response->add_evicted(id);
                        return grpc::Status::OK;
                      });

@@ -236,14 +236,16 @@ Status CheckForecastId(std::string_view id, std::string_view field) {
   return core::OkStatus();
 }
 
-Result<core::GotoListOptions> ToGotoOptions(const v1::GotoOptions& g) {
+Result<core::GotoListOptions> ToGotoOptions(const v1::GotoOptions& requested) {
   core::GotoListOptions options;
   // list_number 0 means 10 only when nothing else is set (a zero list number is a real list).
-  if (g.list_number() != 0 || g.max_waypoints_per_file() != 0 || g.capture_radius_m() != 0.0) {
-    options.list_number = g.list_number();
+  if (requested.list_number() != 0 || requested.max_waypoints_per_file() != 0 ||
+      requested.capture_radius_m() != 0.0) {
+    options.list_number = requested.list_number();
   }
-  if (g.max_waypoints_per_file() != 0) options.max_waypoints_per_file = g.max_waypoints_per_file();
-  if (g.capture_radius_m() != 0.0) options.capture_radius_m = g.capture_radius_m();
+  if (requested.max_waypoints_per_file() != 0)
+    options.max_waypoints_per_file = requested.max_waypoints_per_file();
+  if (requested.capture_radius_m() != 0.0) options.capture_radius_m = requested.capture_radius_m();
   if (Status s = options.Validate(); !s.ok()) return InvalidArgument("goto_options." + s.message());
   return options;
 }

@@ -56,6 +56,6 @@ core::Result<core::InterpolationOptions> ToCoreInterpolation(const v1::Interpola
 
 // The Slocum goto settings with the defaults mission.proto documents; INVALID_ARGUMENT naming
 // the goto_options field otherwise.
-core::Result<core::GotoListOptions> ToGotoOptions(const v1::GotoOptions& options);
+core::Result<core::GotoListOptions> ToGotoOptions(const v1::GotoOptions& requested);
 
 }  // namespace zermelo::server
