@@ -243,8 +243,9 @@ Result<core::GotoListOptions> ToGotoOptions(const v1::GotoOptions& requested) {
       requested.capture_radius_m() != 0.0) {
     options.list_number = requested.list_number();
   }
-  if (requested.max_waypoints_per_file() != 0)
+  if (requested.max_waypoints_per_file() != 0) {
     options.max_waypoints_per_file = requested.max_waypoints_per_file();
+  }
   if (requested.capture_radius_m() != 0.0) options.capture_radius_m = requested.capture_radius_m();
   if (Status s = options.Validate(); !s.ok()) return InvalidArgument("goto_options." + s.message());
   return options;
