@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <span>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "core/common/format.h"
 
@@ -39,6 +41,8 @@ namespace {
 // The rounding an error estimate carries, in units of epsilon times |t|: t is rounded in each of
 // the three RK4 steps it is compared through.
 constexpr double kRoundingUlps = 16.0;
+// Trial steps that correct the aim at a time break.
+constexpr int kAimPasses = 2;
 
 // dt/ds along one edge: the time the vehicle needs per unit distance at (s, t). A point where the
 // vehicle cannot hold the line marks the whole edge infeasible.
@@ -74,6 +78,73 @@ class Pace {
   bool infeasible_ = false;
 };
 
+// Where the field is not smooth along the edge: its time breaks (where the vehicle's clock passes
+// them) and its space breaks (distances along the edge). Steps end on them, so that no Runge-Kutta
+// step straddles a kink.
+class Breaks {
+ public:
+  Breaks(std::span<const double> times, const std::vector<double>& fractions, double length,
+         double t0)
+      : times_(times),
+        next_time_(std::upper_bound(times_.begin(), times_.end(), t0)),
+        fractions_(fractions),
+        length_(length) {}
+
+  struct Step {
+    double size = 0.0;
+    bool ends_on_time_break = false;
+    bool ends_on_space_break = false;
+    bool ends_on_break = false;
+  };
+
+  // The step from (done, t) the control's h allows, cut short to end on the next break. A time
+  // break is aimed at from the pace at the step's start and corrected with the mean pace of trial
+  // steps: one missed by a few metres would leave a kink just inside the next step.
+  Step Limit(Pace& pace, double done, double t, double pace_start, double h, double min_step) {
+    Step step{.size = h};
+    if (next_space_ < fractions_.size()) {
+      const double to_break = fractions_[next_space_] * length_ - done;
+      if (to_break < step.size) {
+        step.size = std::max(to_break, min_step);
+        step.ends_on_space_break = true;
+      }
+    }
+    if (next_time_ != times_.end()) {
+      const double to_break = (*next_time_ - t) / pace_start;
+      if (to_break < step.size) {
+        step.size = std::max(to_break, min_step);
+        for (int pass = 0; pass < kAimPasses && step.size > min_step; ++pass) {
+          const double mean_pace = (pace.Step(done, t, step.size, pace_start) - t) / step.size;
+          if (!(mean_pace > 0.0)) break;
+          step.size = std::clamp((*next_time_ - t) / mean_pace, min_step, h);
+        }
+        step.ends_on_time_break = true;
+        step.ends_on_space_break = false;
+      }
+    }
+    step.ends_on_break = step.ends_on_time_break || step.ends_on_space_break;
+    return step;
+  }
+
+  // After an accepted step that ended at (done, t). A time break aimed at counts as passed even
+  // if the step ended a hair short of it.
+  void Passed(const Step& step, double done, double t) {
+    if (step.ends_on_time_break) ++next_time_;
+    next_time_ = std::upper_bound(next_time_, times_.end(), t);
+    if (step.ends_on_space_break) ++next_space_;
+    while (next_space_ < fractions_.size() && fractions_[next_space_] * length_ <= done) {
+      ++next_space_;
+    }
+  }
+
+ private:
+  std::span<const double> times_;
+  std::span<const double>::iterator next_time_;
+  const std::vector<double>& fractions_;
+  std::size_t next_space_ = 0;
+  double length_;
+};
+
 }  // namespace
 
 std::optional<double> EdgeCost::TravelTime(const Vec2& a, const Vec2& b, double t0,
@@ -90,6 +161,13 @@ std::optional<double> EdgeCost::TravelTime(const Vec2& a, const Vec2& b, double 
   Pace pace(*probe_, a, delta / length, options_.speed);
   const double tol = options_.relative_tolerance;
   const double min_step = length * std::ldexp(1.0, -options_.max_halvings);
+  if (options_.split_at_space_breaks) {
+    probe_->SpaceBreaks(a, b, space_breaks_);
+  } else {
+    space_breaks_.clear();
+  }
+  Breaks breaks(options_.aim_at_time_breaks ? probe_->TimeBreaks() : std::span<const double>{},
+                space_breaks_, length, t0);
 
   double done = 0.0;  // distance covered
   double t = t0;
@@ -97,11 +175,12 @@ std::optional<double> EdgeCost::TravelTime(const Vec2& a, const Vec2& b, double 
   double h = length;
   while (!pace.infeasible()) {
     h = std::min(h, length - done);
-    // One step over h against two over h / 2.
-    const double t_full = pace.Step(done, t, h, pace_start);
-    const double t_half = pace.Step(done, t, 0.5 * h, pace_start);
-    const double t_halves =
-        pace.Step(done + 0.5 * h, t_half, 0.5 * h, pace.At(done + 0.5 * h, t_half));
+    const Breaks::Step step = breaks.Limit(pace, done, t, pace_start, h, min_step);
+    // One step over step.size against two over half of it.
+    const double t_full = pace.Step(done, t, step.size, pace_start);
+    const double t_half = pace.Step(done, t, 0.5 * step.size, pace_start);
+    const double t_halves = pace.Step(done + 0.5 * step.size, t_half, 0.5 * step.size,
+                                      pace.At(done + 0.5 * step.size, t_half));
     if (pace.infeasible()) break;
     const double error = std::abs(t_halves - t_full);
     const double segment_time = t_halves - t;
@@ -109,17 +188,20 @@ std::optional<double> EdgeCost::TravelTime(const Vec2& a, const Vec2& b, double 
     // the rounding of t is met, else the step halves to min_step on every segment.
     const double allowed = std::max(
         tol * segment_time, kRoundingUlps * std::numeric_limits<double>::epsilon() * std::abs(t));
-    if (error <= allowed || h <= min_step) {
+    if (error <= allowed || step.size <= min_step) {
       t = t_halves + (t_halves - t_full) / 15.0;  // Richardson: both are fourth order
-      done += h;
+      done += step.size;
       if (t - t0 > max_time) return std::nullopt;
       if (done >= length) return t - t0;
       pace_start = pace.At(done, t);
-      // Local error ~ h^5: grow toward the step that would just meet the tolerance.
+      breaks.Passed(step, done, t);
+      // Local error ~ h^5: grow toward the step that would just meet the tolerance. A step cut
+      // short by a break says nothing about the size the control had chosen: that one is kept.
       const double ratio = error > 0.0 ? allowed / error : 32.0;
-      h = std::max(min_step, h * std::clamp(0.9 * std::pow(ratio, 0.2), 0.5, 4.0));
+      const double grown = step.size * std::clamp(0.9 * std::pow(ratio, 0.2), 0.5, 4.0);
+      h = std::max(min_step, step.ends_on_break ? std::max(h, grown) : grown);
     } else {
-      h = std::max(min_step, 0.5 * h);
+      h = std::max(min_step, 0.5 * step.size);
     }
   }
   return std::nullopt;

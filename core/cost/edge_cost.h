@@ -15,11 +15,18 @@
 // 1e-5, jet edges agree with an independent 1e-13 Dormand-Prince integration to 5e-8 relative on
 // average and 3.4e-6 at worst (tests/core/edge_cost_test.cc); whole paths re-fly to 3e-8
 // (zermelo-bench --sweep-tolerance).
+//
+// A forecast is interpolated linearly (or by Hermite cubics) between its time steps, so dt/ds has
+// a kink wherever the vehicle's clock passes a step: a Runge-Kutta step across it loses its order
+// and the control halves it again and again. Steps are therefore aimed to end on the field's
+// TimeBreaks() (predicted from the pace at the step's start), so that each step sees a smooth
+// field; on RTOFS this more than halves the current model calls per edge at the same time.
 #pragma once
 
 #include <cstdint>
 #include <limits>
 #include <optional>
+#include <vector>
 
 #include "core/common/status.h"
 #include "core/common/vec2.h"
@@ -33,9 +40,11 @@ namespace zermelo::core {
 inline constexpr double kMinRelativeTolerance = 1e-12;
 
 struct EdgeCostOptions {
-  double speed = 0.5;                // vehicle speed through the water (field units / time unit)
-  double relative_tolerance = 1e-5;  // per segment: |T(full) - T(halves)| <= tol * T(halves)
-  int max_halvings = 24;             // shortest segment = edge length / 2^max_halvings
+  double speed = 0.5;                 // vehicle speed through the water (field units / time unit)
+  double relative_tolerance = 1e-5;   // per segment: |T(full) - T(halves)| <= tol * T(halves)
+  int max_halvings = 24;              // shortest segment = edge length / 2^max_halvings
+  bool aim_at_time_breaks = true;     // end steps on the field's TimeBreaks() (off: to compare)
+  bool split_at_space_breaks = true;  // end steps on the field's SpaceBreaks() (off: to compare)
 
   Status Validate() const;
 };
@@ -66,6 +75,7 @@ class EdgeCost {
  private:
   EdgeCostOptions options_;
   FieldProbe* probe_;
+  std::vector<double> space_breaks_;  // reused from edge to edge
   std::uint64_t calls_ = 0;
 };
 

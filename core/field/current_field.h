@@ -8,6 +8,8 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
+#include <vector>
 
 #include "core/common/vec2.h"
 
@@ -39,6 +41,19 @@ class CurrentField {
   // Where and when the field has data. Analytic fields may be unbounded in time.
   virtual Box Domain() const = 0;
   virtual TimeWindow Span() const = 0;
+  // The times, ascending, where the field's dependence on time is not smooth: the forecast's time
+  // steps under linear or Hermite interpolation (a kink or a jump of a higher derivative), the
+  // midpoints between them under nearest (a jump). Between two breaks the field is smooth in t,
+  // which is what a Runge-Kutta step needs to reach its order; EdgeCost ends steps on them.
+  // Empty for a field smooth in time (the analytic ones). Valid as long as the field lives.
+  virtual std::span<const double> TimeBreaks() const { return {}; }
+  // The fractions in (0, 1), ascending, of the straight line a -> b where the field's dependence
+  // on position is not smooth (a gridded field's cell boundaries), written to `fractions` (which
+  // is cleared first). Nothing for a field smooth in space.
+  virtual void SpaceBreaks(const Vec2& /*a*/, const Vec2& /*b*/,
+                           std::vector<double>& fractions) const {
+    fractions.clear();
+  }
 };
 
 // A per-search view of a field that counts current model calls (CMC). Not thread-safe: each
@@ -57,6 +72,10 @@ class FieldProbe {
     return field_->VelocityAndGradient(p, depth_m_, t);
   }
   const CurrentField& field() const { return *field_; }
+  std::span<const double> TimeBreaks() const { return field_->TimeBreaks(); }
+  void SpaceBreaks(const Vec2& a, const Vec2& b, std::vector<double>& fractions) const {
+    field_->SpaceBreaks(a, b, fractions);
+  }
   std::uint64_t calls() const { return calls_; }
 
  private:

@@ -153,6 +153,14 @@ GriddedCurrentField::GriddedCurrentField(const Arrays& arrays, GridLocator locat
       time_(*arrays.time_unix_s) {
   options_.depth = EffectiveScheme(options.depth, depth_.size());
   options_.time = EffectiveScheme(options.time, time_.size());
+  time_breaks_ = time_.values();
+  if (options_.time == AxisScheme::kNearest) {
+    // Nearest jumps halfway between two steps; the steps themselves are smooth points.
+    time_breaks_.resize(time_.size() - 1);
+    for (std::size_t i = 0; i + 1 < time_.size(); ++i) {
+      time_breaks_[i] = 0.5 * (time_.values()[i] + time_.values()[i + 1]);
+    }
+  }
   // The nodes the locator can reach, plus the bicubic stencil's reach and one node of slack:
   // with kWindowMargin >= 3 a window cell has the same stencil as the grid's cell.
   constexpr double kWindowMargin = 3.0;
@@ -495,6 +503,35 @@ bool GriddedCurrentField::LocateIndex(const Vec2& p, double& fx, double& fy) con
   fx = loc.fx;
   fy = loc.fy;
   return true;
+}
+
+void GriddedCurrentField::SpaceBreaks(const Vec2& a, const Vec2& b,
+                                      std::vector<double>& fractions) const {
+  fractions.clear();
+  GridLocation at_a;
+  GridLocation at_b;
+  if (!locator_.Locate(a, false, at_a) || !locator_.Locate(b, false, at_b)) return;
+  // Nearest jumps halfway between nodes; the interpolating schemes bend on the node lines.
+  const double offset = options_.space == SpaceScheme::kNearest ? 0.5 : 0.0;
+  // The index is a smooth, nearly linear function of position along a straight line: a linear
+  // guess between the ends, corrected once with the index where the guess lands.
+  const auto add_crossings = [&](double from, double to, double GridLocation::*index) {
+    const double span = to - from;
+    if (!(std::abs(span) > 0.0)) return;
+    const double lo = std::min(from, to);
+    const double hi = std::max(from, to);
+    const auto first = static_cast<std::int64_t>(std::ceil(lo - offset));
+    for (std::int64_t k = first; static_cast<double>(k) + offset < hi; ++k) {
+      const double line = static_cast<double>(k) + offset;
+      double f = (line - from) / span;
+      GridLocation at_f;
+      if (locator_.Locate(a + f * (b - a), false, at_f)) f += (line - at_f.*index) / span;
+      if (f > 0.0 && f < 1.0) fractions.push_back(f);
+    }
+  };
+  add_crossings(at_a.fx, at_b.fx, &GridLocation::fx);
+  add_crossings(at_a.fy, at_b.fy, &GridLocation::fy);
+  std::sort(fractions.begin(), fractions.end());
 }
 
 bool GriddedCurrentField::IsWater(const Vec2& p, double depth_m) const {

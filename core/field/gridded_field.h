@@ -32,6 +32,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -83,6 +84,11 @@ class GriddedCurrentField final : public CurrentField {
   Box Domain() const override { return locator_.Bounds(); }
   // First and last time step.
   TimeWindow Span() const override { return {time_.front(), time_.back()}; }
+  // The time steps (linear, cubic, Akima) or the midpoints between them (nearest).
+  std::span<const double> TimeBreaks() const override { return time_breaks_; }
+  // Where a -> b crosses a cell boundary (bilinear, bicubic) or a line halfway between nodes
+  // (nearest), in index space; nothing when an end is off the grid.
+  void SpaceBreaks(const Vec2& a, const Vec2& b, std::vector<double>& fractions) const override;
 
   // Whether the grid node nearest to p (in index space), at the level nearest to depth_m, is
   // water; false off the grid. The land model of the planner (see LandObstacles).
@@ -134,6 +140,7 @@ class GriddedCurrentField final : public CurrentField {
   InterpolationOptions options_;
   InterpolationAxis depth_;
   InterpolationAxis time_;
+  std::vector<double> time_breaks_;
   VelocityRecords records_;
   // Record offsets (floats) from a cell's (i, j) node to its 4 corners, (i, j), (i + 1, j),
   // (i, j + 1), (i + 1, j + 1), and to its 4 x 4 bicubic stencil from (i - 1, j - 1), row by row.

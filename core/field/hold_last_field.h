@@ -10,7 +10,9 @@
 #include <algorithm>
 #include <limits>
 #include <memory>
+#include <span>
 #include <utility>
+#include <vector>
 
 #include "core/field/current_field.h"
 
@@ -34,6 +36,11 @@ class HoldLastField final : public CurrentField {
   Box Domain() const override { return inner_->Domain(); }
   TimeWindow Span() const override {
     return {inner_->Span().begin, std::numeric_limits<double>::infinity()};
+  }
+  // The inner field's breaks; its end, where holding starts, is one of them for a forecast.
+  std::span<const double> TimeBreaks() const override { return inner_->TimeBreaks(); }
+  void SpaceBreaks(const Vec2& a, const Vec2& b, std::vector<double>& fractions) const override {
+    inner_->SpaceBreaks(a, b, fractions);
   }
 
   // The time from which the last step is held: the inner field's end.

@@ -43,6 +43,13 @@ target_link_libraries(zermelo-corridor-bench PRIVATE
   zermelo_plan_lib CLI11::CLI11 zermelo_warnings)
 target_link_libraries(zermelo-corridor-bench PRIVATE zermelo_test_paths)
 
+# zermelo-edge-bench: edge integration with and without steps on the forecast's breaks, on real
+# forecast plans (skipped when ../shared/data/ocean is absent). Run by hand (release build).
+add_executable(zermelo-edge-bench edge_bench.cc text_table.cc)
+target_link_libraries(zermelo-edge-bench PRIVATE
+  zermelo_plan_lib CLI11::CLI11 zermelo_warnings)
+target_link_libraries(zermelo-edge-bench PRIVATE zermelo_test_paths)
+
 # zermelo-departure-bench: the optimal departure time on the jet (P1) against a brute-force scan,
 # and its speed-up on 2 threads. Run by hand (release build).
 add_executable(zermelo-departure-bench departure_bench.cc text_table.cc)
@@ -60,7 +67,7 @@ target_link_libraries(zermelo-load-bench PRIVATE zermelo_test_paths)
 # zermelo-forecast-bench wherever its ctest (forecast_bench_json) runs.
 if(NOT ZERMELO_BUILD_BENCHMARKS)
   set_target_properties(zermelo-bench zermelo-route-bench zermelo-corridor-bench
-    zermelo-departure-bench zermelo-load-bench PROPERTIES EXCLUDE_FROM_ALL TRUE)
+    zermelo-edge-bench zermelo-departure-bench zermelo-load-bench PROPERTIES EXCLUDE_FROM_ALL TRUE)
   get_test_property(forecast_bench_json DISABLED forecast_bench_disabled)
   if(forecast_bench_disabled)
     set_target_properties(zermelo-forecast-bench PROPERTIES EXCLUDE_FROM_ALL TRUE)
