@@ -11,6 +11,9 @@ add_library(zermelo_client_lib STATIC
   output_files.cc
   plan_table.cc
   progress_bar.cc
+  server_target.cc
+  service_config.cc
+  stream_retry.cc
   text_table.cc
   time_text.cc)
 add_library(zermelo::client_lib ALIAS zermelo_client_lib)

@@ -10,6 +10,8 @@
 #include <grpcpp/support/channel_arguments.h>
 
 #include "client/exit_codes.h"
+#include "client/server_target.h"
+#include "client/service_config.h"
 
 namespace zermelo::client {
 namespace {
@@ -25,13 +27,17 @@ std::string ReadFile(const std::string& flag, const std::string& path) {
 }  // namespace
 
 std::shared_ptr<grpc::Channel> MakeChannel(const CommonFlags& flags) {
-  if (flags.server.empty()) throw UsageError("--server: must be HOST:PORT");
+  const ServerTarget target = ParseServerTarget(flags.server);
   grpc::ChannelArguments arguments;
+  arguments.SetServiceConfigJSON(DefaultServiceConfigJson());
+  // On by default in gRPC 1.51; set so that the retry policy never silently goes unused.
+  arguments.SetInt(GRPC_ARG_ENABLE_RETRIES, 1);
+  if (!target.authority.empty()) arguments.SetString(GRPC_ARG_DEFAULT_AUTHORITY, target.authority);
   if (!flags.tls) {
     if (!flags.ca_file.empty() || !flags.cert_file.empty() || !flags.key_file.empty()) {
       throw UsageError("--tls: needed with --ca, --cert and --key");
     }
-    return grpc::CreateCustomChannel(flags.server, grpc::InsecureChannelCredentials(), arguments);
+    return grpc::CreateCustomChannel(target.uri, grpc::InsecureChannelCredentials(), arguments);
   }
   if (flags.cert_file.empty() != flags.key_file.empty()) {
     throw UsageError(flags.cert_file.empty() ? "--cert: needed with --key"
@@ -44,7 +50,7 @@ std::shared_ptr<grpc::Channel> MakeChannel(const CommonFlags& flags) {
     options.pem_private_key = ReadFile("--key", flags.key_file);
   }
   if (!flags.tls_name.empty()) arguments.SetSslTargetNameOverride(flags.tls_name);
-  return grpc::CreateCustomChannel(flags.server, grpc::SslCredentials(options), arguments);
+  return grpc::CreateCustomChannel(target.uri, grpc::SslCredentials(options), arguments);
 }
 
 std::string ReadToken(const CommonFlags& flags) {

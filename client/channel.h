@@ -13,8 +13,10 @@
 
 namespace zermelo::client {
 
-// A channel to flags.server: insecure, or TLS with the given PEM files. Throws UsageError
-// naming the flag when a file cannot be read or --cert comes without --key.
+// A channel to flags.server (client/server_target.h: HOST:PORT, a list, or a gRPC target URI)
+// with the default service config (client/service_config.h: round_robin, retries): insecure, or
+// TLS with the given PEM files. Throws UsageError naming the flag when --server is malformed, a
+// file cannot be read or --cert comes without --key.
 std::shared_ptr<grpc::Channel> MakeChannel(const CommonFlags& flags);
 
 // The token from --token-file (trailing whitespace dropped), else env ZERMELO_TOKEN, else "".

@@ -18,6 +18,7 @@
 #include "client/plan_table.h"
 #include "client/progress_bar.h"
 #include "client/shown_text.h"
+#include "client/stream_retry.h"
 #include "grpc/health/v1/health.grpc.pb.h"
 #include "zermelo/v1/planner.grpc.pb.h"
 
@@ -169,19 +170,26 @@ int RunPlan(const CommonFlags& common, const PlanFlags& plan_flags, const Io& io
   v1::PlanMissionRequest request;
   *request.mutable_mission() = BuildMissionRequest(plan_flags, kind, goals);
 
-  grpc::ClientContext context;
-  session.Prepare(&context, std::nullopt);
   ProgressBar bar(io.err, io.err_is_terminal, !common.quiet && !common.json);
-  std::unique_ptr<grpc::ClientReader<v1::PlanMissionEvent>> reader =
-      session.planner().PlanMission(&context, request);
-  v1::PlanMissionEvent event;
   std::optional<v1::PlanResult> result;
-  while (reader->Read(&event)) {
-    if (event.has_progress()) bar.Update(event.progress());
-    if (event.has_result()) result = event.result();
-  }
+  const grpc::Status status = CallStreamRetryingOnce(
+      "plan",
+      [&] {
+        grpc::ClientContext context;
+        session.Prepare(&context, std::nullopt);
+        std::unique_ptr<grpc::ClientReader<v1::PlanMissionEvent>> reader =
+            session.planner().PlanMission(&context, request);
+        v1::PlanMissionEvent event;
+        bool got_message = false;
+        while (reader->Read(&event)) {
+          got_message = true;
+          if (event.has_progress()) bar.Update(event.progress());
+          if (event.has_result()) result = event.result();
+        }
+        return StreamAttempt{reader->Finish(), got_message};
+      },
+      io.err);
   bar.Finish();
-  const grpc::Status status = reader->Finish();
   if (!status.ok()) throw RpcFailure("plan", status);
   if (!result) throw RpcFailure("plan", {grpc::StatusCode::INTERNAL, "the stream had no result"});
   return FinishPlan(common, plan_flags, *result, *result, FormatPlanResult(*result), io);
@@ -198,20 +206,27 @@ int RunDeparture(const CommonFlags& common, const PlanFlags& plan_flags,
   *request.mutable_mission() = BuildMissionRequest(plan_flags, kind, goals);
   *request.mutable_window() = BuildDepartureWindow(departure_flags, kind);
 
-  grpc::ClientContext context;
-  session.Prepare(&context, std::nullopt);
   ProgressBar bar(io.err, io.err_is_terminal, !common.quiet && !common.json);
-  std::unique_ptr<grpc::ClientReader<v1::OptimizeDepartureEvent>> reader =
-      session.planner().OptimizeDeparture(&context, request);
-  v1::OptimizeDepartureEvent event;
   std::optional<v1::DepartureResult> result;
-  while (reader->Read(&event)) {
-    if (event.has_progress()) bar.Update(event.progress());
-    if (event.has_sample()) bar.PrintLine(FormatDepartureSample(event.sample()));
-    if (event.has_result()) result = event.result();
-  }
+  const grpc::Status status = CallStreamRetryingOnce(
+      "departure",
+      [&] {
+        grpc::ClientContext context;
+        session.Prepare(&context, std::nullopt);
+        std::unique_ptr<grpc::ClientReader<v1::OptimizeDepartureEvent>> reader =
+            session.planner().OptimizeDeparture(&context, request);
+        v1::OptimizeDepartureEvent event;
+        bool got_message = false;
+        while (reader->Read(&event)) {
+          got_message = true;
+          if (event.has_progress()) bar.Update(event.progress());
+          if (event.has_sample()) bar.PrintLine(FormatDepartureSample(event.sample()));
+          if (event.has_result()) result = event.result();
+        }
+        return StreamAttempt{reader->Finish(), got_message};
+      },
+      io.err);
   bar.Finish();
-  const grpc::Status status = reader->Finish();
   if (!status.ok()) throw RpcFailure("departure", status);
   if (!result) {
     throw RpcFailure("departure", {grpc::StatusCode::INTERNAL, "the stream had no result"});
