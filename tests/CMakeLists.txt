@@ -253,6 +253,16 @@ set_tests_properties(soak_short PROPERTIES TIMEOUT 900 COST 1000)
 if(ZERMELO_SANITIZE)  # coarser graphs and longer hang guards (tests/soak/soak.py)
   set_tests_properties(soak_short PROPERTIES ENVIRONMENT ZERMELO_SANITIZE=1)
 endif()
+# Three zermelo-server replicas behind one `zermelo --server A,B,C` (round_robin, retries):
+# calls spread over all three, and a replica stopped by SIGTERM mid-run fails no call
+# (tests/soak/replicas.py). Under the sanitizers it runs half the calls, with coarser plans.
+add_test(NAME cli_three_replicas
+  COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/soak/replicas.py
+    $<TARGET_FILE:zermelo-server> $<TARGET_FILE:zermelo> ${CMAKE_CURRENT_BINARY_DIR}/replicas)
+set_tests_properties(cli_three_replicas PROPERTIES TIMEOUT 600 COST 500)
+if(ZERMELO_SANITIZE)
+  set_tests_properties(cli_three_replicas PROPERTIES ENVIRONMENT ZERMELO_SANITIZE=1)
+endif()
 # Faults, one test each (tests/soak/faults.py says what each asserts). Those in
 # fault_cases_needing_fixes assert the behaviour fixes of issue 14 bring, and fail before them:
 # disabled here, to be enabled once the fix named beside each is merged.
