@@ -15,7 +15,8 @@ add_library(zermelo_client_lib STATIC
   service_config.cc
   stream_retry.cc
   text_table.cc
-  time_text.cc)
+  time_text.cc
+  unreachable_status.cc)
 add_library(zermelo::client_lib ALIAS zermelo_client_lib)
 target_include_directories(zermelo_client_lib PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(zermelo_client_lib

@@ -4,6 +4,8 @@
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 #include <grpcpp/create_channel.h>
 #include <grpcpp/security/credentials.h>
@@ -12,6 +14,7 @@
 #include "client/exit_codes.h"
 #include "client/server_target.h"
 #include "client/service_config.h"
+#include "client/unreachable_status.h"
 
 namespace zermelo::client {
 namespace {
@@ -22,6 +25,15 @@ std::string ReadFile(const std::string& flag, const std::string& path) {
   std::ostringstream text;
   text << in.rdbuf();
   return text.str();
+}
+
+std::shared_ptr<grpc::Channel> Create(const std::string& target,
+                                      const std::shared_ptr<grpc::ChannelCredentials>& credentials,
+                                      const grpc::ChannelArguments& arguments) {
+  std::vector<std::unique_ptr<grpc::experimental::ClientInterceptorFactoryInterface>> interceptors;
+  interceptors.push_back(MakeUnreachableStatusFactory());
+  return grpc::experimental::CreateCustomChannelWithInterceptors(target, credentials, arguments,
+                                                                 std::move(interceptors));
 }
 
 }  // namespace
@@ -37,7 +49,7 @@ std::shared_ptr<grpc::Channel> MakeChannel(const CommonFlags& flags) {
     if (!flags.ca_file.empty() || !flags.cert_file.empty() || !flags.key_file.empty()) {
       throw UsageError("--tls: needed with --ca, --cert and --key");
     }
-    return grpc::CreateCustomChannel(target.uri, grpc::InsecureChannelCredentials(), arguments);
+    return Create(target.uri, grpc::InsecureChannelCredentials(), arguments);
   }
   if (flags.cert_file.empty() != flags.key_file.empty()) {
     throw UsageError(flags.cert_file.empty() ? "--cert: needed with --key"
@@ -50,7 +62,7 @@ std::shared_ptr<grpc::Channel> MakeChannel(const CommonFlags& flags) {
     options.pem_private_key = ReadFile("--key", flags.key_file);
   }
   if (!flags.tls_name.empty()) arguments.SetSslTargetNameOverride(flags.tls_name);
-  return grpc::CreateCustomChannel(target.uri, grpc::SslCredentials(options), arguments);
+  return Create(target.uri, grpc::SslCredentials(options), arguments);
 }
 
 std::string ReadToken(const CommonFlags& flags) {

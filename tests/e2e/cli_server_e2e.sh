@@ -142,7 +142,8 @@ if command -v openssl >/dev/null; then
   z forecasts --token-file "$work/tokens" >/dev/null 2>"$work/plaintext-token.err"
   check "a token without --tls: refused before any call" 2 $?
   contains "the refusal names --tls" "$work/plaintext-token.err" "only over TLS"
-  z forecasts >/dev/null 2>&1
+  # The list waits for a ready server up to its deadline (waitForReady): a short one here.
+  z forecasts --timeout 3s >/dev/null 2>&1
   check "plaintext to a TLS server: unavailable" 3 $?
   kill -TERM "$server_pid"
   wait "$server_pid"
