@@ -210,9 +210,13 @@ add_executable(client_test
   client/client_flags_test.cc
   client/commands_test.cc
   client/exit_codes_test.cc
+  client/load_balancing_test.cc
   client/output_files_test.cc
   client/plan_table_test.cc
+  client/server_target_test.cc
+  client/service_config_test.cc
   client/shown_text_test.cc
+  client/stream_retry_test.cc
   client/time_text_test.cc)
 target_link_libraries(client_test PRIVATE zermelo_client_lib zermelo_test_pem GTest::gtest_main
   zermelo_warnings)
