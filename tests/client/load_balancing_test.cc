@@ -2,12 +2,14 @@
 // UNAVAILABLE (client/service_config.h), the CLI retries a refused stream once
 // (client/stream_retry.h), a --server list spreads calls over its servers, and a call that finds
 // no server ends UNAVAILABLE.
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <memory>
 #include <mutex>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <arpa/inet.h>
@@ -17,6 +19,8 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include "client/channel.h"
+#include "client/client_flags.h"
 #include "client/commands.h"
 #include "client/service_config.h"
 #include "zermelo/v1/planner.grpc.pb.h"
@@ -206,7 +210,9 @@ TEST_F(LoadBalancingTest, PlanFailingAfterItsFirstMessageIsNotRetried) {
   EXPECT_EQ(fake_.planner.plan_calls(), 1);
 }
 
-TEST(LoadBalancingListTest, ListSpreadsCallsOverItsServers) {
+// Each run is a new channel, as each `zermelo` process is: its first call goes to the server that
+// connects first, which the shuffled list makes any of them.
+TEST(LoadBalancingListTest, SeparateRunsStartOnDifferentServers) {
   std::array<FakeServer, 3> fakes;
   std::string list;
   for (FakeServer& fake : fakes) {
@@ -225,6 +231,42 @@ TEST(LoadBalancingListTest, ListSpreadsCallsOverItsServers) {
     total += fake.planner.list_calls();
   }
   EXPECT_EQ(total, kRuns);
+}
+
+TEST(LoadBalancingListTest, OneChannelRotatesOverItsServers) {
+  std::array<FakeServer, 3> fakes;
+  CommonFlags flags;
+  flags.server.clear();
+  for (FakeServer& fake : fakes) {
+    ASSERT_NO_FATAL_FAILURE(fake.Start());
+    flags.server += (flags.server.empty() ? "" : ",") + fake.address;
+  }
+  const std::shared_ptr<grpc::Channel> channel = MakeChannel(flags);
+  const std::unique_ptr<v1::Planner::Stub> stub = v1::Planner::NewStub(channel);
+  const auto list = [&] {
+    grpc::ClientContext context;
+    context.set_deadline(std::chrono::system_clock::now() + std::chrono::seconds(30));
+    v1::ListForecastsResponse response;
+    return stub->ListForecasts(&context, {}, &response).ok();
+  };
+  const auto hit = [&] {
+    return std::all_of(fakes.begin(), fakes.end(),
+                       [](FakeServer& fake) { return fake.planner.list_calls() > 0; });
+  };
+  // Until every connection is up (round_robin picks among the ready ones); pick_first would stay
+  // on one server for ever, so this is bounded far above any loopback connect.
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  while (!hit() && std::chrono::steady_clock::now() < give_up) {
+    ASSERT_TRUE(list());
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  ASSERT_TRUE(hit()) << "a server got no call from one round_robin channel";
+  std::array<int, 3> before{};
+  for (std::size_t i = 0; i < fakes.size(); ++i) before[i] = fakes[i].planner.list_calls();
+  for (int i = 0; i < 30; ++i) ASSERT_TRUE(list());
+  for (std::size_t i = 0; i < fakes.size(); ++i) {
+    EXPECT_EQ(fakes[i].planner.list_calls() - before[i], 10) << "strict rotation: " << i;
+  }
 }
 
 TEST(LoadBalancingListTest, ListWithAStoppedServerFailsNoCall) {
