@@ -139,7 +139,7 @@ struct CliRun {
   std::string err;
 };
 
-CliRun Zermelo(std::vector<std::string> args) {
+CliRun Zermelo(const std::vector<std::string>& args) {
   std::ostringstream out;
   std::ostringstream err;
   CliRun run;
