@@ -111,7 +111,11 @@ std::optional<int> GotoListNumber(const std::string& path) {
 }  // namespace
 
 void AddCommonFlags(CLI::App* command, CommonFlags* flags) {
-  command->add_option("--server", flags->server, "the planning server, HOST:PORT")
+  command
+      ->add_option("--server", flags->server,
+                   "the planning server: HOST:PORT, several as HOST:PORT,HOST:PORT (calls are "
+                   "balanced over them), or a gRPC target (dns:///HOST:PORT, ipv4:///A:P,B:P, "
+                   "unix:PATH)")
       ->envname("ZERMELO_SERVER")
       ->capture_default_str();
   command->add_option("--timeout", flags->timeout,

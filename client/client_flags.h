@@ -19,7 +19,7 @@ inline constexpr const char* kDefaultServer = "127.0.0.1:50051";
 
 // Flags every subcommand takes.
 struct CommonFlags {
-  std::string server = kDefaultServer;  // HOST:PORT; env ZERMELO_SERVER
+  std::string server = kDefaultServer;  // client/server_target.h; env ZERMELO_SERVER
   std::string timeout;                  // the call's deadline (a duration); empty = the default
   bool tls = false;
   std::string ca_file;

@@ -259,7 +259,7 @@ if(ZERMELO_SANITIZE)  # coarser graphs and longer hang guards (tests/soak/soak.p
 endif()
 # Three zermelo-server replicas behind one `zermelo --server A,B,C` (round_robin, retries):
 # calls spread over all three, and a replica stopped by SIGTERM mid-run fails no call
-# (tests/soak/replicas.py). Under the sanitizers it runs half the calls, with coarser plans.
+# (tests/soak/replicas.py). Under the sanitizers it runs fewer calls, with coarser plans.
 add_test(NAME cli_three_replicas
   COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/soak/replicas.py
     $<TARGET_FILE:zermelo-server> $<TARGET_FILE:zermelo> ${CMAKE_CURRENT_BINARY_DIR}/replicas)

@@ -15,7 +15,8 @@ were in flight on the replica at that moment is reported, not judged.
 
 Usage: replicas.py SERVER_BIN CLIENT_BIN OUT_DIR
 Standard library only (the CLI is the client). ZERMELO_SANITIZE=1 (the ASan/UBSan build, whose
-CLI starts several times slower): coarser plans and half the calls (100 unary, 10 plans).
+CLI runs 4 times slower: 0.44 s a call against 0.11 s on the 2-core machine it was written on):
+coarser plans and under a third of the failover calls (60 unary, 6 plans).
 """
 import os
 import queue
@@ -30,8 +31,8 @@ SANITIZE = os.environ.get("ZERMELO_SANITIZE") == "1"
 PLAN_GRID = "0.1" if SANITIZE else "0.05"  # the jet at 0.05: a few tenths of a second
 CALL_GUARD_S = 300  # a hung CLI call fails the test instead of hanging ctest
 WORKERS = 4
-UNARY_CALLS = 100 if SANITIZE else 200
-PLANS = 10 if SANITIZE else 20
+UNARY_CALLS = 60 if SANITIZE else 200
+PLANS = 6 if SANITIZE else 20
 FORECASTS, SAMPLES = 30, 15
 KILL_AFTER = UNARY_CALLS * 3 // 10  # finished calls before the SIGTERM
 
