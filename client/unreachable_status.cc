@@ -38,7 +38,8 @@ class UnreachableStatus final : public grpc::experimental::Interceptor {
         if (state != GRPC_CHANNEL_READY) {
           *status =
               grpc::Status(grpc::StatusCode::UNAVAILABLE,
-                           "no server was reachable before the deadline: " + StateName(state));
+                           "no server was reachable before the deadline: " + StateName(state) +
+                               " (`zermelo health` shows why at once)");
         }
       }
     }
