@@ -3,6 +3,7 @@
 // +-180 / +-90 degrees; written back as a goto list (Webb numbers, FormatWebbDdmm) it parses to the
 // same waypoints within half a written unit; an error is INVALID_ARGUMENT "<name>:<line>: ..." and
 // echoes the file's text escaped and bounded (one line of valid UTF-8, no control characters).
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -22,11 +23,10 @@ using zermelo::core::Result;
 constexpr std::string_view kName = "goto_l10.ma";
 
 bool HasControlCharacter(std::string_view text) {
-  for (const char c : text) {
+  return std::ranges::any_of(text, [](char c) {
     const auto byte = static_cast<unsigned char>(c);
-    if (byte < 0x20 || byte == 0x7f) return true;
-  }
-  return false;
+    return byte < 0x20 || byte == 0x7f;
+  });
 }
 
 std::string Rewritten(const GotoList& list) {

@@ -105,10 +105,10 @@ void CheckMission(const core::MissionRequest& m, bool analytic,
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  static const server::BuiltinField jet{"jet", "the meandering jet",
-                                        std::make_shared<core::MeanderingJet>()};
-  static const std::shared_ptr<const server::CachedForecast> small = SmallForecast();
-  static const server::ServerConfig config;
+  static const server::BuiltinField kJet{"jet", "the meandering jet",
+                                         std::make_shared<core::MeanderingJet>()};
+  static const std::shared_ptr<const server::CachedForecast> kSmall = SmallForecast();
+  static const server::ServerConfig kConfig;
 
   zermelo::v1::OptimizeDepartureRequest request;
   if (!request.ParseFromArray(data, static_cast<int>(size))) return -1;  // not kept in the corpus
@@ -116,21 +116,21 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   server::ResolvedForecast forecast;
   forecast.id = r.forecast_id() == "jet" ? "jet" : "small";
   if (r.forecast_id() == "jet") {
-    forecast.builtin = &jet;
+    forecast.builtin = &kJet;
   } else {
-    forecast.gridded = small;
+    forecast.gridded = kSmall;
   }
   const bool analytic = forecast.analytic();
 
-  core::Result<core::MissionRequest> mission = server::ToCoreMission(r, forecast, config);
+  core::Result<core::MissionRequest> mission = server::ToCoreMission(r, forecast, kConfig);
   if (!mission.ok()) {
     CheckError(mission.status(), "ToCoreMission");
     return 0;
   }
-  CheckMission(*mission, analytic, config);
+  CheckMission(*mission, analytic, kConfig);
   if (request.has_window()) {
     const core::Result<core::DepartureWindow> window =
-        server::ToCoreWindow(request.window(), forecast, config);
+        server::ToCoreWindow(request.window(), forecast, kConfig);
     if (!window.ok()) {
       CheckError(window.status(), "ToCoreWindow");
     } else {
@@ -138,7 +138,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       FUZZ_CHECK(window->begin <= window->end, "window order");
       FUZZ_CHECK(std::isfinite(window->step) && window->step > 0.0, "window step");
       FUZZ_CHECK(std::floor((window->end - window->begin) / window->step) + 1.0 <=
-                     config.max_departure_samples,
+                     kConfig.max_departure_samples,
                  "window samples");
     }
   }
