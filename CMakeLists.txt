@@ -53,6 +53,8 @@ find_package(PROJ CONFIG REQUIRED)
 # Debian ships no protobuf-config.cmake: the find module, then gRPC's own config.
 find_package(Protobuf REQUIRED)
 find_package(gRPC CONFIG REQUIRED)
+# The server's /metrics (prometheus-cpp-dev: core, and pull's HTTP exposer on civetweb).
+find_package(prometheus-cpp CONFIG REQUIRED)
 
 add_subdirectory(core)
 add_subdirectory(plan)

@@ -6,8 +6,12 @@ add_library(zermelo_server_lib STATIC
   forecast_cache.cc
   forecast_catalog.cc
   forecast_description.cc
+  health_listener.cc
   listen_failure.cc
+  metrics.cc
+  metrics_listener.cc
   planner_service.cc
+  prometheus_metrics.cc
   request_conversion.cc
   result_conversion.cc
   server_config.cc
@@ -20,8 +24,8 @@ add_library(zermelo::server ALIAS zermelo_server_lib)
 # OpenSSL (libssl-dev, which libgrpc-dev pulls in) reads the TLS files at start (tls_files.cc).
 find_package(OpenSSL REQUIRED)
 target_link_libraries(zermelo_server_lib
-  PUBLIC zermelo::core zermelo::proto gRPC::grpc++ CLI11::CLI11 spdlog::spdlog
-  PRIVATE zermelo_warnings OpenSSL::Crypto)
+  PUBLIC zermelo::core zermelo::proto gRPC::grpc++ CLI11::CLI11 spdlog::spdlog prometheus-cpp::core
+  PRIVATE zermelo_warnings OpenSSL::Crypto prometheus-cpp::pull)
 
 add_executable(zermelo-server main.cc)
 target_link_libraries(zermelo-server PRIVATE zermelo_server_lib gRPC::grpc++_reflection zermelo_warnings)

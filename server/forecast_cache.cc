@@ -79,6 +79,7 @@ core::Result<CacheGetResult> ForecastCache::Get(const CatalogEntry& entry, bool 
 
   lock.lock();
   ++loads_;
+  const bool read_ok = grid.ok();
   core::Result<CacheGetResult> result = core::Internal("not loaded");
   if (grid.ok()) {
     auto loaded = std::make_shared<CachedForecast>();
@@ -96,6 +97,9 @@ core::Result<CacheGetResult> ForecastCache::Get(const CatalogEntry& entry, bool 
   flights_.erase(entry.id);
   lock.unlock();
   flight_done_.notify_all();
+  if (observer_ != nullptr) {
+    observer_->OnForecastRead(load_s, read_ok, result.ok() ? result->evicted.size() : 0);
+  }
   return result;
 }
 

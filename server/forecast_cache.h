@@ -46,6 +46,15 @@ struct CacheGetResult {
   std::vector<std::string> evicted;  // ids evicted to make room, least recently used first
 };
 
+// Told of each file read (for metrics). Called by the Get() that read it, after the read, with no
+// lock of the cache held; it must be thread-safe.
+class ForecastCacheObserver {
+ public:
+  virtual ~ForecastCacheObserver() = default;
+  // `seconds` reading the file; `ok` false when the read failed; `evicted` entries made room.
+  virtual void OnForecastRead(double seconds, bool ok, std::size_t evicted) = 0;
+};
+
 class ForecastCache {
  public:
   // byte_limit > 0 (0 is treated as 1: nothing fits). The default loader calls
@@ -79,6 +88,10 @@ class ForecastCache {
   std::uint64_t loads() const;  // files read so far, failed reads included
   std::size_t waiting() const;  // Get()s now waiting for a load another Get is making
 
+  // Tells `observer` (null: no one) of every file read from now on. Set it before the cache is
+  // shared between threads; it must outlive the cache's use.
+  void set_observer(ForecastCacheObserver* observer) { observer_ = observer; }
+
  private:
   struct Entry {
     std::shared_ptr<const CachedForecast> forecast;
@@ -96,6 +109,7 @@ class ForecastCache {
 
   const std::size_t byte_limit_;
   const ForecastLoader loader_;
+  ForecastCacheObserver* observer_ = nullptr;
 
   mutable std::mutex mutex_;  // guards everything below; never held during a read
   std::condition_variable flight_done_;

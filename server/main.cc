@@ -21,9 +21,12 @@
 #include "server/auth.h"
 #include "server/forecast_cache.h"
 #include "server/forecast_catalog.h"
+#include "server/health_listener.h"
 #include "server/listen_failure.h"
 #include "server/message_limits.h"
+#include "server/metrics_listener.h"
 #include "server/planner_service.h"
+#include "server/prometheus_metrics.h"
 #include "server/server_config.h"
 #include "server/signal_watcher.h"
 #include "server/tls_files.h"
@@ -67,6 +70,36 @@ void LogRescan(const ServerConfig& config, const ForecastCatalog& catalog) {
       config.forecast_dir, catalog.List().size());
 }
 
+// --health-listen and --metrics-listen, when set: 0, or 3 (logged) when one cannot listen.
+int StartSideListeners(const ServerConfig& config,
+                       const std::shared_ptr<PrometheusMetrics>& metrics,
+                       std::unique_ptr<HealthListener>& health,
+                       std::unique_ptr<MetricsListener>& metrics_listener) {
+  if (!config.health_listen.empty()) {
+    core::Result<std::unique_ptr<HealthListener>> started =
+        HealthListener::Start(config.health_listen);
+    if (!started.ok()) {
+      spdlog::critical("health-listen: {}", started.status().message());
+      return 3;
+    }
+    health = std::move(*started);
+    spdlog::info("health checks (plaintext, health only) on {}",
+                 BoundAddress(config.health_listen, health->port()));
+  }
+  if (metrics) {
+    core::Result<std::unique_ptr<MetricsListener>> started =
+        MetricsListener::Start(config.metrics_listen, metrics);
+    if (!started.ok()) {
+      spdlog::critical("metrics-listen: {}", started.status().message());
+      return 3;
+    }
+    metrics_listener = std::move(*started);
+    spdlog::info("metrics on http://{}/metrics",
+                 BoundAddress(config.metrics_listen, metrics_listener->port()));
+  }
+  return 0;
+}
+
 int Serve(const ServerConfig& config) {
   if (core::Status tls = CheckTlsFiles(config); !tls.ok()) {
     spdlog::critical("{}", tls.message());
@@ -95,10 +128,18 @@ int Serve(const ServerConfig& config) {
     spdlog::info("forecast directory {}: {} files", config.forecast_dir, catalog.List().size());
   }
 
+  // Before the queue, which runs jobs that record into it until the last one ends.
+  const std::shared_ptr<PrometheusMetrics> metrics =
+      config.metrics_listen.empty() ? nullptr : std::make_shared<PrometheusMetrics>();
   // Declared before the server: the queue must outlive Shutdown (its jobs finish the calls).
   WorkQueue queue(config.ResolvedPoolThreads(), config.queue_size);
   ForecastCache cache(config.cache_bytes);
-  PlannerService service(config, catalog, &cache, &queue);
+  if (metrics) {
+    cache.set_observer(metrics.get());
+    metrics->SetGaugeSampler(ServerGauges(queue, cache));
+  }
+  PlannerService service(config, catalog, &cache, &queue,
+                         metrics ? static_cast<Metrics*>(metrics.get()) : &NoMetrics());
 
   grpc::EnableDefaultHealthCheckService(true);
   grpc::reflection::InitProtoReflectionServerBuilderPlugin();
@@ -116,11 +157,27 @@ int Serve(const ServerConfig& config) {
                      DescribeListenFailure(config.listen));
     return 3;
   }
+  // The plaintext side listeners; declared after the queue and cache their figures read, so they
+  // stop first.
+  std::unique_ptr<HealthListener> health_listener;
+  std::unique_ptr<MetricsListener> metrics_listener;
+  if (int rc = StartSideListeners(config, metrics, health_listener, metrics_listener); rc != 0) {
+    server->Shutdown(std::chrono::system_clock::now());
+    return rc;
+  }
   grpc::HealthCheckServiceInterface* health = server->GetHealthCheckService();
   health->SetServingStatus(false);
   const std::string bound = BoundAddress(config.listen, port);
-  // The one line on stdout: scripts and tests read the port from it.
+  // The lines on stdout, the main one first: scripts and tests read the ports from them.
   std::cout << "zermelo-server listening on " << bound << std::endl;
+  if (health_listener) {
+    std::cout << "zermelo-server health listening on "
+              << BoundAddress(config.health_listen, health_listener->port()) << std::endl;
+  }
+  if (metrics_listener) {
+    std::cout << "zermelo-server metrics listening on "
+              << BoundAddress(config.metrics_listen, metrics_listener->port()) << std::endl;
+  }
   spdlog::info("listening on {} ({}), {} workers, queue {}, cache {} MB", bound,
                config.tls_cert.empty() ? "plaintext" : "TLS", queue.threads(),
                queue.queue_capacity(), config.cache_bytes >> 20);
@@ -133,12 +190,14 @@ int Serve(const ServerConfig& config) {
   }
   health->SetServingStatus(kServiceName, true);
   health->SetServingStatus(true);
+  if (health_listener) health_listener->SetServing(true);
   spdlog::info("serving");
 
   const int signal_number = signals.WaitForStop();
   spdlog::info("{}: shutting down, grace period {} s (a second one exits at once)",
                SignalName(signal_number), config.grace_period_s);
   health->SetServingStatus(false);
+  if (health_listener) health_listener->SetServing(false);
   service.BeginShutdown();
   queue.StopAdmitting();
   const auto grace = std::chrono::duration_cast<std::chrono::system_clock::duration>(

@@ -148,8 +148,12 @@ core::MissionSource SourceOf(const ResolvedForecast& forecast,
 }  // namespace
 
 PlannerService::PlannerService(ServerConfig config, ForecastCatalog catalog, ForecastCache* cache,
-                               WorkQueue* queue)
-    : config_(std::move(config)), catalog_(std::move(catalog)), cache_(cache), queue_(queue) {
+                               WorkQueue* queue, Metrics* metrics)
+    : config_(std::move(config)),
+      catalog_(std::move(catalog)),
+      cache_(cache),
+      queue_(queue),
+      metrics_(metrics) {
   // Canonical first: it is the longer one when the configured path is relative or a symlink.
   server_dirs_ = {catalog_.directory().string(), config_.forecast_dir};
   if (config_.builtins) {
@@ -179,11 +183,16 @@ PlannerService::CallInfo PlannerService::StartCall(grpc::CallbackServerContext* 
   return call;
 }
 
+void PlannerService::CallDone(const CallInfo& call, const grpc::Status& status) {
+  LogCall(call.method, call.id, call.peer, call.started, status);
+  metrics_->CallDone(call.method, status.error_code(),
+                     std::chrono::duration<double>(Clock::now() - call.started).count());
+}
+
 UnaryReactor* PlannerService::NewUnaryReactor(grpc::CallbackServerContext* context,
                                               const CallInfo& call) {
-  return new UnaryReactor(context, [call](const grpc::Status& status) {
-    LogCall(call.method, call.id, call.peer, call.started, status);
-  });
+  return new UnaryReactor(context,
+                          [this, call](const grpc::Status& status) { CallDone(call, status); });
 }
 
 grpc::Status PlannerService::Admission() const {
@@ -198,6 +207,7 @@ grpc::ServerUnaryReactor* PlannerService::SubmitUnary(grpc::CallbackServerContex
   const CallInfo call = StartCall(context, method);
   UnaryReactor* reactor = NewUnaryReactor(context, call);
   grpc::Status refused = Admission();
+  if (!refused.ok()) metrics_->Refused(Refusal::kShuttingDown);
   if (refused.ok()) refused = refusal;
   if (!refused.ok()) {
     reactor->Complete(refused);
@@ -210,7 +220,10 @@ grpc::ServerUnaryReactor* PlannerService::SubmitUnary(grpc::CallbackServerContex
                           ? StopStatus(stop, call.deadline)
                           : WithoutServerPaths(Guarded(call.method, call.id, job), server_dirs_));
   });
-  if (!admitted) reactor->Complete(Busy(*queue_));
+  if (!admitted) {
+    metrics_->Refused(Refusal::kQueueFull);
+    reactor->Complete(Busy(*queue_));
+  }
   return reactor;
 }
 
@@ -219,10 +232,10 @@ grpc::ServerWriteReactor<Event>* PlannerService::SubmitStream(
     grpc::CallbackServerContext* context, const char* method, const grpc::Status& refusal,
     std::function<grpc::Status(StreamReactor<Event>*, const CallInfo&)> job) {
   const CallInfo call = StartCall(context, method);
-  auto* reactor = new StreamReactor<Event>(context, [call](const grpc::Status& status) {
-    LogCall(call.method, call.id, call.peer, call.started, status);
-  });
+  auto* reactor = new StreamReactor<Event>(
+      context, [this, call](const grpc::Status& status) { CallDone(call, status); });
   grpc::Status refused = Admission();
+  if (!refused.ok()) metrics_->Refused(Refusal::kShuttingDown);
   if (refused.ok()) refused = refusal;
   if (!refused.ok()) {
     reactor->Complete(refused);
@@ -232,7 +245,10 @@ grpc::ServerWriteReactor<Event>* PlannerService::SubmitStream(
     reactor->Complete(WithoutServerPaths(
         Guarded(call.method, call.id, [&] { return job(reactor, call); }), server_dirs_));
   });
-  if (!admitted) reactor->Complete(Busy(*queue_));
+  if (!admitted) {
+    metrics_->Refused(Refusal::kQueueFull);
+    reactor->Complete(Busy(*queue_));
+  }
   return reactor;
 }
 
@@ -253,6 +269,7 @@ core::Result<ResolvedForecast> PlannerService::Resolve(const std::string& id,
     if (builtin.id == id) return ResolvedForecast{id, nullptr, &builtin};
   }
   if (std::shared_ptr<const CachedForecast> loaded = cache_->Find(id)) {
+    metrics_->CacheLookup(true);
     return ResolvedForecast{id, std::move(loaded), nullptr};
   }
   if (!catalog_.configured()) {
@@ -263,6 +280,7 @@ core::Result<ResolvedForecast> PlannerService::Resolve(const std::string& id,
   core::Result<CatalogEntry> entry = catalog_.Resolve(id, field);
   if (!entry.ok()) return entry.status();
   core::Result<CacheGetResult> got = cache_->Get(*entry);
+  metrics_->CacheLookup(got.ok() && !got->loaded_now);
   if (!got.ok()) return got.status();
   return ResolvedForecast{entry->id, std::move(got->forecast), nullptr};
 }
@@ -314,6 +332,7 @@ grpc::ServerUnaryReactor* PlannerService::LoadForecast(grpc::CallbackServerConte
                        core::Result<CatalogEntry> entry = catalog_.Resolve(request->id(), "id");
                        if (!entry.ok()) return ToGrpcStatus(entry.status());
                        core::Result<CacheGetResult> got = cache_->Get(*entry, request->reload());
+                       metrics_->CacheLookup(got.ok() && !got->loaded_now);
                        if (!got.ok()) return ToGrpcStatus(got.status());
                        DescribeLoaded(*got->forecast, response->mutable_forecast());
                        if (got->loaded_now) {
@@ -375,9 +394,9 @@ namespace {
 // `finish` from the mission result.
 template <typename Event>
 grpc::Status RunMission(PlannerService& service, const ServerConfig& config, WorkQueue& queue,
-                        const v1::MissionRequest& request, const v1::DepartureWindow* window,
-                        Clock::time_point started, Clock::time_point deadline,
-                        StreamReactor<Event>* reactor,
+                        Metrics& metrics, const v1::MissionRequest& request,
+                        const v1::DepartureWindow* window, Clock::time_point started,
+                        Clock::time_point deadline, StreamReactor<Event>* reactor,
                         const std::function<grpc::Status(const core::MissionResult&, bool,
                                                          const core::StopCondition&)>& finish) {
   const core::StopCondition stop(reactor->stop_token(), deadline);
@@ -414,6 +433,7 @@ grpc::Status RunMission(PlannerService& service, const ServerConfig& config, Wor
   core::Result<core::MissionResult> result =
       core::PlanMission(*mission, queue.pool(), progress, stop);
   if (!result.ok()) return FromCore(result.status(), stop, deadline);
+  metrics.PlanDone(*result);
   if (result->outcome == core::MissionOutcome::kStopped) return StopStatus(stop, deadline);
   PostStage(reactor, v1::STAGE_EXPORTING, started, "", 1.0);
   return finish(*result, analytic, stop);
@@ -427,8 +447,8 @@ grpc::ServerWriteReactor<v1::PlanMissionEvent>* PlannerService::PlanMission(
       context, "PlanMission", grpc::Status::OK,
       [this, request](StreamReactor<v1::PlanMissionEvent>* reactor, const CallInfo& call) {
         return RunMission<v1::PlanMissionEvent>(
-            *this, config_, *queue_, request->mission(), nullptr, call.started, call.deadline,
-            reactor,
+            *this, config_, *queue_, *metrics_, request->mission(), nullptr, call.started,
+            call.deadline, reactor,
             [&](const core::MissionResult& result, bool analytic,
                 const core::StopCondition& stop) -> grpc::Status {
               v1::PlanMissionEvent event;
@@ -450,8 +470,8 @@ grpc::ServerWriteReactor<v1::OptimizeDepartureEvent>* PlannerService::OptimizeDe
       context, "OptimizeDeparture", refusal,
       [this, request](StreamReactor<v1::OptimizeDepartureEvent>* reactor, const CallInfo& call) {
         return RunMission<v1::OptimizeDepartureEvent>(
-            *this, config_, *queue_, request->mission(), &request->window(), call.started,
-            call.deadline, reactor,
+            *this, config_, *queue_, *metrics_, request->mission(), &request->window(),
+            call.started, call.deadline, reactor,
             [&](const core::MissionResult& result, bool analytic,
                 const core::StopCondition& stop) -> grpc::Status {
               v1::OptimizeDepartureEvent event;

@@ -17,6 +17,7 @@
 
 #include "server/forecast_cache.h"
 #include "server/forecast_catalog.h"
+#include "server/metrics.h"
 #include "server/resolved_forecast.h"
 #include "server/server_config.h"
 #include "server/work_queue.h"
@@ -30,9 +31,10 @@ class UnaryReactor;
 
 class PlannerService final : public v1::Planner::CallbackService {
  public:
-  // `cache` and `queue` must outlive the service.
+  // `cache`, `queue` and `metrics` (calls, refusals, cache lookups, plans) must outlive the
+  // service.
   PlannerService(ServerConfig config, ForecastCatalog catalog, ForecastCache* cache,
-                 WorkQueue* queue);
+                 WorkQueue* queue, Metrics* metrics = &NoMetrics());
 
   // New calls are refused with UNAVAILABLE from now on; calls under way go on.
   void BeginShutdown() { shutting_down_ = true; }
@@ -60,8 +62,10 @@ class PlannerService final : public v1::Planner::CallbackService {
  private:
   struct CallInfo;
   CallInfo StartCall(grpc::CallbackServerContext* context, const char* method);
-  // A reactor that logs the call (with the status the client saw) when it is over.
-  static UnaryReactor* NewUnaryReactor(grpc::CallbackServerContext* context, const CallInfo& call);
+  // A reactor that logs and counts the call (with the status the client saw) when it is over.
+  UnaryReactor* NewUnaryReactor(grpc::CallbackServerContext* context, const CallInfo& call);
+  // The per-call log line and metrics.
+  void CallDone(const CallInfo& call, const grpc::Status& status);
   grpc::Status Admission() const;
   // A call's work as a job on the queue. Refused at once (UNAVAILABLE while shutting down, then
   // `refusal` when it is not OK, RESOURCE_EXHAUSTED when the queue is full); otherwise `job` runs
@@ -78,6 +82,7 @@ class PlannerService final : public v1::Planner::CallbackService {
   ForecastCatalog catalog_;
   ForecastCache* cache_;
   WorkQueue* queue_;
+  Metrics* metrics_;
   std::vector<BuiltinField> builtins_;
   std::vector<std::string> server_dirs_;  // the forecast directory's names, cut from statuses
   std::atomic<bool> shutting_down_{false};

@@ -103,6 +103,31 @@ bool IsLoopbackHost(std::string_view host) {
   return std::stoi(std::string(parts[0])) == 127;
 }
 
+// The optional plaintext listeners (health, metrics): host:port, and not the main address.
+core::Status CheckSideListener(const std::string& value, std::string_view field,
+                               std::string_view flag, const std::string& listen, bool ipv6) {
+  if (value.empty()) return core::OkStatus();
+  std::string_view host;
+  std::string_view port;
+  if (!SplitHostPort(value, host, port) || host.empty() || host == "[]" || !AllDigits(port) ||
+      port.size() > 5 || std::stoi(std::string(port)) > 65535) {
+    return core::InvalidArgument(Name(field, flag) + "'" + value + "' is not host:port (e.g. " +
+                                 (ipv6 ? "127.0.0.1:50052, [::1]:50052, 0.0.0.0:50052)"
+                                       : "127.0.0.1:9464, 0.0.0.0:9464; empty for none)"));
+  }
+  if (!ipv6 && host.starts_with('[')) {
+    return core::InvalidArgument(Name(field, flag) + "'" + value +
+                                 "': IPv6 is not supported here (Debian's civetweb, which serves "
+                                 "/metrics, is built without it): give an IPv4 address or a host "
+                                 "name, e.g. 0.0.0.0:9464");
+  }
+  if (value == listen && port != "0") {  // port 0: each listener takes a free port of its own
+    return core::InvalidArgument(Name(field, flag) + "'" + value +
+                                 "' is the main address (--listen): give it a port of its own");
+  }
+  return core::OkStatus();
+}
+
 }  // namespace
 
 std::optional<std::size_t> ParseByteSize(std::string_view text) {
@@ -180,6 +205,20 @@ core::Status ServerConfig::Validate() const {
                                  "' is not a loopback address, and without TLS anyone on the "
                                  "network could read and send requests: give --tls-cert and "
                                  "--tls-key, or --insecure to serve plaintext anyway");
+  }
+  if (core::Status s =
+          CheckSideListener(health_listen, "health_listen", "health-listen", listen, true);
+      !s.ok()) {
+    return s;
+  }
+  if (core::Status s =
+          CheckSideListener(metrics_listen, "metrics_listen", "metrics-listen", listen, false);
+      !s.ok()) {
+    return s;
+  }
+  if (!health_listen.empty() && health_listen == metrics_listen && !health_listen.ends_with(":0")) {
+    return core::InvalidArgument(Name("metrics_listen", "metrics-listen") + "'" + metrics_listen +
+                                 "' is the health address (--health-listen)");
   }
   if (!preload.empty() && forecast_dir.empty()) {
     return core::InvalidArgument(Name("preload", "preload") +
@@ -296,6 +335,12 @@ ParsedConfig ParseServerConfig(int argc, const char* const* argv, std::ostream& 
   env(app.add_option("--token-file", config.token_file,
                      "bearer tokens clients must send, one per line ('#' comments); needs TLS"));
   env(app.add_flag("--insecure", config.insecure, "allow plaintext on a non-loopback address"));
+  env(app.add_option("--health-listen", config.health_listen,
+                     "host:port of a plaintext server answering only grpc.health.v1 checks (for "
+                     "probes when --listen needs TLS and a token); empty: none"));
+  env(app.add_option("--metrics-listen", config.metrics_listen,
+                     "IPv4 host:port serving Prometheus metrics at /metrics over plain HTTP; "
+                     "empty: none"));
   app.add_flag("--builtins,!--no-builtins", config.builtins,
                "serve (or not) the built-in analytic fields such as \"jet\" [default: on]")
       ->envname("ZERMELO_BUILTINS");

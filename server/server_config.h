@@ -32,6 +32,8 @@ struct ServerConfig {
   std::string tls_client_ca;       // PEM: require and verify client certificates
   std::string token_file;          // bearer tokens, one per line ('#' comments); needs TLS
   bool insecure = false;           // allow plaintext on a non-loopback address
+  std::string health_listen;       // host:port of the plaintext health-only server; empty: none
+  std::string metrics_listen;      // IPv4 host:port serving /metrics (Prometheus); empty: none
   bool builtins = true;            // serve the built-in analytic fields ("jet")
   std::string log_level = "info";  // trace, debug, info, warn, error, critical, off
 
