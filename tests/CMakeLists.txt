@@ -185,16 +185,20 @@ add_executable(server_test
   server/auth_test.cc
   server/forecast_cache_test.cc
   server/forecast_catalog_test.cc
+  server/health_listener_test.cc
   server/hostile_request_test.cc
   server/planner_service_test.cc
+  server/prometheus_metrics_test.cc
   server/result_conversion_test.cc
   server/server_config_test.cc
+  server/service_metrics_test.cc
   server/status_mapping_test.cc
   server/tls_files_test.cc
   server/work_queue_test.cc
 )
+# Reflection: health_listener_test's control server has it, as zermelo-server's main one does.
 target_link_libraries(server_test PRIVATE zermelo_server_lib zermelo_test_paths zermelo_test_pem
-  GTest::gtest_main zermelo_warnings)
+  gRPC::grpc++_reflection GTest::gtest_main zermelo_warnings)
 add_dependencies(server_test forecast_test_data)
 gtest_discover_tests(server_test DISCOVERY_TIMEOUT 60)
 

@@ -13,6 +13,7 @@
 #include "server/forecast_cache.h"
 #include "server/forecast_catalog.h"
 #include "server/message_limits.h"
+#include "server/metrics.h"
 #include "server/planner_service.h"
 #include "server/server_config.h"
 #include "server/work_queue.h"
@@ -29,12 +30,14 @@ inline bool HaveOceanData() {
 
 class InProcessServer {
  public:
+  // `metrics` (its cache reads included) must outlive the server.
   explicit InProcessServer(ServerConfig config = DefaultConfig(), int threads = 2,
-                           int queue_capacity = 4)
+                           int queue_capacity = 4, Metrics* metrics = &NoMetrics())
       : config_(std::move(config)),
         queue_(threads, queue_capacity),
         cache_(config_.cache_bytes),
-        service_(config_, Catalog(config_), &cache_, &queue_) {
+        service_(config_, Catalog(config_), &cache_, &queue_, metrics) {
+    cache_.set_observer(metrics);
     grpc::ServerBuilder builder;
     builder.SetMaxSendMessageSize(static_cast<int>(kMaxSendMessageBytes));
     builder.RegisterService(&service_);
