@@ -154,6 +154,8 @@ TEST(ServiceMetricsTest, CacheHitsMissesReadsAndGauges) {
 
   ASSERT_TRUE(
       WaitForValue(metrics, "zermelo_calls_total{code=\"OK\",method=\"LoadForecast\"}", 2.0));
+  // A worker finishes its job just after it finishes the call.
+  ASSERT_TRUE(server.queue().WaitIdle(std::chrono::steady_clock::now() + std::chrono::minutes(1)));
   const std::string text = metrics.Scrape();
   EXPECT_EQ(Value(text, "zermelo_forecast_cache_misses_total"), 1.0) << text;
   EXPECT_EQ(Value(text, "zermelo_forecast_cache_hits_total"), 1.0);
