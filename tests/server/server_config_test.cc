@@ -444,5 +444,71 @@ TEST(ServerConfigTest, ReadTokensErrorsNameTheFileNotTheToken) {
   EXPECT_FALSE(Has(bad.status().message(), "secret"));
 }
 
+TEST(ServerConfigTest, SideListenersComeFromFlagsFileAndEnvironment) {
+  const ParsedConfig defaults = Parse({});
+  ASSERT_TRUE(defaults.config.has_value()) << defaults.message;
+  EXPECT_EQ(defaults.config->health_listen, "");
+  EXPECT_EQ(defaults.config->metrics_listen, "");
+
+  const ParsedConfig flags =
+      Parse({"--health-listen", "0.0.0.0:50052", "--metrics-listen", "0.0.0.0:9464"});
+  ASSERT_TRUE(flags.config.has_value()) << flags.message;
+  EXPECT_EQ(flags.config->health_listen, "0.0.0.0:50052");
+  EXPECT_EQ(flags.config->metrics_listen, "0.0.0.0:9464");
+
+  const TempDir dir;
+  ASSERT_FALSE(dir.path().empty());
+  const std::string file =
+      dir.Write("server.toml",
+                "health-listen = \"[::1]:50052\"\nmetrics-listen = \"localhost:9464\"\n")
+          .string();
+  const ParsedConfig from_file = Parse({"--config", file});
+  ASSERT_TRUE(from_file.config.has_value()) << from_file.message;
+  EXPECT_EQ(from_file.config->health_listen, "[::1]:50052");
+  EXPECT_EQ(from_file.config->metrics_listen, "localhost:9464");
+
+  const ScopedEnv health("ZERMELO_HEALTH_LISTEN", "127.0.0.1:7001");
+  const ScopedEnv metrics("ZERMELO_METRICS_LISTEN", "127.0.0.1:7002");
+  const ParsedConfig from_env = Parse({});
+  ASSERT_TRUE(from_env.config.has_value()) << from_env.message;
+  EXPECT_EQ(from_env.config->health_listen, "127.0.0.1:7001");
+  EXPECT_EQ(from_env.config->metrics_listen, "127.0.0.1:7002");
+}
+
+TEST(ServerConfigTest, SideListenersMustBeHostPortsOfTheirOwn) {
+  ServerConfig config;
+  config.health_listen = "50052";
+  EXPECT_EQ(Invalid(config),
+            "health_listen (--health-listen): '50052' is not host:port (e.g. 127.0.0.1:50052, "
+            "[::1]:50052, 0.0.0.0:50052)");
+  config.health_listen = config.listen;
+  EXPECT_TRUE(Has(Invalid(config),
+                  "health_listen (--health-listen): '127.0.0.1:50051' is the main "
+                  "address (--listen)"));
+  config.health_listen = "";
+  config.metrics_listen = "127.0.0.1:99999";
+  EXPECT_TRUE(Has(Invalid(config),
+                  "metrics_listen (--metrics-listen): '127.0.0.1:99999' is not "
+                  "host:port"));
+  config.metrics_listen = "[::]:9464";
+  EXPECT_TRUE(Has(Invalid(config),
+                  "metrics_listen (--metrics-listen): '[::]:9464': IPv6 is not "
+                  "supported here"));
+  config.metrics_listen = "0.0.0.0:9464";
+  config.health_listen = "0.0.0.0:9464";
+  EXPECT_TRUE(Has(Invalid(config),
+                  "metrics_listen (--metrics-listen): '0.0.0.0:9464' is the "
+                  "health address (--health-listen)"));
+  // Port 0: every listener takes a free port of its own.
+  config.listen = "127.0.0.1:0";
+  config.health_listen = "127.0.0.1:0";
+  config.metrics_listen = "127.0.0.1:0";
+  EXPECT_TRUE(config.Validate().ok()) << config.Validate().ToString();
+  // Plaintext side listeners need no --insecure: they serve health and counts only.
+  config.health_listen = "0.0.0.0:50052";
+  config.metrics_listen = "0.0.0.0:9464";
+  EXPECT_TRUE(config.Validate().ok()) << config.Validate().ToString();
+}
+
 }  // namespace
 }  // namespace zermelo::server
