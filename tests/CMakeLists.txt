@@ -237,6 +237,12 @@ find_program(DEBIAN_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
 add_test(NAME python_grpc_client
   COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/python/planner_client_test.py
     $<TARGET_FILE:zermelo-server> ${PROJECT_SOURCE_DIR}/proto ${CMAKE_CURRENT_BINARY_DIR}/python)
+# A real Prometheus (Debian's prometheus) scraping the server's /metrics every second and queried
+# through its HTTP API; skipped (exit 77) when /usr/bin/prometheus is not installed.
+add_test(NAME prometheus_scrape
+  COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/metrics/prometheus_scrape_test.py
+    $<TARGET_FILE:zermelo-server> $<TARGET_FILE:zermelo> ${CMAKE_CURRENT_BINARY_DIR}/prometheus)
+set_tests_properties(prometheus_scrape PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 COST 500)
 # Under the sanitizers the real binaries run several times slower than the per-test default allows.
 # They are the longest tests: a high COST starts them first under ctest -j, so that they do not
 # run alone at the end (ctest has no timings of its own on a fresh build tree).
