@@ -37,6 +37,7 @@ RUN apt-get update \
  && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends \
       libgrpc++1.51 libgrpc29 libprotobuf32 libabsl20220623 \
       libnetcdf19 libhdf5-103-1 libssl3 libproj25 libgeographiclib23 libspdlog1.10 libfmt9 \
+      libprometheus-cpp-core1.0 libprometheus-cpp-pull1.0 libcivetweb1 \
       libstdc++6 libgcc-s1 libc6 \
  && rm -rf /var/lib/apt/lists/* /var/cache/apt/* /var/log/apt /var/log/dpkg.log
 # A system user with a fixed numeric id (Kubernetes' runAsNonRoot checks the number) and no

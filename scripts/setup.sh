@@ -18,6 +18,7 @@ packages=(
   libeigen3-dev libspdlog-dev libfmt-dev libcli11-dev nlohmann-json3-dev libboost-dev
   libnetcdf-dev libhdf5-dev libgeographiclib-dev libproj-dev proj-data libssl-dev
   libgrpc++-dev libprotobuf-dev protobuf-compiler protobuf-compiler-grpc
+  prometheus-cpp-dev
 )
 if [[ $build_only == 0 ]]; then
   packages+=(
@@ -25,6 +26,7 @@ if [[ $build_only == 0 ]]; then
     libgtest-dev libgmock-dev libbenchmark-dev
     libxml2-dev
     python3-grpcio python3-grpc-tools python3-protobuf openssl
+    prometheus
   )
   # The Kubernetes manifests' schema test (deploy/kubernetes/validate) runs on Node.js and
   # installs its packages with npm; a machine that has both already (from any source) keeps them.
