@@ -57,7 +57,7 @@ spec:
           image: zermelo
           imagePullPolicy: IfNotPresent
           # Flags override the config file: these are the settings tied to this pod's resources
-          # and ports. --health-listen and --metrics-listen come with issue 13 item 4.
+          # and ports (the health-only and metrics listeners among them).
           args:
             - --config=/etc/zermelo/zermelo-server.toml
             - --pool-threads=2

@@ -56,11 +56,17 @@ add_executable(zermelo-load-bench server_load_bench.cc)
 target_link_libraries(zermelo-load-bench PRIVATE zermelo_server_lib CLI11::CLI11 zermelo_warnings)
 target_link_libraries(zermelo-load-bench PRIVATE zermelo_test_paths)
 
+# zermelo-metrics-bench: ns per recorded metrics event (Prometheus and the no-op) and one scrape's
+# cost; scripts/metrics_overhead.sh measures the same in CPU per plan. Run by hand (release build).
+add_executable(zermelo-metrics-bench metrics_bench.cc)
+target_link_libraries(zermelo-metrics-bench PRIVATE zermelo_server_lib CLI11::CLI11 zermelo_warnings)
+
 # Without ZERMELO_BUILD_BENCHMARKS the programs above are built only when asked for by name, except
 # zermelo-forecast-bench wherever its ctest (forecast_bench_json) runs.
 if(NOT ZERMELO_BUILD_BENCHMARKS)
   set_target_properties(zermelo-bench zermelo-route-bench zermelo-corridor-bench
-    zermelo-departure-bench zermelo-load-bench PROPERTIES EXCLUDE_FROM_ALL TRUE)
+    zermelo-departure-bench zermelo-load-bench zermelo-metrics-bench
+    PROPERTIES EXCLUDE_FROM_ALL TRUE)
   get_test_property(forecast_bench_json DISABLED forecast_bench_disabled)
   if(forecast_bench_disabled)
     set_target_properties(zermelo-forecast-bench PROPERTIES EXCLUDE_FROM_ALL TRUE)
