@@ -1,5 +1,6 @@
 #include "server/prometheus_metrics.h"
 
+#include <cmath>
 #include <utility>
 
 #include <prometheus/text_serializer.h>
@@ -16,20 +17,20 @@ using prometheus::Gauge;
 using prometheus::Histogram;
 using prometheus::Registry;
 
-// 1, 2.5 and 5 times each power of ten from `first` up to `last` (both powers of ten).
-Histogram::BucketBoundaries Decades(double first, double last) {
+// 1, 2.5 and 5 times each power of ten from 10^first to 10^last, then 10^last.
+Histogram::BucketBoundaries Decades(int first, int last) {
   Histogram::BucketBoundaries bounds;
-  for (double decade = first; decade <= last * 1.0001; decade *= 10) {
-    for (const double step : {1.0, 2.5, 5.0}) {
-      if (decade * step <= last * 1.0001) bounds.push_back(decade * step);
-    }
+  for (int exponent = first; exponent < last; ++exponent) {
+    const double decade = std::pow(10.0, exponent);
+    for (const double step : {1.0, 2.5, 5.0}) bounds.push_back(step * decade);
   }
+  bounds.push_back(std::pow(10.0, last));
   return bounds;
 }
 
 // Calls last from a millisecond (ListForecasts) to the longest deadline worth waiting for.
 Histogram::BucketBoundaries LatencyBuckets() {
-  Histogram::BucketBoundaries bounds = Decades(0.001, 1000);
+  Histogram::BucketBoundaries bounds = Decades(-3, 3);
   bounds.push_back(1800);
   return bounds;
 }
@@ -112,7 +113,7 @@ PrometheusMetrics::PrometheusMetrics()
                                      "Forecasts evicted to make room for another")),
       load_seconds_(SingleHistogram(*registry_, "zermelo_forecast_load_seconds",
                                     "Time to read one forecast file, failed reads included",
-                                    Decades(0.01, 1000))),
+                                    Decades(-2, 3))),
       load_failures_(SingleCounter(*registry_, "zermelo_forecast_load_failures_total",
                                    "Forecast file reads that failed")),
       plans_reached_(SingleCounter(*registry_, kPlans, kPlansHelp, {{"outcome", "REACHED"}})),
@@ -121,13 +122,13 @@ PrometheusMetrics::PrometheusMetrics()
       plans_stopped_(SingleCounter(*registry_, kPlans, kPlansHelp, {{"outcome", "STOPPED"}})),
       cost_function_calls_(SingleHistogram(
           *registry_, "zermelo_plan_cost_function_calls",
-          "Cost-function calls (CFC) per plan returned, over its searches", Decades(1e2, 1e10))),
+          "Cost-function calls (CFC) per plan returned, over its searches", Decades(2, 10))),
       current_model_calls_(SingleHistogram(
           *registry_, "zermelo_plan_current_model_calls",
-          "Current-model calls (CMC) per plan returned, over its searches", Decades(1e2, 1e11))),
+          "Current-model calls (CMC) per plan returned, over its searches", Decades(2, 11))),
       settled_nodes_(SingleHistogram(*registry_, "zermelo_plan_settled_nodes",
                                      "Graph vertices settled per plan returned, over its searches",
-                                     Decades(1e1, 1e9))),
+                                     Decades(1, 9))),
       departure_searches_(SingleCounter(*registry_, "zermelo_departure_searches_total",
                                         "Departure-time searches completed (OptimizeDeparture)")),
       departure_evaluations_(

@@ -4,6 +4,7 @@
 // release build): `zermelo-metrics-bench [--events N] [--threads T]`.
 #include <chrono>
 #include <cstdio>
+#include <exception>
 #include <functional>
 #include <string>
 #include <thread>
@@ -23,6 +24,7 @@ using Clock = std::chrono::steady_clock;
 double NsPerEvent(int events, int threads, const std::function<void(int)>& record) {
   const auto started = Clock::now();
   std::vector<std::thread> workers;
+  workers.reserve(static_cast<std::size_t>(threads));
   for (int t = 0; t < threads; ++t) {
     workers.emplace_back([&] {
       for (int k = 0; k < events; ++k) record(k);
@@ -33,9 +35,7 @@ double NsPerEvent(int events, int threads, const std::function<void(int)>& recor
   return ns / events;  // wall per event on each thread: contention shows as a larger figure
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int Run(int argc, char** argv) {
   CLI::App app{"zermelo-metrics-bench: ns per recorded event, Prometheus metrics against none"};
   int events = 1000000;
   int threads = 1;
@@ -67,9 +67,7 @@ int main(int argc, char** argv) {
       {"PlanDone(REACHED)", [&plan](zermelo::server::Metrics& m, int) { m.PlanDone(plan); }},
       {"CacheLookup(hit)", [](zermelo::server::Metrics& m, int) { m.CacheLookup(true); }},
       {"Refused(queue_full)",
-       [](zermelo::server::Metrics& m, int) {
-         m.Refused(zermelo::server::Refusal::kQueueFull);
-       }},
+       [](zermelo::server::Metrics& m, int) { m.Refused(zermelo::server::Refusal::kQueueFull); }},
   };
   std::printf("%d events per thread, %d thread(s); ns per event (wall, per thread)\n", events,
               threads);
@@ -87,4 +85,14 @@ int main(int argc, char** argv) {
       std::chrono::duration<double, std::micro>(Clock::now() - started).count() / kScrapes;
   std::printf("Scrape(): %.1f us each, %zu bytes of text\n", us, bytes / kScrapes);
   return 0;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return Run(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "zermelo-metrics-bench: %s\n", e.what());
+    return 1;
+  }
 }

@@ -25,8 +25,9 @@ std::optional<double> Value(const std::string& text, const std::string& series) 
   std::istringstream lines(text);
   std::string line;
   while (std::getline(lines, line)) {
-    if (line.starts_with(series + " "))
+    if (line.starts_with(series + " ")) {
       return std::strtod(line.c_str() + series.size() + 1, nullptr);
+    }
   }
   return std::nullopt;
 }

@@ -273,7 +273,12 @@ TEST_F(SideListenersProcessTest, MalformedSideAddressesAreRefusedAtStart) {
     const ChildRun run = RunServer({"--listen", "127.0.0.1:0", flag, value});
     ASSERT_TRUE(run.exit.has_value()) << flag;
     EXPECT_TRUE(run.exit->exited && run.exit->code == 2) << flag << ": " << ToString(*run.exit);
-    EXPECT_TRUE(Has(run.err, "(" + flag + "): '" + value + "'")) << run.err;
+    std::string named = "(";
+    named += flag;
+    named += "): '";
+    named += value;
+    named += "'";
+    EXPECT_TRUE(Has(run.err, named)) << run.err;
     EXPECT_TRUE(Has(run.err, reason)) << run.err;
   }
 }
