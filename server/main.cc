@@ -1,6 +1,7 @@
 // zermelo-server: the planning service. Parses its configuration (flags, config file, ZERMELO_*
-// environment), serves zermelo.v1.Planner with health checking and reflection, reports
-// NOT_SERVING until the preload list is loaded, and on SIGTERM or SIGINT stops taking calls,
+// environment), serves zermelo.v1.Planner with health checking and reflection (and, when asked,
+// a plaintext health-only server and Prometheus /metrics), reports NOT_SERVING on both health
+// services until the preload list is loaded, and on SIGTERM or SIGINT stops taking calls,
 // gives running ones the grace period to finish, then cancels what is left. A second SIGTERM or
 // SIGINT exits at once (128 + the signal); SIGHUP rescans the forecast directory; SIGUSR1,
 // SIGUSR2 and SIGPIPE are ignored. Exit codes: 0 stopped, 1 preload failed, 2 bad configuration,
