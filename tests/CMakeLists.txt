@@ -186,21 +186,26 @@ add_executable(server_test
   server/auth_test.cc
   server/forecast_cache_test.cc
   server/forecast_catalog_test.cc
+  server/health_listener_test.cc
   server/hostile_request_test.cc
   server/planner_service_test.cc
+  server/prometheus_metrics_test.cc
   server/result_conversion_test.cc
   server/server_config_test.cc
+  server/service_metrics_test.cc
   server/status_mapping_test.cc
   server/tls_files_test.cc
   server/work_queue_test.cc
 )
+# Reflection: health_listener_test's control server has it, as zermelo-server's main one does.
 target_link_libraries(server_test PRIVATE zermelo_server_lib zermelo_test_paths zermelo_test_pem
-  GTest::gtest_main zermelo_warnings)
+  gRPC::grpc++_reflection GTest::gtest_main zermelo_warnings)
 add_dependencies(server_test forecast_test_data)
 gtest_discover_tests(server_test DISCOVERY_TIMEOUT 60)
 
 # The real zermelo-server process (signals, a busy port, TLS files, --help), with the real CLI.
-add_executable(server_process_test server/server_process_test.cc)
+add_executable(server_process_test server/server_process_test.cc
+  server/side_listeners_process_test.cc)
 target_link_libraries(server_process_test PRIVATE zermelo_test_process zermelo_test_pem
   GTest::gtest_main zermelo_warnings)
 add_dependencies(server_process_test zermelo-server zermelo)
@@ -237,6 +242,12 @@ find_program(DEBIAN_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
 add_test(NAME python_grpc_client
   COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/python/planner_client_test.py
     $<TARGET_FILE:zermelo-server> ${PROJECT_SOURCE_DIR}/proto ${CMAKE_CURRENT_BINARY_DIR}/python)
+# A real Prometheus (Debian's prometheus) scraping the server's /metrics every second and queried
+# through its HTTP API; skipped (exit 77) when /usr/bin/prometheus is not installed.
+add_test(NAME prometheus_scrape
+  COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/metrics/prometheus_scrape_test.py
+    $<TARGET_FILE:zermelo-server> $<TARGET_FILE:zermelo> ${CMAKE_CURRENT_BINARY_DIR}/prometheus)
+set_tests_properties(prometheus_scrape PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 COST 500)
 # Under the sanitizers the real binaries run several times slower than the per-test default allows.
 # They are the longest tests: a high COST starts them first under ctest -j, so that they do not
 # run alone at the end (ctest has no timings of its own on a fresh build tree).
