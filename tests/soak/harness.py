@@ -88,6 +88,17 @@ class Server:
             raise RuntimeError("server did not start (%r); log:\n%s" % (line, self.log_text()))
         self.address = line.split()[-1]
         self.pid = self.process.pid
+        # With --metrics-listen (or --health-listen) the server prints one more line for each,
+        # after the first and before it serves.
+        self.metrics_address = None
+        self.health_address = None
+        for flag in ("--health-listen", "--metrics-listen"):
+            if flag in extra:
+                side = self.process.stdout.readline()
+                if "metrics listening on" in side:
+                    self.metrics_address = side.split()[-1]
+                elif "health listening on" in side:
+                    self.health_address = side.split()[-1]
 
     def alive(self):
         return self.process.poll() is None

@@ -3,7 +3,8 @@
 channel, client/service_config.h), driven through the real CLI binary.
 
   spread  a batch of unary CLI calls (forecasts, sample) reaches every replica, and each replica's
-          count of served calls adds up to the calls made (no call is lost or sent twice);
+          count of served calls adds up to the calls made (no call is lost or sent twice), read
+          from its log and from its Prometheus metrics (zermelo_calls_total), which must agree;
   failover one replica gets SIGTERM during 200 unary CLI calls and 20 plans run by 4 workers:
           no unary call fails (gRPC retries UNAVAILABLE on the next replica), every plan finishes
           (a plan refused before its first message is retried once by the CLI, which says so on
@@ -20,9 +21,11 @@ coarser plans and under a third of the failover calls (60 unary, 6 plans).
 """
 import os
 import queue
+import re
 import subprocess
 import sys
 import threading
+import urllib.request
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from harness import Server  # noqa: E402
@@ -39,9 +42,18 @@ KILL_AFTER = UNARY_CALLS * 3 // 10  # finished calls before the SIGTERM
 
 def served_calls(server):
     """How many calls a replica has finished: its `rpc method=...` log lines (one per Planner
-    call, server/planner_service.cc; the default health service logs none). The one place that
-    reads it: once --metrics-listen is merged, the sum of zermelo_calls_total is the same."""
+    call, server/planner_service.cc; the default health service logs none). Readable after the
+    replica has exited, unlike its metrics."""
     return server.log_text().count(" rpc method=")
+
+
+def metered_calls(server):
+    """The same count from the replica's Prometheus metrics: the sum of zermelo_calls_total over
+    methods and codes, scraped from --metrics-listen."""
+    with urllib.request.urlopen("http://%s/metrics" % server.metrics_address, timeout=30) as r:
+        text = r.read().decode()
+    return int(sum(float(m.group(1)) for m in
+                   re.finditer(r"^zermelo_calls_total\{[^}]*\} (\S+)$", text, re.M)))
 
 
 def served_by_method(server, method):
@@ -86,6 +98,7 @@ def spread(cli, servers, checks):
     """FORECASTS forecasts and SAMPLES samples (2 calls each: the list, then the sample), 4 at a
     time."""
     before = [served_calls(s) for s in servers]
+    metered_before = [metered_calls(s) for s in servers]
     jobs = [["forecasts"]] * FORECASTS + [UNARY[1]] * SAMPLES
     failed = []
     lock = threading.Lock()
@@ -110,7 +123,11 @@ def spread(cli, servers, checks):
     for t in threads:
         t.join()
     served = [served_calls(s) - b for s, b in zip(servers, before)]
-    print("spread: calls served per replica: %s" % served, flush=True)
+    metered = [metered_calls(s) - b for s, b in zip(servers, metered_before)]
+    print("spread: calls served per replica: %s (logs), %s (zermelo_calls_total)"
+          % (served, metered), flush=True)
+    checks.expect(metered == served,
+                  "spread: each replica's metrics count the calls its log shows %s" % metered)
     checks.expect(not failed, "spread: every call succeeded %s" % failed[:3])
     # With the list shuffled per process (client/server_target.cc), a replica misses all 45
     # processes with probability (2/3)^45 < 1e-7 (and a sample's second call rotates).
@@ -212,7 +229,8 @@ def main():
         for i in range(3):
             # A grace period far above any plan here: a drain never cuts a plan.
             servers.append(Server(server_bin, os.path.join(out_dir, "replica%d.log" % i),
-                                  extra=["--grace-period", "120"]))
+                                  extra=["--grace-period", "120",
+                                         "--metrics-listen", "127.0.0.1:0"]))
         target = ",".join(s.address for s in servers)
         print("replicas: %s" % target, flush=True)
         cli = Cli(client_bin, target, out_dir)
