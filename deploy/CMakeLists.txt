@@ -5,3 +5,13 @@ add_test(NAME kubernetes_manifests
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/kubernetes/validate/run.sh)
 # The first run installs the npm packages (about 30 s); later runs take seconds.
 set_tests_properties(kubernetes_manifests PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+
+# The runtime stage of deploy/Dockerfile installs the package of every library the three
+# programs link (the sanitizer builds link their runtimes too, which no image holds).
+if(NOT ZERMELO_SANITIZE)
+  add_test(NAME dockerfile_runtime_packages
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check-runtime-packages.sh
+      ${CMAKE_CURRENT_SOURCE_DIR}/Dockerfile
+      $<TARGET_FILE:zermelo-server> $<TARGET_FILE:zermelo> $<TARGET_FILE:zermelo-plan>)
+  set_tests_properties(dockerfile_runtime_packages PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60)
+endif()
