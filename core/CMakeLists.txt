@@ -40,6 +40,7 @@ add_library(zermelo_core
   forecast/curvilinear_reader.cc
   forecast/decoded_size.cc
   forecast/dive_profile.cc
+  forecast/file_bytes.cc
   forecast/file_identity.cc
   forecast/forecast_data.cc
   forecast/grid_axes.cc

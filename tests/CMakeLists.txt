@@ -24,6 +24,7 @@ add_executable(core_test
   core/export_slocum_goto_test.cc
   core/export_svg_test.cc
   core/export_webb_ddmm_test.cc
+  core/file_bytes_test.cc
   core/file_identity_test.cc
   core/forecast_memory_test.cc
   core/grid_graph_test.cc

@@ -1,5 +1,7 @@
 #include "core/forecast/file_identity.h"
 
+#include <cerrno>
+
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -31,11 +33,16 @@ std::optional<FileIdentity> IdentifyFile(const std::string& path) {
   return FromStat(info);
 }
 
-WatchedFile::WatchedFile(const std::string& path) : fd_(open(path.c_str(), O_RDONLY | O_CLOEXEC)) {
-  if (fd_ < 0) return;
+WatchedFile::WatchedFile(const std::string& path)
+    : fd_(open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK)) {
+  if (fd_ < 0) {
+    open_errno_ = errno;
+    return;
+  }
   if (const auto identity = Identify(fd_)) {
     opened_ = *identity;
   } else {
+    open_errno_ = errno;
     close(fd_);
     fd_ = -1;
   }

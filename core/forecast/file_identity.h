@@ -27,7 +27,8 @@ struct FileIdentity {
 // The identity of the file at `path`, or nothing when stat fails (the reader then says why).
 std::optional<FileIdentity> IdentifyFile(const std::string& path);
 
-// Holds the file at `path` open for as long as it lives, so that its inode cannot be freed and
+// Holds the file at `path` open (read only, non-blocking: a FIFO does not hang it) for as long as
+// it lives, so that its inode cannot be freed and
 // reused by a new file (which would look like the same file rewritten), and tells whether that
 // file's size or modification time changed since it was opened.
 class WatchedFile {
@@ -38,6 +39,9 @@ class WatchedFile {
   WatchedFile& operator=(const WatchedFile&) = delete;
 
   bool is_open() const { return fd_ >= 0; }
+  int fd() const { return fd_; }
+  int open_errno() const { return open_errno_; }  // errno of a failed open or fstat, else 0
+  const FileIdentity& opened() const { return opened_; }
   // OK when the file is as it was at open (or was never opened: the reader says why it could
   // not be); UNAVAILABLE naming `name` ("changed while it was read: try again") when its size
   // or modification time changed, since a retry after the writer is done succeeds. A rename
@@ -47,6 +51,7 @@ class WatchedFile {
 
  private:
   int fd_ = -1;
+  int open_errno_ = 0;
   FileIdentity opened_;
 };
 

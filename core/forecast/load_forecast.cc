@@ -4,7 +4,8 @@
 #include <utility>
 
 #include "core/forecast/curvilinear_reader.h"
-#include "core/forecast/file_identity.h"
+#include "core/forecast/file_bytes.h"
+#include "core/forecast/read_guarded.h"
 
 namespace zermelo::core {
 
@@ -28,14 +29,14 @@ Result<ForecastGrid> LoadEither(const ReadRegular& read_regular,
 }  // namespace
 
 Result<ForecastGrid> LoadForecast(const std::string& path, const ReadOptions& options) {
-  // The file must be the same before the first open and after the last read: both readers may
-  // open it, and what a writer changes in between would be read as zeros or a mix.
-  const WatchedFile watched(path);
-  Result<ForecastGrid> grid = LoadEither([&] { return ReadForecast(path, options); },
-                                         [&] { return ReadCurvilinearForecast(path, options); });
+  // Parsed from one checked copy of the bytes, never from the file: netCDF-C and HDF5 crash or
+  // read zeros when a file changes under them, and both readers may open it. The copy is
+  // released when the parse returns, so the peak is the file plus its decoded arrays.
   const std::string& name = options.source_name.empty() ? path : options.source_name;
-  if (Status s = watched.CheckUnchanged(name); !s.ok()) return s;
-  return grid;
+  Result<FileBytes> bytes =
+      ReadGuarded(name, [&] { return ReadFileBytes(path, name, options.max_bytes); });
+  if (!bytes.ok()) return bytes.status();
+  return LoadForecastFromMemory(name, bytes->view(), options);
 }
 
 Result<ForecastGrid> LoadForecastFromMemory(const std::string& name, std::string_view bytes,

@@ -24,10 +24,14 @@ namespace zermelo::core {
 using ForecastGrid = std::variant<std::shared_ptr<const ForecastData>,
                                   std::shared_ptr<const CurvilinearForecastData>>;
 
-// Errors as the readers give them, naming the file.
+// Errors as the readers give them, naming the file. The file is read whole into memory once
+// (file_bytes.h: refused before reading when it is larger than options.max_bytes; UNAVAILABLE when
+// it changed while it was read) and parsed from there, so a file truncated or rewritten during
+// the load cannot crash or mislead the readers. Peak memory: the file plus the decoded arrays.
 Result<ForecastGrid> LoadForecast(const std::string& path, const ReadOptions& options = {});
-// The same over a netCDF file's bytes in memory (nc_open_mem), named `name` as a path would be:
-// the fuzz target's way in (fuzz/), through the readers' one code path.
+// The same over a netCDF file's bytes in memory (nc_open_mem, read in place: they are not
+// copied), named `name` as a path would be: LoadForecast's and the fuzz target's (fuzz/) way in,
+// through the readers' one code path.
 Result<ForecastGrid> LoadForecastFromMemory(const std::string& name, std::string_view bytes,
                                             const ReadOptions& options = {});
 

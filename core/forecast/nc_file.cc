@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <mutex>
-#include <sstream>
+#include <streambuf>
 #include <system_error>
 #include <utility>
 
@@ -53,6 +53,31 @@ bool IsClassicMagic(std::string_view bytes) {
          (bytes[3] == '\x01' || bytes[3] == '\x02' || bytes[3] == '\x05');
 }
 
+// An istream over bytes it does not copy: the classic header check reads the caller's buffer.
+class ViewBuffer : public std::streambuf {
+ public:
+  explicit ViewBuffer(std::string_view bytes) {
+    // Read only: the get area is char* by the standard's signature.
+    char* begin = const_cast<char*>(bytes.data());
+    setg(begin, begin, begin + bytes.size());
+  }
+
+ protected:
+  pos_type seekoff(off_type offset, std::ios_base::seekdir direction,
+                   std::ios_base::openmode /*which*/) override {
+    off_type base = 0;
+    if (direction == std::ios_base::cur) base = gptr() - eback();
+    if (direction == std::ios_base::end) base = egptr() - eback();
+    const off_type target = base + offset;
+    if (target < 0 || target > egptr() - eback()) return {off_type{-1}};
+    setg(eback(), eback() + target, egptr());
+    return {target};
+  }
+  pos_type seekpos(pos_type position, std::ios_base::openmode which) override {
+    return seekoff(off_type(position), std::ios_base::beg, which);
+  }
+};
+
 bool StartsClassic(const std::string& path) {
   std::ifstream file(path, std::ios::binary);
   std::array<char, 4> magic{};
@@ -93,7 +118,8 @@ Result<NcFile> NcFile::Open(const std::string& path, const std::string& name) {
 Result<NcFile> NcFile::OpenMemory(const std::string& name, std::string_view bytes) {
   // The same checks as Open, before netCDF-C sees the bytes.
   if (IsClassicMagic(bytes)) {
-    std::istringstream in(std::string(bytes), std::ios::binary);
+    ViewBuffer view(bytes);
+    std::istream in(&view);
     const Result<std::uint64_t> end = ClassicDataEnd(in, name);
     if (!end.ok()) return end.status();
     if (*end > bytes.size()) {
@@ -102,13 +128,15 @@ Result<NcFile> NcFile::OpenMemory(const std::string& name, std::string_view byte
                              " bytes (" + std::to_string(*end - bytes.size()) + " missing)");
     }
   }
-  // A copy: nc_open_mem takes a mutable buffer, and netCDF-C reads it until nc_close (a moved
-  // vector keeps its buffer).
-  std::vector<char> memory(bytes.begin(), bytes.end());
+  // No copy: nc_open_mem locks the caller's memory (NC_MEMIO_LOCKED: never freed or
+  // reallocated) and, opened NC_NOWRITE, neither netCDF-C nor HDF5's core driver writes to it
+  // (forecast_memory_test reads from a read-only mapping); the pointer is mutable only in the
+  // signature.
+  void* memory = const_cast<char*>(bytes.data());
   int ncid = -1;
   std::string hdf5_cause;
   const int rc = Locked([&] {
-    const int result = nc_open_mem(name.c_str(), NC_NOWRITE, memory.size(), memory.data(), &ncid);
+    const int result = nc_open_mem(name.c_str(), NC_NOWRITE, bytes.size(), memory, &ncid);
     hdf5_cause = LastHdf5Error();
     return result;
   });
@@ -116,14 +144,13 @@ Result<NcFile> NcFile::OpenMemory(const std::string& name, std::string_view byte
     return InvalidArgument(name + ": cannot open as netCDF (not a netCDF file, truncated or " +
                            "unreadable): " + Describe(rc, hdf5_cause, name, name));
   }
-  return NcFile(ncid, name, name, std::move(memory));
+  return NcFile(ncid, name, name);
 }
 
 NcFile::NcFile(NcFile&& other) noexcept
     : ncid_(std::exchange(other.ncid_, -1)),
       path_(std::move(other.path_)),
-      name_(std::move(other.name_)),
-      memory_(std::move(other.memory_)) {}
+      name_(std::move(other.name_)) {}
 
 NcFile& NcFile::operator=(NcFile&& other) noexcept {
   if (this != &other) {
@@ -131,7 +158,6 @@ NcFile& NcFile::operator=(NcFile&& other) noexcept {
     ncid_ = std::exchange(other.ncid_, -1);
     path_ = std::move(other.path_);
     name_ = std::move(other.name_);
-    memory_ = std::move(other.memory_);
   }
   return *this;
 }

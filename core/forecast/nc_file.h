@@ -24,9 +24,9 @@ class NcFile {
   // Messages name the file `name` (empty: `path`), so that a server can keep its directories
   // out of what it tells clients.
   static Result<NcFile> Open(const std::string& path, const std::string& name = {});
-  // The same over a netCDF file's bytes held in memory (nc_open_mem; the NcFile keeps its own
-  // copy), named `name` in messages. INVALID_ARGUMENT if they are not netCDF, or are a classic
-  // file shorter than its header says.
+  // The same over a netCDF file's bytes held in memory (nc_open_mem), read where they are, not
+  // copied: `bytes` must outlive the NcFile. Named `name` in messages. INVALID_ARGUMENT if they
+  // are not netCDF, or are a classic file shorter than its header says.
   static Result<NcFile> OpenMemory(const std::string& name, std::string_view bytes);
 
   NcFile(NcFile&& other) noexcept;
@@ -69,8 +69,8 @@ class NcFile {
                  const std::vector<std::size_t>& count, double* out) const;
 
  private:
-  NcFile(int ncid, std::string path, std::string name, std::vector<char> memory = {})
-      : ncid_(ncid), path_(std::move(path)), name_(std::move(name)), memory_(std::move(memory)) {}
+  NcFile(int ncid, std::string path, std::string name)
+      : ncid_(ncid), path_(std::move(path)), name_(std::move(name)) {}
 
   // OK if `rc` is NC_NOERR, else INVALID_ARGUMENT "<name>: <what>: <nc_strerror>" plus HDF5's
   // own cause (LastHdf5Error, taken under the same lock as the call), when it gave one.
@@ -79,7 +79,6 @@ class NcFile {
   int ncid_ = -1;
   std::string path_;
   std::string name_;
-  std::vector<char> memory_;  // OpenMemory's bytes: netCDF-C reads them until nc_close
 };
 
 }  // namespace zermelo::core

@@ -27,15 +27,18 @@ struct ReadOptions {
   std::string source_name;
   // Refuse, from the header and before reading the data, a forecast whose decoded arrays would
   // hold more than this many bytes (RESOURCE_EXHAUSTED); 0: no bound. A server passes its cache
-  // bound.
+  // bound. LoadForecast also refuses a file larger than this before reading it (it holds the
+  // whole file in memory while it parses it).
   std::size_t max_bytes = 0;
 };
 
-// Reads the whole forecast in `path`: unpacks scale_factor/add_offset, turns _FillValue,
-// missing_value, out-of-valid-range and NaN cells into land (water_mask 0, velocity NaN),
-// normalises longitudes to -180..180 and depths to metres positive down.
-// Errors name the file: NOT_FOUND (no such file, or no velocity variables), INVALID_ARGUMENT
-// (not netCDF, truncated, mismatched dimensions, bad axes, a dimension longer than
+// Reads the whole forecast in `path` through netCDF-C's own file access: for files nobody
+// changes meanwhile (a file truncated or rewritten in place during the read can crash netCDF-C or
+// HDF5; LoadForecast reads the bytes once and parses them from memory). Unpacks
+// scale_factor/add_offset, turns _FillValue, missing_value, out-of-valid-range and NaN cells into
+// land (water_mask 0, velocity NaN), normalises longitudes to -180..180 and depths to metres
+// positive down. Errors name the file: NOT_FOUND (no such file, or no velocity variables),
+// INVALID_ARGUMENT (not netCDF, truncated, mismatched dimensions, bad axes, a dimension longer than
 // kMaxAxisPoints), RESOURCE_EXHAUSTED (more than max_bytes decoded, or memory ran out),
 // FAILED_PRECONDITION (curvilinear, projected or grid-relative data: use
 // ReadCurvilinearForecast).

@@ -3,6 +3,8 @@
 // file: the same code path, only the opening differs.
 #include <cmath>
 #include <cstddef>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <memory>
 #include <sstream>
@@ -10,8 +12,11 @@
 #include <variant>
 
 #include <gtest/gtest.h>
+#include <sys/mman.h>
 
+#include "core/forecast/curvilinear_reader.h"
 #include "core/forecast/load_forecast.h"
+#include "tests/core/ocean_data.h"
 #include "tests/support/test_paths.h"
 
 namespace zermelo::core {
@@ -60,6 +65,67 @@ TEST(ForecastMemoryTest, LoadsWhatTheFileLoads) {
       ExpectSame(*std::get<std::shared_ptr<const CurvilinearForecastData>>(*from_file),
                  *std::get<std::shared_ptr<const CurvilinearForecastData>>(*from_memory));
     }
+  }
+}
+
+// A copy of `bytes` in pages that cannot be written: a write through nc_open_mem's mutable
+// pointer is a SIGSEGV.
+class ReadOnlyCopy {
+ public:
+  explicit ReadOnlyCopy(const std::string& bytes) : size_(bytes.size()) {
+    void* pages = mmap(nullptr, size_, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+    if (pages == MAP_FAILED) return;
+    std::memcpy(pages, bytes.data(), size_);
+    if (mprotect(pages, size_, PROT_READ) != 0) {
+      munmap(pages, size_);
+      return;
+    }
+    pages_ = static_cast<const char*>(pages);
+  }
+  ~ReadOnlyCopy() {
+    if (pages_ != nullptr) munmap(const_cast<char*>(pages_), size_);
+  }
+  ReadOnlyCopy(const ReadOnlyCopy&) = delete;
+  ReadOnlyCopy& operator=(const ReadOnlyCopy&) = delete;
+
+  bool ok() const { return pages_ != nullptr; }
+  std::string_view view() const { return {pages_, size_}; }
+
+ private:
+  const char* pages_ = nullptr;
+  std::size_t size_;
+};
+
+// NcFile::OpenMemory reads the caller's bytes in place (no copy), trusting netCDF-C and HDF5 not
+// to write to a buffer opened NC_NOWRITE: every real file (classic, 64-bit offset, netCDF-4 and
+// its classic model) loads from read-only pages, and loads what netCDF-C's own file access
+// (ReadForecast, then ReadCurvilinearForecast) reads from the file.
+TEST(ForecastMemoryTest, RealFilesLoadFromReadOnlyBytesAsFromTheFile) {
+  if (!std::filesystem::exists(test_util::kOceanDir)) {
+    GTEST_SKIP() << "shared ocean data not found at " << test_util::kOceanDir;
+  }
+  for (const std::string name :
+       {"wa_RTOFS_global.nc", "Arctic20_1to5Feb_2016.nc", "Nordic_subset.nc", "WCOFS_subset.nc",
+        "dataset_french_coast.nc"}) {
+    SCOPED_TRACE(name);
+    const std::string path = test_util::kOceanDir + name;
+    const ReadOnlyCopy bytes(FileBytes(path));
+    ASSERT_TRUE(bytes.ok());
+    const Result<ForecastGrid> from_memory = LoadForecastFromMemory(name, bytes.view());
+    ASSERT_TRUE(from_memory.ok()) << from_memory.status().message();
+    const Result<ForecastData> regular = ReadForecast(path);
+    if (regular.ok()) {
+      const auto* memory = std::get_if<std::shared_ptr<const ForecastData>>(&*from_memory);
+      ASSERT_NE(memory, nullptr);
+      ExpectSame(*regular, **memory);
+      continue;
+    }
+    ASSERT_EQ(regular.status().code(), StatusCode::kFailedPrecondition);
+    const Result<CurvilinearForecastData> curvilinear = ReadCurvilinearForecast(path);
+    ASSERT_TRUE(curvilinear.ok()) << curvilinear.status().message();
+    const auto* memory = std::get_if<std::shared_ptr<const CurvilinearForecastData>>(&*from_memory);
+    ASSERT_NE(memory, nullptr);
+    ExpectSame(*curvilinear, **memory);
   }
 }
 

@@ -1,0 +1,105 @@
+#include "core/forecast/file_bytes.h"
+
+#include <cerrno>
+#include <chrono>
+#include <cstring>
+#include <thread>
+
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "core/forecast/file_identity.h"
+
+namespace zermelo::core {
+namespace {
+
+using Nanoseconds = std::chrono::nanoseconds;
+
+constexpr int kReads = 4;  // a file still changing after this many settled reads is refused
+constexpr std::chrono::seconds kClockSkew{10};  // a modification time this far ahead: not a tick
+
+// How long after a file's modification time its bytes are taken as settled: well over a tick of
+// the kernel's coarse clock (1 to 10 ms), or of the filesystem's time resolution when its times
+// are whole seconds (FAT keeps 2 s).
+Nanoseconds SettlingTime(std::int64_t modified_ns) {
+  if (modified_ns % 1000000000 == 0) return std::chrono::seconds(2);
+  return std::chrono::milliseconds(50);
+}
+
+std::int64_t NowNs() {
+  return std::chrono::duration_cast<Nanoseconds>(
+             std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+Status OpenError(const std::string& name, int error) {
+  if (error == ENOENT || error == ENOTDIR) return NotFound(name + ": forecast file not found");
+  return InvalidArgument(name + ": cannot be read: " + std::strerror(error));
+}
+
+Status Changed(const std::string& name, std::size_t expected, std::size_t got) {
+  return {StatusCode::kUnavailable, name + ": the file changed size while it was read (" +
+                                        std::to_string(expected) + " bytes at open, " +
+                                        std::to_string(got) +
+                                        " readable): try again when it is written"};
+}
+
+// One read of the whole file as it is at open, checked unchanged after.
+Result<FileBytes> ReadOnce(const WatchedFile& watched, const std::string& name,
+                           std::size_t max_bytes, const std::function<void()>& before_read) {
+  struct stat info {};
+  if (fstat(watched.fd(), &info) != 0) return OpenError(name, errno);
+  if (S_ISDIR(info.st_mode)) return InvalidArgument(name + ": is a directory, not a netCDF file");
+  if (!S_ISREG(info.st_mode)) return InvalidArgument(name + ": is not a regular file");
+  const auto size = static_cast<std::size_t>(watched.opened().size);
+  if (max_bytes > 0 && size > max_bytes) {
+    return ResourceExhausted(name + ": the file has " + std::to_string(size) +
+                             " bytes, more than the " + std::to_string(max_bytes) +
+                             " bytes a forecast may hold here (it is read whole into memory "
+                             "before it is parsed)");
+  }
+  if (before_read) before_read();
+  FileBytes bytes(size);
+  std::size_t done = 0;
+  while (done < size) {
+    const ssize_t got =
+        pread(watched.fd(), bytes.data() + done, size - done, static_cast<off_t>(done));
+    if (got < 0 && errno == EINTR) continue;
+    if (got < 0) return InvalidArgument(name + ": cannot be read: " + std::strerror(errno));
+    if (got == 0) return Changed(name, size, done);  // it shrank
+    done += static_cast<std::size_t>(got);
+  }
+  if (Status s = watched.CheckUnchanged(name); !s.ok()) return s;
+  return bytes;
+}
+
+}  // namespace
+
+FileBytes::FileBytes(std::size_t size)
+    : data_(std::make_unique_for_overwrite<char[]>(size)), size_(size) {}
+
+Result<FileBytes> ReadFileBytes(const std::string& path, const std::string& name,
+                                std::size_t max_bytes, const std::function<void()>& before_read) {
+  for (int read = 1;; ++read) {
+    const WatchedFile watched(path);
+    if (!watched.is_open()) return OpenError(name, watched.open_errno());
+    const std::int64_t started_ns = NowNs();
+    Result<FileBytes> bytes = ReadOnce(watched, name, max_bytes, before_read);
+    if (!bytes.ok()) return bytes.status();
+    // A write after the open but within the tick of the last one would not change the time: the
+    // read counts only when that tick lies a settling time before the read began. (A time far
+    // in the future is a clock out of step, e.g. over NFS: nothing to wait for.)
+    const std::int64_t modified_ns = watched.opened().modified_ns;
+    const Nanoseconds settle = SettlingTime(modified_ns);
+    const Nanoseconds age(started_ns - modified_ns);
+    if (age >= settle || age < -kClockSkew) return bytes;
+    if (read == kReads) {
+      return Status(StatusCode::kUnavailable,
+                    name + ": the file is being written (modified just before each of " +
+                        std::to_string(kReads) + " reads): try again when it is written");
+    }
+    std::this_thread::sleep_for(settle - age);
+  }
+}
+
+}  // namespace zermelo::core

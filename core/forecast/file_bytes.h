@@ -1,0 +1,47 @@
+// A forecast file's bytes, read once into memory and checked to be one version of the file.
+//
+// netCDF-C and HDF5 do not survive a file's bytes changing under them: a file truncated or
+// rewritten in place while they read it crashed the server (SIGSEGV, SIGABRT) or read as zeros.
+// A private copy cannot change, so LoadForecast parses one (nc_open_mem) and the parsers never
+// touch the file. Internal to core/forecast.
+#pragma once
+
+#include <cstddef>
+#include <functional>
+#include <memory>
+#include <string>
+#include <string_view>
+
+#include "core/common/status.h"
+
+namespace zermelo::core {
+
+// Bytes as read: not zero-initialised first, so a large file is not written twice.
+class FileBytes {
+ public:
+  FileBytes() = default;
+  explicit FileBytes(std::size_t size);
+
+  std::string_view view() const { return {data_.get(), size_}; }
+  char* data() { return data_.get(); }
+  std::size_t size() const { return size_; }
+
+ private:
+  std::unique_ptr<char[]> data_;
+  std::size_t size_ = 0;
+};
+
+// The whole of the file at `path`, named `name` in messages. The file's size and modification
+// time (fstat of the open file) must be the same before and after the read; a file modified less
+// than a settling time (50 ms, 2 s on a filesystem with whole-second times) before the read is
+// read again after that time, since a second change within one tick of the kernel's file clock
+// would leave its time unchanged. Errors: NOT_FOUND (no such file), INVALID_ARGUMENT (a
+// directory, not a regular file, unreadable), RESOURCE_EXHAUSTED (more than max_bytes, from its
+// size before anything is allocated; 0: no bound), UNAVAILABLE ("changed while it was read" or
+// "is being written": a retry after the writer is done succeeds). `before_read` (tests) runs
+// after each open, before the bytes are read.
+Result<FileBytes> ReadFileBytes(const std::string& path, const std::string& name,
+                                std::size_t max_bytes,
+                                const std::function<void()>& before_read = {});
+
+}  // namespace zermelo::core
