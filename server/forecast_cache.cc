@@ -23,7 +23,7 @@ std::string DescribeBytes(std::size_t bytes) {
   return std::string(text.data()) + " (" + std::to_string(bytes) + " bytes)";
 }
 
-ForecastCache::ForecastCache(std::size_t byte_limit, ForecastLoader loader)
+ForecastCache::ForecastCache(std::size_t byte_limit, ForecastLoader loader, int loader_threads)
     : byte_limit_(std::max<std::size_t>(byte_limit, 1)),
       loader_(loader ? std::move(loader)
                      : ForecastLoader([limit = std::max<std::size_t>(byte_limit, 1)](
@@ -34,7 +34,8 @@ ForecastCache::ForecastCache(std::size_t byte_limit, ForecastLoader loader)
                          options.source_name = entry.file_name;
                          options.max_bytes = limit;  // refuse what can never fit, before reading it
                          return core::LoadForecast(entry.path.string(), options);
-                       })) {}
+                       })),
+      loaders_(std::max(loader_threads, 1)) {}
 
 ForecastCache::~ForecastCache() = default;
 
@@ -66,7 +67,36 @@ core::Result<CacheGetResult> ForecastCache::Get(const CatalogEntry& entry, bool 
   auto flight = std::make_shared<Flight>();
   flights_.emplace(entry.id, flight);
   lock.unlock();
+  return Fly(entry, flight);
+}
 
+void ForecastCache::GetAsync(const CatalogEntry& entry, bool reload, CacheGetCallback done) {
+  std::unique_lock lock(mutex_);
+  if (!reload) {
+    if (auto it = entries_.find(entry.id); it != entries_.end()) {
+      it->second.last_used = ++tick_;
+      CacheGetResult loaded{it->second.forecast, false, {}};
+      lock.unlock();
+      done(std::move(loaded));
+      return;
+    }
+  }
+  if (auto it = flights_.find(entry.id); it != flights_.end()) {
+    ++waiting_;
+    ++it->second->joined;
+    it->second->callbacks.push_back(std::move(done));
+    return;
+  }
+  auto flight = std::make_shared<Flight>();
+  flight->callbacks.push_back(std::move(done));
+  flights_.emplace(entry.id, flight);
+  lock.unlock();
+  // The asker is not a waiter: its callback is the flight's first.
+  loaders_.Submit([this, entry, flight] { static_cast<void>(Fly(entry, flight)); });
+}
+
+core::Result<CacheGetResult> ForecastCache::Fly(const CatalogEntry& entry,
+                                                const std::shared_ptr<Flight>& flight) {
   core::Result<core::ForecastGrid> grid = core::Internal("not loaded");
   double load_s = 0.0;
   {
@@ -77,7 +107,7 @@ core::Result<CacheGetResult> ForecastCache::Get(const CatalogEntry& entry, bool 
     load_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
 
-  lock.lock();
+  std::unique_lock lock(mutex_);
   ++loads_;
   core::Result<CacheGetResult> result = core::Internal("not loaded");
   if (grid.ok()) {
@@ -94,8 +124,11 @@ core::Result<CacheGetResult> ForecastCache::Get(const CatalogEntry& entry, bool 
   flight->result = result;
   flight->done = true;
   flights_.erase(entry.id);
+  std::vector<CacheGetCallback> callbacks = std::move(flight->callbacks);
+  waiting_ -= flight->joined;
   lock.unlock();
   flight_done_.notify_all();
+  for (CacheGetCallback& callback : callbacks) callback(result);
   return result;
 }
 

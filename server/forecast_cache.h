@@ -2,8 +2,10 @@
 //
 // Locks are per forecast: a load of one file never holds up Get()s of another, loaded or not
 // (netCDF-C is not thread-safe, so core's NcFile serialises its calls, but not the decoding
-// between them). Concurrent requests for one forecast read its file once (single flight); the
-// others wait for that read, in their own thread. Memory is bounded by evicting least-recently-used
+// between them). Concurrent requests for one forecast read its file once (single flight). GetAsync
+// reads on the cache's own loader threads and calls back when the forecast is ready, so a request
+// waiting for a load holds no thread of the server's work pool; Get (startup, tests) waits in its
+// caller's thread. Memory is bounded by evicting least-recently-used
 // forecasts that no request holds; a forecast in use is never evicted, so a request's grid stays
 // valid however long it runs.
 #pragma once
@@ -21,6 +23,7 @@
 #include <vector>
 
 #include "core/common/status.h"
+#include "core/common/thread_pool.h"
 #include "core/forecast/load_forecast.h"
 #include "server/forecast_catalog.h"
 
@@ -46,11 +49,18 @@ struct CacheGetResult {
   std::vector<std::string> evicted;  // ids evicted to make room, least recently used first
 };
 
+// GetAsync's answer, called exactly once.
+using CacheGetCallback = std::function<void(core::Result<CacheGetResult>)>;
+
 class ForecastCache {
  public:
   // byte_limit > 0 (0 is treated as 1: nothing fits). The default loader calls
-  // core::LoadForecast(path). Thread-safe.
-  explicit ForecastCache(std::size_t byte_limit, ForecastLoader loader = {});
+  // core::LoadForecast(path). `loader_threads` >= 1 read files for GetAsync: that many loads of
+  // different forecasts run at once, the rest queue (each load holds its file's bytes and its
+  // decoded arrays, so a few at a time also bounds the memory loads take). Thread-safe. The
+  // destructor finishes the loads already asked for (calling their callbacks) and joins.
+  explicit ForecastCache(std::size_t byte_limit, ForecastLoader loader = {},
+                         int loader_threads = 2);
   ~ForecastCache();
   ForecastCache(const ForecastCache&) = delete;
   ForecastCache& operator=(const ForecastCache&) = delete;
@@ -68,6 +78,11 @@ class ForecastCache {
   // bytes_used); if the reload fails, the old entry stays. Load errors are the loader's (they
   // name the file); a loader that throws gives INTERNAL.
   core::Result<CacheGetResult> Get(const CatalogEntry& entry, bool reload = false);
+  // Get without waiting: `done` gets what Get would return, at once on this thread when the
+  // forecast is loaded (and not `reload`), else on a loader thread when the load ends (this
+  // one's, or one already under way for the id, Get's included). Never called with the cache's
+  // lock held, so `done` may call the cache; it must not block (it delays other loads).
+  void GetAsync(const CatalogEntry& entry, bool reload, CacheGetCallback done);
 
   // The loaded forecast without loading anything (nullptr when absent); marks it recently used.
   std::shared_ptr<const CachedForecast> Find(std::string_view id);
@@ -77,7 +92,8 @@ class ForecastCache {
   std::size_t bytes_used() const;
   std::size_t byte_limit() const { return byte_limit_; }
   std::uint64_t loads() const;  // files read so far, failed reads included
-  std::size_t waiting() const;  // Get()s now waiting for a load another Get is making
+  // Get()s and GetAsync()s now waiting for a load another Get or GetAsync is making.
+  std::size_t waiting() const;
 
  private:
   struct Entry {
@@ -88,11 +104,17 @@ class ForecastCache {
   struct Flight {
     bool done = false;
     std::optional<core::Result<CacheGetResult>> result;
+    std::vector<CacheGetCallback> callbacks;  // GetAsync()s waiting for it
+    std::size_t joined = 0;                   // of those, the ones that found it under way
   };
 
   // Keeps `loaded` if it fits (evicting what must go); called with mutex_ held.
   core::Result<CacheGetResult> Admit(std::shared_ptr<const CachedForecast> loaded);
   core::Result<core::ForecastGrid> CallLoader(const CatalogEntry& entry);
+  // Reads the file for `flight` (registered in flights_), admits it, and hands the result to its
+  // waiters; called without mutex_.
+  core::Result<CacheGetResult> Fly(const CatalogEntry& entry,
+                                   const std::shared_ptr<Flight>& flight);
 
   const std::size_t byte_limit_;
   const ForecastLoader loader_;
@@ -105,6 +127,7 @@ class ForecastCache {
   std::uint64_t tick_ = 0;
   std::uint64_t loads_ = 0;
   std::size_t waiting_ = 0;
+  core::ThreadPool loaders_;  // last: drained and joined before the state above goes
 };
 
 // "4.0 GiB (4294967296 bytes)", for messages.

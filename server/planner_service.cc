@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <unordered_set>
 #include <utility>
 
@@ -191,10 +192,9 @@ grpc::Status PlannerService::Admission() const {
   return grpc::Status::OK;
 }
 
-grpc::ServerUnaryReactor* PlannerService::SubmitUnary(grpc::CallbackServerContext* context,
-                                                      const char* method,
-                                                      const grpc::Status& refusal,
-                                                      std::function<grpc::Status()> job) {
+grpc::ServerUnaryReactor* PlannerService::SubmitUnary(
+    grpc::CallbackServerContext* context, const char* method, const grpc::Status& refusal,
+    ForecastNeed need, std::function<grpc::Status(const Resolved&)> job) {
   const CallInfo call = StartCall(context, method);
   UnaryReactor* reactor = NewUnaryReactor(context, call);
   grpc::Status refused = Admission();
@@ -203,21 +203,31 @@ grpc::ServerUnaryReactor* PlannerService::SubmitUnary(grpc::CallbackServerContex
     reactor->Complete(refused);
     return reactor;
   }
-  const bool admitted = queue_->TrySubmit([this, reactor, call, job = std::move(job)] {
-    // A call that waited in the queue past its deadline, or was cancelled there, does no work.
-    const core::StopCondition stop(reactor->stop_token(), call.deadline);
-    reactor->Complete(stop.ShouldStop()
-                          ? StopStatus(stop, call.deadline)
-                          : WithoutServerPaths(Guarded(call.method, call.id, job), server_dirs_));
-  });
-  if (!admitted) reactor->Complete(Busy(*queue_));
+  if (!queue_->TryReserve()) {
+    reactor->Complete(Busy(*queue_));
+    return reactor;
+  }
+  // The slot is held, not a worker, while the forecast loads.
+  ResolveAsync(need.id, need.field, need.reload,
+               [this, queue = queue_, reactor, call, job = std::move(job)](Resolved forecast) {
+                 queue->SubmitReserved([this, reactor, call, job, forecast = std::move(forecast)] {
+                   // A call that waited past its deadline, or was cancelled, does no work.
+                   const core::StopCondition stop(reactor->stop_token(), call.deadline);
+                   reactor->Complete(stop.ShouldStop() ? StopStatus(stop, call.deadline)
+                                                       : WithoutServerPaths(
+                                                             Guarded(call.method, call.id,
+                                                                     [&] { return job(forecast); }),
+                                                             server_dirs_));
+                 });
+               });
   return reactor;
 }
 
 template <typename Event>
 grpc::ServerWriteReactor<Event>* PlannerService::SubmitStream(
     grpc::CallbackServerContext* context, const char* method, const grpc::Status& refusal,
-    std::function<grpc::Status(StreamReactor<Event>*, const CallInfo&)> job) {
+    ForecastNeed need,
+    std::function<grpc::Status(StreamReactor<Event>*, const CallInfo&, const Resolved&)> job) {
   const CallInfo call = StartCall(context, method);
   auto* reactor = new StreamReactor<Event>(context, [call](const grpc::Status& status) {
     LogCall(call.method, call.id, call.peer, call.started, status);
@@ -228,11 +238,20 @@ grpc::ServerWriteReactor<Event>* PlannerService::SubmitStream(
     reactor->Complete(refused);
     return reactor;
   }
-  const bool admitted = queue_->TrySubmit([this, reactor, call, job = std::move(job)] {
-    reactor->Complete(WithoutServerPaths(
-        Guarded(call.method, call.id, [&] { return job(reactor, call); }), server_dirs_));
-  });
-  if (!admitted) reactor->Complete(Busy(*queue_));
+  if (!queue_->TryReserve()) {
+    reactor->Complete(Busy(*queue_));
+    return reactor;
+  }
+  if (!IsLoaded(need.id)) PostStage(reactor, v1::STAGE_LOADING, call.started, need.id);
+  // The slot is held, not a worker, while the forecast loads.
+  ResolveAsync(need.id, need.field, need.reload,
+               [this, queue = queue_, reactor, call, job = std::move(job)](Resolved forecast) {
+                 queue->SubmitReserved([this, reactor, call, job, forecast = std::move(forecast)] {
+                   reactor->Complete(WithoutServerPaths(
+                       Guarded(call.method, call.id, [&] { return job(reactor, call, forecast); }),
+                       server_dirs_));
+                 });
+               });
   return reactor;
 }
 
@@ -242,29 +261,62 @@ bool PlannerService::IsLoaded(const std::string& id) {
   return builtin || cache_->Find(id) != nullptr;
 }
 
-core::Result<ResolvedForecast> PlannerService::Resolve(const std::string& id,
-                                                       std::string_view field) {
+std::optional<PlannerService::Resolved> PlannerService::ResolveWithoutLoading(
+    const std::string& id, std::string_view field, bool reload, CatalogEntry& entry) {
   if (id.empty()) {
     return core::InvalidArgument(std::string(field) +
                                  ": missing (ListForecasts lists the forecasts)");
   }
   if (core::Status s = CheckForecastId(id, field); !s.ok()) return s;
   for (const BuiltinField& builtin : builtins_) {
-    if (builtin.id == id) return ResolvedForecast{id, nullptr, &builtin};
+    if (builtin.id == id) return ResolvedForecast{id, nullptr, &builtin, false, {}};
   }
-  if (std::shared_ptr<const CachedForecast> loaded = cache_->Find(id)) {
-    return ResolvedForecast{id, std::move(loaded), nullptr};
+  if (!reload) {
+    if (std::shared_ptr<const CachedForecast> loaded = cache_->Find(id)) {
+      return ResolvedForecast{id, std::move(loaded), nullptr, false, {}};
+    }
   }
   if (!catalog_.configured()) {
     return core::NotFound(std::string(field) + ": no forecast " + core::QuoteText(id) +
                           " (this server has no forecast directory; ListForecasts lists the "
                           "built-in ones)");
   }
-  core::Result<CatalogEntry> entry = catalog_.Resolve(id, field);
-  if (!entry.ok()) return entry.status();
-  core::Result<CacheGetResult> got = cache_->Get(*entry);
+  core::Result<CatalogEntry> found = catalog_.Resolve(id, field);
+  if (!found.ok()) return found.status();
+  entry = std::move(found).value();
+  return std::nullopt;
+}
+
+namespace {
+
+PlannerService::Resolved FromCache(const std::string& id, core::Result<CacheGetResult> got) {
   if (!got.ok()) return got.status();
-  return ResolvedForecast{entry->id, std::move(got->forecast), nullptr};
+  return ResolvedForecast{id, std::move(got->forecast), nullptr, got->loaded_now,
+                          std::move(got->evicted)};
+}
+
+}  // namespace
+
+core::Result<ResolvedForecast> PlannerService::Resolve(const std::string& id,
+                                                       std::string_view field) {
+  CatalogEntry entry;
+  if (std::optional<Resolved> known = ResolveWithoutLoading(id, field, false, entry)) {
+    return std::move(*known);
+  }
+  return FromCache(entry.id, cache_->Get(entry));
+}
+
+void PlannerService::ResolveAsync(const std::string& id, std::string_view field, bool reload,
+                                  ResolvedCallback ready) {
+  CatalogEntry entry;
+  if (std::optional<Resolved> known = ResolveWithoutLoading(id, field, reload, entry)) {
+    ready(std::move(*known));
+    return;
+  }
+  cache_->GetAsync(entry, reload,
+                   [id = entry.id, ready = std::move(ready)](core::Result<CacheGetResult> got) {
+                     ready(FromCache(id, std::move(got)));
+                   });
 }
 
 grpc::ServerUnaryReactor* PlannerService::ListForecasts(grpc::CallbackServerContext* context,
@@ -299,27 +351,18 @@ grpc::ServerUnaryReactor* PlannerService::LoadForecast(grpc::CallbackServerConte
                                                        const v1::LoadForecastRequest* request,
                                                        v1::LoadForecastResponse* response) {
   return SubmitUnary(context, "LoadForecast", ToGrpcStatus(CheckForecastId(request->id(), "id")),
-                     [this, request, response] {
-                       for (const BuiltinField& builtin : builtins_) {
-                         if (builtin.id == request->id()) {
-                           DescribeBuiltin(builtin, response->mutable_forecast());
-                           return grpc::Status::OK;
-                         }
+                     {request->id(), "id", request->reload()},
+                     [response](const Resolved& forecast) {
+                       if (!forecast.ok()) return ToGrpcStatus(forecast.status());
+                       if (forecast->analytic()) {
+                         DescribeBuiltin(*forecast->builtin, response->mutable_forecast());
+                         return grpc::Status::OK;
                        }
-                       if (!catalog_.configured()) {
-                         return grpc::Status(grpc::StatusCode::NOT_FOUND,
-                                             "id: no forecast " + core::QuoteText(request->id()) +
-                                                 " (this server has no forecast directory)");
+                       DescribeLoaded(*forecast->gridded, response->mutable_forecast());
+                       if (forecast->loaded_now) {
+                         *response->mutable_load_time() = ToDuration(forecast->gridded->load_s);
                        }
-                       core::Result<CatalogEntry> entry = catalog_.Resolve(request->id(), "id");
-                       if (!entry.ok()) return ToGrpcStatus(entry.status());
-                       core::Result<CacheGetResult> got = cache_->Get(*entry, request->reload());
-                       if (!got.ok()) return ToGrpcStatus(got.status());
-                       DescribeLoaded(*got->forecast, response->mutable_forecast());
-                       if (got->loaded_now) {
-                         *response->mutable_load_time() = ToDuration(got->forecast->load_s);
-                       }
-                       for (const std::string& id : got->evicted) response->add_evicted(id);
+                       for (const std::string& id : forecast->evicted) response->add_evicted(id);
                        return grpc::Status::OK;
                      });
 }
@@ -333,39 +376,40 @@ grpc::ServerUnaryReactor* PlannerService::SampleCurrents(grpc::CallbackServerCon
                "points: at most " + std::to_string(config_.max_sample_points) +
                    " per call on this server (got " + std::to_string(request->points_size()) + ")"};
   }
-  return SubmitUnary(context, "SampleCurrents", refusal, [this, request, response] {
-    core::Result<ResolvedForecast> forecast = Resolve(request->forecast_id(), "forecast_id");
-    if (!forecast.ok()) return ToGrpcStatus(forecast.status());
-    const bool analytic = forecast->analytic();
-    std::vector<core::Vec2> points;
-    points.reserve(static_cast<std::size_t>(request->points_size()));
-    for (int k = 0; k < request->points_size(); ++k) {
-      core::Result<core::Vec2> p =
-          ToCorePoint(request->points(k), analytic, "points[" + std::to_string(k) + "]");
-      if (!p.ok()) return ToGrpcStatus(p.status());
-      points.push_back(*p);
-    }
-    core::Result<core::InterpolationOptions> interpolation =
-        ToCoreInterpolation(request->interpolation(), "interpolation");
-    if (!interpolation.ok()) return ToGrpcStatus(interpolation.status());
-    double time = FirstTime(*forecast);
-    if (request->has_time()) {
-      core::Result<double> t = ToCoreTime(request->time(), analytic, "time");
-      if (!t.ok()) return ToGrpcStatus(t.status());
-      time = *t;
-    }
-    core::Result<std::vector<core::CurrentAtPoint>> samples =
-        core::SampleCurrents(SourceOf(*forecast, *interpolation), points, time, request->depth_m());
-    if (!samples.ok()) return ToGrpcStatus(samples.status());
-    for (std::size_t k = 0; k < samples->size(); ++k) {
-      v1::CurrentSample* out = response->add_samples();
-      *out->mutable_point() = request->points(static_cast<int>(k));
-      out->set_valid((*samples)[k].valid);
-      out->set_east_mps((*samples)[k].east);
-      out->set_north_mps((*samples)[k].north);
-    }
-    return grpc::Status::OK;
-  });
+  return SubmitUnary(context, "SampleCurrents", refusal, {request->forecast_id(), "forecast_id"},
+                     [request, response](const Resolved& forecast) {
+                       if (!forecast.ok()) return ToGrpcStatus(forecast.status());
+                       const bool analytic = forecast->analytic();
+                       std::vector<core::Vec2> points;
+                       points.reserve(static_cast<std::size_t>(request->points_size()));
+                       for (int k = 0; k < request->points_size(); ++k) {
+                         core::Result<core::Vec2> p = ToCorePoint(
+                             request->points(k), analytic, "points[" + std::to_string(k) + "]");
+                         if (!p.ok()) return ToGrpcStatus(p.status());
+                         points.push_back(*p);
+                       }
+                       core::Result<core::InterpolationOptions> interpolation =
+                           ToCoreInterpolation(request->interpolation(), "interpolation");
+                       if (!interpolation.ok()) return ToGrpcStatus(interpolation.status());
+                       double time = FirstTime(*forecast);
+                       if (request->has_time()) {
+                         core::Result<double> t = ToCoreTime(request->time(), analytic, "time");
+                         if (!t.ok()) return ToGrpcStatus(t.status());
+                         time = *t;
+                       }
+                       core::Result<std::vector<core::CurrentAtPoint>> samples =
+                           core::SampleCurrents(SourceOf(*forecast, *interpolation), points, time,
+                                                request->depth_m());
+                       if (!samples.ok()) return ToGrpcStatus(samples.status());
+                       for (std::size_t k = 0; k < samples->size(); ++k) {
+                         v1::CurrentSample* out = response->add_samples();
+                         *out->mutable_point() = request->points(static_cast<int>(k));
+                         out->set_valid((*samples)[k].valid);
+                         out->set_east_mps((*samples)[k].east);
+                         out->set_north_mps((*samples)[k].north);
+                       }
+                       return grpc::Status::OK;
+                     });
 }
 
 namespace {
@@ -374,18 +418,14 @@ namespace {
 // `window` is set for OptimizeDeparture. Events go to `reactor`; the final one is built by
 // `finish` from the mission result.
 template <typename Event>
-grpc::Status RunMission(PlannerService& service, const ServerConfig& config, WorkQueue& queue,
-                        const v1::MissionRequest& request, const v1::DepartureWindow* window,
-                        Clock::time_point started, Clock::time_point deadline,
-                        StreamReactor<Event>* reactor,
+grpc::Status RunMission(const core::Result<ResolvedForecast>& forecast, const ServerConfig& config,
+                        WorkQueue& queue, const v1::MissionRequest& request,
+                        const v1::DepartureWindow* window, Clock::time_point started,
+                        Clock::time_point deadline, StreamReactor<Event>* reactor,
                         const std::function<grpc::Status(const core::MissionResult&, bool,
                                                          const core::StopCondition&)>& finish) {
   const core::StopCondition stop(reactor->stop_token(), deadline);
   if (stop.ShouldStop()) return StopStatus(stop, deadline);
-  if (!service.IsLoaded(request.forecast_id())) {
-    PostStage(reactor, v1::STAGE_LOADING, started, request.forecast_id());
-  }
-  core::Result<ResolvedForecast> forecast = service.Resolve(request.forecast_id(), "forecast_id");
   if (!forecast.ok()) return FromCore(forecast.status(), stop, deadline);
   core::Result<core::MissionRequest> mission = ToCoreMission(request, *forecast, config);
   if (!mission.ok()) return FromCore(mission.status(), stop, deadline);
@@ -424,10 +464,11 @@ grpc::Status RunMission(PlannerService& service, const ServerConfig& config, Wor
 grpc::ServerWriteReactor<v1::PlanMissionEvent>* PlannerService::PlanMission(
     grpc::CallbackServerContext* context, const v1::PlanMissionRequest* request) {
   return SubmitStream<v1::PlanMissionEvent>(
-      context, "PlanMission", grpc::Status::OK,
-      [this, request](StreamReactor<v1::PlanMissionEvent>* reactor, const CallInfo& call) {
+      context, "PlanMission", grpc::Status::OK, {request->mission().forecast_id(), "forecast_id"},
+      [this, request](StreamReactor<v1::PlanMissionEvent>* reactor, const CallInfo& call,
+                      const Resolved& forecast) {
         return RunMission<v1::PlanMissionEvent>(
-            *this, config_, *queue_, request->mission(), nullptr, call.started, call.deadline,
+            forecast, config_, *queue_, request->mission(), nullptr, call.started, call.deadline,
             reactor,
             [&](const core::MissionResult& result, bool analytic,
                 const core::StopCondition& stop) -> grpc::Status {
@@ -447,10 +488,11 @@ grpc::ServerWriteReactor<v1::OptimizeDepartureEvent>* PlannerService::OptimizeDe
       request->has_window() ? grpc::Status::OK
                             : grpc::Status(grpc::StatusCode::INVALID_ARGUMENT, "window: missing");
   return SubmitStream<v1::OptimizeDepartureEvent>(
-      context, "OptimizeDeparture", refusal,
-      [this, request](StreamReactor<v1::OptimizeDepartureEvent>* reactor, const CallInfo& call) {
+      context, "OptimizeDeparture", refusal, {request->mission().forecast_id(), "forecast_id"},
+      [this, request](StreamReactor<v1::OptimizeDepartureEvent>* reactor, const CallInfo& call,
+                      const Resolved& forecast) {
         return RunMission<v1::OptimizeDepartureEvent>(
-            *this, config_, *queue_, request->mission(), &request->window(), call.started,
+            forecast, config_, *queue_, request->mission(), &request->window(), call.started,
             call.deadline, reactor,
             [&](const core::MissionResult& result, bool analytic,
                 const core::StopCondition& stop) -> grpc::Status {

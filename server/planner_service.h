@@ -1,7 +1,8 @@
 // PlannerService: the zermelo.v1.Planner API over core (gRPC callback API, STYLE.md section 5).
 //
-// Reactions never block: anything that may take time (loading a forecast, sampling, planning)
-// runs as a job on the bounded WorkQueue, and a full queue answers RESOURCE_EXHAUSTED at once.
+// Reactions never block: anything that may take time (sampling, planning) runs as a job on the
+// bounded WorkQueue, and a full queue answers RESOURCE_EXHAUSTED at once. A call whose forecast
+// must be read first holds its queue slot, not a worker, while the cache's loader threads read it.
 // Each call's deadline (capped by config.max_deadline_s, which also applies to calls without
 // one) and its cancellation become the core::StopCondition the search polls, so a cancelled plan
 // frees its worker promptly. Forecasts come from the ForecastCache (loaded once, shared,
@@ -12,6 +13,7 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -38,8 +40,16 @@ class PlannerService final : public v1::Planner::CallbackService {
   void BeginShutdown() { shutting_down_ = true; }
 
   // The forecast a request names: a built-in, or a file of the catalog through the cache (which
-  // may load it: call it from a worker, never from a reaction). `field` names it in errors.
+  // may load it and waits for that: startup and tests only, never a reaction or a worker).
+  // `field` names it in errors.
   core::Result<ResolvedForecast> Resolve(const std::string& id, std::string_view field);
+  // Resolve without waiting: `ready` gets its answer at once on this thread when no load is
+  // needed, else on one of the cache's loader threads when the load ends (`reload` reads the file
+  // again). Never blocks, so reactions may call it.
+  using Resolved = core::Result<ResolvedForecast>;
+  using ResolvedCallback = std::function<void(Resolved)>;
+  void ResolveAsync(const std::string& id, std::string_view field, bool reload,
+                    ResolvedCallback ready);
   bool IsLoaded(const std::string& id);  // a built-in, or in the cache now
   const std::vector<BuiltinField>& builtins() const { return builtins_; }
 
@@ -63,16 +73,30 @@ class PlannerService final : public v1::Planner::CallbackService {
   // A reactor that logs the call (with the status the client saw) when it is over.
   static UnaryReactor* NewUnaryReactor(grpc::CallbackServerContext* context, const CallInfo& call);
   grpc::Status Admission() const;
+  // Resolve's answer when it needs no read (an error, a built-in, or a loaded forecast unless
+  // `reload`); nullopt, with `entry` set, when the catalog's file must be read.
+  std::optional<Resolved> ResolveWithoutLoading(const std::string& id, std::string_view field,
+                                                bool reload, CatalogEntry& entry);
+  // The forecast a call works on: its id, the request field that names it, and whether to read
+  // the file again.
+  struct ForecastNeed {
+    std::string id;
+    const char* field = "";
+    bool reload = false;
+  };
   // A call's work as a job on the queue. Refused at once (UNAVAILABLE while shutting down, then
-  // `refusal` when it is not OK, RESOURCE_EXHAUSTED when the queue is full); otherwise `job` runs
-  // on a worker, an exception escaping it becomes INTERNAL, and its status finishes the call.
+  // `refusal` when it is not OK, RESOURCE_EXHAUSTED when the queue is full); otherwise its slot is
+  // held while `need` is resolved (ResolveAsync: a load runs on the cache's loader threads and
+  // holds no worker), then `job` runs on a worker with the resolution (an error included), an
+  // exception escaping it becomes INTERNAL, and its status finishes the call.
   grpc::ServerUnaryReactor* SubmitUnary(grpc::CallbackServerContext* context, const char* method,
-                                        const grpc::Status& refusal,
-                                        std::function<grpc::Status()> job);
+                                        const grpc::Status& refusal, ForecastNeed need,
+                                        std::function<grpc::Status(const Resolved&)> job);
   template <typename Event>
   grpc::ServerWriteReactor<Event>* SubmitStream(
       grpc::CallbackServerContext* context, const char* method, const grpc::Status& refusal,
-      std::function<grpc::Status(StreamReactor<Event>*, const CallInfo&)> job);
+      ForecastNeed need,
+      std::function<grpc::Status(StreamReactor<Event>*, const CallInfo&, const Resolved&)> job);
 
   ServerConfig config_;
   ForecastCatalog catalog_;

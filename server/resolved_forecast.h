@@ -4,6 +4,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "core/field/current_field.h"
 #include "server/forecast_cache.h"
@@ -21,6 +22,10 @@ struct ResolvedForecast {
   std::string id;
   std::shared_ptr<const CachedForecast> gridded;  // set for files: holding it pins the cache entry
   const BuiltinField* builtin = nullptr;          // set for built-ins (owned by the service)
+  // For files: whether this call read the file or shared a read under way (the load time then
+  // belongs in a LoadForecast answer), and what the cache evicted to make room.
+  bool loaded_now = false;
+  std::vector<std::string> evicted;
 
   bool analytic() const { return builtin != nullptr; }
 };

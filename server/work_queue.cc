@@ -16,13 +16,20 @@ WorkQueue::~WorkQueue() {
 }
 
 bool WorkQueue::TrySubmit(std::function<void()> job) {
-  {
-    const std::lock_guard lock(mutex_);
-    if (!admitting_ || queued_ + running_ >= threads_ + queue_capacity_) return false;
-    ++queued_;
-  }
-  pool_.Submit([this, job = std::move(job)] { Run(job); });
+  if (!TryReserve()) return false;
+  SubmitReserved(std::move(job));
   return true;
+}
+
+bool WorkQueue::TryReserve() {
+  const std::lock_guard lock(mutex_);
+  if (!admitting_ || queued_ + running_ >= threads_ + queue_capacity_) return false;
+  ++queued_;
+  return true;
+}
+
+void WorkQueue::SubmitReserved(std::function<void()> job) {
+  pool_.Submit([this, job = std::move(job)] { Run(job); });
 }
 
 void WorkQueue::Run(const std::function<void()>& job) {

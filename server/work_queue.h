@@ -30,6 +30,12 @@ class WorkQueue {
   // StopAdmitting() (the caller answers UNAVAILABLE). The job runs on a worker; it must not
   // throw (one that does is caught, counted in jobs_thrown() and its slot freed).
   bool TrySubmit(std::function<void()> job);
+  // TrySubmit in two steps, for a call whose job cannot run yet (its forecast is loading, off the
+  // workers): TryReserve admits it now as TrySubmit would, and the slot counts as queued (so
+  // WaitIdle waits for it) until SubmitReserved hands over the job, which must then follow exactly
+  // once, and is run even after StopAdmitting().
+  bool TryReserve();
+  void SubmitReserved(std::function<void()> job);
   // Shutdown: no new jobs; admitted ones still run.
   void StopAdmitting();
   bool admitting() const;
@@ -43,7 +49,7 @@ class WorkQueue {
   int threads() const { return threads_; }
   int queue_capacity() const { return queue_capacity_; }
   int running() const;  // jobs started and not finished
-  int queued() const;   // jobs admitted and not started
+  int queued() const;   // jobs admitted and not started (reserved slots included)
   std::uint64_t jobs_thrown() const;
 
  private:

@@ -186,6 +186,7 @@ add_executable(server_test
   server/auth_test.cc
   server/forecast_cache_test.cc
   server/forecast_catalog_test.cc
+  server/forecast_loading_test.cc
   server/hostile_request_test.cc
   server/planner_service_test.cc
   server/result_conversion_test.cc
@@ -254,19 +255,12 @@ set_tests_properties(soak_short PROPERTIES TIMEOUT 900 COST 1000)
 if(ZERMELO_SANITIZE)  # coarser graphs and longer hang guards (tests/soak/soak.py)
   set_tests_properties(soak_short PROPERTIES ENVIRONMENT ZERMELO_SANITIZE=1)
 endif()
-# Faults, one test each (tests/soak/faults.py says what each asserts). Those in
-# fault_cases_needing_fixes assert the behaviour fixes of issue 14 bring, and fail before them:
-# disabled here, to be enabled once the fix named beside each is merged.
+# Faults, one test each (tests/soak/faults.py says what each asserts). truncated_during_load and
+# replaced_in_place change a file under loads that read it: core's LoadForecast parses a checked
+# copy of the bytes (core/forecast/file_bytes.h), so netCDF-C and HDF5 never see them change.
 set(fault_cases replaced deleted truncated_nc4 truncated_classic stalled_reader idle_connections
-  cache_bound)
-# A file truncated or rewritten in place while it is read: the load's fstat check
-# (core/forecast/file_identity.h) refuses most, but a change and its undoing within one tick of
-# the kernel's file clock go unseen, and netCDF-C/HDF5 can crash on the changing bytes (SIGSEGV,
-# SIGABRT seen). Writers must replace forecast files atomically (write, then rename).
-set(fault_cases_needing_fixes
-  truncated_during_load
-  replaced_in_place)
-foreach(case IN LISTS fault_cases fault_cases_needing_fixes)
+  cache_bound truncated_during_load replaced_in_place)
+foreach(case IN LISTS fault_cases)
   add_test(NAME faults_${case}
     COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/soak/faults.py
       $<TARGET_FILE:zermelo-server> ${PROJECT_SOURCE_DIR}/proto ${CMAKE_CURRENT_BINARY_DIR}/faults
@@ -275,9 +269,6 @@ foreach(case IN LISTS fault_cases fault_cases_needing_fixes)
   if(ZERMELO_SANITIZE)
     set_tests_properties(faults_${case} PROPERTIES ENVIRONMENT ZERMELO_SANITIZE=1)
   endif()
-endforeach()
-foreach(case IN LISTS fault_cases_needing_fixes)
-  set_tests_properties(faults_${case} PROPERTIES DISABLED TRUE)
 endforeach()
 # Under the sanitizers the server plans 10 to 200 times slower: on the shared 2-core machine
 # these tests were written on (load average 30), one plan with every export took 80 s and the

@@ -174,6 +174,26 @@ TEST(WorkQueueTest, AThrowingJobIsCountedAndFreesItsSlot) {
   EXPECT_TRUE(ran.load());
 }
 
+// A call waiting for its forecast holds a reserved slot: admitted, counted as queued, waited for
+// by WaitIdle, and its job still runs when handed over after StopAdmitting.
+TEST(WorkQueueTest, AReservedSlotCountsUntilItsJobRunsEvenAfterStopAdmitting) {
+  WorkQueue queue(1, 1);
+  ASSERT_TRUE(queue.TryReserve());
+  ASSERT_TRUE(queue.TryReserve());
+  EXPECT_FALSE(queue.TryReserve());
+  EXPECT_FALSE(queue.TrySubmit([] {}));
+  EXPECT_EQ(queue.queued(), 2);
+  EXPECT_EQ(queue.running(), 0);
+  EXPECT_FALSE(queue.WaitIdle(std::chrono::steady_clock::now()));
+  queue.StopAdmitting();
+  std::atomic<int> ran{0};
+  queue.SubmitReserved([&] { ++ran; });
+  queue.SubmitReserved([&] { ++ran; });
+  ASSERT_TRUE(queue.WaitIdle(Generous()));
+  EXPECT_EQ(ran.load(), 2);
+  EXPECT_EQ(queue.queued(), 0);
+}
+
 TEST(WorkQueueTest, ClampsBadSizes) {
   const WorkQueue queue(0, -3);
   EXPECT_EQ(queue.threads(), 1);
