@@ -73,8 +73,9 @@ Status CheckLayout(const Columns& columns, const std::string& path) {
   return OkStatus();
 }
 
-// Adds `scale` times the interpolation weights of depth z to `weights` (levels 0..floor, z at
-// most depth[floor]): linear between the bracketing levels, constant above the first level.
+// Adds `scale` times the interpolation weights of depth z to `weights` (levels 0..floor): linear
+// between the bracketing levels, constant above the first level and below the last (only a
+// column with water at the file's deepest level is asked for a depth below it).
 void AddInterpolationWeights(std::span<const double> depth, double z, double scale,
                              std::span<double> weights) {
   if (z <= depth[0]) {
@@ -83,7 +84,7 @@ void AddInterpolationWeights(std::span<const double> depth, double z, double sca
   }
   std::size_t k = 0;
   while (k + 1 < depth.size() && depth[k + 1] < z) ++k;
-  if (k + 1 == depth.size()) {  // only when z equals the last level (callers never pass deeper)
+  if (k + 1 == depth.size()) {  // at or below the last level: held at its value
     weights[k] += scale;
     return;
   }
@@ -122,13 +123,16 @@ Averaged AverageColumns(const Columns& columns, const DiveProfile& profile) {
   const std::size_t n_cells = columns.n_cells;
 
   // weights[floor * n_depth + k]: the band weights of a column whose floor is level `floor`,
-  // or none (all zero) when the band top lies below that floor.
+  // or none (all zero) when the band top lies below that floor. A column with water at the
+  // file's deepest level has no known floor: the whole band, held below that level.
   std::vector<double> weights(n_depth * n_depth, 0.0);
   for (std::size_t floor = 0; floor < n_depth; ++floor) {
-    if (profile.climb_to_m > depth[floor]) continue;
+    const bool open_below = floor + 1 == n_depth;
+    if (!open_below && profile.climb_to_m > depth[floor]) continue;
     const std::span<const double> levels = depth.first(floor + 1);
-    const std::vector<double> band =
-        BandWeights(levels, profile.climb_to_m, std::min(profile.dive_to_m, depth[floor]));
+    const double bottom =
+        open_below ? profile.dive_to_m : std::min(profile.dive_to_m, depth[floor]);
+    const std::vector<double> band = BandWeights(levels, profile.climb_to_m, bottom);
     std::copy(band.begin(), band.end(),
               weights.begin() + static_cast<std::ptrdiff_t>(floor * n_depth));
   }
@@ -148,7 +152,8 @@ Averaged AverageColumns(const Columns& columns, const DiveProfile& profile) {
   for (std::size_t c = 0; c < n_cells; ++c) {
     std::size_t k = 0;
     while (k < n_depth && columns.water_mask[k * n_cells + c] != 0) ++k;
-    if (k == 0 || profile.climb_to_m > depth[k - 1]) continue;  // land, or band below the floor
+    // Land, or the band below a floor the file shows.
+    if (k == 0 || (k < n_depth && profile.climb_to_m > depth[k - 1])) continue;
     floor_of[c] = k - 1;
     out.water_mask[c] = 1;
   }

@@ -43,14 +43,15 @@ struct DiveProfile {
 // Per column the velocity is piecewise linear in depth between the levels (as the gridded field
 // interpolates it), constant above the first level. The column's water is the run of water levels
 // from the first level down; a water level below a land level is ignored. The sea floor of a
-// column is its deepest water level in that run: the files do not all carry bathymetry, and below
-// that level the file has no current. (A column that is water at the file's deepest level is
-// therefore treated as reaching the floor there: the average covers the water the file
-// describes, not an extrapolation below it.) The band is [climb_to_m, min(dive_to_m, floor)]: the
-// glider turns at the floor in shallow water. The result is the exact mean of the piecewise-linear
-// profile over the band (trapezoids between the band ends and the levels inside it); a band of
-// zero thickness gives the interpolated value at that depth. A column is land when its first level
-// is land or climb_to_m is below its floor.
+// column whose run ends at a land level is its deepest water level in that run: the files do not
+// all carry bathymetry, and below that level the file has no current. The band is
+// [climb_to_m, min(dive_to_m, floor)] there: the glider turns at the floor in shallow water. A
+// column that is water at the file's deepest level has no floor the file shows (the water goes on
+// below the file's levels): its band is the whole [climb_to_m, dive_to_m], with the current below
+// the deepest level held at that level's value (the plan warns of this: mission_world.h). The
+// result is the exact mean of that profile over the band (trapezoids between the band ends and
+// the levels inside it); a band of zero thickness gives the value at that depth. A column is land
+// when its first level is land or climb_to_m is below the floor it shows.
 //
 // The result has one level, depth_m = {climb_to_m} (a label: a one-level field is constant in
 // depth), a one-level water_mask, and the input's axes, path and variable names. A one-level

@@ -15,7 +15,6 @@ namespace {
 
 using Nanoseconds = std::chrono::nanoseconds;
 
-constexpr int kReads = 4;  // a file still changing after this many settled reads is refused
 constexpr std::chrono::seconds kClockSkew{10};  // a modification time this far ahead: not a tick
 
 // How long after a file's modification time its bytes are taken as settled: well over a tick of
@@ -44,9 +43,8 @@ Status Changed(const std::string& name, std::size_t expected, std::size_t got) {
                                         " readable): try again when it is written"};
 }
 
-// One read of the whole file as it is at open, checked unchanged after.
-Result<FileBytes> ReadOnce(const WatchedFile& watched, const std::string& name,
-                           std::size_t max_bytes, const std::function<void()>& before_read) {
+// What the open file is, before anything is allocated for it.
+Status CheckReadable(const WatchedFile& watched, const std::string& name, std::size_t max_bytes) {
   struct stat info {};
   if (fstat(watched.fd(), &info) != 0) return OpenError(name, errno);
   if (S_ISDIR(info.st_mode)) return InvalidArgument(name + ": is a directory, not a netCDF file");
@@ -58,8 +56,12 @@ Result<FileBytes> ReadOnce(const WatchedFile& watched, const std::string& name,
                              " bytes a forecast may hold here (it is read whole into memory "
                              "before it is parsed)");
   }
-  if (before_read) before_read();
-  FileBytes bytes(size);
+  return OkStatus();
+}
+
+// The whole open file into `bytes` (its size at open), checked unchanged after.
+Status ReadWhole(const WatchedFile& watched, const std::string& name, FileBytes& bytes) {
+  const std::size_t size = bytes.size();
   std::size_t done = 0;
   while (done < size) {
     const ssize_t got =
@@ -69,8 +71,7 @@ Result<FileBytes> ReadOnce(const WatchedFile& watched, const std::string& name,
     if (got == 0) return Changed(name, size, done);  // it shrank
     done += static_cast<std::size_t>(got);
   }
-  if (Status s = watched.CheckUnchanged(name); !s.ok()) return s;
-  return bytes;
+  return watched.CheckUnchanged(name);
 }
 
 }  // namespace
@@ -80,24 +81,23 @@ FileBytes::FileBytes(std::size_t size)
 
 Result<FileBytes> ReadFileBytes(const std::string& path, const std::string& name,
                                 std::size_t max_bytes, const std::function<void()>& before_read) {
+  const WatchedFile watched(path);
+  if (!watched.is_open()) return OpenError(name, watched.open_errno());
+  if (Status s = CheckReadable(watched, name, max_bytes); !s.ok()) return s;
+  FileBytes bytes(static_cast<std::size_t>(watched.opened().size));
   for (int read = 1;; ++read) {
-    const WatchedFile watched(path);
-    if (!watched.is_open()) return OpenError(name, watched.open_errno());
     const std::int64_t started_ns = NowNs();
-    Result<FileBytes> bytes = ReadOnce(watched, name, max_bytes, before_read);
-    if (!bytes.ok()) return bytes.status();
-    // A write after the open but within the tick of the last one would not change the time: the
-    // read counts only when that tick lies a settling time before the read began. (A time far
-    // in the future is a clock out of step, e.g. over NFS: nothing to wait for.)
+    if (before_read) before_read();
+    if (Status s = ReadWhole(watched, name, bytes); !s.ok()) return s;
+    // A write after the open but within the tick of the last one would not change the time: a
+    // read counts only when that tick lies a settling time before the read began. Otherwise the
+    // same open file is read again once it has settled (a file renamed over the path since is
+    // not this one; a write to this one after the tick changes its time). A time far in the
+    // future is a clock out of step, e.g. over NFS: nothing to wait for.
     const std::int64_t modified_ns = watched.opened().modified_ns;
     const Nanoseconds settle = SettlingTime(modified_ns);
     const Nanoseconds age(started_ns - modified_ns);
-    if (age >= settle || age < -kClockSkew) return bytes;
-    if (read == kReads) {
-      return Status(StatusCode::kUnavailable,
-                    name + ": the file is being written (modified just before each of " +
-                        std::to_string(kReads) + " reads): try again when it is written");
-    }
+    if (age >= settle || age < -kClockSkew || read == 2) return bytes;
     std::this_thread::sleep_for(settle - age);
   }
 }

@@ -409,6 +409,7 @@ Result<MissionResult> MissionRun::PlanFrom(double depart) {
   plan.stats.wall_s = std::chrono::duration<double>(Clock::now() - started).count();
   plan.travel_time = path.back().time - depart;
   if (Status s = Describe(path, goal_index, plan); !s.ok()) return s;
+  plan.warnings.insert(plan.warnings.end(), world().warnings.begin(), world().warnings.end());
   const double end = world().forecast_span.end;
   if (request_.beyond_forecast == BeyondForecast::kHoldLast && plan.arrival_time() > end) {
     plan.warnings.push_back("the forecast ends at " + FormatTime(end) +

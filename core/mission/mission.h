@@ -120,6 +120,8 @@ struct MissionWorld {
   std::string name;
   TimeWindow forecast_span;  // the field's own span, before any holding
   Box area;                  // where the field is built (local frame)
+  // What the plan must say about the field itself (a dive below the forecast's deepest level).
+  std::vector<std::string> warnings;
 };
 
 struct MissionResult {

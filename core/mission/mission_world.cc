@@ -129,6 +129,15 @@ Result<MissionGeometry> ForecastGeometry(const MissionRequest& request,
   world->depth_m = gridded->depths_m().front();
   world->obstacles = std::make_shared<const LandObstacles>(*gridded, world->depth_m);
   world->forecast_span = gridded->Span();
+  if (request.dive && request.dive->dive_to_m > DepthLevels(source.grid).back()) {
+    const double deepest = DepthLevels(source.grid).back();
+    world->warnings.push_back("the dive to " + FormatNumber(request.dive->dive_to_m) +
+                              " m goes below the deepest level of " + source.name + " (" +
+                              FormatNumber(deepest) +
+                              " m): where the water is deeper, the currents "
+                              "below " +
+                              FormatNumber(deepest) + " m are held at that level's values");
+  }
   if (request.beyond_forecast == BeyondForecast::kHoldLast) {
     world->field = std::make_shared<const HoldLastField>(gridded);
   } else {

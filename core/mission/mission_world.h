@@ -2,8 +2,10 @@
 //
 // For a forecast the frame is a LocalFrame centred on the mission, the field a GriddedCurrentField
 // built over the mission's area only (all its points, widened by a margin so routes can swing
-// wide), averaged over the dive band when the request has one, and held past its last step when
-// asked. For an analytic field the frame is the field's own.
+// wide), averaged over the dive band when the request has one (a band reaching below the
+// forecast's deepest level adds a warning to the world, which the plan carries: the currents there
+// are held at that level's values, dive_profile.h), and held past its last step when asked. For an
+// analytic field the frame is the field's own.
 #pragma once
 
 #include <memory>

@@ -54,8 +54,9 @@ struct Plan {
   std::vector<PlanWaypoint> waypoints;  // the start first, the last goal last
   std::vector<PlanLeg> legs;            // waypoints.size() - 1 of them
   double depart_time = 0.0;
-  double travel_time = 0.0;           // arrival at the last goal minus depart_time
-  std::vector<std::string> warnings;  // e.g. the last forecast step held from a given time
+  double travel_time = 0.0;  // arrival at the last goal minus depart_time
+  // e.g. the last forecast step held from a given time, a dive below the deepest level
+  std::vector<std::string> warnings;
   PlanStats stats;
 
   double arrival_time() const { return depart_time + travel_time; }

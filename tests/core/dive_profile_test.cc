@@ -377,6 +377,36 @@ TEST(DiveProfileTest, CurvilinearForecastIsAveragedTheSameWay) {
   }
 }
 
+// Below the file's deepest level (400 m) a column with water there has no floor the file shows:
+// the band goes on to dive_to_m with the current held at the 400 m value. A column whose floor is
+// 100 m (land below) turns there. Closed forms for the linear profile: over [0, 400] the mean is
+// the value at 200 m; held from 400 to 600 m it adds the 400 m value for the last third.
+TEST(DiveProfileTest, BelowTheDeepestLevelTheCurrentIsHeldAtItsValue) {
+  const ForecastData data =
+      MakeForecast(kLevels, LinearU, LinearV, [](std::size_t column) -> std::optional<std::size_t> {
+        return column == 1 ? 2 : kLevels.size() - 1;  // column 1: floor at 100 m
+      });
+  const Result<ForecastData> averaged =
+      AverageOverDiveBand(data, DiveProfile{.climb_to_m = 0.0, .dive_to_m = 600.0});
+  ASSERT_TRUE(averaged.ok()) << averaged.status().ToString();
+  for (std::size_t t = 0; t < kNTime; ++t) {
+    const double held_u =
+        ((2.0 * LinearMean(LinearU, t, 0, 0.0, 400.0)) + LinearU(t, 400.0, 0)) / 3.0;
+    const double held_v =
+        ((2.0 * LinearMean(LinearV, t, 0, 0.0, 400.0)) + LinearV(t, 400.0, 0)) / 3.0;
+    EXPECT_NEAR(U(*averaged, t, 0), held_u, kFloatTolerance) << t;
+    EXPECT_NEAR(V(*averaged, t, 0), held_v, kFloatTolerance) << t;
+    EXPECT_NEAR(U(*averaged, t, 1), LinearMean(LinearU, t, 1, 0.0, 100.0), kFloatTolerance) << t;
+  }
+  // A band wholly below the deepest level: the 400 m current; the 100 m column is land.
+  const Result<ForecastData> deep =
+      AverageOverDiveBand(data, DiveProfile{.climb_to_m = 500.0, .dive_to_m = 700.0});
+  ASSERT_TRUE(deep.ok()) << deep.status().ToString();
+  EXPECT_NEAR(U(*deep, 0, 0), LinearU(0, 400.0, 0), kFloatTolerance);
+  EXPECT_TRUE(deep->IsWater(0, 0, 0));
+  EXPECT_FALSE(deep->IsWater(0, 0, 1));
+}
+
 // The real CMEMS file: 22 z-levels, 0.49 to 92.3 m. The reference is an independent dense
 // midpoint quadrature of the linear interpolant of the column the reader returns.
 double InterpolantAt(const std::vector<double>& levels, const std::vector<double>& values,
@@ -427,7 +457,9 @@ TEST(DiveProfileTest, FrenchCoastColumnsMatchAQuadratureOfTheReadersValues) {
   ASSERT_TRUE(shallow_column.has_value());
 
   // A band from 5 to 60 m, and the default one from the surface (above the first level, 0.49 m,
-  // the current is constant) to 200 m, cut at every column's floor.
+  // the current is constant) to 200 m: cut at the floor of the shallow column; the full-depth
+  // column has no floor in the file, so its band goes on to 200 m, the current held below 92.3 m
+  // (InterpolantAt holds the last value).
   for (const DiveProfile& profile :
        {DiveProfile{.climb_to_m = 5.0, .dive_to_m = 60.0}, DiveProfile{}}) {
     const Result<ForecastData> averaged = AverageOverDiveBand(data, profile);
@@ -437,7 +469,9 @@ TEST(DiveProfileTest, FrenchCoastColumnsMatchAQuadratureOfTheReadersValues) {
       const std::size_t i = c % data.n_lon();
       const std::vector<double> levels(
           data.depth_m.begin(), data.depth_m.begin() + static_cast<std::ptrdiff_t>(floor_of[c]));
-      const double bottom = std::min(profile.dive_to_m, levels.back());
+      const double bottom = floor_of[c] == data.n_depth()
+                                ? profile.dive_to_m
+                                : std::min(profile.dive_to_m, levels.back());
       ASSERT_TRUE(averaged->IsWater(0, j, i));
       for (const std::size_t t : {std::size_t{0}, std::size_t{4}, std::size_t{8}}) {
         std::vector<double> u;

@@ -125,5 +125,21 @@ TEST_F(FileBytesTest, AFileModifiedJustBeforeTheReadIsReadAgainOnceSettled) {
   EXPECT_EQ(bytes->view(), std::string(1000, 'b'));
 }
 
+// A writer that replaces the file atomically (write, then rename) never disturbs a read: the
+// settled re-read goes through the file that was opened, which nobody writes, so a path renamed
+// over while it settles still loads its first version whole.
+TEST_F(FileBytesTest, AFileRenamedOverWhileItSettlesLoadsTheVersionThatWasOpened) {
+  SetModified(std::chrono::system_clock::now() + std::chrono::milliseconds(200));
+  const std::string other = (dir_ / "other.nc").string();
+  std::ofstream(other, std::ios::binary) << std::string(700, 'c');
+  int reads = 0;
+  const Result<FileBytes> bytes = ReadFileBytes(path_, "f.nc", 0, [&] {
+    if (++reads == 1) fs::rename(other, path_);
+  });
+  ASSERT_TRUE(bytes.ok()) << bytes.status().message();
+  EXPECT_EQ(reads, 2);
+  EXPECT_EQ(bytes->view(), std::string(1000, 'a'));
+}
+
 }  // namespace
 }  // namespace zermelo::core

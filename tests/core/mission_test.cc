@@ -6,7 +6,9 @@
 #include <cmath>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
+#include <variant>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -22,7 +24,9 @@ namespace zermelo::core {
 namespace {
 
 using test_util::kOceanDir;
+using ::testing::Contains;
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 const std::string kSlocumDir = test_paths::SharedDataDir() + "/slocum/";
 
@@ -190,6 +194,56 @@ TEST(MissionTest, GotoL90ThroughWcofsHoldsTheLastStepAndLoadsBack) {
     }
   }
   EXPECT_EQ(next, plan.waypoints.size());
+}
+
+// The French coast file's deepest level is 92.3 m and a Slocum dives to 200 m by default: the
+// plan says that the currents below 92.3 m are held at that level's values (the CLI prints plan
+// warnings). A dive within the file's levels plans without that warning.
+TEST(MissionTest, ADiveBelowTheDeepestLevelIsAWarningInThePlan) {
+  const std::string french = kOceanDir + "dataset_french_coast.nc";
+  if (!std::filesystem::exists(french)) GTEST_SKIP() << "no " << french;
+  Result<ForecastGrid> grid = LoadForecast(french);
+  ASSERT_TRUE(grid.ok()) << grid.status().ToString();
+  const auto& data = *std::get<std::shared_ptr<const ForecastData>>(*grid);
+  ASSERT_NEAR(data.depth_m.back(), 92.3, 0.05);
+  // A row of five columns with water at every level: start and goal 0.33 degrees apart.
+  std::optional<Vec2> start;
+  std::optional<Vec2> goal;
+  const auto deep = [&](std::size_t j, std::size_t i) {
+    for (std::size_t k = 0; k < data.n_depth(); ++k) {
+      if (!data.IsWater(k, j, i)) return false;
+    }
+    return true;
+  };
+  for (std::size_t j = 0; j < data.n_lat() && !start; ++j) {
+    for (std::size_t i = 0; i + 4 < data.n_lon() && !start; ++i) {
+      if (deep(j, i) && deep(j, i + 1) && deep(j, i + 2) && deep(j, i + 3) && deep(j, i + 4)) {
+        start = Vec2(data.lon_deg[i], data.lat_deg[j]);
+        goal = Vec2(data.lon_deg[i + 4], data.lat_deg[j]);
+      }
+    }
+  }
+  ASSERT_TRUE(start.has_value()) << "no five deep columns in a row";
+  MissionRequest request;
+  request.source = ForecastSource{"dataset_french_coast.nc", *grid, {}};
+  request.start = *start;
+  request.goals = {*goal};
+  request.speed = 0.5;
+  request.grid_spacing = test_support::SanitizerSpacing(3000.0);
+  request.beyond_forecast = BeyondForecast::kHoldLast;
+  request.dive = DiveProfile{};  // 200 m
+
+  const MissionResult deep_dive = Planned(request);
+  ASSERT_EQ(deep_dive.outcome, MissionOutcome::kReached) << deep_dive.reason;
+  EXPECT_THAT(deep_dive.plan.warnings,
+              Contains(HasSubstr("the dive to 200 m goes below the deepest level of "
+                                 "dataset_french_coast.nc (92.3")));
+  EXPECT_THAT(deep_dive.plan.warnings, Contains(HasSubstr("are held at that level's values")));
+
+  request.dive = DiveProfile{.climb_to_m = 0.0, .dive_to_m = 50.0};
+  const MissionResult shallow = Planned(request);
+  ASSERT_EQ(shallow.outcome, MissionOutcome::kReached) << shallow.reason;
+  EXPECT_THAT(shallow.plan.warnings, Not(Contains(HasSubstr("deepest level"))));
 }
 
 }  // namespace
