@@ -194,7 +194,7 @@ grpc::Status PlannerService::Admission() const {
 
 grpc::ServerUnaryReactor* PlannerService::SubmitUnary(
     grpc::CallbackServerContext* context, const char* method, const grpc::Status& refusal,
-    ForecastNeed need, std::function<grpc::Status(const Resolved&)> job) {
+    const ForecastNeed& need, std::function<grpc::Status(const Resolved&)> job) {
   const CallInfo call = StartCall(context, method);
   UnaryReactor* reactor = NewUnaryReactor(context, call);
   grpc::Status refused = Admission();
@@ -226,7 +226,7 @@ grpc::ServerUnaryReactor* PlannerService::SubmitUnary(
 template <typename Event>
 grpc::ServerWriteReactor<Event>* PlannerService::SubmitStream(
     grpc::CallbackServerContext* context, const char* method, const grpc::Status& refusal,
-    ForecastNeed need,
+    const ForecastNeed& need,
     std::function<grpc::Status(StreamReactor<Event>*, const CallInfo&, const Resolved&)> job) {
   const CallInfo call = StartCall(context, method);
   auto* reactor = new StreamReactor<Event>(context, [call](const grpc::Status& status) {

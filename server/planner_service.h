@@ -90,12 +90,12 @@ class PlannerService final : public v1::Planner::CallbackService {
   // holds no worker), then `job` runs on a worker with the resolution (an error included), an
   // exception escaping it becomes INTERNAL, and its status finishes the call.
   grpc::ServerUnaryReactor* SubmitUnary(grpc::CallbackServerContext* context, const char* method,
-                                        const grpc::Status& refusal, ForecastNeed need,
+                                        const grpc::Status& refusal, const ForecastNeed& need,
                                         std::function<grpc::Status(const Resolved&)> job);
   template <typename Event>
   grpc::ServerWriteReactor<Event>* SubmitStream(
       grpc::CallbackServerContext* context, const char* method, const grpc::Status& refusal,
-      ForecastNeed need,
+      const ForecastNeed& need,
       std::function<grpc::Status(StreamReactor<Event>*, const CallInfo&, const Resolved&)> job);
 
   ServerConfig config_;

@@ -2,7 +2,7 @@
 
 #include <cerrno>
 #include <chrono>
-#include <cstring>
+#include <system_error>
 #include <thread>
 
 #include <sys/stat.h>
@@ -17,12 +17,13 @@ using Nanoseconds = std::chrono::nanoseconds;
 
 constexpr std::chrono::seconds kClockSkew{10};  // a modification time this far ahead: not a tick
 
-// How long after a file's modification time its bytes are taken as settled: well over a tick of
-// the kernel's coarse clock (1 to 10 ms), or of the filesystem's time resolution when its times
-// are whole seconds (FAT keeps 2 s).
+// How long after a file's modification time its bytes are taken as settled: a read that starts
+// later than one tick of the kernel's coarse clock after that time (4 ms at HZ 250, 10 ms at the
+// lowest HZ, 100) would see any later write change the time. Filesystems with whole-second
+// times (FAT keeps 2 s) round down to their resolution.
 Nanoseconds SettlingTime(std::int64_t modified_ns) {
   if (modified_ns % 1000000000 == 0) return std::chrono::seconds(2);
-  return std::chrono::milliseconds(50);
+  return std::chrono::milliseconds(15);
 }
 
 std::int64_t NowNs() {
@@ -31,9 +32,14 @@ std::int64_t NowNs() {
       .count();
 }
 
+// strerror's text, thread-safely.
+std::string SystemError(int error) {
+  return std::error_code(error, std::generic_category()).message();
+}
+
 Status OpenError(const std::string& name, int error) {
   if (error == ENOENT || error == ENOTDIR) return NotFound(name + ": forecast file not found");
-  return InvalidArgument(name + ": cannot be read: " + std::strerror(error));
+  return InvalidArgument(name + ": cannot be read: " + SystemError(error));
 }
 
 Status Changed(const std::string& name, std::size_t expected, std::size_t got) {
@@ -67,7 +73,7 @@ Status ReadWhole(const WatchedFile& watched, const std::string& name, FileBytes&
     const ssize_t got =
         pread(watched.fd(), bytes.data() + done, size - done, static_cast<off_t>(done));
     if (got < 0 && errno == EINTR) continue;
-    if (got < 0) return InvalidArgument(name + ": cannot be read: " + std::strerror(errno));
+    if (got < 0) return InvalidArgument(name + ": cannot be read: " + SystemError(errno));
     if (got == 0) return Changed(name, size, done);  // it shrank
     done += static_cast<std::size_t>(got);
   }
@@ -77,7 +83,8 @@ Status ReadWhole(const WatchedFile& watched, const std::string& name, FileBytes&
 }  // namespace
 
 FileBytes::FileBytes(std::size_t size)
-    : data_(std::make_unique_for_overwrite<char[]>(size)), size_(size) {}
+    : data_(std::make_unique_for_overwrite<char[]>(size)),  // NOLINT(modernize-avoid-c-arrays)
+      size_(size) {}
 
 Result<FileBytes> ReadFileBytes(const std::string& path, const std::string& name,
                                 std::size_t max_bytes, const std::function<void()>& before_read) {

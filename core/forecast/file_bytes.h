@@ -27,20 +27,20 @@ class FileBytes {
   std::size_t size() const { return size_; }
 
  private:
-  std::unique_ptr<char[]> data_;
+  std::unique_ptr<char[]> data_;  // NOLINT(modernize-avoid-c-arrays): uninitialised, sized once
   std::size_t size_ = 0;
 };
 
 // The whole of the file at `path`, named `name` in messages. The open file's size and
-// modification time (fstat) must be the same before and after the read; a file modified less than
-// a settling time (50 ms; 2 s on a filesystem with whole-second times) before the read is read
-// again, through the same open file, once that time has passed, since a second change within one
-// tick of the kernel's file clock would leave its time unchanged. A file renamed over the path
-// meanwhile does not matter: the open file is one whole version. Errors: NOT_FOUND (no such file),
-// INVALID_ARGUMENT (a directory, not a regular file, unreadable), RESOURCE_EXHAUSTED (more than
-// max_bytes, from its size before anything is allocated; 0: no bound), UNAVAILABLE ("changed
-// while it was read": a retry after the writer is done succeeds). `before_read` (tests) runs
-// before each read of the bytes.
+// modification time (fstat) must be the same before and after the read. A file modified less
+// than a settling time before the read (15 ms, over a tick of the kernel's file clock; 2 s on a
+// filesystem with whole-second times) is read again through the same open file once that time
+// has passed, since a second change within one tick would leave its time unchanged; a file
+// renamed over the path meanwhile does not matter (the open file is one whole version). Errors:
+// NOT_FOUND (no such file), INVALID_ARGUMENT (a directory, not a regular file, unreadable),
+// RESOURCE_EXHAUSTED (more than max_bytes, from its size before anything is allocated; 0: no
+// bound), UNAVAILABLE ("changed while it was read": a retry after the writer is done succeeds).
+// `before_read` (tests) runs before each read of the bytes.
 Result<FileBytes> ReadFileBytes(const std::string& path, const std::string& name,
                                 std::size_t max_bytes,
                                 const std::function<void()>& before_read = {});

@@ -74,7 +74,7 @@ class ViewBuffer : public std::streambuf {
     return {target};
   }
   pos_type seekpos(pos_type position, std::ios_base::openmode which) override {
-    return seekoff(off_type(position), std::ios_base::beg, which);
+    return seekoff(static_cast<off_type>(position), std::ios_base::beg, which);
   }
 };
 

@@ -56,11 +56,18 @@ add_executable(zermelo-load-bench server_load_bench.cc)
 target_link_libraries(zermelo-load-bench PRIVATE zermelo_server_lib CLI11::CLI11 zermelo_warnings)
 target_link_libraries(zermelo-load-bench PRIVATE zermelo_test_paths)
 
+# zermelo-read-bench: a forecast's load time through netCDF-C's file access and through memory
+# (LoadForecast reads the bytes once and parses them with nc_open_mem), side by side on the real
+# files. Run by hand (release or ci build).
+add_executable(zermelo-read-bench read_bench.cc)
+target_link_libraries(zermelo-read-bench PRIVATE
+  zermelo::core CLI11::CLI11 zermelo_warnings zermelo_test_paths)
+
 # Without ZERMELO_BUILD_BENCHMARKS the programs above are built only when asked for by name, except
 # zermelo-forecast-bench wherever its ctest (forecast_bench_json) runs.
 if(NOT ZERMELO_BUILD_BENCHMARKS)
   set_target_properties(zermelo-bench zermelo-route-bench zermelo-corridor-bench
-    zermelo-departure-bench zermelo-load-bench PROPERTIES EXCLUDE_FROM_ALL TRUE)
+    zermelo-departure-bench zermelo-load-bench zermelo-read-bench PROPERTIES EXCLUDE_FROM_ALL TRUE)
   get_test_property(forecast_bench_json DISABLED forecast_bench_disabled)
   if(forecast_bench_disabled)
     set_target_properties(zermelo-forecast-bench PROPERTIES EXCLUDE_FROM_ALL TRUE)

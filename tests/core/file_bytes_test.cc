@@ -3,6 +3,7 @@
 // deterministic.
 #include "core/forecast/file_bytes.h"
 
+#include <array>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -39,9 +40,10 @@ class FileBytesTest : public ::testing::Test {
   void SetModified(std::chrono::system_clock::time_point when) const {
     const auto ns =
         std::chrono::duration_cast<std::chrono::nanoseconds>(when.time_since_epoch()).count();
-    const timespec time{static_cast<time_t>(ns / 1000000000), static_cast<long>(ns % 1000000000)};
-    const timespec both[2] = {time, time};
-    ASSERT_EQ(utimensat(AT_FDCWD, path_.c_str(), both, 0), 0);
+    const timespec time{static_cast<time_t>(ns / 1000000000),
+                        static_cast<decltype(timespec::tv_nsec)>(ns % 1000000000)};
+    const std::array<timespec, 2> both = {time, time};
+    ASSERT_EQ(utimensat(AT_FDCWD, path_.c_str(), both.data(), 0), 0);
   }
 
   fs::path dir_;

@@ -14,8 +14,7 @@ and plans run, and checks that
 Cases:
   replaced          forecast files replaced atomically (by an identical copy, by another valid
                     file and back) during loads and plans
-  replaced_in_place a netCDF-4 file rewritten in place during loads and plans. NEEDS the fix
-                    that truncated_during_load needs.
+  replaced_in_place a netCDF-4 file rewritten in place during loads and plans
   deleted           forecast files deleted (and put back) during loads and plans
   truncated_nc4     netCDF-4 files truncated, then reloaded: the reloads fail naming the file,
                     the old copy keeps being served
@@ -24,8 +23,8 @@ Cases:
                     file serves no plan from it. NEEDS the fix of issue 14 defect 2.
   truncated_during_load
                     RTOFS (classic) and WCOFS (netCDF-4) truncated and restored while loads read
-                    them: never a load of zero-filled data. NEEDS a fix beyond defect 2: a size
-                    check that also holds when the file shrinks while it is read.
+                    them: never a load of zero-filled data (LoadForecast parses a checked copy of
+                    the bytes: core/forecast/file_bytes.h)
   stalled_reader    clients that stop reading a stream (the result bigger than the flow-control
                     window): workers stay free, and the result arrives whole when they read again;
                     a stalled client that disconnects frees its call
@@ -380,9 +379,9 @@ def case_replaced(args):
 
 def replaced_in_place(args):
     """WCOFS (netCDF-4) rewritten in place (truncated to nothing, then written again in 64 KB
-    steps) while loads and plans run: each load holds the whole file or fails naming it. A load
-    that opened the whole file and reads on while it is cut sees zeros past the new end (HDF5's
-    sec2 driver fills them in): this NEEDS the same fix as truncated_during_load."""
+    steps) while loads and plans run: each load holds the whole file or fails naming it, and the
+    server survives (netCDF-C and HDF5 crashed on bytes changing under them before loads parsed
+    a checked copy of the bytes)."""
     case = Case(args, "replaced_in_place", ["WCOFS_subset.nc"])
     c = case.checks
     refs = {"wcofs": case.plan("wcofs")[2]}
