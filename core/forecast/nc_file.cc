@@ -18,6 +18,11 @@
 namespace zermelo::core {
 namespace {
 
+// netCDF-C's own chunk cache for the files it opens (CHUNK_CACHE_SIZE, _NELEMS, _PREEMPTION).
+constexpr std::size_t kChunkCacheBytes = std::size_t{16} << 20;
+constexpr std::size_t kChunkCacheSlots = 4133;
+constexpr float kChunkCachePreemption = 0.75F;
+
 // Serialises every netCDF-C call in the process (netcdf-c#1373).
 std::mutex& NetcdfMutex() {
   static std::mutex mutex;
@@ -144,6 +149,23 @@ Result<NcFile> NcFile::OpenMemory(const std::string& name, std::string_view byte
     return InvalidArgument(name + ": cannot open as netCDF (not a netCDF file, truncated or " +
                            "unreadable): " + Describe(rc, hdf5_cause, name, name));
   }
+  // HDF5 gives a file image its default 1 MiB chunk cache, not the 16 MiB netCDF-C gives a file
+  // it opens: a chunk bigger than that (the French coast file's are 1.2 MB) is inflated again
+  // for every slab read, 9 times slower (zermelo-read-bench). The file's cache, per variable.
+  Locked([&] {
+    int format = 0;
+    int n_vars = 0;
+    if (nc_inq_format(ncid, &format) != NC_NOERR ||
+        (format != NC_FORMAT_NETCDF4 && format != NC_FORMAT_NETCDF4_CLASSIC) ||
+        nc_inq_nvars(ncid, &n_vars) != NC_NOERR) {
+      return 0;
+    }
+    for (int varid = 0; varid < n_vars; ++varid) {
+      nc_set_var_chunk_cache(ncid, varid, kChunkCacheBytes, kChunkCacheSlots,
+                             kChunkCachePreemption);
+    }
+    return 0;
+  });
   return NcFile(ncid, name, name);
 }
 
