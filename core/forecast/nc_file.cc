@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <fstream>
 #include <mutex>
-#include <sstream>
+#include <streambuf>
 #include <system_error>
 #include <utility>
 
@@ -17,6 +17,11 @@
 
 namespace zermelo::core {
 namespace {
+
+// netCDF-C's own chunk cache for the files it opens (CHUNK_CACHE_SIZE, _NELEMS, _PREEMPTION).
+constexpr std::size_t kChunkCacheBytes = std::size_t{16} << 20;
+constexpr std::size_t kChunkCacheSlots = 4133;
+constexpr float kChunkCachePreemption = 0.75F;
 
 // Serialises every netCDF-C call in the process (netcdf-c#1373).
 std::mutex& NetcdfMutex() {
@@ -52,6 +57,31 @@ bool IsClassicMagic(std::string_view bytes) {
   return bytes.size() >= 4 && bytes.substr(0, 3) == "CDF" &&
          (bytes[3] == '\x01' || bytes[3] == '\x02' || bytes[3] == '\x05');
 }
+
+// An istream over bytes it does not copy: the classic header check reads the caller's buffer.
+class ViewBuffer : public std::streambuf {
+ public:
+  explicit ViewBuffer(std::string_view bytes) {
+    // Read only: the get area is char* by the standard's signature.
+    char* begin = const_cast<char*>(bytes.data());
+    setg(begin, begin, begin + bytes.size());
+  }
+
+ protected:
+  pos_type seekoff(off_type offset, std::ios_base::seekdir direction,
+                   std::ios_base::openmode /*which*/) override {
+    off_type base = 0;
+    if (direction == std::ios_base::cur) base = gptr() - eback();
+    if (direction == std::ios_base::end) base = egptr() - eback();
+    const off_type target = base + offset;
+    if (target < 0 || target > egptr() - eback()) return {off_type{-1}};
+    setg(eback(), eback() + target, egptr());
+    return {target};
+  }
+  pos_type seekpos(pos_type position, std::ios_base::openmode which) override {
+    return seekoff(static_cast<off_type>(position), std::ios_base::beg, which);
+  }
+};
 
 bool StartsClassic(const std::string& path) {
   std::ifstream file(path, std::ios::binary);
@@ -93,7 +123,8 @@ Result<NcFile> NcFile::Open(const std::string& path, const std::string& name) {
 Result<NcFile> NcFile::OpenMemory(const std::string& name, std::string_view bytes) {
   // The same checks as Open, before netCDF-C sees the bytes.
   if (IsClassicMagic(bytes)) {
-    std::istringstream in(std::string(bytes), std::ios::binary);
+    ViewBuffer view(bytes);
+    std::istream in(&view);
     const Result<std::uint64_t> end = ClassicDataEnd(in, name);
     if (!end.ok()) return end.status();
     if (*end > bytes.size()) {
@@ -102,13 +133,15 @@ Result<NcFile> NcFile::OpenMemory(const std::string& name, std::string_view byte
                              " bytes (" + std::to_string(*end - bytes.size()) + " missing)");
     }
   }
-  // A copy: nc_open_mem takes a mutable buffer, and netCDF-C reads it until nc_close (a moved
-  // vector keeps its buffer).
-  std::vector<char> memory(bytes.begin(), bytes.end());
+  // No copy: nc_open_mem locks the caller's memory (NC_MEMIO_LOCKED: never freed or
+  // reallocated) and, opened NC_NOWRITE, neither netCDF-C nor HDF5's core driver writes to it
+  // (forecast_memory_test reads from a read-only mapping); the pointer is mutable only in the
+  // signature.
+  void* memory = const_cast<char*>(bytes.data());
   int ncid = -1;
   std::string hdf5_cause;
   const int rc = Locked([&] {
-    const int result = nc_open_mem(name.c_str(), NC_NOWRITE, memory.size(), memory.data(), &ncid);
+    const int result = nc_open_mem(name.c_str(), NC_NOWRITE, bytes.size(), memory, &ncid);
     hdf5_cause = LastHdf5Error();
     return result;
   });
@@ -116,14 +149,30 @@ Result<NcFile> NcFile::OpenMemory(const std::string& name, std::string_view byte
     return InvalidArgument(name + ": cannot open as netCDF (not a netCDF file, truncated or " +
                            "unreadable): " + Describe(rc, hdf5_cause, name, name));
   }
-  return NcFile(ncid, name, name, std::move(memory));
+  // HDF5 gives a file image its default 1 MiB chunk cache, not the 16 MiB netCDF-C gives a file
+  // it opens: a chunk bigger than that (the French coast file's are 1.2 MB) is inflated again
+  // for every slab read, 9 times slower (zermelo-read-bench). The file's cache, per variable.
+  Locked([&] {
+    int format = 0;
+    int n_vars = 0;
+    if (nc_inq_format(ncid, &format) != NC_NOERR ||
+        (format != NC_FORMAT_NETCDF4 && format != NC_FORMAT_NETCDF4_CLASSIC) ||
+        nc_inq_nvars(ncid, &n_vars) != NC_NOERR) {
+      return 0;
+    }
+    for (int varid = 0; varid < n_vars; ++varid) {
+      nc_set_var_chunk_cache(ncid, varid, kChunkCacheBytes, kChunkCacheSlots,
+                             kChunkCachePreemption);
+    }
+    return 0;
+  });
+  return NcFile(ncid, name, name);
 }
 
 NcFile::NcFile(NcFile&& other) noexcept
     : ncid_(std::exchange(other.ncid_, -1)),
       path_(std::move(other.path_)),
-      name_(std::move(other.name_)),
-      memory_(std::move(other.memory_)) {}
+      name_(std::move(other.name_)) {}
 
 NcFile& NcFile::operator=(NcFile&& other) noexcept {
   if (this != &other) {
@@ -131,7 +180,6 @@ NcFile& NcFile::operator=(NcFile&& other) noexcept {
     ncid_ = std::exchange(other.ncid_, -1);
     path_ = std::move(other.path_);
     name_ = std::move(other.name_);
-    memory_ = std::move(other.memory_);
   }
   return *this;
 }
