@@ -3,12 +3,15 @@
 # per line.
 add_library(zermelo_server_lib STATIC
   auth.cc
+  connection_settings.cc
   forecast_cache.cc
   forecast_catalog.cc
   forecast_description.cc
   listen_failure.cc
+  log_format.cc
   planner_service.cc
   request_conversion.cc
+  request_id.cc
   result_conversion.cc
   server_config.cc
   signal_watcher.cc
@@ -21,7 +24,7 @@ add_library(zermelo::server ALIAS zermelo_server_lib)
 find_package(OpenSSL REQUIRED)
 target_link_libraries(zermelo_server_lib
   PUBLIC zermelo::core zermelo::proto gRPC::grpc++ CLI11::CLI11 spdlog::spdlog
-  PRIVATE zermelo_warnings OpenSSL::Crypto)
+  PRIVATE zermelo_warnings OpenSSL::Crypto nlohmann_json::nlohmann_json)
 
 add_executable(zermelo-server main.cc)
 target_link_libraries(zermelo-server PRIVATE zermelo_server_lib gRPC::grpc++_reflection zermelo_warnings)

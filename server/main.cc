@@ -15,13 +15,14 @@
 #include <grpcpp/grpcpp.h>
 #include <grpcpp/health_check_service_interface.h>
 #include <spdlog/cfg/env.h>
-#include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
 #include "server/auth.h"
+#include "server/connection_settings.h"
 #include "server/forecast_cache.h"
 #include "server/forecast_catalog.h"
 #include "server/listen_failure.h"
+#include "server/log_format.h"
 #include "server/message_limits.h"
 #include "server/planner_service.h"
 #include "server/server_config.h"
@@ -107,6 +108,7 @@ int Serve(const ServerConfig& config) {
   // gRPC sets SO_REUSEPORT by default: a second server on a busy port would start and take part
   // of the first one's calls. Without it the bind fails.
   builder.AddChannelArgument(GRPC_ARG_ALLOW_REUSEPORT, 0);
+  ApplyConnectionSettings(config.connection, config.max_deadline_s, &builder);
   builder.AddListeningPort(config.listen, *credentials, &port);
   builder.SetMaxSendMessageSize(static_cast<int>(kMaxSendMessageBytes));
   builder.RegisterService(&service);
@@ -163,10 +165,12 @@ int main(int argc, char** argv) {
     if (parsed.exit_code != 0) std::cerr << parsed.message << "\n";
     return parsed.exit_code;
   }
-  auto logger = spdlog::stderr_color_mt("zermelo-server");
-  spdlog::set_default_logger(logger);
-  spdlog::set_pattern("%Y-%m-%dT%H:%M:%S.%e %^%l%$ %v");
+  // Validate() accepted the format, so it parses.
+  spdlog::set_default_logger(zermelo::server::MakeStderrLogger(
+      "zermelo-server", zermelo::server::ParseLogFormat(parsed.config->log_format)
+                            .value_or(zermelo::server::LogFormat::kText)));
   spdlog::set_level(spdlog::level::from_str(parsed.config->log_level));
   spdlog::cfg::load_env_levels();
+  zermelo::server::RouteGrpcLogsToSpdlog();
   return zermelo::server::Serve(*parsed.config);
 }

@@ -16,8 +16,10 @@
 #include "core/mission/mission.h"
 #include "core/mission/sample_currents.h"
 #include "server/forecast_description.h"
+#include "server/log_format.h"
 #include "server/message_limits.h"
 #include "server/request_conversion.h"
+#include "server/request_id.h"
 #include "server/result_conversion.h"
 #include "server/status_mapping.h"
 #include "server/stream_reactor.h"
@@ -29,7 +31,7 @@ using Clock = std::chrono::steady_clock;
 
 struct PlannerService::CallInfo {
   const char* method = "";
-  std::uint64_t id = 0;
+  std::string request_id;
   std::string peer;
   Clock::time_point started;
   Clock::time_point deadline;  // the client's, capped by config.max_deadline_s
@@ -37,19 +39,23 @@ struct PlannerService::CallInfo {
 
 namespace {
 
-// The message echoes client input (ids, file names): escaped, so that it stays one log line.
-void LogCall(const char* method, std::uint64_t id, const std::string& peer,
+// The fields of every line logged about a call, from any thread.
+std::vector<LogField> CallFields(const char* method, const std::string& request_id) {
+  return {LogField::Text("method", method), LogField::Text("request_id", request_id)};
+}
+
+// The call's one info line. The formatter escapes the fields: the status message echoes client
+// input (ids, file names), which must not forge a line.
+void LogCall(const char* method, const std::string& request_id, const std::string& peer,
              Clock::time_point started, const grpc::Status& status) {
-  const double latency_ms =
-      std::chrono::duration<double, std::milli>(Clock::now() - started).count();
-  if (status.ok()) {
-    spdlog::info("rpc method={} id={} peer={} code=OK latency_ms={:.1f}", method, id,
-                 core::EscapeText(peer), latency_ms);
-  } else {
-    spdlog::info("rpc method={} id={} peer={} code={} latency_ms={:.1f} message=\"{}\"", method, id,
-                 core::EscapeText(peer), CodeName(status.error_code()), latency_ms,
-                 core::EscapeText(status.error_message(), kMaxStatusMessageBytes));
-  }
+  std::vector<LogField> fields = CallFields(method, request_id);
+  fields.push_back(LogField::Text("code", std::string(CodeName(status.error_code()))));
+  fields.push_back(LogField::Number(
+      "duration_ms", std::chrono::duration<double, std::milli>(Clock::now() - started).count(), 1));
+  fields.push_back(LogField::Text("peer", peer));
+  if (!status.ok()) fields.push_back(LogField::Text("error", status.error_message()));
+  const ScopedLogFields scope(std::move(fields));
+  spdlog::info("rpc");
 }
 
 // gRPC cancels a call whose deadline passed, so a cancellation at the deadline is the deadline.
@@ -71,15 +77,15 @@ grpc::Status FromCore(const core::Status& status, const core::StopCondition& sto
   return ToGrpcStatus(status);
 }
 
-// Runs a worker's body; an escaping exception is a bug: INTERNAL, logged, never sent.
-grpc::Status Guarded(const char* method, std::uint64_t id,
-                     const std::function<grpc::Status()>& body) {
+// Runs a worker's body (within its call's log fields); an escaping exception is a bug:
+// INTERNAL, logged, never sent.
+grpc::Status Guarded(const std::function<grpc::Status()>& body) {
   try {
     return body();
   } catch (const std::exception& e) {
-    spdlog::error("rpc method={} id={} threw: {}", method, id, core::EscapeText(e.what(), 4096));
+    spdlog::error("rpc threw: {}", core::EscapeText(e.what(), 4096));
   } catch (...) {
-    spdlog::error("rpc method={} id={} threw a non-standard exception", method, id);
+    spdlog::error("rpc threw a non-standard exception");
   }
   return {grpc::StatusCode::INTERNAL, "internal error (logged by the server)"};
 }
@@ -164,8 +170,16 @@ PlannerService::CallInfo PlannerService::StartCall(grpc::CallbackServerContext* 
                                                    const char* method) {
   CallInfo call;
   call.method = method;
-  call.id = next_request_id_.fetch_add(1);
+  RequestId request_id = TakeRequestId(context->client_metadata());
+  call.request_id = std::move(request_id.id);
+  // Before any Finish: the id reaches the client with the status, so that its error message can
+  // name the log lines about the call.
+  context->AddTrailingMetadata(kRequestIdKey, call.request_id);
   call.peer = context->peer();
+  if (!request_id.refused.empty()) {
+    const ScopedLogFields scope(CallFields(method, call.request_id));
+    spdlog::warn("{}; using a generated id", request_id.refused);
+  }
   call.started = Clock::now();
   const auto cap = std::chrono::duration_cast<Clock::duration>(
       std::chrono::duration<double>(config_.max_deadline_s));
@@ -182,7 +196,7 @@ PlannerService::CallInfo PlannerService::StartCall(grpc::CallbackServerContext* 
 UnaryReactor* PlannerService::NewUnaryReactor(grpc::CallbackServerContext* context,
                                               const CallInfo& call) {
   return new UnaryReactor(context, [call](const grpc::Status& status) {
-    LogCall(call.method, call.id, call.peer, call.started, status);
+    LogCall(call.method, call.request_id, call.peer, call.started, status);
   });
 }
 
@@ -204,11 +218,11 @@ grpc::ServerUnaryReactor* PlannerService::SubmitUnary(grpc::CallbackServerContex
     return reactor;
   }
   const bool admitted = queue_->TrySubmit([this, reactor, call, job = std::move(job)] {
+    const ScopedLogFields fields(CallFields(call.method, call.request_id));
     // A call that waited in the queue past its deadline, or was cancelled there, does no work.
     const core::StopCondition stop(reactor->stop_token(), call.deadline);
-    reactor->Complete(stop.ShouldStop()
-                          ? StopStatus(stop, call.deadline)
-                          : WithoutServerPaths(Guarded(call.method, call.id, job), server_dirs_));
+    reactor->Complete(stop.ShouldStop() ? StopStatus(stop, call.deadline)
+                                        : WithoutServerPaths(Guarded(job), server_dirs_));
   });
   if (!admitted) reactor->Complete(Busy(*queue_));
   return reactor;
@@ -220,7 +234,7 @@ grpc::ServerWriteReactor<Event>* PlannerService::SubmitStream(
     std::function<grpc::Status(StreamReactor<Event>*, const CallInfo&)> job) {
   const CallInfo call = StartCall(context, method);
   auto* reactor = new StreamReactor<Event>(context, [call](const grpc::Status& status) {
-    LogCall(call.method, call.id, call.peer, call.started, status);
+    LogCall(call.method, call.request_id, call.peer, call.started, status);
   });
   grpc::Status refused = Admission();
   if (refused.ok()) refused = refusal;
@@ -229,8 +243,9 @@ grpc::ServerWriteReactor<Event>* PlannerService::SubmitStream(
     return reactor;
   }
   const bool admitted = queue_->TrySubmit([this, reactor, call, job = std::move(job)] {
-    reactor->Complete(WithoutServerPaths(
-        Guarded(call.method, call.id, [&] { return job(reactor, call); }), server_dirs_));
+    const ScopedLogFields fields(CallFields(call.method, call.request_id));
+    reactor->Complete(
+        WithoutServerPaths(Guarded([&] { return job(reactor, call); }), server_dirs_));
   });
   if (!admitted) reactor->Complete(Busy(*queue_));
   return reactor;

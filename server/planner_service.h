@@ -5,12 +5,14 @@
 // Each call's deadline (capped by config.max_deadline_s, which also applies to calls without
 // one) and its cancellation become the core::StopCondition the search polls, so a cancelled plan
 // frees its worker promptly. Forecasts come from the ForecastCache (loaded once, shared,
-// immutable) or are built in ("jet"). One info log line per call: method, request id, peer,
-// code, latency_ms. Thread-safe; must outlive the grpc::Server it is registered with.
+// immutable) or are built in ("jet"). One info log line per call: method, request id, code,
+// duration_ms, peer (server/log_format.h); lines logged by a call's work carry its method and
+// request id. Each call's request id (the client's x-request-id, or a new one: request_id.h) is
+// returned in its trailing metadata. Thread-safe; must outlive the grpc::Server it is
+// registered with.
 #pragma once
 
 #include <atomic>
-#include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
@@ -81,7 +83,6 @@ class PlannerService final : public v1::Planner::CallbackService {
   std::vector<BuiltinField> builtins_;
   std::vector<std::string> server_dirs_;  // the forecast directory's names, cut from statuses
   std::atomic<bool> shutting_down_{false};
-  std::atomic<std::uint64_t> next_request_id_{1};
 };
 
 }  // namespace zermelo::server

@@ -18,6 +18,7 @@
 #include <CLI/CLI.hpp>
 
 #include "core/common/usable_cpus.h"
+#include "server/log_format.h"
 
 namespace zermelo::server {
 namespace {
@@ -234,7 +235,11 @@ core::Status ServerConfig::Validate() const {
     return core::InvalidArgument(Name("log_level", "log-level") + "'" + log_level +
                                  "' is not one of trace, debug, info, warn, error, critical, off");
   }
-  return core::OkStatus();
+  if (!ParseLogFormat(log_format)) {
+    return core::InvalidArgument(Name("log_format", "log-format") + "'" + log_format +
+                                 "' is not one of text, json");
+  }
+  return connection.Validate(max_deadline_s);
 }
 
 ParsedConfig ParseServerConfig(int argc, const char* const* argv) {
@@ -302,6 +307,10 @@ ParsedConfig ParseServerConfig(int argc, const char* const* argv, std::ostream& 
   env(app.add_option("--log-level", config.log_level,
                      "trace, debug, info, warn, error, critical or off")
           ->capture_default_str());
+  env(app.add_option("--log-format", config.log_format,
+                     "text, or json (one object per line, for log collectors); UTC times")
+          ->capture_default_str());
+  AddConnectionFlags(app, &config.connection, env);
 
   ParsedConfig parsed;
   try {

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/common/status.h"
+#include "server/connection_settings.h"
 
 namespace zermelo::server {
 
@@ -34,6 +35,8 @@ struct ServerConfig {
   bool insecure = false;           // allow plaintext on a non-loopback address
   bool builtins = true;            // serve the built-in analytic fields ("jet")
   std::string log_level = "info";  // trace, debug, info, warn, error, critical, off
+  std::string log_format = "text";  // text or json (server/log_format.h)
+  ConnectionSettings connection;    // keepalive and connection age (--keepalive-time, ...)
 
   // pool_threads, or the hardware's thread count (at least 1) when it is 0.
   int ResolvedPoolThreads() const;
