@@ -8,9 +8,11 @@ add_library(zermelo_client_lib STATIC
   exit_codes.cc
   forecast_text.cc
   json_output.cc
+  keepalive.cc
   output_files.cc
   plan_table.cc
   progress_bar.cc
+  request_id.cc
   text_table.cc
   time_text.cc)
 add_library(zermelo::client_lib ALIAS zermelo_client_lib)

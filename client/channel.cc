@@ -10,6 +10,8 @@
 #include <grpcpp/support/channel_arguments.h>
 
 #include "client/exit_codes.h"
+#include "client/keepalive.h"
+#include "client/request_id.h"
 
 namespace zermelo::client {
 namespace {
@@ -27,6 +29,7 @@ std::string ReadFile(const std::string& flag, const std::string& path) {
 std::shared_ptr<grpc::Channel> MakeChannel(const CommonFlags& flags) {
   if (flags.server.empty()) throw UsageError("--server: must be HOST:PORT");
   grpc::ChannelArguments arguments;
+  SetKeepalive(&arguments);
   if (!flags.tls) {
     if (!flags.ca_file.empty() || !flags.cert_file.empty() || !flags.key_file.empty()) {
       throw UsageError("--tls: needed with --ca, --cert and --key");
@@ -76,8 +79,9 @@ std::string ReadToken(const CommonFlags& flags) {
 }
 
 void PrepareContext(grpc::ClientContext* context, const std::string& token,
-                    std::optional<double> timeout_s) {
+                    const std::string& request_id, std::optional<double> timeout_s) {
   if (!token.empty()) context->AddMetadata("authorization", "Bearer " + token);
+  if (!request_id.empty()) context->AddMetadata(kRequestIdKey, request_id);
   if (timeout_s) {
     context->set_deadline(std::chrono::system_clock::now() +
                           std::chrono::duration_cast<std::chrono::system_clock::duration>(

@@ -22,8 +22,9 @@ std::shared_ptr<grpc::Channel> MakeChannel(const CommonFlags& flags);
 // and no --tls: over plaintext anyone on the path could read it.
 std::string ReadToken(const CommonFlags& flags);
 
-// Puts the token ("authorization: Bearer <token>", if any) and the deadline (if any) on a call.
+// Puts the token ("authorization: Bearer <token>", if any), the request id ("x-request-id", if
+// not empty) and the deadline (if any) on a call.
 void PrepareContext(grpc::ClientContext* context, const std::string& token,
-                    std::optional<double> timeout_s);
+                    const std::string& request_id, std::optional<double> timeout_s);
 
 }  // namespace zermelo::client

@@ -126,6 +126,9 @@ void AddCommonFlags(CLI::App* command, CommonFlags* flags) {
                       "expect this name in the server's certificate (for tests)");
   command->add_option("--token-file", flags->token_file,
                       "file holding the bearer token (else env ZERMELO_TOKEN)");
+  command->add_option("--request-id", flags->request_id,
+                      "send this x-request-id (up to 128 printable ASCII characters) on the calls "
+                      "instead of a new random one; errors print it, and the server logs it");
   command->add_flag("--json", flags->json, "print one JSON document on stdout, for scripts");
   command->add_flag("--quiet,-q", flags->quiet, "no progress or sample lines on stderr");
 }

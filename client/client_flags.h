@@ -27,6 +27,7 @@ struct CommonFlags {
   std::string key_file;
   std::string tls_name;
   std::string token_file;  // else env ZERMELO_TOKEN
+  std::string request_id;  // x-request-id of the calls; empty: a new one per command
   bool json = false;
   bool quiet = false;
 };

@@ -17,6 +17,7 @@
 #include "client/output_files.h"
 #include "client/plan_table.h"
 #include "client/progress_bar.h"
+#include "client/request_id.h"
 #include "client/shown_text.h"
 #include "grpc/health/v1/health.grpc.pb.h"
 #include "zermelo/v1/planner.grpc.pb.h"
@@ -44,14 +45,19 @@ constexpr const char* kFooter = R"(Exit codes:
 // A call that ended with a non-OK status.
 class RpcFailure : public std::runtime_error {
  public:
-  RpcFailure(std::string call, grpc::Status status)
-      : std::runtime_error(call), call_(std::move(call)), status_(std::move(status)) {}
+  RpcFailure(std::string call, grpc::Status status, std::string request_id)
+      : std::runtime_error(call),
+        call_(std::move(call)),
+        status_(std::move(status)),
+        request_id_(std::move(request_id)) {}
   const std::string& call() const { return call_; }
   const grpc::Status& status() const { return status_; }
+  const std::string& request_id() const { return request_id_; }
 
  private:
   std::string call_;
   grpc::Status status_;
+  std::string request_id_;
 };
 
 struct Io {
@@ -66,10 +72,17 @@ class Session {
       : flags_(flags),
         channel_(MakeChannel(flags)),
         token_(ReadToken(flags)),
+        request_id_(ChooseRequestId(flags.request_id)),
         planner_(v1::Planner::NewStub(channel_)) {}
 
   void Prepare(grpc::ClientContext* context, std::optional<double> default_timeout_s) const {
-    PrepareContext(context, token_, ParseTimeout(flags_.timeout, default_timeout_s));
+    PrepareContext(context, token_, request_id_, ParseTimeout(flags_.timeout, default_timeout_s));
+  }
+
+  // The failure of the call made with `context` (which Prepare set up).
+  RpcFailure Failure(const std::string& call, const grpc::ClientContext& context,
+                     grpc::Status status) const {
+    return {call, std::move(status), RequestIdOf(context, request_id_)};
   }
 
   // `call` names the command in an error line ("plan failed: ...").
@@ -78,7 +91,7 @@ class Session {
     Prepare(&context, kListTimeoutS);
     v1::ListForecastsResponse response;
     const grpc::Status status = planner_->ListForecasts(&context, {}, &response);
-    if (!status.ok()) throw RpcFailure(call, status);
+    if (!status.ok()) throw Failure(call, context, status);
     return response;
   }
 
@@ -106,6 +119,7 @@ class Session {
   CommonFlags flags_;
   std::shared_ptr<grpc::Channel> channel_;
   std::string token_;
+  std::string request_id_;
   std::unique_ptr<v1::Planner::Stub> planner_;
 };
 
@@ -135,7 +149,7 @@ int RunLoad(const CommonFlags& common, const std::string& id, bool reload, const
   session.Prepare(&context, std::nullopt);
   v1::LoadForecastResponse response;
   const grpc::Status status = session.planner().LoadForecast(&context, request, &response);
-  if (!status.ok()) throw RpcFailure("load", status);
+  if (!status.ok()) throw session.Failure("load", context, status);
   if (common.json) {
     PrintJson(io, MessageToJson(response));
   } else {
@@ -182,8 +196,11 @@ int RunPlan(const CommonFlags& common, const PlanFlags& plan_flags, const Io& io
   }
   bar.Finish();
   const grpc::Status status = reader->Finish();
-  if (!status.ok()) throw RpcFailure("plan", status);
-  if (!result) throw RpcFailure("plan", {grpc::StatusCode::INTERNAL, "the stream had no result"});
+  if (!status.ok()) throw session.Failure("plan", context, status);
+  if (!result) {
+    throw session.Failure("plan", context,
+                          {grpc::StatusCode::INTERNAL, "the stream had no result"});
+  }
   return FinishPlan(common, plan_flags, *result, *result, FormatPlanResult(*result), io);
 }
 
@@ -212,9 +229,10 @@ int RunDeparture(const CommonFlags& common, const PlanFlags& plan_flags,
   }
   bar.Finish();
   const grpc::Status status = reader->Finish();
-  if (!status.ok()) throw RpcFailure("departure", status);
+  if (!status.ok()) throw session.Failure("departure", context, status);
   if (!result) {
-    throw RpcFailure("departure", {grpc::StatusCode::INTERNAL, "the stream had no result"});
+    throw session.Failure("departure", context,
+                          {grpc::StatusCode::INTERNAL, "the stream had no result"});
   }
   return FinishPlan(common, plan_flags, result->plan(), *result, FormatDepartureResult(*result),
                     io);
@@ -229,7 +247,7 @@ int RunSample(const CommonFlags& common, const SampleFlags& sample_flags, const 
   session.Prepare(&context, kListTimeoutS);
   v1::SampleCurrentsResponse response;
   const grpc::Status status = session.planner().SampleCurrents(&context, request, &response);
-  if (!status.ok()) throw RpcFailure("sample", status);
+  if (!status.ok()) throw session.Failure("sample", context, status);
   if (common.json) {
     PrintJson(io, MessageToJson(response));
   } else {
@@ -247,7 +265,7 @@ int RunHealth(const CommonFlags& common, const std::string& service, const Io& i
   session.Prepare(&context, kHealthTimeoutS);
   HealthCheckResponse response;
   const grpc::Status status = health->Check(&context, request, &response);
-  if (!status.ok()) throw RpcFailure("health", status);
+  if (!status.ok()) throw session.Failure("health", context, status);
   if (common.json) {
     PrintJson(io, MessageToJson(response));
   } else {
@@ -314,7 +332,8 @@ int RunZermelo(const std::vector<std::string>& args, std::ostream& out, std::ost
     if (sample->parsed()) return RunSample(common, sample_flags, io);
     if (health->parsed()) return RunHealth(common, service, io);
   } catch (const RpcFailure& failure) {
-    err << FormatRpcError(failure.call(), failure.status(), common.server) << '\n';
+    err << FormatRpcError(failure.call(), failure.status(), common.server, failure.request_id())
+        << '\n';
     return static_cast<int>(ExitCodeFor(failure.status().error_code()));
   } catch (const UsageError& error) {
     // Escaped here once: messages quote the server's ids and names, and the user's flags.

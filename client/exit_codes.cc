@@ -76,14 +76,16 @@ std::string StatusCodeName(grpc::StatusCode code) {
 }
 
 std::string FormatRpcError(std::string_view call, const grpc::Status& status,
-                           std::string_view server) {
+                           std::string_view server, std::string_view request_id) {
   std::string line =
       "zermelo: " + std::string(call) + " failed: " + StatusCodeName(status.error_code());
   if (!status.error_message().empty()) line += ": " + Shown(status.error_message());
   if (status.error_code() == grpc::StatusCode::RESOURCE_EXHAUSTED) {
     line += " (the server is busy: retry later)";
   }
-  line += " (server " + Shown(server) + ")";
+  line += " (server " + Shown(server);
+  if (!request_id.empty()) line += ", request id " + Shown(request_id);
+  line += ")";
   return line;
 }
 

@@ -35,9 +35,10 @@ ExitCode ExitCodeFor(grpc::StatusCode code);
 // The canonical upper-case name: "INVALID_ARGUMENT"; "CODE_42" for a number outside the list.
 std::string StatusCodeName(grpc::StatusCode code);
 
-// "zermelo: plan failed: INVALID_ARGUMENT: goals[0]: ... (server 127.0.0.1:50051)", no newline.
+// "zermelo: plan failed: INVALID_ARGUMENT: goals[0]: ... (server 127.0.0.1:50051, request id
+// 3f2a...)", no newline; without ", request id" when `request_id` is empty.
 std::string FormatRpcError(std::string_view call, const grpc::Status& status,
-                           std::string_view server);
+                           std::string_view server, std::string_view request_id = {});
 
 // Bad input found by the client before any call (exit code 2); the message names the flag.
 class UsageError : public std::runtime_error {
