@@ -183,10 +183,14 @@ add_subdirectory(plan)
 # Tests of the server library (tests/server/*_test.cc).
 add_executable(server_test
   server/auth_test.cc
+  server/connection_settings_test.cc
   server/forecast_cache_test.cc
   server/forecast_catalog_test.cc
   server/hostile_request_test.cc
+  server/log_format_test.cc
   server/planner_service_test.cc
+  server/request_id_service_test.cc
+  server/request_id_test.cc
   server/result_conversion_test.cc
   server/server_config_test.cc
   server/status_mapping_test.cc
@@ -194,7 +198,7 @@ add_executable(server_test
   server/work_queue_test.cc
 )
 target_link_libraries(server_test PRIVATE zermelo_server_lib zermelo_test_paths zermelo_test_pem
-  GTest::gtest_main zermelo_warnings)
+  GTest::gtest_main zermelo_warnings nlohmann_json::nlohmann_json)
 add_dependencies(server_test forecast_test_data)
 gtest_discover_tests(server_test DISCOVERY_TIMEOUT 60)
 

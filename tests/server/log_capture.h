@@ -12,9 +12,11 @@
 #include <spdlog/sinks/base_sink.h>
 #include <spdlog/spdlog.h>
 
+#include "server/log_format.h"
+
 namespace zermelo::server::test {
 
-// Keeps each formatted line ("level message").
+// Keeps each line as "level message" plus the text format's fields (" key=value ...").
 class LineSink : public spdlog::sinks::base_sink<std::mutex> {
  public:
   std::vector<std::string> Lines() {
@@ -28,6 +30,7 @@ class LineSink : public spdlog::sinks::base_sink<std::mutex> {
                      spdlog::level::to_string_view(msg.level).size());
     line += ' ';
     line.append(msg.payload.data(), msg.payload.size());
+    AppendTextFields(line);
     lines_.push_back(std::move(line));
   }
   void flush_() override {}
