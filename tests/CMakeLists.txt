@@ -203,9 +203,9 @@ add_dependencies(server_test forecast_test_data)
 gtest_discover_tests(server_test DISCOVERY_TIMEOUT 60)
 
 # The real zermelo-server process (signals, a busy port, TLS files, --help), with the real CLI.
-add_executable(server_process_test server/server_process_test.cc)
+add_executable(server_process_test server/log_process_test.cc server/server_process_test.cc)
 target_link_libraries(server_process_test PRIVATE zermelo_test_process zermelo_test_pem
-  GTest::gtest_main zermelo_warnings)
+  GTest::gtest_main zermelo_warnings nlohmann_json::nlohmann_json)
 add_dependencies(server_process_test zermelo-server zermelo)
 gtest_discover_tests(server_process_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 

@@ -78,11 +78,17 @@ class FakePlanner final : public v1::Planner::Service {
     return grpc::Status::OK;
   }
 
-  grpc::Status LoadForecast(grpc::ServerContext* /*context*/,
-                            const v1::LoadForecastRequest* request,
+  grpc::Status LoadForecast(grpc::ServerContext* context, const v1::LoadForecastRequest* request,
                             v1::LoadForecastResponse* response) override {
     const std::lock_guard lock(mutex_);
     last_load_ = *request;
+    const auto sent = context->client_metadata().find("x-request-id");
+    load_request_ids_.push_back(sent == context->client_metadata().end()
+                                    ? "<none>"
+                                    : std::string(sent->second.data(), sent->second.size()));
+    if (!trailer_request_id_.empty()) {
+      context->AddTrailingMetadata("x-request-id", trailer_request_id_);
+    }
     if (request->id() != "wcofs") {
       return {grpc::StatusCode::NOT_FOUND, "no file " + request->id() + ".nc"};
     }
@@ -136,6 +142,17 @@ class FakePlanner final : public v1::Planner::Service {
     }
     for (const v1::OptimizeDepartureEvent& event : events) writer->Write(event);
     return Finish(context);
+  }
+
+  // LoadForecast answers with this x-request-id in its trailers (empty: none, as an old server).
+  void ReturnRequestId(std::string id) {
+    const std::lock_guard lock(mutex_);
+    trailer_request_id_ = std::move(id);
+  }
+  // The x-request-id of each LoadForecast call ("<none>" when it had none).
+  std::vector<std::string> load_request_ids() {
+    const std::lock_guard lock(mutex_);
+    return load_request_ids_;
   }
 
   // A third forecast in ListForecasts, with this id.
@@ -218,6 +235,8 @@ class FakePlanner final : public v1::Planner::Service {
   v1::SampleCurrentsRequest last_sample_;
   std::string last_authorization_;
   std::string extra_id_;
+  std::string trailer_request_id_;
+  std::vector<std::string> load_request_ids_;
 };
 
 class FakeHealth final : public grpc::health::v1::Health::Service {
@@ -410,8 +429,9 @@ TEST_F(CommandsTest, ErrorStatusIsOneLineAndItsExitCode) {
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_NE(run.err.find("zermelo: plan failed: INVALID_ARGUMENT: goals[0].geo: lat_deg must be "
                          "within -90..90 (server " +
-                         server_address_ + ")\n"),
-            std::string::npos);
+                         server_address_ + ", request id "),
+            std::string::npos)
+      << run.err;
   EXPECT_TRUE(run.out.empty());
 
   planner_.Answer({}, {}, grpc::Status(grpc::StatusCode::RESOURCE_EXHAUSTED, "queue full"), false);
@@ -422,6 +442,44 @@ TEST_F(CommandsTest, ErrorStatusIsOneLineAndItsExitCode) {
   const CliRun empty = Zermelo("plan", GeoPlanFlags());
   EXPECT_EQ(empty.exit_code, 1);
   EXPECT_NE(empty.err.find("the stream had no result"), std::string::npos);
+}
+
+// Every call carries an x-request-id, and an error prints it so that the server's log line can
+// be found: the one the server returned, else the one sent.
+TEST_F(CommandsTest, ErrorsPrintTheRequestId) {
+  const CliRun given = Zermelo("load", {"nosuch", "--request-id", "ticket-17"});
+  EXPECT_EQ(given.exit_code, 2);
+  EXPECT_NE(given.err.find("zermelo: load failed: NOT_FOUND: no file nosuch.nc (server " +
+                           server_address_ + ", request id ticket-17)\n"),
+            std::string::npos)
+      << given.err;
+
+  const CliRun generated = Zermelo("load", {"nosuch"});
+  EXPECT_EQ(generated.exit_code, 2);
+  ASSERT_EQ(planner_.load_request_ids().size(), 2U);
+  const std::string sent = planner_.load_request_ids()[1];
+  EXPECT_EQ(planner_.load_request_ids()[0], "ticket-17");
+  EXPECT_EQ(sent.size(), 32U) << sent;
+  EXPECT_EQ(sent.find_first_not_of("0123456789abcdef"), std::string::npos) << sent;
+  EXPECT_NE(generated.err.find(", request id " + sent + ")\n"), std::string::npos)
+      << generated.err;
+
+  planner_.ReturnRequestId("server-chose-this");
+  const CliRun returned = Zermelo("load", {"nosuch", "--request-id", "ticket-18"});
+  EXPECT_NE(returned.err.find(", request id server-chose-this)\n"), std::string::npos)
+      << returned.err;
+  EXPECT_EQ(planner_.load_request_ids().back(), "ticket-18");
+
+  // Not sent: refused before any call, naming the flag.
+  const CliRun too_long = Zermelo("load", {"nosuch", "--request-id", std::string(129, 'x')});
+  EXPECT_EQ(too_long.exit_code, 2);
+  EXPECT_NE(too_long.err.find("zermelo: --request-id: at most 128 bytes (got 129)"),
+            std::string::npos)
+      << too_long.err;
+  const CliRun control = Zermelo("load", {"nosuch", "--request-id", "a\tb"});
+  EXPECT_EQ(control.exit_code, 2);
+  EXPECT_NE(control.err.find("--request-id: only printable ASCII"), std::string::npos);
+  EXPECT_EQ(planner_.load_request_ids().size(), 3U);
 }
 
 TEST_F(CommandsTest, DeadlineStopsTheCallWithFive) {

@@ -46,6 +46,9 @@ TEST(ExitCodeTest, ErrorLineNamesCallCodeMessageAndServer) {
                            "h:1"),
             "zermelo: plan failed: RESOURCE_EXHAUSTED: queue full (the server is busy: retry "
             "later) (server h:1)");
+  EXPECT_EQ(FormatRpcError("plan", status, "h:1", "3f2a\x1b[2J"),
+            "zermelo: plan failed: INVALID_ARGUMENT: goals[0].geo: lat_deg must be finite "
+            "(server h:1, request id 3f2a\\x1b[2J)");
 }
 
 }  // namespace
