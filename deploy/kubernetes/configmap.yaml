@@ -33,3 +33,5 @@ data:
 
     builtins = true
     log-level = "info"
+    # One JSON object per line, for the cluster's log collector (deploy/README.md, "Logs").
+    log-format = "json"
