@@ -461,8 +461,7 @@ TEST_F(CommandsTest, ErrorsPrintTheRequestId) {
   EXPECT_EQ(planner_.load_request_ids()[0], "ticket-17");
   EXPECT_EQ(sent.size(), 32U) << sent;
   EXPECT_EQ(sent.find_first_not_of("0123456789abcdef"), std::string::npos) << sent;
-  EXPECT_NE(generated.err.find(", request id " + sent + ")\n"), std::string::npos)
-      << generated.err;
+  EXPECT_NE(generated.err.find(", request id " + sent + ")\n"), std::string::npos) << generated.err;
 
   planner_.ReturnRequestId("server-chose-this");
   const CliRun returned = Zermelo("load", {"nosuch", "--request-id", "ticket-18"});

@@ -80,11 +80,11 @@ TEST(ConnectionSettingsTest, ParsesFlagsFileAndEnvironment) {
   EXPECT_EQ(from_file.config->connection.keepalive_time_s, 90);
   EXPECT_EQ(from_file.config->connection.ResolvedAgeGrace(600), 1200);
 
-  setenv("ZERMELO_LOG_FORMAT", "json", 1);            // NOLINT(concurrency-mt-unsafe)
-  setenv("ZERMELO_MAX_CONNECTION_AGE", "7200", 1);    // NOLINT(concurrency-mt-unsafe)
+  setenv("ZERMELO_LOG_FORMAT", "json", 1);          // NOLINT(concurrency-mt-unsafe)
+  setenv("ZERMELO_MAX_CONNECTION_AGE", "7200", 1);  // NOLINT(concurrency-mt-unsafe)
   const ParsedConfig from_env = Parse({});
-  unsetenv("ZERMELO_LOG_FORMAT");                     // NOLINT(concurrency-mt-unsafe)
-  unsetenv("ZERMELO_MAX_CONNECTION_AGE");             // NOLINT(concurrency-mt-unsafe)
+  unsetenv("ZERMELO_LOG_FORMAT");          // NOLINT(concurrency-mt-unsafe)
+  unsetenv("ZERMELO_MAX_CONNECTION_AGE");  // NOLINT(concurrency-mt-unsafe)
   ASSERT_TRUE(from_env.config.has_value()) << from_env.message;
   EXPECT_EQ(from_env.config->log_format, "json");
   EXPECT_EQ(from_env.config->connection.max_connection_age_s, 7200);

@@ -76,8 +76,8 @@ TEST(LogFormatTest, EveryJsonLineParsesWhateverItHolds) {
   const ScopedLogFields fields({LogField::Text("request_id", "r\"1\n"),
                                 LogField::Text("error", kHostile),
                                 LogField::Number("duration_ms", 12.345, 1)});
-  const std::vector<std::string> messages = {kHostile, "", "\"", "\\", std::string(1, '\0'),
-                                             "\xe2\x82", "plain", "caf\xc3\xa9 \xc2\x9b"};
+  const std::vector<std::string> messages = {
+      kHostile, "", "\"", "\\", std::string(1, '\0'), "\xe2\x82", "plain", "caf\xc3\xa9 \xc2\x9b"};
   const std::vector<std::string> lines = LoggedLines(LogFormat::kJson, messages);
   ASSERT_EQ(lines.size(), messages.size());
   for (std::size_t i = 0; i < lines.size(); ++i) {
@@ -112,7 +112,8 @@ TEST(LogFormatTest, TextFieldsAreEscapedOnOneLine) {
 }
 
 TEST(LogFormatTest, InnerFieldsHideOuterOnes) {
-  const ScopedLogFields outer({LogField::Text("method", "Outer"), LogField::Text("request_id", "a")});
+  const ScopedLogFields outer(
+      {LogField::Text("method", "Outer"), LogField::Text("request_id", "a")});
   {
     const ScopedLogFields inner({LogField::Text("method", "Inner"), LogField::Text("code", "OK")});
     std::string text;

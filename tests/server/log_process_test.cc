@@ -2,8 +2,8 @@
 // stderr (gRPC's own included) is a JSON object with a UTC time, and the line about a call the
 // real CLI made carries the request id the CLI printed with its error. The text format names
 // the same id.
-#include <cstdlib>  // setenv, unsetenv (POSIX)
 #include <csignal>
+#include <cstdlib>  // setenv, unsetenv (POSIX)
 #include <memory>
 #include <optional>
 #include <regex>
@@ -50,9 +50,8 @@ class LogProcessTest : public ::testing::Test {
 
   // `zermelo load ID`: the run, and the request id its error line names ("" if none).
   std::pair<ChildRun, std::string> Load(const std::string& id) {
-    ChildRun run =
-        RunChild({test_paths::ClientBinary(), "load", id, "--server", address_}, dir_.path(),
-                 "load");
+    ChildRun run = RunChild({test_paths::ClientBinary(), "load", id, "--server", address_},
+                            dir_.path(), "load");
     static const std::regex kId(R"(, request id ([^)]+)\)\n)");
     std::smatch match;
     std::string request_id;
@@ -124,7 +123,8 @@ TEST_F(LogProcessTest, TextLinesNameTheRequestIdInUtc) {
   Stop(*server);
   const std::regex line(R"((^|\n)\d{4}-\d\d-\d\dT\d\d:\d\d:\d\d\.\d{3}Z info rpc )"
                         R"(method=LoadForecast request_id=)" +
-                        request_id + R"( code=NOT_FOUND duration_ms=[0-9.]+ peer=ipv4:127\.0\.0\.1:)");
+                        request_id +
+                        R"( code=NOT_FOUND duration_ms=[0-9.]+ peer=ipv4:127\.0\.0\.1:)");
   EXPECT_TRUE(std::regex_search(server->Stderr(), line)) << server->Stderr();
 }
 
