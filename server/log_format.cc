@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
+#include <ranges>
 #include <unordered_set>
 #include <utility>
 
@@ -148,8 +149,8 @@ std::vector<const LogField*> CurrentLogFields() {
   std::unordered_set<std::string_view> seen;
   std::vector<const LogField*> kept;
   for (const ScopedLogFields* scope : scopes) {
-    for (auto field = scope->fields_.rbegin(); field != scope->fields_.rend(); ++field) {
-      if (seen.insert(field->key).second) kept.push_back(&*field);
+    for (const LogField& field : std::views::reverse(scope->fields_)) {
+      if (seen.insert(field.key).second) kept.push_back(&field);
     }
   }
   return {kept.rbegin(), kept.rend()};

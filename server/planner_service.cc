@@ -167,7 +167,7 @@ PlannerService::PlannerService(ServerConfig config, ForecastCatalog catalog, For
 }
 
 PlannerService::CallInfo PlannerService::StartCall(grpc::CallbackServerContext* context,
-                                                   const char* method) {
+                                                   const char* method) const {
   CallInfo call;
   call.method = method;
   RequestId request_id = TakeRequestId(context->client_metadata());

@@ -61,7 +61,7 @@ class PlannerService final : public v1::Planner::CallbackService {
 
  private:
   struct CallInfo;
-  CallInfo StartCall(grpc::CallbackServerContext* context, const char* method);
+  CallInfo StartCall(grpc::CallbackServerContext* context, const char* method) const;
   // A reactor that logs the call (with the status the client saw) when it is over.
   static UnaryReactor* NewUnaryReactor(grpc::CallbackServerContext* context, const CallInfo& call);
   grpc::Status Admission() const;

@@ -2,17 +2,21 @@
 // parsed from flags, the config file and ZERMELO_* variables, and refused with the flag named.
 #include "server/connection_settings.h"
 
+#include <chrono>
 #include <cstdlib>  // setenv, unsetenv (POSIX)
+#include <memory>
 #include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include <grpcpp/grpcpp.h>
 #include <gtest/gtest.h>
 
 #include "client/keepalive.h"
 #include "server/server_config.h"
 #include "tests/server/temp_dir.h"
+#include "zermelo/v1/planner.grpc.pb.h"
 
 namespace zermelo::server {
 namespace {
@@ -126,6 +130,52 @@ TEST(ConnectionSettingsTest, BadValuesNameTheFlagAndTheRange) {
     const ParsedConfig parsed = Parse(args);
     EXPECT_TRUE(parsed.config.has_value()) << args[0] << ": " << parsed.message;
   }
+}
+
+// The settings reach gRPC: a server with a 1 s idle limit, or a 1 s age, sends GOAWAY to a
+// connected client channel, which then goes from READY to IDLE; with both off it stays READY.
+// (The service answers UNIMPLEMENTED: the connection is all that is looked at.)
+grpc_connectivity_state StateAfterConnecting(const ConnectionSettings& settings,
+                                             std::chrono::seconds watch) {
+  v1::Planner::CallbackService unimplemented;
+  grpc::ServerBuilder builder;
+  int port = 0;
+  builder.AddListeningPort("127.0.0.1:0", grpc::InsecureServerCredentials(), &port);
+  builder.RegisterService(&unimplemented);
+  ApplyConnectionSettings(settings, 1, &builder);
+  const std::unique_ptr<grpc::Server> server = builder.BuildAndStart();
+  EXPECT_NE(port, 0);
+  if (!server) return GRPC_CHANNEL_SHUTDOWN;
+  const std::shared_ptr<grpc::Channel> channel =
+      grpc::CreateChannel("127.0.0.1:" + std::to_string(port), grpc::InsecureChannelCredentials());
+  EXPECT_TRUE(
+      channel->WaitForConnected(std::chrono::system_clock::now() + std::chrono::seconds(60)));
+  // Watches for a change away from READY until `watch` has passed.
+  grpc_connectivity_state state = channel->GetState(false);
+  const auto until = std::chrono::system_clock::now() + watch;
+  while (state == GRPC_CHANNEL_READY && channel->WaitForStateChange(state, until)) {
+    state = channel->GetState(false);
+  }
+  server->Shutdown(std::chrono::system_clock::now());
+  return state;
+}
+
+ConnectionSettings Off() {
+  ConnectionSettings settings;
+  settings.max_connection_idle_s = 0;
+  settings.max_connection_age_s = 0;
+  return settings;
+}
+
+TEST(ConnectionSettingsTest, IdleAndAgeLimitsSendGoaway) {
+  ConnectionSettings idle = Off();
+  idle.max_connection_idle_s = 1;
+  EXPECT_NE(StateAfterConnecting(idle, std::chrono::seconds(60)), GRPC_CHANNEL_READY);
+  ConnectionSettings age = Off();
+  age.max_connection_age_s = 1;
+  age.max_connection_age_grace_s = 2;
+  EXPECT_NE(StateAfterConnecting(age, std::chrono::seconds(60)), GRPC_CHANNEL_READY);
+  EXPECT_EQ(StateAfterConnecting(Off(), std::chrono::seconds(3)), GRPC_CHANNEL_READY);
 }
 
 }  // namespace

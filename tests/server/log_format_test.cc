@@ -80,18 +80,18 @@ TEST(LogFormatTest, EveryJsonLineParsesWhateverItHolds) {
       kHostile, "", "\"", "\\", std::string(1, '\0'), "\xe2\x82", "plain", "caf\xc3\xa9 \xc2\x9b"};
   const std::vector<std::string> lines = LoggedLines(LogFormat::kJson, messages);
   ASSERT_EQ(lines.size(), messages.size());
-  for (std::size_t i = 0; i < lines.size(); ++i) {
+  for (const std::string& line : lines) {
     nlohmann::json parsed;
-    ASSERT_NO_THROW(parsed = nlohmann::json::parse(lines[i])) << lines[i];
-    ASSERT_TRUE(parsed.is_object()) << lines[i];
-    EXPECT_TRUE(std::regex_match(parsed["time"].get<std::string>(), kUtcTime)) << lines[i];
+    ASSERT_NO_THROW(parsed = nlohmann::json::parse(line)) << line;
+    ASSERT_TRUE(parsed.is_object()) << line;
+    EXPECT_TRUE(std::regex_match(parsed["time"].get<std::string>(), kUtcTime)) << line;
     EXPECT_EQ(parsed["level"], "warning");
     EXPECT_EQ(parsed["request_id"], "r\"1\n");  // escaped for JSON, and back
-    EXPECT_TRUE(parsed["duration_ms"].is_number()) << lines[i];
+    EXPECT_TRUE(parsed["duration_ms"].is_number()) << line;
     EXPECT_DOUBLE_EQ(parsed["duration_ms"].get<double>(), 12.3);
     // Printable ASCII only: no raw control byte, nothing for a terminal to act on.
-    for (const char c : lines[i]) {
-      EXPECT_TRUE(c >= 0x20 && c <= 0x7E) << "byte " << static_cast<int>(c) << " in " << lines[i];
+    for (const char c : line) {
+      EXPECT_TRUE(c >= 0x20 && c <= 0x7E) << "byte " << static_cast<int>(c) << " in " << line;
     }
   }
   // Valid UTF-8 survives; bytes that are not UTF-8 become U+FFFD.
