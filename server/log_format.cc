@@ -3,7 +3,6 @@
 #include <chrono>
 #include <cmath>
 #include <ctime>
-#include <ranges>
 #include <unordered_set>
 #include <utility>
 
@@ -149,7 +148,8 @@ std::vector<const LogField*> CurrentLogFields() {
   std::unordered_set<std::string_view> seen;
   std::vector<const LogField*> kept;
   for (const ScopedLogFields* scope : scopes) {
-    for (const LogField& field : std::views::reverse(scope->fields_)) {
+    for (std::size_t i = scope->fields_.size(); i-- > 0;) {
+      const LogField& field = scope->fields_[i];
       if (seen.insert(field.key).second) kept.push_back(&field);
     }
   }
