@@ -19,6 +19,7 @@
 #include "client/progress_bar.h"
 #include "client/request_id.h"
 #include "client/shown_text.h"
+#include "client/stream_retry.h"
 #include "grpc/health/v1/health.grpc.pb.h"
 #include "zermelo/v1/planner.grpc.pb.h"
 
@@ -79,10 +80,14 @@ class Session {
     PrepareContext(context, token_, request_id_, ParseTimeout(flags_.timeout, default_timeout_s));
   }
 
-  // The failure of the call made with `context` (which Prepare set up).
+  // The request id of the call made with `context` (which Prepare set up), once it is over.
+  std::string RequestId(const grpc::ClientContext& context) const {
+    return RequestIdOf(context, request_id_);
+  }
+  // The failure of the call made with `context`.
   RpcFailure Failure(const std::string& call, const grpc::ClientContext& context,
                      grpc::Status status) const {
-    return {call, std::move(status), RequestIdOf(context, request_id_)};
+    return {call, std::move(status), RequestId(context)};
   }
 
   // `call` names the command in an error line ("plan failed: ...").
@@ -183,23 +188,32 @@ int RunPlan(const CommonFlags& common, const PlanFlags& plan_flags, const Io& io
   v1::PlanMissionRequest request;
   *request.mutable_mission() = BuildMissionRequest(plan_flags, kind, goals);
 
-  grpc::ClientContext context;
-  session.Prepare(&context, std::nullopt);
   ProgressBar bar(io.err, io.err_is_terminal, !common.quiet && !common.json);
-  std::unique_ptr<grpc::ClientReader<v1::PlanMissionEvent>> reader =
-      session.planner().PlanMission(&context, request);
-  v1::PlanMissionEvent event;
   std::optional<v1::PlanResult> result;
-  while (reader->Read(&event)) {
-    if (event.has_progress()) bar.Update(event.progress());
-    if (event.has_result()) result = event.result();
-  }
+  std::string request_id;  // the last attempt's
+  const grpc::Status status = CallStreamRetryingOnce(
+      "plan",
+      [&] {
+        grpc::ClientContext context;
+        session.Prepare(&context, std::nullopt);
+        std::unique_ptr<grpc::ClientReader<v1::PlanMissionEvent>> reader =
+            session.planner().PlanMission(&context, request);
+        v1::PlanMissionEvent event;
+        bool got_message = false;
+        while (reader->Read(&event)) {
+          got_message = true;
+          if (event.has_progress()) bar.Update(event.progress());
+          if (event.has_result()) result = event.result();
+        }
+        grpc::Status finished = reader->Finish();
+        request_id = session.RequestId(context);
+        return StreamAttempt{std::move(finished), got_message};
+      },
+      io.err);
   bar.Finish();
-  const grpc::Status status = reader->Finish();
-  if (!status.ok()) throw session.Failure("plan", context, status);
+  if (!status.ok()) throw RpcFailure("plan", status, request_id);
   if (!result) {
-    throw session.Failure("plan", context,
-                          {grpc::StatusCode::INTERNAL, "the stream had no result"});
+    throw RpcFailure("plan", {grpc::StatusCode::INTERNAL, "the stream had no result"}, request_id);
   }
   return FinishPlan(common, plan_flags, *result, *result, FormatPlanResult(*result), io);
 }
@@ -215,24 +229,34 @@ int RunDeparture(const CommonFlags& common, const PlanFlags& plan_flags,
   *request.mutable_mission() = BuildMissionRequest(plan_flags, kind, goals);
   *request.mutable_window() = BuildDepartureWindow(departure_flags, kind);
 
-  grpc::ClientContext context;
-  session.Prepare(&context, std::nullopt);
   ProgressBar bar(io.err, io.err_is_terminal, !common.quiet && !common.json);
-  std::unique_ptr<grpc::ClientReader<v1::OptimizeDepartureEvent>> reader =
-      session.planner().OptimizeDeparture(&context, request);
-  v1::OptimizeDepartureEvent event;
   std::optional<v1::DepartureResult> result;
-  while (reader->Read(&event)) {
-    if (event.has_progress()) bar.Update(event.progress());
-    if (event.has_sample()) bar.PrintLine(FormatDepartureSample(event.sample()));
-    if (event.has_result()) result = event.result();
-  }
+  std::string request_id;  // the last attempt's
+  const grpc::Status status = CallStreamRetryingOnce(
+      "departure",
+      [&] {
+        grpc::ClientContext context;
+        session.Prepare(&context, std::nullopt);
+        std::unique_ptr<grpc::ClientReader<v1::OptimizeDepartureEvent>> reader =
+            session.planner().OptimizeDeparture(&context, request);
+        v1::OptimizeDepartureEvent event;
+        bool got_message = false;
+        while (reader->Read(&event)) {
+          got_message = true;
+          if (event.has_progress()) bar.Update(event.progress());
+          if (event.has_sample()) bar.PrintLine(FormatDepartureSample(event.sample()));
+          if (event.has_result()) result = event.result();
+        }
+        grpc::Status finished = reader->Finish();
+        request_id = session.RequestId(context);
+        return StreamAttempt{std::move(finished), got_message};
+      },
+      io.err);
   bar.Finish();
-  const grpc::Status status = reader->Finish();
-  if (!status.ok()) throw session.Failure("departure", context, status);
+  if (!status.ok()) throw RpcFailure("departure", status, request_id);
   if (!result) {
-    throw session.Failure("departure", context,
-                          {grpc::StatusCode::INTERNAL, "the stream had no result"});
+    throw RpcFailure("departure", {grpc::StatusCode::INTERNAL, "the stream had no result"},
+                     request_id);
   }
   return FinishPlan(common, plan_flags, result->plan(), *result, FormatDepartureResult(*result),
                     io);
