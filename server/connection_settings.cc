@@ -87,8 +87,8 @@ void AddConnectionFlags(CLI::App& app, ConnectionSettings* settings,
   env(app.add_option_function<double>(
       "--max-connection-age-grace",
       [settings](const double& seconds) { settings->max_connection_age_grace_s = seconds; },
-      "seconds running calls may go on past --max-connection-age; must exceed --max-deadline "
-      "[default: --max-deadline + 60]"));
+      "seconds running calls may go on past --max-connection-age; must exceed the deadline "
+      "cap (max-deadline) [default: that cap + 60]"));
 }
 
 void ApplyConnectionSettings(const ConnectionSettings& settings, double max_deadline_s,
