@@ -12,6 +12,8 @@
 #include <grpcpp/support/channel_arguments.h>
 
 #include "client/exit_codes.h"
+#include "client/keepalive.h"
+#include "client/request_id.h"
 #include "client/server_target.h"
 #include "client/service_config.h"
 #include "client/unreachable_status.h"
@@ -41,6 +43,7 @@ std::shared_ptr<grpc::Channel> Create(const std::string& target,
 std::shared_ptr<grpc::Channel> MakeChannel(const CommonFlags& flags) {
   const ServerTarget target = ParseServerTarget(flags.server);
   grpc::ChannelArguments arguments;
+  SetKeepalive(&arguments);
   arguments.SetServiceConfigJSON(DefaultServiceConfigJson());
   // On by default in gRPC 1.51; set so that the retry policy never silently goes unused.
   arguments.SetInt(GRPC_ARG_ENABLE_RETRIES, 1);
@@ -94,8 +97,9 @@ std::string ReadToken(const CommonFlags& flags) {
 }
 
 void PrepareContext(grpc::ClientContext* context, const std::string& token,
-                    std::optional<double> timeout_s) {
+                    const std::string& request_id, std::optional<double> timeout_s) {
   if (!token.empty()) context->AddMetadata("authorization", "Bearer " + token);
+  if (!request_id.empty()) context->AddMetadata(kRequestIdKey, request_id);
   if (timeout_s) {
     context->set_deadline(std::chrono::system_clock::now() +
                           std::chrono::duration_cast<std::chrono::system_clock::duration>(

@@ -17,6 +17,7 @@
 #include "client/output_files.h"
 #include "client/plan_table.h"
 #include "client/progress_bar.h"
+#include "client/request_id.h"
 #include "client/shown_text.h"
 #include "client/stream_retry.h"
 #include "grpc/health/v1/health.grpc.pb.h"
@@ -45,14 +46,19 @@ constexpr const char* kFooter = R"(Exit codes:
 // A call that ended with a non-OK status.
 class RpcFailure : public std::runtime_error {
  public:
-  RpcFailure(std::string call, grpc::Status status)
-      : std::runtime_error(call), call_(std::move(call)), status_(std::move(status)) {}
+  RpcFailure(std::string call, grpc::Status status, std::string request_id)
+      : std::runtime_error(call),
+        call_(std::move(call)),
+        status_(std::move(status)),
+        request_id_(std::move(request_id)) {}
   const std::string& call() const { return call_; }
   const grpc::Status& status() const { return status_; }
+  const std::string& request_id() const { return request_id_; }
 
  private:
   std::string call_;
   grpc::Status status_;
+  std::string request_id_;
 };
 
 struct Io {
@@ -67,10 +73,21 @@ class Session {
       : flags_(flags),
         channel_(MakeChannel(flags)),
         token_(ReadToken(flags)),
+        request_id_(ChooseRequestId(flags.request_id)),
         planner_(v1::Planner::NewStub(channel_)) {}
 
   void Prepare(grpc::ClientContext* context, std::optional<double> default_timeout_s) const {
-    PrepareContext(context, token_, ParseTimeout(flags_.timeout, default_timeout_s));
+    PrepareContext(context, token_, request_id_, ParseTimeout(flags_.timeout, default_timeout_s));
+  }
+
+  // The request id of the call made with `context` (which Prepare set up), once it is over.
+  std::string RequestId(const grpc::ClientContext& context) const {
+    return RequestIdOf(context, request_id_);
+  }
+  // The failure of the call made with `context`.
+  RpcFailure Failure(const std::string& call, const grpc::ClientContext& context,
+                     grpc::Status status) const {
+    return {call, std::move(status), RequestId(context)};
   }
 
   // `call` names the command in an error line ("plan failed: ...").
@@ -79,7 +96,7 @@ class Session {
     Prepare(&context, kListTimeoutS);
     v1::ListForecastsResponse response;
     const grpc::Status status = planner_->ListForecasts(&context, {}, &response);
-    if (!status.ok()) throw RpcFailure(call, status);
+    if (!status.ok()) throw Failure(call, context, status);
     return response;
   }
 
@@ -107,6 +124,7 @@ class Session {
   CommonFlags flags_;
   std::shared_ptr<grpc::Channel> channel_;
   std::string token_;
+  std::string request_id_;
   std::unique_ptr<v1::Planner::Stub> planner_;
 };
 
@@ -136,7 +154,7 @@ int RunLoad(const CommonFlags& common, const std::string& id, bool reload, const
   session.Prepare(&context, std::nullopt);
   v1::LoadForecastResponse response;
   const grpc::Status status = session.planner().LoadForecast(&context, request, &response);
-  if (!status.ok()) throw RpcFailure("load", status);
+  if (!status.ok()) throw session.Failure("load", context, status);
   if (common.json) {
     PrintJson(io, MessageToJson(response));
   } else {
@@ -172,6 +190,7 @@ int RunPlan(const CommonFlags& common, const PlanFlags& plan_flags, const Io& io
 
   ProgressBar bar(io.err, io.err_is_terminal, !common.quiet && !common.json);
   std::optional<v1::PlanResult> result;
+  std::string request_id;  // the last attempt's
   const grpc::Status status = CallStreamRetryingOnce(
       "plan",
       [&] {
@@ -186,12 +205,16 @@ int RunPlan(const CommonFlags& common, const PlanFlags& plan_flags, const Io& io
           if (event.has_progress()) bar.Update(event.progress());
           if (event.has_result()) result = event.result();
         }
-        return StreamAttempt{reader->Finish(), got_message};
+        grpc::Status finished = reader->Finish();
+        request_id = session.RequestId(context);
+        return StreamAttempt{std::move(finished), got_message};
       },
       io.err);
   bar.Finish();
-  if (!status.ok()) throw RpcFailure("plan", status);
-  if (!result) throw RpcFailure("plan", {grpc::StatusCode::INTERNAL, "the stream had no result"});
+  if (!status.ok()) throw RpcFailure("plan", status, request_id);
+  if (!result) {
+    throw RpcFailure("plan", {grpc::StatusCode::INTERNAL, "the stream had no result"}, request_id);
+  }
   return FinishPlan(common, plan_flags, *result, *result, FormatPlanResult(*result), io);
 }
 
@@ -208,6 +231,7 @@ int RunDeparture(const CommonFlags& common, const PlanFlags& plan_flags,
 
   ProgressBar bar(io.err, io.err_is_terminal, !common.quiet && !common.json);
   std::optional<v1::DepartureResult> result;
+  std::string request_id;  // the last attempt's
   const grpc::Status status = CallStreamRetryingOnce(
       "departure",
       [&] {
@@ -223,13 +247,16 @@ int RunDeparture(const CommonFlags& common, const PlanFlags& plan_flags,
           if (event.has_sample()) bar.PrintLine(FormatDepartureSample(event.sample()));
           if (event.has_result()) result = event.result();
         }
-        return StreamAttempt{reader->Finish(), got_message};
+        grpc::Status finished = reader->Finish();
+        request_id = session.RequestId(context);
+        return StreamAttempt{std::move(finished), got_message};
       },
       io.err);
   bar.Finish();
-  if (!status.ok()) throw RpcFailure("departure", status);
+  if (!status.ok()) throw RpcFailure("departure", status, request_id);
   if (!result) {
-    throw RpcFailure("departure", {grpc::StatusCode::INTERNAL, "the stream had no result"});
+    throw RpcFailure("departure", {grpc::StatusCode::INTERNAL, "the stream had no result"},
+                     request_id);
   }
   return FinishPlan(common, plan_flags, result->plan(), *result, FormatDepartureResult(*result),
                     io);
@@ -244,7 +271,7 @@ int RunSample(const CommonFlags& common, const SampleFlags& sample_flags, const 
   session.Prepare(&context, kListTimeoutS);
   v1::SampleCurrentsResponse response;
   const grpc::Status status = session.planner().SampleCurrents(&context, request, &response);
-  if (!status.ok()) throw RpcFailure("sample", status);
+  if (!status.ok()) throw session.Failure("sample", context, status);
   if (common.json) {
     PrintJson(io, MessageToJson(response));
   } else {
@@ -262,7 +289,7 @@ int RunHealth(const CommonFlags& common, const std::string& service, const Io& i
   session.Prepare(&context, kHealthTimeoutS);
   HealthCheckResponse response;
   const grpc::Status status = health->Check(&context, request, &response);
-  if (!status.ok()) throw RpcFailure("health", status);
+  if (!status.ok()) throw session.Failure("health", context, status);
   if (common.json) {
     PrintJson(io, MessageToJson(response));
   } else {
@@ -329,7 +356,8 @@ int RunZermelo(const std::vector<std::string>& args, std::ostream& out, std::ost
     if (sample->parsed()) return RunSample(common, sample_flags, io);
     if (health->parsed()) return RunHealth(common, service, io);
   } catch (const RpcFailure& failure) {
-    err << FormatRpcError(failure.call(), failure.status(), common.server) << '\n';
+    err << FormatRpcError(failure.call(), failure.status(), common.server, failure.request_id())
+        << '\n';
     return static_cast<int>(ExitCodeFor(failure.status().error_code()));
   } catch (const UsageError& error) {
     // Escaped here once: messages quote the server's ids and names, and the user's flags.

@@ -185,13 +185,17 @@ add_subdirectory(plan)
 # Tests of the server library (tests/server/*_test.cc).
 add_executable(server_test
   server/auth_test.cc
+  server/connection_settings_test.cc
   server/forecast_cache_test.cc
   server/forecast_catalog_test.cc
   server/health_listener_test.cc
   server/forecast_loading_test.cc
   server/hostile_request_test.cc
+  server/log_format_test.cc
   server/planner_service_test.cc
   server/prometheus_metrics_test.cc
+  server/request_id_service_test.cc
+  server/request_id_test.cc
   server/result_conversion_test.cc
   server/server_config_test.cc
   server/service_metrics_test.cc
@@ -201,15 +205,15 @@ add_executable(server_test
 )
 # Reflection: health_listener_test's control server has it, as zermelo-server's main one does.
 target_link_libraries(server_test PRIVATE zermelo_server_lib zermelo_test_paths zermelo_test_pem
-  gRPC::grpc++_reflection GTest::gtest_main zermelo_warnings)
+  gRPC::grpc++_reflection GTest::gtest_main zermelo_warnings nlohmann_json::nlohmann_json)
 add_dependencies(server_test forecast_test_data)
 gtest_discover_tests(server_test DISCOVERY_TIMEOUT 60)
 
 # The real zermelo-server process (signals, a busy port, TLS files, --help), with the real CLI.
-add_executable(server_process_test server/server_process_test.cc
+add_executable(server_process_test server/log_process_test.cc server/server_process_test.cc
   server/side_listeners_process_test.cc)
 target_link_libraries(server_process_test PRIVATE zermelo_test_process zermelo_test_pem
-  GTest::gtest_main zermelo_warnings)
+  GTest::gtest_main zermelo_warnings nlohmann_json::nlohmann_json)
 add_dependencies(server_process_test zermelo-server zermelo)
 gtest_discover_tests(server_process_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
