@@ -94,7 +94,7 @@ class Breaks {
     double size = 0.0;
     bool ends_on_time_break = false;
     bool ends_on_space_break = false;
-    bool ends_on_break = false;
+    bool ends_on_break() const { return ends_on_time_break || ends_on_space_break; }
   };
 
   // The step from (done, t) the control's h allows, cut short to end on the next break. A time
@@ -122,7 +122,6 @@ class Breaks {
         step.ends_on_space_break = false;
       }
     }
-    step.ends_on_break = step.ends_on_time_break || step.ends_on_space_break;
     return step;
   }
 
@@ -199,7 +198,7 @@ std::optional<double> EdgeCost::TravelTime(const Vec2& a, const Vec2& b, double 
       // short by a break says nothing about the size the control had chosen: that one is kept.
       const double ratio = error > 0.0 ? allowed / error : 32.0;
       const double grown = step.size * std::clamp(0.9 * std::pow(ratio, 0.2), 0.5, 4.0);
-      h = std::max(min_step, step.ends_on_break ? std::max(h, grown) : grown);
+      h = std::max(min_step, step.ends_on_break() ? std::max(h, grown) : grown);
     } else {
       h = std::max(min_step, 0.5 * step.size);
     }
