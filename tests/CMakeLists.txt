@@ -15,6 +15,7 @@ add_executable(core_test
   core/departure_search_test.cc
   core/dive_profile_test.cc
   core/edge_cost_breaks_test.cc
+  core/edge_cost_creep_test.cc
   core/edge_cost_test.cc
   core/export_csv_test.cc
   core/export_geojson_test.cc

@@ -8,6 +8,10 @@
 #include <utility>
 #include <vector>
 
+#include <boost/numeric/odeint/algebra/vector_space_algebra.hpp>
+#include <boost/numeric/odeint/stepper/controlled_runge_kutta.hpp>
+#include <boost/numeric/odeint/stepper/runge_kutta_dopri5.hpp>
+
 #include "core/common/format.h"
 
 namespace zermelo::core {
@@ -41,6 +45,8 @@ namespace {
 // The rounding an error estimate carries, in units of epsilon times |t|: t is rounded in each of
 // the three RK4 steps it is compared through.
 constexpr double kRoundingUlps = 16.0;
+namespace odeint = boost::numeric::odeint;
+
 // Trial steps that correct the aim at a time break.
 constexpr int kAimPasses = 2;
 
@@ -100,6 +106,8 @@ class Breaks {
   // The step from (done, t) the control's h allows, cut short to end on the next break. A time
   // break is aimed at from the pace at the step's start and corrected with the mean pace of trial
   // steps: one missed by a few metres would leave a kink just inside the next step.
+  std::span<const double> times() const { return times_; }
+
   Step Limit(Pace& pace, double done, double t, double pace_start, double h, double min_step) {
     Step step{.size = h};
     if (next_space_ < fractions_.size()) {
@@ -144,6 +152,111 @@ class Breaks {
   double length_;
 };
 
+// Where the vehicle barely makes way (an opposing current nearly as fast as V), the pace dt/ds
+// has a pole: each Runge-Kutta step in distance must shrink, and the integration creeps at the
+// smallest steps while the clock runs. In time the same motion is smooth (ds/dt is the ground
+// speed, small and slowly varying), so there the edge is integrated in time instead, with
+// Dormand-Prince 5(4) and its dense output, until the vehicle makes way again, arrives, or is
+// late. The error is held to the same relative_tolerance of each step's time.
+class Creep {
+ public:
+  enum class Outcome { kMakesWay, kArrived, kLate, kInfeasible };
+
+  Creep(FieldProbe& probe, Vec2 a, Vec2 e, double length, double speed, double tolerance, double t0,
+        std::span<const double> time_breaks)
+      : probe_(probe),
+        a_(std::move(a)),
+        e_(std::move(e)),
+        length_(length),
+        speed_(speed),
+        t0_(t0),
+        time_breaks_(time_breaks),
+        stepper_(ErrorChecker(length * std::numeric_limits<double>::epsilon(),
+                              kToleranceFactor * tolerance, 0.0, 1.0)) {}
+
+  // Integrates from `done` and `elapsed` (updated), where the ground speed is `ground`, while it
+  // stays below kResumeFraction * V. `dt` is the first time step to try.
+  Outcome Run(double& done, double& elapsed, double ground, double dt, double max_time) {
+    auto next_break = std::upper_bound(time_breaks_.begin(), time_breaks_.end(), t0_ + elapsed);
+    const auto system = [this](const double& d, double& g, double tau) { System(d, g, tau); };
+    for (int attempt = 0; attempt < kMaxAttempts; ++attempt) {
+      double step = dt;
+      const bool to_break = next_break != time_breaks_.end() && t0_ + elapsed + step > *next_break;
+      if (to_break) step = *next_break - (t0_ + elapsed);
+      const double done_before = done;
+      const double ground_before = ground;
+      const double elapsed_before = elapsed;
+      if (stepper_.try_step(system, done, ground, elapsed, step) != odeint::success) {
+        if (infeasible_) return Outcome::kInfeasible;
+        dt = step;  // the control's smaller step
+        continue;
+      }
+      if (infeasible_) return Outcome::kInfeasible;
+      if (done >= length_) {
+        elapsed = ArrivalWithin(done_before, ground_before, elapsed_before, done, ground, elapsed);
+        done = length_;
+        return elapsed > max_time ? Outcome::kLate : Outcome::kArrived;
+      }
+      if (elapsed > max_time) return Outcome::kLate;
+      if (ground > kResumeFraction * speed_) return Outcome::kMakesWay;
+      if (to_break) ++next_break;
+      next_break = std::upper_bound(next_break, time_breaks_.end(), t0_ + elapsed);
+      dt = to_break ? std::max(dt, step) : step;
+    }
+    return Outcome::kLate;  // creeping for kMaxAttempts steps: no use to any search
+  }
+
+  // Below this fraction of V the distance integration hands over to Run().
+  static constexpr double kCreepFraction = 0.5;
+  // Run() hands back above this one (hysteresis, so the two do not alternate step by step).
+  static constexpr double kResumeFraction = 0.7;
+
+ private:
+  using Stepper =
+      odeint::runge_kutta_dopri5<double, double, double, double, odeint::vector_space_algebra>;
+  using ErrorChecker = odeint::default_error_checker<double, odeint::vector_space_algebra,
+                                                     odeint::default_operations>;
+  static constexpr int kMaxAttempts = 10000;
+  // Dormand-Prince's embedded estimate is less conservative than the step doubling with
+  // Richardson extrapolation in distance: a tenth of the tolerance gives the same accuracy (jet
+  // edges against a 1e-13 integration, tests/core/edge_cost_test.cc), at 2 % more CMC on RTOFS.
+  static constexpr double kToleranceFactor = 0.1;
+
+  // Ground speed at distance d and elapsed time tau. Stages of the step that arrives sample past
+  // the end of the edge: they see the end's current, which only shapes the dense output there.
+  void System(const double& d, double& ground, double tau) {
+    const std::optional<double> g =
+        GroundSpeed(e_, probe_.Velocity(a_ + std::clamp(d, 0.0, length_) * e_, t0_ + tau), speed_);
+    if (!g) infeasible_ = true;
+    ground = g.value_or(0.0);
+  }
+
+  // The time at which the last step's dense output reaches the end of the edge (bisection: the
+  // distance grows monotonically, and the interpolant costs no current model calls).
+  double ArrivalWithin(double d0, double g0, double tau0, double d1, double g1, double tau1) {
+    double lo = tau0;
+    double hi = tau1;
+    for (int i = 0; i < 200 && lo < hi; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      if (mid <= lo || mid >= hi) break;
+      double d = 0.0;
+      stepper_.stepper().calc_state(mid, d, d0, g0, tau0, d1, g1, tau1);
+      (d < length_ ? lo : hi) = mid;
+    }
+    return hi;
+  }
+
+  FieldProbe& probe_;
+  Vec2 a_;
+  Vec2 e_;
+  double length_;
+  double speed_;
+  double t0_;
+  std::span<const double> time_breaks_;
+  odeint::controlled_runge_kutta<Stepper, ErrorChecker> stepper_;
+  bool infeasible_ = false;
+};
+
 }  // namespace
 
 std::optional<double> EdgeCost::TravelTime(const Vec2& a, const Vec2& b, double t0,
@@ -172,12 +285,37 @@ std::optional<double> EdgeCost::TravelTime(const Vec2& a, const Vec2& b, double 
   double t = t0;
   double pace_start = pace.FromCurrent(current_at_a);
   double h = length;
+  double retry_size = 0.0;  // a step from (done, t) already taken, and where it ended
+  double retry_time = 0.0;
   while (!pace.infeasible()) {
+    if (options_.creep_in_time && pace_start * options_.speed > 1.0 / Creep::kCreepFraction) {
+      double elapsed = t - t0;
+      Creep creep(*probe_, a, delta / length, length, options_.speed, tol, t0, breaks.times());
+      switch (creep.Run(done, elapsed, 1.0 / pace_start, h * pace_start, max_time)) {
+        case Creep::Outcome::kArrived:
+          return elapsed;
+        case Creep::Outcome::kLate:
+        case Creep::Outcome::kInfeasible:
+          return std::nullopt;
+        case Creep::Outcome::kMakesWay:
+          break;
+      }
+      t = t0 + elapsed;
+      pace_start = pace.At(done, t);
+      breaks.Passed({}, done, t);
+      retry_size = 0.0;
+      continue;
+    }
     h = std::min(h, length - done);
     const Breaks::Step step = breaks.Limit(pace, done, t, pace_start, h, min_step);
     // One step over step.size against two over half of it.
-    const double t_full = pace.Step(done, t, step.size, pace_start);
+    // After a rejected step, the retry over half of it from the same point is the half step
+    // already taken: three current model calls fewer.
+    const double t_full =
+        step.size == retry_size ? retry_time : pace.Step(done, t, step.size, pace_start);
     const double t_half = pace.Step(done, t, 0.5 * step.size, pace_start);
+    retry_size = 0.5 * step.size;
+    retry_time = t_half;
     const double t_halves = pace.Step(done + 0.5 * step.size, t_half, 0.5 * step.size,
                                       pace.At(done + 0.5 * step.size, t_half));
     if (pace.infeasible()) break;
@@ -190,6 +328,7 @@ std::optional<double> EdgeCost::TravelTime(const Vec2& a, const Vec2& b, double 
     if (error <= allowed || step.size <= min_step) {
       t = t_halves + (t_halves - t_full) / 15.0;  // Richardson: both are fourth order
       done += step.size;
+      retry_size = 0.0;
       if (t - t0 > max_time) return std::nullopt;
       if (done >= length) return t - t0;
       pace_start = pace.At(done, t);

@@ -21,6 +21,14 @@
 // and the control halves it again and again. Steps are therefore aimed to end on the field's
 // TimeBreaks() (predicted from the pace at the step's start), so that each step sees a smooth
 // field; on RTOFS this more than halves the current model calls per edge at the same time.
+//
+// Against an opposing current nearly as fast as V the ground speed s falls toward zero and dt/ds
+// has a pole: steps in distance shrink step after step while the clock creeps. Below half of V
+// over ground the edge is therefore integrated in time (ds/dt = s is smooth there) with
+// Dormand-Prince 5(4) at a tenth of the tolerance, and in distance again above 0.7 V; the
+// arrival is found on the step's dense output. Such edges are rarely on a route but common
+// among the ones a search must try: on RTOFS this removes about two fifths of the current model
+// calls (zermelo-edge-bench), and an edge that stalls ends late after a bounded number of calls.
 #pragma once
 
 #include <cstdint>
@@ -45,6 +53,7 @@ struct EdgeCostOptions {
   int max_halvings = 24;              // shortest segment = edge length / 2^max_halvings
   bool aim_at_time_breaks = true;     // end steps on the field's TimeBreaks() (off: to compare)
   bool split_at_space_breaks = true;  // end steps on the field's SpaceBreaks() (off: to compare)
+  bool creep_in_time = true;          // integrate in time where the vehicle barely makes way
 
   Status Validate() const;
 };

@@ -1,14 +1,19 @@
-// zermelo-edge-bench: what ending integration steps on a forecast's breaks saves (EdgeCostOptions::
-// aim_at_time_breaks and split_at_space_breaks, core/cost/edge_cost.h), on real forecast plans.
+// zermelo-edge-bench: what ending integration steps on a forecast's breaks (EdgeCostOptions::
+// aim_at_time_breaks and split_at_space_breaks) and integrating in time where the glider barely
+// makes way (creep_in_time, core/cost/edge_cost.h) save, on real forecast plans.
 //
-// Not a test: it prints a table for a person to read (release build). Each case is planned with
-// the breaks ignored and with them, alternately, --repeat times each, in one run: this machine's
-// absolute times drift, so the ratio of the two best wall times is the figure. Counts (CFC, CMC)
-// and travel times come from the first run of each; they do not vary between runs.
+// Not a test: it prints a table for a person to read (release build). Each case is planned three
+// ways, alternately, --repeat times each, in one run: steps across the breaks and no creeping
+// (the paper's step-size control), steps on the breaks, and steps on the breaks with creeping
+// (the default). This machine's absolute times drift, so the ratios of the best wall times are
+// the figures. Counts (CFC, CMC) and travel times come from the first run of each; they do not
+// vary between runs.
 #include <algorithm>
+#include <cstddef>
 #include <cstdint>
 #include <filesystem>
 #include <iostream>
+#include <iterator>
 #include <limits>
 #include <optional>
 #include <stdexcept>
@@ -37,10 +42,19 @@ struct Run {
   double best_wall_s = std::numeric_limits<double>::infinity();
 };
 
+// The variants compared, in the order they run.
+struct Variant {
+  bool breaks;
+  bool creep;
+};
+constexpr Variant kVariants[] = {{false, false}, {true, false}, {true, true}};
+constexpr std::size_t kAcross = 0;
+constexpr std::size_t kBreaks = 1;
+constexpr std::size_t kCreep = 2;
+
 struct Row {
   std::string name;
-  Run without;
-  Run with;
+  Run runs[std::size(kVariants)];
 };
 
 std::vector<Case> Cases(const std::string& ocean_dir) {
@@ -79,38 +93,44 @@ double PerCall(const core::SearchResult& r) {
 
 void PrintRows(const std::vector<Row>& rows, int repeat) {
   const auto& r = rows;
+  const auto per_call = [&](std::size_t variant) {
+    return [&r, variant](std::size_t i) { return Fixed(PerCall(r[i].runs[variant].result), 1); };
+  };
+  const auto time_ratio = [&](std::size_t variant) {
+    return [&r, variant](std::size_t i) {
+      return Sci(
+          Ratio(r[i].runs[variant].result.travel_time, r[i].runs[kAcross].result.travel_time) - 1.0,
+          1, true);
+    };
+  };
+  const auto wall_ratio = [&](std::size_t variant) {
+    return [&r, variant](std::size_t i) {
+      return Fixed(Ratio(r[i].runs[variant].best_wall_s, r[i].runs[kAcross].best_wall_s), 3);
+    };
+  };
   std::vector<TextColumn> columns = {
       {"case", 14, [&](std::size_t i) { return r[i].name; }, true},
-      {"CMC/CFC off", 12, [&](std::size_t i) { return Fixed(PerCall(r[i].without.result), 1); }},
-      {"CMC/CFC on", 11, [&](std::size_t i) { return Fixed(PerCall(r[i].with.result), 1); }},
-      {"CMC on/off", 11,
-       [&](std::size_t i) {
-         return Fixed(Ratio(static_cast<double>(r[i].with.result.stats.current_model_calls),
-                            static_cast<double>(r[i].without.result.stats.current_model_calls)),
-                      3);
-       }},
-      {"T off (s)", 12, [&](std::size_t i) { return Fixed(r[i].without.result.travel_time, 1); }},
-      {"T on/off-1", 11,
-       [&](std::size_t i) {
-         return Sci(Ratio(r[i].with.result.travel_time, r[i].without.result.travel_time) - 1.0, 1,
-                    true);
-       }},
-      {"wall off (s)", 13, [&](std::size_t i) { return Fixed(r[i].without.best_wall_s, 3); }},
-      {"wall on (s)", 12, [&](std::size_t i) { return Fixed(r[i].with.best_wall_s, 3); }},
-      {"wall on/off", 12,
-       [&](std::size_t i) {
-         return Fixed(Ratio(r[i].with.best_wall_s, r[i].without.best_wall_s), 3);
-       }},
+      {"CMC/CFC across", 15, per_call(kAcross)},
+      {"breaks", 7, per_call(kBreaks)},
+      {"+creep", 7, per_call(kCreep)},
+      {"T across (s)", 13,
+       [&](std::size_t i) { return Fixed(r[i].runs[kAcross].result.travel_time, 1); }},
+      {"T breaks/across-1", 18, time_ratio(kBreaks)},
+      {"+creep", 9, time_ratio(kCreep)},
+      {"wall across (s)", 16,
+       [&](std::size_t i) { return Fixed(r[i].runs[kAcross].best_wall_s, 3); }},
+      {"wall breaks/across", 19, wall_ratio(kBreaks)},
+      {"+creep", 7, wall_ratio(kCreep)},
   };
   PrintTextTable(
-      "Steps on the forecast's breaks (on) or across them (off); zatve, 3 sectors, V 0.3 "
-      "m/s; wall: best of " +
+      "Steps across the forecast's breaks, on them, and on them creeping in time where slow; "
+      "zatve, 3 sectors, V 0.3 m/s; wall: best of " +
           std::to_string(repeat) + ", alternating",
       columns, rows.size());
 }
 
 int Main(int argc, char** argv) {
-  CLI::App app{"Edge integration with and without steps on the forecast's breaks"};
+  CLI::App app{"Edge integration across the forecast's breaks, on them, and creeping in time"};
   int repeat = 5;
   std::string data_dir = test_paths::SharedDataDir();
   app.add_option("--repeat", repeat, "Runs of each variant; the best wall time is kept")
@@ -126,15 +146,16 @@ int Main(int argc, char** argv) {
     }
     core::Result<plan::ForecastSetup> setup = plan::BuildForecastSetup(c.flags);
     if (!setup.ok()) throw std::runtime_error(c.name + ": " + setup.status().ToString());
-    Row row{c.name, {}, {}};
+    Row row{c.name, {}};
     for (int i = 0; i < repeat; ++i) {
-      for (const bool breaks : {false, true}) {
+      for (std::size_t v = 0; v < std::size(kVariants); ++v) {
         core::SearchProblem problem = setup->problem;
-        problem.cost.aim_at_time_breaks = breaks;
-        problem.cost.split_at_space_breaks = breaks;
+        problem.cost.aim_at_time_breaks = kVariants[v].breaks;
+        problem.cost.split_at_space_breaks = kVariants[v].breaks;
+        problem.cost.creep_in_time = kVariants[v].creep;
         core::Result<core::SearchResult> result = core::Search(problem, setup->options);
         if (!result.ok()) throw std::runtime_error(c.name + ": " + result.status().ToString());
-        Run& run = breaks ? row.with : row.without;
+        Run& run = row.runs[v];
         if (i == 0) run.result = *result;
         run.best_wall_s = std::min(run.best_wall_s, result->stats.wall_s);
       }
