@@ -9,11 +9,11 @@
 // the figures. Counts (CFC, CMC) and travel times come from the first run of each; they do not
 // vary between runs.
 #include <algorithm>
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
 #include <iostream>
-#include <iterator>
 #include <limits>
 #include <optional>
 #include <stdexcept>
@@ -47,14 +47,14 @@ struct Variant {
   bool breaks;
   bool creep;
 };
-constexpr Variant kVariants[] = {{false, false}, {true, false}, {true, true}};
+constexpr std::array<Variant, 3> kVariants = {{{false, false}, {true, false}, {true, true}}};
 constexpr std::size_t kAcross = 0;
 constexpr std::size_t kBreaks = 1;
 constexpr std::size_t kCreep = 2;
 
 struct Row {
   std::string name;
-  Run runs[std::size(kVariants)];
+  std::array<Run, kVariants.size()> runs;
 };
 
 std::vector<Case> Cases(const std::string& ocean_dir) {
@@ -148,7 +148,7 @@ int Main(int argc, char** argv) {
     if (!setup.ok()) throw std::runtime_error(c.name + ": " + setup.status().ToString());
     Row row{c.name, {}};
     for (int i = 0; i < repeat; ++i) {
-      for (std::size_t v = 0; v < std::size(kVariants); ++v) {
+      for (std::size_t v = 0; v < kVariants.size(); ++v) {
         core::SearchProblem problem = setup->problem;
         problem.cost.aim_at_time_breaks = kVariants[v].breaks;
         problem.cost.split_at_space_breaks = kVariants[v].breaks;

@@ -61,9 +61,9 @@ TEST(EdgeCostCreepTest, TidalCreepMatchesTheClosedForm) {
                              u0 + u1);
   const double length = 2.0;
   for (const double t0 : {0.0, 3.1, 7.7}) {
-    const auto distance = [&](double T) {
-      return (kSpeed - u0) * T - u1 / omega * (std::sin(omega * (t0 + T)) - std::sin(omega * t0)) -
-             length;
+    const auto distance = [&](double time) {
+      return (kSpeed - u0) * time -
+             u1 / omega * (std::sin(omega * (t0 + time)) - std::sin(omega * t0)) - length;
     };
     std::uintmax_t iterations = 200;
     const auto [lo, hi] = boost::math::tools::toms748_solve(
