@@ -49,8 +49,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     FUZZ_CHECK(list.status().code() == zermelo::core::StatusCode::kInvalidArgument, message);
     FUZZ_CHECK(message.starts_with(std::string(kName) + ":"), message);
     FUZZ_CHECK(zermelo::core::IsValidUtf8(message) && !HasControlCharacter(message), message);
-    // The reason with at most a few quoted tokens of kEchoBytes each, whatever the line's length.
-    FUZZ_CHECK(message.size() <= 4 * zermelo::core::kEchoBytes + 200, message);
+    // The reason with at most two echoed tokens of kEchoBytes input bytes each, whatever the
+    // line's length; an escaped byte (\xNN) takes 4 characters, the cut note about 30.
+    FUZZ_CHECK(message.size() <= 2 * (4 * zermelo::core::kEchoBytes + 32) + 200, message);
     return 0;
   }
   FUZZ_CHECK(list->num_waypoints >= 1, text);

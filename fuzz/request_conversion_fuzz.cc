@@ -108,7 +108,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   static const server::BuiltinField kJet{"jet", "the meandering jet",
                                          std::make_shared<core::MeanderingJet>()};
   static const std::shared_ptr<const server::CachedForecast> kSmall = SmallForecast();
-  static const server::ServerConfig kConfig;
+  // The server's limits, but for a vertex budget of 20 000 (the default 4e6 made an input with a
+  // fine grid build a graph of millions of vertices: a few executions a second). Graphs past it
+  // are refused by the same check in BuildLegGraph, so every code path stays reachable.
+  static const server::ServerConfig kConfig = [] {
+    server::ServerConfig config;
+    config.max_grid_vertices = 20000;
+    return config;
+  }();
 
   zermelo::v1::OptimizeDepartureRequest request;
   if (!request.ParseFromArray(data, static_cast<int>(size))) return -1;  // not kept in the corpus

@@ -91,6 +91,23 @@ foreach(variant
     DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/forecast_roms_sigma.cdl VERBATIM)
   list(APPEND forecast_test_files ${out}.nc)
 endforeach()
+# Variants of forecast_roms_cgrid with coordinates no grid can have (a fuzz finding: latitudes
+# of 1e175 loaded): one latitude past the pole, one longitude past 360.
+foreach(variant
+    "lat_beyond_pole=s/lat_rho = 0, 0.1,/lat_rho = 0, 90.5,/"
+    "lon_beyond_360=s/lon_rho = 0, 0,/lon_rho = 0, 1e3,/")
+  string(FIND "${variant}" "=" at)
+  string(SUBSTRING "${variant}" 0 ${at} suffix)
+  math(EXPR at "${at} + 1")
+  string(SUBSTRING "${variant}" ${at} -1 script)
+  set(out ${ZERMELO_TEST_NC_DIR}/forecast_roms_cgrid_${suffix})
+  add_custom_command(OUTPUT ${out}.nc
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${ZERMELO_TEST_NC_DIR}
+    COMMAND sh -c "sed '${script}' '${CMAKE_CURRENT_SOURCE_DIR}/data/forecast_roms_cgrid.cdl' > '${out}.cdl'"
+    COMMAND ${NCGEN} -o ${out}.nc ${out}.cdl
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/forecast_roms_cgrid.cdl VERBATIM)
+  list(APPEND forecast_test_files ${out}.nc)
+endforeach()
 add_custom_command(OUTPUT ${ZERMELO_TEST_NC_DIR}/forecast_truncated.nc
   COMMAND ${NCGEN} -k nc4 -o ${ZERMELO_TEST_NC_DIR}/forecast_packed4.nc ${CMAKE_CURRENT_SOURCE_DIR}/data/forecast_packed.cdl
   COMMAND sh -c "head -c 1000 forecast_packed4.nc > forecast_truncated.nc"

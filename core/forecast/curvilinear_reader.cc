@@ -438,6 +438,13 @@ Result<CurvilinearForecastData> ReadOpened(const Result<NcFile>& file, const Rea
   if (!lon.ok()) return lon.status();
   auto lat = ReadFinite(*file, l.lat_id, l.n_y, l.n_x);
   if (!lat.ok()) return lat.status();
+  // The regular reader's bounds (grid_axes.cc): a fuzzed file held latitudes of 1e175.
+  if (!std::all_of(lon->begin(), lon->end(), [](double x) { return std::fabs(x) <= 360.0; })) {
+    return file->Error("longitude '" + file->VariableName(l.lon_id) + "' is outside -360..360");
+  }
+  if (!std::all_of(lat->begin(), lat->end(), [](double y) { return std::fabs(y) <= 90.0; })) {
+    return file->Error("latitude '" + file->VariableName(l.lat_id) + "' is outside -90..90");
+  }
   for (double& x : *lon) x = std::remainder(x, 360.0);  // to -180..180
   auto beta = ReadRotation(*file, *vars, l, *lon, *lat);
   if (!beta.ok()) return beta.status();

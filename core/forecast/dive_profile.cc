@@ -16,15 +16,15 @@ namespace zermelo::core {
 
 Status DiveProfile::Validate() const {
   if (!(climb_to_m >= 0.0) || !std::isfinite(climb_to_m)) {
-    return InvalidArgument("climb_to_m must be a finite depth >= 0 (got " +
+    return InvalidArgument("climb_to_m: must be a finite depth >= 0 (got " +
                            FormatNumber(climb_to_m) + ")");
   }
   if (!(dive_to_m >= climb_to_m) || !std::isfinite(dive_to_m)) {
-    return InvalidArgument("dive_to_m must be finite and >= climb_to_m " +
+    return InvalidArgument("dive_to_m: must be finite and >= climb_to_m " +
                            FormatNumber(climb_to_m) + " (got " + FormatNumber(dive_to_m) + ")");
   }
   if (!(vertical_speed_mps > 0.0) || !std::isfinite(vertical_speed_mps)) {
-    return InvalidArgument("vertical_speed_mps must be a positive number (got " +
+    return InvalidArgument("vertical_speed_mps: must be a positive number (got " +
                            FormatNumber(vertical_speed_mps) + ")");
   }
   return OkStatus();

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/common/safe_text.h"
 #include "core/common/utc_time.h"
 #include "core/export/slocum_goto.h"
 #include "tests/core/export_test_plans.h"
@@ -329,6 +330,25 @@ TEST(ExportSlocumGotoTest, ErrorsEchoTheFileEscapedAndBounded) {
     EXPECT_EQ(message.find_first_of("\t\n\x1b"), std::string::npos) << message;
     EXPECT_TRUE(message.starts_with("f.ma:3: ") || message.starts_with("f.ma:6: ")) << message;
   }
+}
+
+
+// A fuzz finding (fuzz/corpus/goto_list/escaped_name_and_value): a b_arg whose name and value are
+// long runs of control bytes. Each echo is cut after kEchoBytes input bytes, but every escaped
+// byte (\xNN) takes 4 characters: the message holds two such echoes and stays within that bound.
+TEST(ExportSlocumGotoTest, AnErrorEchoesTwoEscapedTokensAtMost) {
+  const std::string name = std::string(300, '\x01') + "(nodim)";
+  const std::string value = "-" + std::string(300, '\x92');
+  const Result<GotoList> list =
+      ParseGotoList("behavior_name=goto_list\n<start:b_arg>\nb_arg: " + name + " " + value + "\n",
+                    "f.ma");
+  ASSERT_FALSE(list.ok());
+  const std::string& message = list.status().message();
+  EXPECT_TRUE(message.starts_with("f.ma:3: \\x01\\x01")) << message.substr(0, 200);
+  EXPECT_NE(message.find("is not a number"), std::string::npos) << message.substr(0, 200);
+  EXPECT_EQ(message.find('\x01'), std::string::npos);
+  EXPECT_GT(message.size(), 4 * kEchoBytes) << "each echo quotes kEchoBytes bytes, escaped";
+  EXPECT_LE(message.size(), 2 * (4 * kEchoBytes + 32) + 200) << message.size();
 }
 
 }  // namespace

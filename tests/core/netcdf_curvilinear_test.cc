@@ -572,6 +572,23 @@ TEST(NetcdfCurvilinearTest, RejectsRegularGridsNamingTheFile) {
       << data.status().ToString();
 }
 
+// A fuzz finding (fuzz/corpus/netcdf_forecast/roms_lat_1e175.nc): a ROMS grid with latitudes of
+// 1e175 loaded. Coordinates are held to the regular reader's bounds, the variable named.
+TEST(NetcdfCurvilinearTest, RefusesCoordinatesOffTheGlobe) {
+  for (const auto& [suffix, expected] :
+       {std::pair<std::string, std::string>{"lat_beyond_pole",
+                                            "latitude 'lat_rho' is outside -90..90"},
+        {"lon_beyond_360", "longitude 'lon_rho' is outside -360..360"}}) {
+    const std::string path = kTestNcDir + "forecast_roms_cgrid_" + suffix + ".nc";
+    const auto data = ReadCurvilinearForecast(path);
+    ASSERT_FALSE(data.ok()) << suffix;
+    EXPECT_EQ(data.status().code(), StatusCode::kInvalidArgument) << data.status().ToString();
+    EXPECT_NE(data.status().message().find(path), std::string::npos) << data.status().ToString();
+    EXPECT_NE(data.status().message().find(expected), std::string::npos)
+        << data.status().ToString();
+  }
+}
+
 // Before, GliderDepthLevels made a level every 500 m down to 1e30 m: no end, no memory.
 TEST(NetcdfCurvilinearTest, RefusesABathymetryDeeperThanAnyOcean) {
   const Status status =

@@ -165,6 +165,28 @@ TEST(HostileRequestTest, SpeedsNoGliderFliesAreRefused) {
                  {"1e300 m/s", [](auto& m) { m.set_speed_mps(1e300); }, "speed_mps"}});
 }
 
+// A fuzz finding (fuzz/corpus/request_conversion/dive_below_climb): a dive band upside down was
+// refused as "dive.dive_to_m must be ...", a message that did not start with the field's path.
+TEST(HostileRequestTest, ADiveBandUpsideDownIsRefusedNamingTheField) {
+  if (!test::HaveOceanData()) GTEST_SKIP() << "no shared ocean data";
+  InProcessServer server;
+  ExpectRefused(server, RtofsMission(),
+                {{"dive_to_m above climb_to_m",
+                  [](auto& m) {
+                    m.mutable_dive()->set_climb_to_m(1.4e15);
+                    m.mutable_dive()->set_dive_to_m(80);
+                  },
+                  "dive.dive_to_m: must be finite and >= climb_to_m"},
+                 {"climb_to_m negative", [](auto& m) { m.mutable_dive()->set_climb_to_m(-1); },
+                  "dive.climb_to_m: must be a finite depth >= 0"},
+                 {"vertical speed negative",
+                  [](auto& m) {
+                    m.mutable_dive()->set_dive_to_m(100);
+                    m.mutable_dive()->set_vertical_speed_mps(-0.1);
+                  },
+                  "dive.vertical_speed_mps: must be a positive number"}});
+}
+
 // Points off the grid are samples with valid=false, not a failed call.
 TEST(HostileRequestTest, SampleCurrentsOffTheGridAnswersInvalidPerPoint) {
   if (!test::HaveOceanData()) GTEST_SKIP() << "no shared ocean data";
