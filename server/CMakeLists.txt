@@ -21,6 +21,7 @@ add_library(zermelo_server_lib STATIC
   signal_watcher.cc
   status_mapping.cc
   tls_files.cc
+  unparsed_request_log.cc
   work_queue.cc
 )
 add_library(zermelo::server ALIAS zermelo_server_lib)

@@ -11,6 +11,8 @@
 #include <iostream>
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <grpcpp/ext/proto_server_reflection_plugin.h>
 #include <grpcpp/grpcpp.h>
@@ -32,6 +34,7 @@
 #include "server/server_config.h"
 #include "server/signal_watcher.h"
 #include "server/tls_files.h"
+#include "server/unparsed_request_log.h"
 #include "server/work_queue.h"
 
 namespace zermelo::server {
@@ -154,6 +157,11 @@ int Serve(const ServerConfig& config) {
   builder.AddListeningPort(config.listen, *credentials, &port);
   builder.SetMaxSendMessageSize(static_cast<int>(kMaxSendMessageBytes));
   builder.RegisterService(&service);
+  // Requests whose bytes do not parse never reach the service: logged and counted here.
+  std::vector<std::unique_ptr<grpc::experimental::ServerInterceptorFactoryInterface>> interceptors;
+  interceptors.push_back(std::make_unique<UnparsedRequestLogFactory>(
+      metrics ? static_cast<Metrics*>(metrics.get()) : &NoMetrics()));
+  builder.experimental().SetInterceptorCreators(std::move(interceptors));
   std::unique_ptr<grpc::Server> server = builder.BuildAndStart();
   if (!server || port == 0) {
     spdlog::critical("cannot listen on {}: {}", config.listen,

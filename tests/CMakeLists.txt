@@ -218,6 +218,7 @@ add_executable(server_test
   server/service_metrics_test.cc
   server/status_mapping_test.cc
   server/tls_files_test.cc
+  server/unparsed_request_log_test.cc
   server/work_queue_test.cc
 )
 # Reflection: health_listener_test's control server has it, as zermelo-server's main one does.

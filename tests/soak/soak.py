@@ -344,8 +344,9 @@ class Client:
 
 # kind: (weight, method of Client, expected codes). RESOURCE_EXHAUSTED is expected nowhere: each
 # client has one call in flight, so 8 clients never fill 2 workers plus a queue of 16.
-# Bytes that are no message end as UNIMPLEMENTED in gRPC 1.51's callback server (it answers a
-# request it cannot parse so, with no message); INTERNAL and INVALID_ARGUMENT would be as right.
+# Bytes that are no message end as UNIMPLEMENTED: gRPC 1.51's callback server answers a request
+# it cannot parse so, before the service runs; the server logs and counts it all the same
+# (server/unparsed_request_log.h).
 KINDS = {
     "list": (6, Client.list_forecasts, {"OK"}),
     "load": (6, Client.load, {"OK"}),
@@ -361,7 +362,7 @@ KINDS = {
     "plan_slow_reader": (3, Client.plan_slow_reader, {"OK"}),
     "optimize": (4, Client.optimize, {"OK"}),
     "optimize_bad": (3, Client.optimize_bad, {"INVALID_ARGUMENT"}),
-    "garbage": (3, Client.garbage, {"UNIMPLEMENTED", "INTERNAL", "INVALID_ARGUMENT"}),
+    "garbage": (3, Client.garbage, {"UNIMPLEMENTED"}),
     "reconnect": (1, Client.reconnect, {"OK"}),
 }
 # Codes a variant may end with beyond its kind's set (none at present: each bad request's code
