@@ -15,7 +15,9 @@ Cases:
   replaced          forecast files replaced atomically (by an identical copy, by another valid
                     file and back) during loads and plans
   replaced_in_place a netCDF-4 file rewritten in place during loads and plans
-  deleted           forecast files deleted (and put back) during loads and plans
+  deleted           forecast files deleted (and put back) during loads and plans: each load is
+                    OK or NOT_FOUND naming the forecast (never another code), a copy loaded
+                    before is served (plans, LoadForecast without reload) while its file is gone
   truncated_nc4     netCDF-4 files truncated, then reloaded: the reloads fail naming the file,
                     the old copy keeps being served
   truncated_classic classic (CDF-1) file truncated, then reloaded: the load fails naming the file
@@ -52,7 +54,8 @@ import soak  # noqa: E402 (the missions and their signatures)
 COARSE = soak.SANITIZED  # sanitizer builds: coarser graphs (soak.valid_mission)
 TIMEOUT_S = soak.CALL_TIMEOUT_S  # hang guard on each call
 FAULT_S = 8.0      # how long each fault runs
-# Codes a failed load may end with: each names the file (NOT_FOUND, INVALID_ARGUMENT,
+# Codes a failed load of a truncated or rewritten file may end with (a deleted file is exactly
+# NOT_FOUND: case_deleted): each names the file (NOT_FOUND, INVALID_ARGUMENT,
 # FAILED_PRECONDITION are core's load errors; DATA_LOSS would fit a short file as well).
 # UNAVAILABLE: the file changed while it was read (core/forecast/file_identity.h); a retry works.
 LOAD_ERRORS = {"NOT_FOUND", "INVALID_ARGUMENT", "FAILED_PRECONDITION", "DATA_LOSS", "UNAVAILABLE"}
@@ -428,11 +431,12 @@ def replaced_in_place(args):
 
 def case_deleted(args):
     """Deleted (and put back) during loads and plans."""
-    case = Case(args, "deleted", ["wa_RTOFS_global.nc", "WCOFS_subset.nc"])
+    case = Case(args, "deleted", ["wa_RTOFS_global.nc", "WCOFS_subset.nc", "Nordic_subset.nc"])
     c = case.checks
     refs = {name: case.plan(name)[2] for name in ("rtofs", "wcofs")}
     c.check(all(reached(r) for r in refs.values()), "reference plans through RTOFS and WCOFS "
             "reach their goals: %s" % refs)
+    rtofs_bytes = case.load("wa_RTOFS_global")[2].forecast.bytes_in_memory
     monitor = case.monitor()
 
     # A loaded forecast whose file is deleted keeps being served from the cache.
@@ -446,9 +450,16 @@ def case_deleted(args):
     listed = {f.id: f.loaded for f in case.stub.ListForecasts(
         h.forecast_pb2.ListForecastsRequest(), timeout=TIMEOUT_S).forecasts}
     c.check(listed.get("wa_RTOFS_global") is True, "ListForecasts still lists it as loaded")
-    code, details, _ = case.load("wa_RTOFS_global")
-    print("   LoadForecast (no reload) of the loaded forecast whose file is gone: %s %s"
-          % (code, details))
+    code, details, reply = case.load("wa_RTOFS_global")
+    c.check(code == "OK" and reply.forecast.bytes_in_memory == rtofs_bytes and
+            reply.load_time.ToTimedelta().total_seconds() == 0,
+            "LoadForecast (no reload) of the loaded forecast whose file is gone answers the cached "
+            "copy, not read again (%s %s)" % (code, details))
+    # A forecast never loaded whose file is gone: NOT_FOUND naming it.
+    os.remove(case.path("Nordic_subset.nc"))
+    code, details, _ = case.load("Nordic_subset")
+    c.check(code == "NOT_FOUND" and "Nordic_subset" in details, "loading a forecast never loaded "
+            "whose file is gone is NOT_FOUND naming it (%s: %s)" % (code, details))
     case.restore("wa_RTOFS_global.nc")
 
     # Deleted and put back over and over while loads and plans of both files run.
@@ -462,9 +473,11 @@ def case_deleted(args):
                          ["wa_RTOFS_global", "WCOFS_subset"], ["rtofs", "wcofs"])
     counts = summarize("files deleted and put back: loads", loads)
     summarize("plans", plans)
+    # The file is there (OK) or gone (NOT_FOUND): a reader that opened it holds the whole file
+    # whatever happens to the name, so no other code can occur (forecast.proto, LoadForecast).
     bad = [(fid, code, d[:100]) for fid, code, d, reply in loads
-           if not (code == "OK" or (code in LOAD_ERRORS and fid in d))]
-    c.check(loads and not bad, "each reload succeeds or fails naming the file%s" % (
+           if not (code == "OK" or (code == "NOT_FOUND" and fid in d))]
+    c.check(loads and not bad, "each reload succeeds or is NOT_FOUND naming the forecast%s" % (
         ": %s" % bad[:3] if bad else ""))
     c.check(counts.get("NOT_FOUND", 0) > 0 and counts.get("OK", 0) > 0,
             "some reloads found the file gone and some found it (the fault was real)")
