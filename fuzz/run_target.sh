@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Runs one libFuzzer target and sums it up in one line.
-#   bash fuzz/run_target.sh [--fresh] EXE WORK_DIR [LIBFUZZER_FLAG...] -- SEED_DIR...
+#   bash fuzz/run_target.sh [--fresh] [--name NAME] EXE WORK_DIR [LIBFUZZER_FLAG...] -- SEED_DIR...
 # The seed folders (fuzz/corpus/NAME, and any others) are only read: inputs libFuzzer finds go to
 # WORK_DIR/corpus, which a later run starts from, and crash, leak, timeout and out-of-memory
 # inputs to WORK_DIR/findings/; --fresh empties WORK_DIR/corpus first (the ctests: with -seed
@@ -10,7 +10,9 @@
 # the stack, stays in WORK_DIR/log).
 set -uo pipefail
 fresh=0
+name=
 [[ ${1:-} == --fresh ]] && { fresh=1; shift; }
+[[ ${1:-} == --name ]] && { name=$2; shift 2; }  # the line's name (default: EXE's, less _fuzz)
 exe=$1
 work=$2
 shift 2
@@ -19,7 +21,7 @@ while [[ $# -gt 0 && $1 != -- ]]; do flags+=("$1"); shift; done
 [[ $# -gt 0 ]] && shift
 seeds=()
 for dir in "$@"; do [[ -d $dir ]] && seeds+=("$dir"); done
-name=$(basename "$exe" _fuzz)
+[[ -n $name ]] || name=$(basename "$exe" _fuzz)
 [[ $fresh == 1 ]] && rm -rf "$work/corpus"
 mkdir -p "$work/corpus" "$work/findings"
 count_findings() { find "$work/findings" -type f \( -name 'crash-*' -o -name 'leak-*' -o -name 'timeout-*' -o -name 'oom-*' \) | wc -l; }

@@ -38,6 +38,8 @@ std::optional<double> SecondsPerUnit(std::string_view unit) {
 
 // Reads an unsigned integer of 1..max_digits digits at the front of `s` and consumes it.
 std::optional<int> TakeInt(std::string_view& s, int max_digits) {
+  // from_chars reads a sign too: "-321-1-2" was the year -321 (a fuzz finding).
+  if (s.empty() || s.front() < '0' || s.front() > '9') return std::nullopt;
   int value = 0;
   const std::size_t limit = std::min(s.size(), static_cast<std::size_t>(max_digits));
   const auto [end, ec] = std::from_chars(s.data(), s.data() + limit, value);

@@ -64,5 +64,17 @@ TEST(CfTimeTest, RejectsUnsupportedUnitsAndCalendarsNamingVariableAndText) {
   }
 }
 
+// A fuzz finding (fuzz/corpus/cf_time/negative_year): the reference date's numbers are digits; a
+// sign made "-321-1-2" the year -321, which no RFC 3339 time (years 0000..9999) can write back.
+TEST(CfTimeTest, RejectsSignedNumbersInTheReferenceDate) {
+  for (const char* units : {"days since -321-1-2 00:00:00", "days since 2000--1-01",
+                            "days since 2000-01--1", "hours since 2000-01-01 -1:00"}) {
+    const auto parsed = ParseCfTimeUnits("time", units, "");
+    ASSERT_FALSE(parsed.ok()) << units;
+    EXPECT_EQ(parsed.status().code(), StatusCode::kInvalidArgument) << units;
+  }
+  EXPECT_TRUE(ParseCfTimeUnits("time", "days since 321-1-2 00:00:00", "").ok());
+}
+
 }  // namespace
 }  // namespace zermelo::core
