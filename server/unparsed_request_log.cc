@@ -34,8 +34,7 @@ class UnparsedRequestLog final : public grpc::experimental::Interceptor {
         methods->GetRecvMessage() == nullptr) {
       unparsed_ = true;
     }
-    if (unparsed_ &&
-        methods->QueryInterceptionHookPoint(InterceptionHookPoints::PRE_SEND_STATUS)) {
+    if (unparsed_ && methods->QueryInterceptionHookPoint(InterceptionHookPoints::PRE_SEND_STATUS)) {
       Log(methods);
     }
     methods->Proceed();
@@ -73,7 +72,8 @@ class UnparsedRequestLog final : public grpc::experimental::Interceptor {
 
 grpc::experimental::Interceptor* UnparsedRequestLogFactory::CreateServerInterceptor(
     grpc::experimental::ServerRpcInfo* info) {
-  return new UnparsedRequestLog(info, metrics_);  // NOLINT(cppcoreguidelines-owning-memory): gRPC owns it
+  // gRPC owns the interceptor and deletes it when the call ends.
+  return new UnparsedRequestLog(info, metrics_);  // NOLINT(cppcoreguidelines-owning-memory)
 }
 
 }  // namespace zermelo::server

@@ -332,16 +332,14 @@ TEST(ExportSlocumGotoTest, ErrorsEchoTheFileEscapedAndBounded) {
   }
 }
 
-
 // A fuzz finding (fuzz/corpus/goto_list/escaped_name_and_value): a b_arg whose name and value are
 // long runs of control bytes. Each echo is cut after kEchoBytes input bytes, but every escaped
 // byte (\xNN) takes 4 characters: the message holds two such echoes and stays within that bound.
 TEST(ExportSlocumGotoTest, AnErrorEchoesTwoEscapedTokensAtMost) {
   const std::string name = std::string(300, '\x01') + "(nodim)";
   const std::string value = "-" + std::string(300, '\x92');
-  const Result<GotoList> list =
-      ParseGotoList("behavior_name=goto_list\n<start:b_arg>\nb_arg: " + name + " " + value + "\n",
-                    "f.ma");
+  const Result<GotoList> list = ParseGotoList(
+      "behavior_name=goto_list\n<start:b_arg>\nb_arg: " + name + " " + value + "\n", "f.ma");
   ASSERT_FALSE(list.ok());
   const std::string& message = list.status().message();
   EXPECT_TRUE(message.starts_with("f.ma:3: \\x01\\x01")) << message.substr(0, 200);

@@ -1,6 +1,8 @@
 // Request bytes that do not parse (issue 14, finding C): gRPC 1.51 answers them UNIMPLEMENTED
 // before the service runs; UnparsedRequestLogFactory gives them the service's call line, a
 // metrics count and the request id in the trailers. Calls that parse are the service's alone.
+#include "server/unparsed_request_log.h"
+
 #include <chrono>
 #include <future>
 #include <map>
@@ -19,7 +21,6 @@
 #include "server/forecast_catalog.h"
 #include "server/planner_service.h"
 #include "server/server_config.h"
-#include "server/unparsed_request_log.h"
 #include "server/work_queue.h"
 #include "tests/server/log_capture.h"
 
