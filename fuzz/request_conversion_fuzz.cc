@@ -16,6 +16,8 @@
 #include <string>
 #include <string_view>
 
+#include <google/protobuf/stubs/logging.h>
+
 #include "core/field/analytic_fields.h"
 #include "core/forecast/forecast_data.h"
 #include "core/mission/mission_world.h"
@@ -103,6 +105,13 @@ void CheckMission(const core::MissionRequest& m, bool analytic,
 }
 
 }  // namespace
+
+// protobuf logs an ERROR line for every string field that is not UTF-8: most mutated inputs. A
+// line per execution made writing to stderr most of the target's time.
+extern "C" int LLVMFuzzerInitialize(int* /*argc*/, char*** /*argv*/) {
+  google::protobuf::SetLogHandler(nullptr);
+  return 0;
+}
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const server::BuiltinField kJet{"jet", "the meandering jet",

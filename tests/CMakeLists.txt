@@ -318,14 +318,3 @@ foreach(case IN LISTS fault_cases)
     set_tests_properties(faults_${case} PROPERTIES ENVIRONMENT ZERMELO_SANITIZE=1)
   endif()
 endforeach()
-# Under the sanitizers the server plans 10 to 200 times slower: on the shared 2-core machine
-# these tests were written on (load average 30), one plan with every export took 80 s and the
-# soak's references 5 minutes, so their verdicts there are not yet known. With ZERMELO_SANITIZE=1
-# they use coarser graphs and 300 s hang guards; they stay disabled in the asan build until they
-# are sized on a quiet machine (remove this block to run them).
-if(ZERMELO_SANITIZE)
-  foreach(case IN LISTS fault_cases)
-    set_tests_properties(faults_${case} PROPERTIES DISABLED TRUE)
-  endforeach()
-  set_tests_properties(soak_short PROPERTIES DISABLED TRUE)
-endif()

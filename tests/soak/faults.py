@@ -264,11 +264,12 @@ MAX_STORM_S = 300.0
 
 
 def storm(case, seconds, loaders, planners, fault, load_ids, plan_names,
-          min_loads=8 if COARSE else 20, min_plans=4 if COARSE else 6):
+          min_loads=4 if COARSE else 20, min_plans=2 if COARSE else 6, loads=None):
     """Runs `fault()` in a loop while loader threads reload load_ids and planner threads plan
     plan_names, for `seconds` and at least min_loads loads and min_plans plans; returns (load
-    outcomes, plan outcomes) as lists of (id, code, details, value)."""
-    loads, plans = [], []
+    outcomes, plan outcomes) as lists of (id, code, details, value). `loads`: the list to append
+    load outcomes to, for a fault that follows them."""
+    loads, plans = ([] if loads is None else loads), []
     done = Until(seconds, loads, plans, min_loads if loaders else 0, min_plans if planners else 0)
 
     def loader(i):
@@ -277,6 +278,7 @@ def storm(case, seconds, loaders, planners, fault, load_ids, plan_names,
             fid = rng.choice(load_ids)
             code, details, reply = case.load(fid, reload=True)
             loads.append((fid, code, details, reply))
+            time.sleep(rng.uniform(0.0, 0.05))  # lets a fault that follows the loads act
 
     def planner(i):
         rng = random.Random(100 + i)
@@ -341,15 +343,24 @@ def case_replaced(args):
     #    (RTOFS's area or WCOFS's, never a mix); plans either equal RTOFS's answer or are refused
     #    because the start is outside the (now WCOFS) area.
     flip = [False]
+    swap_loads = []
+    flipped_at = [0]
 
     def other_file():
+        # At most one swap per finished load, so that however slow the loads (a sanitizer build
+        # on a busy machine made 6 in 5 minutes), both files are read in turn: counted, not timed.
         source = "WCOFS_subset.nc" if not flip[0] else "wa_RTOFS_global.nc"
         tmp = case.path("swap.tmp")
-        shutil.copyfile(os.path.join(case.ocean, source), tmp)
+        if not os.path.exists(tmp):
+            shutil.copyfile(os.path.join(case.ocean, source), tmp)
+        if len(swap_loads) <= flipped_at[0]:
+            time.sleep(0.001)
+            return
+        flipped_at[0] = len(swap_loads)
         os.replace(tmp, case.path("wa_RTOFS_global.nc"))
         flip[0] = not flip[0]
-        time.sleep(0.05)
-    loads, plans = storm(case, FAULT_S, 2, 2, other_file, ["wa_RTOFS_global"], ["rtofs"])
+    loads, plans = storm(case, FAULT_S, 2, 2, other_file, ["wa_RTOFS_global"], ["rtofs"],
+                         loads=swap_loads)
     summarize("RTOFS and WCOFS renamed over the file in turn: loads", loads)
     summarize("plans", plans)
     # A load may fail when the file changes between the reader's two opens of it (the regular
