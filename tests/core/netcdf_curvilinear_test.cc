@@ -579,7 +579,8 @@ TEST(NetcdfCurvilinearTest, RefusesCoordinatesOffTheGlobe) {
        {std::pair<std::string, std::string>{"lat_beyond_pole",
                                             "latitude 'lat_rho' is outside -90..90"},
         {"lon_beyond_360", "longitude 'lon_rho' is outside -360..360"}}) {
-    const std::string path = kTestNcDir + "forecast_roms_cgrid_" + suffix + ".nc";
+    std::string path = kTestNcDir + "forecast_roms_cgrid_";
+    path += suffix + ".nc";
     const auto data = ReadCurvilinearForecast(path);
     ASSERT_FALSE(data.ok()) << suffix;
     EXPECT_EQ(data.status().code(), StatusCode::kInvalidArgument) << data.status().ToString();
