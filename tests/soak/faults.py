@@ -5,8 +5,8 @@ Every case starts the server on a free loopback port over a temporary copy of th
 files it needs (so that it may replace, truncate or delete them), injects its fault while loads
 and plans run, and checks that
   - the other calls keep being served: a monitor on its own connection checks health (SERVING
-    within 1 s) and plans the jet (the answer a quiet server gave) every 0.25 s, during the fault
-    and after it;
+    within 1 s; 10 s, a hang guard, under the sanitizers) and plans the jet (the answer a quiet
+    server gave) every 0.25 s, during the fault and after it;
   - no finished result is lost or corrupted: every plan or sample that ends OK equals the answer
     the quiet server gave before the fault;
   - calls end with the codes the case expects, and the server exits 0 on SIGTERM.
@@ -53,6 +53,7 @@ import soak  # noqa: E402 (the missions and their signatures)
 
 COARSE = soak.SANITIZED  # sanitizer builds: coarser graphs (soak.valid_mission)
 TIMEOUT_S = soak.CALL_TIMEOUT_S  # hang guard on each call
+HEALTH_S = soak.HEALTH_BOUND_S  # health's bound: 1 s, a hang guard under the sanitizers
 FAULT_S = 8.0      # how long each fault runs
 # Codes a failed load of a truncated or rewritten file may end with (a deleted file is exactly
 # NOT_FOUND: case_deleted): each names the file (NOT_FOUND, INVALID_ARGUMENT,
@@ -107,7 +108,7 @@ class Monitor(threading.Thread):
         try:
             status, took = h.health_check(health, timeout=10)
             self.health_max_s = max(self.health_max_s, took)
-            if status != "SERVING" or took > 1.0:
+            if status != "SERVING" or took > HEALTH_S:
                 self.failures.append("health %s after %.3f s" % (status, took))
         except h.grpc.RpcError as e:
             self.failures.append("health: %s %s" % (e.code().name, e.details()))
@@ -140,9 +141,9 @@ class Monitor(threading.Thread):
         self.join(timeout=2 * TIMEOUT_S)
         checks.check(self.rounds >= 3, "the monitor ran %d rounds of health and a jet plan %s"
                      % (self.rounds, during))
-        checks.check(not self.failures, "health within 1 s (max %.0f ms) and jet plans equal to "
-                     "the quiet server's, during and after %s%s" % (
-                         self.health_max_s * 1000, during,
+        checks.check(not self.failures, "health within %.0f s (max %.0f ms) and jet plans equal "
+                     "to the quiet server's, during and after %s%s" % (
+                         HEALTH_S, self.health_max_s * 1000, during,
                          "" if not self.failures else ": " + "; ".join(self.failures[:5])))
 
 
@@ -746,8 +747,8 @@ def idle_connections(args):
     fresh.close()
     time.sleep(FAULT_S / 2)  # the monitor keeps checking while they idle
     status, took = h.health_check(case.channel, timeout=10)
-    c.check(status == "SERVING" and took <= 1.0, "health %s in %.0f ms with 1000 idle connections"
-            % (status, took * 1000))
+    c.check(status == "SERVING" and took <= HEALTH_S, "health %s in %.0f ms with 1000 idle "
+            "connections" % (status, took * 1000))
     for s in sockets:
         s.close()
     for chan in channels:

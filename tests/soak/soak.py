@@ -38,6 +38,9 @@ T_STAR_P1 = 8.518127515  # the jet benchmark's optimum from optimal control (DES
 # --coarse) run the server 10 to 200 times slower: coarser graphs and a longer hang guard.
 SANITIZED = os.environ.get("ZERMELO_SANITIZE") == "1"
 CALL_TIMEOUT_S = 300.0 if SANITIZED else 120.0  # hang guard on calls not about deadlines
+# Health within 1 s is judged in regular builds. Under the sanitizers, on a shared 2-core machine
+# (load average 25), one check of 1000 idle connections' server took 7.7 s: a hang guard there.
+HEALTH_BOUND_S = 10.0 if SANITIZED else 1.0
 
 # ---- The valid requests, each with a reference answer computed before the load starts -------
 
@@ -440,7 +443,8 @@ def main():
                         help="largest RSS growth after warm-up, as a fraction")
     parser.add_argument("--rss-min-seconds", type=float, default=300.0,
                         help="shorter runs report RSS without judging it")
-    parser.add_argument("--health-bound", type=float, default=1.0, help="seconds")
+    parser.add_argument("--health-bound", type=float, default=HEALTH_BOUND_S,
+                        help="seconds (default 1, 10 when ZERMELO_SANITIZE=1)")
     parser.add_argument("--coarse", action="store_true", default=SANITIZED,
                         help="coarser graphs, for sanitizer builds (default when "
                         "ZERMELO_SANITIZE=1)")
