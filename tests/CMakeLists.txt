@@ -321,7 +321,7 @@ endforeach()
 # In the asan build (ZERMELO_SANITIZE=1: coarser graphs, 300 s call guards, fewer calls per storm,
 # health a 10 s guard) these passed on the shared 2-core machine at nice 19, load average 14 to
 # 25: truncated_nc4 (493 s), truncated_during_load (326 s), replaced_in_place (361 s),
-# idle_connections (68 s). The ones below are not yet verified there: their server got 20 to 45 s
+# cache_bound (603 s), idle_connections (68 s). The ones below are not yet verified there: their server got 20 to 45 s
 # of CPU in 900 s (2 to 5 % of a core) and a reference plan through RTOFS or WCOFS (120 to 210 s
 # of wall time each) met the 300 s call guard or the test its 900 s timeout. Enable them once
 # they have passed on a machine that gives the test its CPU.
