@@ -92,6 +92,23 @@ foreach(variant
     DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/forecast_roms_sigma.cdl VERBATIM)
   list(APPEND forecast_test_files ${out}.nc)
 endforeach()
+# Variants of forecast_roms_cgrid with coordinates no grid can have (a fuzz finding: latitudes
+# of 1e175 loaded): one latitude past the pole, one longitude past 360.
+foreach(variant
+    "lat_beyond_pole=s/lat_rho = 0, 0.1,/lat_rho = 0, 90.5,/"
+    "lon_beyond_360=s/lon_rho = 0, 0,/lon_rho = 0, 1e3,/")
+  string(FIND "${variant}" "=" at)
+  string(SUBSTRING "${variant}" 0 ${at} suffix)
+  math(EXPR at "${at} + 1")
+  string(SUBSTRING "${variant}" ${at} -1 script)
+  set(out ${ZERMELO_TEST_NC_DIR}/forecast_roms_cgrid_${suffix})
+  add_custom_command(OUTPUT ${out}.nc
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${ZERMELO_TEST_NC_DIR}
+    COMMAND sh -c "sed '${script}' '${CMAKE_CURRENT_SOURCE_DIR}/data/forecast_roms_cgrid.cdl' > '${out}.cdl'"
+    COMMAND ${NCGEN} -o ${out}.nc ${out}.cdl
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/forecast_roms_cgrid.cdl VERBATIM)
+  list(APPEND forecast_test_files ${out}.nc)
+endforeach()
 add_custom_command(OUTPUT ${ZERMELO_TEST_NC_DIR}/forecast_truncated.nc
   COMMAND ${NCGEN} -k nc4 -o ${ZERMELO_TEST_NC_DIR}/forecast_packed4.nc ${CMAKE_CURRENT_SOURCE_DIR}/data/forecast_packed.cdl
   COMMAND sh -c "head -c 1000 forecast_packed4.nc > forecast_truncated.nc"
@@ -202,6 +219,7 @@ add_executable(server_test
   server/service_metrics_test.cc
   server/status_mapping_test.cc
   server/tls_files_test.cc
+  server/unparsed_request_log_test.cc
   server/work_queue_test.cc
 )
 # Reflection: health_listener_test's control server has it, as zermelo-server's main one does.
@@ -301,13 +319,15 @@ foreach(case IN LISTS fault_cases)
     set_tests_properties(faults_${case} PROPERTIES ENVIRONMENT ZERMELO_SANITIZE=1)
   endif()
 endforeach()
-# Under the sanitizers the server plans 10 to 200 times slower: on the shared 2-core machine
-# these tests were written on (load average 30), one plan with every export took 80 s and the
-# soak's references 5 minutes, so their verdicts there are not yet known. With ZERMELO_SANITIZE=1
-# they use coarser graphs and 300 s hang guards; they stay disabled in the asan build until they
-# are sized on a quiet machine (remove this block to run them).
+# In the asan build (ZERMELO_SANITIZE=1: coarser graphs, 300 s call guards, fewer calls per storm,
+# health a 10 s guard) these passed on the shared 2-core machine at nice 19, load average 14 to
+# 25: truncated_nc4 (493 s), truncated_during_load (326 s), replaced_in_place (361 s),
+# cache_bound (603 s), idle_connections (68 s). The ones below are not yet verified there: their server got 20 to 45 s
+# of CPU in 900 s (2 to 5 % of a core) and a reference plan through RTOFS or WCOFS (120 to 210 s
+# of wall time each) met the 300 s call guard or the test its 900 s timeout. Enable them once
+# they have passed on a machine that gives the test its CPU.
 if(ZERMELO_SANITIZE)
-  foreach(case IN LISTS fault_cases)
+  foreach(case replaced deleted truncated_classic stalled_reader)
     set_tests_properties(faults_${case} PROPERTIES DISABLED TRUE)
   endforeach()
   set_tests_properties(soak_short PROPERTIES DISABLED TRUE)

@@ -5,8 +5,8 @@ Every case starts the server on a free loopback port over a temporary copy of th
 files it needs (so that it may replace, truncate or delete them), injects its fault while loads
 and plans run, and checks that
   - the other calls keep being served: a monitor on its own connection checks health (SERVING
-    within 1 s) and plans the jet (the answer a quiet server gave) every 0.25 s, during the fault
-    and after it;
+    within 1 s; 10 s, a hang guard, under the sanitizers) and plans the jet (the answer a quiet
+    server gave) every 0.25 s, during the fault and after it;
   - no finished result is lost or corrupted: every plan or sample that ends OK equals the answer
     the quiet server gave before the fault;
   - calls end with the codes the case expects, and the server exits 0 on SIGTERM.
@@ -15,7 +15,9 @@ Cases:
   replaced          forecast files replaced atomically (by an identical copy, by another valid
                     file and back) during loads and plans
   replaced_in_place a netCDF-4 file rewritten in place during loads and plans
-  deleted           forecast files deleted (and put back) during loads and plans
+  deleted           forecast files deleted (and put back) during loads and plans: each load is
+                    OK or NOT_FOUND naming the forecast (never another code), a copy loaded
+                    before is served (plans, LoadForecast without reload) while its file is gone
   truncated_nc4     netCDF-4 files truncated, then reloaded: the reloads fail naming the file,
                     the old copy keeps being served
   truncated_classic classic (CDF-1) file truncated, then reloaded: the load fails naming the file
@@ -51,8 +53,10 @@ import soak  # noqa: E402 (the missions and their signatures)
 
 COARSE = soak.SANITIZED  # sanitizer builds: coarser graphs (soak.valid_mission)
 TIMEOUT_S = soak.CALL_TIMEOUT_S  # hang guard on each call
+HEALTH_S = soak.HEALTH_BOUND_S  # health's bound: 1 s, a hang guard under the sanitizers
 FAULT_S = 8.0      # how long each fault runs
-# Codes a failed load may end with: each names the file (NOT_FOUND, INVALID_ARGUMENT,
+# Codes a failed load of a truncated or rewritten file may end with (a deleted file is exactly
+# NOT_FOUND: case_deleted): each names the file (NOT_FOUND, INVALID_ARGUMENT,
 # FAILED_PRECONDITION are core's load errors; DATA_LOSS would fit a short file as well).
 # UNAVAILABLE: the file changed while it was read (core/forecast/file_identity.h); a retry works.
 LOAD_ERRORS = {"NOT_FOUND", "INVALID_ARGUMENT", "FAILED_PRECONDITION", "DATA_LOSS", "UNAVAILABLE"}
@@ -104,7 +108,7 @@ class Monitor(threading.Thread):
         try:
             status, took = h.health_check(health, timeout=10)
             self.health_max_s = max(self.health_max_s, took)
-            if status != "SERVING" or took > 1.0:
+            if status != "SERVING" or took > HEALTH_S:
                 self.failures.append("health %s after %.3f s" % (status, took))
         except h.grpc.RpcError as e:
             self.failures.append("health: %s %s" % (e.code().name, e.details()))
@@ -137,9 +141,9 @@ class Monitor(threading.Thread):
         self.join(timeout=2 * TIMEOUT_S)
         checks.check(self.rounds >= 3, "the monitor ran %d rounds of health and a jet plan %s"
                      % (self.rounds, during))
-        checks.check(not self.failures, "health within 1 s (max %.0f ms) and jet plans equal to "
-                     "the quiet server's, during and after %s%s" % (
-                         self.health_max_s * 1000, during,
+        checks.check(not self.failures, "health within %.0f s (max %.0f ms) and jet plans equal "
+                     "to the quiet server's, during and after %s%s" % (
+                         HEALTH_S, self.health_max_s * 1000, during,
                          "" if not self.failures else ": " + "; ".join(self.failures[:5])))
 
 
@@ -261,11 +265,12 @@ MAX_STORM_S = 300.0
 
 
 def storm(case, seconds, loaders, planners, fault, load_ids, plan_names,
-          min_loads=8 if COARSE else 20, min_plans=4 if COARSE else 6):
+          min_loads=4 if COARSE else 20, min_plans=2 if COARSE else 6, loads=None):
     """Runs `fault()` in a loop while loader threads reload load_ids and planner threads plan
     plan_names, for `seconds` and at least min_loads loads and min_plans plans; returns (load
-    outcomes, plan outcomes) as lists of (id, code, details, value)."""
-    loads, plans = [], []
+    outcomes, plan outcomes) as lists of (id, code, details, value). `loads`: the list to append
+    load outcomes to, for a fault that follows them."""
+    loads, plans = ([] if loads is None else loads), []
     done = Until(seconds, loads, plans, min_loads if loaders else 0, min_plans if planners else 0)
 
     def loader(i):
@@ -274,6 +279,7 @@ def storm(case, seconds, loaders, planners, fault, load_ids, plan_names,
             fid = rng.choice(load_ids)
             code, details, reply = case.load(fid, reload=True)
             loads.append((fid, code, details, reply))
+            time.sleep(rng.uniform(0.0, 0.05))  # lets a fault that follows the loads act
 
     def planner(i):
         rng = random.Random(100 + i)
@@ -338,15 +344,24 @@ def case_replaced(args):
     #    (RTOFS's area or WCOFS's, never a mix); plans either equal RTOFS's answer or are refused
     #    because the start is outside the (now WCOFS) area.
     flip = [False]
+    swap_loads = []
+    flipped_at = [0]
 
     def other_file():
+        # At most one swap per finished load, so that however slow the loads (a sanitizer build
+        # on a busy machine made 6 in 5 minutes), both files are read in turn: counted, not timed.
         source = "WCOFS_subset.nc" if not flip[0] else "wa_RTOFS_global.nc"
         tmp = case.path("swap.tmp")
-        shutil.copyfile(os.path.join(case.ocean, source), tmp)
+        if not os.path.exists(tmp):
+            shutil.copyfile(os.path.join(case.ocean, source), tmp)
+        if len(swap_loads) <= flipped_at[0]:
+            time.sleep(0.001)
+            return
+        flipped_at[0] = len(swap_loads)
         os.replace(tmp, case.path("wa_RTOFS_global.nc"))
         flip[0] = not flip[0]
-        time.sleep(0.05)
-    loads, plans = storm(case, FAULT_S, 2, 2, other_file, ["wa_RTOFS_global"], ["rtofs"])
+    loads, plans = storm(case, FAULT_S, 2, 2, other_file, ["wa_RTOFS_global"], ["rtofs"],
+                         loads=swap_loads)
     summarize("RTOFS and WCOFS renamed over the file in turn: loads", loads)
     summarize("plans", plans)
     # A load may fail when the file changes between the reader's two opens of it (the regular
@@ -428,11 +443,12 @@ def replaced_in_place(args):
 
 def case_deleted(args):
     """Deleted (and put back) during loads and plans."""
-    case = Case(args, "deleted", ["wa_RTOFS_global.nc", "WCOFS_subset.nc"])
+    case = Case(args, "deleted", ["wa_RTOFS_global.nc", "WCOFS_subset.nc", "Nordic_subset.nc"])
     c = case.checks
     refs = {name: case.plan(name)[2] for name in ("rtofs", "wcofs")}
     c.check(all(reached(r) for r in refs.values()), "reference plans through RTOFS and WCOFS "
             "reach their goals: %s" % refs)
+    rtofs_bytes = case.load("wa_RTOFS_global")[2].forecast.bytes_in_memory
     monitor = case.monitor()
 
     # A loaded forecast whose file is deleted keeps being served from the cache.
@@ -446,9 +462,16 @@ def case_deleted(args):
     listed = {f.id: f.loaded for f in case.stub.ListForecasts(
         h.forecast_pb2.ListForecastsRequest(), timeout=TIMEOUT_S).forecasts}
     c.check(listed.get("wa_RTOFS_global") is True, "ListForecasts still lists it as loaded")
-    code, details, _ = case.load("wa_RTOFS_global")
-    print("   LoadForecast (no reload) of the loaded forecast whose file is gone: %s %s"
-          % (code, details))
+    code, details, reply = case.load("wa_RTOFS_global")
+    c.check(code == "OK" and reply.forecast.bytes_in_memory == rtofs_bytes and
+            reply.load_time.ToTimedelta().total_seconds() == 0,
+            "LoadForecast (no reload) of the loaded forecast whose file is gone answers the cached "
+            "copy, not read again (%s %s)" % (code, details))
+    # A forecast never loaded whose file is gone: NOT_FOUND naming it.
+    os.remove(case.path("Nordic_subset.nc"))
+    code, details, _ = case.load("Nordic_subset")
+    c.check(code == "NOT_FOUND" and "Nordic_subset" in details, "loading a forecast never loaded "
+            "whose file is gone is NOT_FOUND naming it (%s: %s)" % (code, details))
     case.restore("wa_RTOFS_global.nc")
 
     # Deleted and put back over and over while loads and plans of both files run.
@@ -462,9 +485,11 @@ def case_deleted(args):
                          ["wa_RTOFS_global", "WCOFS_subset"], ["rtofs", "wcofs"])
     counts = summarize("files deleted and put back: loads", loads)
     summarize("plans", plans)
+    # The file is there (OK) or gone (NOT_FOUND): a reader that opened it holds the whole file
+    # whatever happens to the name, so no other code can occur (forecast.proto, LoadForecast).
     bad = [(fid, code, d[:100]) for fid, code, d, reply in loads
-           if not (code == "OK" or (code in LOAD_ERRORS and fid in d))]
-    c.check(loads and not bad, "each reload succeeds or fails naming the file%s" % (
+           if not (code == "OK" or (code == "NOT_FOUND" and fid in d))]
+    c.check(loads and not bad, "each reload succeeds or is NOT_FOUND naming the forecast%s" % (
         ": %s" % bad[:3] if bad else ""))
     c.check(counts.get("NOT_FOUND", 0) > 0 and counts.get("OK", 0) > 0,
             "some reloads found the file gone and some found it (the fault was real)")
@@ -722,8 +747,8 @@ def idle_connections(args):
     fresh.close()
     time.sleep(FAULT_S / 2)  # the monitor keeps checking while they idle
     status, took = h.health_check(case.channel, timeout=10)
-    c.check(status == "SERVING" and took <= 1.0, "health %s in %.0f ms with 1000 idle connections"
-            % (status, took * 1000))
+    c.check(status == "SERVING" and took <= HEALTH_S, "health %s in %.0f ms with 1000 idle "
+            "connections" % (status, took * 1000))
     for s in sockets:
         s.close()
     for chan in channels:

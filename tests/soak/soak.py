@@ -38,6 +38,9 @@ T_STAR_P1 = 8.518127515  # the jet benchmark's optimum from optimal control (DES
 # --coarse) run the server 10 to 200 times slower: coarser graphs and a longer hang guard.
 SANITIZED = os.environ.get("ZERMELO_SANITIZE") == "1"
 CALL_TIMEOUT_S = 300.0 if SANITIZED else 120.0  # hang guard on calls not about deadlines
+# Health within 1 s is judged in regular builds. Under the sanitizers, on a shared 2-core machine
+# (load average 25), one check of 1000 idle connections' server took 7.7 s: a hang guard there.
+HEALTH_BOUND_S = 10.0 if SANITIZED else 1.0
 
 # ---- The valid requests, each with a reference answer computed before the load starts -------
 
@@ -344,8 +347,9 @@ class Client:
 
 # kind: (weight, method of Client, expected codes). RESOURCE_EXHAUSTED is expected nowhere: each
 # client has one call in flight, so 8 clients never fill 2 workers plus a queue of 16.
-# Bytes that are no message end as UNIMPLEMENTED in gRPC 1.51's callback server (it answers a
-# request it cannot parse so, with no message); INTERNAL and INVALID_ARGUMENT would be as right.
+# Bytes that are no message end as UNIMPLEMENTED: gRPC 1.51's callback server answers a request
+# it cannot parse so, before the service runs; the server logs and counts it all the same
+# (server/unparsed_request_log.h).
 KINDS = {
     "list": (6, Client.list_forecasts, {"OK"}),
     "load": (6, Client.load, {"OK"}),
@@ -361,7 +365,7 @@ KINDS = {
     "plan_slow_reader": (3, Client.plan_slow_reader, {"OK"}),
     "optimize": (4, Client.optimize, {"OK"}),
     "optimize_bad": (3, Client.optimize_bad, {"INVALID_ARGUMENT"}),
-    "garbage": (3, Client.garbage, {"UNIMPLEMENTED", "INTERNAL", "INVALID_ARGUMENT"}),
+    "garbage": (3, Client.garbage, {"UNIMPLEMENTED"}),
     "reconnect": (1, Client.reconnect, {"OK"}),
 }
 # Codes a variant may end with beyond its kind's set (none at present: each bad request's code
@@ -439,7 +443,8 @@ def main():
                         help="largest RSS growth after warm-up, as a fraction")
     parser.add_argument("--rss-min-seconds", type=float, default=300.0,
                         help="shorter runs report RSS without judging it")
-    parser.add_argument("--health-bound", type=float, default=1.0, help="seconds")
+    parser.add_argument("--health-bound", type=float, default=HEALTH_BOUND_S,
+                        help="seconds (default 1, 10 when ZERMELO_SANITIZE=1)")
     parser.add_argument("--coarse", action="store_true", default=SANITIZED,
                         help="coarser graphs, for sanitizer builds (default when "
                         "ZERMELO_SANITIZE=1)")
