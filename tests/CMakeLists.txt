@@ -3,6 +3,11 @@ find_package(LibXml2 REQUIRED)
 include(GoogleTest)
 
 # Unit and oracle tests of the core library. Each *_test.cc listed here is one suite.
+# The generated hard-case set of the meandering jet (issue 15), shared by tests and benchmarks.
+add_library(zermelo_jet_hard_cases STATIC support/jet_hard_cases.cc)
+target_include_directories(zermelo_jet_hard_cases PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(zermelo_jet_hard_cases PUBLIC zermelo::core PRIVATE zermelo_warnings)
+
 add_executable(core_test
   core/analytic_fields_test.cc
   core/axis_interpolation_test.cc
@@ -30,6 +35,7 @@ add_executable(core_test
   core/forecast_memory_test.cc
   core/grid_graph_test.cc
   core/grid_locator_test.cc
+  core/jet_hard_cases_test.cc
   core/gridded_field_schemes_test.cc
   core/gridded_field_test.cc
   core/land_obstacles_test.cc
@@ -159,7 +165,7 @@ target_compile_definitions(zermelo_test_paths PRIVATE
   ZERMELO_DEPLOY_DIR="${PROJECT_SOURCE_DIR}/deploy")
 target_include_directories(zermelo_test_paths PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(zermelo_test_paths PRIVATE zermelo_warnings)
-target_link_libraries(core_test PRIVATE zermelo_test_paths)
+target_link_libraries(core_test PRIVATE zermelo_test_paths zermelo_jet_hard_cases)
 
 # Real programs run by tests: a child-process helper and the binaries' paths (compiled into
 # binary_paths.cc alone, like test_paths.cc).
