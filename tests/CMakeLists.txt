@@ -36,6 +36,7 @@ add_executable(core_test
   core/grid_graph_test.cc
   core/grid_locator_test.cc
   core/jet_hard_cases_test.cc
+  core/jet_hard_search_test.cc
   core/gridded_field_schemes_test.cc
   core/gridded_field_test.cc
   core/land_obstacles_test.cc

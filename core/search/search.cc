@@ -55,6 +55,11 @@ class TveSearch {
     predecessor_.assign(size, kNoVertex);
     closed_.assign(size, 0);
     time_end_ = problem.field->Span().end;
+    for (const GridOffset& offset : graph_.offsets()) {
+      const Vec2 delta = graph_.spacing() * Vec2(offset.di, offset.dj);
+      edge_length_.push_back(delta.norm());
+      edge_direction_.push_back(delta / delta.norm());
+    }
     if (options.heuristic()) {
       const double bound =
           problem.field->SpeedBound(problem.field->Domain(), {problem.depart_time, time_end_});
@@ -85,6 +90,8 @@ class TveSearch {
   bool NextToGoal(VertexId v) const;
   void Settle(VertexId u);
   void Relax(VertexId u, VertexId v, const Vec2& x_u, const Vec2& w_u);
+  // Whether the pruning keeps stencil edge k at a vertex with the predicted course and gradient.
+  bool KeepsEdge(int k, const PredictedCourse& course, const VelocityGradient& gradient) const;
 
   const SearchProblem& problem_;
   const GridGraph& graph_;
@@ -98,7 +105,9 @@ class TveSearch {
   VertexId start_near_ = kNoVertex;
   VertexId goal_near_ = kNoVertex;
   double time_end_ = kInf;
-  double inverse_max_speed_ = 0.0;  // 0 turns the heuristic off
+  double inverse_max_speed_ = 0.0;    // 0 turns the heuristic off
+  std::vector<Vec2> edge_direction_;  // unit vector of each stencil edge
+  std::vector<double> edge_length_;
   std::vector<double> arrival_;
   std::vector<VertexId> predecessor_;
   std::vector<std::uint8_t> closed_;
@@ -133,11 +142,34 @@ void TveSearch::Relax(VertexId u, VertexId v, const Vec2& x_u, const Vec2& w_u) 
   queue_.push({candidate + (inverse_max_speed_ > 0.0 ? Heuristic(v) : 0.0), v});
 }
 
+bool TveSearch::KeepsEdge(int k, const PredictedCourse& course,
+                          const VelocityGradient& gradient) const {
+  const auto index = static_cast<std::size_t>(k);
+  const double off = AngleBetween(graph_.offsets()[index].angle_rad, course.course_rad);
+  if (off <= options_.zermelo_half_angle_rad) return true;
+  if (options_.zermelo_widening <= 0.0) return false;
+  // The current's change along the edge, to first order, can turn the ground velocity g by up to
+  // asin(|dw| / |g|): wide where the edge runs into or out of a jet, and where |g| is small (a
+  // current near or above the vehicle's speed) whatever the change.
+  const Vec2& e = edge_direction_[index];
+  const Vec2 change(gradient.u_x * e.x() + gradient.u_y * e.y(),
+                    gradient.v_x * e.x() + gradient.v_y * e.y());
+  const double drift = options_.zermelo_widening * edge_length_[index] * change.norm();
+  const double ground = course.ground_velocity.norm();
+  if (drift >= ground) return true;  // it can turn g any way: no prediction to prune by
+  return off <= options_.zermelo_half_angle_rad + std::asin(drift / ground);
+}
+
 void TveSearch::Settle(VertexId u) {
   const Vec2 x_u = Position(u);
   const double d_u = arrival_[static_cast<std::size_t>(u)];
-  // The current at u, shared by every edge leaving u.
-  const Vec2 w_u = probe_.Velocity(x_u, d_u);
+  const VertexId p = predecessor_[static_cast<std::size_t>(u)];
+  const bool predict = prune_ && p != kNoVertex && !(u == start_ && !IsGridVertex(u));
+  // The current at u, shared by every edge leaving u; its gradient only for the pruning (one
+  // current model call either way).
+  const CurrentSample at_u =
+      predict ? probe_.VelocityAndGradient(x_u, d_u) : CurrentSample{probe_.Velocity(x_u, d_u), {}};
+  const Vec2& w_u = at_u.velocity;
 
   if (u == start_ && !IsGridVertex(u)) {
     // The start terminal reaches its nearest vertex and that vertex's stencil.
@@ -153,9 +185,8 @@ void TveSearch::Settle(VertexId u) {
     return;
   }
 
-  std::optional<double> course;
-  const VertexId p = predecessor_[static_cast<std::size_t>(u)];
-  if (prune_ && p != kNoVertex) {
+  std::optional<PredictedCourse> course;
+  if (predict) {
     const ZermeloCourseInput input{Position(p),
                                    arrival_[static_cast<std::size_t>(p)],
                                    x_u,
@@ -167,10 +198,7 @@ void TveSearch::Settle(VertexId u) {
   }
   const auto& offsets = graph_.offsets();
   for (int k = 0; k < static_cast<int>(offsets.size()); ++k) {
-    if (course && AngleBetween(offsets[static_cast<std::size_t>(k)].angle_rad, *course) >
-                      options_.zermelo_half_angle_rad) {
-      continue;
-    }
+    if (course && !KeepsEdge(k, *course, at_u.gradient)) continue;
     const VertexId v = graph_.Neighbour(u, k);
     if (v != kNoVertex) Relax(u, v, x_u, w_u);
   }
@@ -288,6 +316,9 @@ std::string_view SearchOutcomeName(SearchOutcome outcome) {
 Status SearchOptions::Validate() const {
   if (!(zermelo_half_angle_rad > 0.0) || zermelo_half_angle_rad > std::numbers::pi) {
     return InvalidArgument("zermelo_half_angle_rad must be in (0, pi]");
+  }
+  if (!(zermelo_widening >= 0.0) || zermelo_widening > 100.0) {
+    return InvalidArgument("zermelo_widening must be in [0, 100]");
   }
   if (zermelo_steps < 1 || zermelo_steps > 64) {
     return InvalidArgument("zermelo_steps must be in [1, 64]");

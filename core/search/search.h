@@ -6,7 +6,8 @@
 //                       travel time equals TVE's;
 //   zermelo             from the middle of the edge pi[u] -> u integrate Zermelo's heading
 //                       equation to u and examine only the successor edges within +-angle of the
-//                       optimal course over ground there (ZTVE).
+//                       optimal course over ground there (ZTVE), the cone widened per edge by how
+//                       far the current's change along it can turn that course.
 // kZAStarTve uses all three. If the Zermelo pruning leaves the goal unreached, the search runs
 // again without it (stats add up, `zermelo_fallback` says so): an unreachable goal is reported only
 // when the unpruned graph cannot reach it either.
@@ -39,11 +40,20 @@ std::optional<SearchMethod> ParseSearchMethod(std::string_view name);
 
 struct SearchOptions {
   SearchMethod method = SearchMethod::kZAStarTve;
-  // Half-width of the cone of successor edges kept by the Zermelo pruning. On the jet cases at
-  // grid 0.4, 20 to 45 degrees all return TVE's optimum on P1 and P3, but P2 needs 40 (at 25-35
-  // the route is 0.6-1.1 % slower); 45 keeps a margin for missions not measured, at 10-25 % more
-  // CFC than 40 (zermelo-bench --sweep-angle).
-  double zermelo_half_angle_rad = 0.7853981633974483;  // 45 degrees
+  // Half-width of the cone of successor edges kept by the Zermelo pruning, before widening. With
+  // the fixed cone alone (widening 0), P2 needed 40 degrees at grid 0.4 and the generated hard
+  // cases (tests/support/jet_hard_cases.h) lost up to 5.8x TVE's time at 45: the prediction fails
+  // where an edge runs into or out of the jet. With the widening below, 25 degrees keeps P1-P3 at
+  // TVE's optimum and the hard cases within 2.1 % of it (zermelo-hard-bench --half-angle-deg,
+  // --widening).
+  double zermelo_half_angle_rad = 0.4363323129985824;  // 25 degrees
+  // The cone is widened, per successor edge of length L and direction e, by the angle through
+  // which the current's change along the edge can turn the predicted ground velocity g at u:
+  // asin(widening * L |grad w . e| / |g|), with no pruning at all where that ratio reaches 1.
+  // Zermelo's course holds at u, not along an edge that runs into (or out of) a jet; and where the
+  // current is near or above the vehicle's speed, |g| is small and a small change of the current
+  // turns the course a lot. 0 keeps the fixed cone.
+  double zermelo_widening = 1.5;
   int zermelo_steps = 1;  // RK4 steps from the middle of the incoming edge to its end
 
   bool skip_non_improving() const { return method != SearchMethod::kTve; }

@@ -7,7 +7,8 @@
 
 namespace zermelo::core {
 
-std::optional<double> OptimalCourseAtEdgeEnd(FieldProbe& probe, const ZermeloCourseInput& input) {
+std::optional<PredictedCourse> OptimalCourseAtEdgeEnd(FieldProbe& probe,
+                                                      const ZermeloCourseInput& input) {
   const Vec2 delta = input.to - input.from;
   const double length = delta.norm();
   if (length == 0.0) return std::nullopt;
@@ -46,7 +47,7 @@ std::optional<double> OptimalCourseAtEdgeEnd(FieldProbe& probe, const ZermeloCou
   }
   const Vec2 over_ground = input.current_at_to + input.speed * Vec2(std::cos(state.heading_rad),
                                                                     std::sin(state.heading_rad));
-  return std::atan2(over_ground.y(), over_ground.x());
+  return PredictedCourse{std::atan2(over_ground.y(), over_ground.x()), over_ground};
 }
 
 }  // namespace zermelo::core

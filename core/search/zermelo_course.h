@@ -22,8 +22,14 @@ struct ZermeloCourseInput {
   int steps;           // RK4 steps
 };
 
-// The course over ground in radians, or nothing when the vehicle cannot hold the edge at its
-// middle (the caller then examines every successor).
-std::optional<double> OptimalCourseAtEdgeEnd(FieldProbe& probe, const ZermeloCourseInput& input);
+struct PredictedCourse {
+  double course_rad = 0.0;              // over ground, counter-clockwise from +x
+  Vec2 ground_velocity = Vec2::Zero();  // w(u) + V (cos theta, sin theta) at u
+};
+
+// The predicted course at u, or nothing when the vehicle cannot hold the edge at its middle (the
+// caller then examines every successor).
+std::optional<PredictedCourse> OptimalCourseAtEdgeEnd(FieldProbe& probe,
+                                                      const ZermeloCourseInput& input);
 
 }  // namespace zermelo::core

@@ -143,9 +143,10 @@ TEST(SearchTest, JetZermeloMethodsStayWithinHalfAPercentOfTve) {
     const Mission m{&jet, &graph, nullptr, c.start, c.goal, c.depart};
     const SearchResult tve = RunSearch(m, SearchMethod::kTve);
     // ZA*TVE needs at most a fifth of TVE's cost function calls (the paper's figure); ZTVE alone
-    // a quarter.
+    // a third (a quarter with the fixed 45-degree cone, which lost the hard cases: the widened
+    // cone costs ZTVE up to 0.31 of TVE's calls here, ZA*TVE 0.19).
     for (const auto& [method, cfc_fraction] :
-         {std::pair{SearchMethod::kZTve, 4U}, std::pair{SearchMethod::kZAStarTve, 5U}}) {
+         {std::pair{SearchMethod::kZTve, 3U}, std::pair{SearchMethod::kZAStarTve, 5U}}) {
       const SearchResult r = RunSearch(m, method);
       ASSERT_EQ(r.outcome, SearchOutcome::kReached);
       EXPECT_GE(r.travel_time, tve.travel_time * (1 - 1e-9));
