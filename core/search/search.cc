@@ -58,7 +58,7 @@ class TveSearch {
     for (const GridOffset& offset : graph_.offsets()) {
       const Vec2 delta = graph_.spacing() * Vec2(offset.di, offset.dj);
       edge_length_.push_back(delta.norm());
-      edge_direction_.push_back(delta / delta.norm());
+      edge_direction_.emplace_back(delta / delta.norm());
     }
     if (options.heuristic()) {
       const double bound =
