@@ -148,7 +148,7 @@ void PrintRows(const std::vector<Row>& rows, const std::string& title) {
        cell([](const Row& r) { return std::string(r.zatve.zermelo_fallback ? "y" : ""); })},
       {"ms tve", 7, cell([](const Row& r) { return Fixed(r.tve_ms, 1); })},
       {"ms za", 7, cell([](const Row& r) { return Fixed(r.zatve_ms, 2); })},
-      {"ms sm", 7, cell([](const Row& r) { return Fixed(r.smoothing_ms, 2); })},
+      {"ms sm", 7, cell([](const Row& r) { return r.reached ? Fixed(r.smoothing_ms, 2) : "-"; })},
   };
   PrintTextTable(title, columns, rows.size());
 }
@@ -237,8 +237,9 @@ int Main(int argc, char** argv) {
   const core::GridGraph graph = Check(core::GridGraph::Create(jet.Domain(), grid, sectors));
   std::vector<Row> rows;
   rows.reserve(cases.size());
-  for (const JetHardCase& c : cases)
+  for (const JetHardCase& c : cases) {
     rows.push_back(RunCase(jet, graph, c, zermelo_options, repeat));
+  }
   PrintRows(rows, "Hard jet cases: tve and zatve (half-angle " + Fixed(half_angle_deg, 1) +
                       " deg, widening " + Fixed(zermelo_options.zermelo_widening, 2) + "), grid " +
                       Fixed(grid, 3) + ", " + std::to_string(sectors) +
