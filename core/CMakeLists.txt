@@ -13,6 +13,7 @@ add_library(zermelo_core
   common/status.cc
   common/thread_pool.cc
   common/utc_time.cc
+  control/trajectory_legs.cc
   control/zermelo_shooting.cc
   cost/edge_cost.cc
   departure/departure_search.cc

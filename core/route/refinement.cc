@@ -10,6 +10,8 @@
 #include <Eigen/Core>
 
 #include "core/common/format.h"
+#include "core/control/trajectory_legs.h"
+#include "core/control/zermelo_shooting.h"
 #include "core/route/smoothing.h"
 
 namespace zermelo::core {
@@ -200,7 +202,153 @@ class Refiner {
   std::vector<double> times_;
 };
 
+// A route and its re-flown times.
+struct Route {
+  std::vector<Vec2> points;
+  std::vector<double> times;
+};
+
+// Whether the continuous trajectory keeps inside the domain and clear of obstacles between its
+// recorded steps (the same test as the legs' own, on the short chords of the steps).
+bool TrajectoryClear(const std::vector<TrajectoryPoint>& trajectory, const FlightContext& context) {
+  const Box domain = context.field->Domain();
+  for (std::size_t i = 0; i < trajectory.size(); ++i) {
+    if (!domain.Contains(trajectory[i].position)) return false;
+    if (context.obstacles != nullptr && i > 0 &&
+        context.obstacles->SegmentBlocked(trajectory[i - 1].position, trajectory[i].position)) {
+      return false;
+    }
+  }
+  return true;
+}
+
+// The index of the first leg of `points` that cannot be flown from `depart`, or none.
+std::optional<std::size_t> FirstUnflyableLeg(const std::vector<Vec2>& points, double depart,
+                                             LegFlyer& flyer) {
+  double t = depart;
+  for (std::size_t k = 0; k + 1 < points.size(); ++k) {
+    const std::optional<double> leg = flyer.FlyLeg(points[k], points[k + 1], t);
+    if (!leg) return k;
+    t += *leg;
+  }
+  return std::nullopt;
+}
+
+// Straight legs along the optimal trajectory from `start` to `goal`, every one of them flyable
+// (held, clear of obstacles, inside the domain), at most max_waypoints: waypoints where it turns
+// (TrajectoryWaypoints), and a leg that cannot be flown split where the trajectory is midway along
+// it. When the cap leaves no room for such splits, fewer waypoints go to the turns. None when no
+// such polyline exists within the cap. Counts its flights in `stats`.
+std::optional<std::vector<Vec2>> ControlPolyline(const std::vector<TrajectoryPoint>& trajectory,
+                                                 const Vec2& start, const Vec2& goal,
+                                                 const FlightContext& context,
+                                                 const RefinementOptions& options,
+                                                 RefinementStats& stats) {
+  const auto cap = static_cast<std::size_t>(options.max_waypoints);
+  const double tolerance = options.control_deviation * (goal - start).norm();
+  LegFlyer flyer(context);
+  std::optional<std::vector<Vec2>> found;
+  for (std::size_t turns = cap; turns >= 2 && !found; --turns) {
+    std::vector<std::size_t> indices =
+        TrajectoryWaypoints(trajectory, static_cast<int>(turns), tolerance);
+    while (true) {
+      std::vector<Vec2> points;
+      points.reserve(indices.size());
+      for (const std::size_t i : indices) points.push_back(trajectory[i].position);
+      points.front() = start;
+      points.back() = goal;  // the trajectory ends within the solver's goal tolerance of it
+      const std::optional<std::size_t> bad = FirstUnflyableLeg(points, trajectory.front().t, flyer);
+      if (!bad) {
+        found = std::move(points);
+        break;
+      }
+      if (indices.size() >= cap || !SplitTrajectoryLeg(trajectory, indices, *bad)) break;
+    }
+  }
+  stats.legs_flown += flyer.legs_flown();
+  stats.current_model_calls += flyer.current_model_calls();
+  return found;
+}
+
+// The control seed: the fastest extremal within `best`'s time, as straight legs, polished. Fills
+// the control fields of `stats`; returns the polished route only when it re-flies faster.
+std::optional<Route> ControlRoute(const Route& best, const FlightContext& context,
+                                  const RefinementOptions& options, const StopCondition& stop,
+                                  RefinementStats& stats) {
+  const Vec2 start = best.points.front();
+  const Vec2 goal = best.points.back();
+  const double depart = best.times.front();
+  const double bound = best.times.back() - depart;
+  ShootingOptions shooting;
+  shooting.speed = context.cost.speed;
+  shooting.depth_m = context.depth_m;
+  // No extremal slower than the route in hand can be the optimum: it is the horizon.
+  shooting.max_time = bound * (1.0 + 1e-9);
+  shooting.goal_tolerance = std::max(1e-12, 1e-10 * (goal - start).norm());
+  shooting.max_trajectories = options.control_max_trajectories;
+  const Result<OptimalTrajectory> optimum =
+      SolveZermelo(*context.field, start, goal, depart, shooting, stop);
+  if (!optimum.ok()) {
+    stats.control = optimum.status().code() == StatusCode::kCancelled ||
+                            optimum.status().code() == StatusCode::kDeadlineExceeded
+                        ? ControlSeed::kOff
+                        : ControlSeed::kNotConverged;
+    stats.control_detail = optimum.status().message();
+    return std::nullopt;
+  }
+  stats.control_trajectories = optimum->trajectories_flown;
+  if (!TrajectoryClear(optimum->points, context)) {
+    stats.control = ControlSeed::kBlocked;
+    return std::nullopt;
+  }
+  stats.control_travel_time = optimum->travel_time;
+  std::optional<std::vector<Vec2>> points =
+      ControlPolyline(optimum->points, start, goal, context, options, stats);
+  if (!points) {
+    stats.control = ControlSeed::kUnflyable;
+    return std::nullopt;
+  }
+  std::optional<std::vector<double>> times = FlyPolyline(*points, depart, context);
+  if (!times) {  // cannot happen: ControlPolyline flew every leg
+    stats.control = ControlSeed::kUnflyable;
+    return std::nullopt;
+  }
+  RefinementStats polish;
+  polish.iterations = stats.iterations;
+  Refiner refiner(context, options, stop, std::move(*points), std::move(*times));
+  refiner.Run(polish);
+  stats.iterations = polish.iterations;
+  stats.legs_flown += polish.legs_flown;
+  stats.current_model_calls += polish.current_model_calls;
+  stats.splits += polish.splits;
+  stats.stopped = stats.stopped || polish.stopped;
+  if (!(refiner.times().back() < best.times.back())) {
+    stats.control = ControlSeed::kNotFaster;
+    return std::nullopt;
+  }
+  stats.control = ControlSeed::kUsed;
+  return Route{refiner.points(), refiner.times()};
+}
+
 }  // namespace
+
+std::string_view ControlSeedName(ControlSeed seed) {
+  switch (seed) {
+    case ControlSeed::kOff:
+      return "off";
+    case ControlSeed::kUsed:
+      return "used";
+    case ControlSeed::kNotFaster:
+      return "not-faster";
+    case ControlSeed::kNotConverged:
+      return "not-converged";
+    case ControlSeed::kBlocked:
+      return "blocked";
+    case ControlSeed::kUnflyable:
+      return "unflyable";
+  }
+  return "unknown";
+}
 
 Status RefinementOptions::Validate() const {
   if (max_waypoints < 2) {
@@ -215,6 +363,14 @@ Status RefinementOptions::Validate() const {
     return InvalidArgument("relative_tolerance: must be a positive number (got " +
                            FormatNumber(relative_tolerance) + ")");
   }
+  if (!(control_deviation >= 0.0) || !(control_deviation < 1.0)) {
+    return InvalidArgument("control_deviation: must be in [0, 1) (got " +
+                           FormatNumber(control_deviation) + ")");
+  }
+  if (control_max_trajectories < 256) {
+    return InvalidArgument("control_max_trajectories: must be at least 256 (got " +
+                           std::to_string(control_max_trajectories) + ")");
+  }
   return OkStatus();
 }
 
@@ -228,15 +384,19 @@ Result<RefinedPath> RefinePath(const std::vector<PathPoint>& path, const FlightC
   std::optional<std::vector<double>> times = FlyPolyline(points, path.front().time, context);
   if (!times) return InvalidArgument("path: cannot be flown in this context");
 
-  const std::vector<double> input_times = *times;
+  Route best{points, *times};
   Refiner refiner(context, options, stop, points, std::move(*times));
   RefinedPath result;
   refiner.Run(result.stats);
-  const bool better = refiner.times().back() < input_times.back();
-  const std::vector<Vec2>& best = better ? refiner.points() : points;
-  const std::vector<double>& best_times = better ? refiner.times() : input_times;
-  result.path.reserve(best.size());
-  for (std::size_t i = 0; i < best.size(); ++i) result.path.push_back({best[i], best_times[i]});
+  if (refiner.times().back() < best.times.back()) best = {refiner.points(), refiner.times()};
+  if (options.optimal_control && best.points.size() >= 2 && !stop.ShouldStop()) {
+    std::optional<Route> control = ControlRoute(best, context, options, stop, result.stats);
+    if (control) best = std::move(*control);
+  }
+  result.path.reserve(best.points.size());
+  for (std::size_t i = 0; i < best.points.size(); ++i) {
+    result.path.push_back({best.points[i], best.times[i]});
+  }
   return result;
 }
 

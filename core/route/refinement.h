@@ -9,9 +9,22 @@
 // once converged, it splits legs at their midpoints (longest duration first, at most doubling the
 // count, up to max_waypoints) and optimises again, which costs nothing (a midpoint leaves the
 // times as they were) and lets the polyline follow the curved optimum more closely.
+//
+// Then it seeks the continuous optimum itself (optimal_control): core/control's shooting solves
+// for the fastest extremal within the refined route's time (no faster route can take longer, so
+// that bound is the horizon and keeps the solve cheap), the trajectory becomes straight legs with
+// waypoints where it turns (core/control/trajectory_legs.h, up to max_waypoints), and the same
+// BFGS polishes them on re-flown time. That route is kept only if it re-flies faster. A leg that
+// cannot be flown (held, clear of obstacles, inside the domain) is split where the trajectory is
+// midway along it. Where the trajectory itself touches an obstacle or leaves the field's domain,
+// or no flyable polyline fits max_waypoints, or the solver finds no extremal, the refinement keeps
+// the BFGS route and says why (stats.control).
 #pragma once
 
 #include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/common/status.h"
@@ -25,9 +38,25 @@ struct RefinementOptions {
   int max_waypoints = 16;    // including start and goal, >= 2
   int max_iterations = 200;  // > 0
   double relative_tolerance =
-      1e-5;                 // stop when an iteration gains less than this fraction of the time, > 0
-  Status Validate() const;  // INVALID_ARGUMENT naming the field
+      1e-5;  // stop when an iteration gains less than this fraction of the time, > 0
+  bool optimal_control = true;  // seed a second refinement from the optimal-control trajectory
+  // Waypoints on the optimal trajectory: until every point of it lies within this fraction of
+  // |goal - start| of its leg (or max_waypoints), in [0, 1).
+  double control_deviation = 1e-4;
+  std::int64_t control_max_trajectories = 20000;  // shooting budget, >= 256
+  Status Validate() const;                        // INVALID_ARGUMENT naming the field
 };
+
+// What became of the optimal-control seed.
+enum class ControlSeed {
+  kOff,           // optimal_control off, or stopped before it
+  kUsed,          // the polished control route re-flew fastest: it is the result
+  kNotFaster,     // flown and polished, but no faster than the BFGS route
+  kNotConverged,  // the solver found no extremal within the refined route's time (or failed)
+  kBlocked,       // the trajectory touches an obstacle or leaves the domain
+  kUnflyable,     // no polyline along it within max_waypoints has every leg flyable
+};
+std::string_view ControlSeedName(ControlSeed seed);  // "off", "used", "not-faster", ...
 
 struct RefinementStats {
   int iterations = 0;  // quasi-Newton iterations (each one gradient and one line search)
@@ -35,6 +64,12 @@ struct RefinementStats {
   std::uint64_t current_model_calls = 0;
   int splits = 0;        // times legs were split to add waypoints
   bool stopped = false;  // `stop` fired: the path is the best found until then
+  ControlSeed control = ControlSeed::kOff;
+  // The optimal-control trajectory's travel time, where the solver converged on one that keeps
+  // clear of obstacles and inside the domain: a bound no route of straight legs can beat.
+  std::optional<double> control_travel_time;
+  std::int64_t control_trajectories = 0;  // shots the solver integrated
+  std::string control_detail;             // the solver's message when kNotConverged
 };
 
 struct RefinedPath {
@@ -46,7 +81,8 @@ struct RefinedPath {
 // max_waypoints points (when the input has more, it may keep the input's count); no leg touches an
 // obstacle; start and goal unchanged. INVALID_ARGUMENT for bad options or context, a path of fewer
 // than 2 points or one that cannot be flown. When `stop` fires it returns the best path so far
-// (stats.stopped): the input is always a usable answer.
+// (stats.stopped): the input is always a usable answer. Not slower than the BFGS route either: the
+// control route replaces it only when it re-flies faster.
 Result<RefinedPath> RefinePath(const std::vector<PathPoint>& path, const FlightContext& context,
                                const RefinementOptions& options, const StopCondition& stop = {});
 

@@ -36,6 +36,12 @@ add_executable(zermelo-route-bench route_bench.cc refly.cc text_table.cc)
 target_link_libraries(zermelo-route-bench PRIVATE
   zermelo::core CLI11::CLI11 nlohmann_json::nlohmann_json Boost::headers zermelo_warnings)
 
+# zermelo-refine-bench: the refinement against the optimal-control optimum T* on the jet's public
+# and hard cases, its routes re-flown by refly.h. Run by hand (release or ci build).
+add_executable(zermelo-refine-bench refine_bench.cc refly.cc text_table.cc)
+target_link_libraries(zermelo-refine-bench PRIVATE
+  zermelo::core CLI11::CLI11 nlohmann_json::nlohmann_json Boost::headers zermelo_warnings)
+
 # zermelo-corridor-bench: the corridor search against the full fine search on the jet cases and
 # one real forecast (skipped when ../shared/data/ocean is absent). Run by hand (release build).
 add_executable(zermelo-corridor-bench corridor_bench.cc text_table.cc)
@@ -78,7 +84,8 @@ target_link_libraries(zermelo-read-bench PRIVATE
 # Without ZERMELO_BUILD_BENCHMARKS the programs above are built only when asked for by name, except
 # zermelo-forecast-bench wherever its ctest (forecast_bench_json) runs.
 if(NOT ZERMELO_BUILD_BENCHMARKS)
-  set_target_properties(zermelo-bench zermelo-route-bench zermelo-corridor-bench
+  set_target_properties(zermelo-bench zermelo-route-bench zermelo-refine-bench
+    zermelo-corridor-bench
     zermelo-edge-bench zermelo-departure-bench zermelo-load-bench zermelo-metrics-bench
     zermelo-read-bench PROPERTIES EXCLUDE_FROM_ALL TRUE)
   get_test_property(forecast_bench_json DISABLED forecast_bench_disabled)

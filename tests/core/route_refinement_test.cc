@@ -86,10 +86,20 @@ TEST(RefinePathTest, RespectsMaxWaypointsAndKeepsALargerInputsCount) {
                                        {Vec2(5, 1), 0.0},
                                        {Vec2(7, 3), 0.0},
                                        {Vec2(9, 1), 0.0}};
+  const double five_time = FlyPolyline(test_util::Positions(five), 0, context)->back();
+  // The BFGS alone moves the input's waypoints and keeps their count.
+  options.optimal_control = false;
   const Result<RefinedPath> kept = RefinePath(five, context, options);
   ASSERT_TRUE(kept.ok());
   EXPECT_EQ(kept->path.size(), 5U);
-  EXPECT_LT(kept->path.back().time, FlyPolyline(test_util::Positions(five), 0, context)->back());
+  EXPECT_LT(kept->path.back().time, five_time);
+  // The control route has at most max_waypoints: here the straight line, which wins.
+  options.optimal_control = true;
+  const Result<RefinedPath> control = RefinePath(five, context, options);
+  ASSERT_TRUE(control.ok());
+  EXPECT_EQ(control->stats.control, ControlSeed::kUsed);
+  EXPECT_LE(control->path.size(), 3U);
+  EXPECT_LE(control->path.back().time, kept->path.back().time);
 }
 
 TEST(RefinePathTest, NoLegTouchesAnObstacle) {
