@@ -173,7 +173,12 @@ void AddPlanFlags(CLI::App* command, PlanFlags* flags) {
   command->add_option("--method", flags->method,
                       "search: tve, itve, atve, ztve or zatve (default zatve)");
   command->add_option("--path", flags->path,
-                      "graph (as searched), smooth (default) or refine (closer to the optimum)");
+                      "graph (as searched), smooth (default) or refine (straight legs close to "
+                      "the optimal-control optimum)");
+  command
+      ->add_option("--refine-waypoints", flags->refine_waypoints,
+                   "with --path refine: at most this many waypoints per leg (default 16)")
+      ->check(CLI::Range(2, 256));
   command->add_option("--corridor-m", flags->corridor,
                       "search a corridor this wide (m) around a coarse route first");
   command->add_option("--beyond-forecast", flags->beyond_forecast,
@@ -352,6 +357,12 @@ v1::MissionRequest BuildMissionRequest(const PlanFlags& flags, FieldKind kind,
   request.set_sectors(flags.sectors);
   request.set_method(MethodFor(flags.method));
   request.set_path(PathFor(flags.path));
+  if (flags.refine_waypoints != 0) {
+    if (request.path() != v1::PATH_QUALITY_REFINED) {
+      throw UsageError("--refine-waypoints: needs --path refine");
+    }
+    request.set_refine_max_waypoints(flags.refine_waypoints);
+  }
   if (!flags.corridor.empty()) {
     request.set_corridor_width_m(PositiveNumber("--corridor-m", flags.corridor, "m"));
   }

@@ -130,6 +130,29 @@ std::string FormatEtaLine(const v1::Plan& plan) {
          std::to_string(plan.waypoints_size()) + " waypoints)";
 }
 
+std::string FormatStageTimesLine(const v1::Plan& plan) {
+  const v1::PlanStats& stats = plan.stats();
+  if (!stats.has_smoothed_travel_time() && !stats.has_refined_travel_time()) return "";
+  std::string line = "travel times: graph " + FormatSpan(stats.graph_travel_time());
+  if (stats.has_smoothed_travel_time()) {
+    line += ", smoothed " + FormatSpan(stats.smoothed_travel_time());
+  }
+  if (stats.has_refined_travel_time()) {
+    line += ", refined " + FormatSpan(stats.refined_travel_time());
+  }
+  if (stats.has_optimal_control_travel_time()) {
+    line += ", optimal control " + FormatSpan(stats.optimal_control_travel_time());
+  }
+  if (stats.refinement_control_size() > 0) {
+    std::string seeds;
+    for (const std::string& seed : stats.refinement_control()) {
+      seeds += (seeds.empty() ? "" : ",") + Shown(seed);
+    }
+    line += " (seed " + seeds + ")";
+  }
+  return line + "\n";
+}
+
 std::string FormatPlanResult(const v1::PlanResult& result) {
   std::string text;
   if (result.outcome() != v1::OUTCOME_REACHED) {
@@ -139,6 +162,7 @@ std::string FormatPlanResult(const v1::PlanResult& result) {
   } else {
     text += FormatWaypointTable(result.plan());
     text += FormatEtaLine(result.plan()) + "\n";
+    text += FormatStageTimesLine(result.plan());
   }
   for (const std::string& warning : result.plan().warnings()) {
     text += "warning: " + Shown(warning) + "\n";

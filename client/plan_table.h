@@ -28,7 +28,13 @@ std::string FormatWaypointTable(const zermelo::v1::Plan& plan);
 // "ETA 2024-10-31T11:23:45Z (travel 3 d 11 h 24 min, 12 waypoints)".
 std::string FormatEtaLine(const zermelo::v1::Plan& plan);
 
-// Everything `plan` prints on stdout for a result: the table, ETA and warnings when reached;
+// "travel times: graph 8.6493, smoothed 8.5725, refined 8.5245, optimal control 8.5181 (seed
+// used)" for a smoothed or refined plan, each stage only where the plan has it; "" for a plan
+// as searched.
+std::string FormatStageTimesLine(const zermelo::v1::Plan& plan);
+
+// Everything `plan` prints on stdout for a result: the table, ETA, the stages' travel times and
+// warnings when reached;
 // "unreachable: <reason>" otherwise.
 std::string FormatPlanResult(const zermelo::v1::PlanResult& result);
 

@@ -73,6 +73,17 @@ Status ApplyMissionFlags(const MissionFlags& flags, bool forecast_mode,
                          core::MissionRequest& request) {
   request.smooth = flags.smooth || flags.refine;
   request.refine = flags.refine;
+  if (flags.refine_waypoints) {
+    if (!flags.refine) return FlagError("--refine-waypoints", "needs --refine");
+    const std::optional<int> cap = ParseInt(*flags.refine_waypoints);
+    if (!cap || *cap < 2 || *cap > core::kMaxRefinementWaypoints) {
+      return FlagError("--refine-waypoints",
+                       "must be a whole number from 2 to " +
+                           std::to_string(core::kMaxRefinementWaypoints) + " (got " +
+                           Quote(*flags.refine_waypoints) + ")");
+    }
+    request.refinement.max_waypoints = *cap;
+  }
   if (flags.corridor) {
     const Result<double> width =
         ParsePositiveFlag(forecast_mode ? "--corridor-m" : "--corridor", *flags.corridor);

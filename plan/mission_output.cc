@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <iomanip>
+#include <optional>
 #include <sstream>
 
 #include "core/common/utc_time.h"
@@ -61,6 +62,30 @@ std::string FormatTime(const core::MissionResult& result, double t) {
   return text.str();
 }
 
+// "travel times: graph 8.649322, smoothed 8.572543, refined 8.524450, optimal control 8.518128
+// (seed used)", in hours for forecasts.
+void WriteStageTimes(std::ostream& out, const core::MissionResult& result) {
+  const core::PlanStats& stats = result.plan.stats;
+  const bool geographic = Geographic(result);
+  const auto time = [&](double t) {
+    std::ostringstream text;
+    text << std::fixed << std::setprecision(geographic ? 3 : 6) << (geographic ? t / 3600.0 : t)
+         << (geographic ? " h" : "");
+    return text.str();
+  };
+  out << "travel times: graph " << time(stats.graph_travel_time);
+  if (stats.smoothed_waypoints > 0) out << ", smoothed " << time(stats.smoothed_travel_time);
+  out << ", refined " << time(stats.refined_travel_time);
+  if (stats.optimal_control_travel_time) {
+    out << ", optimal control " << time(*stats.optimal_control_travel_time);
+  }
+  out << " (seed";
+  for (std::size_t k = 0; k < stats.refinement_control.size(); ++k) {
+    out << (k == 0 ? " " : ",") << stats.refinement_control[k];
+  }
+  out << ")\n";
+}
+
 }  // namespace
 
 ordered_json TimeJson(const core::MissionResult& result, double t) {
@@ -92,6 +117,16 @@ void AddMissionJson(ordered_json& out, const core::MissionResult& result) {
                       {"graph_travel_time", plan.stats.graph_travel_time},
                       {"waypoints", plan.stats.smoothed_waypoints},
                       {"travel_time", plan.stats.smoothed_travel_time}};
+  if (plan.stats.refinement_control.empty()) {
+    out["refinement"] = nullptr;
+  } else {
+    const std::optional<double>& control = plan.stats.optimal_control_travel_time;
+    out["refinement"] = {
+        {"waypoints", plan.stats.refined_waypoints},
+        {"travel_time", plan.stats.refined_travel_time},
+        {"optimal_control_travel_time", control ? ordered_json(*control) : ordered_json(nullptr)},
+        {"control", plan.stats.refinement_control}};
+  }
   out["stats"] = {{"cfc", plan.stats.cost_function_calls},
                   {"cmc", plan.stats.current_model_calls},
                   {"settled", plan.stats.settled_vertices},
@@ -133,6 +168,7 @@ void WriteMissionTable(std::ostream& out, const core::MissionResult& result) {
       << ", wall " << std::setprecision(3) << plan.stats.wall_s << " s";
   if (plan.stats.zermelo_fallback) out << " (Zermelo pruning fell back to the full graph)";
   out << '\n';
+  if (!plan.stats.refinement_control.empty()) WriteStageTimes(out, result);
   if (!result.reason.empty()) out << "reason: " << result.reason << '\n';
   for (const std::string& warning : plan.warnings) out << "warning: " << warning << '\n';
   if (result.departure) {

@@ -82,7 +82,11 @@ void AddOptions(CLI::App& app, CommandLine& cli, std::string& speed, std::string
 // Smoothing, refinement, corridor, departure window, and the files to write.
 void AddMissionOptions(CLI::App& app, MissionFlags& m, OutputFlags& o) {
   app.add_flag("--smooth", m.smooth, "smooth the graph path into legs a glider flies (paper 4)");
-  app.add_flag("--refine", m.refine, "smooth, then move the waypoints toward the optimum");
+  app.add_flag("--refine", m.refine,
+               "smooth, then refine toward the optimal-control optimum (straight legs)");
+  app.add_option("--refine-waypoints", m.refine_waypoints,
+                 "with --refine: at most this many waypoints per leg, 2..256 (default 16)")
+      ->type_name("N");
   app.add_option("--corridor", m.corridor, "corridor search: half-width in the field's units")
       ->type_name("W");
   app.add_option("--corridor-m", m.corridor, "corridor search: half-width in metres")

@@ -210,6 +210,18 @@ Status ApplyPlanner(const v1::MissionRequest& r, bool analytic, core::MissionReq
   if (r.tolerance() > 0.0) m.tolerance = r.tolerance();
   m.smooth = r.path() != v1::PATH_QUALITY_GRAPH;
   m.refine = r.path() == v1::PATH_QUALITY_REFINED;
+  if (r.refine_max_waypoints() != 0) {
+    if (!m.refine) {
+      return InvalidArgument("refine_max_waypoints: needs path PATH_QUALITY_REFINED (got " +
+                             std::to_string(r.refine_max_waypoints()) + ")");
+    }
+    if (r.refine_max_waypoints() < 2 || r.refine_max_waypoints() > core::kMaxRefinementWaypoints) {
+      return InvalidArgument("refine_max_waypoints: must be 0 (16) or in [2, " +
+                             std::to_string(core::kMaxRefinementWaypoints) + "] (got " +
+                             std::to_string(r.refine_max_waypoints()) + ")");
+    }
+    m.refinement.max_waypoints = r.refine_max_waypoints();
+  }
   if (r.corridor_width_m() > 0.0) m.corridor_width = r.corridor_width_m();
   m.beyond_forecast = r.beyond_forecast() == v1::BEYOND_FORECAST_HOLD_LAST
                           ? core::BeyondForecast::kHoldLast

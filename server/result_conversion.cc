@@ -167,6 +167,21 @@ void ToProtoPlan(const core::Plan& plan, bool analytic, v1::Plan* out) {
   stats->set_current_model_calls(static_cast<std::int64_t>(plan.stats.current_model_calls));
   stats->set_settled_vertices(static_cast<std::int64_t>(plan.stats.settled_vertices));
   *stats->mutable_wall_time() = ToDuration(plan.stats.wall_s);
+  stats->set_smoothed_waypoints(static_cast<std::int64_t>(plan.stats.smoothed_waypoints));
+  if (plan.stats.smoothed_waypoints > 0) {
+    SetSpan(plan.stats.smoothed_travel_time, analytic, stats->mutable_smoothed_travel_time());
+  }
+  stats->set_refined_waypoints(static_cast<std::int64_t>(plan.stats.refined_waypoints));
+  if (plan.stats.refined_waypoints > 0) {
+    SetSpan(plan.stats.refined_travel_time, analytic, stats->mutable_refined_travel_time());
+  }
+  if (plan.stats.optimal_control_travel_time) {
+    SetSpan(*plan.stats.optimal_control_travel_time, analytic,
+            stats->mutable_optimal_control_travel_time());
+  }
+  for (const std::string& control : plan.stats.refinement_control) {
+    stats->add_refinement_control(control);
+  }
 }
 
 void ToProtoProgress(const core::MissionProgress& progress, v1::Progress* out) {

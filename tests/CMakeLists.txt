@@ -40,6 +40,7 @@ add_executable(core_test
   core/netcdf_reader_test.cc
   core/roms_vertical_test.cc
   core/route_leg_flight_test.cc
+  core/route_refinement_control_test.cc
   core/route_refinement_test.cc
   core/route_smoothing_test.cc
   core/safe_text_test.cc
@@ -48,11 +49,13 @@ add_executable(core_test
   core/search_test.cc
   core/status_test.cc
   core/thread_pool_test.cc
+  core/trajectory_legs_test.cc
   core/travel_time_curve_test.cc
   core/usable_cpus_test.cc
   core/utc_time_test.cc
   core/velocity_records_test.cc
   core/zermelo_shooting_test.cc
+  bench/refly.cc
 )
 target_link_libraries(core_test PRIVATE zermelo::core Boost::headers GTest::gtest_main GTest::gmock zermelo_warnings
   nlohmann_json::nlohmann_json LibXml2::LibXml2 ${GeographicLib_LIBRARIES})

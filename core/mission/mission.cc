@@ -356,6 +356,8 @@ Result<MissionResult> MissionRun::PlanFrom(double depart) {
   std::vector<std::size_t> goal_index;
   const auto started = Clock::now();
   const auto legs = static_cast<double>(geometry_.goals.size());
+  bool control_every_leg = request_.refine;  // the optimal-control time of every leg is known
+  double control_sum = 0.0;
   for (std::size_t leg = 0; leg < geometry_.goals.size(); ++leg) {
     const std::string detail =
         "leg " + std::to_string(leg + 1) + " of " + std::to_string(geometry_.goals.size());
@@ -386,26 +388,34 @@ Result<MissionResult> MissionRun::PlanFrom(double depart) {
     plan.stats.graph_waypoints += found.path.size() - (leg == 0 ? 0 : 1);
     plan.stats.graph_travel_time += found.travel_time;
     std::vector<PathPoint> leg_path = found.path;
+    const std::size_t shared = leg == 0 ? 0 : 1;  // a leg's start is the previous leg's goal
     if (request_.smooth) {
       progress_.Report(MissionStage::kSmoothing, (static_cast<double>(leg) + 0.6) / legs, 0,
                        detail);
       Result<SmoothedPath> smoothed = SmoothPath(leg_path, Flight(), stop_);
       if (!smoothed.ok()) return smoothed.status();
       leg_path = std::move(smoothed->path);
+      plan.stats.smoothed_waypoints += leg_path.size() - shared;
+      plan.stats.smoothed_travel_time += leg_path.back().time - leg_path.front().time;
     }
     if (request_.refine) {
       progress_.Report(MissionStage::kRefining, (static_cast<double>(leg) + 0.8) / legs, 0, detail);
       Result<RefinedPath> refined = RefinePath(leg_path, Flight(), request_.refinement, stop_);
       if (!refined.ok()) return refined.status();
       leg_path = std::move(refined->path);
-    }
-    if (request_.smooth || request_.refine) {
-      plan.stats.smoothed_waypoints += leg_path.size() - (leg == 0 ? 0 : 1);
-      plan.stats.smoothed_travel_time += leg_path.back().time - leg_path.front().time;
+      plan.stats.refined_waypoints += leg_path.size() - shared;
+      plan.stats.refined_travel_time += leg_path.back().time - leg_path.front().time;
+      if (const std::optional<double>& control = refined->stats.control_travel_time) {
+        control_sum += *control;
+      } else {
+        control_every_leg = false;
+      }
+      plan.stats.refinement_control.emplace_back(ControlSeedName(refined->stats.control));
     }
     path.insert(path.end(), leg_path.begin() + 1, leg_path.end());
     goal_index.push_back(path.size() - 1);
   }
+  if (control_every_leg) plan.stats.optimal_control_travel_time = control_sum;
   plan.stats.wall_s = std::chrono::duration<double>(Clock::now() - started).count();
   plan.travel_time = path.back().time - depart;
   if (Status s = Describe(path, goal_index, plan); !s.ok()) return s;

@@ -10,6 +10,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -38,8 +39,18 @@ struct PlanStats {
   std::size_t searches = 0;               // graph searches run for this plan
   std::size_t graph_waypoints = 0;        // waypoints of the graph path, before smoothing
   std::size_t smoothed_waypoints = 0;     // after smoothing (0 when not smoothed)
+  std::size_t refined_waypoints = 0;      // after refinement (0 when not refined)
   double graph_travel_time = 0.0;         // of the graph path
   double smoothed_travel_time = 0.0;      // after smoothing (0 when not smoothed)
+  double refined_travel_time = 0.0;       // after refinement (0 when not refined)
+  // The optimal-control optimum's travel time, summed over the legs (each leaving when the plan's
+  // previous leg arrives): set only when the refinement's solver converged on every leg
+  // (core/route/refinement.h). No plan of straight legs beats it; the plan's own time is within
+  // a fraction of a percent of it when the control route was used.
+  std::optional<double> optimal_control_travel_time;
+  // Per leg, what became of the refinement's optimal-control seed (ControlSeedName: "used",
+  // "not-faster", "not-converged", "blocked", "unflyable", "off"); empty when not refined.
+  std::vector<std::string> refinement_control;
   std::uint64_t cost_function_calls = 0;  // CFC over every search
   std::uint64_t current_model_calls = 0;  // CMC over every search
   std::uint64_t settled_vertices = 0;

@@ -355,6 +355,11 @@ Status RefinementOptions::Validate() const {
     return InvalidArgument("max_waypoints: must be at least 2 (got " +
                            std::to_string(max_waypoints) + ")");
   }
+  if (max_waypoints > kMaxRefinementWaypoints) {
+    return InvalidArgument("max_waypoints: must be at most " +
+                           std::to_string(kMaxRefinementWaypoints) + " (got " +
+                           std::to_string(max_waypoints) + ")");
+  }
   if (max_iterations <= 0) {
     return InvalidArgument("max_iterations: must be positive (got " +
                            std::to_string(max_iterations) + ")");

@@ -34,8 +34,11 @@
 
 namespace zermelo::core {
 
+// The largest waypoint cap the front ends accept: every one is a BFGS dimension pair.
+inline constexpr int kMaxRefinementWaypoints = 256;
+
 struct RefinementOptions {
-  int max_waypoints = 16;    // including start and goal, >= 2
+  int max_waypoints = 16;    // including start and goal, in [2, kMaxRefinementWaypoints]
   int max_iterations = 200;  // > 0
   double relative_tolerance =
       1e-5;  // stop when an iteration gains less than this fraction of the time, > 0
