@@ -39,8 +39,8 @@ target_link_libraries(zermelo-route-bench PRIVATE
 # zermelo-refine-bench: the refinement against the optimal-control optimum T* on the jet's public
 # and hard cases, its routes re-flown by refly.h. Run by hand (release or ci build).
 add_executable(zermelo-refine-bench refine_bench.cc refly.cc text_table.cc)
-target_link_libraries(zermelo-refine-bench PRIVATE
-  zermelo::core CLI11::CLI11 nlohmann_json::nlohmann_json Boost::headers zermelo_warnings)
+target_link_libraries(zermelo-refine-bench PRIVATE zermelo::core zermelo_jet_hard_cases
+  CLI11::CLI11 nlohmann_json::nlohmann_json Boost::headers zermelo_warnings)
 
 # zermelo-corridor-bench: the corridor search against the full fine search on the jet cases and
 # one real forecast (skipped when ../shared/data/ocean is absent). Run by hand (release build).

@@ -26,6 +26,7 @@
 #include "core/search/search.h"
 #include "tests/bench/refly.h"
 #include "tests/bench/text_table.h"
+#include "tests/support/jet_hard_cases.h"
 
 namespace zermelo::bench {
 namespace {
@@ -43,10 +44,12 @@ struct RefineBenchCase {
   double t_star = kNaN;  // NaN: solved here by core/control
 };
 
-// DESIGN.md's public cases, then hard ones: across the core, climbing into it, and starting on the
-// core where the current is twice the glider's speed.
+// DESIGN.md's public cases, a few by hand (H1 across the core, H2 climbing into it, H3 starting on
+// the core where the current is twice the glider's speed, H4 whose graph search finds no route,
+// H5 along the core, H6 from edge to edge), then the generated hard-case set of issue 15
+// (tests/support/jet_hard_cases.h, "J<id>", with its T*).
 std::vector<RefineBenchCase> RefineBenchCases() {
-  return {
+  std::vector<RefineBenchCase> cases = {
       {"P1", {1.2, -2.0}, {8.8, 2.0}, 0.0, 8.518127515},
       {"P2", {8.8, 0.8}, {1.2, -0.8}, 0.0, 23.255552583},
       {"P3", {2.0, 3.6}, {7.6, -3.2}, 4.0, 11.438721795},
@@ -57,6 +60,10 @@ std::vector<RefineBenchCase> RefineBenchCases() {
       {"H5", {0.5, 1.2}, {9.5, 1.0}, 10.0},
       {"H6", {5.0, -3.8}, {5.5, 3.8}, 3.0},
   };
+  for (const test_support::JetHardCase& c : test_support::JetHardCases()) {
+    cases.push_back({"J" + std::to_string(c.id), c.start, c.goal, c.depart_time, c.t_star});
+  }
+  return cases;
 }
 
 struct Row {
