@@ -122,6 +122,25 @@ TEST(PlanTableTest, AnalyticPlanPrintsFrameAndFieldTimes) {
   EXPECT_NE(text.find("ETA t=8.5183 (travel 8.5183, 2 waypoints)"), std::string::npos);
 }
 
+TEST(PlanTableTest, PrintsEachStagesTravelTime) {
+  v1::PlanResult result;
+  result.set_outcome(v1::OUTCOME_REACHED);
+  v1::Plan& plan = *result.mutable_plan();
+  EXPECT_EQ(FormatStageTimesLine(plan), "");  // as searched: nothing to compare
+  v1::PlanStats& stats = *plan.mutable_stats();
+  stats.mutable_graph_travel_time()->set_field_time(8.6493);
+  stats.mutable_smoothed_travel_time()->set_field_time(8.5725);
+  EXPECT_EQ(FormatStageTimesLine(plan), "travel times: graph 8.6493, smoothed 8.5725\n");
+  stats.mutable_refined_travel_time()->set_field_time(8.5245);
+  stats.mutable_optimal_control_travel_time()->set_field_time(8.5181);
+  stats.add_refinement_control("used");
+  stats.add_refinement_control("unflyable");
+  EXPECT_EQ(FormatStageTimesLine(plan),
+            "travel times: graph 8.6493, smoothed 8.5725, refined 8.5245, optimal control 8.5181 "
+            "(seed used,unflyable)\n");
+  EXPECT_NE(FormatPlanResult(result).find("optimal control 8.5181"), std::string::npos);
+}
+
 TEST(ProgressBarTest, OneLinePerStageWhenNotATerminal) {
   std::ostringstream out;
   ProgressBar bar(out, /*terminal=*/false, /*enabled=*/true);

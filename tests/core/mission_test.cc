@@ -108,6 +108,20 @@ TEST(MissionTest, SmoothingRefinementAndCorridorKeepTheirPromises) {
   ASSERT_EQ(refined.outcome, MissionOutcome::kReached);
   EXPECT_LE(refined.plan.travel_time, smoothed.plan.travel_time + 1e-9);
   EXPECT_GE(refined.plan.travel_time, 8.518127515 * (1.0 - 1e-6));  // T* of DESIGN.md's P1
+  // The plan reports every stage's time: the smoothed one is smoothing's alone, the refined one
+  // the plan's, and the optimal-control optimum is T* (it converged), below them all.
+  const PlanStats& stats = refined.plan.stats;
+  EXPECT_EQ(stats.graph_travel_time, graph.plan.travel_time);
+  EXPECT_EQ(stats.smoothed_travel_time, smoothed.plan.travel_time);
+  EXPECT_EQ(stats.refined_travel_time, refined.plan.travel_time);
+  EXPECT_EQ(stats.refined_waypoints, refined.plan.waypoints.size());
+  ASSERT_TRUE(stats.optimal_control_travel_time.has_value());
+  EXPECT_NEAR(*stats.optimal_control_travel_time, 8.518127515, 1e-8);
+  EXPECT_EQ(stats.refinement_control, std::vector<std::string>{"used"});
+  EXPECT_LT(refined.plan.travel_time, 1.005 * 8.518127515);
+  EXPECT_FALSE(smoothed.plan.stats.optimal_control_travel_time.has_value());
+  EXPECT_EQ(smoothed.plan.stats.refined_travel_time, 0.0);
+  EXPECT_TRUE(smoothed.plan.stats.refinement_control.empty());
   MissionRequest corridor = JetRequest();
   corridor.corridor_width = 1.0;
   const MissionResult piped = Planned(corridor);

@@ -60,7 +60,7 @@ TEST(PlanToJsonTest, HasEveryKey) {
        {"method",   "field",     "start",     "goal",        "goals",    "t0",
         "grid",     "sectors",   "speed",     "tolerance",   "smooth",   "refine",
         "corridor", "outcome",   "reason",    "travel_time", "warnings", "waypoints",
-        "legs",     "departure", "smoothing", "stats"}) {
+        "legs",     "departure", "smoothing", "refinement", "stats"}) {
     EXPECT_TRUE(plan.contains(key)) << key;
   }
   for (const char* key : {"cfc", "cmc", "settled", "searches", "wall_s", "zermelo_fallback"}) {
@@ -121,6 +121,44 @@ TEST(PlanToJsonTest, SmoothedMultiLegMission) {
   EXPECT_LT(plan.stats.smoothed_waypoints, plan.stats.graph_waypoints);
   EXPECT_LE(plan.stats.smoothed_travel_time, plan.stats.graph_travel_time + 1e-9);
   EXPECT_EQ(plan.stats.searches, 2U);
+}
+
+// A refined plan reports each stage's time and the optimal-control optimum, T* of P1; the table
+// prints them on one line. The waypoint cap is the caller's.
+TEST(PlanToJsonTest, RefinedPlanReportsEveryStagesTime) {
+  MissionFlags mission;
+  mission.refine = true;
+  mission.refine_waypoints = "24";
+  const Planned p = Plan("jet", "1.2,-2", "8.8,2", mission);
+  ASSERT_EQ(p.result.outcome, core::MissionOutcome::kReached) << p.result.reason;
+  EXPECT_EQ(p.request.refinement.max_waypoints, 24);
+  EXPECT_LE(p.result.plan.waypoints.size(), 24U);
+  const nlohmann::ordered_json json = Json(p);
+  const nlohmann::ordered_json& refinement = json["refinement"];
+  EXPECT_EQ(refinement["travel_time"].get<double>(), p.result.plan.travel_time);
+  EXPECT_NEAR(refinement["optimal_control_travel_time"].get<double>(), 8.518127515, 1e-8);
+  EXPECT_EQ(refinement["control"], nlohmann::ordered_json::array({"used"}));
+  EXPECT_GE(json["smoothing"]["travel_time"].get<double>(), p.result.plan.travel_time);
+  std::ostringstream table;
+  WriteMissionTable(table, p.result);
+  EXPECT_THAT(table.str(), HasSubstr("optimal control 8.518128 (seed used)"));
+  EXPECT_TRUE(Json(Plan("jet", "1.2,-2", "8.8,2"))["refinement"].is_null());
+}
+
+TEST(PlanToJsonTest, RefineWaypointsNeedsRefineAndAWholeNumber) {
+  const PlanSetup setup = MakeSetup("jet", "1.2,-2", "8.8,2");
+  MissionFlags mission;
+  mission.refine_waypoints = "24";
+  EXPECT_EQ(BuildMissionRequest(setup, mission).status().message(),
+            "--refine-waypoints: needs --refine");
+  mission.refine = true;
+  for (const char* bad : {"1", "257", "2.5", "x"}) {
+    mission.refine_waypoints = bad;
+    const core::Status status = BuildMissionRequest(setup, mission).status();
+    EXPECT_THAT(status.message(), HasSubstr("--refine-waypoints: must be a whole number from 2 to "
+                                            "256"))
+        << bad;
+  }
 }
 
 TEST(PlanToJsonTest, RoundTripsDoubles) {

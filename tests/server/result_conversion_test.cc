@@ -56,5 +56,38 @@ TEST(ResultConversionTest, ExportsStopWithTheCall) {
   EXPECT_EQ(out.exports_size(), 0) << "no export was rendered";
 }
 
+// A refined plan sends each stage's time, the optimal-control optimum (T* of P1) and the seed's
+// fate; the caller's waypoint cap reaches core, and a bad one is refused naming the field.
+TEST(ResultConversionTest, ARefinedPlanSendsEveryStagesTime) {
+  v1::MissionRequest request = test::JetP1();
+  request.set_path(v1::PATH_QUALITY_REFINED);
+  request.set_refine_max_waypoints(20);
+  test::InProcessServer server;
+  core::Result<ResolvedForecast> jet = server.service().Resolve("jet", "forecast_id");
+  ASSERT_TRUE(jet.ok());
+  core::Result<core::MissionRequest> mission = ToCoreMission(request, *jet, {});
+  ASSERT_TRUE(mission.ok()) << mission.status().ToString();
+  EXPECT_EQ(mission->refinement.max_waypoints, 20);
+  core::Result<core::MissionResult> result = core::PlanMission(*mission);
+  ASSERT_TRUE(result.ok());
+  v1::PlanResult out;
+  ASSERT_TRUE(ToProtoResult(request, *result, true, {}, 1 << 22, &out).ok());
+  const v1::PlanStats& stats = out.plan().stats();
+  EXPECT_EQ(stats.refined_travel_time().field_time(), out.plan().travel_time().field_time());
+  EXPECT_GE(stats.smoothed_travel_time().field_time(), stats.refined_travel_time().field_time());
+  ASSERT_TRUE(stats.has_optimal_control_travel_time());
+  EXPECT_NEAR(stats.optimal_control_travel_time().field_time(), 8.518127515, 1e-8);
+  ASSERT_EQ(stats.refinement_control_size(), 1);
+  EXPECT_EQ(stats.refinement_control(0), "used");
+  EXPECT_LE(stats.refined_waypoints(), 20);
+
+  request.set_refine_max_waypoints(1);
+  EXPECT_EQ(ToCoreMission(request, *jet, {}).status().message(),
+            "refine_max_waypoints: must be 0 (16) or in [2, 256] (got 1)");
+  request.set_path(v1::PATH_QUALITY_SMOOTHED);
+  request.set_refine_max_waypoints(20);
+  EXPECT_EQ(ToCoreMission(request, *jet, {}).status().code(), core::StatusCode::kInvalidArgument);
+}
+
 }  // namespace
 }  // namespace zermelo::server
