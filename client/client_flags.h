@@ -57,7 +57,7 @@ struct PlanFlags {
   std::string method;
   std::string path;
   int refine_waypoints = 0;  // --path refine: the cap per leg; 0 = the server's 16
-  std::string corridor;  // m
+  std::string corridor;      // m
   std::string beyond_forecast;
   std::string interp;  // SPACE[,DEPTH[,TIME]]
   std::string title;

@@ -77,10 +77,9 @@ Status ApplyMissionFlags(const MissionFlags& flags, bool forecast_mode,
     if (!flags.refine) return FlagError("--refine-waypoints", "needs --refine");
     const std::optional<int> cap = ParseInt(*flags.refine_waypoints);
     if (!cap || *cap < 2 || *cap > core::kMaxRefinementWaypoints) {
-      return FlagError("--refine-waypoints",
-                       "must be a whole number from 2 to " +
-                           std::to_string(core::kMaxRefinementWaypoints) + " (got " +
-                           Quote(*flags.refine_waypoints) + ")");
+      return FlagError("--refine-waypoints", "must be a whole number from 2 to " +
+                                                 std::to_string(core::kMaxRefinementWaypoints) +
+                                                 " (got " + Quote(*flags.refine_waypoints) + ")");
     }
     request.refinement.max_waypoints = *cap;
   }

@@ -21,7 +21,7 @@ namespace zermelo::plan {
 struct MissionFlags {
   std::vector<std::string> extra_goals;  // --goal given more than once: the goals after the first
   bool smooth = false;
-  bool refine = false;                       // implies smoothing first
+  bool refine = false;                          // implies smoothing first
   std::optional<std::string> refine_waypoints;  // the refinement's cap per leg, >= 2
   std::optional<std::string> corridor;       // --corridor W (analytic) or --corridor-m M (forecast)
   std::optional<std::string> depart_window;  // A,B: numbers, or RFC 3339 times for forecasts

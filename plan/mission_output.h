@@ -15,9 +15,10 @@ namespace zermelo::plan {
 // without a window: {best, best_travel_time, samples [{depart, travel_time, excluded}],
 // refinements, searches}), smoothing {graph_waypoints, graph_travel_time, waypoints, travel_time},
 // refinement (null unless refined: {waypoints, travel_time, optimal_control_travel_time (null
-// unless the solver converged on every leg), control [per leg: used, not-faster, ...]}) and stats {cfc, cmc, settled, searches, wall_s, zermelo_fallback}. Waypoints are {x, y, t} for
-// an analytic field, {lon, lat, time, x_m, y_m, t} for a forecast (time RFC 3339 with
-// milliseconds, t the Unix time).
+// unless the solver converged on every leg), control [per leg: used, not-faster, ...]}) and stats
+// {cfc, cmc, settled, searches, wall_s, zermelo_fallback}. Waypoints are {x, y, t} for an analytic
+// field, {lon, lat, time, x_m, y_m, t} for a forecast (time RFC 3339 with milliseconds, t the Unix
+// time).
 void AddMissionJson(nlohmann::ordered_json& out, const core::MissionResult& result);
 
 // The time as the mission reads it: RFC 3339 for forecasts, the number otherwise.

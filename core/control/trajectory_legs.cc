@@ -26,8 +26,7 @@ struct Span {
   bool operator<(const Span& other) const { return deviation < other.deviation; }
 };
 
-Span MakeSpan(const std::vector<TrajectoryPoint>& trajectory, std::size_t first,
-              std::size_t last) {
+Span MakeSpan(const std::vector<TrajectoryPoint>& trajectory, std::size_t first, std::size_t last) {
   Span span{first, last, first, 0.0};
   for (std::size_t i = first + 1; i < last; ++i) {
     const double d = SegmentDistance(trajectory[i].position, trajectory[first].position,

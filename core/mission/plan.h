@@ -36,13 +36,13 @@ struct PlanLeg {
 };
 
 struct PlanStats {
-  std::size_t searches = 0;               // graph searches run for this plan
-  std::size_t graph_waypoints = 0;        // waypoints of the graph path, before smoothing
-  std::size_t smoothed_waypoints = 0;     // after smoothing (0 when not smoothed)
-  std::size_t refined_waypoints = 0;      // after refinement (0 when not refined)
-  double graph_travel_time = 0.0;         // of the graph path
-  double smoothed_travel_time = 0.0;      // after smoothing (0 when not smoothed)
-  double refined_travel_time = 0.0;       // after refinement (0 when not refined)
+  std::size_t searches = 0;            // graph searches run for this plan
+  std::size_t graph_waypoints = 0;     // waypoints of the graph path, before smoothing
+  std::size_t smoothed_waypoints = 0;  // after smoothing (0 when not smoothed)
+  std::size_t refined_waypoints = 0;   // after refinement (0 when not refined)
+  double graph_travel_time = 0.0;      // of the graph path
+  double smoothed_travel_time = 0.0;   // after smoothing (0 when not smoothed)
+  double refined_travel_time = 0.0;    // after refinement (0 when not refined)
   // The optimal-control optimum's travel time, summed over the legs (each leaving when the plan's
   // previous leg arrives): set only when the refinement's solver converged on every leg
   // (core/route/refinement.h). No plan of straight legs beats it; the plan's own time is within

@@ -155,12 +155,13 @@ void PrintRows(const std::vector<Row>& rows, const core::RefinementOptions& opti
       {"ms search", 10, cell([](const Row& r) { return Fixed(r.search_ms, 1); })},
       {"ms refine", 10, cell([](const Row& r) { return Fixed(r.refine_ms, 1); })},
   };
-  PrintTextTable("Refinement against T*: zatve, grid 0.4, 3 sectors, V 0.5, smoothed; "
-                 "max_waypoints " +
-                     std::to_string(options.max_waypoints) +
-                     "; refly = refined route re-flown by refly.h; ctrl = optimal-control T "
-                     "the refinement reports",
-                 columns, rows.size());
+  PrintTextTable(
+      "Refinement against T*: zatve, grid 0.4, 3 sectors, V 0.5, smoothed; "
+      "max_waypoints " +
+          std::to_string(options.max_waypoints) +
+          "; refly = refined route re-flown by refly.h; ctrl = optimal-control T "
+          "the refinement reports",
+      columns, rows.size());
   double worst = 0.0;
   double total_ms = 0.0;
   for (const Row& r : rows) {
@@ -173,12 +174,18 @@ void PrintRows(const std::vector<Row>& rows, const core::RefinementOptions& opti
 
 nlohmann::json RowJson(const Row& r) {
   const auto number = [](double v) { return std::isnan(v) ? nlohmann::json() : nlohmann::json(v); };
-  return {{"case", r.jet_case.name},       {"t_star", number(r.t_star)},
-          {"graph_t", number(r.graph_t)},  {"smoothed_t", number(r.smoothed_t)},
-          {"refined_t", number(r.refined_t)}, {"refly_t", number(r.refly_t)},
-          {"control_t", number(r.control_t)}, {"waypoints", r.waypoints},
-          {"method", r.method},            {"t_star_ms", number(r.t_star_ms)},
-          {"search_ms", number(r.search_ms)}, {"refine_ms", number(r.refine_ms)}};
+  return {{"case", r.jet_case.name},
+          {"t_star", number(r.t_star)},
+          {"graph_t", number(r.graph_t)},
+          {"smoothed_t", number(r.smoothed_t)},
+          {"refined_t", number(r.refined_t)},
+          {"refly_t", number(r.refly_t)},
+          {"control_t", number(r.control_t)},
+          {"waypoints", r.waypoints},
+          {"method", r.method},
+          {"t_star_ms", number(r.t_star_ms)},
+          {"search_ms", number(r.search_ms)},
+          {"refine_ms", number(r.refine_ms)}};
 }
 
 int Main(int argc, char** argv) {

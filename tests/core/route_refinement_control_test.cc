@@ -85,8 +85,8 @@ TEST(RefineWithControlTest, JetCasesReflyWithinHalfAPercentOfTStar) {
       ++unflyable;
       continue;
     }
-    EXPECT_LT(refly, 1.005 * c.t_star) << name << " (" << ControlSeedName(refined->stats.control)
-                                       << ")";
+    EXPECT_LT(refly, 1.005 * c.t_star)
+        << name << " (" << ControlSeedName(refined->stats.control) << ")";
   }
   EXPECT_LE(unflyable, 10);
 }

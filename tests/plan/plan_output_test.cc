@@ -60,7 +60,7 @@ TEST(PlanToJsonTest, HasEveryKey) {
        {"method",   "field",     "start",     "goal",        "goals",    "t0",
         "grid",     "sectors",   "speed",     "tolerance",   "smooth",   "refine",
         "corridor", "outcome",   "reason",    "travel_time", "warnings", "waypoints",
-        "legs",     "departure", "smoothing", "refinement", "stats"}) {
+        "legs",     "departure", "smoothing", "refinement",  "stats"}) {
     EXPECT_TRUE(plan.contains(key)) << key;
   }
   for (const char* key : {"cfc", "cmc", "settled", "searches", "wall_s", "zermelo_fallback"}) {
