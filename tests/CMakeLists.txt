@@ -46,6 +46,7 @@ add_executable(core_test
   core/sample_currents_test.cc
   core/search_reference_test.cc
   core/search_test.cc
+  core/status_macros_test.cc
   core/status_test.cc
   core/thread_pool_test.cc
   core/travel_time_curve_test.cc
