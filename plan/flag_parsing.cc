@@ -4,6 +4,8 @@
 #include <cmath>
 #include <system_error>
 
+#include "core/common/status_macros.h"
+
 namespace zermelo::plan {
 namespace {
 
@@ -108,17 +110,14 @@ Status ApplySearchFlags(const std::optional<std::string>& tolerance, std::string
                         const std::optional<std::string>& timeout, core::EdgeCostOptions& cost,
                         core::SearchOptions& options, std::optional<double>& timeout_s) {
   if (tolerance) {
-    const Result<double> value = ParseToleranceFlag(*tolerance);
-    if (!value.ok()) return value.status();
-    cost.relative_tolerance = *value;
+    ASSIGN_OR_RETURN(const double value, ParseToleranceFlag(*tolerance));
+    cost.relative_tolerance = value;
   }
-  const Result<core::SearchMethod> parsed = ParseMethodFlag(method);
-  if (!parsed.ok()) return parsed.status();
-  options.method = *parsed;
+  ASSIGN_OR_RETURN(const core::SearchMethod parsed, ParseMethodFlag(method));
+  options.method = parsed;
   if (timeout) {
-    const Result<double> value = ParseTimeoutFlag(*timeout);
-    if (!value.ok()) return value.status();
-    timeout_s = *value;
+    ASSIGN_OR_RETURN(const double value, ParseTimeoutFlag(*timeout));
+    timeout_s = value;
   }
   return core::OkStatus();
 }

@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/common/status_macros.h"
 #include "core/common/utc_time.h"
 #include "plan/flag_parsing.h"
 
@@ -73,13 +74,11 @@ Result<std::optional<core::DiveProfile>> ParseDiveFlags(const ForecastFlags& fla
     return std::optional<core::DiveProfile>();
   }
   core::DiveProfile dive;
-  const Result<double> dive_to = ParseNumberFlag("--dive-to", *flags.dive_to);
-  if (!dive_to.ok()) return dive_to.status();
-  dive.dive_to_m = *dive_to;
+  ASSIGN_OR_RETURN(const double dive_to, ParseNumberFlag("--dive-to", *flags.dive_to));
+  dive.dive_to_m = dive_to;
   if (flags.climb_to) {
-    const Result<double> climb_to = ParseNumberFlag("--climb-to", *flags.climb_to);
-    if (!climb_to.ok()) return climb_to.status();
-    dive.climb_to_m = *climb_to;
+    ASSIGN_OR_RETURN(const double climb_to, ParseNumberFlag("--climb-to", *flags.climb_to));
+    dive.climb_to_m = climb_to;
   }
   if (Status s = dive.Validate(); !s.ok()) {
     const bool climb = s.message().find("climb_to") != std::string::npos &&
@@ -130,22 +129,20 @@ Status SetDeparture(const ForecastFlags& flags, ForecastSetup& setup) {
 
 Status MakeGraph(const ForecastFlags& flags, const Vec2& start, const Vec2& goal,
                  ForecastSetup& setup) {
-  const Result<double> grid = ParsePositiveFlag("--grid-m", flags.grid_m);
-  if (!grid.ok()) return grid.status();
-  const Result<int> sectors = ParseSectorsFlag(flags.sectors);
-  if (!sectors.ok()) return sectors.status();
+  ASSIGN_OR_RETURN(const double grid, ParsePositiveFlag("--grid-m", flags.grid_m));
+  ASSIGN_OR_RETURN(const int sectors, ParseSectorsFlag(flags.sectors));
   const core::Box domain = setup.field->Domain();
   core::Box box = MissionArea(start, goal);
   box.min = box.min.cwiseMax(domain.min);
   box.max = box.max.cwiseMin(domain.max);
   const Vec2 size = box.max - box.min;
-  const double vertices = (size.x() / *grid + 1.0) * (size.y() / *grid + 1.0);
+  const double vertices = (size.x() / grid + 1.0) * (size.y() / grid + 1.0);
   if (vertices > kMaxForecastVertices) {
-    return FlagError("--grid-m", FormatNumber(*grid) + " m gives " + FormatNumber(vertices) +
+    return FlagError("--grid-m", FormatNumber(grid) + " m gives " + FormatNumber(vertices) +
                                      " vertices over the mission area; the limit is " +
                                      FormatNumber(kMaxForecastVertices));
   }
-  Result<core::GridGraph> graph = core::GridGraph::Create(box, *grid, *sectors);
+  Result<core::GridGraph> graph = core::GridGraph::Create(box, grid, sectors);
   if (!graph.ok()) return FlagError("--grid-m", graph.status().message());
   setup.graph = std::make_unique<const core::GridGraph>(std::move(graph).value());
   for (const auto& [flag, p] : {std::pair{"--start", start}, std::pair{"--goal", goal}}) {
@@ -157,9 +154,8 @@ Status MakeGraph(const ForecastFlags& flags, const Vec2& start, const Vec2& goal
 }
 
 Status SetSearch(const ForecastFlags& flags, ForecastSetup& setup) {
-  const Result<double> speed = ParsePositiveFlag("--speed", flags.speed);
-  if (!speed.ok()) return speed.status();
-  setup.problem.cost.speed = *speed;
+  ASSIGN_OR_RETURN(const double speed, ParsePositiveFlag("--speed", flags.speed));
+  setup.problem.cost.speed = speed;
   return ApplySearchFlags(flags.tolerance, flags.method, flags.timeout_s, setup.problem.cost,
                           setup.options, setup.timeout_s);
 }
@@ -190,22 +186,18 @@ Status LoadInto(const ForecastFlags& flags, ForecastSetup& setup) {
 Result<ForecastSetup> BuildForecastSetup(const ForecastFlags& flags) {
   ForecastSetup setup;
   setup.path = flags.forecast;
-  const Result<core::LonLat> start = ParseLonLatFlag("--start", flags.start);
-  if (!start.ok()) return start.status();
-  const Result<core::LonLat> goal = ParseLonLatFlag("--goal", flags.goal);
-  if (!goal.ok()) return goal.status();
-  setup.start = *start;
-  setup.goal = *goal;
-  const Result<core::InterpolationOptions> interpolation =
-      ParseInterpolationFlag(flags.interpolation);
-  if (!interpolation.ok()) return interpolation.status();
-  Result<std::optional<core::DiveProfile>> dive = ParseDiveFlags(flags);
-  if (!dive.ok()) return dive.status();
-  setup.dive = *dive;
-  if (Status s = SetSearch(flags, setup); !s.ok()) return s;
+  ASSIGN_OR_RETURN(const core::LonLat start, ParseLonLatFlag("--start", flags.start));
+  ASSIGN_OR_RETURN(const core::LonLat goal, ParseLonLatFlag("--goal", flags.goal));
+  setup.start = start;
+  setup.goal = goal;
+  ASSIGN_OR_RETURN(const core::InterpolationOptions interpolation,
+                   ParseInterpolationFlag(flags.interpolation));
+  ASSIGN_OR_RETURN(std::optional<core::DiveProfile> dive, ParseDiveFlags(flags));
+  setup.dive = dive;
+  RETURN_IF_ERROR(SetSearch(flags, setup));
 
   const auto load_begin = std::chrono::steady_clock::now();
-  if (Status s = LoadInto(flags, setup); !s.ok()) return s;
+  RETURN_IF_ERROR(LoadInto(flags, setup));
   // The frame's centre: the middle of the mission, where its distances are most exact.
   const core::LocalFrame frame(
       {setup.start.lon_deg + 0.5 * std::remainder(setup.goal.lon_deg - setup.start.lon_deg, 360.0),
@@ -215,7 +207,7 @@ Result<ForecastSetup> BuildForecastSetup(const ForecastFlags& flags) {
   const core::Box area = MissionArea(start_m, goal_m);
   Result<core::GriddedCurrentField> field = std::visit(
       [&](const auto& data) {
-        return core::GriddedCurrentField::Create(data, frame, *interpolation, area);
+        return core::GriddedCurrentField::Create(data, frame, interpolation, area);
       },
       setup.forecast);
   if (!field.ok()) return Status(field.status().code(), "--forecast: " + field.status().message());
@@ -226,10 +218,10 @@ Result<ForecastSetup> BuildForecastSetup(const ForecastFlags& flags) {
   setup.problem.depth_m = setup.field->depths_m().front();
   setup.land = std::make_unique<const core::LandObstacles>(*setup.field, setup.problem.depth_m);
 
-  if (Status s = CheckEndpoint("--start", setup.start, start_m, setup); !s.ok()) return s;
-  if (Status s = CheckEndpoint("--goal", setup.goal, goal_m, setup); !s.ok()) return s;
-  if (Status s = SetDeparture(flags, setup); !s.ok()) return s;
-  if (Status s = MakeGraph(flags, start_m, goal_m, setup); !s.ok()) return s;
+  RETURN_IF_ERROR(CheckEndpoint("--start", setup.start, start_m, setup));
+  RETURN_IF_ERROR(CheckEndpoint("--goal", setup.goal, goal_m, setup));
+  RETURN_IF_ERROR(SetDeparture(flags, setup));
+  RETURN_IF_ERROR(MakeGraph(flags, start_m, goal_m, setup));
   setup.problem.start = start_m;
   setup.problem.goal = goal_m;
   setup.problem.field = setup.field.get();

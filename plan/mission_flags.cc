@@ -5,6 +5,7 @@
 #include <string_view>
 #include <utility>
 
+#include "core/common/status_macros.h"
 #include "core/common/utc_time.h"
 #include "plan/flag_parsing.h"
 
@@ -74,18 +75,17 @@ Status ApplyMissionFlags(const MissionFlags& flags, bool forecast_mode,
   request.smooth = flags.smooth || flags.refine;
   request.refine = flags.refine;
   if (flags.corridor) {
-    const Result<double> width =
-        ParsePositiveFlag(forecast_mode ? "--corridor-m" : "--corridor", *flags.corridor);
-    if (!width.ok()) return width.status();
-    request.corridor_width = *width;
+    ASSIGN_OR_RETURN(
+        const double width,
+        ParsePositiveFlag(forecast_mode ? "--corridor-m" : "--corridor", *flags.corridor));
+    request.corridor_width = width;
   }
   if (flags.depart_step && !flags.depart_window) {
     return FlagError("--depart-step", "needs --depart-window");
   }
   if (flags.depart_window) {
-    const Result<core::DepartureWindow> window = ParseWindow(flags, forecast_mode);
-    if (!window.ok()) return window.status();
-    request.departure_window = *window;
+    ASSIGN_OR_RETURN(const core::DepartureWindow window, ParseWindow(flags, forecast_mode));
+    request.departure_window = window;
     request.depart_time.reset();
   }
   if (flags.beyond_forecast) {
@@ -124,16 +124,15 @@ Result<core::MissionRequest> CompleteRequest(core::MissionRequest request,
                                              const core::GridGraph& graph,
                                              const core::SearchOptions& options,
                                              const MissionFlags& flags, bool forecast_mode) {
-  const Result<std::vector<Vec2>> extra = ParseExtraGoals(flags, forecast_mode);
-  if (!extra.ok()) return extra.status();
-  request.goals.insert(request.goals.end(), extra->begin(), extra->end());
+  ASSIGN_OR_RETURN(const std::vector<Vec2> extra, ParseExtraGoals(flags, forecast_mode));
+  request.goals.insert(request.goals.end(), extra.begin(), extra.end());
   request.depart_time = problem.depart_time;
   request.speed = problem.cost.speed;
   request.tolerance = problem.cost.relative_tolerance;
   request.grid_spacing = graph.spacing();
   request.sectors = graph.sectors();
   request.search = options;
-  if (Status s = ApplyMissionFlags(flags, forecast_mode, request); !s.ok()) return s;
+  RETURN_IF_ERROR(ApplyMissionFlags(flags, forecast_mode, request));
   return request;
 }
 

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/common/safe_text.h"
+#include "core/common/status_macros.h"
 
 namespace zermelo::plan {
 namespace {
@@ -61,15 +62,13 @@ core::Result<std::vector<std::string>> KeyArguments(const std::string& key, cons
   if (value.is_array()) {
     std::vector<std::string> args;
     for (const json& item : value) {
-      core::Result<std::string> text = ScalarText(item, where + "[]");
-      if (!text.ok()) return text.status();
-      args.push_back(option(std::move(text).value()));
+      ASSIGN_OR_RETURN(std::string text, ScalarText(item, where + "[]"));
+      args.push_back(option(std::move(text)));
     }
     return args;
   }
-  core::Result<std::string> text = ScalarText(value, where);
-  if (!text.ok()) return text.status();
-  return std::vector<std::string>{option(std::move(text).value())};
+  ASSIGN_OR_RETURN(std::string text, ScalarText(value, where));
+  return std::vector<std::string>{option(std::move(text))};
 }
 
 // The keys of a "defaults" or mission object, checked, in the file's order.
@@ -146,10 +145,10 @@ core::Result<std::vector<PlannedMission>> ParseMissionsFile(const std::string& t
       merged[key] = value;
     }
     for (const std::string& key : order) {
-      core::Result<std::vector<std::string>> args =
-          KeyArguments(key, merged[key], "missions[" + mission.id + "]." + key, out_dir);
-      if (!args.ok()) return args.status();
-      mission.args.insert(mission.args.end(), args->begin(), args->end());
+      ASSIGN_OR_RETURN(
+          std::vector<std::string> args,
+          KeyArguments(key, merged[key], "missions[" + mission.id + "]." + key, out_dir));
+      mission.args.insert(mission.args.end(), args.begin(), args.end());
     }
     missions.push_back(std::move(mission));
   }

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <utility>
 
+#include "core/common/status_macros.h"
 #include "core/field/analytic_fields.h"
 #include "plan/flag_parsing.h"
 
@@ -49,26 +50,21 @@ Status CheckInGrid(std::string_view flag, const Vec2& p, const core::GridGraph& 
 
 Result<std::unique_ptr<const core::GridGraph>> MakeGraph(const PlanFlags& flags,
                                                          const core::Box& domain) {
-  const Result<double> grid = ParsePositiveFlag("--grid", flags.grid);
-  if (!grid.ok()) return grid.status();
-  const Result<int> sectors = ParseSectorsFlag(flags.sectors);
-  if (!sectors.ok()) return sectors.status();
-  Result<core::GridGraph> graph = core::GridGraph::Create(domain, *grid, *sectors);
+  ASSIGN_OR_RETURN(const double grid, ParsePositiveFlag("--grid", flags.grid));
+  ASSIGN_OR_RETURN(const int sectors, ParseSectorsFlag(flags.sectors));
+  Result<core::GridGraph> graph = core::GridGraph::Create(domain, grid, sectors);
   if (!graph.ok()) return FlagError("--grid", graph.status().message());
   return std::make_unique<const core::GridGraph>(std::move(graph).value());
 }
 
 // Fills problem.start, goal and depart_time.
 Status SetEndpoints(const PlanFlags& flags, const core::Box& domain, core::SearchProblem& problem) {
-  const Result<Vec2> start = ParsePointFlag("--start", flags.start, domain);
-  if (!start.ok()) return start.status();
-  const Result<Vec2> goal = ParsePointFlag("--goal", flags.goal, domain);
-  if (!goal.ok()) return goal.status();
-  const Result<double> t0 = ParseNumberFlag("--t0", flags.t0);
-  if (!t0.ok()) return t0.status();
-  problem.start = *start;
-  problem.goal = *goal;
-  problem.depart_time = *t0;
+  ASSIGN_OR_RETURN(const Vec2 start, ParsePointFlag("--start", flags.start, domain));
+  ASSIGN_OR_RETURN(const Vec2 goal, ParsePointFlag("--goal", flags.goal, domain));
+  ASSIGN_OR_RETURN(const double t0, ParseNumberFlag("--t0", flags.t0));
+  problem.start = start;
+  problem.goal = goal;
+  problem.depart_time = t0;
   return core::OkStatus();
 }
 
@@ -76,9 +72,8 @@ Status SetEndpoints(const PlanFlags& flags, const core::Box& domain, core::Searc
 Status SetCostAndSearch(const PlanFlags& flags, PlanSetup& setup) {
   setup.problem.cost.speed = kDefaultSpeed;
   if (flags.speed) {
-    const Result<double> speed = ParsePositiveFlag("--speed", *flags.speed);
-    if (!speed.ok()) return speed.status();
-    setup.problem.cost.speed = *speed;
+    ASSIGN_OR_RETURN(const double speed, ParsePositiveFlag("--speed", *flags.speed));
+    setup.problem.cost.speed = speed;
   }
   return ApplySearchFlags(flags.tolerance, flags.method, flags.timeout_s, setup.problem.cost,
                           setup.options, setup.timeout_s);
@@ -112,17 +107,15 @@ Result<FieldPtr> MakeField(std::string_view spec) {
 Result<PlanSetup> BuildPlanSetup(const PlanFlags& flags) {
   PlanSetup setup;
   setup.field_spec = flags.field;
-  Result<FieldPtr> field = MakeField(flags.field);
-  if (!field.ok()) return field.status();
-  setup.field = std::move(field).value();
+  ASSIGN_OR_RETURN(FieldPtr field, MakeField(flags.field));
+  setup.field = std::move(field);
   const core::Box domain = setup.field->Domain();
-  if (Status s = SetEndpoints(flags, domain, setup.problem); !s.ok()) return s;
-  Result<std::unique_ptr<const core::GridGraph>> graph = MakeGraph(flags, domain);
-  if (!graph.ok()) return graph.status();
-  setup.graph = std::move(graph).value();
-  if (Status s = CheckInGrid("--start", setup.problem.start, *setup.graph); !s.ok()) return s;
-  if (Status s = CheckInGrid("--goal", setup.problem.goal, *setup.graph); !s.ok()) return s;
-  if (Status s = SetCostAndSearch(flags, setup); !s.ok()) return s;
+  RETURN_IF_ERROR(SetEndpoints(flags, domain, setup.problem));
+  ASSIGN_OR_RETURN(std::unique_ptr<const core::GridGraph> graph, MakeGraph(flags, domain));
+  setup.graph = std::move(graph);
+  RETURN_IF_ERROR(CheckInGrid("--start", setup.problem.start, *setup.graph));
+  RETURN_IF_ERROR(CheckInGrid("--goal", setup.problem.goal, *setup.graph));
+  RETURN_IF_ERROR(SetCostAndSearch(flags, setup));
   setup.problem.field = setup.field.get();
   setup.problem.graph = setup.graph.get();
   return setup;

@@ -8,6 +8,7 @@
 #include <regex>
 #include <utility>
 
+#include "core/common/status_macros.h"
 #include "core/export/csv.h"
 #include "core/export/geojson.h"
 #include "core/export/gpx.h"
@@ -49,7 +50,7 @@ Status WriteGoto(const std::string& path, const core::Plan& plan,
   if (!files.ok()) return FlagError("--write-goto", files.status().message());
   for (const core::GotoFile& f : *files) {
     const std::string out = (file.parent_path() / f.file_name).string();
-    if (Status s = WriteFile("--write-goto", out, f.text); !s.ok()) return s;
+    RETURN_IF_ERROR(WriteFile("--write-goto", out, f.text));
     written.push_back(out);
   }
   return core::OkStatus();
@@ -70,7 +71,7 @@ Result<std::vector<std::string>> WriteOutputs(const OutputFlags& outputs,
     return core::InvalidArgument("no plan to write: the mission was not reached");
   }
   if (outputs.goto_file) {
-    if (Status s = WriteGoto(*outputs.goto_file, plan, written); !s.ok()) return s;
+    RETURN_IF_ERROR(WriteGoto(*outputs.goto_file, plan, written));
   }
   const std::array<std::pair<std::string_view, const std::optional<std::string>*>, 6> flags = {
       {{"--geojson", &outputs.geojson},
@@ -89,7 +90,7 @@ Result<std::vector<std::string>> WriteOutputs(const OutputFlags& outputs,
     if (flag == "--targets") text = core::WriteSeagliderTargets(plan, {});
     if (flag == "--svg") text = core::RenderMissionMap(result);
     if (!text.ok()) return FlagError(flag, text.status().message());
-    if (Status s = WriteFile(flag, **path, *text); !s.ok()) return s;
+    RETURN_IF_ERROR(WriteFile(flag, **path, *text));
     written.push_back(**path);
   }
   return written;

@@ -11,6 +11,7 @@
 #include <boost/math/tools/minima.hpp>
 
 #include "core/common/format.h"
+#include "core/common/status_macros.h"
 #include "core/departure/travel_time_curve.h"
 
 namespace zermelo::core {
@@ -271,7 +272,7 @@ Result<DepartureResult> OptimizeDeparture(const DepartureEvaluator& sample,
                                           const DepartureOptions& options, ThreadPool* pool,
                                           const DepartureProgressCallback& progress,
                                           const StopCondition& stop) {
-  if (Status status = options.Validate(); !status.ok()) return status;
+  RETURN_IF_ERROR(options.Validate());
   if (!sample) return InvalidArgument("sample: the evaluator must be set");
   if (!refine) return InvalidArgument("refine: the evaluator must be set");
 
@@ -285,7 +286,7 @@ Result<DepartureResult> OptimizeDeparture(const DepartureEvaluator& sample,
   ParallelFor(count, pool, [&](int i) {
     return recorder.Evaluate(sample, times[Index(i)], DepartureStage::kSampling, i).has_value();
   });
-  if (Status status = recorder.status(); !status.ok()) return status;
+  RETURN_IF_ERROR(recorder.status());
 
   std::vector<std::optional<double>> travel_times;
   travel_times.reserve(times.size());
@@ -322,7 +323,7 @@ Result<DepartureResult> OptimizeDeparture(const DepartureEvaluator& sample,
     }
     return RunBrent(r, options.time_tolerance, cached, excluded_penalty, refine, recorder);
   });
-  if (Status status = recorder.status(); !status.ok()) return status;
+  RETURN_IF_ERROR(recorder.status());
   for (const Refinement& r : refinements) result.brackets.push_back(r.bracket);
 
   // The best of everything comparable; (travel time, departure) so ties and thread counts agree.

@@ -3,6 +3,7 @@
 #include <cstddef>
 #include <sstream>
 
+#include "core/common/status_macros.h"
 #include "core/common/utc_time.h"
 #include "core/export/export_text.h"
 #include "core/export/plan_check.h"
@@ -11,7 +12,7 @@
 namespace zermelo::core {
 
 Result<std::string> WriteCsv(const Plan& plan) {
-  if (Status s = CheckExportablePlan(plan, "CSV"); !s.ok()) return s;
+  RETURN_IF_ERROR(CheckExportablePlan(plan, "CSV"));
   std::ostringstream out;
   out << "index,lon_deg,lat_deg,lon_ddmm,lat_ddmm,time,is_goal,leg_duration_s,leg_distance_m,"
          "heading_deg,course_deg,current_east_mps,current_north_mps\n";

@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/common/status_macros.h"
 #include "core/common/utc_time.h"
 #include "core/export/plan_check.h"
 
@@ -19,7 +20,7 @@ ordered_json Position(const LonLat& p) {
 }  // namespace
 
 Result<std::string> WriteGeoJson(const Plan& plan) {
-  if (Status s = CheckExportablePlan(plan, "GeoJSON"); !s.ok()) return s;
+  RETURN_IF_ERROR(CheckExportablePlan(plan, "GeoJSON"));
   ordered_json route = ordered_json::array();
   for (const PlanWaypoint& w : plan.waypoints) route.push_back(Position(w.lon_lat));
 

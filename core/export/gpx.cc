@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "core/common/format.h"
+#include "core/common/status_macros.h"
 #include "core/common/utc_time.h"
 #include "core/export/export_text.h"
 #include "core/export/plan_check.h"
@@ -11,7 +12,7 @@
 namespace zermelo::core {
 
 Result<std::string> WriteGpx(const Plan& plan) {
-  if (Status s = CheckExportablePlan(plan, "GPX"); !s.ok()) return s;
+  RETURN_IF_ERROR(CheckExportablePlan(plan, "GPX"));
   std::ostringstream out;
   out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
       << "<gpx version=\"1.1\" creator=\"Zermelo\" xmlns=\"http://www.topografix.com/GPX/1/1\">\n";

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "core/common/format.h"
+#include "core/common/status_macros.h"
 #include "core/common/utc_time.h"
 #include "core/export/export_text.h"
 #include "core/export/plan_check.h"
@@ -19,7 +20,7 @@ std::string Coordinates(const LonLat& p) {
 }  // namespace
 
 Result<std::string> WriteKml(const Plan& plan) {
-  if (Status s = CheckExportablePlan(plan, "KML"); !s.ok()) return s;
+  RETURN_IF_ERROR(CheckExportablePlan(plan, "KML"));
   std::ostringstream out;
   out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
       << "<kml xmlns=\"http://www.opengis.net/kml/2.2\">\n<Document>\n";

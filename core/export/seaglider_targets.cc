@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "core/common/format.h"
+#include "core/common/status_macros.h"
 #include "core/common/utc_time.h"
 #include "core/export/export_text.h"
 #include "core/export/plan_check.h"
@@ -22,8 +23,8 @@ Status SeagliderTargetsOptions::Validate() const {
 
 Result<std::string> WriteSeagliderTargets(const Plan& plan,
                                           const SeagliderTargetsOptions& options) {
-  if (Status s = options.Validate(); !s.ok()) return s;
-  if (Status s = CheckExportablePlan(plan, "Seaglider targets"); !s.ok()) return s;
+  RETURN_IF_ERROR(options.Validate());
+  RETURN_IF_ERROR(CheckExportablePlan(plan, "Seaglider targets"));
   const std::size_t n = plan.waypoints.size();
   std::ostringstream out;
   out << "/ Seaglider targets written by Zermelo: time-optimal plan over '" << OneLine(plan.field)

@@ -13,6 +13,7 @@
 
 #include "core/common/format.h"
 #include "core/common/safe_text.h"
+#include "core/common/status_macros.h"
 #include "core/common/utc_time.h"
 #include "core/export/export_text.h"
 #include "core/export/plan_check.h"
@@ -203,7 +204,7 @@ class GotoListParser {
     };
     if (EqualsIgnoreCase(name, "num_waypoints(nodim)")) {
       num_waypoints_line_ = line;
-      if (Status s = integer(list_.num_waypoints); !s.ok()) return s;
+      RETURN_IF_ERROR(integer(list_.num_waypoints));
       if (list_.num_waypoints < 1) {
         return Error(line, name + " must be at least 1 (got " + shown_value + ")");
       }
@@ -287,8 +288,8 @@ Status GotoListOptions::Validate() const {
 }
 
 Result<std::vector<GotoFile>> WriteGotoLists(const Plan& plan, const GotoListOptions& options) {
-  if (Status s = options.Validate(); !s.ok()) return s;
-  if (Status s = CheckExportablePlan(plan, "goto_list"); !s.ok()) return s;
+  RETURN_IF_ERROR(options.Validate());
+  RETURN_IF_ERROR(CheckExportablePlan(plan, "goto_list"));
   const std::size_t targets = plan.waypoints.size() - 1;  // the start is where the glider is
   const auto per_file = static_cast<std::size_t>(options.max_waypoints_per_file);
   const std::size_t files = (targets + per_file - 1) / per_file;
@@ -358,7 +359,7 @@ Result<GotoList> ParseGotoList(std::string_view text, std::string_view source_na
     std::size_t end = text.find('\n', begin);
     if (end == std::string_view::npos) end = text.size();
     ++line;
-    if (Status s = parser.ParseLine(line, text.substr(begin, end - begin)); !s.ok()) return s;
+    RETURN_IF_ERROR(parser.ParseLine(line, text.substr(begin, end - begin)));
     begin = end + 1;
   }
   return parser.Finish(std::max(line, 1));

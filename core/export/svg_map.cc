@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/common/format.h"
+#include "core/common/status_macros.h"
 #include "core/common/utc_time.h"
 #include "core/export/export_text.h"
 #include "core/export/svg_text.h"
@@ -756,8 +757,8 @@ Status SvgMapOptions::Validate() const {
 }
 
 Result<std::string> RenderSvgMap(const SvgMapInput& input, const SvgMapOptions& options) {
-  if (Status s = options.Validate(); !s.ok()) return s;
-  if (Status s = ValidateInput(input); !s.ok()) return s;
+  RETURN_IF_ERROR(options.Validate());
+  RETURN_IF_ERROR(ValidateInput(input));
   const Plan& plan = *input.plan;
   const double time = input.time.value_or(plan.depart_time);
   const Layout layout =

@@ -8,6 +8,8 @@
 
 #include <Eigen/LU>
 
+#include "core/common/status_macros.h"
+
 namespace zermelo::core {
 namespace {
 
@@ -157,9 +159,7 @@ Result<GridLocator> GridLocator::ForRegular(const std::vector<double>& lon_deg,
   const Vec2 metres_per_deg = MetresPerDegree(widest_lat);
   const double cell = std::min(SmallestStep(lon_deg) * metres_per_deg.x(),
                                SmallestStep(lat_deg) * MetresPerDegree(0.0).y());
-  Result<GridLocator> lattice = MakeLattice(bounds, area, LatticeSpacing(cell), frame);
-  if (!lattice.ok()) return lattice.status();
-  GridLocator locator = std::move(lattice).value();
+  ASSIGN_OR_RETURN(GridLocator locator, MakeLattice(bounds, area, LatticeSpacing(cell), frame));
   locator.max_fx_ = lon_deg.size() - 1;
   locator.max_fy_ = lat_deg.size() - 1;
   locator.lon_ = InterpolationAxis(lon_deg);
@@ -218,9 +218,7 @@ Result<GridLocator> GridLocator::ForCurvilinear(std::size_t n_x, std::size_t n_y
                    steps.end());
   const double cell = steps[steps.size() / 2];
   if (!(cell > 0.0)) return InvalidArgument("curvilinear grid has coincident cell centres");
-  Result<GridLocator> lattice = MakeLattice(bounds, area, LatticeSpacing(cell), frame);
-  if (!lattice.ok()) return lattice.status();
-  GridLocator locator = std::move(lattice).value();
+  ASSIGN_OR_RETURN(GridLocator locator, MakeLattice(bounds, area, LatticeSpacing(cell), frame));
   locator.max_fx_ = n_x - 1;
   locator.max_fy_ = n_y - 1;
   // Rasterise every quadrilateral onto the lattice nodes inside its bounding box.

@@ -8,6 +8,8 @@
 #include <system_error>
 #include <vector>
 
+#include "core/common/status_macros.h"
+
 namespace zermelo::core {
 namespace {
 
@@ -168,15 +170,14 @@ Result<std::uint64_t> ClassicDataEnd(std::istream& in, const std::string& name) 
 Status CheckClassicFileSize(const std::string& path, const std::string& name) {
   std::ifstream in(path, std::ios::binary);
   if (!in) return InvalidArgument(name + ": cannot be read");
-  const Result<std::uint64_t> needed = ClassicDataEnd(in, name);
-  if (!needed.ok()) return needed.status();
+  ASSIGN_OR_RETURN(const std::uint64_t needed, ClassicDataEnd(in, name));
   std::error_code error;
   const std::uintmax_t size = std::filesystem::file_size(path, error);
   if (error) return InvalidArgument(name + ": cannot tell its size (" + error.message() + ")");
-  if (size < *needed) {
+  if (size < needed) {
     return InvalidArgument(name + ": truncated: its header declares data up to byte " +
-                           std::to_string(*needed) + " but the file has " + std::to_string(size) +
-                           " bytes (" + std::to_string(*needed - size) +
+                           std::to_string(needed) + " but the file has " + std::to_string(size) +
+                           " bytes (" + std::to_string(needed - size) +
                            " missing); netCDF-C would read the missing values as zeros");
   }
   return OkStatus();

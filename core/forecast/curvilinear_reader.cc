@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/common/format.h"
+#include "core/common/status_macros.h"
 #include "core/forecast/decoded_size.h"
 #include "core/forecast/decoder.h"
 #include "core/forecast/grid_axes.h"
@@ -58,7 +59,7 @@ Result<std::vector<double>> ReadDecoded(const NcFile& file, int varid, std::size
                       " array");
   }
   std::vector<double> values(n_y * n_x);
-  if (Status s = file.ReadRaw(varid, {0, 0}, {n_y, n_x}, values.data()); !s.ok()) return s;
+  RETURN_IF_ERROR(file.ReadRaw(varid, {0, 0}, {n_y, n_x}, values.data()));
   const Decoder decoder = MakeDecoder(file, varid);
   for (double& v : values) v = decoder.DecodeDouble(v);
   return values;
@@ -66,9 +67,8 @@ Result<std::vector<double>> ReadDecoded(const NcFile& file, int varid, std::size
 
 Result<std::vector<double>> ReadFinite(const NcFile& file, int varid, std::size_t n_y,
                                        std::size_t n_x) {
-  auto values = ReadDecoded(file, varid, n_y, n_x);
-  if (!values.ok()) return values.status();
-  if (!std::all_of(values->begin(), values->end(), [](double v) { return std::isfinite(v); })) {
+  ASSIGN_OR_RETURN(auto values, ReadDecoded(file, varid, n_y, n_x));
+  if (!std::all_of(values.begin(), values.end(), [](double v) { return std::isfinite(v); })) {
     return file.Error("'" + file.VariableName(varid) + "' has missing or non-finite values");
   }
   return values;
@@ -80,10 +80,9 @@ Result<std::vector<std::uint8_t>> ReadMask(const NcFile& file, const std::string
   std::vector<std::uint8_t> mask(n_y * n_x, 1);
   const auto varid = file.FindVariable(name);
   if (!varid) return mask;
-  auto values = ReadDecoded(file, *varid, n_y, n_x);
-  if (!values.ok()) return values.status();
+  ASSIGN_OR_RETURN(auto values, ReadDecoded(file, *varid, n_y, n_x));
   for (std::size_t n = 0; n < mask.size(); ++n) {
-    mask[n] = std::isfinite((*values)[n]) && std::lround((*values)[n]) != 0 ? 1 : 0;
+    mask[n] = std::isfinite(values[n]) && std::lround(values[n]) != 0 ? 1 : 0;
   }
   return mask;
 }
@@ -180,7 +179,7 @@ Result<double> ReadScalar(const NcFile& file, int varid) {
     return file.Error("'" + file.VariableName(varid) + "' is not a numeric scalar");
   }
   double raw = 0.0;
-  if (Status s = file.ReadRaw(varid, {}, {}, &raw); !s.ok()) return s;
+  RETURN_IF_ERROR(file.ReadRaw(varid, {}, {}, &raw));
   const double value = raw * file.NumberAttribute(varid, "scale_factor").value_or(1.0) +
                        file.NumberAttribute(varid, "add_offset").value_or(0.0);
   if (!std::isfinite(value)) return file.Error("'" + file.VariableName(varid) + "' is not finite");
@@ -189,30 +188,23 @@ Result<double> ReadScalar(const NcFile& file, int varid) {
 
 Result<Sigma> ReadSigma(const NcFile& file, int s_rho_id, const Layout& layout) {
   Sigma sigma;
-  auto s_rho = file.ReadAxis(s_rho_id);
-  if (!s_rho.ok()) return s_rho.status();
-  sigma.grid.s_rho = std::move(s_rho).value();
+  ASSIGN_OR_RETURN(auto s_rho, file.ReadAxis(s_rho_id));
+  sigma.grid.s_rho = std::move(s_rho);
   sigma.n_levels = sigma.grid.s_rho.size();
-  auto cs_r_id = RequireSigmaVariable(file, "Cs_r");
-  if (!cs_r_id.ok()) return cs_r_id.status();
-  if (file.VariableDims(*cs_r_id) != file.VariableDims(s_rho_id)) {
+  ASSIGN_OR_RETURN(auto cs_r_id, RequireSigmaVariable(file, "Cs_r"));
+  if (file.VariableDims(cs_r_id) != file.VariableDims(s_rho_id)) {
     return file.Error("'Cs_r' is not on the s_rho dimension");
   }
   // ReadAxis unpacks without valid_min/valid_max: Nordic's Cs_r gives them (-1, 0) in unpacked
   // units on packed shorts, so applying them to the raw values would reject every level.
-  auto cs_r = file.ReadAxis(*cs_r_id);
-  if (!cs_r.ok()) return cs_r.status();
-  sigma.grid.cs_r = std::move(cs_r).value();
-  auto hc_id = RequireSigmaVariable(file, "hc");
-  if (!hc_id.ok()) return hc_id.status();
-  auto hc = ReadScalar(file, *hc_id);
-  if (!hc.ok()) return hc.status();
-  sigma.grid.hc_m = *hc;
-  auto vtransform_id = RequireSigmaVariable(file, "Vtransform");
-  if (!vtransform_id.ok()) return vtransform_id.status();
-  auto vtransform = ReadScalar(file, *vtransform_id);
-  if (!vtransform.ok()) return vtransform.status();
-  sigma.grid.vtransform = static_cast<int>(std::lround(*vtransform));
+  ASSIGN_OR_RETURN(auto cs_r, file.ReadAxis(cs_r_id));
+  sigma.grid.cs_r = std::move(cs_r);
+  ASSIGN_OR_RETURN(auto hc_id, RequireSigmaVariable(file, "hc"));
+  ASSIGN_OR_RETURN(auto hc, ReadScalar(file, hc_id));
+  sigma.grid.hc_m = hc;
+  ASSIGN_OR_RETURN(auto vtransform_id, RequireSigmaVariable(file, "Vtransform"));
+  ASSIGN_OR_RETURN(auto vtransform, ReadScalar(file, vtransform_id));
+  sigma.grid.vtransform = static_cast<int>(std::lround(vtransform));
   if (Status s = ValidateRomsSigmaGrid(sigma.grid); !s.ok()) {
     return Status(s.code(), file.name() + ": " + s.message());
   }
@@ -224,19 +216,17 @@ Result<Sigma> ReadSigma(const NcFile& file, int s_rho_id, const Layout& layout) 
     return file.Error("s_rho standard_name '" + sn + "' contradicts Vtransform " +
                       std::to_string(vt));
   }
-  auto h_id = RequireSigmaVariable(file, "h");
-  if (!h_id.ok()) return h_id.status();
-  auto h = ReadDecoded(file, *h_id, layout.n_y, layout.n_x);
-  if (!h.ok()) return h.status();
+  ASSIGN_OR_RETURN(auto h_id, RequireSigmaVariable(file, "h"));
+  ASSIGN_OR_RETURN(auto h, ReadDecoded(file, h_id, layout.n_y, layout.n_x));
   // The deepest ocean is 10.9 km; a deeper h is corrupt, and the fixed levels made down to it
   // (every 500 m past the glider's levels) would be counted by the billion.
-  for (const double depth : *h) {
+  for (const double depth : h) {
     if (depth > kMaxSeaFloorM) {
       return file.Error("'h' (bathymetry) holds " + FormatNumber(depth) + " m, deeper than " +
                         FormatNumber(kMaxSeaFloorM) + " m, which no ocean is");
     }
   }
-  sigma.h_m = std::move(h).value();
+  sigma.h_m = std::move(h);
   sigma.zeta_id = file.FindVariable("zeta");
   return sigma;
 }
@@ -254,14 +244,12 @@ Result<Vertical> ReadVertical(const NcFile& file, const VelocityVariables& vars,
   if (!var) return file.Error("level dimension '" + file.DimName(u_dims[1]) + "' has no values");
   const std::string sn = file.TextAttribute(*var, "standard_name").value_or("");
   if (sn.starts_with("ocean_s_coordinate") || file.DimName(u_dims[1]) == "s_rho") {
-    auto sigma = ReadSigma(file, *var, layout);
-    if (!sigma.ok()) return sigma.status();
-    vertical.sigma = std::move(sigma).value();
+    ASSIGN_OR_RETURN(auto sigma, ReadSigma(file, *var, layout));
+    vertical.sigma = std::move(sigma);
     return vertical;
   }
-  auto depth = ReadDepthAxis(file, u_dims[1]);
-  if (!depth.ok()) return depth.status();
-  vertical.depth_m = std::move(depth).value();
+  ASSIGN_OR_RETURN(auto depth, ReadDepthAxis(file, u_dims[1]));
+  vertical.depth_m = std::move(depth);
   return vertical;
 }
 
@@ -312,11 +300,10 @@ Result<std::vector<double>> ReadRotation(const NcFile& file, const VelocityVaria
   if (!grid_relative) return std::vector<double>(lon_deg.size(), 0.0);
   if (const auto angle = file.FindVariable("angle");
       angle && file.VariableDims(*angle) == file.VariableDims(layout.lon_id)) {
-    auto values = ReadFinite(file, *angle, layout.n_y, layout.n_x);
-    if (!values.ok()) return values.status();
+    ASSIGN_OR_RETURN(auto values, ReadFinite(file, *angle, layout.n_y, layout.n_x));
     const std::string units = file.TextAttribute(*angle, "units").value_or("radians");
     if (units.starts_with("degree")) {
-      for (double& a : *values) a *= kDegToRad;
+      for (double& a : values) a *= kDegToRad;
     } else if (!units.starts_with("radian")) {
       return file.Error("'angle' has units '" + units + "' (expected radians or degrees)");
     }
@@ -336,15 +323,14 @@ Result<std::vector<double>> ReadRotation(const NcFile& file, const VelocityVaria
         "' is grid-relative (x/y) but the file has no 'angle' variable, nor a grid_mapping "
         "variable with 1-D x/y coordinates to derive the rotation from");
   }
-  auto grid = ReadProjectedGrid(file, mapping_id, *x_var, *y_var);
-  if (!grid.ok()) return grid.status();
-  if (Status s = CheckCellPositions(file, *grid, mapping_id, lon_deg, lat_deg); !s.ok()) return s;
+  ASSIGN_OR_RETURN(auto grid, ReadProjectedGrid(file, mapping_id, *x_var, *y_var));
+  RETURN_IF_ERROR(CheckCellPositions(file, grid, mapping_id, lon_deg, lat_deg));
   // The x axis direction where the data say the cell is (the file's lon/lat, which the reader
   // keeps), so that beta and the stored position agree even where the file's coordinates are
   // offset from its projection.
   std::vector<double> beta(lon_deg.size());
   for (std::size_t n = 0; n < beta.size(); ++n) {
-    const auto angle = grid->projection.XAxisAngleRad(LonLatDeg{lon_deg[n], lat_deg[n]});
+    const auto angle = grid.projection.XAxisAngleRad(LonLatDeg{lon_deg[n], lat_deg[n]});
     if (!angle.ok()) {
       return file.Error("grid mapping '" + *mapping_name + "': " + angle.status().message());
     }
@@ -369,7 +355,7 @@ Status ReadSlab(const NcFile& file, int varid, std::size_t t, std::size_t k, std
   count[rank - 2] = n_y;
   count[rank - 1] = n_x;
   out.resize(levels * n_y * n_x);
-  if (Status s = file.ReadRaw(varid, start, count, out.data()); !s.ok()) return s;
+  RETURN_IF_ERROR(file.ReadRaw(varid, start, count, out.data()));
   const Decoder decoder = MakeDecoder(file, varid);
   for (double& v : out) v = decoder.DecodeDouble(v);
   return OkStatus();
@@ -418,7 +404,7 @@ Status CheckSize(const NcFile& file, const VelocityVariables& vars, const Layout
 Status CheckHeaderSize(const NcFile& file, const VelocityVariables& vars, const Layout& layout,
                        std::size_t max_bytes) {
   for (const int id : {vars.u_id, vars.v_id, layout.lon_id, layout.lat_id}) {
-    if (Status s = CheckAxisLengths(file, id); !s.ok()) return s;
+    RETURN_IF_ERROR(CheckAxisLengths(file, id));
   }
   const std::vector<int> dims = file.VariableDims(vars.u_id);
   const std::size_t levels = dims.size() == 4 ? file.DimLength(dims[1]) : 1;
@@ -427,69 +413,59 @@ Status CheckHeaderSize(const NcFile& file, const VelocityVariables& vars, const 
 
 // ReadCurvilinearForecast's body, for a file opened from a path or from memory.
 Result<CurvilinearForecastData> ReadOpened(const Result<NcFile>& file, const ReadOptions& options) {
-  if (!file.ok()) return file.status();
-  auto vars = FindVelocityVariables(*file, options.u_variable, options.v_variable);
-  if (!vars.ok()) return vars.status();
-  auto layout = DetectLayout(*file, *vars);
-  if (!layout.ok()) return layout.status();
-  const Layout& l = *layout;
-  if (Status s = CheckHeaderSize(*file, *vars, l, options.max_bytes); !s.ok()) return s;
-  auto lon = ReadFinite(*file, l.lon_id, l.n_y, l.n_x);
-  if (!lon.ok()) return lon.status();
-  auto lat = ReadFinite(*file, l.lat_id, l.n_y, l.n_x);
-  if (!lat.ok()) return lat.status();
-  for (double& x : *lon) x = std::remainder(x, 360.0);  // to -180..180
-  auto beta = ReadRotation(*file, *vars, l, *lon, *lat);
-  if (!beta.ok()) return beta.status();
-  const int time_dim = file->VariableDims(vars->u_id)[0];
-  if (!file->CoordinateVariable(time_dim) || file->VariableDims(vars->v_id)[0] != time_dim) {
-    return file->Error("'" + vars->u_name + "' has no leading time dimension shared with '" +
-                       vars->v_name + "'");
+  RETURN_IF_ERROR(file);
+  ASSIGN_OR_RETURN(auto vars, FindVelocityVariables(*file, options.u_variable, options.v_variable));
+  ASSIGN_OR_RETURN(auto layout, DetectLayout(*file, vars));
+  const Layout& l = layout;
+  RETURN_IF_ERROR(CheckHeaderSize(*file, vars, l, options.max_bytes));
+  ASSIGN_OR_RETURN(auto lon, ReadFinite(*file, l.lon_id, l.n_y, l.n_x));
+  ASSIGN_OR_RETURN(auto lat, ReadFinite(*file, l.lat_id, l.n_y, l.n_x));
+  for (double& x : lon) x = std::remainder(x, 360.0);  // to -180..180
+  ASSIGN_OR_RETURN(auto beta, ReadRotation(*file, vars, l, lon, lat));
+  const int time_dim = file->VariableDims(vars.u_id)[0];
+  if (!file->CoordinateVariable(time_dim) || file->VariableDims(vars.v_id)[0] != time_dim) {
+    return file->Error("'" + vars.u_name + "' has no leading time dimension shared with '" +
+                       vars.v_name + "'");
   }
-  auto time = ReadTimeAxis(*file, time_dim);
-  if (!time.ok()) return time.status();
-  auto vertical = ReadVertical(*file, *vars, l);
-  if (!vertical.ok()) return vertical.status();
+  ASSIGN_OR_RETURN(auto time, ReadTimeAxis(*file, time_dim));
+  ASSIGN_OR_RETURN(auto vertical, ReadVertical(*file, vars, l));
   const bool roms = l.staggering == Staggering::kRomsCGrid;
-  auto mask_rho = ReadMask(*file, roms ? "mask_rho" : "", l.n_y, l.n_x);
-  auto mask_u = ReadMask(*file, roms ? "mask_u" : "", l.u_ny, l.u_nx);
-  auto mask_v = ReadMask(*file, roms ? "mask_v" : "", l.v_ny, l.v_nx);
-  if (!mask_rho.ok()) return mask_rho.status();
-  if (!mask_u.ok()) return mask_u.status();
-  if (!mask_v.ok()) return mask_v.status();
+  ASSIGN_OR_RETURN(auto mask_rho, ReadMask(*file, roms ? "mask_rho" : "", l.n_y, l.n_x));
+  ASSIGN_OR_RETURN(auto mask_u, ReadMask(*file, roms ? "mask_u" : "", l.u_ny, l.u_nx));
+  ASSIGN_OR_RETURN(auto mask_v, ReadMask(*file, roms ? "mask_v" : "", l.v_ny, l.v_nx));
 
   CurvilinearForecastData data;
   data.path = file->name();
-  data.u_variable = vars->u_name;
-  data.v_variable = vars->v_name;
+  data.u_variable = vars.u_name;
+  data.v_variable = vars.v_name;
   data.n_x = l.n_x;
   data.n_y = l.n_y;
-  data.lon_deg = std::move(lon).value();
-  data.lat_deg = std::move(lat).value();
-  data.time_unix_s = time->values;
-  const Sigma* sigma = vertical->sigma ? &*vertical->sigma : nullptr;
+  data.lon_deg = std::move(lon);
+  data.lat_deg = std::move(lat);
+  data.time_unix_s = time.values;
+  const Sigma* sigma = vertical.sigma ? &*vertical.sigma : nullptr;
   if (sigma != nullptr) {
     // Fixed levels down to the deepest water column; deeper levels would be land everywhere.
     double max_h_m = 0.0;
     for (std::size_t n = 0; n < sigma->h_m.size(); ++n) {
-      if ((*mask_rho)[n] != 0 && std::isfinite(sigma->h_m[n])) {
+      if (mask_rho[n] != 0 && std::isfinite(sigma->h_m[n])) {
         max_h_m = std::max(max_h_m, sigma->h_m[n]);
       }
     }
     data.depth_m = GliderDepthLevels(max_h_m);
   } else {
-    data.depth_m = vertical->depth_m.values;
+    data.depth_m = vertical.depth_m.values;
   }
-  if (Status s = CheckSize(*file, *vars, l, data.n_depth(), options.max_bytes); !s.ok()) return s;
+  RETURN_IF_ERROR(CheckSize(*file, vars, l, data.n_depth(), options.max_bytes));
   data.u_mps.assign(data.n_time() * data.n_depth() * l.n_y * l.n_x, 0.0F);
   data.v_mps.assign(data.u_mps.size(), 0.0F);
-  std::vector<double> cos_beta(beta->size());
-  std::vector<double> sin_beta(beta->size());
-  for (std::size_t n = 0; n < beta->size(); ++n) {
-    cos_beta[n] = std::cos((*beta)[n]);
-    sin_beta[n] = std::sin((*beta)[n]);
+  std::vector<double> cos_beta(beta.size());
+  std::vector<double> sin_beta(beta.size());
+  for (std::size_t n = 0; n < beta.size(); ++n) {
+    cos_beta[n] = std::cos(beta[n]);
+    sin_beta[n] = std::sin(beta[n]);
   }
-  const CentreVelocity centre{l, *mask_rho, *mask_u, *mask_v};
+  const CentreVelocity centre{l, mask_rho, mask_u, mask_v};
   std::vector<double> u_slab;
   std::vector<double> v_slab;
   std::vector<double> u_levels;  // sigma files: all levels of one time step
@@ -511,20 +487,14 @@ Result<CurvilinearForecastData> ReadOpened(const Result<NcFile>& file, const Rea
   std::vector<double> east;
   std::vector<double> north;
   for (std::size_t t = 0; t < data.n_time(); ++t) {
-    const std::size_t t_file = time->source[t];
+    const std::size_t t_file = time.source[t];
     if (sigma == nullptr) {
       east.resize(n_cells);
       north.resize(n_cells);
       for (std::size_t k = 0; k < data.n_depth(); ++k) {
-        const std::size_t k_file = vertical->depth_m.source[k];
-        if (Status s = ReadSlab(*file, vars->u_id, t_file, k_file, l.u_ny, l.u_nx, u_slab);
-            !s.ok()) {
-          return s;
-        }
-        if (Status s = ReadSlab(*file, vars->v_id, t_file, k_file, l.v_ny, l.v_nx, v_slab);
-            !s.ok()) {
-          return s;
-        }
+        const std::size_t k_file = vertical.depth_m.source[k];
+        RETURN_IF_ERROR(ReadSlab(*file, vars.u_id, t_file, k_file, l.u_ny, l.u_nx, u_slab));
+        RETURN_IF_ERROR(ReadSlab(*file, vars.v_id, t_file, k_file, l.v_ny, l.v_nx, v_slab));
         to_east_north(0, east, north);
         for (std::size_t cell = 0; cell < n_cells; ++cell) {
           data.u_mps[data.Index(t, k, 0, 0) + cell] = static_cast<float>(east[cell]);
@@ -536,14 +506,8 @@ Result<CurvilinearForecastData> ReadOpened(const Result<NcFile>& file, const Rea
     // Sigma: every s_rho level of this time (one read each for u and v: a chunk of Nordic holds
     // one whole time step), [level][y][x], then each column to the fixed depths.
     const std::size_t n_levels = sigma->n_levels;
-    if (Status s = ReadSlab(*file, vars->u_id, t_file, 0, l.u_ny, l.u_nx, u_levels, n_levels);
-        !s.ok()) {
-      return s;
-    }
-    if (Status s = ReadSlab(*file, vars->v_id, t_file, 0, l.v_ny, l.v_nx, v_levels, n_levels);
-        !s.ok()) {
-      return s;
-    }
+    RETURN_IF_ERROR(ReadSlab(*file, vars.u_id, t_file, 0, l.u_ny, l.u_nx, u_levels, n_levels));
+    RETURN_IF_ERROR(ReadSlab(*file, vars.v_id, t_file, 0, l.v_ny, l.v_nx, v_levels, n_levels));
     east.resize(n_levels * n_cells);
     north.resize(n_levels * n_cells);
     const std::size_t u_cells = l.u_ny * l.u_nx;
@@ -562,9 +526,7 @@ Result<CurvilinearForecastData> ReadOpened(const Result<NcFile>& file, const Rea
           file->DimLength(zeta_dims[1]) != l.n_y || file->DimLength(zeta_dims[2]) != l.n_x) {
         return file->Error("'zeta' is not a (time, eta_rho, xi_rho) array on the velocity's time");
       }
-      if (Status s = ReadSlab(*file, *sigma->zeta_id, t_file, 0, l.n_y, l.n_x, zeta); !s.ok()) {
-        return s;
-      }
+      RETURN_IF_ERROR(ReadSlab(*file, *sigma->zeta_id, t_file, 0, l.n_y, l.n_x, zeta));
     }
     std::vector<double> column_east(sigma->n_levels);
     std::vector<double> column_north(sigma->n_levels);

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/common/format.h"
+#include "core/common/status_macros.h"
 
 namespace zermelo::core {
 
@@ -220,9 +221,9 @@ void CopyAxes(const CurvilinearForecastData& from, CurvilinearForecastData& to) 
 
 template <typename Data>
 Result<Data> Average(const Data& data, std::size_t n_cells, const DiveProfile& profile) {
-  if (Status status = profile.Validate(); !status.ok()) return status;
+  RETURN_IF_ERROR(profile.Validate());
   const Columns columns = ColumnsOf(data, n_cells);
-  if (Status status = CheckLayout(columns, data.path); !status.ok()) return status;
+  RETURN_IF_ERROR(CheckLayout(columns, data.path));
   if (data.n_depth() == 1) return data;  // no depth information: the surface current
   Averaged averaged = AverageColumns(columns, profile);
   Data out;

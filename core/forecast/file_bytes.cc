@@ -8,6 +8,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "core/common/status_macros.h"
 #include "core/forecast/file_identity.h"
 
 namespace zermelo::core {
@@ -90,12 +91,12 @@ Result<FileBytes> ReadFileBytes(const std::string& path, const std::string& name
                                 std::size_t max_bytes, const std::function<void()>& before_read) {
   const WatchedFile watched(path);
   if (!watched.is_open()) return OpenError(name, watched.open_errno());
-  if (Status s = CheckReadable(watched, name, max_bytes); !s.ok()) return s;
+  RETURN_IF_ERROR(CheckReadable(watched, name, max_bytes));
   FileBytes bytes(static_cast<std::size_t>(watched.opened().size));
   for (int read = 1;; ++read) {
     const std::int64_t started_ns = NowNs();
     if (before_read) before_read();
-    if (Status s = ReadWhole(watched, name, bytes); !s.ok()) return s;
+    RETURN_IF_ERROR(ReadWhole(watched, name, bytes));
     // A write after the open but within the tick of the last one would not change the time: a
     // read counts only when that tick lies a settling time before the read began. Otherwise the
     // same open file is read again once it has settled (a file renamed over the path since is

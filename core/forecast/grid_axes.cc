@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include "core/common/format.h"
+#include "core/common/status_macros.h"
 #include "core/forecast/cf_time.h"
 
 namespace zermelo::core {
@@ -119,9 +120,8 @@ Result<OrderedAxis> Order(const NcFile& file, const std::string& name,
 
 Result<OrderedAxis> ReadLongitude(const NcFile& file, int dimid) {
   const int var = *file.CoordinateVariable(dimid);
-  auto values = file.ReadAxis(var);
-  if (!values.ok()) return values.status();
-  std::vector<double> wrapped = *values;
+  ASSIGN_OR_RETURN(auto values, file.ReadAxis(var));
+  std::vector<double> wrapped = values;
   const auto [min_it, max_it] = std::minmax_element(wrapped.begin(), wrapped.end());
   if (*max_it - *min_it > 360.0 || *min_it < -360.0 || *max_it > 360.0) {
     return file.Error("longitude '" + file.VariableName(var) + "' is outside -360..360");
@@ -130,19 +130,18 @@ Result<OrderedAxis> ReadLongitude(const NcFile& file, int dimid) {
     if (lon > 180.0) lon -= 360.0;
     if (lon < -180.0) lon += 360.0;
   }
-  return Order(file, file.VariableName(var), *values, std::move(wrapped));
+  return Order(file, file.VariableName(var), values, std::move(wrapped));
 }
 
 Result<OrderedAxis> ReadLatitude(const NcFile& file, int dimid) {
   const int var = *file.CoordinateVariable(dimid);
-  auto values = file.ReadAxis(var);
-  if (!values.ok()) return values.status();
-  for (double lat : *values) {
+  ASSIGN_OR_RETURN(auto values, file.ReadAxis(var));
+  for (double lat : values) {
     if (!(lat >= -90.0 && lat <= 90.0)) {
       return file.Error("latitude '" + file.VariableName(var) + "' is outside -90..90");
     }
   }
-  return Order(file, file.VariableName(var), *values, *values);
+  return Order(file, file.VariableName(var), values, values);
 }
 
 }  // namespace
@@ -161,13 +160,12 @@ Result<OrderedAxis> ReadDepthAxis(const NcFile& file, int dimid) {
   if (positive != "up" && positive != "down") {
     return file.Error("depth '" + name + "' has positive = '" + positive + "'");
   }
-  auto values = file.ReadAxis(var);
-  if (!values.ok()) return values.status();
-  std::vector<double> down = *values;
+  ASSIGN_OR_RETURN(auto values, file.ReadAxis(var));
+  std::vector<double> down = values;
   if (positive == "up") {
     for (double& z : down) z = -z;
   }
-  return Order(file, name, *values, std::move(down));
+  return Order(file, name, values, std::move(down));
 }
 
 Result<OrderedAxis> ReadTimeAxis(const NcFile& file, int dimid) {
@@ -178,20 +176,19 @@ Result<OrderedAxis> ReadTimeAxis(const NcFile& file, int dimid) {
   const auto parsed =
       ParseCfTimeUnits(name, *units, file.TextAttribute(var, "calendar").value_or(""));
   if (!parsed.ok()) return file.Error(parsed.status().message());
-  auto values = file.ReadAxis(var);
-  if (!values.ok()) return values.status();
-  std::vector<double> unix_s = *values;
+  ASSIGN_OR_RETURN(auto values, file.ReadAxis(var));
+  std::vector<double> unix_s = values;
   for (std::size_t i = 0; i < unix_s.size(); ++i) {
     unix_s[i] = parsed->ToUnixSeconds(unix_s[i]);
     // Forecasts are of the modern ocean; times far outside it are corrupt or mis-unitted, and
     // past +-1e300 s they overflow every conversion to a calendar time downstream.
     if (!(unix_s[i] >= kEarliestForecastUnixS && unix_s[i] < kLatestForecastUnixS)) {
-      return file.Error("time '" + name + "' value " + FormatNumber((*values)[i]) + " (index " +
+      return file.Error("time '" + name + "' value " + FormatNumber(values[i]) + " (index " +
                         std::to_string(i) + ", units '" + *units +
                         "') is outside the years 1900 to 2199 that a forecast may cover");
     }
   }
-  return Order(file, name, *values, std::move(unix_s));
+  return Order(file, name, values, std::move(unix_s));
 }
 
 namespace {
@@ -233,21 +230,17 @@ Result<GridAxes> ReadGridAxes(const NcFile& file, int varid) {
                  roles[n - 2] == AxisRole::kUnknown || roles[n - 2] == AxisRole::kProjected)) {
     return UnsupportedGrid(file, varid);
   }
-  if (Status s = CheckLayout(file, varid, roles, grid.has_depth); !s.ok()) return s;
-  auto lon = ReadLongitude(file, grid.dims[n - 1]);
-  if (!lon.ok()) return lon.status();
-  auto lat = ReadLatitude(file, grid.dims[n - 2]);
-  if (!lat.ok()) return lat.status();
-  auto time = ReadTimeAxis(file, grid.dims[0]);
-  if (!time.ok()) return time.status();
-  grid.lon_deg = std::move(lon).value();
-  grid.lat_deg = std::move(lat).value();
-  grid.time_unix_s = std::move(time).value();
+  RETURN_IF_ERROR(CheckLayout(file, varid, roles, grid.has_depth));
+  ASSIGN_OR_RETURN(auto lon, ReadLongitude(file, grid.dims[n - 1]));
+  ASSIGN_OR_RETURN(auto lat, ReadLatitude(file, grid.dims[n - 2]));
+  ASSIGN_OR_RETURN(auto time, ReadTimeAxis(file, grid.dims[0]));
+  grid.lon_deg = std::move(lon);
+  grid.lat_deg = std::move(lat);
+  grid.time_unix_s = std::move(time);
   grid.depth_m = OrderedAxis{{0.0}, {0}};
   if (grid.has_depth) {
-    auto depth = ReadDepthAxis(file, grid.dims[1]);
-    if (!depth.ok()) return depth.status();
-    grid.depth_m = std::move(depth).value();
+    ASSIGN_OR_RETURN(auto depth, ReadDepthAxis(file, grid.dims[1]));
+    grid.depth_m = std::move(depth);
   }
   return grid;
 }

@@ -9,6 +9,7 @@
 #include <proj.h>
 
 #include "core/common/format.h"
+#include "core/common/status_macros.h"
 
 namespace zermelo::core {
 namespace {
@@ -143,23 +144,20 @@ Result<ProjectedXyM> GridProjection::ToProjected(LonLatDeg lon_lat) const {
 // convention is easy to get backwards. The cost (two inversions and one geodesic per cell) is paid
 // once at load time.
 Result<double> GridProjection::XAxisAngleRad(ProjectedXyM xy) const {
-  auto before = ToLonLat({xy.x_m - kAngleStepM, xy.y_m});
-  if (!before.ok()) return before.status();
-  auto after = ToLonLat({xy.x_m + kAngleStepM, xy.y_m});
-  if (!after.ok()) return after.status();
+  ASSIGN_OR_RETURN(auto before, ToLonLat({xy.x_m - kAngleStepM, xy.y_m}));
+  ASSIGN_OR_RETURN(auto after, ToLonLat({xy.x_m + kAngleStepM, xy.y_m}));
   double azi1_deg = 0.0;
   double azi2_deg = 0.0;
-  state_->geodesic->Inverse(before->lat_deg, before->lon_deg, after->lat_deg, after->lon_deg,
-                            azi1_deg, azi2_deg);
+  state_->geodesic->Inverse(before.lat_deg, before.lon_deg, after.lat_deg, after.lon_deg, azi1_deg,
+                            azi2_deg);
   // Azimuths are clockwise from north; their mean is the direction at the midpoint, `xy`.
   const double mid_azimuth_deg = azi1_deg + 0.5 * std::remainder(azi2_deg - azi1_deg, 360.0);
   return std::remainder((90.0 - mid_azimuth_deg) * kDegToRad, 2.0 * std::numbers::pi);
 }
 
 Result<double> GridProjection::XAxisAngleRad(LonLatDeg lon_lat) const {
-  auto xy = ToProjected(lon_lat);
-  if (!xy.ok()) return xy.status();
-  return XAxisAngleRad(*xy);
+  ASSIGN_OR_RETURN(auto xy, ToProjected(lon_lat));
+  return XAxisAngleRad(xy);
 }
 
 double GridProjection::DistanceM(LonLatDeg a, LonLatDeg b) const {
@@ -257,29 +255,25 @@ Result<std::vector<double>> ReadProjectedAxisM(const NcFile& file, int varid) {
     return file.Error("projection coordinate '" + file.VariableName(varid) + "' has units '" +
                       units + "' (expected m or km)");
   }
-  auto values = file.ReadAxis(varid);
-  if (!values.ok()) return values.status();
-  for (double& v : *values) v *= *scale;
+  ASSIGN_OR_RETURN(auto values, file.ReadAxis(varid));
+  for (double& v : values) v *= *scale;
   return values;
 }
 
 }  // namespace
 
 Result<ProjectedGrid> ReadProjectedGrid(const NcFile& file, int mapping_id, int x_id, int y_id) {
-  auto definition = ProjStringFromGridMapping(file, mapping_id);
-  if (!definition.ok()) return definition.status();
-  auto projection = GridProjection::Create(*definition);
+  ASSIGN_OR_RETURN(auto definition, ProjStringFromGridMapping(file, mapping_id));
+  auto projection = GridProjection::Create(definition);
   if (!projection.ok()) {
     return Status(projection.status().code(), file.name() + ": grid mapping '" +
                                                   file.VariableName(mapping_id) +
                                                   "': " + projection.status().message());
   }
-  auto x_m = ReadProjectedAxisM(file, x_id);
-  if (!x_m.ok()) return x_m.status();
-  auto y_m = ReadProjectedAxisM(file, y_id);
-  if (!y_m.ok()) return y_m.status();
-  return ProjectedGrid{std::move(definition).value(), std::move(projection).value(),
-                       std::move(x_m).value(), std::move(y_m).value()};
+  ASSIGN_OR_RETURN(auto x_m, ReadProjectedAxisM(file, x_id));
+  ASSIGN_OR_RETURN(auto y_m, ReadProjectedAxisM(file, y_id));
+  return ProjectedGrid{std::move(definition), std::move(projection).value(), std::move(x_m),
+                       std::move(y_m)};
 }
 
 }  // namespace zermelo::core

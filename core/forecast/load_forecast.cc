@@ -3,6 +3,7 @@
 #include <type_traits>
 #include <utility>
 
+#include "core/common/status_macros.h"
 #include "core/forecast/curvilinear_reader.h"
 #include "core/forecast/file_bytes.h"
 #include "core/forecast/read_guarded.h"
@@ -20,10 +21,8 @@ Result<ForecastGrid> LoadEither(const ReadRegular& read_regular,
     return ForecastGrid(std::make_shared<const ForecastData>(std::move(regular).value()));
   }
   if (regular.status().code() != StatusCode::kFailedPrecondition) return regular.status();
-  Result<CurvilinearForecastData> curvilinear = read_curvilinear();
-  if (!curvilinear.ok()) return curvilinear.status();
-  return ForecastGrid(
-      std::make_shared<const CurvilinearForecastData>(std::move(curvilinear).value()));
+  ASSIGN_OR_RETURN(CurvilinearForecastData curvilinear, read_curvilinear());
+  return ForecastGrid(std::make_shared<const CurvilinearForecastData>(std::move(curvilinear)));
 }
 
 }  // namespace
@@ -33,10 +32,9 @@ Result<ForecastGrid> LoadForecast(const std::string& path, const ReadOptions& op
   // read zeros when a file changes under them, and both readers may open it. The copy is
   // released when the parse returns, so the peak is the file plus its decoded arrays.
   const std::string& name = options.source_name.empty() ? path : options.source_name;
-  Result<FileBytes> bytes =
-      ReadGuarded(name, [&] { return ReadFileBytes(path, name, options.max_bytes); });
-  if (!bytes.ok()) return bytes.status();
-  return LoadForecastFromMemory(name, bytes->view(), options);
+  ASSIGN_OR_RETURN(FileBytes bytes,
+                   ReadGuarded(name, [&] { return ReadFileBytes(path, name, options.max_bytes); }));
+  return LoadForecastFromMemory(name, bytes.view(), options);
 }
 
 Result<ForecastGrid> LoadForecastFromMemory(const std::string& name, std::string_view bytes,
@@ -49,9 +47,8 @@ Result<ForecastGrid> AverageOverDiveBand(const ForecastGrid& grid, const DivePro
   return std::visit(
       [&](const auto& data) -> Result<ForecastGrid> {
         using Data = std::decay_t<decltype(*data)>;
-        Result<Data> averaged = AverageOverDiveBand(*data, profile);
-        if (!averaged.ok()) return averaged.status();
-        return ForecastGrid(std::make_shared<const Data>(std::move(averaged).value()));
+        ASSIGN_OR_RETURN(Data averaged, AverageOverDiveBand(*data, profile));
+        return ForecastGrid(std::make_shared<const Data>(std::move(averaged)));
       },
       grid);
 }

@@ -12,6 +12,7 @@
 #include <netcdf_mem.h>
 
 #include "core/common/safe_text.h"
+#include "core/common/status_macros.h"
 #include "core/forecast/classic_extent.h"
 #include "core/forecast/hdf5_errors.h"
 
@@ -104,7 +105,7 @@ Result<NcFile> NcFile::Open(const std::string& path, const std::string& name) {
   // Before netCDF-C sees it: it allocates what a classic header's counts ask for, and reads
   // past the end of a short classic file as zeros.
   if (StartsClassic(path)) {
-    if (Status s = CheckClassicFileSize(path, shown); !s.ok()) return s;
+    RETURN_IF_ERROR(CheckClassicFileSize(path, shown));
   }
   int ncid = -1;
   std::string hdf5_cause;
@@ -125,12 +126,11 @@ Result<NcFile> NcFile::OpenMemory(const std::string& name, std::string_view byte
   if (IsClassicMagic(bytes)) {
     ViewBuffer view(bytes);
     std::istream in(&view);
-    const Result<std::uint64_t> end = ClassicDataEnd(in, name);
-    if (!end.ok()) return end.status();
-    if (*end > bytes.size()) {
+    ASSIGN_OR_RETURN(const std::uint64_t end, ClassicDataEnd(in, name));
+    if (end > bytes.size()) {
       return InvalidArgument(name + ": truncated: its header declares data up to byte " +
-                             std::to_string(*end) + " but it has " + std::to_string(bytes.size()) +
-                             " bytes (" + std::to_string(*end - bytes.size()) + " missing)");
+                             std::to_string(end) + " but it has " + std::to_string(bytes.size()) +
+                             " bytes (" + std::to_string(end - bytes.size()) + " missing)");
     }
   }
   // No copy: nc_open_mem locks the caller's memory (NC_MEMIO_LOCKED: never freed or
@@ -300,7 +300,7 @@ Result<std::vector<double>> NcFile::ReadAxis(int varid) const {
     cause = LastHdf5Error();
     return result;
   });
-  if (Status s = Check(rc, "reading '" + VariableName(varid) + "'", cause); !s.ok()) return s;
+  RETURN_IF_ERROR(Check(rc, "reading '" + VariableName(varid) + "'", cause));
   const double scale = NumberAttribute(varid, "scale_factor").value_or(1.0);
   const double offset = NumberAttribute(varid, "add_offset").value_or(0.0);
   for (double& v : values) v = v * scale + offset;

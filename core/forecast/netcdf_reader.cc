@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/common/status_macros.h"
 #include "core/forecast/decoded_size.h"
 #include "core/forecast/decoder.h"
 #include "core/forecast/grid_axes.h"
@@ -50,7 +51,7 @@ Status ReadComponent(const NcFile& file, int varid, const GridAxes& grid, std::v
     for (std::size_t k = 0; k < n_depth; ++k) {
       start[0] = grid.time_unix_s.source[t];
       if (grid.has_depth) start[1] = grid.depth_m.source[k];
-      if (Status s = file.ReadRaw(varid, start, count, slab.data()); !s.ok()) return s;
+      RETURN_IF_ERROR(file.ReadRaw(varid, start, count, slab.data()));
       for (std::size_t j = 0; j < n_lat; ++j) {
         const std::size_t row = grid.lat_deg.source[j] * n_lon;
         for (std::size_t i = 0; i < n_lon; ++i) {
@@ -64,8 +65,8 @@ Status ReadComponent(const NcFile& file, int varid, const GridAxes& grid, std::v
 
 // The axis caps and the decoded size, from the header: before any axis or array is allocated.
 Status CheckSize(const NcFile& file, const VelocityVariables& vars, std::size_t max_bytes) {
-  if (Status s = CheckAxisLengths(file, vars.u_id); !s.ok()) return s;
-  if (Status s = CheckAxisLengths(file, vars.v_id); !s.ok()) return s;
+  RETURN_IF_ERROR(CheckAxisLengths(file, vars.u_id));
+  RETURN_IF_ERROR(CheckAxisLengths(file, vars.v_id));
   const std::vector<int> dims = file.VariableDims(vars.u_id);
   if (dims.size() < 3 || dims.size() > 4) return OkStatus();  // ReadGridAxes explains the layout
   GridShape shape;
@@ -78,28 +79,27 @@ Status CheckSize(const NcFile& file, const VelocityVariables& vars, std::size_t 
 
 // ReadForecast's body, for a file opened from a path or from memory.
 Result<ForecastData> ReadOpened(const Result<NcFile>& file, const ReadOptions& options) {
-  if (!file.ok()) return file.status();
-  auto vars = FindVelocityVariables(*file, options.u_variable, options.v_variable);
-  if (!vars.ok()) return vars.status();
-  if (Status s = CheckSize(*file, *vars, options.max_bytes); !s.ok()) return s;
-  auto grid = ReadGridAxes(*file, vars->u_id);  // first: it explains staggered (C-grid) u/v
-  if (!grid.ok()) return grid.status();
-  if (Status s = CheckSameDims(*file, *vars); !s.ok()) return s;
-  if (vars->grid_relative) {
-    return FailedPrecondition(file->name() + ": velocity '" + vars->u_name +
+  RETURN_IF_ERROR(file);
+  ASSIGN_OR_RETURN(auto vars, FindVelocityVariables(*file, options.u_variable, options.v_variable));
+  RETURN_IF_ERROR(CheckSize(*file, vars, options.max_bytes));
+  // First: it explains staggered (C-grid) u/v.
+  ASSIGN_OR_RETURN(auto grid, ReadGridAxes(*file, vars.u_id));
+  RETURN_IF_ERROR(CheckSameDims(*file, vars));
+  if (vars.grid_relative) {
+    return FailedPrecondition(file->name() + ": velocity '" + vars.u_name +
                               "' is grid-relative (x/y), which ReadForecast does not rotate: "
                               "use ReadCurvilinearForecast");
   }
   ForecastData data;
   data.path = file->name();
-  data.u_variable = vars->u_name;
-  data.v_variable = vars->v_name;
-  data.lon_deg = grid->lon_deg.values;
-  data.lat_deg = grid->lat_deg.values;
-  data.depth_m = grid->depth_m.values;
-  data.time_unix_s = grid->time_unix_s.values;
-  if (Status s = ReadComponent(*file, vars->u_id, *grid, data.u_mps); !s.ok()) return s;
-  if (Status s = ReadComponent(*file, vars->v_id, *grid, data.v_mps); !s.ok()) return s;
+  data.u_variable = vars.u_name;
+  data.v_variable = vars.v_name;
+  data.lon_deg = grid.lon_deg.values;
+  data.lat_deg = grid.lat_deg.values;
+  data.depth_m = grid.depth_m.values;
+  data.time_unix_s = grid.time_unix_s.values;
+  RETURN_IF_ERROR(ReadComponent(*file, vars.u_id, grid, data.u_mps));
+  RETURN_IF_ERROR(ReadComponent(*file, vars.v_id, grid, data.v_mps));
   if (Status s = CheckVelocityBound(file->name(), data.u_variable, data.u_mps, data.v_variable,
                                     data.v_mps);
       !s.ok()) {

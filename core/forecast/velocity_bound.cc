@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "core/common/format.h"
+#include "core/common/status_macros.h"
 
 namespace zermelo::core {
 namespace {
@@ -34,7 +35,7 @@ Status Check(const std::string& file, const std::string& name, std::span<const f
 Status CheckVelocityBound(const std::string& file, const std::string& u_name,
                           std::span<const float> u, const std::string& v_name,
                           std::span<const float> v) {
-  if (Status s = Check(file, u_name, u); !s.ok()) return s;
+  RETURN_IF_ERROR(Check(file, u_name, u));
   return Check(file, v_name, v);
 }
 
