@@ -59,6 +59,7 @@ find_package(prometheus-cpp CONFIG REQUIRED)
 add_subdirectory(core)
 add_subdirectory(plan)
 add_subdirectory(proto)
+add_subdirectory(rpc)
 add_subdirectory(server)
 add_subdirectory(client)
 

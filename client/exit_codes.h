@@ -32,7 +32,8 @@ enum class ExitCode : int {
 // codes.
 ExitCode ExitCodeFor(grpc::StatusCode code);
 
-// The canonical upper-case name: "INVALID_ARGUMENT"; "CODE_42" for a number outside the list.
+// The canonical upper-case name (rpc/grpc_code_name.h): "INVALID_ARGUMENT"; "CODE_42" for a
+// number outside the list.
 std::string StatusCodeName(grpc::StatusCode code);
 
 // "zermelo: plan failed: INVALID_ARGUMENT: goals[0]: ... (server 127.0.0.1:50051, request id

@@ -16,7 +16,8 @@ namespace zermelo::server {
 // remote client), so every INTERNAL a client sees has its cause in the log.
 grpc::Status ToGrpcStatus(const core::Status& status);
 
-// "INVALID_ARGUMENT", ...: how log lines name a code.
+// "INVALID_ARGUMENT", ... (rpc/grpc_code_name.h): how log lines and metrics name a code;
+// "UNKNOWN" for a number outside the canonical list.
 std::string_view CodeName(grpc::StatusCode code);
 
 // A status message goes in HTTP/2 trailers that clients bound (8 KiB by default): one longer than

@@ -238,6 +238,11 @@ gtest_discover_tests(client_test TEST_PREFIX "client." DISCOVERY_TIMEOUT 60)
 add_test(NAME client_has_no_core
   COMMAND sh -c "! grep -rEn '#include *\"core/' '${PROJECT_SOURCE_DIR}/client' | grep -v '#include \"core/common/safe_text.h\"$'")
 
+# The helpers the server and the CLI share (rpc/).
+add_executable(rpc_test rpc/grpc_code_name_test.cc)
+target_link_libraries(rpc_test PRIVATE zermelo_rpc GTest::gtest_main zermelo_warnings)
+gtest_discover_tests(rpc_test DISCOVERY_TIMEOUT 60)
+
 # End to end: the real zermelo-server driven by the real zermelo CLI over loopback.
 add_test(NAME e2e_cli_server
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/e2e/cli_server_e2e.sh $<TARGET_FILE:zermelo-server>

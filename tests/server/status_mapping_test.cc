@@ -44,5 +44,12 @@ TEST(StatusMappingTest, ACancelledCallIsWhatTheClientSaw) {
       << cancelled.error_message();
 }
 
+TEST(StatusMappingTest, CodeNamesAreCanonicalAndUnknownOutsideTheList) {
+  EXPECT_EQ(CodeName(grpc::StatusCode::RESOURCE_EXHAUSTED), "RESOURCE_EXHAUSTED");
+  EXPECT_EQ(CodeName(grpc::StatusCode::OK), "OK");
+  EXPECT_EQ(CodeName(static_cast<grpc::StatusCode>(20)), "UNKNOWN");
+  EXPECT_EQ(CodeName(grpc::StatusCode::DO_NOT_USE), "UNKNOWN");
+}
+
 }  // namespace
 }  // namespace zermelo::server
