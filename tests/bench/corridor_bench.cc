@@ -27,6 +27,7 @@
 #include "core/search/search.h"
 #include "plan/forecast_options.h"
 #include "tests/bench/text_table.h"
+#include "tests/support/jet_cases.h"
 #include "tests/support/test_paths.h"
 
 namespace zermelo::bench {
@@ -143,25 +144,13 @@ void PrintRows(const std::string& title, const std::vector<Row>& rows, int t_dig
 
 std::vector<Row> JetRows(const std::vector<double>& grids, const std::vector<double>& widths,
                          int repeat) {
-  struct JetCase {
-    const char* name;
-    core::Vec2 start;
-    core::Vec2 goal;
-    double depart_time;
-    double t_star;
-  };
-  const std::array<JetCase, 3> cases = {{
-      {"P1", {1.2, -2.0}, {8.8, 2.0}, 0.0, 8.518127515},
-      {"P2", {8.8, 0.8}, {1.2, -0.8}, 0.0, 23.255552583},
-      {"P3", {2.0, 3.6}, {7.6, -3.2}, 4.0, 11.438721795},
-  }};
   const core::MeanderingJet jet;
   std::vector<Row> rows;
-  for (const JetCase& c : cases) {
+  for (const test_support::JetCase& c : test_support::kJetCases) {
     for (const double grid : grids) {
       core::Result<core::GridGraph> graph = core::GridGraph::Create(jet.Domain(), grid, 3);
       if (!graph.ok()) throw std::runtime_error(graph.status().ToString());
-      Scenario s{c.name, {}, {}, c.t_star, kJetCoarse};
+      Scenario s{std::string(c.name), {}, {}, c.t_star, kJetCoarse};
       s.problem.graph = &*graph;
       s.problem.field = &jet;
       s.problem.start = c.start;

@@ -29,16 +29,17 @@
 #include "core/graph/grid_graph.h"
 #include "core/search/search.h"
 #include "tests/bench/text_table.h"
+#include "tests/support/jet_cases.h"
 
 namespace zermelo::bench {
 namespace {
 
 using Clock = std::chrono::steady_clock;
 
-constexpr int kSectors = 3;
-constexpr double kSpeed = 0.5;
-const core::Vec2 kStart{1.2, -2.0};  // P1
-const core::Vec2 kGoal{8.8, 2.0};
+constexpr int kSectors = test_support::kJetSectors;
+constexpr double kSpeed = test_support::kJetSpeed;
+const core::Vec2& kStart = test_support::kJetP1.start;
+const core::Vec2& kGoal = test_support::kJetP1.goal;
 
 core::DepartureEvaluator JetEvaluator(const core::MeanderingJet& jet,
                                       const core::GridGraph& graph) {

@@ -29,6 +29,7 @@
 #include "core/search/search.h"
 #include "tests/bench/refly.h"
 #include "tests/bench/text_table.h"
+#include "tests/support/jet_cases.h"
 
 namespace zermelo::bench {
 namespace {
@@ -36,28 +37,15 @@ namespace {
 using core::SearchMethod;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kReferenceGrid = 0.4;
-constexpr int kSectors = 3;
-constexpr double kSpeed = 0.5;
+constexpr double kReferenceGrid = test_support::kJetGrid;
+constexpr int kSectors = test_support::kJetSectors;
+constexpr double kSpeed = test_support::kJetSpeed;
 
 // A public case of DESIGN.md: T* from optimal control, and the exact optimum of the discrete
 // problem on the reference graph (grid 0.4, 3 sectors).
-struct JetCase {
-  std::string_view name;
-  core::Vec2 start;
-  core::Vec2 goal;
-  double depart_time;
-  double t_star;
-  double graph_optimum;
-};
-
+using test_support::JetCase;
 const std::array<JetCase, 3>& Cases() {
-  static const std::array<JetCase, 3> kCases = {{
-      {"P1", {1.2, -2.0}, {8.8, 2.0}, 0.0, 8.518127515, 8.649322},
-      {"P2", {8.8, 0.8}, {1.2, -0.8}, 0.0, 23.255552583, 23.830391},
-      {"P3", {2.0, 3.6}, {7.6, -3.2}, 4.0, 11.438721795, 11.503098},
-  }};
-  return kCases;
+  return test_support::kJetCases;
 }
 
 constexpr std::array kAllMethods = {SearchMethod::kTve, SearchMethod::kItve,

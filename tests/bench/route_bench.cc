@@ -26,27 +26,17 @@
 #include "core/search/search.h"
 #include "tests/bench/refly.h"
 #include "tests/bench/text_table.h"
+#include "tests/support/jet_cases.h"
 
 namespace zermelo::bench {
 namespace {
 
-constexpr double kGrid = 0.4;
-constexpr int kSectors = 3;
-constexpr double kSpeed = 0.5;
+constexpr double kGrid = test_support::kJetGrid;
+constexpr int kSectors = test_support::kJetSectors;
+constexpr double kSpeed = test_support::kJetSpeed;
 
-struct JetCase {
-  std::string_view name;
-  core::Vec2 start;
-  core::Vec2 goal;
-  double depart_time;
-  double t_star;
-};
-
-const std::array<JetCase, 3> kCases = {{
-    {"P1", {1.2, -2.0}, {8.8, 2.0}, 0.0, 8.518127515},
-    {"P2", {8.8, 0.8}, {1.2, -0.8}, 0.0, 23.255552583},
-    {"P3", {2.0, 3.6}, {7.6, -3.2}, 4.0, 11.438721795},
-}};
+using test_support::JetCase;
+const std::array<JetCase, 3>& kCases = test_support::kJetCases;
 
 struct Row {
   const JetCase* jet_case = nullptr;

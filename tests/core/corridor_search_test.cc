@@ -13,12 +13,13 @@
 #include "core/field/analytic_fields.h"
 #include "core/graph/obstacles.h"
 #include "core/search/search.h"
+#include "tests/support/jet_cases.h"
 
 namespace zermelo::core {
 namespace {
 
-const Vec2 kP1Start(1.2, -2.0);
-const Vec2 kP1Goal(8.8, 2.0);
+const Vec2& kP1Start = test_support::kJetP1.start;
+const Vec2& kP1Goal = test_support::kJetP1.goal;
 constexpr double kSpeed = 0.5;
 
 SearchProblem MakeProblem(const CurrentField& field, const GridGraph& graph, const Vec2& start,

@@ -8,6 +8,7 @@
 #include "core/field/analytic_fields.h"
 #include "core/graph/grid_graph.h"
 #include "core/search/search.h"
+#include "tests/support/jet_cases.h"
 
 namespace zermelo::core {
 namespace {
@@ -17,8 +18,8 @@ DepartureEvaluator JetEvaluator(const MeanderingJet& jet, const GridGraph& graph
     SearchProblem problem;
     problem.graph = &graph;
     problem.field = &jet;
-    problem.start = {1.2, -2.0};
-    problem.goal = {8.8, 2.0};
+    problem.start = test_support::kJetP1.start;
+    problem.goal = test_support::kJetP1.goal;
     problem.depart_time = t;
     problem.cost.speed = 0.5;
     const Result<SearchResult> result = Search(problem, SearchOptions{}, stop);

@@ -24,6 +24,7 @@
 #include "core/graph/grid_graph.h"
 #include "core/graph/obstacles.h"
 #include "tests/core/search_test_util.h"
+#include "tests/support/jet_cases.h"
 
 namespace zermelo::core {
 namespace {
@@ -344,7 +345,8 @@ TEST(SvgMapTest, RejectsBadOptionsAndInputsNamingTheField) {
 TEST(SvgMapTest, JetPlanArrowsFollowTheFieldAndRouteStaysInDomain) {
   const MeanderingJet field;
   const GridGraph graph = *GridGraph::Create(field.Domain(), 0.4, 3);
-  test_util::Mission mission{&field, &graph, nullptr, Vec2(1.2, -2.0), Vec2(8.8, 2.0), 0.0, 0.5};
+  const test_support::JetCase& p1 = test_support::kJetP1;
+  test_util::Mission mission{&field, &graph, nullptr, p1.start, p1.goal, p1.depart_time, 0.5};
   const SearchResult result = test_util::RunSearch(mission, SearchMethod::kZAStarTve);
   ASSERT_EQ(result.outcome, SearchOutcome::kReached);
   Plan plan;

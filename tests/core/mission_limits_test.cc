@@ -8,6 +8,7 @@
 #include "core/cost/edge_cost.h"
 #include "core/field/analytic_fields.h"
 #include "core/mission/mission.h"
+#include "tests/support/jet_cases.h"
 
 namespace zermelo::core {
 namespace {
@@ -15,8 +16,8 @@ namespace {
 MissionRequest Jet() {
   MissionRequest request;
   request.source = AnalyticSource{"jet", std::make_shared<MeanderingJet>(), nullptr};
-  request.start = {1.2, -2.0};
-  request.goals = {{8.8, 2.0}};
+  request.start = test_support::kJetP1.start;
+  request.goals = {test_support::kJetP1.goal};
   request.depart_time = 0.0;
   request.speed = 0.5;
   request.grid_spacing = 0.4;

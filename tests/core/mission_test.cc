@@ -17,6 +17,7 @@
 #include "core/field/analytic_fields.h"
 #include "core/forecast/load_forecast.h"
 #include "ocean_data.h"
+#include "tests/support/jet_cases.h"
 #include "tests/support/sanitizers.h"
 #include "tests/support/test_paths.h"
 
@@ -30,7 +31,8 @@ using ::testing::Not;
 
 const std::string kSlocumDir = test_paths::SharedDataDir() + "/slocum/";
 
-MissionRequest JetRequest(const Vec2& start = {1.2, -2.0}, const Vec2& goal = {8.8, 2.0}) {
+MissionRequest JetRequest(const Vec2& start = test_support::kJetP1.start,
+                          const Vec2& goal = test_support::kJetP1.goal) {
   MissionRequest request;
   request.source = AnalyticSource{"jet", std::make_shared<MeanderingJet>(), nullptr};
   request.start = start;
@@ -107,7 +109,7 @@ TEST(MissionTest, SmoothingRefinementAndCorridorKeepTheirPromises) {
   const MissionResult refined = Planned(smooth);
   ASSERT_EQ(refined.outcome, MissionOutcome::kReached);
   EXPECT_LE(refined.plan.travel_time, smoothed.plan.travel_time + 1e-9);
-  EXPECT_GE(refined.plan.travel_time, 8.518127515 * (1.0 - 1e-6));  // T* of DESIGN.md's P1
+  EXPECT_GE(refined.plan.travel_time, test_support::kJetP1.t_star * (1.0 - 1e-6));
   MissionRequest corridor = JetRequest();
   corridor.corridor_width = 1.0;
   const MissionResult piped = Planned(corridor);

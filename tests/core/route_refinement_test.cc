@@ -30,16 +30,17 @@ TEST(RefinePathTest, JetCasesComeWithinHalfAPercentOfTStar) {
     const Result<RefinedPath> refined = RefinePath(smoothed->path, context, options);
     ASSERT_TRUE(refined.ok()) << refined.status().ToString();
     const std::vector<PathPoint>& path = refined->path;
-    const double t = path.back().time - c.depart;
+    const double t = path.back().time - c.depart_time;
     EXPECT_LE(path.back().time, smoothed->path.back().time) << c.name;
     EXPECT_LT(t, 1.005 * c.t_star) << c.name;
     EXPECT_GT(t, c.t_star * (1 - 1e-6)) << c.name;
     EXPECT_LE(path.size(), static_cast<std::size_t>(options.max_waypoints)) << c.name;
     EXPECT_EQ(path.front().position, c.start);
     EXPECT_EQ(path.back().position, c.goal);
-    EXPECT_EQ(path.front().time, c.depart);
+    EXPECT_EQ(path.front().time, c.depart_time);
     EXPECT_GT(refined->stats.iterations, 0);
-    const std::vector<double> times = *FlyPolyline(test_util::Positions(path), c.depart, context);
+    const std::vector<double> times =
+        *FlyPolyline(test_util::Positions(path), c.depart_time, context);
     for (std::size_t i = 0; i < path.size(); ++i) EXPECT_EQ(path[i].time, times[i]) << c.name;
   }
 }

@@ -30,12 +30,12 @@ TEST(SmoothPathTest, JetCasesAreNoSlowerWithFewerWaypoints) {
     const std::vector<PathPoint> graph_path = test_util::JetGraphPath(jet, c);
     ASSERT_GE(graph_path.size(), 3U) << c.name;
     const std::vector<double> graph_times =
-        *FlyPolyline(test_util::Positions(graph_path), c.depart, context);
+        *FlyPolyline(test_util::Positions(graph_path), c.depart_time, context);
     const Result<SmoothedPath> smoothed = SmoothPath(graph_path, context);
     ASSERT_TRUE(smoothed.ok()) << smoothed.status().ToString();
     const std::vector<PathPoint>& path = smoothed->path;
-    const double t = path.back().time - c.depart;
-    const double graph_t = graph_times.back() - c.depart;
+    const double t = path.back().time - c.depart_time;
+    const double graph_t = graph_times.back() - c.depart_time;
     EXPECT_LE(t, graph_t * (1 + 1e-7)) << c.name;
     EXPECT_GT(t, c.t_star * (1 - 1e-6)) << c.name;
     EXPECT_LT(t, 1.025 * c.t_star) << c.name;
@@ -49,7 +49,8 @@ TEST(SmoothPathTest, JetCasesAreNoSlowerWithFewerWaypoints) {
     EXPECT_EQ(path.back().position, c.goal);
     EXPECT_GE(smoothed->stats.passes, 2) << c.name;  // the last pass changes nothing
     // The times are the honest re-flight of the returned waypoints.
-    const std::vector<double> times = *FlyPolyline(test_util::Positions(path), c.depart, context);
+    const std::vector<double> times =
+        *FlyPolyline(test_util::Positions(path), c.depart_time, context);
     for (std::size_t i = 0; i < path.size(); ++i) EXPECT_EQ(path[i].time, times[i]);
   }
 }

@@ -11,24 +11,14 @@
 #include "core/graph/grid_graph.h"
 #include "core/route/leg_flight.h"
 #include "core/search/search.h"
+#include "tests/support/jet_cases.h"
 
 namespace zermelo::core::test_util {
 
 // A public case: T* is the exact optimum from optimal control (DESIGN.md, computed there
 // independently by shooting and a boundary-value solver).
-struct RouteCase {
-  std::string_view name;
-  Vec2 start;
-  Vec2 goal;
-  double depart;
-  double t_star;
-};
-
-inline const std::array<RouteCase, 3> kJetCases = {{
-    {"P1", {1.2, -2.0}, {8.8, 2.0}, 0.0, 8.518127515},
-    {"P2", {8.8, 0.8}, {1.2, -0.8}, 0.0, 23.255552583},
-    {"P3", {2.0, 3.6}, {7.6, -3.2}, 4.0, 11.438721795},
-}};
+using RouteCase = test_support::JetCase;
+using test_support::kJetCases;
 
 inline FlightContext JetContext(const CurrentField& field) {
   FlightContext context;
@@ -47,7 +37,7 @@ inline std::vector<PathPoint> JetGraphPath(const CurrentField& field, const Rout
   problem.field = &field;
   problem.start = c.start;
   problem.goal = c.goal;
-  problem.depart_time = c.depart;
+  problem.depart_time = c.depart_time;
   problem.cost.speed = 0.5;
   const Result<SearchResult> result = Search(problem, SearchOptions{});
   EXPECT_TRUE(result.ok()) << result.status().ToString();

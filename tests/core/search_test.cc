@@ -10,6 +10,7 @@
 #include "core/cost/edge_cost.h"
 #include "core/graph/obstacles.h"
 #include "tests/core/search_test_util.h"
+#include "tests/support/jet_cases.h"
 
 namespace zermelo::core {
 namespace {
@@ -108,30 +109,21 @@ TEST(SearchTest, ShearIsNeverFasterThanZermelosOptimumAndClose) {
   }
 }
 
-struct JetCase {
-  Vec2 start;
-  Vec2 goal;
-  double depart;
-  double optimum;        // T* from optimal control (DESIGN.md)
-  double graph_optimum;  // exact optimum of the grid 0.4, 3-sector graph (DESIGN.md)
-};
-const std::array<JetCase, 3> kJetCases = {{
-    {Vec2(1.2, -2.0), Vec2(8.8, 2.0), 0, 8.518127515, 8.649322},
-    {Vec2(8.8, 0.8), Vec2(1.2, -0.8), 0, 23.255552583, 23.830391},
-    {Vec2(2.0, 3.6), Vec2(7.6, -3.2), 4, 11.438721795, 11.503098},
-}};
+using test_support::JetCase;
+using test_support::kJetCases;
+using test_support::kJetP1;  // T* from optimal control, the grid 0.4, 3-sector graph's optimum
 
 TEST(SearchTest, JetExactMethodsReproduceTheGraphOptimum) {
   const MeanderingJet jet;
   const GridGraph graph = *GridGraph::Create(jet.Domain(), 0.4, 3);
   for (const JetCase& c : kJetCases) {
-    const Mission m{&jet, &graph, nullptr, c.start, c.goal, c.depart};
+    const Mission m{&jet, &graph, nullptr, c.start, c.goal, c.depart_time};
     for (SearchMethod method : {SearchMethod::kTve, SearchMethod::kItve, SearchMethod::kAStarTve}) {
       const SearchResult r = RunSearch(m, method);
       ASSERT_EQ(r.outcome, SearchOutcome::kReached);
       // The table gives 6 decimals; the edge integration adds under 1e-6.
       EXPECT_NEAR(r.travel_time, c.graph_optimum, 2e-6) << SearchMethodName(method);
-      EXPECT_GT(r.travel_time, c.optimum);
+      EXPECT_GT(r.travel_time, c.t_star);
     }
   }
 }
@@ -140,7 +132,7 @@ TEST(SearchTest, JetZermeloMethodsStayWithinHalfAPercentOfTve) {
   const MeanderingJet jet;
   const GridGraph graph = *GridGraph::Create(jet.Domain(), 0.4, 3);
   for (const JetCase& c : kJetCases) {
-    const Mission m{&jet, &graph, nullptr, c.start, c.goal, c.depart};
+    const Mission m{&jet, &graph, nullptr, c.start, c.goal, c.depart_time};
     const SearchResult tve = RunSearch(m, SearchMethod::kTve);
     // ZA*TVE needs at most a fifth of TVE's cost function calls (the paper's figure); ZTVE alone
     // a quarter.
@@ -180,13 +172,13 @@ TEST(SearchTest, PathTimesAreTheEdgeTimesChained) {
   const GridGraph graph = *GridGraph::Create(jet.Domain(), 0.4, 3);
   const JetCase& c = kJetCases[0];
   const SearchResult r =
-      RunSearch({&jet, &graph, nullptr, c.start, c.goal, c.depart}, SearchMethod::kZAStarTve);
+      RunSearch({&jet, &graph, nullptr, c.start, c.goal, c.depart_time}, SearchMethod::kZAStarTve);
   ASSERT_EQ(r.outcome, SearchOutcome::kReached);
   ASSERT_GE(r.path.size(), 2U);
   EXPECT_EQ(r.path.front().position, c.start);
-  EXPECT_EQ(r.path.front().time, c.depart);
+  EXPECT_EQ(r.path.front().time, c.depart_time);
   EXPECT_EQ(r.path.back().position, c.goal);
-  EXPECT_DOUBLE_EQ(r.path.back().time - c.depart, r.travel_time);
+  EXPECT_DOUBLE_EQ(r.path.back().time - c.depart_time, r.travel_time);
   FieldProbe probe(jet);
   EdgeCost cost({.speed = 0.5}, probe);
   for (std::size_t i = 1; i < r.path.size(); ++i) {
@@ -242,7 +234,7 @@ TEST(SearchTest, HeadCurrentStrongerThanTheVehicleIsUnreachable) {
 TEST(SearchTest, ResultsAreDeterministic) {
   const MeanderingJet jet;
   const GridGraph graph = *GridGraph::Create(jet.Domain(), 0.2, 3);
-  const Mission m{&jet, &graph, nullptr, Vec2(1.2, -2.0), Vec2(8.8, 2.0), 0};
+  const Mission m{&jet, &graph, nullptr, kJetP1.start, kJetP1.goal, kJetP1.depart_time};
   const SearchResult a = RunSearch(m, SearchMethod::kZAStarTve);
   const SearchResult b = RunSearch(m, SearchMethod::kZAStarTve);
   EXPECT_EQ(a.travel_time, b.travel_time);
@@ -258,7 +250,7 @@ TEST(SearchTest, ResultsAreDeterministic) {
 TEST(SearchTest, StopConditionIsHonoured) {
   const MeanderingJet jet;
   const GridGraph graph = *GridGraph::Create(jet.Domain(), 0.05, 3);
-  const Mission m{&jet, &graph, nullptr, Vec2(1.2, -2.0), Vec2(8.8, 2.0), 0};
+  const Mission m{&jet, &graph, nullptr, kJetP1.start, kJetP1.goal, kJetP1.depart_time};
   std::stop_source cancelled;
   cancelled.request_stop();
   const SearchResult r = RunSearch(m, SearchMethod::kTve, StopCondition(cancelled.get_token()));
@@ -280,8 +272,8 @@ TEST(SearchTest, BadInputsAreErrorsThatNameTheField) {
   SearchProblem problem;
   problem.graph = &graph;
   problem.field = &jet;
-  problem.start = Vec2(1.2, -2.0);
-  problem.goal = Vec2(8.8, 2.0);
+  problem.start = kJetP1.start;
+  problem.goal = kJetP1.goal;
 
   SearchProblem outside = problem;
   outside.start = Vec2(-1, 0);

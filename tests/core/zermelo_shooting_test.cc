@@ -11,6 +11,7 @@
 
 #include "core/control/zermelo_dynamics.h"
 #include "core/field/analytic_fields.h"
+#include "tests/support/jet_cases.h"
 
 namespace zermelo::core {
 namespace {
@@ -138,17 +139,10 @@ TEST(ZermeloShootingTest, LinearShearMatchesZermelosClosedForm) {
   ExpectWellFormedPoints(*path, start, goal, 1.0, options.goal_tolerance);
 }
 
-struct JetCase {
-  const char* name;
-  Vec2 start;
-  Vec2 goal;
-  double depart_time;
-  double optimum;  // T* of DESIGN.md
-};
-
-const JetCase kP1{"P1", Vec2(1.2, -2.0), Vec2(8.8, 2.0), 0.0, 8.518127515};
-const JetCase kP2{"P2", Vec2(8.8, 0.8), Vec2(1.2, -0.8), 0.0, 23.255552583};
-const JetCase kP3{"P3", Vec2(2.0, 3.6), Vec2(7.6, -3.2), 4.0, 11.438721795};
+using test_support::JetCase;  // t_star: T* of DESIGN.md
+const JetCase& kP1 = test_support::kJetP1;
+const JetCase& kP2 = test_support::kJetP2;
+const JetCase& kP3 = test_support::kJetP3;
 
 // T* to 1e-6 (we see about 3e-10, the precision T* is quoted to), and the returned heading
 // re-flown with an independent fixed-step RK4 passes through the goal at the returned time.
@@ -160,7 +154,7 @@ void ExpectReproducesJetCase(const JetCase& c) {
   options.initial_headings = 64;  // the refinement does the rest
   const Result<OptimalTrajectory> path = SolveZermelo(jet, c.start, c.goal, c.depart_time, options);
   ASSERT_TRUE(path.ok()) << path.status().ToString();
-  EXPECT_NEAR(path->travel_time, c.optimum, 1e-8);
+  EXPECT_NEAR(path->travel_time, c.t_star, 1e-8);
   EXPECT_LE(path->miss_distance, options.goal_tolerance);
   EXPECT_TRUE(path->refinement_complete);
   EXPECT_GE(path->extremals_found, 1);
@@ -193,7 +187,7 @@ TEST(ZermeloShootingTest, AdaptiveRefinementFindsWhatTheScanMisses) {
   const Result<OptimalTrajectory> coarse =
       SolveZermelo(jet, kP2.start, kP2.goal, kP2.depart_time, scan_only);
   if (coarse.ok()) {
-    EXPECT_GT(coarse->travel_time, kP2.optimum + 1.0);
+    EXPECT_GT(coarse->travel_time, kP2.t_star + 1.0);
     EXPECT_LE(coarse->miss_distance, scan_only.goal_tolerance);  // a real, slower extremal
   } else {
     EXPECT_EQ(coarse.status().code(), StatusCode::kNotFound);
@@ -204,7 +198,7 @@ TEST(ZermeloShootingTest, AdaptiveRefinementFindsWhatTheScanMisses) {
   const Result<OptimalTrajectory> fine =
       SolveZermelo(jet, kP2.start, kP2.goal, kP2.depart_time, adaptive);
   ASSERT_TRUE(fine.ok()) << fine.status().ToString();
-  EXPECT_NEAR(fine->travel_time, kP2.optimum, 1e-8);
+  EXPECT_NEAR(fine->travel_time, kP2.t_star, 1e-8);
   EXPECT_GT(fine->trajectories_flown, coarse.ok() ? coarse->trajectories_flown : 0);
 }
 

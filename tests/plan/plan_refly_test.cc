@@ -15,14 +15,15 @@
 #include <nlohmann/json.hpp>
 
 #include "core/field/analytic_fields.h"
+#include "tests/support/jet_cases.h"
 
 namespace {
 
 using zermelo::core::Vec2;
 
 constexpr double kSpeed = 0.5;
-constexpr double kTStar = 8.518127515;  // P1's optimal-control minimum (DESIGN.md)
-constexpr double kMaxStep = 1e-3;       // arc length per RK4 step
+const double kTStar = zermelo::test_support::kJetP1.t_star;  // P1's optimal-control minimum
+constexpr double kMaxStep = 1e-3;                            // arc length per RK4 step
 constexpr double kRelativeTolerance = 1e-6;
 constexpr double kMaxExcess = 0.08;  // travel_time within 8 % of T*
 
@@ -89,8 +90,10 @@ class Checks {
 void CheckEnds(const nlohmann::json& waypoints, Checks& checks) {
   checks.Expect(waypoints.size() >= 2, "at least two waypoints");
   if (waypoints.size() < 2) return;
-  checks.Expect(Position(waypoints.front()) == Vec2(1.2, -2.0), "first waypoint is the start");
-  checks.Expect(Position(waypoints.back()) == Vec2(8.8, 2.0), "last waypoint is the goal");
+  checks.Expect(Position(waypoints.front()) == zermelo::test_support::kJetP1.start,
+                "first waypoint is the start");
+  checks.Expect(Position(waypoints.back()) == zermelo::test_support::kJetP1.goal,
+                "last waypoint is the goal");
   checks.Expect(waypoints.front().at("t").get<double>() == 0.0, "first waypoint at t0");
 }
 

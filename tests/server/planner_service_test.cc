@@ -11,6 +11,7 @@
 #include "core/mission/mission.h"
 #include "server/request_conversion.h"
 #include "tests/server/service_fixture.h"
+#include "tests/support/jet_cases.h"
 #include "tests/support/sanitizers.h"
 
 namespace zermelo::server {
@@ -20,7 +21,7 @@ using test::InProcessServer;
 using test::JetP1;
 using test::PlanStream;
 
-constexpr double kP1OptimalTime = 8.518127515;  // T* from optimal control (DESIGN.md)
+const double kP1OptimalTime = test_support::kJetP1.t_star;  // T* from optimal control
 
 TEST(PlannerServiceTest, ListsTheBuiltInJetAndTheForecastDirectory) {
   InProcessServer server;
