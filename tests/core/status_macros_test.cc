@@ -67,33 +67,30 @@ TEST(ReturnIfErrorTest, TakesAResultIntoAResultFunction) {
 }
 
 // A move-only value: the macro can only move it, never copy it.
-Result<int> Unwrap(Source& source, Result<std::unique_ptr<int>> input, const int*& seen) {
+Result<std::unique_ptr<int>> Unwrap(Source& source, Result<std::unique_ptr<int>> input) {
   ASSIGN_OR_RETURN(std::unique_ptr<int> value, source.Get(std::move(input)));
-  seen = value.get();
-  return *value + 1;
+  *value += 1;
+  return value;
 }
 
 TEST(AssignOrReturnTest, MovesTheValueIn) {
   Source source;
   auto owned = std::make_unique<int>(41);
   const int* const address = owned.get();
-  const int* seen = nullptr;
-  const Result<int> result = Unwrap(source, std::move(owned), seen);
+  const Result<std::unique_ptr<int>> result = Unwrap(source, std::move(owned));
   ASSERT_TRUE(result.ok());
-  EXPECT_EQ(*result, 42);
-  EXPECT_EQ(seen, address);  // the same object, moved rather than rebuilt
+  EXPECT_EQ(**result, 42);
+  EXPECT_EQ(result->get(), address);  // the same object, moved rather than rebuilt
   EXPECT_EQ(source.calls, 1);
 }
 
 TEST(AssignOrReturnTest, PropagatesTheErrorAndStops) {
   Source source;
-  const int* seen = nullptr;
-  const Result<int> result =
-      Unwrap(source, Result<std::unique_ptr<int>>(InvalidArgument("speed_mps: -1")), seen);
+  const Result<std::unique_ptr<int>> result =
+      Unwrap(source, Result<std::unique_ptr<int>>(InvalidArgument("speed_mps: -1")));
   ASSERT_FALSE(result.ok());
   EXPECT_EQ(result.status().code(), StatusCode::kInvalidArgument);
   EXPECT_EQ(result.status().message(), "speed_mps: -1");
-  EXPECT_EQ(seen, nullptr);
   EXPECT_EQ(source.calls, 1);
 }
 
