@@ -7,6 +7,7 @@
 #include "client/shown_text.h"
 #include "client/text_table.h"
 #include "client/time_text.h"
+#include "core/common/format.h"
 
 namespace zermelo::client {
 namespace {
@@ -18,8 +19,8 @@ constexpr double kBytesPerMb = 1024.0 * 1024.0;
 std::string Area(const v1::Forecast& forecast) {
   if (!forecast.has_area()) return "-";
   const v1::Area& a = forecast.area();
-  return Fixed(a.west_deg(), 2) + ".." + Fixed(a.east_deg(), 2) + " x " + Fixed(a.south_deg(), 2) +
-         ".." + Fixed(a.north_deg(), 2);
+  return core::FormatFixed(a.west_deg(), 2) + ".." + core::FormatFixed(a.east_deg(), 2) + " x " +
+         core::FormatFixed(a.south_deg(), 2) + ".." + core::FormatFixed(a.north_deg(), 2);
 }
 
 std::string Span(const v1::Forecast& forecast) {
@@ -33,9 +34,9 @@ std::string Span(const v1::Forecast& forecast) {
 std::string Depths(const v1::Forecast& forecast) {
   const int count = forecast.depth_levels_m_size();
   if (count == 0) return "-";
-  if (count == 1) return Fixed(forecast.depth_levels_m(0), 0) + " m";
-  return std::to_string(count) + " (" + Fixed(forecast.depth_levels_m(0), 0) + ".." +
-         Fixed(forecast.depth_levels_m(count - 1), 0) + " m)";
+  if (count == 1) return core::FormatFixed(forecast.depth_levels_m(0), 0) + " m";
+  return std::to_string(count) + " (" + core::FormatFixed(forecast.depth_levels_m(0), 0) + ".." +
+         core::FormatFixed(forecast.depth_levels_m(count - 1), 0) + " m)";
 }
 
 }  // namespace
@@ -57,13 +58,16 @@ std::string FormatForecastList(const v1::ListForecastsResponse& response) {
   std::vector<std::vector<std::string>> rows;
   for (const v1::Forecast& f : response.forecasts()) {
     rows.push_back({f.id(), KindName(f.kind()), f.loaded() ? "yes" : "no", Area(f), Span(f),
-                    Depths(f), Fixed(static_cast<double>(f.bytes_in_memory()) / kBytesPerMb, 1)});
+                    Depths(f),
+                    core::FormatFixed(static_cast<double>(f.bytes_in_memory()) / kBytesPerMb, 1)});
   }
   std::string text =
       FormatTable({"id", "kind", "loaded", "area (W..E x S..N)", "time span", "depth levels", "MB"},
                   rows, {false, false, false, false, false, false, true});
-  text += "cache " + Fixed(static_cast<double>(response.cache_bytes_used()) / kBytesPerMb, 1) +
-          " of " + Fixed(static_cast<double>(response.cache_bytes_limit()) / kBytesPerMb, 1) +
+  text += "cache " +
+          core::FormatFixed(static_cast<double>(response.cache_bytes_used()) / kBytesPerMb, 1) +
+          " of " +
+          core::FormatFixed(static_cast<double>(response.cache_bytes_limit()) / kBytesPerMb, 1) +
           " MB used\n";
   return text;
 }
@@ -72,7 +76,7 @@ std::string FormatLoadResult(const v1::LoadForecastResponse& response) {
   const double seconds = ToSeconds(response.load_time());
   std::string text =
       "loaded " + Shown(response.forecast().id()) + ": " + Shown(response.forecast().description());
-  text += seconds > 0.0 ? " in " + Fixed(seconds, 1) + " s\n" : " (already loaded)\n";
+  text += seconds > 0.0 ? " in " + core::FormatFixed(seconds, 1) + " s\n" : " (already loaded)\n";
   if (!response.evicted().empty()) {
     text += "evicted:";
     for (const std::string& id : response.evicted()) text += " " + Shown(id);
@@ -88,9 +92,11 @@ std::string FormatSamples(const v1::SampleCurrentsResponse& response) {
     std::vector<std::string> row;
     if (sample.point().has_frame()) {
       analytic = true;
-      row = {Fixed(sample.point().frame().x(), 4), Fixed(sample.point().frame().y(), 4)};
+      row = {core::FormatFixed(sample.point().frame().x(), 4),
+             core::FormatFixed(sample.point().frame().y(), 4)};
     } else {
-      row = {Fixed(sample.point().geo().lon_deg(), 5), Fixed(sample.point().geo().lat_deg(), 5)};
+      row = {core::FormatFixed(sample.point().geo().lon_deg(), 5),
+             core::FormatFixed(sample.point().geo().lat_deg(), 5)};
     }
     if (!sample.valid()) {
       row.insert(row.end(), {"-", "-", "-", "-", "no current (land, off the grid or time)"});
@@ -99,8 +105,9 @@ std::string FormatSamples(const v1::SampleCurrentsResponse& response) {
       const double north = sample.north_mps();
       double direction = std::atan2(east, north) * 180.0 / 3.14159265358979323846;
       if (direction < 0.0) direction += 360.0;
-      row.insert(row.end(), {Fixed(east, 3), Fixed(north, 3), Fixed(std::hypot(east, north), 3),
-                             Fixed(direction, 0), ""});
+      row.insert(row.end(), {core::FormatFixed(east, 3), core::FormatFixed(north, 3),
+                             core::FormatFixed(std::hypot(east, north), 3),
+                             core::FormatFixed(direction, 0), ""});
     }
     rows.push_back(std::move(row));
   }

@@ -10,6 +10,7 @@
 #include "client/shown_text.h"
 #include "client/text_table.h"
 #include "client/time_text.h"
+#include "core/common/format.h"
 
 namespace zermelo::client {
 namespace {
@@ -92,15 +93,15 @@ std::string FormatWaypointTable(const v1::Plan& plan) {
     const v1::Waypoint& waypoint = plan.waypoints(k);
     std::vector<std::string> row = {std::to_string(k)};
     if (analytic) {
-      row.push_back(Fixed(waypoint.position().frame().x(), 4));
-      row.push_back(Fixed(waypoint.position().frame().y(), 4));
+      row.push_back(core::FormatFixed(waypoint.position().frame().x(), 4));
+      row.push_back(core::FormatFixed(waypoint.position().frame().y(), 4));
       row.push_back(waypoint.arrival().has_field_time()
                         ? FormatFieldTime(waypoint.arrival().field_time())
                         : FormatTime(waypoint.arrival()));
     } else {
       const v1::GeoPoint& geo = waypoint.position().geo();
-      row.push_back(Fixed(geo.lon_deg(), 5));
-      row.push_back(Fixed(geo.lat_deg(), 5));
+      row.push_back(core::FormatFixed(geo.lon_deg(), 5));
+      row.push_back(core::FormatFixed(geo.lat_deg(), 5));
       row.push_back(FormatDdmm(geo.lon_deg(), false));
       row.push_back(FormatDdmm(geo.lat_deg(), true));
       row.push_back(FormatTime(waypoint.arrival()));
@@ -111,7 +112,7 @@ std::string FormatWaypointTable(const v1::Plan& plan) {
       row.push_back(Degrees3(leg.heading_deg()));
       row.push_back(Degrees3(leg.course_deg()));
       row.push_back(FormatSpan(leg.duration()));
-      row.push_back(Fixed(current_mps, 2) + (analytic ? " to " : " m/s to ") +
+      row.push_back(core::FormatFixed(current_mps, 2) + (analytic ? " to " : " m/s to ") +
                     Degrees3(DirectionDeg(leg.current_east_mps(), leg.current_north_mps())));
     } else {
       row.insert(row.end(), {"", "", "", ""});

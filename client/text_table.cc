@@ -45,10 +45,4 @@ std::string FormatTable(const std::vector<std::string>& header,
   return table;
 }
 
-std::string Fixed(double value, int decimals) {
-  std::array<char, 64> buffer{};
-  const int written = std::snprintf(buffer.data(), buffer.size(), "%.*f", decimals, value);
-  return {buffer.data(), static_cast<std::size_t>(std::max(written, 0))};
-}
-
 }  // namespace zermelo::client

@@ -13,7 +13,4 @@ std::string FormatTable(const std::vector<std::string>& header,
                         const std::vector<std::vector<std::string>>& rows,
                         const std::vector<bool>& right_aligned = {});
 
-// printf-style "%.*f".
-std::string Fixed(double value, int decimals);
-
 }  // namespace zermelo::client

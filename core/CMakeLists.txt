@@ -6,9 +6,13 @@ add_library(zermelo_safe_text STATIC common/safe_text.cc)
 add_library(zermelo::safe_text ALIAS zermelo_safe_text)
 target_include_directories(zermelo_safe_text PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(zermelo_safe_text PRIVATE zermelo_warnings)
+# format (numbers as text) likewise: the CLI and the benchmarks write numbers with it too.
+add_library(zermelo_format STATIC common/format.cc)
+add_library(zermelo::format ALIAS zermelo_format)
+target_include_directories(zermelo_format PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(zermelo_format PRIVATE zermelo_warnings)
 
 add_library(zermelo_core
-  common/format.cc
   common/usable_cpus.cc
   common/status.cc
   common/thread_pool.cc
@@ -76,5 +80,5 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)
 target_include_directories(zermelo_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(zermelo_core
-  PUBLIC zermelo::safe_text Eigen3::Eigen Boost::headers
+  PUBLIC zermelo::safe_text zermelo::format Eigen3::Eigen Boost::headers
   PRIVATE zermelo_warnings nlohmann_json::nlohmann_json netCDF::netcdf PkgConfig::HDF5 PROJ::proj ${GeographicLib_LIBRARIES})

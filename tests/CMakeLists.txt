@@ -28,6 +28,7 @@ add_executable(core_test
   core/file_bytes_test.cc
   core/file_identity_test.cc
   core/forecast_memory_test.cc
+  core/format_test.cc
   core/grid_graph_test.cc
   core/grid_locator_test.cc
   core/gridded_field_schemes_test.cc
@@ -234,9 +235,9 @@ add_executable(client_test
 target_link_libraries(client_test PRIVATE zermelo_client_lib zermelo_test_pem GTest::gtest_main
   zermelo_warnings)
 gtest_discover_tests(client_test TEST_PREFIX "client." DISCOVERY_TIMEOUT 60)
-# The one core header the client may use: safe_text, linked as its own small library.
+# The core headers the client may use: safe_text and format, each linked as its own small library.
 add_test(NAME client_has_no_core
-  COMMAND sh -c "! grep -rEn '#include *\"core/' '${PROJECT_SOURCE_DIR}/client' | grep -v '#include \"core/common/safe_text.h\"$'")
+  COMMAND sh -c "! grep -rEn '#include *\"core/' '${PROJECT_SOURCE_DIR}/client' | grep -Ev '#include \"core/common/(safe_text|format).h\"$'")
 
 # The helpers the server and the CLI share (rpc/).
 add_executable(rpc_test rpc/grpc_code_name_test.cc)

@@ -3,6 +3,7 @@
 #include <cstddef>
 #include <sstream>
 
+#include "core/common/format.h"
 #include "core/common/status_macros.h"
 #include "core/common/utc_time.h"
 #include "core/export/export_text.h"

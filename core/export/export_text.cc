@@ -6,12 +6,6 @@
 
 namespace zermelo::core {
 
-std::string FormatFixed(double value, int decimals) {
-  std::array<char, 64> buffer{};
-  const int n = std::snprintf(buffer.data(), buffer.size(), "%.*f", decimals, value);
-  return {buffer.data(), static_cast<std::size_t>(std::clamp(n, 0, 63))};
-}
-
 std::string WaypointName(std::size_t index) {
   std::array<char, 32> buffer{};
   const int n = std::snprintf(buffer.data(), buffer.size(), "WP%02zu", index);

@@ -7,9 +7,6 @@
 
 namespace zermelo::core {
 
-// printf("%.*f"): fixed decimals, for numbers pilots read.
-std::string FormatFixed(double value, int decimals);
-
 // "WP00" for the start, "WP01", ...: the names of plan waypoints in KML, GPX and targets.
 std::string WaypointName(std::size_t index);
 

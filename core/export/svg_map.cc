@@ -17,7 +17,6 @@ namespace zermelo::core {
 namespace {
 
 using svg::AppendPx;
-using svg::Fixed;
 
 // Page layout, in px: room for the latitude labels on the left, the longitude labels under the
 // map, and the legend below them.
@@ -294,7 +293,7 @@ std::string DegreesLabel(double value_deg, int decimals, bool longitude) {
       longitude ? (lon_wrapped < 0.0 ? 'W' : 'E') : (value_deg < 0.0 ? 'S' : 'N');
   const double magnitude = std::abs(lon_wrapped);
   const bool on_line = magnitude < 0.5 * std::pow(10.0, -decimals);
-  std::string out = Fixed(magnitude, decimals) + "\u00b0";
+  std::string out = FormatFixed(magnitude, decimals) + "\u00b0";
   if (!on_line && !(longitude && std::abs(magnitude - 180.0) < 1e-9)) out += hemisphere;
   return out;
 }
@@ -419,7 +418,7 @@ Labels AppendTicks(std::string& lines, const Layout& layout, bool metres) {
       Attr(lines, "x2", b.x());
       Attr(lines, "y2", b.y());
       lines += "/>\n";
-      const std::string text = Fixed(std::abs(v) < 1e-9 * step ? 0.0 : v / unit, decimals);
+      const std::string text = FormatFixed(std::abs(v) < 1e-9 * step ? 0.0 : v / unit, decimals);
       (axis == 0 ? labels.bottom : labels.left).emplace_back(axis == 0 ? a.x() : a.y(), text);
     }
   }
@@ -440,15 +439,15 @@ void AppendLabels(std::string& out, const Layout& layout, const Labels& labels) 
 
 // "12.3 km", "850 m", or plain planar units.
 std::string DistanceText(double d, bool metres) {
-  if (!metres) return Fixed(d, 3);
-  if (d >= 10e3) return Fixed(d / 1e3, 1) + " km";
-  if (d >= 1e3) return Fixed(d / 1e3, 2) + " km";
-  return Fixed(d, 0) + " m";
+  if (!metres) return FormatFixed(d, 3);
+  if (d >= 10e3) return FormatFixed(d / 1e3, 1) + " km";
+  if (d >= 1e3) return FormatFixed(d / 1e3, 2) + " km";
+  return FormatFixed(d, 0) + " m";
 }
 
 // "13 h 24 min", "2 d 3 h 10 min", "42 min 10 s"; plain time units when not geographic.
 std::string DurationText(double t, bool seconds) {
-  if (!seconds) return Fixed(t, 3);
+  if (!seconds) return FormatFixed(t, 3);
   const auto total = static_cast<std::int64_t>(std::llround(t));
   const std::int64_t days = total / 86400;
   const std::int64_t hours = total % 86400 / 3600;
@@ -459,7 +458,7 @@ std::string DurationText(double t, bool seconds) {
 }
 
 std::string TimeText(double t, bool geographic) {
-  return geographic ? FormatRfc3339(t) : "t = " + Fixed(t, 3);
+  return geographic ? FormatRfc3339(t) : "t = " + FormatFixed(t, 3);
 }
 
 // A bar of a round length at the map's lower left, on a pale plate.
@@ -555,7 +554,7 @@ void AppendRoute(std::string& out, const Layout& layout, const Plan& plan) {
 
 // "+13h24" since departure ("+2.41" in plain time units).
 std::string ElapsedText(double t, bool seconds) {
-  if (!seconds) return "+" + Fixed(t, 2);
+  if (!seconds) return "+" + FormatFixed(t, 2);
   const auto minutes = static_cast<std::int64_t>(std::llround(t / 60.0));
   const std::int64_t m = minutes % 60;
   return "+" + std::to_string(minutes / 60) + "h" + (m < 10 ? "0" : "") + std::to_string(m);
@@ -661,7 +660,7 @@ void AppendKey(std::string& out, double x, double y, const CurrentScale& current
   const std::string unit = geographic ? " m/s" : "";
   AppendText(out, x, y3 + 12.0, "font-size=\"10.5\"", "0");
   AppendText(out, x + bar_w, y3 + 12.0, R"(font-size="10.5" text-anchor="end")",
-             Fixed(max_speed, 2) + unit);
+             FormatFixed(max_speed, 2) + unit);
   if (max_speed > 0.0 && arrow_px >= 1.5) {
     const double ax = x + bar_w + 14.0;
     const double head = std::clamp(0.35 * arrow_px, 1.5, 7.0);
@@ -681,7 +680,7 @@ void AppendKey(std::string& out, double x, double y, const CurrentScale& current
     AppendPoint(out, {ax + arrow_px - head, y3 - 4.5 + 0.5 * head});
     out += "Z\"/>\n";
     AppendText(out, ax + arrow_px + 6.0, y3, "font-size=\"10.5\"",
-               "= " + Fixed(max_speed, 2) + unit);
+               "= " + FormatFixed(max_speed, 2) + unit);
   }
   AppendText(out, x, y3 + 26.0, R"(font-size="10.5" fill="#555")",
              geographic ? "current speed" : "current speed (field units)");
@@ -709,7 +708,7 @@ void AppendLegend(std::string& out, const Layout& layout, const SvgMapInput& inp
   AppendText(out, x, y + 38.0, "",
              "Straight line " + DistanceText((goal - start).norm(), geo) + "  \u00b7  route " +
                  DistanceText(over_ground, geo) + " over ground  \u00b7  " +
-                 (geo ? Fixed(plan.speed, 2) + " m/s" : "speed " + FormatNumber(plan.speed)) +
+                 (geo ? FormatFixed(plan.speed, 2) + " m/s" : "speed " + FormatNumber(plan.speed)) +
                  " through the water");
   std::string current = "Current: " + (plan.field.empty() ? std::string("field") : plan.field);
   if (geo) current += " at " + FormatNumber(input.depth_m) + " m";
@@ -732,8 +731,8 @@ void AppendDefs(std::string& out, const Layout& layout) {
   Attr(out, "height", layout.map_h);
   out += "/></clipPath>\n<linearGradient id=\"speed-scale\">";
   for (int k = 0; k <= 5; ++k) {
-    out += "<stop offset=\"" + Fixed(k / 5.0, 1) + "\" stop-color=\"" + svg::SpeedColour(k / 5.0) +
-           "\"/>";
+    out += "<stop offset=\"" + FormatFixed(k / 5.0, 1) + "\" stop-color=\"" +
+           svg::SpeedColour(k / 5.0) + "\"/>";
   }
   out += "</linearGradient>\n</defs>\n";
 }

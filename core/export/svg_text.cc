@@ -21,13 +21,6 @@ void AppendPx(std::string& out, double px) {
   }
 }
 
-std::string Fixed(double value, int decimals) {
-  std::array<char, 48> buffer{};
-  const auto [end, error] = std::to_chars(buffer.data(), buffer.data() + buffer.size(), value,
-                                          std::chars_format::fixed, decimals);
-  return error == std::errc() ? std::string(buffer.data(), end) : std::string("?");
-}
-
 std::string SpeedColour(double fraction) {
   // ColorBrewer YlGnBu from its fourth class on: pale enough for slack water, dark for the jet.
   static constexpr std::array<std::array<int, 3>, 6> kStops = {{{199, 233, 180},

@@ -8,8 +8,6 @@ namespace zermelo::core::svg {
 
 // Appends `px` rounded to 0.1, without a trailing ".0" ("12.3", "-4", "0").
 void AppendPx(std::string& out, double px);
-// `value` with `decimals` digits after the point ("0.30"); "?" if it does not fit.
-std::string Fixed(double value, int decimals);
 
 // "#rrggbb" of the sequential colour scale (yellow-green to dark blue) at `fraction` in [0, 1]
 // (clamped): the current arrows' colour by speed.

@@ -5,13 +5,12 @@
 #include <iostream>
 #include <sstream>
 
+#include "core/common/format.h"
+
 namespace zermelo::bench {
 
 std::string Fixed(double value, int digits) {
-  if (std::isnan(value)) return "-";
-  std::ostringstream out;
-  out << std::fixed << std::setprecision(digits) << value;
-  return out.str();
+  return std::isnan(value) ? "-" : core::FormatFixed(value, digits);
 }
 
 std::string Sci(double value, int digits, bool sign) {

@@ -9,7 +9,7 @@
 
 namespace zermelo::bench {
 
-// `value` with `digits` decimals, or "-" for NaN.
+// `value` with `digits` decimals (core::FormatFixed), or "-" for NaN: a table's empty cell.
 std::string Fixed(double value, int digits);
 // `value` in scientific notation (with a + for positives when `sign`), or "-" for NaN.
 std::string Sci(double value, int digits, bool sign = false);
