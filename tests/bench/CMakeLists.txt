@@ -1,19 +1,20 @@
+# What every benchmark program shares (bench_main.h): main() itself, the build line, timing and
+# median helpers, --repeat and --json, and the text tables.
+add_library(zermelo_bench_main STATIC bench_main.cc text_table.cc)
+target_link_libraries(zermelo_bench_main PUBLIC zermelo::core CLI11::CLI11 PRIVATE zermelo_warnings)
+
 # zermelo-bench: figures of the search family on the meandering-jet benchmark of DESIGN.md. A
 # program to run by hand (release build), not a test.
-add_executable(zermelo-bench
-  jet_bench.cc
-  refly.cc
-  text_table.cc
-)
-target_link_libraries(zermelo-bench PRIVATE
+add_executable(zermelo-bench jet_bench.cc refly.cc)
+target_link_libraries(zermelo-bench PRIVATE zermelo_bench_main
   zermelo::core CLI11::CLI11 nlohmann_json::nlohmann_json Boost::headers zermelo_warnings)
 
 # zermelo-forecast-bench: load time, memory and ns per current model call on the real forecast
 # files of ../shared/data/ocean, per interpolation scheme. Run by hand (release build); the ctest
 # below only checks that a short run works and prints valid JSON naming all five files.
 set(zermelo_ocean_data_dir "${PROJECT_SOURCE_DIR}/../shared/data/ocean")
-add_executable(zermelo-forecast-bench forecast_bench.cc text_table.cc)
-target_link_libraries(zermelo-forecast-bench PRIVATE
+add_executable(zermelo-forecast-bench forecast_bench.cc)
+target_link_libraries(zermelo-forecast-bench PRIVATE zermelo_bench_main
   zermelo::core CLI11::CLI11 nlohmann_json::nlohmann_json Boost::headers zermelo_warnings)
 target_link_libraries(zermelo-forecast-bench PRIVATE zermelo_test_paths)
 
@@ -32,47 +33,47 @@ endif()
 
 # zermelo-route-bench: smoothing and refinement of the ZA*TVE paths on the jet cases, against T*.
 # Run by hand (release build).
-add_executable(zermelo-route-bench route_bench.cc refly.cc text_table.cc)
-target_link_libraries(zermelo-route-bench PRIVATE
+add_executable(zermelo-route-bench route_bench.cc refly.cc)
+target_link_libraries(zermelo-route-bench PRIVATE zermelo_bench_main
   zermelo::core CLI11::CLI11 nlohmann_json::nlohmann_json Boost::headers zermelo_warnings)
 
 # zermelo-corridor-bench: the corridor search against the full fine search on the jet cases and
 # one real forecast (skipped when ../shared/data/ocean is absent). Run by hand (release build).
-add_executable(zermelo-corridor-bench corridor_bench.cc text_table.cc)
-target_link_libraries(zermelo-corridor-bench PRIVATE
+add_executable(zermelo-corridor-bench corridor_bench.cc)
+target_link_libraries(zermelo-corridor-bench PRIVATE zermelo_bench_main
   zermelo_plan_lib CLI11::CLI11 zermelo_warnings)
 target_link_libraries(zermelo-corridor-bench PRIVATE zermelo_test_paths)
 
 # zermelo-edge-bench: edge integration with and without steps on the forecast's breaks, on real
 # forecast plans (skipped when ../shared/data/ocean is absent). Run by hand (release build).
-add_executable(zermelo-edge-bench edge_bench.cc text_table.cc)
-target_link_libraries(zermelo-edge-bench PRIVATE
+add_executable(zermelo-edge-bench edge_bench.cc)
+target_link_libraries(zermelo-edge-bench PRIVATE zermelo_bench_main
   zermelo_plan_lib CLI11::CLI11 zermelo_warnings)
 target_link_libraries(zermelo-edge-bench PRIVATE zermelo_test_paths)
 
 # zermelo-departure-bench: the optimal departure time on the jet (P1) against a brute-force scan,
 # and its speed-up on 2 threads. Run by hand (release build).
-add_executable(zermelo-departure-bench departure_bench.cc text_table.cc)
-target_link_libraries(zermelo-departure-bench PRIVATE
+add_executable(zermelo-departure-bench departure_bench.cc)
+target_link_libraries(zermelo-departure-bench PRIVATE zermelo_bench_main
   zermelo::core CLI11::CLI11 nlohmann_json::nlohmann_json Boost::headers zermelo_warnings)
 
 # zermelo-load-bench: the planning service under load against core called directly, the
 # departure search through the server on 1 and 2 workers, and how soon a stopped plan frees its
 # worker. Run by hand (release build).
 add_executable(zermelo-load-bench server_load_bench.cc)
-target_link_libraries(zermelo-load-bench PRIVATE zermelo_server_lib CLI11::CLI11 zermelo_warnings)
+target_link_libraries(zermelo-load-bench PRIVATE zermelo_bench_main zermelo_server_lib CLI11::CLI11 zermelo_warnings)
 target_link_libraries(zermelo-load-bench PRIVATE zermelo_test_paths)
 
 # zermelo-metrics-bench: ns per recorded metrics event (Prometheus and the no-op) and one scrape's
 # cost; scripts/metrics_overhead.sh measures the same in CPU per plan. Run by hand (release build).
 add_executable(zermelo-metrics-bench metrics_bench.cc)
-target_link_libraries(zermelo-metrics-bench PRIVATE zermelo_server_lib CLI11::CLI11 zermelo_warnings)
+target_link_libraries(zermelo-metrics-bench PRIVATE zermelo_bench_main zermelo_server_lib CLI11::CLI11 zermelo_warnings)
 
 # zermelo-read-bench: a forecast's load time through netCDF-C's file access and through memory
 # (LoadForecast reads the bytes once and parses them with nc_open_mem), side by side on the real
 # files. Run by hand (release or ci build).
 add_executable(zermelo-read-bench read_bench.cc)
-target_link_libraries(zermelo-read-bench PRIVATE
+target_link_libraries(zermelo-read-bench PRIVATE zermelo_bench_main
   zermelo::core CLI11::CLI11 zermelo_warnings zermelo_test_paths)
 
 # Without ZERMELO_BUILD_BENCHMARKS the programs above are built only when asked for by name, except

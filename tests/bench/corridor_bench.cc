@@ -26,6 +26,7 @@
 #include "core/search/corridor_search.h"
 #include "core/search/search.h"
 #include "plan/forecast_options.h"
+#include "tests/bench/bench_main.h"
 #include "tests/bench/text_table.h"
 #include "tests/support/jet_cases.h"
 #include "tests/support/test_paths.h"
@@ -183,15 +184,16 @@ std::optional<std::vector<Row>> ForecastRows(const std::string& data_dir, int re
   return RunScenario(s, {5000.0, 10000.0}, repeat);
 }
 
-int Main(int argc, char** argv) {
+}  // namespace
+
+int BenchMain(int argc, char** argv) {
   CLI::App app{"Corridor search against the full fine search (jet P1-P3 and one RTOFS case)"};
   int repeat = 3;
   std::vector<double> grids = {0.1, 0.2};
   std::vector<double> widths = {0.25, 0.5, 1.0, 2.0};
   bool skip_forecast = false;
   std::string data_dir = test_paths::SharedDataDir();
-  app.add_option("--repeat", repeat, "Runs per timing; the best is kept")
-      ->check(CLI::PositiveNumber);
+  AddRepeatOption(app, repeat, "Runs per timing; the best is kept");
   app.add_option("--grids", grids, "Fine grid spacings of the jet runs");
   app.add_option("--widths", widths, "Corridor half-widths of the jet runs");
   app.add_flag("--skip-forecast", skip_forecast, "Only the jet cases");
@@ -214,14 +216,4 @@ int Main(int argc, char** argv) {
   return 0;
 }
 
-}  // namespace
 }  // namespace zermelo::bench
-
-int main(int argc, char** argv) {
-  try {
-    return zermelo::bench::Main(argc, argv);
-  } catch (const std::exception& e) {
-    std::cerr << "zermelo-corridor-bench: " << e.what() << '\n';
-    return 1;
-  }
-}

@@ -28,13 +28,12 @@
 #include "core/field/analytic_fields.h"
 #include "core/graph/grid_graph.h"
 #include "core/search/search.h"
+#include "tests/bench/bench_main.h"
 #include "tests/bench/text_table.h"
 #include "tests/support/jet_cases.h"
 
 namespace zermelo::bench {
 namespace {
-
-using Clock = std::chrono::steady_clock;
 
 constexpr int kSectors = test_support::kJetSectors;
 constexpr double kSpeed = test_support::kJetSpeed;
@@ -64,10 +63,6 @@ core::DepartureEvaluator JetEvaluator(const core::MeanderingJet& jet,
   };
 }
 
-double Seconds(Clock::time_point begin) {
-  return std::chrono::duration<double>(Clock::now() - begin).count();
-}
-
 // A pool for `threads` threads in all (the caller is one of them), or none for one thread.
 std::unique_ptr<core::ThreadPool> PoolFor(int threads) {
   return threads > 1 ? std::make_unique<core::ThreadPool>(threads - 1) : nullptr;
@@ -95,7 +90,7 @@ Scan BruteForce(const core::DepartureEvaluator& evaluate, double begin, double e
     return true;
   });
   Scan scan;
-  scan.wall_s = Seconds(started);
+  scan.wall_s = SecondsSince(started);
   scan.searches = count;
   for (int i = 0; i < count; ++i) {
     const std::optional<double>& t = times[static_cast<std::size_t>(i)];
@@ -124,7 +119,7 @@ Timed Optimize(const core::DepartureEvaluator& evaluate, const core::DepartureOp
   const core::DepartureEvaluator timed = [&](double t, const core::StopCondition& stop) {
     const Clock::time_point started = Clock::now();
     core::Result<core::DepartureEvaluation> e = evaluate(t, stop);
-    const double seconds = Seconds(started);
+    const double seconds = SecondsSince(started);
     const std::lock_guard lock(mutex);
     busy_s[std::this_thread::get_id()] += seconds;
     return e;
@@ -134,7 +129,7 @@ Timed Optimize(const core::DepartureEvaluator& evaluate, const core::DepartureOp
   const Clock::time_point started = Clock::now();
   core::Result<core::DepartureResult> result =
       core::OptimizeDeparture(timed, timed, options, pool.get());
-  const double wall_s = Seconds(started);
+  const double wall_s = SecondsSince(started);
   const double cpu_s = static_cast<double>(std::clock() - cpu_started) / CLOCKS_PER_SEC;
   if (!result.ok()) throw std::runtime_error(result.status().ToString());
   double total_s = 0.0;
@@ -146,13 +141,9 @@ Timed Optimize(const core::DepartureEvaluator& evaluate, const core::DepartureOp
   return {std::move(result).value(), wall_s, cpu_s, total_s / max_s};
 }
 
-double Median(std::vector<double> values) {
-  std::sort(values.begin(), values.end());
-  const std::size_t n = values.size();
-  return n % 2 == 1 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
-}
+}  // namespace
 
-int Main(int argc, char** argv) {
+int BenchMain(int argc, char** argv) {
   CLI::App app{"Optimal departure time on the meandering jet, P1, against a brute-force scan"};
   core::DepartureOptions options;
   options.window_begin = 0.0;
@@ -179,9 +170,8 @@ int Main(int argc, char** argv) {
   app.add_option("--brute-step", brute_step, "Step of the brute-force scan")
       ->check(CLI::PositiveNumber);
   app.add_option("--grid", grid, "Grid spacing of the planner")->check(CLI::PositiveNumber);
-  app.add_option("--repeat", repeat, "Timed optimizer runs at each thread count")
-      ->check(CLI::PositiveNumber);
-  app.add_flag("--json", json, "Print one JSON object instead of text");
+  AddRepeatOption(app, repeat, "Timed optimizer runs at each thread count");
+  AddJsonFlag(app, json, "Print one JSON object instead of text");
   CLI11_PARSE(app, argc, argv);
 
   const core::MeanderingJet jet;
@@ -292,14 +282,4 @@ int Main(int argc, char** argv) {
   return 0;
 }
 
-}  // namespace
 }  // namespace zermelo::bench
-
-int main(int argc, char** argv) {
-  try {
-    return zermelo::bench::Main(argc, argv);
-  } catch (const std::exception& e) {
-    std::cerr << "zermelo-departure-bench: " << e.what() << '\n';
-    return 1;
-  }
-}

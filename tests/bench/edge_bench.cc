@@ -19,6 +19,7 @@
 
 #include "core/search/search.h"
 #include "plan/forecast_options.h"
+#include "tests/bench/bench_main.h"
 #include "tests/bench/text_table.h"
 #include "tests/support/test_paths.h"
 
@@ -109,12 +110,13 @@ void PrintRows(const std::vector<Row>& rows, int repeat) {
       columns, rows.size());
 }
 
-int Main(int argc, char** argv) {
+}  // namespace
+
+int BenchMain(int argc, char** argv) {
   CLI::App app{"Edge integration with and without steps on the forecast's breaks"};
   int repeat = 5;
   std::string data_dir = test_paths::SharedDataDir();
-  app.add_option("--repeat", repeat, "Runs of each variant; the best wall time is kept")
-      ->check(CLI::PositiveNumber);
+  AddRepeatOption(app, repeat, "Runs of each variant; the best wall time is kept");
   app.add_option("--data-dir", data_dir, "Folder holding ocean/*.nc");
   CLI11_PARSE(app, argc, argv);
 
@@ -145,14 +147,4 @@ int Main(int argc, char** argv) {
   return 0;
 }
 
-}  // namespace
 }  // namespace zermelo::bench
-
-int main(int argc, char** argv) {
-  try {
-    return zermelo::bench::Main(argc, argv);
-  } catch (const std::exception& e) {
-    std::cerr << "zermelo-edge-bench: " << e.what() << '\n';
-    return 1;
-  }
-}

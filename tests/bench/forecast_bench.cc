@@ -47,6 +47,7 @@
 #include "core/forecast/forecast_data.h"
 #include "core/forecast/netcdf_reader.h"
 #include "core/geo/local_frame.h"
+#include "tests/bench/bench_main.h"
 #include "tests/bench/text_table.h"
 #include "tests/support/test_paths.h"
 
@@ -56,7 +57,6 @@ namespace {
 using core::AxisScheme;
 using core::InterpolationOptions;
 using core::SpaceScheme;
-using Clock = std::chrono::steady_clock;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kBytesPerMb = 1e6;
@@ -84,10 +84,6 @@ constexpr std::array<InterpolationOptions, 7> kCombos = {{
     {SpaceScheme::kBicubic, AxisScheme::kCubic, AxisScheme::kCubic},
     {SpaceScheme::kBicubic, AxisScheme::kAkima, AxisScheme::kAkima},
 }};
-
-double MsSince(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
 
 // "bilinear/linear/linear".
 std::string ComboName(const InterpolationOptions& o) {
@@ -584,7 +580,9 @@ std::size_t PeakRssBytes() {
 
 // ---- Driving ----
 
-int Main(int argc, char** argv) {
+}  // namespace
+
+int BenchMain(int argc, char** argv) {
   CLI::App app{"Load time, memory and ns per current model call on the real forecast files"};
   BenchConfig config;
   config.data_dir = test_paths::SharedDataDir() + "/ocean";
@@ -609,7 +607,7 @@ int Main(int argc, char** argv) {
                  "node nearest the grid's middle, as a planner does, and query inside it "
                  "(default: the whole file)")
       ->check(CLI::NonNegativeNumber);
-  app.add_flag("--json", json, "Print one JSON object instead of tables");
+  AddJsonFlag(app, json, "Print one JSON object instead of tables");
   CLI11_PARSE(app, argc, argv);
   if (calls_option->count() == 0) config.calls = quick ? kQuickCalls : kDefaultCalls;
   if (names.empty()) names.assign(kOceanFiles.begin(), kOceanFiles.end());
@@ -660,14 +658,4 @@ int Main(int argc, char** argv) {
   return failed ? 1 : 0;
 }
 
-}  // namespace
 }  // namespace zermelo::bench
-
-int main(int argc, char** argv) {
-  try {
-    return zermelo::bench::Main(argc, argv);
-  } catch (const std::exception& e) {
-    std::cerr << "zermelo-forecast-bench: " << e.what() << '\n';
-    return 1;
-  }
-}

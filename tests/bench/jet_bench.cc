@@ -27,6 +27,7 @@
 #include "core/field/analytic_fields.h"
 #include "core/graph/grid_graph.h"
 #include "core/search/search.h"
+#include "tests/bench/bench_main.h"
 #include "tests/bench/refly.h"
 #include "tests/bench/text_table.h"
 #include "tests/support/jet_cases.h"
@@ -385,7 +386,9 @@ std::vector<Mode> SelectedModes(bool methods, bool scaling, bool angle, bool tol
   return modes;
 }
 
-int Main(int argc, char** argv) {
+}  // namespace
+
+int BenchMain(int argc, char** argv) {
   CLI::App app{"Figures of the TVE search family on the meandering-jet benchmark (DESIGN.md)"};
   bool all = false;
   bool methods = false;
@@ -400,9 +403,8 @@ int Main(int argc, char** argv) {
   app.add_flag("--sweep-angle", angle, "Sweep zermelo_half_angle for ztve and zatve");
   app.add_flag("--sweep-tolerance", tolerance, "Sweep the edge relative_tolerance for zatve");
   app.add_flag("--quick", context.quick, "Skip tve at the two finest grids of the scaling run");
-  app.add_flag("--json", json, "Print one JSON object instead of tables");
-  app.add_option("--repeat", context.repeat, "Runs per timing; the best is kept")
-      ->check(CLI::PositiveNumber);
+  AddJsonFlag(app, json, "Print one JSON object instead of tables");
+  AddRepeatOption(app, context.repeat, "Runs per timing; the best is kept");
   CLI11_PARSE(app, argc, argv);
   if (all) methods = scaling = angle = tolerance = true;
   if (!methods && !scaling && !angle && !tolerance) methods = scaling = true;
@@ -424,14 +426,4 @@ int Main(int argc, char** argv) {
   return 0;
 }
 
-}  // namespace
 }  // namespace zermelo::bench
-
-int main(int argc, char** argv) {
-  try {
-    return zermelo::bench::Main(argc, argv);
-  } catch (const std::exception& e) {
-    std::cerr << "zermelo-bench: " << e.what() << '\n';
-    return 1;
-  }
-}

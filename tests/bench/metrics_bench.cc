@@ -15,10 +15,11 @@
 #include "core/mission/mission.h"
 #include "server/metrics.h"
 #include "server/prometheus_metrics.h"
+#include "tests/bench/bench_main.h"
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
+using zermelo::bench::Clock;
 
 // ns per call of `record`, called `events` times on each of `threads` threads at once.
 double NsPerEvent(int events, int threads, const std::function<void(int)>& record) {
@@ -35,7 +36,11 @@ double NsPerEvent(int events, int threads, const std::function<void(int)>& recor
   return ns / events;  // wall per event on each thread: contention shows as a larger figure
 }
 
-int Run(int argc, char** argv) {
+}  // namespace
+
+namespace zermelo::bench {
+
+int BenchMain(int argc, char** argv) {
   CLI::App app{"zermelo-metrics-bench: ns per recorded event, Prometheus metrics against none"};
   int events = 1000000;
   int threads = 1;
@@ -86,13 +91,4 @@ int Run(int argc, char** argv) {
   std::printf("Scrape(): %.1f us each, %zu bytes of text\n", us, bytes / kScrapes);
   return 0;
 }
-}  // namespace
-
-int main(int argc, char** argv) {
-  try {
-    return Run(argc, argv);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "zermelo-metrics-bench: %s\n", e.what());
-    return 1;
-  }
-}
+}  // namespace zermelo::bench

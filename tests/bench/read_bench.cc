@@ -20,12 +20,11 @@
 #include "core/forecast/curvilinear_reader.h"
 #include "core/forecast/load_forecast.h"
 #include "core/forecast/netcdf_reader.h"
+#include "tests/bench/bench_main.h"
 #include "tests/support/test_paths.h"
 
 namespace zermelo::bench {
 namespace {
-
-using Clock = std::chrono::steady_clock;
 
 // How LoadForecast read a file before it read the bytes into memory.
 core::Status LoadThroughTheFile(const std::string& path) {
@@ -43,11 +42,6 @@ double Ms(Clock::duration d) {
   return std::chrono::duration<double, std::milli>(d).count();
 }
 
-double Median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.size() % 2 == 1 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-}
-
 // The first bytes say the format: "CDF\1" classic, "CDF\2" 64-bit offset, "\x89HDF" netCDF-4.
 std::string Format(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -59,7 +53,9 @@ std::string Format(const std::string& path) {
   return "?";
 }
 
-int Run(int argc, char** argv) {
+}  // namespace
+
+int BenchMain(int argc, char** argv) {
   CLI::App app{"Forecast load time through netCDF-C's file access and through memory"};
   std::string dir = test_paths::SharedDataDir() + "/ocean";
   int repeat = 7;
@@ -115,14 +111,4 @@ int Run(int argc, char** argv) {
   return 0;
 }
 
-}  // namespace
 }  // namespace zermelo::bench
-
-int main(int argc, char** argv) {
-  try {
-    return zermelo::bench::Run(argc, argv);
-  } catch (const std::exception& e) {
-    std::cerr << "zermelo-read-bench: " << e.what() << "\n";
-    return 1;
-  }
-}

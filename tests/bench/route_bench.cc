@@ -24,6 +24,7 @@
 #include "core/route/refinement.h"
 #include "core/route/smoothing.h"
 #include "core/search/search.h"
+#include "tests/bench/bench_main.h"
 #include "tests/bench/refly.h"
 #include "tests/bench/text_table.h"
 #include "tests/support/jet_cases.h"
@@ -57,11 +58,6 @@ template <typename T>
 T Check(core::Result<T> result) {
   if (!result.ok()) throw std::runtime_error(result.status().ToString());
   return std::move(result).value();
-}
-
-double MsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-      .count();
 }
 
 Row RunCase(const core::MeanderingJet& jet, const JetCase& jet_case,
@@ -158,7 +154,9 @@ nlohmann::json RowJson(const Row& r) {
           {"refinement_ms", r.refinement_ms}};
 }
 
-int Main(int argc, char** argv) {
+}  // namespace
+
+int BenchMain(int argc, char** argv) {
   CLI::App app{"Smoothing and refinement on the meandering-jet cases (DESIGN.md)"};
   core::RefinementOptions options;
   int repeat = 3;
@@ -166,9 +164,8 @@ int Main(int argc, char** argv) {
   app.add_option("--max-waypoints", options.max_waypoints, "Refinement's waypoint cap");
   app.add_option("--max-iterations", options.max_iterations, "Refinement's iteration cap");
   app.add_option("--relative-tolerance", options.relative_tolerance, "Refinement's stop");
-  app.add_option("--repeat", repeat, "Runs per timing; the best is kept")
-      ->check(CLI::PositiveNumber);
-  app.add_flag("--json", json, "Print one JSON object instead of the table");
+  AddRepeatOption(app, repeat, "Runs per timing; the best is kept");
+  AddJsonFlag(app, json, "Print one JSON object instead of the table");
   CLI11_PARSE(app, argc, argv);
   if (core::Status status = options.Validate(); !status.ok()) {
     throw std::runtime_error(status.ToString());
@@ -194,14 +191,4 @@ int Main(int argc, char** argv) {
   return 0;
 }
 
-}  // namespace
 }  // namespace zermelo::bench
-
-int main(int argc, char** argv) {
-  try {
-    return zermelo::bench::Main(argc, argv);
-  } catch (const std::exception& e) {
-    std::cerr << "zermelo-route-bench: " << e.what() << '\n';
-    return 1;
-  }
-}

@@ -32,12 +32,12 @@
 #include "core/field/analytic_fields.h"
 #include "core/mission/mission.h"
 #include "server/request_conversion.h"
+#include "tests/bench/bench_main.h"
 #include "tests/server/service_fixture.h"
 
 namespace zermelo::bench {
 namespace {
 
-using Clock = std::chrono::steady_clock;
 using server::test::JetP1;
 
 struct LoadFigures {
@@ -210,7 +210,9 @@ double StopToFreeMs(bool cancel) {
   return std::chrono::duration<double, std::milli>(Clock::now() - stopped).count();
 }
 
-int Main(int argc, char** argv) {
+}  // namespace
+
+int BenchMain(int argc, char** argv) {
   CLI::App app("zermelo-load-bench: the planning service under load (run a release build)");
   double seconds = 10.0;
   int clients = 8;
@@ -228,7 +230,9 @@ int Main(int argc, char** argv) {
   v1::PlanMissionRequest request;
   *request.mutable_mission() = JetP1();
   server::BuiltinField jet{"jet", "", std::make_shared<core::MeanderingJet>()};
-  server::ResolvedForecast resolved{"jet", nullptr, &jet};
+  server::ResolvedForecast resolved;
+  resolved.id = "jet";
+  resolved.builtin = &jet;
   core::Result<core::MissionRequest> mission =
       server::ToCoreMission(request.mission(), resolved, server::ServerConfig());
   if (!mission.ok()) {
@@ -293,14 +297,4 @@ int Main(int argc, char** argv) {
   return 0;
 }
 
-}  // namespace
 }  // namespace zermelo::bench
-
-int main(int argc, char** argv) {
-  try {
-    return zermelo::bench::Main(argc, argv);
-  } catch (const std::exception& e) {
-    std::cerr << "zermelo-load-bench: " << e.what() << '\n';
-    return 1;
-  }
-}
