@@ -34,6 +34,7 @@ add_executable(core_test
   core/file_bytes_test.cc
   core/file_identity_test.cc
   core/forecast_memory_test.cc
+  core/format_test.cc
   core/grid_graph_test.cc
   core/grid_locator_test.cc
   core/jet_hard_cases_test.cc
@@ -55,6 +56,7 @@ add_executable(core_test
   core/sample_currents_test.cc
   core/search_reference_test.cc
   core/search_test.cc
+  core/status_macros_test.cc
   core/status_test.cc
   core/thread_pool_test.cc
   core/trajectory_legs_test.cc
@@ -262,9 +264,14 @@ add_executable(client_test
 target_link_libraries(client_test PRIVATE zermelo_client_lib zermelo_test_pem GTest::gtest_main
   zermelo_warnings)
 gtest_discover_tests(client_test TEST_PREFIX "client." DISCOVERY_TIMEOUT 60)
-# The one core header the client may use: safe_text, linked as its own small library.
+# The core headers the client may use: safe_text and format, each linked as its own small library.
 add_test(NAME client_has_no_core
-  COMMAND sh -c "! grep -rEn '#include *\"core/' '${PROJECT_SOURCE_DIR}/client' | grep -v '#include \"core/common/safe_text.h\"$'")
+  COMMAND sh -c "! grep -rEn '#include *\"core/' '${PROJECT_SOURCE_DIR}/client' | grep -Ev '#include \"core/common/(safe_text|format).h\"$'")
+
+# The helpers the server and the CLI share (rpc/).
+add_executable(rpc_test rpc/grpc_code_name_test.cc)
+target_link_libraries(rpc_test PRIVATE zermelo_rpc GTest::gtest_main zermelo_warnings)
+gtest_discover_tests(rpc_test DISCOVERY_TIMEOUT 60)
 
 # End to end: the real zermelo-server driven by the real zermelo CLI over loopback.
 add_test(NAME e2e_cli_server

@@ -26,7 +26,9 @@
 #include "core/search/corridor_search.h"
 #include "core/search/search.h"
 #include "plan/forecast_options.h"
+#include "tests/bench/bench_main.h"
 #include "tests/bench/text_table.h"
+#include "tests/support/jet_cases.h"
 #include "tests/support/test_paths.h"
 
 namespace zermelo::bench {
@@ -143,25 +145,13 @@ void PrintRows(const std::string& title, const std::vector<Row>& rows, int t_dig
 
 std::vector<Row> JetRows(const std::vector<double>& grids, const std::vector<double>& widths,
                          int repeat) {
-  struct JetCase {
-    const char* name;
-    core::Vec2 start;
-    core::Vec2 goal;
-    double depart_time;
-    double t_star;
-  };
-  const std::array<JetCase, 3> cases = {{
-      {"P1", {1.2, -2.0}, {8.8, 2.0}, 0.0, 8.518127515},
-      {"P2", {8.8, 0.8}, {1.2, -0.8}, 0.0, 23.255552583},
-      {"P3", {2.0, 3.6}, {7.6, -3.2}, 4.0, 11.438721795},
-  }};
   const core::MeanderingJet jet;
   std::vector<Row> rows;
-  for (const JetCase& c : cases) {
+  for (const test_support::JetCase& c : test_support::kJetCases) {
     for (const double grid : grids) {
       core::Result<core::GridGraph> graph = core::GridGraph::Create(jet.Domain(), grid, 3);
       if (!graph.ok()) throw std::runtime_error(graph.status().ToString());
-      Scenario s{c.name, {}, {}, c.t_star, kJetCoarse};
+      Scenario s{std::string(c.name), {}, {}, c.t_star, kJetCoarse};
       s.problem.graph = &*graph;
       s.problem.field = &jet;
       s.problem.start = c.start;
@@ -194,15 +184,16 @@ std::optional<std::vector<Row>> ForecastRows(const std::string& data_dir, int re
   return RunScenario(s, {5000.0, 10000.0}, repeat);
 }
 
-int Main(int argc, char** argv) {
+}  // namespace
+
+int BenchMain(int argc, char** argv) {
   CLI::App app{"Corridor search against the full fine search (jet P1-P3 and one RTOFS case)"};
   int repeat = 3;
   std::vector<double> grids = {0.1, 0.2};
   std::vector<double> widths = {0.25, 0.5, 1.0, 2.0};
   bool skip_forecast = false;
   std::string data_dir = test_paths::SharedDataDir();
-  app.add_option("--repeat", repeat, "Runs per timing; the best is kept")
-      ->check(CLI::PositiveNumber);
+  AddRepeatOption(app, repeat, "Runs per timing; the best is kept");
   app.add_option("--grids", grids, "Fine grid spacings of the jet runs");
   app.add_option("--widths", widths, "Corridor half-widths of the jet runs");
   app.add_flag("--skip-forecast", skip_forecast, "Only the jet cases");
@@ -225,14 +216,4 @@ int Main(int argc, char** argv) {
   return 0;
 }
 
-}  // namespace
 }  // namespace zermelo::bench
-
-int main(int argc, char** argv) {
-  try {
-    return zermelo::bench::Main(argc, argv);
-  } catch (const std::exception& e) {
-    std::cerr << "zermelo-corridor-bench: " << e.what() << '\n';
-    return 1;
-  }
-}

@@ -11,7 +11,6 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
-#include <iostream>
 #include <limits>
 #include <numbers>
 #include <stdexcept>
@@ -25,6 +24,7 @@
 #include "core/route/leg_flight.h"
 #include "core/route/smoothing.h"
 #include "core/search/search.h"
+#include "tests/bench/bench_main.h"
 #include "tests/bench/refly.h"
 #include "tests/bench/text_table.h"
 #include "tests/support/jet_hard_cases.h"
@@ -60,11 +60,6 @@ T Check(core::Result<T> result) {
   return std::move(result).value();
 }
 
-double MsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-      .count();
-}
-
 Row RunCase(const core::MeanderingJet& jet, const core::GridGraph& graph, const JetHardCase& c,
             const core::SearchOptions& zermelo_options, int repeat) {
   core::SearchProblem problem;
@@ -81,10 +76,10 @@ Row RunCase(const core::MeanderingJet& jet, const core::GridGraph& graph, const 
   core::SearchResult tve;
   core::SearchResult zatve;
   for (int i = 0; i < repeat; ++i) {
-    auto started = std::chrono::steady_clock::now();
+    auto started = Clock::now();
     tve = Check(core::Search(problem, tve_options));
     row.tve_ms = std::min(row.tve_ms, MsSince(started));
-    started = std::chrono::steady_clock::now();
+    started = Clock::now();
     zatve = Check(core::Search(problem, zermelo_options));
     row.zatve_ms = std::min(row.zatve_ms, MsSince(started));
   }
@@ -104,7 +99,7 @@ Row RunCase(const core::MeanderingJet& jet, const core::GridGraph& graph, const 
   context.field = &jet;
   context.cost = problem.cost;
   for (int i = 0; i < repeat; ++i) {
-    const auto started = std::chrono::steady_clock::now();
+    const auto started = Clock::now();
     const core::SmoothedPath smoothed = Check(core::SmoothPath(zatve.path, context));
     row.smoothing_ms = std::min(row.smoothing_ms, MsSince(started));
     row.smoothed_t = smoothed.path.back().time - c.depart_time;
@@ -200,7 +195,9 @@ void PrintSummary(const std::vector<Row>& rows) {
   std::printf("wall total (ms): tve %.1f, zatve %.1f, smoothing %.1f\n", tve_ms, za_ms, sm_ms);
 }
 
-int Main(int argc, char** argv) {
+}  // namespace
+
+int BenchMain(int argc, char** argv) {
   CLI::App app{"The planner on the generated hard-case set of the meandering jet (issue 15)"};
   std::uint64_t seed = test_support::kJetHardCaseSeed;
   int count = test_support::kJetHardCaseCount;
@@ -218,12 +215,11 @@ int Main(int argc, char** argv) {
   app.add_option("--widening", zermelo_options.zermelo_widening,
                  "ZA*TVE's cone widening by the current's change along an edge (0: fixed cone)")
       ->check(CLI::Range(0.0, 100.0));
-  app.add_option("--repeat", repeat, "Runs per timing; the best is kept")
-      ->check(CLI::PositiveNumber);
+  AddRepeatOption(app, repeat, "Runs per timing; the best is kept");
   CLI11_PARSE(app, argc, argv);
   zermelo_options.zermelo_half_angle_rad = half_angle_deg * std::numbers::pi / 180.0;
 
-  const auto started = std::chrono::steady_clock::now();
+  const auto started = Clock::now();
   test_support::JetHardCaseRejects rejects;
   const std::vector<JetHardCase> cases =
       Check(test_support::GenerateJetHardCases(seed, count, &rejects));
@@ -252,14 +248,4 @@ int Main(int argc, char** argv) {
   return 0;
 }
 
-}  // namespace
 }  // namespace zermelo::bench
-
-int main(int argc, char** argv) {
-  try {
-    return zermelo::bench::Main(argc, argv);
-  } catch (const std::exception& e) {
-    std::cerr << "zermelo-hard-bench: " << e.what() << '\n';
-    return 1;
-  }
-}

@@ -27,8 +27,10 @@
 #include "core/field/analytic_fields.h"
 #include "core/graph/grid_graph.h"
 #include "core/search/search.h"
+#include "tests/bench/bench_main.h"
 #include "tests/bench/refly.h"
 #include "tests/bench/text_table.h"
+#include "tests/support/jet_cases.h"
 
 namespace zermelo::bench {
 namespace {
@@ -36,28 +38,15 @@ namespace {
 using core::SearchMethod;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kReferenceGrid = 0.4;
-constexpr int kSectors = 3;
-constexpr double kSpeed = 0.5;
+constexpr double kReferenceGrid = test_support::kJetGrid;
+constexpr int kSectors = test_support::kJetSectors;
+constexpr double kSpeed = test_support::kJetSpeed;
 
 // A public case of DESIGN.md: T* from optimal control, and the exact optimum of the discrete
 // problem on the reference graph (grid 0.4, 3 sectors).
-struct JetCase {
-  std::string_view name;
-  core::Vec2 start;
-  core::Vec2 goal;
-  double depart_time;
-  double t_star;
-  double graph_optimum;
-};
-
+using test_support::JetCase;
 const std::array<JetCase, 3>& Cases() {
-  static const std::array<JetCase, 3> kCases = {{
-      {"P1", {1.2, -2.0}, {8.8, 2.0}, 0.0, 8.518127515, 8.649322},
-      {"P2", {8.8, 0.8}, {1.2, -0.8}, 0.0, 23.255552583, 23.830391},
-      {"P3", {2.0, 3.6}, {7.6, -3.2}, 4.0, 11.438721795, 11.503098},
-  }};
-  return kCases;
+  return test_support::kJetCases;
 }
 
 constexpr std::array kAllMethods = {SearchMethod::kTve, SearchMethod::kItve,
@@ -397,7 +386,9 @@ std::vector<Mode> SelectedModes(bool methods, bool scaling, bool angle, bool tol
   return modes;
 }
 
-int Main(int argc, char** argv) {
+}  // namespace
+
+int BenchMain(int argc, char** argv) {
   CLI::App app{"Figures of the TVE search family on the meandering-jet benchmark (DESIGN.md)"};
   bool all = false;
   bool methods = false;
@@ -412,9 +403,8 @@ int Main(int argc, char** argv) {
   app.add_flag("--sweep-angle", angle, "Sweep zermelo_half_angle for ztve and zatve");
   app.add_flag("--sweep-tolerance", tolerance, "Sweep the edge relative_tolerance for zatve");
   app.add_flag("--quick", context.quick, "Skip tve at the two finest grids of the scaling run");
-  app.add_flag("--json", json, "Print one JSON object instead of tables");
-  app.add_option("--repeat", context.repeat, "Runs per timing; the best is kept")
-      ->check(CLI::PositiveNumber);
+  AddJsonFlag(app, json, "Print one JSON object instead of tables");
+  AddRepeatOption(app, context.repeat, "Runs per timing; the best is kept");
   CLI11_PARSE(app, argc, argv);
   if (all) methods = scaling = angle = tolerance = true;
   if (!methods && !scaling && !angle && !tolerance) methods = scaling = true;
@@ -436,14 +426,4 @@ int Main(int argc, char** argv) {
   return 0;
 }
 
-}  // namespace
 }  // namespace zermelo::bench
-
-int main(int argc, char** argv) {
-  try {
-    return zermelo::bench::Main(argc, argv);
-  } catch (const std::exception& e) {
-    std::cerr << "zermelo-bench: " << e.what() << '\n';
-    return 1;
-  }
-}

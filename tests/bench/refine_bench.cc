@@ -24,16 +24,18 @@
 #include "core/route/refinement.h"
 #include "core/route/smoothing.h"
 #include "core/search/search.h"
+#include "tests/bench/bench_main.h"
 #include "tests/bench/refly.h"
 #include "tests/bench/text_table.h"
+#include "tests/support/jet_cases.h"
 #include "tests/support/jet_hard_cases.h"
 
 namespace zermelo::bench {
 namespace {
 
-constexpr double kGrid = 0.4;
-constexpr int kSectors = 3;
-constexpr double kSpeed = 0.5;
+constexpr double kGrid = test_support::kJetGrid;
+constexpr int kSectors = test_support::kJetSectors;
+constexpr double kSpeed = test_support::kJetSpeed;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 struct RefineBenchCase {
@@ -49,10 +51,11 @@ struct RefineBenchCase {
 // H5 along the core, H6 from edge to edge), then the generated hard-case set of issue 15
 // (tests/support/jet_hard_cases.h, "J<id>", with its T*).
 std::vector<RefineBenchCase> RefineBenchCases() {
-  std::vector<RefineBenchCase> cases = {
-      {"P1", {1.2, -2.0}, {8.8, 2.0}, 0.0, 8.518127515},
-      {"P2", {8.8, 0.8}, {1.2, -0.8}, 0.0, 23.255552583},
-      {"P3", {2.0, 3.6}, {7.6, -3.2}, 4.0, 11.438721795},
+  std::vector<RefineBenchCase> cases;
+  for (const test_support::JetCase& c : test_support::kJetCases) {
+    cases.push_back({std::string(c.name), c.start, c.goal, c.depart_time, c.t_star});
+  }
+  const std::vector<RefineBenchCase> by_hand = {
       {"H1", {3.0, -3.0}, {4.0, 3.0}, 0.0},
       {"H2", {2.0, -3.5}, {8.0, 1.085}, 0.0},
       {"H3", {1.0, 0.8}, {5.0, -3.0}, 0.0},
@@ -60,6 +63,7 @@ std::vector<RefineBenchCase> RefineBenchCases() {
       {"H5", {0.5, 1.2}, {9.5, 1.0}, 10.0},
       {"H6", {5.0, -3.8}, {5.5, 3.8}, 3.0},
   };
+  cases.insert(cases.end(), by_hand.begin(), by_hand.end());
   for (const test_support::JetHardCase& c : test_support::JetHardCases()) {
     cases.push_back({"J" + std::to_string(c.id), c.start, c.goal, c.depart_time, c.t_star});
   }
@@ -87,16 +91,11 @@ T Check(core::Result<T> result) {
   return std::move(result).value();
 }
 
-double MsSince(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
-      .count();
-}
-
 Row RunCase(const core::MeanderingJet& jet, const core::GridGraph& graph,
             const RefineBenchCase& jet_case, const core::RefinementOptions& options) {
   Row row;
   row.jet_case = jet_case;
-  auto started = std::chrono::steady_clock::now();
+  auto started = Clock::now();
   if (std::isnan(jet_case.t_star)) {
     core::ShootingOptions shooting;
     shooting.speed = kSpeed;
@@ -114,7 +113,7 @@ Row RunCase(const core::MeanderingJet& jet, const core::GridGraph& graph,
   problem.goal = jet_case.goal;
   problem.depart_time = jet_case.depart_time;
   problem.cost.speed = kSpeed;
-  started = std::chrono::steady_clock::now();
+  started = Clock::now();
   const core::SearchResult found = Check(core::Search(problem, core::SearchOptions{}));
   row.search_ms = MsSince(started);
   if (found.outcome != core::SearchOutcome::kReached) return row;
@@ -124,7 +123,7 @@ Row RunCase(const core::MeanderingJet& jet, const core::GridGraph& graph,
   context.cost = problem.cost;
   const core::SmoothedPath smoothed = Check(core::SmoothPath(found.path, context));
   row.smoothed_t = smoothed.path.back().time - jet_case.depart_time;
-  started = std::chrono::steady_clock::now();
+  started = Clock::now();
   const core::RefinedPath refined = Check(core::RefinePath(smoothed.path, context, options));
   row.refine_ms = MsSince(started);
   row.refined_t = refined.path.back().time - jet_case.depart_time;
@@ -188,7 +187,9 @@ nlohmann::json RowJson(const Row& r) {
           {"refine_ms", number(r.refine_ms)}};
 }
 
-int Main(int argc, char** argv) {
+}  // namespace
+
+int BenchMain(int argc, char** argv) {
   CLI::App app{"The refinement against the optimal-control optimum T* on jet cases"};
   core::RefinementOptions options;
   bool json = false;
@@ -197,7 +198,7 @@ int Main(int argc, char** argv) {
   app.add_option("--case", only, "Run only the case of this name");
   app.add_option("--optimal-control", options.optimal_control,
                  "Seed a second refinement from the optimal-control trajectory (true/false)");
-  app.add_flag("--json", json, "Print one JSON object instead of the table");
+  AddJsonFlag(app, json, "Print one JSON object instead of the table");
   CLI11_PARSE(app, argc, argv);
   if (core::Status status = options.Validate(); !status.ok()) {
     throw std::runtime_error(status.ToString());
@@ -223,14 +224,4 @@ int Main(int argc, char** argv) {
   return 0;
 }
 
-}  // namespace
 }  // namespace zermelo::bench
-
-int main(int argc, char** argv) {
-  try {
-    return zermelo::bench::Main(argc, argv);
-  } catch (const std::exception& e) {
-    std::cerr << "zermelo-refine-bench: " << e.what() << '\n';
-    return 1;
-  }
-}

@@ -17,6 +17,7 @@
 #include "core/field/analytic_fields.h"
 #include "core/forecast/load_forecast.h"
 #include "ocean_data.h"
+#include "tests/support/jet_cases.h"
 #include "tests/support/sanitizers.h"
 #include "tests/support/test_paths.h"
 
@@ -30,7 +31,8 @@ using ::testing::Not;
 
 const std::string kSlocumDir = test_paths::SharedDataDir() + "/slocum/";
 
-MissionRequest JetRequest(const Vec2& start = {1.2, -2.0}, const Vec2& goal = {8.8, 2.0}) {
+MissionRequest JetRequest(const Vec2& start = test_support::kJetP1.start,
+                          const Vec2& goal = test_support::kJetP1.goal) {
   MissionRequest request;
   request.source = AnalyticSource{"jet", std::make_shared<MeanderingJet>(), nullptr};
   request.start = start;
@@ -107,7 +109,7 @@ TEST(MissionTest, SmoothingRefinementAndCorridorKeepTheirPromises) {
   const MissionResult refined = Planned(smooth);
   ASSERT_EQ(refined.outcome, MissionOutcome::kReached);
   EXPECT_LE(refined.plan.travel_time, smoothed.plan.travel_time + 1e-9);
-  EXPECT_GE(refined.plan.travel_time, 8.518127515 * (1.0 - 1e-6));  // T* of DESIGN.md's P1
+  EXPECT_GE(refined.plan.travel_time, test_support::kJetP1.t_star * (1.0 - 1e-6));
   // The plan reports every stage's time: the smoothed one is smoothing's alone, the refined one
   // the plan's, and the optimal-control optimum is T* (it converged), below them all.
   const PlanStats& stats = refined.plan.stats;
@@ -116,9 +118,9 @@ TEST(MissionTest, SmoothingRefinementAndCorridorKeepTheirPromises) {
   EXPECT_EQ(stats.refined_travel_time, refined.plan.travel_time);
   EXPECT_EQ(stats.refined_waypoints, refined.plan.waypoints.size());
   ASSERT_TRUE(stats.optimal_control_travel_time.has_value());
-  EXPECT_NEAR(*stats.optimal_control_travel_time, 8.518127515, 1e-8);
+  EXPECT_NEAR(*stats.optimal_control_travel_time, test_support::kJetP1.t_star, 1e-8);
   EXPECT_EQ(stats.refinement_control, std::vector<std::string>{"used"});
-  EXPECT_LT(refined.plan.travel_time, 1.005 * 8.518127515);
+  EXPECT_LT(refined.plan.travel_time, 1.005 * test_support::kJetP1.t_star);
   EXPECT_FALSE(smoothed.plan.stats.optimal_control_travel_time.has_value());
   EXPECT_EQ(smoothed.plan.stats.refined_travel_time, 0.0);
   EXPECT_TRUE(smoothed.plan.stats.refinement_control.empty());

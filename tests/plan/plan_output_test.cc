@@ -10,6 +10,7 @@
 #include "plan/mission_output.h"
 #include "plan/plan_options.h"
 #include "plan/plan_run.h"
+#include "tests/support/jet_cases.h"
 
 namespace zermelo::plan {
 namespace {
@@ -136,7 +137,7 @@ TEST(PlanToJsonTest, RefinedPlanReportsEveryStagesTime) {
   const nlohmann::ordered_json json = Json(p);
   const nlohmann::ordered_json& refinement = json["refinement"];
   EXPECT_EQ(refinement["travel_time"].get<double>(), p.result.plan.travel_time);
-  EXPECT_NEAR(refinement["optimal_control_travel_time"].get<double>(), 8.518127515, 1e-8);
+  EXPECT_NEAR(refinement["optimal_control_travel_time"].get<double>(), test_support::kJetP1.t_star, 1e-8);
   EXPECT_EQ(refinement["control"], nlohmann::ordered_json::array({"used"}));
   EXPECT_GE(json["smoothing"]["travel_time"].get<double>(), p.result.plan.travel_time);
   std::ostringstream table;

@@ -6,6 +6,7 @@
 
 #include "server/request_conversion.h"
 #include "tests/server/service_fixture.h"
+#include "tests/support/jet_cases.h"
 
 namespace zermelo::server {
 namespace {
@@ -76,7 +77,7 @@ TEST(ResultConversionTest, ARefinedPlanSendsEveryStagesTime) {
   EXPECT_EQ(stats.refined_travel_time().field_time(), out.plan().travel_time().field_time());
   EXPECT_GE(stats.smoothed_travel_time().field_time(), stats.refined_travel_time().field_time());
   ASSERT_TRUE(stats.has_optimal_control_travel_time());
-  EXPECT_NEAR(stats.optimal_control_travel_time().field_time(), 8.518127515, 1e-8);
+  EXPECT_NEAR(stats.optimal_control_travel_time().field_time(), test_support::kJetP1.t_star, 1e-8);
   ASSERT_EQ(stats.refinement_control_size(), 1);
   EXPECT_EQ(stats.refinement_control(0), "used");
   EXPECT_LE(stats.refined_waypoints(), 20);

@@ -32,6 +32,7 @@
 #include "core/common/vec2.h"
 #include "core/control/zermelo_shooting.h"
 #include "core/field/analytic_fields.h"
+#include "tests/support/jet_cases.h"  // kJetSpeed, V of DESIGN.md
 
 namespace zermelo::test_support {
 
@@ -47,7 +48,6 @@ struct JetHardCase {
   int stratum = 0;                        // i % 6, see above
 };
 
-inline constexpr double kJetSpeed = 0.5;  // V of DESIGN.md
 inline constexpr double kEdgeMargin = 0.2;
 inline constexpr double kMinDistance = 1.6;
 inline constexpr double kTStarHorizon = 80.0;
