@@ -56,12 +56,9 @@ std::vector<RefineBenchCase> RefineBenchCases() {
     cases.push_back({std::string(c.name), c.start, c.goal, c.depart_time, c.t_star});
   }
   const std::vector<RefineBenchCase> by_hand = {
-      {"H1", {3.0, -3.0}, {4.0, 3.0}, 0.0},
-      {"H2", {2.0, -3.5}, {8.0, 1.085}, 0.0},
-      {"H3", {1.0, 0.8}, {5.0, -3.0}, 0.0},
-      {"H4", {9.0, 2.5}, {1.0, -1.0}, 6.0},
-      {"H5", {0.5, 1.2}, {9.5, 1.0}, 10.0},
-      {"H6", {5.0, -3.8}, {5.5, 3.8}, 3.0},
+      {"H1", {3.0, -3.0}, {4.0, 3.0}, 0.0}, {"H2", {2.0, -3.5}, {8.0, 1.085}, 0.0},
+      {"H3", {1.0, 0.8}, {5.0, -3.0}, 0.0}, {"H4", {9.0, 2.5}, {1.0, -1.0}, 6.0},
+      {"H5", {0.5, 1.2}, {9.5, 1.0}, 10.0}, {"H6", {5.0, -3.8}, {5.5, 3.8}, 3.0},
   };
   cases.insert(cases.end(), by_hand.begin(), by_hand.end());
   for (const test_support::JetHardCase& c : test_support::JetHardCases()) {

@@ -137,7 +137,8 @@ TEST(PlanToJsonTest, RefinedPlanReportsEveryStagesTime) {
   const nlohmann::ordered_json json = Json(p);
   const nlohmann::ordered_json& refinement = json["refinement"];
   EXPECT_EQ(refinement["travel_time"].get<double>(), p.result.plan.travel_time);
-  EXPECT_NEAR(refinement["optimal_control_travel_time"].get<double>(), test_support::kJetP1.t_star, 1e-8);
+  EXPECT_NEAR(refinement["optimal_control_travel_time"].get<double>(), test_support::kJetP1.t_star,
+              1e-8);
   EXPECT_EQ(refinement["control"], nlohmann::ordered_json::array({"used"}));
   EXPECT_GE(json["smoothing"]["travel_time"].get<double>(), p.result.plan.travel_time);
   std::ostringstream table;
