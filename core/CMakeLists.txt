@@ -22,17 +22,6 @@ add_library(zermelo_core
   cost/edge_cost.cc
   departure/departure_search.cc
   departure/travel_time_curve.cc
-  export/csv.cc
-  export/export_text.cc
-  export/geojson.cc
-  export/gpx.cc
-  export/kml.cc
-  export/plan_check.cc
-  export/seaglider_targets.cc
-  export/slocum_goto.cc
-  export/svg_map.cc
-  export/svg_text.cc
-  export/webb_ddmm.cc
   field/analytic_fields.cc
   field/axis_interpolation.cc
   field/grid_locator.cc
@@ -58,6 +47,16 @@ add_library(zermelo_core
   forecast/velocity_bound.cc
   forecast/velocity_variables.cc
   forecast/water_mask.cc
+  formats/csv.cc
+  formats/export_text.cc
+  formats/geojson.cc
+  formats/gpx.cc
+  formats/kml.cc
+  formats/seaglider_targets.cc
+  formats/slocum_goto.cc
+  formats/svg_map.cc
+  formats/svg_text.cc
+  formats/webb_ddmm.cc
   geo/local_frame.cc
   graph/corridor_obstacles.cc
   graph/grid_graph.cc
@@ -66,6 +65,7 @@ add_library(zermelo_core
   mission/mission_map.cc
   mission/mission_world.cc
   mission/sample_currents.cc
+  plan/plan_check.cc
   route/leg_flight.cc
   route/refinement.cc
   route/smoothing.cc

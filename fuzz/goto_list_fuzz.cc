@@ -1,4 +1,4 @@
-// core::ParseGotoList (core/export/slocum_goto.h): Slocum goto_lNN.ma files, from a pilot's disk
+// core::ParseGotoList (core/formats/slocum_goto.h): Slocum goto_lNN.ma files, from a pilot's disk
 // or a request's goals_goto. Properties: a parsed list holds num_waypoints finite waypoints within
 // +-180 / +-90 degrees; written back as a goto list (Webb numbers, FormatWebbDdmm) it parses to the
 // same waypoints within half a written unit; an error is INVALID_ARGUMENT "<name>:<line>: ..." and
@@ -11,8 +11,8 @@
 #include <string_view>
 
 #include "core/common/safe_text.h"
-#include "core/export/slocum_goto.h"
-#include "core/export/webb_ddmm.h"
+#include "core/formats/slocum_goto.h"
+#include "core/formats/webb_ddmm.h"
 #include "fuzz/fuzz_check.h"
 
 namespace {

@@ -1,4 +1,4 @@
-// core::ParseWebbDdmm / DecodeWebbDdmm / FormatWebbDdmm (core/export/webb_ddmm.h): the
+// core::ParseWebbDdmm / DecodeWebbDdmm / FormatWebbDdmm (core/formats/webb_ddmm.h): the
 // degrees-and-minutes numbers of goto files and Seaglider targets. The first byte picks the axis,
 // the rest is the token. Properties: a parsed value is finite and within +-90 / +-180 degrees;
 // formatted back it parses to within half a written unit (0.5e-4 minute), and formatting that is
@@ -9,7 +9,7 @@
 #include <string>
 #include <string_view>
 
-#include "core/export/webb_ddmm.h"
+#include "core/formats/webb_ddmm.h"
 #include "fuzz/fuzz_check.h"
 
 namespace {

@@ -11,7 +11,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "core/export/slocum_goto.h"
+#include "core/formats/slocum_goto.h"
 #include "core/mission/mission.h"
 #include "plan/flag_parsing.h"
 #include "plan/forecast_options.h"

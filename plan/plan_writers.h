@@ -1,5 +1,5 @@
 // The files zermelo-plan writes on request: Slocum goto lists, GeoJSON, KML, GPX, CSV, Seaglider
-// targets and the SVG map, each through core's exporters (core/export/).
+// targets and the SVG map, each through core's exporters (core/formats/).
 #pragma once
 
 #include <string>

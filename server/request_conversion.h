@@ -10,7 +10,7 @@
 #include "core/common/status.h"
 #include "core/common/vec2.h"
 #include "core/departure/departure_search.h"
-#include "core/export/slocum_goto.h"
+#include "core/formats/slocum_goto.h"
 #include "core/mission/mission.h"
 #include "server/resolved_forecast.h"
 #include "server/server_config.h"

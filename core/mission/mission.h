@@ -37,7 +37,7 @@
 #include "core/forecast/load_forecast.h"
 #include "core/geo/local_frame.h"
 #include "core/graph/obstacles.h"
-#include "core/mission/plan.h"
+#include "core/plan/plan.h"
 #include "core/route/refinement.h"
 #include "core/search/search.h"
 

@@ -1,11 +1,11 @@
 // The SVG map of a planned mission: its route over the currents and land it was planned through
-// (core/export/svg_map.h), as zermelo-plan writes it and the service returns it.
+// (core/formats/svg_map.h), as zermelo-plan writes it and the service returns it.
 #pragma once
 
 #include <string>
 
 #include "core/common/status.h"
-#include "core/export/svg_map.h"
+#include "core/formats/svg_map.h"
 #include "core/mission/mission.h"
 
 namespace zermelo::core {

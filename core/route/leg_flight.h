@@ -16,7 +16,7 @@
 #include "core/cost/edge_cost.h"
 #include "core/field/current_field.h"
 #include "core/graph/obstacles.h"
-#include "core/mission/plan.h"
+#include "core/plan/plan.h"
 
 namespace zermelo::core {
 
@@ -37,7 +37,7 @@ Status ValidateFlightContext(const FlightContext& context);
 std::optional<std::vector<double>> FlyPolyline(const std::vector<Vec2>& points, double depart_time,
                                                const FlightContext& context);
 
-// Leg descriptions for the Plan (core/mission/plan.h): duration, distance, mean heading to steer
+// Leg descriptions for the Plan (core/plan/plan.h): duration, distance, mean heading to steer
 // through the water and course over ground (clockwise from +y = north, degrees in [0, 360)), and
 // the time-averaged current, integrated along each leg (the planar frame's x is east and y north).
 // The mean heading is the direction of the time-averaged velocity through the water,

@@ -5,7 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/common/utc_time.h"
-#include "core/export/geojson.h"
+#include "core/formats/geojson.h"
 #include "tests/core/export_test_plans.h"
 
 namespace zermelo::core {

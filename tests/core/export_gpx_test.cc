@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "core/common/utc_time.h"
-#include "core/export/gpx.h"
+#include "core/formats/gpx.h"
 #include "tests/core/export_test_plans.h"
 #include "tests/core/export_xml_util.h"
 

@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "core/common/utc_time.h"
-#include "core/export/kml.h"
+#include "core/formats/kml.h"
 #include "tests/core/export_test_plans.h"
 #include "tests/core/export_xml_util.h"
 

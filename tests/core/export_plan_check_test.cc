@@ -6,13 +6,13 @@
 
 #include <gtest/gtest.h>
 
-#include "core/export/csv.h"
-#include "core/export/geojson.h"
-#include "core/export/gpx.h"
-#include "core/export/kml.h"
-#include "core/export/plan_check.h"
-#include "core/export/seaglider_targets.h"
-#include "core/export/slocum_goto.h"
+#include "core/formats/csv.h"
+#include "core/formats/geojson.h"
+#include "core/formats/gpx.h"
+#include "core/formats/kml.h"
+#include "core/formats/seaglider_targets.h"
+#include "core/formats/slocum_goto.h"
+#include "core/plan/plan_check.h"
 #include "tests/core/export_test_plans.h"
 
 namespace zermelo::core {

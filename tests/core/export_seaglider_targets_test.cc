@@ -8,8 +8,8 @@
 #include <gtest/gtest.h>
 
 #include "core/common/utc_time.h"
-#include "core/export/seaglider_targets.h"
-#include "core/export/webb_ddmm.h"
+#include "core/formats/seaglider_targets.h"
+#include "core/formats/webb_ddmm.h"
 #include "tests/core/export_test_plans.h"
 
 namespace zermelo::core {

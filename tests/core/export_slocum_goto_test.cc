@@ -7,7 +7,7 @@
 
 #include "core/common/safe_text.h"
 #include "core/common/utc_time.h"
-#include "core/export/slocum_goto.h"
+#include "core/formats/slocum_goto.h"
 #include "tests/core/export_test_plans.h"
 #include "tests/support/test_paths.h"
 

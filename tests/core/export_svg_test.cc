@@ -19,8 +19,8 @@
 #include <libxml/xpathInternals.h>
 
 #include "core/common/utc_time.h"
-#include "core/export/svg_map.h"
 #include "core/field/analytic_fields.h"
+#include "core/formats/svg_map.h"
 #include "core/graph/grid_graph.h"
 #include "core/graph/obstacles.h"
 #include "tests/core/search_test_util.h"

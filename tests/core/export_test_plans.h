@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "core/geo/local_frame.h"
-#include "core/mission/plan.h"
+#include "core/plan/plan.h"
 
 namespace zermelo::core::export_test {
 

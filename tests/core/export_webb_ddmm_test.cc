@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "core/export/webb_ddmm.h"
+#include "core/formats/webb_ddmm.h"
 
 namespace zermelo::core {
 namespace {

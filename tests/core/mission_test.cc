@@ -13,9 +13,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "core/export/slocum_goto.h"
 #include "core/field/analytic_fields.h"
 #include "core/forecast/load_forecast.h"
+#include "core/formats/slocum_goto.h"
 #include "ocean_data.h"
 #include "tests/support/jet_cases.h"
 #include "tests/support/sanitizers.h"

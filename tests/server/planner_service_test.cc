@@ -7,7 +7,7 @@
 #include <google/protobuf/util/time_util.h>
 #include <gtest/gtest.h>
 
-#include "core/export/slocum_goto.h"
+#include "core/formats/slocum_goto.h"
 #include "core/mission/mission.h"
 #include "server/request_conversion.h"
 #include "tests/server/service_fixture.h"

@@ -1,4 +1,4 @@
-#include "core/export/export_text.h"
+#include "core/formats/export_text.h"
 
 #include <algorithm>
 #include <array>

@@ -5,7 +5,7 @@
 #include <string_view>
 
 #include "core/common/status.h"
-#include "core/mission/plan.h"
+#include "core/plan/plan.h"
 
 namespace zermelo::core {
 

@@ -1,4 +1,4 @@
-#include "core/export/webb_ddmm.h"
+#include "core/formats/webb_ddmm.h"
 
 #include <array>
 #include <charconv>

@@ -1,4 +1,4 @@
-#include "core/export/svg_map.h"
+#include "core/formats/svg_map.h"
 
 #include <algorithm>
 #include <cmath>
@@ -10,8 +10,8 @@
 #include "core/common/format.h"
 #include "core/common/status_macros.h"
 #include "core/common/utc_time.h"
-#include "core/export/export_text.h"
-#include "core/export/svg_text.h"
+#include "core/formats/export_text.h"
+#include "core/formats/svg_text.h"
 
 namespace zermelo::core {
 namespace {

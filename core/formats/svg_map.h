@@ -19,7 +19,7 @@
 #include "core/field/current_field.h"
 #include "core/geo/local_frame.h"
 #include "core/graph/obstacles.h"
-#include "core/mission/plan.h"
+#include "core/plan/plan.h"
 
 namespace zermelo::core {
 

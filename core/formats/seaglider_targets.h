@@ -12,7 +12,7 @@
 #include <string>
 
 #include "core/common/status.h"
-#include "core/mission/plan.h"
+#include "core/plan/plan.h"
 
 namespace zermelo::core {
 

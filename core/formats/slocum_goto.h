@@ -13,7 +13,7 @@
 
 #include "core/common/status.h"
 #include "core/geo/local_frame.h"
-#include "core/mission/plan.h"
+#include "core/plan/plan.h"
 
 namespace zermelo::core {
 

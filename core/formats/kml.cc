@@ -1,4 +1,4 @@
-#include "core/export/kml.h"
+#include "core/formats/kml.h"
 
 #include <cstddef>
 #include <sstream>
@@ -6,8 +6,8 @@
 #include "core/common/format.h"
 #include "core/common/status_macros.h"
 #include "core/common/utc_time.h"
-#include "core/export/export_text.h"
-#include "core/export/plan_check.h"
+#include "core/formats/export_text.h"
+#include "core/plan/plan_check.h"
 
 namespace zermelo::core {
 namespace {

@@ -1,4 +1,4 @@
-#include "core/export/plan_check.h"
+#include "core/plan/plan_check.h"
 
 #include <cmath>
 #include <cstddef>

@@ -1,4 +1,4 @@
-#include "core/export/slocum_goto.h"
+#include "core/formats/slocum_goto.h"
 
 #include <algorithm>
 #include <array>
@@ -15,9 +15,9 @@
 #include "core/common/safe_text.h"
 #include "core/common/status_macros.h"
 #include "core/common/utc_time.h"
-#include "core/export/export_text.h"
-#include "core/export/plan_check.h"
-#include "core/export/webb_ddmm.h"
+#include "core/formats/export_text.h"
+#include "core/formats/webb_ddmm.h"
+#include "core/plan/plan_check.h"
 
 namespace zermelo::core {
 namespace {

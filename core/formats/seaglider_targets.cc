@@ -1,4 +1,4 @@
-#include "core/export/seaglider_targets.h"
+#include "core/formats/seaglider_targets.h"
 
 #include <cmath>
 #include <cstddef>
@@ -7,9 +7,9 @@
 #include "core/common/format.h"
 #include "core/common/status_macros.h"
 #include "core/common/utc_time.h"
-#include "core/export/export_text.h"
-#include "core/export/plan_check.h"
-#include "core/export/webb_ddmm.h"
+#include "core/formats/export_text.h"
+#include "core/formats/webb_ddmm.h"
+#include "core/plan/plan_check.h"
 
 namespace zermelo::core {
 

@@ -1,4 +1,4 @@
-#include "core/export/geojson.h"
+#include "core/formats/geojson.h"
 
 #include <cstddef>
 
@@ -6,7 +6,7 @@
 
 #include "core/common/status_macros.h"
 #include "core/common/utc_time.h"
-#include "core/export/plan_check.h"
+#include "core/plan/plan_check.h"
 
 namespace zermelo::core {
 namespace {
