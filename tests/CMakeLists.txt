@@ -209,6 +209,12 @@ target_link_libraries(zermelo_test_pem PUBLIC OpenSSL::Crypto PRIVATE zermelo_wa
 add_test(NAME core_has_no_grpc
   COMMAND sh -c "! grep -rEn '#include *[<\"](grpc|grpcpp|google/protobuf)' '${PROJECT_SOURCE_DIR}/core'")
 
+# The layers (README.md, "Structure"): every #include of core/, plan/, server/, client/ and rpc/
+# against the allowed-include table of scripts/check_layers.py; a header from a layer above fails.
+find_program(DEBIAN_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
+add_test(NAME include_layers
+  COMMAND ${DEBIAN_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/check_layers.py ${PROJECT_SOURCE_DIR})
+
 add_subdirectory(bench)
 add_subdirectory(plan)
 
@@ -280,7 +286,6 @@ add_test(NAME e2e_cli_server
     ${PROJECT_SOURCE_DIR}/../shared/data/slocum ${CMAKE_CURRENT_BINARY_DIR}/e2e)
 
 # An independent client: Debian's python3-grpcio and python3-grpc-tools against zermelo-server.
-find_program(DEBIAN_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
 add_test(NAME python_grpc_client
   COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/python/planner_client_test.py
     $<TARGET_FILE:zermelo-server> ${PROJECT_SOURCE_DIR}/proto ${CMAKE_CURRENT_BINARY_DIR}/python)
