@@ -115,7 +115,7 @@ def main(argv):
     for error in errors:
         print(error, file=sys.stderr)
     if errors:
-        print(f"check_layers: {len(errors)} wrong include(s); the table is scripts/check_layers.py",
+        print(f"check_layers: {len(errors)} error(s); the table is scripts/check_layers.py",
               file=sys.stderr)
         return 1
     print(f"check_layers: {includes} includes of {files} files follow the {len(LAYERS)} layers")
