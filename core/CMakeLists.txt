@@ -15,6 +15,7 @@ target_link_libraries(zermelo_format PRIVATE zermelo_warnings)
 add_library(zermelo_core
   common/usable_cpus.cc
   common/status.cc
+  common/termination.cc
   common/thread_pool.cc
   common/utc_time.cc
   control/trajectory_legs.cc

@@ -57,7 +57,7 @@ class Recorder {
  public:
   Recorder(const DepartureProgressCallback& progress, const StopCondition& stop,
            DepartureResult& result)
-      : progress_(progress), stop_(stop), result_(result) {}
+      : progress_(progress), stop_(stop), result_(result), sampled_(result.samples.size()) {}
 
   // One evaluation, recorded as sample `sample_index` (when sampling) or appended to the
   // refinements. Nothing when the search must abort (the reason is in status()).
@@ -71,7 +71,13 @@ class Recorder {
     } catch (const std::exception& e) {
       return Fail(Internal(std::string("departure evaluator threw: ") + e.what()));
     }
-    if (!evaluation->ok()) return Fail(evaluation->status());
+    if (!evaluation->ok()) {
+      // An evaluation cut short by the stop is no error of the evaluator: the search stops.
+      const StatusCode code = evaluation->status().code();
+      const bool stop_code =
+          code == StatusCode::kCancelled || code == StatusCode::kDeadlineExceeded;
+      return Fail(stop_code && stop_.ShouldStop() ? StopStatus(stop_) : evaluation->status());
+    }
     DepartureSample sample{.depart_time = depart_time,
                            .travel_time = (*evaluation)->travel_time,
                            .excluded_reason = (*evaluation)->excluded_reason};
@@ -89,6 +95,7 @@ class Recorder {
     ++result_.searches;
     if (stage == DepartureStage::kSampling) {
       result_.samples[Index(sample_index)] = sample;
+      sampled_[Index(sample_index)] = true;
     } else {
       result_.refinements.push_back(sample);
     }
@@ -109,6 +116,18 @@ class Recorder {
     const std::lock_guard lock(mutex_);
     return error_;
   }
+  // Whether the search ended because `stop` fired (and not for another error).
+  bool Stopped() {
+    const std::lock_guard lock(mutex_);
+    return !error_.ok() && stop_.ShouldStop() &&
+           (error_.code() == StatusCode::kCancelled ||
+            error_.code() == StatusCode::kDeadlineExceeded);
+  }
+  // Whether sample i was evaluated (a stop leaves some samples undone).
+  bool Sampled(std::size_t i) {
+    const std::lock_guard lock(mutex_);
+    return sampled_[i];
+  }
 
  private:
   bool Failed() {
@@ -127,6 +146,7 @@ class Recorder {
   std::mutex mutex_;
   Status error_;
   int planned_ = 0;
+  std::vector<bool> sampled_;
 };
 
 // "every sample is excluded: unreachable (12, first at 0), past the forecast's end (3, first at
@@ -231,6 +251,35 @@ std::vector<Refinement> PlanRefinements(const TravelTimeCurve& curve,
   return refinements;
 }
 
+// The best of everything comparable, as (travel time, departure) so ties and thread counts agree.
+std::optional<std::pair<double, double>> Best(const DepartureResult& result,
+                                              bool samples_are_candidates) {
+  std::optional<std::pair<double, double>> best;
+  const auto consider = [&](const DepartureSample& s) {
+    if (!s.travel_time) return;
+    const std::pair<double, double> key{*s.travel_time, s.depart_time};
+    if (!best || key < *best) best = key;
+  };
+  if (samples_are_candidates) std::for_each(result.samples.begin(), result.samples.end(), consider);
+  std::for_each(result.refinements.begin(), result.refinements.end(), consider);
+  return best;
+}
+
+// A search cut short by `stop` after `stage`: the best evaluation so far, or the stop's status
+// when none is feasible. Samples of a coarser graph count only when no refinement is feasible:
+// each is still a route the glider can fly.
+Result<DepartureResult> Stopped(DepartureResult result, DepartureStage stage,
+                                const DepartureOptions& options, const StopCondition& stop) {
+  std::optional<std::pair<double, double>> best = Best(result, options.samples_are_candidates);
+  if (!best) best = Best(result, true);
+  if (!best) return StopStatus(stop);
+  result.best_travel_time = best->first;
+  result.best_depart_time = best->second;
+  result.termination = StopTermination(stop);
+  result.termination_stage = stage;
+  return result;
+}
+
 }  // namespace
 
 Status DepartureOptions::Validate() const {
@@ -286,6 +335,17 @@ Result<DepartureResult> OptimizeDeparture(const DepartureEvaluator& sample,
   ParallelFor(count, pool, [&](int i) {
     return recorder.Evaluate(sample, times[Index(i)], DepartureStage::kSampling, i).has_value();
   });
+  result.samples_planned = count;
+  if (recorder.Stopped()) {
+    // Cut short while sampling: the samples done, and no curve (one through an unsampled gap would
+    // be made up).
+    std::vector<DepartureSample> done;
+    for (std::size_t i = 0; i < result.samples.size(); ++i) {
+      if (recorder.Sampled(i)) done.push_back(result.samples[i]);
+    }
+    result.samples = std::move(done);
+    return Stopped(std::move(result), DepartureStage::kSampling, options, stop);
+  }
   RETURN_IF_ERROR(recorder.status());
 
   std::vector<std::optional<double>> travel_times;
@@ -323,20 +383,14 @@ Result<DepartureResult> OptimizeDeparture(const DepartureEvaluator& sample,
     }
     return RunBrent(r, options.time_tolerance, cached, excluded_penalty, refine, recorder);
   });
-  RETURN_IF_ERROR(recorder.status());
   for (const Refinement& r : refinements) result.brackets.push_back(r.bracket);
-
-  // The best of everything comparable; (travel time, departure) so ties and thread counts agree.
-  std::optional<std::pair<double, double>> best;
-  const auto consider = [&](const DepartureSample& s) {
-    if (!s.travel_time) return;
-    const std::pair<double, double> key{*s.travel_time, s.depart_time};
-    if (!best || key < *best) best = key;
-  };
-  if (options.samples_are_candidates) {
-    std::for_each(result.samples.begin(), result.samples.end(), consider);
+  if (recorder.Stopped()) {
+    return Stopped(std::move(result), DepartureStage::kRefining, options, stop);
   }
-  std::for_each(result.refinements.begin(), result.refinements.end(), consider);
+  RETURN_IF_ERROR(recorder.status());
+
+  const std::optional<std::pair<double, double>> best =
+      Best(result, options.samples_are_candidates);
   if (!best) {
     return NotFound("no refined departure is feasible: " + ExcludedSummary(result.refinements));
   }

@@ -18,6 +18,7 @@
 
 #include "core/common/status.h"
 #include "core/common/stop_condition.h"
+#include "core/common/termination.h"
 #include "core/common/thread_pool.h"
 
 namespace zermelo::core {
@@ -89,6 +90,10 @@ struct DepartureResult {
   std::vector<std::pair<double, double>> interpolant;
   std::vector<DepartureBracket> brackets;  // the brackets refined, best interpolant value first
   int searches = 0;                        // evaluations made in all
+  int samples_planned = 0;                 // the window's samples; more than `samples` when cut
+  // kDeadline / kCancelled when `stop` cut the search short in `termination_stage`.
+  Termination termination = Termination::kCompleted;
+  DepartureStage termination_stage = DepartureStage::kRefining;
 };
 
 // Samples the travel time over the window with `sample` (in parallel on `pool`, or on the calling
@@ -97,10 +102,14 @@ struct DepartureResult {
 // may use a finer graph than `sample`). The best departure is the lowest travel time evaluated
 // (samples included when samples_are_candidates), so it is never worse than a sample; ties go to
 // the earlier departure. A minimum at the window's edge is found by Brent converging to the edge
-// and by the edge's own sample. NOT_FOUND when every sample is excluded (the message lists why);
-// CANCELLED/DEADLINE_EXCEEDED when `stop` fires; INVALID_ARGUMENT for bad options, a missing
-// evaluator or a non-finite or negative travel time; an evaluator's error as it is; INTERNAL when
-// an evaluator throws.
+// and by the edge's own sample. NOT_FOUND when every sample is excluded (the message lists why).
+// When `stop` fires it returns the best evaluation so far (`termination` says so): cut short while
+// sampling, `samples` holds only the samples done and there is no interpolant (a curve across
+// unsampled gaps would be made up); cut short in Brent's step, the curve and brackets stay. A
+// coarser sample is the best then only when no refinement is feasible. CANCELLED /
+// DEADLINE_EXCEEDED when it fires before any feasible evaluation; INVALID_ARGUMENT for bad options,
+// a missing evaluator or a non-finite or negative travel time; an evaluator's error as it is;
+// INTERNAL when an evaluator throws.
 Result<DepartureResult> OptimizeDeparture(const DepartureEvaluator& sample,
                                           const DepartureEvaluator& refine,
                                           const DepartureOptions& options, ThreadPool* pool,

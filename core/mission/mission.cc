@@ -16,6 +16,7 @@
 #include "core/common/format.h"
 #include "core/common/utc_time.h"
 #include "core/field/hold_last_field.h"
+#include "core/mission/kept_route.h"
 #include "core/mission/mission_world.h"
 #include "core/route/leg_flight.h"
 #include "core/route/smoothing.h"
@@ -181,8 +182,13 @@ class MissionRun {
   // departure search samples it.
   Result<DepartureEvaluation> EvaluateDeparture(double depart, double spacing,
                                                 const StopCondition& stop) const;
-  // The whole pipeline from `depart`: the plan, or why there is none.
+  // The whole pipeline from `depart`: the plan, or why there is none. A stop during smoothing or
+  // refinement of the last leg keeps the route so far (kApproximate); a stop before that, with
+  // no route to the last goal yet, is CANCELLED / DEADLINE_EXCEEDED.
   Result<MissionResult> PlanFrom(double depart);
+  // The kept graph route of an evaluated departure, re-flown, as an approximate plan: the departure
+  // search (or the final plan's search) was cut short in `stage`. Nothing when none was kept.
+  std::optional<Result<MissionResult>> PlanKept(double depart, MissionStage stage);
 
  private:
   struct LegSearch {
@@ -198,13 +204,25 @@ class MissionRun {
   }
   Status Describe(const std::vector<PathPoint>& path, const std::vector<std::size_t>& goal_index,
                   Plan& plan) const;
+  MissionResult StartResult(double depart) const;
+  // Travel time, legs, waypoints and warnings of a plan along `path`; the outcome from its stats.
+  Status Finish(const std::vector<PathPoint>& path, const std::vector<std::size_t>& goal_index,
+                MissionResult& out) const;
 
   const MissionRequest& request_;
   MissionGeometry geometry_;
   ProgressReporter& progress_;
   const StopCondition& stop_;
   EdgeCostOptions cost_;
+  mutable KeptRoutes kept_;  // the departure evaluations' best routes
 };
+
+// CANCELLED / DEADLINE_EXCEEDED for a stop that leaves nothing usable, naming where it fired.
+Status Stopped(const StopCondition& stop, const std::string& during) {
+  return stop.Cancelled()
+             ? Status(StatusCode::kCancelled, "cancelled during " + during)
+             : Status(StatusCode::kDeadlineExceeded, "deadline exceeded during " + during);
+}
 
 std::string GoalName(std::size_t leg) {
   return "goals[" + std::to_string(leg) + "]";
@@ -269,22 +287,31 @@ std::string MissionRun::PastForecastReason(std::size_t leg, const SearchProblem&
 Result<DepartureEvaluation> MissionRun::EvaluateDeparture(double depart, double spacing,
                                                           const StopCondition& stop) const {
   double t = depart;
-  std::uint64_t settled = 0;
+  KeptRoute route;
+  route.depart_time = depart;
+  route.spacing = spacing;
+  route.path.push_back({geometry_.start, depart});
   for (std::size_t leg = 0; leg < geometry_.goals.size(); ++leg) {
     Result<LegSearch> search = SearchLeg(leg, t, spacing, stop);
     if (!search.ok()) return search.status();
-    settled += search->result.stats.settled_vertices;
-    if (search->result.outcome == SearchOutcome::kStopped) {
-      return Status(stop.Cancelled() ? StatusCode::kCancelled : StatusCode::kDeadlineExceeded,
-                    "the departure search was stopped");
-    }
-    if (search->result.outcome != SearchOutcome::kReached) {
-      progress_.AddSettled(settled);
+    const SearchResult& found = search->result;
+    route.stats.settled_vertices += found.stats.settled_vertices;
+    route.stats.cost_function_calls += found.stats.cost_function_calls;
+    route.stats.current_model_calls += found.stats.current_model_calls;
+    route.stats.zermelo_fallback = route.stats.zermelo_fallback || found.stats.zermelo_fallback;
+    ++route.searches;
+    if (found.outcome == SearchOutcome::kStopped) return Stopped(stop, "a departure's search");
+    if (found.outcome != SearchOutcome::kReached) {
+      progress_.AddSettled(route.stats.settled_vertices);
       return DepartureEvaluation{std::nullopt, search->unreachable_reason};
     }
-    t += search->result.travel_time;
+    route.path.insert(route.path.end(), found.path.begin() + 1, found.path.end());
+    route.goal_index.push_back(route.path.size() - 1);
+    t += found.travel_time;
   }
-  progress_.AddSettled(settled);
+  progress_.AddSettled(route.stats.settled_vertices);
+  route.travel_time = t - depart;
+  kept_.Offer(route);
   return DepartureEvaluation{t - depart, ""};
 }
 
@@ -344,7 +371,7 @@ Status MissionRun::Describe(const std::vector<PathPoint>& path,
   return OkStatus();
 }
 
-Result<MissionResult> MissionRun::PlanFrom(double depart) {
+MissionResult MissionRun::StartResult(double depart) const {
   MissionResult out;
   out.world = geometry_.world;
   Plan& plan = out.plan;
@@ -352,72 +379,13 @@ Result<MissionResult> MissionRun::PlanFrom(double depart) {
   plan.field = world().name;
   plan.speed = request_.speed;
   plan.depart_time = depart;
-  std::vector<PathPoint> path{{geometry_.start, depart}};
-  std::vector<std::size_t> goal_index;
-  const auto started = Clock::now();
-  const auto legs = static_cast<double>(geometry_.goals.size());
-  bool control_every_leg = request_.refine;  // the optimal-control time of every leg is known
-  double control_sum = 0.0;
-  for (std::size_t leg = 0; leg < geometry_.goals.size(); ++leg) {
-    const std::string detail =
-        "leg " + std::to_string(leg + 1) + " of " + std::to_string(geometry_.goals.size());
-    const double t = path.back().time;
-    const double fraction = (static_cast<double>(leg) + 0.25) / legs;
-    Result<LegSearch> search =
-        SearchLeg(leg, t, request_.grid_spacing, stop_, [&](std::uint64_t settled) {
-          progress_.ReportLive(MissionStage::kSearching, fraction, settled, detail);
-        });
-    if (!search.ok()) return search.status();
-    const SearchResult& found = search->result;
-    ++plan.stats.searches;
-    plan.stats.cost_function_calls += found.stats.cost_function_calls;
-    plan.stats.current_model_calls += found.stats.current_model_calls;
-    plan.stats.settled_vertices += found.stats.settled_vertices;
-    plan.stats.zermelo_fallback = plan.stats.zermelo_fallback || found.stats.zermelo_fallback;
-    progress_.Report(MissionStage::kSearching, (static_cast<double>(leg) + 0.5) / legs,
-                     found.stats.settled_vertices, detail);
-    if (found.outcome != SearchOutcome::kReached) {
-      out.outcome = found.outcome == SearchOutcome::kStopped ? MissionOutcome::kStopped
-                                                             : MissionOutcome::kUnreachable;
-      out.reason = found.outcome == SearchOutcome::kStopped
-                       ? "stopped by the deadline or a cancellation during " + detail
-                       : search->unreachable_reason;
-      plan.waypoints.clear();
-      return out;
-    }
-    plan.stats.graph_waypoints += found.path.size() - (leg == 0 ? 0 : 1);
-    plan.stats.graph_travel_time += found.travel_time;
-    std::vector<PathPoint> leg_path = found.path;
-    const std::size_t shared = leg == 0 ? 0 : 1;  // a leg's start is the previous leg's goal
-    if (request_.smooth) {
-      progress_.Report(MissionStage::kSmoothing, (static_cast<double>(leg) + 0.6) / legs, 0,
-                       detail);
-      Result<SmoothedPath> smoothed = SmoothPath(leg_path, Flight(), stop_);
-      if (!smoothed.ok()) return smoothed.status();
-      leg_path = std::move(smoothed->path);
-      plan.stats.smoothed_waypoints += leg_path.size() - shared;
-      plan.stats.smoothed_travel_time += leg_path.back().time - leg_path.front().time;
-    }
-    if (request_.refine) {
-      progress_.Report(MissionStage::kRefining, (static_cast<double>(leg) + 0.8) / legs, 0, detail);
-      Result<RefinedPath> refined = RefinePath(leg_path, Flight(), request_.refinement, stop_);
-      if (!refined.ok()) return refined.status();
-      leg_path = std::move(refined->path);
-      plan.stats.refined_waypoints += leg_path.size() - shared;
-      plan.stats.refined_travel_time += leg_path.back().time - leg_path.front().time;
-      if (const std::optional<double>& control = refined->stats.control_travel_time) {
-        control_sum += *control;
-      } else {
-        control_every_leg = false;
-      }
-      plan.stats.refinement_control.emplace_back(ControlSeedName(refined->stats.control));
-    }
-    path.insert(path.end(), leg_path.begin() + 1, leg_path.end());
-    goal_index.push_back(path.size() - 1);
-  }
-  if (control_every_leg) plan.stats.optimal_control_travel_time = control_sum;
-  plan.stats.wall_s = std::chrono::duration<double>(Clock::now() - started).count();
-  plan.travel_time = path.back().time - depart;
+  return out;
+}
+
+Status MissionRun::Finish(const std::vector<PathPoint>& path,
+                          const std::vector<std::size_t>& goal_index, MissionResult& out) const {
+  Plan& plan = out.plan;
+  plan.travel_time = path.back().time - plan.depart_time;
   if (Status s = Describe(path, goal_index, plan); !s.ok()) return s;
   plan.warnings.insert(plan.warnings.end(), world().warnings.begin(), world().warnings.end());
   const double end = world().forecast_span.end;
@@ -426,8 +394,133 @@ Result<MissionResult> MissionRun::PlanFrom(double depart) {
                             ": from then on the plan holds its last step's currents (arrival " +
                             FormatTime(plan.arrival_time()) + ")");
   }
-  out.outcome = MissionOutcome::kReached;
+  const bool stopped = IsStop(plan.stats.termination);
+  out.outcome = stopped ? MissionOutcome::kApproximate : MissionOutcome::kReached;
+  if (stopped) {
+    out.reason =
+        std::string(plan.stats.termination == Termination::kCancelled ? "cancelled"
+                                                                      : "deadline exceeded") +
+        " during " + std::string(MissionStageName(plan.stats.termination_stage)) +
+        ": the route found until then, flyable but not the full pipeline's";
+  }
+  return OkStatus();
+}
+
+Result<MissionResult> MissionRun::PlanFrom(double depart) {
+  MissionResult out = StartResult(depart);
+  Plan& plan = out.plan;
+  std::vector<PathPoint> path{{geometry_.start, depart}};
+  std::vector<std::size_t> goal_index;
+  const auto started = Clock::now();
+  const std::size_t leg_count = geometry_.goals.size();
+  const auto legs = static_cast<double>(leg_count);
+  bool control_every_leg = request_.refine;  // the optimal-control time of every leg is known
+  double control_sum = 0.0;
+  PlanStats& stats = plan.stats;
+  // A stop in the smoothing or refinement of a leg before the last leaves no route to the last
+  // goal: the later legs are not searched.
+  const auto stopped_before_last = [&](const std::string& detail) {
+    return Stopped(stop_, std::string(MissionStageName(stats.termination_stage)) + " of " + detail +
+                              ", before the later legs were searched");
+  };
+  for (std::size_t leg = 0; leg < leg_count; ++leg) {
+    const std::string detail =
+        "leg " + std::to_string(leg + 1) + " of " + std::to_string(leg_count);
+    const double t = path.back().time;
+    const double fraction = (static_cast<double>(leg) + 0.25) / legs;
+    Result<LegSearch> search =
+        SearchLeg(leg, t, request_.grid_spacing, stop_, [&](std::uint64_t settled) {
+          progress_.ReportLive(MissionStage::kSearching, fraction, settled, detail);
+        });
+    if (!search.ok()) return search.status();
+    const SearchResult& found = search->result;
+    ++stats.searches;
+    stats.cost_function_calls += found.stats.cost_function_calls;
+    stats.current_model_calls += found.stats.current_model_calls;
+    stats.settled_vertices += found.stats.settled_vertices;
+    stats.zermelo_fallback = stats.zermelo_fallback || found.stats.zermelo_fallback;
+    stats.termination_stage = MissionStage::kSearching;
+    progress_.Report(MissionStage::kSearching, (static_cast<double>(leg) + 0.5) / legs,
+                     found.stats.settled_vertices, detail);
+    // Stopped in the graph search: no route to this goal, nothing usable.
+    if (found.outcome == SearchOutcome::kStopped) return Stopped(stop_, "the search of " + detail);
+    if (found.outcome == SearchOutcome::kUnreachable) {
+      out.outcome = MissionOutcome::kUnreachable;
+      out.reason = search->unreachable_reason;
+      plan.waypoints.clear();
+      return out;
+    }
+    stats.graph_waypoints += found.path.size() - (leg == 0 ? 0 : 1);
+    stats.graph_travel_time += found.travel_time;
+    std::vector<PathPoint> leg_path = found.path;
+    const std::size_t shared = leg == 0 ? 0 : 1;  // a leg's start is the previous leg's goal
+    if (request_.smooth) {
+      stats.termination_stage = MissionStage::kSmoothing;
+      progress_.Report(MissionStage::kSmoothing, (static_cast<double>(leg) + 0.6) / legs, 0,
+                       detail);
+      // Re-flown from the first point even when stopped at once: the graph route, flyable.
+      Result<SmoothedPath> smoothed = SmoothPath(leg_path, Flight(), stop_);
+      if (!smoothed.ok()) return smoothed.status();
+      leg_path = std::move(smoothed->path);
+      stats.smoothed_waypoints += leg_path.size() - shared;
+      stats.smoothed_travel_time += leg_path.back().time - leg_path.front().time;
+      stats.termination = smoothed->stats.termination;
+    }
+    if (request_.refine && !IsStop(stats.termination)) {
+      stats.termination_stage = MissionStage::kRefining;
+      progress_.Report(MissionStage::kRefining, (static_cast<double>(leg) + 0.8) / legs, 0, detail);
+      Result<RefinedPath> refined = RefinePath(leg_path, Flight(), request_.refinement, stop_);
+      if (!refined.ok()) return refined.status();
+      leg_path = std::move(refined->path);
+      stats.refined_waypoints += leg_path.size() - shared;
+      stats.refined_travel_time += leg_path.back().time - leg_path.front().time;
+      if (const std::optional<double>& control = refined->stats.control_travel_time) {
+        control_sum += *control;
+      } else {
+        control_every_leg = false;
+      }
+      stats.refinement_control.emplace_back(ControlSeedName(refined->stats.control));
+      if (refined->stats.termination != Termination::kCompleted) {
+        stats.termination = refined->stats.termination;  // a stop, or the iteration cap
+      }
+    } else if (request_.refine) {
+      control_every_leg = false;  // stopped before this leg's refinement
+    }
+    if (IsStop(stats.termination) && leg + 1 < leg_count) return stopped_before_last(detail);
+    path.insert(path.end(), leg_path.begin() + 1, leg_path.end());
+    goal_index.push_back(path.size() - 1);
+  }
+  if (control_every_leg) stats.optimal_control_travel_time = control_sum;
+  stats.wall_s = std::chrono::duration<double>(Clock::now() - started).count();
+  if (Status s = Finish(path, goal_index, out); !s.ok()) return s;
   progress_.Report(MissionStage::kSearching, 1.0, 0, "done");
+  return out;
+}
+
+std::optional<Result<MissionResult>> MissionRun::PlanKept(double depart, MissionStage stage) {
+  const std::optional<KeptRoute> kept = kept_.Leaving(depart);
+  if (!kept) return std::nullopt;
+  MissionResult out = StartResult(depart);
+  PlanStats& stats = out.plan.stats;
+  stats.searches = kept->searches;
+  stats.cost_function_calls = kept->stats.cost_function_calls;
+  stats.current_model_calls = kept->stats.current_model_calls;
+  stats.settled_vertices = kept->stats.settled_vertices;
+  stats.zermelo_fallback = kept->stats.zermelo_fallback;
+  stats.graph_waypoints = kept->path.size();
+  stats.graph_travel_time = kept->travel_time;
+  stats.termination = StopTermination(stop_);
+  stats.termination_stage = stage;
+  // Re-flown, as every plan is: the times are the flight's, not the graph's.
+  std::vector<Vec2> points;
+  points.reserve(kept->path.size());
+  for (const PathPoint& p : kept->path) points.push_back(p.position);
+  const std::optional<std::vector<double>> times = FlyPolyline(points, depart, Flight());
+  if (!times) return Result<MissionResult>(Internal("the kept departure route cannot be re-flown"));
+  std::vector<PathPoint> path;
+  path.reserve(points.size());
+  for (std::size_t i = 0; i < points.size(); ++i) path.push_back({points[i], (*times)[i]});
+  if (Status s = Finish(path, kept->goal_index, out); !s.ok()) return Result<MissionResult>(s);
   return out;
 }
 
@@ -459,26 +552,10 @@ std::string_view MissionOutcomeName(MissionOutcome outcome) {
   switch (outcome) {
     case MissionOutcome::kReached:
       return "reached";
+    case MissionOutcome::kApproximate:
+      return "approximate";
     case MissionOutcome::kUnreachable:
       return "unreachable";
-    case MissionOutcome::kStopped:
-      return "stopped";
-  }
-  return "unknown";
-}
-
-std::string_view MissionStageName(MissionStage stage) {
-  switch (stage) {
-    case MissionStage::kPreparing:
-      return "preparing";
-    case MissionStage::kSearching:
-      return "searching";
-    case MissionStage::kSmoothing:
-      return "smoothing";
-    case MissionStage::kRefining:
-      return "refining";
-    case MissionStage::kDeparture:
-      return "departure";
   }
   return "unknown";
 }
@@ -534,11 +611,28 @@ Result<MissionResult> PlanMission(const MissionRequest& request, ThreadPool* poo
   };
   Result<DepartureResult> best = OptimizeDeparture(sample, refine, options, pool, on_sample, stop);
   if (!best.ok()) return best.status();
-  Result<MissionResult> planned = run.PlanFrom(best->best_depart_time);
-  if (!planned.ok()) return planned.status();
-  planned->plan.stats.searches += static_cast<std::size_t>(best->searches);
-  planned->departure = std::move(best).value();
-  return planned;
+  // Cut short (during the departure search, or in the final plan's search): the best
+  // departure's own evaluated route, re-flown.
+  std::optional<Result<MissionResult>> planned;
+  if (IsStop(best->termination)) {
+    planned = run.PlanKept(best->best_depart_time, MissionStage::kDeparture);
+  } else {
+    planned = run.PlanFrom(best->best_depart_time);
+    const StatusCode code = planned->ok() ? StatusCode::kOk : planned->status().code();
+    if ((code == StatusCode::kCancelled || code == StatusCode::kDeadlineExceeded) &&
+        stop.ShouldStop()) {
+      if (std::optional<Result<MissionResult>> kept =
+              run.PlanKept(best->best_depart_time, MissionStage::kSearching)) {
+        planned = std::move(kept);
+      }
+    }
+  }
+  if (!planned) return Internal("no route was kept for the best departure");
+  if (!planned->ok()) return planned->status();
+  MissionResult& result = planned->value();
+  result.plan.stats.searches += static_cast<std::size_t>(best->searches);
+  result.departure = std::move(best).value();
+  return std::move(result);
 }
 
 }  // namespace zermelo::core

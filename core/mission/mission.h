@@ -14,7 +14,8 @@
 // wa_RTOFS_global.nc", "speed: must be positive (got 0)", "goals[0]: the same point as the
 // start"); OUT_OF_RANGE for a time outside the
 // forecast; CANCELLED / DEADLINE_EXCEEDED when `stop` fires before anything usable. A route that
-// does not exist is not an error but an outcome (kUnreachable, with the reason). Thread-safe: the
+// does not exist is not an error but an outcome (kUnreachable, with the reason); nor is a stop
+// after a route exists (kApproximate, keeping it). Thread-safe: the
 // request's field is only read, so many missions may run at once over one loaded forecast.
 #pragma once
 
@@ -29,6 +30,7 @@
 
 #include "core/common/status.h"
 #include "core/common/stop_condition.h"
+#include "core/common/termination.h"
 #include "core/common/thread_pool.h"
 #include "core/departure/departure_search.h"
 #include "core/field/current_field.h"
@@ -107,7 +109,13 @@ struct MissionRequest {
   double max_vertices = 4.0e6;  // per leg graph: a limit on memory and time
 };
 
-enum class MissionOutcome { kReached, kUnreachable, kStopped };
+// OMPL's PlannerStatus in this planner's words. kReached is OMPL's EXACT (every stage asked for
+// ran to its end), kApproximate a StopCondition that fired during smoothing, refinement or a
+// departure search after a route existed (the plan is that route, re-flown to the last goal;
+// plan.stats.termination says why and where), kUnreachable OMPL's INFEASIBLE. A stop before
+// any route exists is no outcome but CANCELLED / DEADLINE_EXCEEDED.
+enum class MissionOutcome { kReached, kApproximate, kUnreachable };
+// "reached", "approximate", "unreachable": the one spelling (the proto's OUTCOME_ names agree).
 std::string_view MissionOutcomeName(MissionOutcome outcome);
 
 // The pieces a plan was flown through, kept for exports that draw it (the SVG map).
@@ -126,14 +134,11 @@ struct MissionWorld {
 
 struct MissionResult {
   MissionOutcome outcome = MissionOutcome::kUnreachable;
-  std::string reason;                        // why not reached; empty when reached
-  Plan plan;                                 // waypoints empty unless reached
+  std::string reason;  // why unreachable, or why approximate; empty when reached
+  Plan plan;           // waypoints empty when unreachable
   std::optional<DepartureResult> departure;  // with a departure window
   std::shared_ptr<const MissionWorld> world;
 };
-
-enum class MissionStage { kPreparing, kSearching, kSmoothing, kRefining, kDeparture };
-std::string_view MissionStageName(MissionStage stage);
 
 struct MissionProgress {
   MissionStage stage = MissionStage::kPreparing;

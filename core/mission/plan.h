@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "core/common/termination.h"
 #include "core/common/vec2.h"
 #include "core/geo/local_frame.h"
 
@@ -56,6 +57,9 @@ struct PlanStats {
   std::uint64_t settled_vertices = 0;
   double wall_s = 0.0;
   bool zermelo_fallback = false;  // a search's Zermelo pruning left the goal unreached
+  // Why planning ended, and in which stage (the one that was cut short, or the last one run).
+  Termination termination = Termination::kCompleted;
+  MissionStage termination_stage = MissionStage::kSearching;
 };
 
 struct Plan {

@@ -39,7 +39,10 @@ class Refiner {
   void Run(RefinementStats& stats) {
     while (true) {
       const Exit exit = Optimise(stats);
-      if (exit == Exit::kStopped) stats.stopped = true;
+      if (exit == Exit::kStopped) stats.termination = StopTermination(stop_);
+      if (exit == Exit::kIterations && !IsStop(stats.termination)) {
+        stats.termination = Termination::kIterationCap;
+      }
       if (exit != Exit::kConverged || static_cast<int>(points_.size()) >= options_.max_waypoints) {
         break;
       }
@@ -289,10 +292,10 @@ std::optional<Route> ControlRoute(const Route& best, const FlightContext& contex
   const Result<OptimalTrajectory> optimum =
       SolveZermelo(*context.field, start, goal, depart, shooting, stop);
   if (!optimum.ok()) {
-    stats.control = optimum.status().code() == StatusCode::kCancelled ||
-                            optimum.status().code() == StatusCode::kDeadlineExceeded
-                        ? ControlSeed::kOff
-                        : ControlSeed::kNotConverged;
+    const bool stopped = optimum.status().code() == StatusCode::kCancelled ||
+                         optimum.status().code() == StatusCode::kDeadlineExceeded;
+    if (stopped) stats.termination = StopTermination(stop);
+    stats.control = stopped ? ControlSeed::kOff : ControlSeed::kNotConverged;
     stats.control_detail = optimum.status().message();
     return std::nullopt;
   }
@@ -321,7 +324,9 @@ std::optional<Route> ControlRoute(const Route& best, const FlightContext& contex
   stats.legs_flown += polish.legs_flown;
   stats.current_model_calls += polish.current_model_calls;
   stats.splits += polish.splits;
-  stats.stopped = stats.stopped || polish.stopped;
+  if (IsStop(polish.termination) || stats.termination == Termination::kCompleted) {
+    stats.termination = polish.termination;  // a stop wins, then the iteration cap
+  }
   if (!(refiner.times().back() < best.times.back())) {
     stats.control = ControlSeed::kNotFaster;
     return std::nullopt;
@@ -394,9 +399,13 @@ Result<RefinedPath> RefinePath(const std::vector<PathPoint>& path, const FlightC
   RefinedPath result;
   refiner.Run(result.stats);
   if (refiner.times().back() < best.times.back()) best = {refiner.points(), refiner.times()};
-  if (options.optimal_control && best.points.size() >= 2 && !stop.ShouldStop()) {
-    std::optional<Route> control = ControlRoute(best, context, options, stop, result.stats);
-    if (control) best = std::move(*control);
+  if (options.optimal_control && best.points.size() >= 2) {
+    if (stop.ShouldStop()) {
+      result.stats.termination = StopTermination(stop);  // the control seed was never tried
+    } else if (std::optional<Route> control =
+                   ControlRoute(best, context, options, stop, result.stats)) {
+      best = std::move(*control);
+    }
   }
   result.path.reserve(best.points.size());
   for (std::size_t i = 0; i < best.points.size(); ++i) {

@@ -29,6 +29,7 @@
 
 #include "core/common/status.h"
 #include "core/common/stop_condition.h"
+#include "core/common/termination.h"
 #include "core/route/leg_flight.h"
 #include "core/search/search.h"
 
@@ -65,8 +66,10 @@ struct RefinementStats {
   int iterations = 0;  // quasi-Newton iterations (each one gradient and one line search)
   std::uint64_t legs_flown = 0;
   std::uint64_t current_model_calls = 0;
-  int splits = 0;        // times legs were split to add waypoints
-  bool stopped = false;  // `stop` fired: the path is the best found until then
+  int splits = 0;  // times legs were split to add waypoints
+  // kDeadline / kCancelled when `stop` fired (the path is the best found until then);
+  // kIterationCap when max_iterations ran out before convergence.
+  Termination termination = Termination::kCompleted;
   ControlSeed control = ControlSeed::kOff;
   // The optimal-control trajectory's travel time, where the solver converged on one that keeps
   // clear of obstacles and inside the domain: a bound no route of straight legs can beat.
@@ -84,8 +87,8 @@ struct RefinedPath {
 // max_waypoints points (when the input has more, it may keep the input's count); no leg touches an
 // obstacle; start and goal unchanged. INVALID_ARGUMENT for bad options or context, a path of fewer
 // than 2 points or one that cannot be flown. When `stop` fires it returns the best path so far
-// (stats.stopped): the input is always a usable answer. Not slower than the BFGS route either: the
-// control route replaces it only when it re-flies faster.
+// (stats.termination): the input is always a usable answer. Not slower than the BFGS route either:
+// the control route replaces it only when it re-flies faster.
 Result<RefinedPath> RefinePath(const std::vector<PathPoint>& path, const FlightContext& context,
                                const RefinementOptions& options, const StopCondition& stop = {});
 

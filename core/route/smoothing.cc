@@ -91,7 +91,10 @@ Result<SmoothedPath> SmoothPath(const std::vector<PathPoint>& path, const Flight
   std::size_t before = 0;
   while (route.points.size() != before) {
     before = route.points.size();
-    if (!SmoothPass(route, flyer, slack, latest, stop)) return StopStatus(stop);
+    if (!SmoothPass(route, flyer, slack, latest, stop)) {
+      result.stats.termination = StopTermination(stop);
+      break;
+    }
     ++result.stats.passes;
   }
   result.path.reserve(route.points.size());

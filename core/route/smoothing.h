@@ -20,6 +20,7 @@
 
 #include "core/common/status.h"
 #include "core/common/stop_condition.h"
+#include "core/common/termination.h"
 #include "core/route/leg_flight.h"
 #include "core/search/search.h"
 
@@ -29,6 +30,8 @@ struct SmoothingStats {
   int passes = 0;
   std::uint64_t legs_flown = 0;           // EdgeCost calls
   std::uint64_t current_model_calls = 0;  // CMC
+  // kDeadline / kCancelled when `stop` fired: the path is the one merged until then.
+  Termination termination = Termination::kCompleted;
 };
 
 struct SmoothedPath {
@@ -41,8 +44,10 @@ struct SmoothedPath {
 // later (check V), until the waypoint count stops changing; merged legs never touch an obstacle.
 // The result is never slower than `path` (re-flown in `context`). INVALID_ARGUMENT for a path with
 // fewer than 2 points, non-finite points, a path that cannot be flown in `context`, or a bad
-// context; CANCELLED/DEADLINE_EXCEEDED when `stop` fires. Only path.front().time is used: the
-// other times are re-flown.
+// context. When `stop` fires it returns the path merged so far (stats.termination says so): every
+// accepted merge keeps the path consistent and no later at the goal, so it is always flyable
+// (the input itself, re-flown, when no merge was made). Only path.front().time is used: the other
+// times are re-flown.
 Result<SmoothedPath> SmoothPath(const std::vector<PathPoint>& path, const FlightContext& context,
                                 const StopCondition& stop = {});
 

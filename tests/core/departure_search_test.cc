@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <future>
+#include <limits>
 #include <numbers>
 #include <stop_token>
 #include <string>
@@ -214,7 +215,8 @@ TEST(DepartureSearchTest, FinishesWhenCalledFromTheOnlyPoolThread) {
   EXPECT_NEAR(r->best_depart_time, kFirstWell, 2e-3);
 }
 
-TEST(DepartureSearchTest, CancelledWhenTheStopFires) {
+// Cut short while sampling: the best of the samples done, those samples only, and no curve.
+TEST(DepartureSearchTest, AStopWhileSamplingKeepsTheBestSampleSoFar) {
   std::stop_source source;
   std::atomic<int> calls{0};
   const DepartureEvaluator f = [&](double t, const StopCondition& /*stop*/) {
@@ -224,15 +226,55 @@ TEST(DepartureSearchTest, CancelledWhenTheStopFires) {
   ThreadPool pool(2);
   const Result<DepartureResult> result =
       OptimizeDeparture(f, f, TwoWellsOptions(), &pool, {}, StopCondition(source.get_token()));
-  ASSERT_FALSE(result.ok());
-  EXPECT_EQ(result.status().code(), StatusCode::kCancelled);
-  EXPECT_LT(calls.load(), 13);  // it did not go on sampling
+  ASSERT_TRUE(result.ok()) << result.status().ToString();
+  EXPECT_EQ(result->termination, Termination::kCancelled);
+  EXPECT_EQ(result->termination_stage, DepartureStage::kSampling);
+  EXPECT_LT(calls.load(), 13);                                        // it did not go on sampling
+  ASSERT_EQ(static_cast<int>(result->samples.size()), calls.load());  // the ones done
+  EXPECT_LT(static_cast<int>(result->samples.size()), result->samples_planned);
+  EXPECT_TRUE(result->interpolant.empty());
+  EXPECT_TRUE(result->refinements.empty());
+  double best = std::numeric_limits<double>::infinity();
+  for (const DepartureSample& s : result->samples) {
+    ASSERT_TRUE(s.travel_time.has_value());
+    EXPECT_EQ(*s.travel_time, TwoWells(s.depart_time));  // a sample that was evaluated
+    best = std::min(best, *s.travel_time);
+  }
+  EXPECT_EQ(result->best_travel_time, best);
+  EXPECT_EQ(TwoWells(result->best_depart_time), best);
 
+  // Stopped before any evaluation: nothing usable, a status.
   const Result<DepartureResult> late = OptimizeDeparture(
       f, f, TwoWellsOptions(), nullptr, {},
       StopCondition::WithDeadline(StopCondition::Clock::now() - std::chrono::seconds(1)));
   ASSERT_FALSE(late.ok());
   EXPECT_EQ(late.status().code(), StatusCode::kDeadlineExceeded);
+}
+
+// Cut short in Brent's step: every sample and the curve stay, the best is the best evaluated.
+TEST(DepartureSearchTest, AStopWhileRefiningKeepsTheCurve) {
+  std::stop_source source;
+  const DepartureEvaluator sample = [](double t, const StopCondition& /*stop*/) {
+    return Result<DepartureEvaluation>(DepartureEvaluation::Reached(TwoWells(t)));
+  };
+  int refinements = 0;
+  const DepartureEvaluator refine = [&](double t, const StopCondition& /*stop*/) {
+    if (++refinements == 2) source.request_stop();
+    return Result<DepartureEvaluation>(DepartureEvaluation::Reached(TwoWells(t)));
+  };
+  const DepartureOptions options = TwoWellsOptions();
+  const Result<DepartureResult> result =
+      OptimizeDeparture(sample, refine, options, nullptr, {}, StopCondition(source.get_token()));
+  ASSERT_TRUE(result.ok()) << result.status().ToString();
+  EXPECT_EQ(result->termination, Termination::kCancelled);
+  EXPECT_EQ(result->termination_stage, DepartureStage::kRefining);
+  EXPECT_EQ(static_cast<int>(result->samples.size()), result->samples_planned);
+  EXPECT_FALSE(result->interpolant.empty());
+  EXPECT_EQ(refinements, 2);
+  double best = std::numeric_limits<double>::infinity();
+  for (const DepartureSample& s : result->samples) best = std::min(best, *s.travel_time);
+  for (const DepartureSample& s : result->refinements) best = std::min(best, *s.travel_time);
+  EXPECT_EQ(result->best_travel_time, best);
 }
 
 TEST(DepartureSearchTest, AnEvaluatorErrorAbortsTheSearch) {

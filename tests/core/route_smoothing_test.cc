@@ -119,19 +119,31 @@ TEST(SmoothPathTest, BadInputsAreErrorsThatNameTheField) {
   EXPECT_EQ(SmoothPath(outside, context).status().code(), StatusCode::kInvalidArgument);
 }
 
-TEST(SmoothPathTest, StopConditionIsHonoured) {
+// A stop keeps the work: the path merged so far, re-flown (here, stopped before the first
+// merge, the input re-flown), and the termination says which stop it was.
+TEST(SmoothPathTest, AStopReturnsThePathSoFar) {
   const UniformCurrent still(Vec2::Zero(), kSquare);
   FlightContext context;
   context.field = &still;
+  context.cost.speed = 0.5;
   const std::vector<PathPoint> path = {{Vec2(1, 1), 0.0}, {Vec2(2, 2), 3.0}, {Vec2(3, 1), 6.0}};
   std::stop_source source;
   source.request_stop();
-  EXPECT_EQ(SmoothPath(path, context, StopCondition(source.get_token())).status().code(),
-            StatusCode::kCancelled);
+  const Result<SmoothedPath> cancelled =
+      SmoothPath(path, context, StopCondition(source.get_token()));
+  ASSERT_TRUE(cancelled.ok()) << cancelled.status().ToString();
+  EXPECT_EQ(cancelled->stats.termination, Termination::kCancelled);
+  ASSERT_EQ(cancelled->path.size(), 3U);
+  // Still water at 0.5: each leg of length sqrt(2) takes 2 sqrt(2), whatever the input's times.
+  EXPECT_NEAR(cancelled->path.back().time, 4.0 * std::sqrt(2.0), 1e-6);
   const auto past = StopCondition::Clock::now() - std::chrono::seconds(1);
-  EXPECT_EQ(SmoothPath(path, context, StopCondition::WithDeadline(past)).status().code(),
-            StatusCode::kDeadlineExceeded);
-  EXPECT_TRUE(SmoothPath(path, context).ok());
+  const Result<SmoothedPath> late = SmoothPath(path, context, StopCondition::WithDeadline(past));
+  ASSERT_TRUE(late.ok());
+  EXPECT_EQ(late->stats.termination, Termination::kDeadline);
+  const Result<SmoothedPath> done = SmoothPath(path, context);
+  ASSERT_TRUE(done.ok());
+  EXPECT_EQ(done->stats.termination, Termination::kCompleted);
+  EXPECT_EQ(done->path.size(), 2U);  // in still water the straight leg is the fastest
 }
 
 }  // namespace
