@@ -29,8 +29,8 @@ class Metrics : public ForecastCacheObserver {
   // A request looked its forecast up in the cache: found loaded, or not (it read the file, or
   // waited for a read already under way, or the read failed).
   virtual void CacheLookup(bool hit) = 0;
-  // A mission was planned to an outcome (reached, unreachable, stopped): its search figures, and
-  // its departure search when it had a window.
+  // A mission was planned to an outcome (reached, approximate, unreachable): its search figures,
+  // and its departure search when it had a window.
   virtual void PlanDone(const core::MissionResult& result) = 0;
 };
 

@@ -191,8 +191,11 @@ PlannerService::CallInfo PlannerService::StartCall(grpc::CallbackServerContext* 
   const auto client_deadline = context->deadline();
   Clock::duration remaining = cap;
   if (client_deadline != std::chrono::system_clock::time_point::max()) {
-    remaining = std::min(cap, std::chrono::duration_cast<Clock::duration>(
-                                  client_deadline - std::chrono::system_clock::now()));
+    const auto left = std::chrono::duration_cast<Clock::duration>(client_deadline -
+                                                                  std::chrono::system_clock::now());
+    // Planning stops a little before the client's deadline, so that the route found until then
+    // (an OUTCOME_APPROXIMATE answer) is converted and sent before gRPC cancels the call.
+    remaining = std::min(cap, left - std::min<Clock::duration>(left / 20, std::chrono::seconds(1)));
   }
   call.deadline = call.started + remaining;
   return call;
@@ -486,7 +489,14 @@ grpc::Status RunMission(const core::Result<ResolvedForecast>& forecast, const Se
       core::PlanMission(*mission, queue.pool(), progress, stop);
   if (!result.ok()) return FromCore(result.status(), stop, deadline);
   metrics.PlanDone(*result);
-  if (result->outcome == core::MissionOutcome::kStopped) return StopStatus(stop, deadline);
+  {
+    const core::PlanStats& stats = result->plan.stats;
+    const ScopedLogFields fields(
+        {LogField::Text("outcome", std::string(core::MissionOutcomeName(result->outcome))),
+         LogField::Text("termination", std::string(core::TerminationName(stats.termination))),
+         LogField::Text("stage", std::string(core::MissionStageName(stats.termination_stage)))});
+    spdlog::info("plan");
+  }
   PostStage(reactor, v1::STAGE_EXPORTING, started, "", 1.0);
   return finish(*result, analytic, stop);
 }

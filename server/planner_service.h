@@ -4,10 +4,12 @@
 // bounded WorkQueue, and a full queue answers RESOURCE_EXHAUSTED at once. A call whose forecast
 // must be read first holds its queue slot, not a worker, while the cache's loader threads read it.
 // Each call's deadline (capped by config.max_deadline_s, which also applies to calls without
-// one) and its cancellation become the core::StopCondition the search polls, so a cancelled plan
-// frees its worker promptly. Forecasts come from the ForecastCache (loaded once, shared,
-// immutable) or are built in ("jet"). One info log line per call: method, request id, code,
-// duration_ms, peer (server/log_format.h); lines logged by a call's work carry its method and
+// one; planning stops 5 % of a client's deadline, at most 1 s, before it, to send an approximate
+// answer in time) and its cancellation become the core::StopCondition the search polls, so a
+// cancelled plan frees its worker promptly. Forecasts come from the ForecastCache (loaded once,
+// shared, immutable) or are built in ("jet"). One info log line per call: method, request id, code,
+// duration_ms, peer (server/log_format.h), and for a planned mission one "plan" line with its
+// outcome, termination and stage; lines logged by a call's work carry its method and
 // request id. Each call's request id (the client's x-request-id, or a new one: request_id.h) is
 // returned in its trailing metadata. Thread-safe; must outlive the grpc::Server it is
 // registered with.

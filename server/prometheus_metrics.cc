@@ -1,6 +1,8 @@
 #include "server/prometheus_metrics.h"
 
+#include <cctype>
 #include <cmath>
+#include <string>
 #include <utility>
 
 #include <prometheus/text_serializer.h>
@@ -56,8 +58,15 @@ Histogram& SingleHistogram(Registry& registry, const std::string& name, const st
 
 constexpr const char* kPlans = "zermelo_plans_total";
 constexpr const char* kPlansHelp =
-    "Missions planned to an outcome: REACHED, UNREACHABLE, or STOPPED (deadline or cancel, "
-    "nothing usable)";
+    "Missions planned to an outcome: REACHED, APPROXIMATE (stopped by the deadline or a cancel "
+    "after a route existed, that route kept), or UNREACHABLE";
+
+// The outcome's label: core's name (the one spelling), upper-case as the proto's OUTCOME_ names.
+prometheus::Labels OutcomeLabel(core::MissionOutcome outcome) {
+  std::string name(core::MissionOutcomeName(outcome));
+  for (char& c : name) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  return {{"outcome", name}};
+}
 constexpr const char* kRefusals = "zermelo_refusals_total";
 constexpr const char* kRefusalsHelp =
     "Calls refused before any work: reason queue_full (RESOURCE_EXHAUSTED) or shutting_down "
@@ -116,10 +125,12 @@ PrometheusMetrics::PrometheusMetrics()
                                     Decades(-2, 3))),
       load_failures_(SingleCounter(*registry_, "zermelo_forecast_load_failures_total",
                                    "Forecast file reads that failed")),
-      plans_reached_(SingleCounter(*registry_, kPlans, kPlansHelp, {{"outcome", "REACHED"}})),
-      plans_unreachable_(
-          SingleCounter(*registry_, kPlans, kPlansHelp, {{"outcome", "UNREACHABLE"}})),
-      plans_stopped_(SingleCounter(*registry_, kPlans, kPlansHelp, {{"outcome", "STOPPED"}})),
+      plans_reached_(SingleCounter(*registry_, kPlans, kPlansHelp,
+                                   OutcomeLabel(core::MissionOutcome::kReached))),
+      plans_approximate_(SingleCounter(*registry_, kPlans, kPlansHelp,
+                                       OutcomeLabel(core::MissionOutcome::kApproximate))),
+      plans_unreachable_(SingleCounter(*registry_, kPlans, kPlansHelp,
+                                       OutcomeLabel(core::MissionOutcome::kUnreachable))),
       cost_function_calls_(SingleHistogram(
           *registry_, "zermelo_plan_cost_function_calls",
           "Cost-function calls (CFC) per plan returned, over its searches", Decades(2, 10))),
@@ -198,12 +209,12 @@ void PrometheusMetrics::PlanDone(const core::MissionResult& result) {
     case core::MissionOutcome::kReached:
       plans_reached_.Increment();
       break;
+    case core::MissionOutcome::kApproximate:
+      plans_approximate_.Increment();  // its searches finished: a later stage was cut short
+      break;
     case core::MissionOutcome::kUnreachable:
       plans_unreachable_.Increment();
       break;
-    case core::MissionOutcome::kStopped:
-      plans_stopped_.Increment();
-      return;  // its searches did not finish: their figures would skew the histograms
   }
   const core::PlanStats& stats = result.plan.stats;
   cost_function_calls_.Observe(static_cast<double>(stats.cost_function_calls));

@@ -101,8 +101,8 @@ class PrometheusMetrics final : public Metrics, public prometheus::Collectable {
   prometheus::Counter& load_failures_;
 
   prometheus::Counter& plans_reached_;
+  prometheus::Counter& plans_approximate_;
   prometheus::Counter& plans_unreachable_;
-  prometheus::Counter& plans_stopped_;
   prometheus::Histogram& cost_function_calls_;
   prometheus::Histogram& current_model_calls_;
   prometheus::Histogram& settled_nodes_;

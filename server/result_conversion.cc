@@ -31,22 +31,6 @@ void SetPosition(const core::PlanWaypoint& w, bool analytic, v1::Position* out) 
   }
 }
 
-v1::Stage ToStage(core::MissionStage stage) {
-  switch (stage) {
-    case core::MissionStage::kPreparing:
-      return v1::STAGE_PREPARING;
-    case core::MissionStage::kSearching:
-      return v1::STAGE_SEARCHING;
-    case core::MissionStage::kSmoothing:
-      return v1::STAGE_SMOOTHING;
-    case core::MissionStage::kRefining:
-      return v1::STAGE_REFINING;
-    case core::MissionStage::kDeparture:
-      return v1::STAGE_DEPARTURE;
-  }
-  return v1::STAGE_UNSPECIFIED;
-}
-
 core::Status AddFile(v1::ExportFormat format, std::string name, core::Result<std::string> text,
                      int index, v1::PlanResult* out) {
   if (!text.ok()) {
@@ -115,6 +99,49 @@ core::Status TooLarge(const std::string& field, std::size_t bytes, std::size_t m
 
 }  // namespace
 
+// Exhaustive switches without `default:`: -Wswitch names an enumerator added to core.
+v1::Stage ToStage(core::MissionStage stage) {
+  switch (stage) {
+    case core::MissionStage::kPreparing:
+      return v1::STAGE_PREPARING;
+    case core::MissionStage::kSearching:
+      return v1::STAGE_SEARCHING;
+    case core::MissionStage::kSmoothing:
+      return v1::STAGE_SMOOTHING;
+    case core::MissionStage::kRefining:
+      return v1::STAGE_REFINING;
+    case core::MissionStage::kDeparture:
+      return v1::STAGE_DEPARTURE;
+  }
+  return v1::STAGE_UNSPECIFIED;
+}
+
+v1::Outcome ToProtoOutcome(core::MissionOutcome outcome) {
+  switch (outcome) {
+    case core::MissionOutcome::kReached:
+      return v1::OUTCOME_REACHED;
+    case core::MissionOutcome::kApproximate:
+      return v1::OUTCOME_APPROXIMATE;
+    case core::MissionOutcome::kUnreachable:
+      return v1::OUTCOME_UNREACHABLE;
+  }
+  return v1::OUTCOME_UNSPECIFIED;
+}
+
+v1::Termination ToProtoTermination(core::Termination termination) {
+  switch (termination) {
+    case core::Termination::kCompleted:
+      return v1::TERMINATION_COMPLETED;
+    case core::Termination::kIterationCap:
+      return v1::TERMINATION_ITERATION_CAP;
+    case core::Termination::kDeadline:
+      return v1::TERMINATION_DEADLINE;
+    case core::Termination::kCancelled:
+      return v1::TERMINATION_CANCELLED;
+  }
+  return v1::TERMINATION_UNSPECIFIED;
+}
+
 void SetTime(double t, bool analytic, v1::Time* out) {
   if (analytic) {
     out->set_field_time(t);
@@ -182,6 +209,8 @@ void ToProtoPlan(const core::Plan& plan, bool analytic, v1::Plan* out) {
   for (const std::string& control : plan.stats.refinement_control) {
     stats->add_refinement_control(control);
   }
+  stats->set_termination(ToProtoTermination(plan.stats.termination));
+  stats->set_termination_stage(ToStage(plan.stats.termination_stage));
 }
 
 void ToProtoProgress(const core::MissionProgress& progress, v1::Progress* out) {
@@ -202,14 +231,16 @@ void ToProtoSample(const core::DepartureSample& sample, bool analytic, bool refi
 core::Status ToProtoResult(const v1::MissionRequest& request, const core::MissionResult& result,
                            bool analytic, const core::StopCondition& stop, std::size_t max_bytes,
                            v1::PlanResult* out) {
-  const bool reached = result.outcome == core::MissionOutcome::kReached;
-  out->set_outcome(reached ? v1::OUTCOME_REACHED : v1::OUTCOME_UNREACHABLE);
+  out->set_outcome(ToProtoOutcome(result.outcome));
   out->set_reason(result.reason);
   ToProtoPlan(result.plan, analytic, out->mutable_plan());
   if (out->ByteSizeLong() > max_bytes) return TooLarge("plan", out->ByteSizeLong(), max_bytes);
-  if (!reached) return core::OkStatus();
+  if (result.outcome == core::MissionOutcome::kUnreachable) return core::OkStatus();
+  // An approximate plan was stopped already: its exports are what makes it usable, so they are
+  // written although `stop` has fired.
+  const bool approximate = result.outcome == core::MissionOutcome::kApproximate;
   for (int k = 0; k < request.exports_size(); ++k) {
-    if (stop.ShouldStop()) {
+    if (!approximate && stop.ShouldStop()) {
       return {stop.Cancelled() ? core::StatusCode::kCancelled : core::StatusCode::kDeadlineExceeded,
               "stopped while writing the exports"};
     }
@@ -237,6 +268,7 @@ void ToProtoDeparture(const core::DepartureResult& departure, bool analytic,
     SetSpan(travel, analytic, point->mutable_travel_time());
   }
   out->set_searches(departure.searches);
+  out->set_samples_planned(departure.samples_planned);
 }
 
 }  // namespace zermelo::server

@@ -12,6 +12,11 @@
 
 namespace zermelo::server {
 
+// The enums, one to one (the proto's names spell core's: OUTCOME_APPROXIMATE is "approximate").
+v1::Outcome ToProtoOutcome(core::MissionOutcome outcome);
+v1::Termination ToProtoTermination(core::Termination termination);
+v1::Stage ToStage(core::MissionStage stage);
+
 void SetTime(double t, bool analytic, v1::Time* out);
 // Seconds as a protobuf Duration, to the nanosecond.
 google::protobuf::Duration ToDuration(double seconds);
@@ -23,9 +28,11 @@ void ToProtoSample(const core::DepartureSample& sample, bool analytic, bool refi
                    v1::DepartureSample* out);
 
 // Outcome, reason and plan, then the exports `request` lists (goto files with the request's
-// GotoOptions, GeoJSON, KML, GPX, CSV, Seaglider targets, the SVG map). INVALID_ARGUMENT naming
-// the export when a writer refuses the plan, and naming the plan or the export that takes the
-// result past `max_bytes`; CANCELLED / DEADLINE_EXCEEDED when `stop` fires between exports.
+// GotoOptions, GeoJSON, KML, GPX, CSV, Seaglider targets, the SVG map), for a reached or an
+// approximate plan. INVALID_ARGUMENT naming the export when a writer refuses the plan, and naming
+// the plan or the export that takes the result past `max_bytes`; CANCELLED / DEADLINE_EXCEEDED
+// when `stop` fires between the exports of a reached plan (an approximate one was stopped already:
+// its exports are written).
 core::Status ToProtoResult(const v1::MissionRequest& request, const core::MissionResult& result,
                            bool analytic, const core::StopCondition& stop, std::size_t max_bytes,
                            v1::PlanResult* out);

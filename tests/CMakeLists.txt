@@ -236,7 +236,9 @@ add_executable(server_test
   server/work_queue_test.cc
 )
 # Reflection: health_listener_test's control server has it, as zermelo-server's main one does.
-target_link_libraries(server_test PRIVATE zermelo_server_lib zermelo_test_paths zermelo_test_pem
+# The client library too: result_conversion_test checks that the CLI reads core's enum names.
+target_link_libraries(server_test PRIVATE zermelo_server_lib zermelo_client_lib zermelo_test_paths
+  zermelo_test_pem
   gRPC::grpc++_reflection GTest::gtest_main zermelo_warnings nlohmann_json::nlohmann_json)
 add_dependencies(server_test forecast_test_data)
 gtest_discover_tests(server_test DISCOVERY_TIMEOUT 60)

@@ -45,7 +45,7 @@ TEST(PrometheusMetricsTest, EverySeriesExistsAtZeroBeforeAnyEvent) {
        {"zermelo_refusals_total{reason=\"queue_full\"}",
         "zermelo_refusals_total{reason=\"shutting_down\"}",
         "zermelo_plans_total{outcome=\"REACHED\"}", "zermelo_plans_total{outcome=\"UNREACHABLE\"}",
-        "zermelo_plans_total{outcome=\"STOPPED\"}", "zermelo_forecast_cache_hits_total",
+        "zermelo_plans_total{outcome=\"APPROXIMATE\"}", "zermelo_forecast_cache_hits_total",
         "zermelo_forecast_cache_misses_total", "zermelo_forecast_cache_evictions_total",
         "zermelo_forecast_load_seconds_count", "zermelo_jobs_running", "zermelo_jobs_queued",
         "zermelo_forecast_cache_bytes", "zermelo_forecast_cache_entries",
@@ -130,8 +130,8 @@ TEST(PrometheusMetricsTest, PlansCountByOutcomeWithTheirSearchFigures) {
   PrometheusMetrics metrics;
   metrics.PlanDone(Result(core::MissionOutcome::kReached, 40000, 2000000, 3000));
   metrics.PlanDone(Result(core::MissionOutcome::kUnreachable, 600, 9000, 20));
-  // A stopped plan counts as an outcome; its unfinished searches' figures stay out.
-  metrics.PlanDone(Result(core::MissionOutcome::kStopped, 1e9, 1e9, 1e9));
+  // An approximate plan's searches finished (a later stage was cut short): their figures count.
+  metrics.PlanDone(Result(core::MissionOutcome::kApproximate, 300, 1000, 10));
   core::MissionResult departure = Result(core::MissionOutcome::kReached, 100, 200, 300);
   departure.departure.emplace();
   departure.departure->searches = 37;
@@ -140,15 +140,15 @@ TEST(PrometheusMetricsTest, PlansCountByOutcomeWithTheirSearchFigures) {
   const std::string text = metrics.Scrape();
   EXPECT_EQ(Value(text, "zermelo_plans_total{outcome=\"REACHED\"}"), 2.0) << text;
   EXPECT_EQ(Value(text, "zermelo_plans_total{outcome=\"UNREACHABLE\"}"), 1.0);
-  EXPECT_EQ(Value(text, "zermelo_plans_total{outcome=\"STOPPED\"}"), 1.0);
-  EXPECT_EQ(Value(text, "zermelo_plan_cost_function_calls_count"), 3.0);
-  EXPECT_EQ(Value(text, "zermelo_plan_cost_function_calls_sum"), 40700.0);
-  EXPECT_EQ(Value(text, "zermelo_plan_cost_function_calls_bucket{le=\"1000\"}"), 2.0);
-  EXPECT_EQ(Value(text, "zermelo_plan_cost_function_calls_bucket{le=\"50000\"}"), 3.0);
-  EXPECT_EQ(Value(text, "zermelo_plan_current_model_calls_sum"), 2009200.0);
-  EXPECT_EQ(Value(text, "zermelo_plan_current_model_calls_bucket{le=\"10000\"}"), 2.0);
-  EXPECT_EQ(Value(text, "zermelo_plan_settled_nodes_sum"), 3320.0);
-  EXPECT_EQ(Value(text, "zermelo_plan_settled_nodes_bucket{le=\"25\"}"), 1.0);
+  EXPECT_EQ(Value(text, "zermelo_plans_total{outcome=\"APPROXIMATE\"}"), 1.0);
+  EXPECT_EQ(Value(text, "zermelo_plan_cost_function_calls_count"), 4.0);
+  EXPECT_EQ(Value(text, "zermelo_plan_cost_function_calls_sum"), 41000.0);
+  EXPECT_EQ(Value(text, "zermelo_plan_cost_function_calls_bucket{le=\"1000\"}"), 3.0);
+  EXPECT_EQ(Value(text, "zermelo_plan_cost_function_calls_bucket{le=\"50000\"}"), 4.0);
+  EXPECT_EQ(Value(text, "zermelo_plan_current_model_calls_sum"), 2010200.0);
+  EXPECT_EQ(Value(text, "zermelo_plan_current_model_calls_bucket{le=\"10000\"}"), 3.0);
+  EXPECT_EQ(Value(text, "zermelo_plan_settled_nodes_sum"), 3330.0);
+  EXPECT_EQ(Value(text, "zermelo_plan_settled_nodes_bucket{le=\"25\"}"), 2.0);
   EXPECT_EQ(Value(text, "zermelo_departure_searches_total"), 1.0);
   EXPECT_EQ(Value(text, "zermelo_departure_evaluations_total"), 37.0);
 }
