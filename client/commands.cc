@@ -41,7 +41,9 @@ constexpr const char* kFooter = R"(Exit codes:
   3  server unavailable (UNAVAILABLE, cannot connect)
   4  no feasible route (the plan is UNREACHABLE); health: not serving
   5  refused or stopped: RESOURCE_EXHAUSTED (busy, retry), DEADLINE_EXCEEDED, CANCELLED,
-     UNAUTHENTICATED, PERMISSION_DENIED)";
+     UNAUTHENTICATED, PERMISSION_DENIED
+  6  approximate: the deadline fired during smoothing, refinement or the departure search; the
+     plan shown and the files written are the route found until then (flyable, every goal))";
 
 // A call that ended with a non-OK status.
 class RpcFailure : public std::runtime_error {
@@ -168,15 +170,18 @@ int FinishPlan(const CommonFlags& common, const PlanFlags& plan_flags,
                const v1::PlanResult& plan_result, const google::protobuf::Message& whole,
                const std::string& text, const Io& io) {
   std::vector<std::string> written;
-  const bool reached = plan_result.outcome() == v1::OUTCOME_REACHED;
-  if (reached) written = WriteExports(plan_result, plan_flags.outputs);
+  const ExitCode code = ExitCodeFor(plan_result.outcome());
+  // An approximate plan is flyable: its files are written as a reached one's are.
+  if (code == ExitCode::kOk || code == ExitCode::kApproximate) {
+    written = WriteExports(plan_result, plan_flags.outputs);
+  }
   if (common.json) {
     PrintJson(io, PlanJson(whole, written));
   } else {
     io.out << text;
     for (const std::string& path : written) io.out << "wrote " << Shown(path) << '\n';
   }
-  return static_cast<int>(reached ? ExitCode::kOk : ExitCode::kUnreachable);
+  return static_cast<int>(code);
 }
 
 int RunPlan(const CommonFlags& common, const PlanFlags& plan_flags, const Io& io) {

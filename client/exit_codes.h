@@ -9,6 +9,8 @@
 //   4  no feasible route: the plan's outcome is OUTCOME_UNREACHABLE (health: not serving)
 //   5  refused or stopped: RESOURCE_EXHAUSTED (busy: retry later), DEADLINE_EXCEEDED, CANCELLED,
 //      ABORTED, UNAUTHENTICATED, PERMISSION_DENIED
+//   6  approximate: OUTCOME_APPROXIMATE, the deadline fired after a route existed; the plan shown
+//      and the files written are that route (flyable, reaching every goal)
 #pragma once
 
 #include <stdexcept>
@@ -16,6 +18,8 @@
 #include <string_view>
 
 #include <grpcpp/support/status.h>
+
+#include "zermelo/v1/mission.pb.h"
 
 namespace zermelo::client {
 
@@ -26,11 +30,16 @@ enum class ExitCode : int {
   kUnavailable = 3,
   kUnreachable = 4,
   kRefused = 5,
+  kApproximate = 6,
 };
 
 // The exit code for a call that ended with `code` (kOk for OK). Exhaustive over the canonical
 // codes.
 ExitCode ExitCodeFor(grpc::StatusCode code);
+
+// The exit code of a plan that came back: 0 reached, 6 approximate, 4 unreachable; 1 for an
+// outcome this build does not know.
+ExitCode ExitCodeFor(v1::Outcome outcome);
 
 // The canonical upper-case name (rpc/grpc_code_name.h): "INVALID_ARGUMENT"; "CODE_42" for a
 // number outside the list.

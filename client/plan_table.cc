@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <vector>
 
+#include "client/enum_text.h"
 #include "client/shown_text.h"
 #include "client/text_table.h"
 #include "client/time_text.h"
@@ -156,11 +157,18 @@ std::string FormatStageTimesLine(const v1::Plan& plan) {
 
 std::string FormatPlanResult(const v1::PlanResult& result) {
   std::string text;
-  if (result.outcome() != v1::OUTCOME_REACHED) {
-    text += "unreachable: " +
+  if (result.outcome() != v1::OUTCOME_REACHED && result.outcome() != v1::OUTCOME_APPROXIMATE) {
+    text += OutcomeText(result.outcome()) + ": " +
             (result.reason().empty() ? std::string("no reason given") : Shown(result.reason())) +
             "\n";
   } else {
+    if (result.outcome() == v1::OUTCOME_APPROXIMATE) {
+      // First, so that no one flies it thinking it is the full pipeline's plan.
+      const v1::PlanStats& stats = result.plan().stats();
+      text += "APPROXIMATE: " + TerminationText(stats.termination()) + " during " +
+              StageText(stats.termination_stage()) +
+              "; the route found until then (flyable, reaching every goal)\n";
+    }
     text += FormatWaypointTable(result.plan());
     text += FormatEtaLine(result.plan()) + "\n";
     text += FormatStageTimesLine(result.plan());
@@ -187,6 +195,12 @@ std::string FormatDepartureResult(const v1::DepartureResult& result) {
   std::string text = "best departure " + FormatTime(result.best_depart()) + " (travel " +
                      FormatSpan(result.best_travel_time()) + ", " +
                      std::to_string(result.searches()) + " departures evaluated)\n";
+  int sampled = 0;
+  for (const v1::DepartureSample& sample : result.samples()) sampled += sample.refinement() ? 0 : 1;
+  if (sampled < result.samples_planned()) {
+    text += "cut short: " + std::to_string(sampled) + " of " +
+            std::to_string(result.samples_planned()) + " samples done\n";
+  }
   std::vector<std::vector<std::string>> rows;
   for (const v1::DepartureSample& sample : result.samples()) {
     rows.push_back({FormatTime(sample.depart()),

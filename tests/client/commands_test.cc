@@ -609,6 +609,39 @@ TEST_F(CommandsTest, JsonIsOneDocumentWithTheFilesWritten) {
   EXPECT_EQ(document["files_written"][0], dir_ + "/r.geojson");
 }
 
+// The deadline fired during refinement: the route found until then is shown as APPROXIMATE, its
+// files are written, and the exit code is 6 (documented in --help), in the table and in JSON.
+TEST_F(CommandsTest, AnApproximatePlanIsShownWrittenAndExitsSix) {
+  v1::PlanResult approximate = ReachedResult();
+  approximate.set_outcome(v1::OUTCOME_APPROXIMATE);
+  approximate.set_reason("deadline exceeded during refining: the route found until then");
+  approximate.mutable_plan()->mutable_stats()->set_termination(v1::TERMINATION_DEADLINE);
+  approximate.mutable_plan()->mutable_stats()->set_termination_stage(v1::STAGE_REFINING);
+  planner_.Answer({ResultEvent(approximate)}, {}, grpc::Status::OK, false);
+  std::vector<std::string> flags = GeoPlanFlags();
+  flags.insert(flags.end(), {"--geojson", dir_ + "/a.geojson"});
+  const CliRun run = Zermelo("plan", flags);
+  EXPECT_EQ(run.exit_code, 6);
+  EXPECT_EQ(run.out.rfind("APPROXIMATE: deadline during refining; the route found until then", 0),
+            0U)
+      << run.out;
+  EXPECT_NE(run.out.find("ETA 2024-10-29T10:30:00Z"), std::string::npos);
+  EXPECT_TRUE(std::filesystem::exists(dir_ + "/a.geojson"));
+
+  planner_.Answer({ResultEvent(approximate)}, {}, grpc::Status::OK, false);
+  flags.emplace_back("--json");
+  const CliRun json = Zermelo("plan", flags);
+  EXPECT_EQ(json.exit_code, 6);
+  const nlohmann::json document = nlohmann::json::parse(json.out);
+  EXPECT_EQ(document["result"]["outcome"], "OUTCOME_APPROXIMATE");
+  EXPECT_EQ(document["result"]["plan"]["stats"]["termination"], "TERMINATION_DEADLINE");
+  EXPECT_EQ(document["result"]["plan"]["stats"]["termination_stage"], "STAGE_REFINING");
+  EXPECT_EQ(document["files_written"].size(), 1U);
+
+  const CliRun help = Zermelo("plan", {"--help"});
+  EXPECT_NE(help.out.find("  6  approximate: "), std::string::npos) << help.out;
+}
+
 TEST_F(CommandsTest, DepartureStreamsSamplesThenTheBestAndThePlan) {
   v1::OptimizeDepartureEvent first;
   *first.mutable_sample()->mutable_depart()->mutable_utc() = *ParseRfc3339("2024-10-29T00:00:00Z");

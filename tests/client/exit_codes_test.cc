@@ -36,6 +36,15 @@ TEST(ExitCodeTest, MapsEveryStatusCode) {
   EXPECT_EQ(StatusCodeName(static_cast<StatusCode>(20)), "CODE_20");
 }
 
+TEST(ExitCodeTest, MapsEveryOutcome) {
+  EXPECT_EQ(ExitCodeFor(v1::OUTCOME_REACHED), ExitCode::kOk);
+  EXPECT_EQ(ExitCodeFor(v1::OUTCOME_APPROXIMATE), ExitCode::kApproximate);
+  EXPECT_EQ(static_cast<int>(ExitCode::kApproximate), 6);  // zermelo-plan's 6 too
+  EXPECT_EQ(ExitCodeFor(v1::OUTCOME_UNREACHABLE), ExitCode::kUnreachable);
+  EXPECT_EQ(ExitCodeFor(v1::OUTCOME_UNSPECIFIED), ExitCode::kOther);
+  EXPECT_EQ(ExitCodeFor(static_cast<v1::Outcome>(42)), ExitCode::kOther);
+}
+
 TEST(ExitCodeTest, ErrorLineNamesCallCodeMessageAndServer) {
   const grpc::Status status(grpc::StatusCode::INVALID_ARGUMENT,
                             "goals[0].geo: lat_deg must be finite");

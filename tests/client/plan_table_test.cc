@@ -100,6 +100,33 @@ TEST(PlanTableTest, UnreachableGivesTheReason) {
   EXPECT_EQ(FormatPlanResult(result), "unreachable: the goal is on land\n");
 }
 
+// An approximate plan says so first, then shows its route like any plan.
+TEST(PlanTableTest, ApproximateSaysWhereItStoppedThenShowsTheRoute) {
+  v1::PlanResult result = SmallPlan();
+  result.set_outcome(v1::OUTCOME_APPROXIMATE);
+  result.mutable_plan()->mutable_stats()->set_termination(v1::TERMINATION_CANCELLED);
+  result.mutable_plan()->mutable_stats()->set_termination_stage(v1::STAGE_SMOOTHING);
+  const std::string text = FormatPlanResult(result);
+  EXPECT_EQ(text.rfind("APPROXIMATE: cancelled during smoothing; the route found until then "
+                       "(flyable, reaching every goal)\n",
+                       0),
+            0U)
+      << text;
+  EXPECT_EQ(text.substr(text.find('\n') + 1), FormatPlanResult(SmallPlan()));
+}
+
+// A departure sweep cut short says how many of its samples were done.
+TEST(PlanTableTest, ACutShortDepartureSaysHowManySamples) {
+  v1::DepartureResult departure;
+  *departure.mutable_best_depart() = Utc("2024-10-29T00:00:00Z");
+  departure.add_samples()->mutable_travel_time()->mutable_duration()->set_seconds(3600);
+  departure.set_samples_planned(9);
+  departure.set_searches(1);
+  *departure.mutable_plan() = SmallPlan();
+  EXPECT_NE(FormatDepartureResult(departure).find("cut short: 1 of 9 samples done\n"),
+            std::string::npos);
+}
+
 TEST(PlanTableTest, AnalyticPlanPrintsFrameAndFieldTimes) {
   v1::PlanResult result;
   result.set_outcome(v1::OUTCOME_REACHED);
