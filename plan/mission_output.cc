@@ -52,7 +52,9 @@ ordered_json DepartureJson(const core::MissionResult& result) {
           {"best_travel_time", d.best_travel_time},
           {"samples", std::move(samples)},
           {"refinements", std::move(refinements)},
-          {"searches", d.searches}};
+          {"searches", d.searches},
+          {"samples_planned", d.samples_planned},
+          {"termination", std::string(core::TerminationName(d.termination))}};
 }
 
 std::string FormatTime(const core::MissionResult& result, double t) {
@@ -95,10 +97,14 @@ ordered_json TimeJson(const core::MissionResult& result, double t) {
 
 void AddMissionJson(ordered_json& out, const core::MissionResult& result) {
   const core::Plan& plan = result.plan;
-  const bool reached = result.outcome == core::MissionOutcome::kReached;
+  // An approximate plan is a plan too: every field is set, and `reason` says where it stopped.
+  const bool reached = result.outcome != core::MissionOutcome::kUnreachable;
   const bool geographic = Geographic(result);
   out["outcome"] = std::string(core::MissionOutcomeName(result.outcome));
-  out["reason"] = reached ? ordered_json(nullptr) : ordered_json(result.reason);
+  out["reason"] = result.reason.empty() ? ordered_json(nullptr) : ordered_json(result.reason);
+  out["termination"] = {
+      {"reason", std::string(core::TerminationName(plan.stats.termination))},
+      {"stage", std::string(core::MissionStageName(plan.stats.termination_stage))}};
   out["travel_time"] = reached ? ordered_json(plan.travel_time) : ordered_json(nullptr);
   if (geographic) {
     out["arrival"] = reached ? TimeJson(result, plan.arrival_time()) : ordered_json(nullptr);
@@ -154,7 +160,11 @@ void WriteMissionTable(std::ostream& out, const core::MissionResult& result) {
     out << '\n';
   }
   out << "outcome " << core::MissionOutcomeName(result.outcome);
-  if (result.outcome == core::MissionOutcome::kReached) {
+  if (result.outcome == core::MissionOutcome::kApproximate) {
+    out << " (" << core::TerminationName(plan.stats.termination) << " during "
+        << core::MissionStageName(plan.stats.termination_stage) << ": the route found until then)";
+  }
+  if (result.outcome != core::MissionOutcome::kUnreachable) {
     if (geographic) {
       out << ", travel time " << std::setprecision(2) << plan.travel_time / 3600.0 << " h, ETA "
           << FormatTime(result, plan.arrival_time());
@@ -172,9 +182,13 @@ void WriteMissionTable(std::ostream& out, const core::MissionResult& result) {
   if (!result.reason.empty()) out << "reason: " << result.reason << '\n';
   for (const std::string& warning : plan.warnings) out << "warning: " << warning << '\n';
   if (result.departure) {
-    out << "best departure " << FormatTime(result, result.departure->best_depart_time) << " of "
-        << result.departure->samples.size() << " sampled, " << result.departure->searches
-        << " searches\n";
+    const core::DepartureResult& d = *result.departure;
+    out << "best departure " << FormatTime(result, d.best_depart_time) << " of " << d.samples.size()
+        << " sampled";
+    if (static_cast<int>(d.samples.size()) < d.samples_planned) {
+      out << " (of " << d.samples_planned << ": cut short)";
+    }
+    out << ", " << d.searches << " searches\n";
   }
   out.flags(flags);
   out.precision(precision);

@@ -149,12 +149,23 @@ std::optional<std::string_view> WrongModeFlag(const CLI::App& app, bool forecast
   return std::nullopt;
 }
 
+// plan/plan_run.h's codes, as --help lists them for scripts.
+constexpr const char* kExitCodesFooter = R"(Exit codes:
+  0  reached: every stage asked for ran to its end
+  1  internal error
+  2  bad arguments (one line on stderr naming the flag)
+  3  unreachable: no route (the plan is printed without waypoints, with the reason)
+  4  stopped by --timeout-s before any route was found
+  6  approximate: --timeout-s fired during smoothing, refinement or the departure search; the
+     route found until then is printed and written (flyable, reaching every goal))";
+
 // The command line, or the exit code when parsing ends the run (--help, a CLI11 error).
 std::optional<CommandLine> ParseCommandLine(const std::vector<std::string>& args, std::ostream& out,
                                             std::ostream& err, int& exit_code) {
   CLI::App app(
       "zermelo-plan: a time-optimal glider route over an analytic current field or a forecast",
       "zermelo-plan");
+  app.footer(kExitCodesFooter);
   CommandLine cli;
   std::string speed;
   std::string tolerance;
@@ -223,7 +234,7 @@ std::optional<CommandLine> ParseCommandLine(const std::vector<std::string>& args
 int Finish(const core::MissionResult& result, const CommandLine& cli, nlohmann::ordered_json json,
            std::ostream& out, std::ostream& err) {
   std::vector<std::string> written;
-  if (WantsOutputs(cli.outputs) && result.outcome == core::MissionOutcome::kReached) {
+  if (WantsOutputs(cli.outputs) && result.outcome != core::MissionOutcome::kUnreachable) {
     core::Result<std::vector<std::string>> files = WriteOutputs(cli.outputs, result);
     if (!files.ok()) {
       PrintError(err, files.status().message());

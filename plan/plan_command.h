@@ -4,8 +4,9 @@
 // LON,LAT and RFC 3339 times); each rejects the other's flags.
 //
 // Returns the exit code (plan/plan_run.h): 0 reached, 1 internal error, 2 bad arguments (one
-// line on `err`, nothing on `out`), 3 unreachable, 4 stopped by --timeout-s. With 3 and 4 the
-// plan is still printed, without waypoints. Never throws.
+// line on `err`, nothing on `out`), 3 unreachable (the plan printed, without waypoints), 4 stopped
+// by --timeout-s before any route was found (one line on `err`), 6 approximate: stopped by
+// --timeout-s later, the route found until then printed and written. Never throws.
 #pragma once
 
 #include <ostream>

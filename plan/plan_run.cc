@@ -33,10 +33,10 @@ ExitCode ExitCodeFor(core::MissionOutcome outcome) {
   switch (outcome) {
     case core::MissionOutcome::kReached:
       return kExitReached;
+    case core::MissionOutcome::kApproximate:
+      return kExitApproximate;
     case core::MissionOutcome::kUnreachable:
       return kExitUnreachable;
-    case core::MissionOutcome::kStopped:
-      return kExitStopped;
   }
   return kExitError;
 }

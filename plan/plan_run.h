@@ -16,7 +16,11 @@ enum ExitCode : int {
   kExitError = 1,  // a core failure that is not the user's input (FAILED_PRECONDITION, INTERNAL)
   kExitBadArguments = 2,
   kExitUnreachable = 3,
-  kExitStopped = 4,  // the --timeout-s deadline fired first
+  kExitStopped = 4,  // the --timeout-s deadline fired before any route was found
+  // (5 is skipped, so that 6 means APPROXIMATE in zermelo-plan and zermelo alike.)
+  // The --timeout-s deadline fired during smoothing, refinement or the departure search: the plan
+  // printed and the files written are the route found until then (flyable, reaching every goal).
+  kExitApproximate = 6,
 };
 
 // Runs core::Search; the --timeout-s deadline starts counting here.

@@ -67,7 +67,7 @@ Result<std::vector<std::string>> WriteOutputs(const OutputFlags& outputs,
   std::vector<std::string> written;
   if (!WantsOutputs(outputs)) return written;
   const core::Plan& plan = result.plan;
-  if (result.outcome != core::MissionOutcome::kReached) {
+  if (result.outcome == core::MissionOutcome::kUnreachable) {
     return core::InvalidArgument("no plan to write: the mission was not reached");
   }
   if (outputs.goto_file) {

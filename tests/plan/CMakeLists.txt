@@ -53,7 +53,11 @@ plan_cli(missing_value 2 "${jet_case}|--grid" STDERR "^zermelo-plan: --grid")
 plan_cli(missing_goal 2 "--start|1.2,-2" STDERR "^zermelo-plan: --goal is required")
 plan_cli(unreachable 3 "--field|uniform:1,0|--start|8,0|--goal|2,0|--json"
   STDOUT "\"outcome\":\"unreachable\".*\"waypoints\":\\[\\]")
-plan_cli(stopped 4 "${jet_case}|--timeout-s|1e-9|--json" STDOUT "\"outcome\":\"stopped\"")
+# Stopped in the graph search, before any route: no outcome but an error line (exit 4).
+plan_cli(stopped 4 "${jet_case}|--timeout-s|1e-9|--json"
+  STDERR "^zermelo-plan: deadline exceeded during the search of leg 1 of 1\n$")
+# --help lists the exit codes a script reads, 6 (approximate) among them.
+plan_cli(help_exit_codes 0 "--help" STDOUT "Exit codes:.*\n  6  approximate: ")
 
 # Forecast mode: mode mixing needs no file; the rest runs where ../shared/data/ocean exists.
 plan_cli(grid_m_without_forecast 2 "${jet_case}|--grid-m|2000" STDERR "^zermelo-plan: --grid-m: needs --forecast\n$")

@@ -11,6 +11,7 @@
 #include "plan/plan_options.h"
 #include "plan/plan_run.h"
 #include "tests/support/jet_cases.h"
+#include "tests/support/stopped_mission.h"
 
 namespace zermelo::plan {
 namespace {
@@ -189,13 +190,46 @@ TEST(WritePlanTableTest, EndsWithTheSummaryLine) {
   EXPECT_THAT(out.str(), HasSubstr("2.800000"));
 }
 
+// The deadline fired as the refinement began: the table and the JSON say approximate, where
+// and why, and still carry the route (re-flown, reaching the goal); the exit code is 6.
+TEST(PlanToJsonTest, AnApproximatePlanSaysSoAndKeepsItsRoute) {
+  MissionFlags mission;
+  mission.smooth = true;
+  mission.refine = true;
+  Planned p{MakeSetup("jet", "1.2,-2", "8.8,2"), {}, {}};
+  core::Result<core::MissionRequest> request = BuildMissionRequest(p.setup, mission);
+  ASSERT_TRUE(request.ok()) << request.status().message();
+  p.request = std::move(request).value();
+  core::Result<core::MissionResult> stopped = test_support::PlanStopped(
+      p.request, core::MissionStage::kRefining, test_support::StopKind::kDeadline);
+  ASSERT_TRUE(stopped.ok()) << stopped.status().message();
+  p.result = std::move(stopped).value();
+  ASSERT_EQ(p.result.outcome, core::MissionOutcome::kApproximate);
+  test_support::ExpectFlownToTheGoal(p.result, p.request);
+  EXPECT_EQ(ExitCodeFor(p.result.outcome), kExitApproximate);
+
+  const nlohmann::ordered_json json = Json(p);
+  EXPECT_EQ(json["outcome"], "approximate");
+  EXPECT_EQ(json["termination"]["reason"], "deadline");
+  EXPECT_EQ(json["termination"]["stage"], "refining");
+  EXPECT_THAT(json["reason"].get<std::string>(), HasSubstr("deadline exceeded during refining"));
+  EXPECT_EQ(json["travel_time"].get<double>(), p.result.plan.travel_time);
+  EXPECT_EQ(json["waypoints"].size(), p.result.plan.waypoints.size());
+
+  std::ostringstream table;
+  WriteMissionTable(table, p.result);
+  EXPECT_THAT(table.str(), HasSubstr("outcome approximate (deadline during refining: the route "
+                                     "found until then), travel time "));
+}
+
 TEST(ExitCodeTest, MapsOutcomesAndCoreErrors) {
   EXPECT_EQ(ExitCodeFor(core::SearchOutcome::kReached), 0);
   EXPECT_EQ(ExitCodeFor(core::SearchOutcome::kUnreachable), 3);
   EXPECT_EQ(ExitCodeFor(core::SearchOutcome::kStopped), 4);
   EXPECT_EQ(ExitCodeFor(core::MissionOutcome::kReached), 0);
   EXPECT_EQ(ExitCodeFor(core::MissionOutcome::kUnreachable), 3);
-  EXPECT_EQ(ExitCodeFor(core::MissionOutcome::kStopped), 4);
+  EXPECT_EQ(ExitCodeFor(core::MissionOutcome::kApproximate), 6);
+  EXPECT_EQ(ExitCodeFor(core::Status(core::StatusCode::kDeadlineExceeded, "x")), 4);
   EXPECT_EQ(ExitCodeFor(core::InvalidArgument("x")), 2);
   EXPECT_EQ(ExitCodeFor(core::OutOfRange("x")), 2);
   EXPECT_EQ(ExitCodeFor(core::Internal("x")), 1);
