@@ -649,8 +649,8 @@ def stalled_reader(args):
     monitor = case.monitor()
     rss_before = h.rss_kib(case.server.pid)
 
-    def log_finished():
-        return case.server.log_text().count("method=PlanMission")
+    def log_finished():  # the call's one "rpc" line, not the "plan" line of its mission
+        return case.server.log_text().count(" rpc method=PlanMission ")
 
     stalled = []
     # A small receive window (no BDP probing, which would grow it): the client stops taking
