@@ -29,8 +29,10 @@ inline const std::array<JetCase, 3> kJetCases = {{
     {"P2", {8.8, 0.8}, {1.2, -0.8}, 0.0, 23.255552583, 23.830391},
     {"P3", {2.0, 3.6}, {7.6, -3.2}, 4.0, 11.438721795, 11.503098},
 }};
-inline const JetCase& kJetP1 = kJetCases[0];
-inline const JetCase& kJetP2 = kJetCases[1];
-inline const JetCase& kJetP3 = kJetCases[2];
+// Rows of the table, named as the constants they are (clang-tidy's naming rule takes a reference
+// for a variable).
+inline const JetCase& kJetP1 = kJetCases[0];  // NOLINT(readability-identifier-naming)
+inline const JetCase& kJetP2 = kJetCases[1];  // NOLINT(readability-identifier-naming)
+inline const JetCase& kJetP3 = kJetCases[2];  // NOLINT(readability-identifier-naming)
 
 }  // namespace zermelo::test_support
