@@ -23,9 +23,9 @@ struct BatchFlags {
 //    "error": the error line or null}
 // written to a temporary name and renamed, so a file that exists is complete. Prints one line
 // per mission on `out`, and problems with the batch itself on `err`.
-// Exit code: 0 when every mission has a plan (reached, approximate, unreachable or stopped: see each file's
-// exit_code); 2 when the flags or the missions file are bad, or any mission's arguments are
-// (retrying cannot help); 1 when a result could not be written or a plan failed internally.
+// Exit code: 0 when every mission has a plan (reached, approximate, unreachable or stopped: see
+// each file's exit_code); 2 when the flags or the missions file are bad, or any mission's arguments
+// are (retrying cannot help); 1 when a result could not be written or a plan failed internally.
 int RunBatch(const BatchFlags& flags, std::ostream& out, std::ostream& err);
 
 }  // namespace zermelo::plan
