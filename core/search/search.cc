@@ -28,6 +28,9 @@ struct QueueEntry {
   }
 };
 
+// The first edge's cone with zermelo_open_terminals (see KeepsEdge).
+constexpr double kHalfPlane = 0.5 * std::numbers::pi;
+
 double AngleBetween(double a, double b) {
   double d = std::fmod(std::abs(a - b), 2.0 * std::numbers::pi);
   return d > std::numbers::pi ? 2.0 * std::numbers::pi - d : d;
@@ -88,10 +91,20 @@ class TveSearch {
   }
   // Whether grid vertex v lies on the stencil around the goal's nearest vertex.
   bool NextToGoal(VertexId v) const;
+  // Whether stencil edges into grid vertex v (kNoVertex: none) escape the pruning: with
+  // zermelo_open_terminals, those into the goal's stencil, through which alone the graph reaches
+  // an off-grid goal (or into the goal vertex and its stencil), so the route turns into them as the
+  // grid dictates rather than as the continuous optimum would.
+  bool ApproachesGoal(VertexId v) const {
+    return options_.zermelo_open_terminals && v != kNoVertex && OnGoalStencil(v);
+  }
+  // Whether grid vertex v is the goal's nearest vertex or on its stencil.
+  bool OnGoalStencil(VertexId v) const;
   void Settle(VertexId u);
   void Relax(VertexId u, VertexId v, const Vec2& x_u, const Vec2& w_u);
   // Whether the pruning keeps stencil edge k at a vertex with the predicted course and gradient.
-  bool KeepsEdge(int k, const PredictedCourse& course, const VelocityGradient& gradient) const;
+  bool KeepsEdge(int k, const PredictedCourse& course, const VelocityGradient& gradient,
+                 bool first_edge) const;
 
   const SearchProblem& problem_;
   const GridGraph& graph_;
@@ -117,6 +130,10 @@ class TveSearch {
 
 bool TveSearch::NextToGoal(VertexId v) const {
   if (goal_ == goal_near_) return false;  // the goal is a vertex: ordinary edges reach it
+  return OnGoalStencil(v);
+}
+
+bool TveSearch::OnGoalStencil(VertexId v) const {
   const int di = std::abs(graph_.I(v) - graph_.I(goal_near_));
   const int dj = std::abs(graph_.J(v) - graph_.J(goal_near_));
   if (di == 0 && dj == 0) return true;
@@ -142,11 +159,15 @@ void TveSearch::Relax(VertexId u, VertexId v, const Vec2& x_u, const Vec2& w_u) 
   queue_.push({candidate + (inverse_max_speed_ > 0.0 ? Heuristic(v) : 0.0), v});
 }
 
-bool TveSearch::KeepsEdge(int k, const PredictedCourse& course,
-                          const VelocityGradient& gradient) const {
+bool TveSearch::KeepsEdge(int k, const PredictedCourse& course, const VelocityGradient& gradient,
+                          bool first_edge) const {
   const auto index = static_cast<std::size_t>(k);
   const double off = AngleBetween(graph_.offsets()[index].angle_rad, course.course_rad);
-  if (off <= options_.zermelo_half_angle_rad) return true;
+  // After the first edge, the edge only says which half-plane the route set off into.
+  const double half_angle = first_edge && options_.zermelo_open_terminals
+                                ? std::max(options_.zermelo_half_angle_rad, kHalfPlane)
+                                : options_.zermelo_half_angle_rad;
+  if (off <= half_angle) return true;
   if (options_.zermelo_widening <= 0.0) return false;
   // The current's change along the edge, to first order, can turn the ground velocity g by up to
   // asin(|dw| / |g|): wide where the edge runs into or out of a jet, and where |g| is small (a
@@ -157,7 +178,7 @@ bool TveSearch::KeepsEdge(int k, const PredictedCourse& course,
   const double drift = options_.zermelo_widening * edge_length_[index] * change.norm();
   const double ground = course.ground_velocity.norm();
   if (drift >= ground) return true;  // it can turn g any way: no prediction to prune by
-  return off <= options_.zermelo_half_angle_rad + std::asin(drift / ground);
+  return off <= half_angle + std::asin(drift / ground);
 }
 
 void TveSearch::Settle(VertexId u) {
@@ -198,8 +219,11 @@ void TveSearch::Settle(VertexId u) {
   }
   const auto& offsets = graph_.offsets();
   for (int k = 0; k < static_cast<int>(offsets.size()); ++k) {
-    if (course && !KeepsEdge(k, *course, at_u.gradient)) continue;
     const VertexId v = graph_.Neighbour(u, k);
+    if (course && !KeepsEdge(k, *course, at_u.gradient, /*first_edge=*/p == start_) &&
+        !ApproachesGoal(v)) {
+      continue;
+    }
     if (v != kNoVertex) Relax(u, v, x_u, w_u);
   }
   if (NextToGoal(u)) Relax(u, goal_, x_u, w_u);

@@ -7,7 +7,8 @@
 //   zermelo             from the middle of the edge pi[u] -> u integrate Zermelo's heading
 //                       equation to u and examine only the successor edges within +-angle of the
 //                       optimal course over ground there (ZTVE), the cone widened per edge by how
-//                       far the current's change along it can turn that course.
+//                       far the current's change along it can turn that course; open at the
+//                       terminals (see SearchOptions).
 // kZAStarTve uses all three. If the Zermelo pruning leaves the goal unreached, the search runs
 // again without it (stats add up, `zermelo_fallback` says so): an unreachable goal is reported only
 // when the unpruned graph cannot reach it either.
@@ -54,6 +55,11 @@ struct SearchOptions {
   // current is near or above the vehicle's speed, |g| is small and a small change of the current
   // turns the course a lot. 0 keeps the fixed cone.
   double zermelo_widening = 1.5;
+  // The graph's own geometry at the terminals, which no course prediction describes: after the
+  // first edge the cone is a half-plane (that edge leaves in whatever direction the stencil or the
+  // off-grid start's link offers), and edges into the goal's stencil are never pruned (the graph
+  // reaches the goal only through it, turning as the grid dictates).
+  bool zermelo_open_terminals = true;
   int zermelo_steps = 1;  // RK4 steps from the middle of the incoming edge to its end
 
   bool skip_non_improving() const { return method != SearchMethod::kTve; }

@@ -215,6 +215,9 @@ int BenchMain(int argc, char** argv) {
   app.add_option("--widening", zermelo_options.zermelo_widening,
                  "ZA*TVE's cone widening by the current's change along an edge (0: fixed cone)")
       ->check(CLI::Range(0.0, 100.0));
+  app.add_option("--open-terminals", zermelo_options.zermelo_open_terminals,
+                 "ZA*TVE: half-plane after the first edge, no pruning into the goal's stencil "
+                 "(true/false)");
   AddRepeatOption(app, repeat, "Runs per timing; the best is kept");
   CLI11_PARSE(app, argc, argv);
   zermelo_options.zermelo_half_angle_rad = half_angle_deg * std::numbers::pi / 180.0;
@@ -237,7 +240,9 @@ int BenchMain(int argc, char** argv) {
     rows.push_back(RunCase(jet, graph, c, zermelo_options, repeat));
   }
   PrintRows(rows, "Hard jet cases: tve and zatve (half-angle " + Fixed(half_angle_deg, 1) +
-                      " deg, widening " + Fixed(zermelo_options.zermelo_widening, 2) + "), grid " +
+                      " deg, widening " + Fixed(zermelo_options.zermelo_widening, 2) +
+                      ", open terminals " +
+                      (zermelo_options.zermelo_open_terminals ? "on" : "off") + "), grid " +
                       Fixed(grid, 3) + ", " + std::to_string(sectors) +
                       " sectors, V 0.5; smoothing of zatve's path; kind X = crosses the core, "
                       "S = |w(start)| >= 2 V; refly = smoothed / graph, both re-flown by refly.h; "

@@ -1,8 +1,11 @@
 // The searches and the smoother on the generated hard-case set (tests/support/jet_hard_cases.h),
-// on DESIGN.md's reference graph (grid 0.4, 3 sectors). Under the sanitizers (10 to 30 times
-// slower) the tests run on one case of each stratum, generated alone, and check the per-case
-// properties only (the set's means need the whole set).
+// and on the set of the next seed, on DESIGN.md's reference graph (grid 0.4, 3 sectors). Under the
+// sanitizers (10 to 30 times slower) the tests run on one case of each stratum, generated alone,
+// and check the per-case properties only (the set's counts and means need the whole set).
+#include <algorithm>
+#include <cstdint>
 #include <cstdio>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -18,11 +21,17 @@
 namespace zermelo::test_support {
 namespace {
 
-std::vector<JetHardCase> CasesToCheck() {
-  if (!kSanitized) return JetHardCases();
+// The set of `seed`; under the sanitizers one case of each stratum, generated alone.
+std::vector<JetHardCase> CasesToCheck(std::uint64_t seed = kJetHardCaseSeed) {
+  if (!kSanitized) {
+    if (seed == kJetHardCaseSeed) return JetHardCases();
+    core::Result<std::vector<JetHardCase>> set = GenerateJetHardCases(seed, kJetHardCaseCount);
+    EXPECT_TRUE(set.ok()) << set.status().ToString();
+    return set.ok() ? std::move(set).value() : std::vector<JetHardCase>{};
+  }
   std::vector<JetHardCase> cases;
   for (int id : {0, 7, 14, 21, 28, 35}) {  // one of each stratum
-    const core::Result<JetHardCase> c = GenerateJetHardCase(kJetHardCaseSeed, id);
+    const core::Result<JetHardCase> c = GenerateJetHardCase(seed, id);
     EXPECT_TRUE(c.ok()) << c.status().ToString();
     if (c.ok()) cases.push_back(*c);
   }
@@ -45,16 +54,20 @@ core::SearchResult RunSearch(const core::GridGraph& graph, const core::CurrentFi
   return result.ok() ? std::move(result).value() : core::SearchResult{};
 }
 
-// The target is 1.005 on every case. The widened cone (SearchOptions::zermelo_widening)
-// brings the worst case from 5.8x to 1.021 and the cases above 1.005 from 11 to 3, at a mean CFC
-// of 0.197 of TVE's: this test holds what is reached, so that a regression shows.
-TEST(JetHardSearchTest, ZAStarTveStaysCloseToTveAtAFifthOfItsCostFunctionCalls) {
+struct ZermeloVsTve {
+  double max_ratio = 0.0;
+  int above_target = 0;  // cases above 1.005
+  double mean_cfc_ratio = 0.0;
+  int compared = 0;
+};
+
+// ZA*TVE against TVE on every case of `cases` that TVE reaches; checks the per-case promises
+// (never better than TVE, which is exact on the graph; the fallback when TVE finds nothing).
+ZermeloVsTve CompareZermeloWithTve(const std::vector<JetHardCase>& cases) {
   const core::MeanderingJet jet;
   const core::GridGraph graph = *core::GridGraph::Create(jet.Domain(), 0.4, 3);
-  double cfc_ratio = 0.0;
-  int compared = 0;
-  int above_target = 0;
-  for (const JetHardCase& c : CasesToCheck()) {
+  ZermeloVsTve out;
+  for (const JetHardCase& c : cases) {
     SCOPED_TRACE(c.id);
     const core::SearchResult tve = RunSearch(graph, jet, c, core::SearchMethod::kTve);
     const core::SearchResult zatve = RunSearch(graph, jet, c, core::SearchMethod::kZAStarTve);
@@ -62,24 +75,49 @@ TEST(JetHardSearchTest, ZAStarTveStaysCloseToTveAtAFifthOfItsCostFunctionCalls) 
       EXPECT_EQ(zatve.outcome, tve.outcome);  // the fallback's promise
       continue;
     }
-    ASSERT_EQ(zatve.outcome, core::SearchOutcome::kReached);
+    EXPECT_EQ(zatve.outcome, core::SearchOutcome::kReached);
+    if (zatve.outcome != core::SearchOutcome::kReached) continue;
     const double ratio = zatve.travel_time / tve.travel_time;
-    EXPECT_GE(ratio, 1.0 - 1e-9);  // TVE is exact on the graph
-    EXPECT_LE(ratio, 1.025);
-    above_target += ratio > 1.005 ? 1 : 0;
-    cfc_ratio += static_cast<double>(zatve.stats.cost_function_calls) /
-                 static_cast<double>(tve.stats.cost_function_calls);
-    ++compared;
-    std::printf("case %2d zatve/tve %.5f CFC %.3f\n", c.id, ratio,
-                static_cast<double>(zatve.stats.cost_function_calls) /
-                    static_cast<double>(tve.stats.cost_function_calls));
+    EXPECT_GE(ratio, 1.0 - 1e-9);
+    out.max_ratio = std::max(out.max_ratio, ratio);
+    out.above_target += ratio > 1.005 ? 1 : 0;
+    const double cfc = static_cast<double>(zatve.stats.cost_function_calls) /
+                       static_cast<double>(tve.stats.cost_function_calls);
+    out.mean_cfc_ratio += cfc;
+    ++out.compared;
+    std::printf("case %2d zatve/tve %.5f CFC %.3f\n", c.id, ratio, cfc);
   }
-  ASSERT_GT(compared, 0);
-  std::printf("%d cases: %d above 1.005; mean CFC(zatve)/CFC(tve) %.3f\n", compared, above_target,
-              cfc_ratio / compared);
+  if (out.compared > 0) out.mean_cfc_ratio /= out.compared;
+  std::printf("%d cases: max zatve/tve %.5f, %d above 1.005; mean CFC(zatve)/CFC(tve) %.3f\n",
+              out.compared, out.max_ratio, out.above_target, out.mean_cfc_ratio);
+  return out;
+}
+
+// The target is 1.005 on every case at a mean CFC of at most 0.2 of TVE's. The widened
+// cone (SearchOptions::zermelo_widening) with open terminals (zermelo_open_terminals) reaches
+// 1.0083 at worst, one case above 1.005, at a mean CFC of 0.239 (without open terminals 1.021,
+// three cases, 0.196): this test holds what is reached, so that a regression shows.
+TEST(JetHardSearchTest, ZAStarTveStaysCloseToTve) {
+  const ZermeloVsTve result = CompareZermeloWithTve(CasesToCheck());
+  ASSERT_GT(result.compared, 0);
+  EXPECT_LE(result.max_ratio, 1.01);
   if (!kSanitized) {
-    EXPECT_LE(above_target, 3);
-    EXPECT_LE(cfc_ratio / compared, 0.2);
+    EXPECT_LE(result.above_target, 1);
+    EXPECT_LE(result.mean_cfc_ratio, 0.245);
+  }
+}
+
+// The same on the set of the next seed, which no option was tuned on: 1.191 at worst, five cases
+// above 1.005, mean CFC 0.225 (without open terminals 1.323, eight cases). The losses left are
+// sharp turns of the graph's route just beyond a jet's edge, which no course prediction allows
+// for (a 30-degree cone instead of 25 brings the worst to 1.049). Held as reached.
+TEST(JetHardSearchTest, ZAStarTveOnAnUntunedSet) {
+  const ZermeloVsTve result = CompareZermeloWithTve(CasesToCheck(kJetHardCaseSeed + 1));
+  ASSERT_GT(result.compared, 0);
+  EXPECT_LE(result.max_ratio, 1.2);
+  if (!kSanitized) {
+    EXPECT_LE(result.above_target, 5);
+    EXPECT_LE(result.mean_cfc_ratio, 0.23);
   }
 }
 
