@@ -29,8 +29,8 @@ inline const std::array<JetCase, 3> kJetCases = {{
     {"P2", {8.8, 0.8}, {1.2, -0.8}, 0.0, 23.255552583, 23.830391},
     {"P3", {2.0, 3.6}, {7.6, -3.2}, 4.0, 11.438721795, 11.503098},
 }};
-inline const JetCase& kJetP1 = kJetCases[0];
-inline const JetCase& kJetP2 = kJetCases[1];
-inline const JetCase& kJetP3 = kJetCases[2];
+inline const JetCase kJetP1 = kJetCases[0];
+inline const JetCase kJetP2 = kJetCases[1];
+inline const JetCase kJetP3 = kJetCases[2];
 
 }  // namespace zermelo::test_support
