@@ -99,7 +99,7 @@ TEST(RefineWithControlTest, JetCasesReflyWithinHalfAPercentOfTStar) {
     }
   }
   EXPECT_LE(unflyable, 10);
-  // J23 lands at 1.0050035 T* from the route ZA*TVE finds with open terminals (just below before).
+  // J23 lands at 1.0050035 T*, with or without open terminals (zermelo-refine-bench, 5 digits).
   EXPECT_LE(above_target, 1);
 }
 
