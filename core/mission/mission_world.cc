@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "core/common/format.h"
+#include "core/field/grid_locator.h"
 #include "core/field/hold_last_field.h"
 #include "core/field/land_obstacles.h"
 
@@ -122,6 +123,14 @@ Result<MissionGeometry> ForecastGeometry(const MissionRequest& request,
         return GriddedCurrentField::Create(data, *world->frame, source.interpolation, world->area);
       },
       *grid);
+  if (!field.ok() && field.status().message().find(kNoOverlapReason) != std::string::npos) {
+    // The area holds every point of the mission, so none of them is on the grid: name the first,
+    // as a point outside the grid is named below.
+    return InvalidArgument(PointName(0) + ": " + FormatPoint(request.start) +
+                           " is outside the forecast area of " + source.name +
+                           ", as are all the mission's points (its area " +
+                           std::string(kNoOverlapReason) + ")");
+  }
   if (!field.ok()) return field.status();
   auto gridded = std::make_shared<const GriddedCurrentField>(std::move(field).value());
   world->gridded = gridded;

@@ -4,6 +4,7 @@
 #include "core/mission/mission.h"
 
 #include <cmath>
+#include <cstddef>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -15,6 +16,7 @@
 
 #include "core/export/slocum_goto.h"
 #include "core/field/analytic_fields.h"
+#include "core/forecast/forecast_data.h"
 #include "core/forecast/load_forecast.h"
 #include "ocean_data.h"
 #include "tests/support/jet_cases.h"
@@ -72,6 +74,42 @@ TEST(MissionTest, RejectionsNameTheRequestField) {
   r = JetRequest();
   r.beyond_forecast = BeyondForecast::kHoldLast;
   EXPECT_THAT(message(r), HasSubstr("beyond_forecast: jet is not a forecast"));
+}
+
+// A 5 x 5 forecast over (-125..-124, 44..45) and a mission 20 degrees west of it: its area misses
+// the grid altogether (the fuzz finding request_area_outside_grid), and the error names the start
+// as a point outside the grid is named, not the grid's internals.
+TEST(MissionTest, AMissionAreaOffTheGridNamesTheStart) {
+  auto data = std::make_shared<ForecastData>();
+  data->path = "/server/path/small.nc";
+  data->lon_deg = {-125.0, -124.75, -124.5, -124.25, -124.0};
+  data->lat_deg = {44.0, 44.25, 44.5, 44.75, 45.0};
+  data->depth_m = {0.0};
+  data->time_unix_s = {0.0, 3600.0};
+  const std::size_t cells = data->n_lat() * data->n_lon();
+  data->u_mps.assign(data->n_time() * cells, 0.1F);
+  data->v_mps.assign(data->n_time() * cells, 0.0F);
+  data->water_mask.assign(cells, 1);
+  MissionRequest r;
+  r.source = ForecastSource{"small", std::shared_ptr<const ForecastData>(data), {}};
+  r.start = Vec2(-145.0, 44.5);
+  r.goals = {Vec2(-144.9, 44.6)};
+  r.depart_time = 0.0;
+  r.speed = 0.5;
+  r.grid_spacing = 1000.0;
+  const Result<MissionResult> result = PlanMission(r);
+  ASSERT_FALSE(result.ok());
+  EXPECT_EQ(result.status().code(), StatusCode::kInvalidArgument);
+  EXPECT_THAT(result.status().message(),
+              ::testing::StartsWith("start: (-145, 44.5) is outside the forecast area of small"));
+  EXPECT_THAT(result.status().message(), Not(HasSubstr("/server/path")));
+
+  // A start on the grid with a goal off it still names the goal.
+  r.goals = {Vec2(-145.0, 44.5)};
+  r.start = Vec2(-124.6, 44.6);
+  const Result<MissionResult> goal_off = PlanMission(r);
+  ASSERT_FALSE(goal_off.ok());
+  EXPECT_THAT(goal_off.status().message(), ::testing::StartsWith("goals[0]: (-145, 44.5)"));
 }
 
 // Each leg leaves when the one before arrives: the second leg of a two-goal mission is the
