@@ -52,6 +52,7 @@ add_library(zermelo_core
   forecast/grid_projection.cc
   forecast/hdf5_errors.cc
   forecast/load_forecast.cc
+  forecast/metadata_probe.cc
   forecast/roms_vertical.cc
   forecast/nc_file.cc
   forecast/netcdf_reader.cc

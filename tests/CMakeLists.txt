@@ -44,6 +44,7 @@ add_executable(core_test
   core/land_obstacles_test.cc
   core/local_frame_test.cc
   core/mission_limits_test.cc
+  core/metadata_probe_test.cc
   core/mission_test.cc
   core/netcdf_curvilinear_test.cc
   core/netcdf_reader_test.cc

@@ -15,6 +15,7 @@
 #include "core/common/status_macros.h"
 #include "core/forecast/classic_extent.h"
 #include "core/forecast/hdf5_errors.h"
+#include "core/forecast/metadata_probe.h"
 
 namespace zermelo::core {
 namespace {
@@ -106,6 +107,9 @@ Result<NcFile> NcFile::Open(const std::string& path, const std::string& name) {
   // past the end of a short classic file as zeros.
   if (StartsClassic(path)) {
     RETURN_IF_ERROR(CheckClassicFileSize(path, shown));
+  } else {
+    RETURN_IF_ERROR(ProbeMetadata(
+        NetcdfMutex(), [&](int* id) { return nc_open(path.c_str(), NC_NOWRITE, id); }, shown));
   }
   int ncid = -1;
   std::string hdf5_cause;
@@ -138,6 +142,12 @@ Result<NcFile> NcFile::OpenMemory(const std::string& name, std::string_view byte
   // (forecast_memory_test reads from a read-only mapping); the pointer is mutable only in the
   // signature.
   void* memory = const_cast<char*>(bytes.data());
+  if (!IsClassicMagic(bytes)) {
+    RETURN_IF_ERROR(ProbeMetadata(
+        NetcdfMutex(),
+        [&](int* id) { return nc_open_mem(name.c_str(), NC_NOWRITE, bytes.size(), memory, id); },
+        name));
+  }
   int ncid = -1;
   std::string hdf5_cause;
   const int rc = Locked([&] {
