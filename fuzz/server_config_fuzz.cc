@@ -1,4 +1,5 @@
-// server::ParseServerConfig's config file (--config, TOML or INI through CLI11) and ReadTokens'
+// server::ParseServerConfig's config file (--config, TOML or INI through CLI11; one
+// ServerConfigParser for every input, the parser ParseServerConfig builds) and ReadTokens'
 // token file (server/server_config.h): what an operator's files hold. The input is written to a
 // file of this process and read both ways. Properties: no exception escapes; a parse either gives
 // a config that Validate()s with exit code 0, or no config, exit code 2 and a message; tokens
@@ -67,10 +68,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     std::ofstream out(path, std::ios::binary | std::ios::trunc);
     out.write(text.data(), static_cast<std::streamsize>(text.size()));
   }
+  // Built once, after LLVMFuzzerInitialize cleared the environment: building CLI11's App (about
+  // 60 options) for every input was most of the target's time (about 140 inputs a second).
+  static zermelo::server::ServerConfigParser parser;
   const char* argv[] = {"zermelo-server", "--config", path.c_str()};
   std::ostringstream help;
   const zermelo::server::ParsedConfig parsed =
-      zermelo::server::ParseServerConfig(3, static_cast<const char* const*>(argv), help);
+      parser.Parse(3, static_cast<const char* const*>(argv), help);
   if (parsed.config) {
     FUZZ_CHECK(parsed.exit_code == 0, parsed.message);
     const zermelo::core::Status valid = parsed.config->Validate();

@@ -286,9 +286,22 @@ ParsedConfig ParseServerConfig(int argc, const char* const* argv) {
 }
 
 ParsedConfig ParseServerConfig(int argc, const char* const* argv, std::ostream& help_out) {
+  ServerConfigParser parser;
+  return parser.Parse(argc, argv, help_out);
+}
+
+// The App's options write into `config` and `cache_bytes`, which Parse resets before each parse
+// (an option not given leaves its variable alone).
+struct ServerConfigParser::Impl {
   ServerConfig config;
+  std::string cache_bytes;
   CLI::App app{"zermelo-server: plans glider routes over gRPC (zermelo.v1.Planner).",
                "zermelo-server"};
+
+  Impl();
+};
+
+ServerConfigParser::Impl::Impl() {
   app.allow_config_extras(false);  // a misspelt key in the file is an error, not ignored
   // CLI11 reads the file before it looks at the environment, so ZERMELO_CONFIG is the default
   // here rather than an envname (a file it names must then exist).
@@ -301,7 +314,6 @@ ParsedConfig ParseServerConfig(int argc, const char* const* argv, std::ostream& 
   const auto env = [](CLI::Option* option) {
     return option->envname(EnvName(option->get_name(false, true).substr(2)));
   };
-  std::string cache_bytes;
   env(app.add_option("--listen", config.listen, "host:port to serve on")->capture_default_str());
   env(app.add_option("--forecast-dir", config.forecast_dir,
                      "directory of the .nc forecasts clients may load (empty: built-ins only)"));
@@ -356,7 +368,19 @@ ParsedConfig ParseServerConfig(int argc, const char* const* argv, std::ostream& 
                      "text, or json (one object per line, for log collectors); UTC times")
           ->capture_default_str());
   AddConnectionFlags(app, &config.connection, env);
+}
 
+ServerConfigParser::ServerConfigParser() : impl_(std::make_unique<Impl>()) {}
+
+ServerConfigParser::~ServerConfigParser() = default;
+
+ParsedConfig ServerConfigParser::Parse(int argc, const char* const* argv, std::ostream& help_out) {
+  impl_->config = ServerConfig{};
+  impl_->cache_bytes.clear();
+  CLI::App& app = impl_->app;
+  app.clear();  // also after a parse that threw half-way
+  ServerConfig& config = impl_->config;
+  const std::string& cache_bytes = impl_->cache_bytes;
   ParsedConfig parsed;
   try {
     app.parse(argc, argv);

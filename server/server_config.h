@@ -6,6 +6,7 @@
 
 #include <cstddef>
 #include <iosfwd>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -63,6 +64,24 @@ struct ParsedConfig {
 ParsedConfig ParseServerConfig(int argc, const char* const* argv);
 // The same, printing --help's usage to `help_out`.
 ParsedConfig ParseServerConfig(int argc, const char* const* argv, std::ostream& help_out);
+
+// ParseServerConfig's parser, built once (CLI11's App of about 60 options, ZERMELO_CONFIG read
+// then) and used for any number of command lines: each Parse starts from ServerConfig's
+// defaults. ParseServerConfig builds one per call; a caller that parses many (the config fuzz
+// target) keeps one. Not thread-safe.
+class ServerConfigParser {
+ public:
+  ServerConfigParser();
+  ~ServerConfigParser();
+  ServerConfigParser(const ServerConfigParser&) = delete;
+  ServerConfigParser& operator=(const ServerConfigParser&) = delete;
+
+  ParsedConfig Parse(int argc, const char* const* argv, std::ostream& help_out);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 // Reads token_file: one token per line, blank lines and '#' comments skipped, surrounding
 // whitespace trimmed. INVALID_ARGUMENT naming the file when it cannot be read, holds no token or

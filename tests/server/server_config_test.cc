@@ -252,6 +252,70 @@ TEST(ServerConfigTest, ConfigFileValuesAndErrors) {
   EXPECT_TRUE(Has(missing.message, "none.toml")) << missing.message;
 }
 
+// One parser for many command lines (the config fuzz target's way): each parse starts from the
+// defaults, whatever the one before set, failed on or printed.
+TEST(ServerConfigTest, AParserKeepsNothingBetweenParses) {
+  const TempDir dir;
+  ASSERT_FALSE(dir.path().empty());
+  const std::string file = dir.Write("set.toml",
+                                     "forecast-dir = \"/srv/nc\"\n"
+                                     "preload = [\"a\", \"b\"]\n"
+                                     "cache-bytes = 1048576\n"
+                                     "builtins = false\n"
+                                     "keepalive-time = 30\n"
+                                     "max-connection-age-grace = 700\n")
+                               .string();
+  const std::string typo =
+      dir.Write("typo.toml", "listen = \"0.0.0.0:1\"\nqueue-sise = 3\n").string();
+  ServerConfigParser parser;
+  const auto parse = [&](std::vector<std::string> args) {
+    args.insert(args.begin(), "zermelo-server");
+    std::vector<const char*> argv;
+    argv.reserve(args.size());
+    for (const std::string& arg : args) argv.push_back(arg.c_str());
+    std::ostringstream help;
+    return parser.Parse(static_cast<int>(argv.size()), argv.data(), help);
+  };
+  const ServerConfig defaults;
+  const auto expect_defaults = [&](const ParsedConfig& parsed) {
+    ASSERT_TRUE(parsed.config.has_value()) << parsed.message;
+    EXPECT_EQ(parsed.config->listen, defaults.listen);
+    EXPECT_TRUE(parsed.config->forecast_dir.empty());
+    EXPECT_TRUE(parsed.config->preload.empty());
+    EXPECT_EQ(parsed.config->cache_bytes, defaults.cache_bytes);
+    EXPECT_EQ(parsed.config->queue_size, defaults.queue_size);
+    EXPECT_TRUE(parsed.config->builtins);
+    EXPECT_EQ(parsed.config->connection.keepalive_time_s, defaults.connection.keepalive_time_s);
+    EXPECT_FALSE(parsed.config->connection.max_connection_age_grace_s.has_value());
+  };
+
+  const ParsedConfig set = parse({"--config", file, "--queue-size", "3"});
+  ASSERT_TRUE(set.config.has_value()) << set.message;
+  EXPECT_EQ(set.config->preload, (std::vector<std::string>{"a", "b"}));
+  EXPECT_EQ(set.config->cache_bytes, std::size_t{1048576});
+  EXPECT_FALSE(set.config->builtins);
+  EXPECT_EQ(set.config->queue_size, 3);
+  EXPECT_EQ(set.config->connection.keepalive_time_s, 30.0);
+  EXPECT_EQ(set.config->connection.max_connection_age_grace_s, 700.0);
+  expect_defaults(parse({}));
+
+  const ParsedConfig failed = parse({"--config", typo});
+  EXPECT_EQ(failed.exit_code, 2);
+  EXPECT_TRUE(Has(failed.message, "queue-sise")) << failed.message;
+  expect_defaults(parse({}));
+
+  const ParsedConfig bad_value = parse({"--queue-size", "3", "--max-goals", "many"});
+  EXPECT_EQ(bad_value.exit_code, 2);
+  expect_defaults(parse({}));
+
+  const ParsedConfig help = parse({"--help"});
+  EXPECT_EQ(help.exit_code, 0);
+  EXPECT_TRUE(Has(help.message, "--forecast-dir")) << help.message;
+  expect_defaults(parse({}));
+  // The same help as a fresh parser's.
+  EXPECT_EQ(parse({"--help"}).message, Parse({"--help"}).message);
+}
+
 TEST(ServerConfigTest, ConfigFileFromTheEnvironment) {
   const TempDir dir;
   ASSERT_FALSE(dir.path().empty());
