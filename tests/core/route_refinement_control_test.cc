@@ -29,7 +29,7 @@ std::vector<test_support::JetHardCase> Cases() {
     p.id = -1;
     p.start = c.start;
     p.goal = c.goal;
-    p.depart_time = c.depart;
+    p.depart_time = c.depart_time;
     p.t_star = c.t_star;
     cases.push_back(p);
   }
@@ -58,7 +58,7 @@ TEST(RefineWithControlTest, JetCasesReflyWithinHalfAPercentOfTStar) {
   int unflyable = 0;
   for (const test_support::JetHardCase& c : Cases()) {
     const std::string name = c.id < 0 ? "P" : "J" + std::to_string(c.id);
-    const test_util::RouteCase route{name, c.start, c.goal, c.depart_time, c.t_star};
+    const test_util::RouteCase route{name, c.start, c.goal, c.depart_time, c.t_star, 0.0};
     const std::vector<PathPoint> graph_path = test_util::JetGraphPath(jet, route);
     if (graph_path.empty()) continue;  // the graph finds no route (J34): nothing to refine
     const Result<SmoothedPath> smoothed = SmoothPath(graph_path, context);
@@ -96,7 +96,7 @@ TEST(RefineWithControlTest, JetCasesReflyWithinHalfAPercentOfTStar) {
 TEST(RefineWithControlTest, TheSeedBeatsTheBfgsAloneAcrossTheCore) {
   const MeanderingJet jet;
   const FlightContext context = test_util::JetContext(jet);
-  const test_util::RouteCase c{"across the core", {3.0, -3.0}, {4.0, 3.0}, 0.0, 0.0};
+  const test_util::RouteCase c{"across the core", {3.0, -3.0}, {4.0, 3.0}, 0.0, 0.0, 0.0};
   const Result<SmoothedPath> smoothed = SmoothPath(test_util::JetGraphPath(jet, c), context);
   ASSERT_TRUE(smoothed.ok());
   RefinementOptions options;
