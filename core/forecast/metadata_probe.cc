@@ -10,6 +10,7 @@
 #include <thread>
 #include <vector>
 
+#include <fcntl.h>
 #include <netcdf.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -17,13 +18,33 @@
 
 #include "core/forecast/hdf5_errors.h"
 
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(undefined_behavior_sanitizer)
+#define ZERMELO_HAS_SANITIZER 1
+#endif
+#endif
+#if !defined(ZERMELO_HAS_SANITIZER) && defined(__SANITIZE_ADDRESS__)
+#define ZERMELO_HAS_SANITIZER 1
+#endif
+#ifndef ZERMELO_HAS_SANITIZER
+#define ZERMELO_HAS_SANITIZER 0
+#endif
+#if ZERMELO_HAS_SANITIZER
+#include <sanitizer/common_interface_defs.h>
+#endif
+
 namespace zermelo::core {
 namespace {
 
-// The child's exit codes; either failure is left to the in-process open to report.
+int OpenDevNull() {
+  return ::open("/dev/null", O_WRONLY | O_CLOEXEC);  // NOLINT(cppcoreguidelines-pro-type-vararg)
+}
+
+// The child's exit codes; either failure is left to the in-process open to report. Any other
+// exit (a sanitizer's report exits 1) is a crash.
 constexpr int kWalked = 0;
-constexpr int kOpenFailed = 1;
-constexpr int kCallFailed = 2;
+constexpr int kOpenFailed = 10;
+constexpr int kCallFailed = 11;
 
 // Every inquiry the readers can make of the root group: dimensions, variables (netCDF-C reads a
 // variable's dimension scales, HDF5's DIMENSION_LIST, at the first), their attributes and the
@@ -79,6 +100,17 @@ int Walk(int ncid) {
 [[noreturn]] void RunChild(const std::function<int(int* ncid)>& open) {
   const rlimit no_core{0, 0};
   setrlimit(RLIMIT_CORE, &no_core);
+  // A crash in HDF5 ends the child by its signal, or by the sanitizer's exit, with no report of
+  // its own: neither a fuzzer's crash handler (which would record the parent's input as a crash)
+  // nor a sanitizer's report on the server's stderr. The parent names the file and the cause.
+  for (const int crash : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT}) {
+    std::signal(crash, SIG_DFL);  // NOLINT(cert-err33-c): nothing to do if it fails
+  }
+#if ZERMELO_HAS_SANITIZER
+  __sanitizer_set_death_callback(nullptr);
+#endif
+  const int null_fd = OpenDevNull();
+  if (null_fd >= 0) dup2(null_fd, STDERR_FILENO);
   // SIGXCPU at the soft limit (its default action, whatever the parent installed), SIGKILL a
   // second later.
   std::signal(SIGXCPU, SIG_DFL);  // NOLINT(cert-err33-c): nothing to do if it fails
@@ -126,14 +158,20 @@ Status ProbeMetadata(std::mutex& netcdf_mutex, const std::function<int(int* ncid
     std::this_thread::sleep_for(nap);
     nap = std::min(nap * 2, std::chrono::milliseconds(50));
   }
-  if (WIFEXITED(status)) return OkStatus();
+  if (WIFEXITED(status)) {
+    const int code = WEXITSTATUS(status);
+    if (code == kWalked || code == kOpenFailed || code == kCallFailed) return OkStatus();
+    return InvalidArgument(name + ": HDF5 failed reading its netCDF-4 metadata (the check exited " +
+                           std::to_string(code) + "); not loaded");
+  }
   const int signal = WTERMSIG(status);
   if (signal == SIGXCPU || signal == SIGKILL) {
     return InvalidArgument(name + ": reading its netCDF-4 (HDF5) metadata did not finish within " +
                            std::to_string(kMetadataProbeCpuSeconds) +
                            " s of CPU (a damaged file: HDF5 loops on some); not loaded");
   }
-  return InvalidArgument(name + ": HDF5 crashed reading its netCDF-4 metadata (signal " +
+  return InvalidArgument(name +
+                         ": HDF5 failed reading its netCDF-4 metadata (the check died of signal " +
                          std::to_string(signal) + "); not loaded");
 }
 

@@ -5,8 +5,8 @@
 // size 0, so a file with such a collection holds the thread in nc_inq_var, and with it the netCDF
 // mutex and HDF5's own lock: every later load of any file waits. The probe opens the file in a
 // forked child and walks what the readers ask for (every dimension, variable and attribute),
-// under a CPU-time limit; only a file whose walk ends is opened in the process. Internal to
-// core/forecast.
+// under a CPU-time limit; only a file whose walk ends is opened in the process. The bound covers
+// the metadata, not the reads of the data that follow. Internal to core/forecast.
 #pragma once
 
 #include <functional>
@@ -17,9 +17,9 @@
 
 namespace zermelo::core {
 
-// CPU seconds the child may use: a real forecast's metadata takes milliseconds (also under the
-// sanitizers); a looping file meets it without depending on how loaded the machine is.
-inline constexpr int kMetadataProbeCpuSeconds = 10;
+// CPU seconds the child may use: a real forecast's metadata takes tens of milliseconds (`ncdump -h`
+// of the real netCDF-4 files: 0.02 to 0.04 s), a looping file meets it whatever the machine's load.
+inline constexpr int kMetadataProbeCpuSeconds = 2;
 // Wall-clock guard for a child that stops without using CPU; generous, since a starved machine
 // must not refuse a good file.
 inline constexpr int kMetadataProbeWallSeconds = 600;
@@ -28,7 +28,9 @@ inline constexpr int kMetadataProbeWallSeconds = 600;
 // fork), releases it in the parent, and waits. The child runs `open` (nc_open or nc_open_mem;
 // returns a netCDF status and sets the id) and the walk, then exits. OK when the walk ended, or
 // when the open or a call failed (the in-process open then reports why); INVALID_ARGUMENT
-// naming `name` when the child met the CPU limit, died of a signal or outlived the guard.
+// naming `name` when the child met the CPU limit, crashed (a signal, or a sanitizer's exit) or
+// outlived the guard: HDF5 crashes on some damaged files too, and the process is then the
+// child.
 Status ProbeMetadata(std::mutex& netcdf_mutex, const std::function<int(int* ncid)>& open,
                      const std::string& name);
 

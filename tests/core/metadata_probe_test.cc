@@ -3,11 +3,10 @@
 // its global heap collection says 2056 bytes instead of 8, which lands HDF5 1.10's heap parser on
 // zero bytes, a free-space object of size 0 it never steps past. ncdump -h and h5dump loop on it
 // (as the loader did, holding the netCDF mutex); the load must end with an error naming the file,
-// and the next load of a good file must still run.
+// and the next load of a good file must still run. (LoadForecast parses the file's bytes through
+// LoadForecastFromMemory, the fuzz target's way in: one path.)
 #include "core/forecast/metadata_probe.h"
 
-#include <fstream>
-#include <sstream>
 #include <string>
 
 #include <gmock/gmock.h>
@@ -38,15 +37,23 @@ TEST(MetadataProbeTest, AFileOnWhichHdf5LoopsIsRefusedNamingIt) {
   EXPECT_EQ(from_file.status().code(), StatusCode::kInvalidArgument);
   EXPECT_THAT(from_file.status().message(), StartsWith("looping.nc: " + Bounded()));
 
-  std::ifstream in(kLooping, std::ios::binary);
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
-  ASSERT_EQ(bytes.str().size(), 23917U);
-  const Result<ForecastGrid> from_memory = LoadForecastFromMemory("upload.nc", bytes.str());
-  ASSERT_FALSE(from_memory.ok());
-  EXPECT_THAT(from_memory.status().message(), StartsWith("upload.nc: " + Bounded()));
-
   // The netCDF mutex is free again: a good netCDF-4 file loads.
+  const Result<ForecastGrid> good = LoadForecast(test_paths::TestNcDir() + "/forecast_packed4.nc");
+  EXPECT_TRUE(good.ok()) << good.status().ToString();
+}
+
+// A second finding (netcdf_forecast, 23 704 bytes): a global heap object whose size sends HDF5's
+// H5HG_read into a memcpy of about 1.3e17 bytes, which killed the process (the server with it).
+// The child dies instead, by the signal or by the sanitizer's exit, and the load names the file.
+TEST(MetadataProbeTest, AFileOnWhichHdf5CrashesIsRefusedNamingIt) {
+  ReadOptions options;
+  options.source_name = "crashing.nc";
+  const Result<ForecastGrid> loaded =
+      LoadForecast(test_paths::TestCdlDir() + "/hdf5_global_heap_overflow.nc", options);
+  ASSERT_FALSE(loaded.ok());
+  EXPECT_EQ(loaded.status().code(), StatusCode::kInvalidArgument);
+  EXPECT_THAT(loaded.status().message(),
+              StartsWith("crashing.nc: HDF5 failed reading its netCDF-4 metadata"));
   const Result<ForecastGrid> good = LoadForecast(test_paths::TestNcDir() + "/forecast_packed4.nc");
   EXPECT_TRUE(good.ok()) << good.status().ToString();
 }
