@@ -64,8 +64,9 @@ int Walk(int ncid) {
   std::array<char, NC_MAX_NAME + 1> name{};
   for (int d = 0; d < n_ids; ++d) {
     std::size_t length = 0;
-    if (nc_inq_dim(ncid, dim_ids[static_cast<std::size_t>(d)], name.data(), &length) != NC_NOERR)
+    if (nc_inq_dim(ncid, dim_ids[static_cast<std::size_t>(d)], name.data(), &length) != NC_NOERR) {
       return kCallFailed;
+    }
   }
   const auto walk_atts = [&](int varid, int n_atts) {
     for (int a = 0; a < n_atts; ++a) {
