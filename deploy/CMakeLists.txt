@@ -13,5 +13,7 @@ if(NOT ZERMELO_SANITIZE)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check-runtime-packages.sh
       ${CMAKE_CURRENT_SOURCE_DIR}/Dockerfile
       $<TARGET_FILE:zermelo-server> $<TARGET_FILE:zermelo> $<TARGET_FILE:zermelo-plan>)
-  set_tests_properties(dockerfile_runtime_packages PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 60)
+  # dpkg -S per library: 6 s of CPU, but 43 s of wall in a cold CI run and 132 s on a loaded
+  # machine; the timeout only catches a hang.
+  set_tests_properties(dockerfile_runtime_packages PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
 endif()
