@@ -37,8 +37,8 @@ namespace {
 
 constexpr int kSectors = test_support::kJetSectors;
 constexpr double kSpeed = test_support::kJetSpeed;
-const core::Vec2& kStart = test_support::kJetP1.start;
-const core::Vec2& kGoal = test_support::kJetP1.goal;
+const core::Vec2 kStart = test_support::kJetP1.start;
+const core::Vec2 kGoal = test_support::kJetP1.goal;
 
 core::DepartureEvaluator JetEvaluator(const core::MeanderingJet& jet,
                                       const core::GridGraph& graph) {

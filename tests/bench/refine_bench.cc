@@ -52,6 +52,7 @@ struct RefineBenchCase {
 // (tests/support/jet_hard_cases.h, "J<id>", with its T*).
 std::vector<RefineBenchCase> RefineBenchCases() {
   std::vector<RefineBenchCase> cases;
+  cases.reserve(test_support::kJetCases.size());
   for (const test_support::JetCase& c : test_support::kJetCases) {
     cases.push_back({std::string(c.name), c.start, c.goal, c.depart_time, c.t_star});
   }

@@ -37,7 +37,7 @@ constexpr int kSectors = test_support::kJetSectors;
 constexpr double kSpeed = test_support::kJetSpeed;
 
 using test_support::JetCase;
-const std::array<JetCase, 3>& kCases = test_support::kJetCases;
+const std::array<JetCase, 3> kCases = test_support::kJetCases;
 
 struct Row {
   const JetCase* jet_case = nullptr;

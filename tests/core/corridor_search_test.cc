@@ -18,8 +18,8 @@
 namespace zermelo::core {
 namespace {
 
-const Vec2& kP1Start = test_support::kJetP1.start;
-const Vec2& kP1Goal = test_support::kJetP1.goal;
+const Vec2 kP1Start = test_support::kJetP1.start;
+const Vec2 kP1Goal = test_support::kJetP1.goal;
 constexpr double kSpeed = 0.5;
 
 SearchProblem MakeProblem(const CurrentField& field, const GridGraph& graph, const Vec2& start,

@@ -19,20 +19,20 @@ std::string Printf(double value, int decimals) {
 }
 
 TEST(FormatFixedTest, MatchesPrintf) {
-  const double kValues[] = {0.0,
-                            -0.0,
-                            0.3,
-                            2.5,
-                            0.125,
-                            -4.0,
-                            1e-7,
-                            123.456789,
-                            -0.00049,
-                            8.518127515,
-                            1e300,
-                            -1e300,
-                            std::numeric_limits<double>::max(),
-                            std::numeric_limits<double>::denorm_min()};
+  constexpr std::array kValues = {0.0,
+                                  -0.0,
+                                  0.3,
+                                  2.5,
+                                  0.125,
+                                  -4.0,
+                                  1e-7,
+                                  123.456789,
+                                  -0.00049,
+                                  8.518127515,
+                                  1e300,
+                                  -1e300,
+                                  std::numeric_limits<double>::max(),
+                                  std::numeric_limits<double>::denorm_min()};
   for (const double value : kValues) {
     for (const int decimals : {0, 1, 2, 3, 6, 17}) {
       EXPECT_EQ(FormatFixed(value, decimals), Printf(value, decimals)) << value << " " << decimals;

@@ -140,9 +140,9 @@ TEST(ZermeloShootingTest, LinearShearMatchesZermelosClosedForm) {
 }
 
 using test_support::JetCase;  // t_star: T* of DESIGN.md
-const JetCase& kP1 = test_support::kJetP1;
-const JetCase& kP2 = test_support::kJetP2;
-const JetCase& kP3 = test_support::kJetP3;
+const JetCase kP1 = test_support::kJetP1;
+const JetCase kP2 = test_support::kJetP2;
+const JetCase kP3 = test_support::kJetP3;
 
 // T* to 1e-6 (we see about 3e-10, the precision T* is quoted to), and the returned heading
 // re-flown with an independent fixed-step RK4 passes through the goal at the returned time.
