@@ -7,6 +7,8 @@
 #include <csignal>
 #include <cstddef>
 #include <cstring>
+#include <filesystem>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -38,6 +40,17 @@ namespace {
 
 int OpenDevNull() {
   return ::open("/dev/null", O_WRONLY | O_CLOEXEC);  // NOLINT(cppcoreguidelines-pro-type-vararg)
+}
+
+// Threads of this process: the entries of /proc/self/task.
+std::size_t ThreadCount() {
+  std::size_t count = 0;
+  std::error_code error;
+  for (auto it = std::filesystem::directory_iterator("/proc/self/task", error);
+       !error && it != std::filesystem::directory_iterator(); it.increment(error)) {
+    ++count;
+  }
+  return count;
 }
 
 // The child's exit codes; either failure is left to the in-process open to report. Any other
@@ -127,6 +140,17 @@ int Walk(int ncid) {
 
 Status ProbeMetadata(std::mutex& netcdf_mutex, const std::function<int(int* ncid)>& open,
                      const std::string& name) {
+  // The sanitizers' allocator is not fork-safe: a child forked while another thread holds its
+  // lock waits for ever in malloc (seen: the server's faults_* tests under the asan preset, the
+  // child in SizeClassAllocator64::GetFromAllocator). glibc's malloc is. So a sanitized process
+  // with more than one thread opens the file without the probe; the fuzz targets keep it (one
+  // fuzzing thread beside libFuzzer's RSS watcher, which sleeps).
+#if defined(ZERMELO_FUZZING)
+  constexpr bool kForkUnsafe = false;
+#else
+  constexpr bool kForkUnsafe = ZERMELO_HAS_SANITIZER == 1;
+#endif
+  if (kForkUnsafe && ThreadCount() > 1) return OkStatus();
   std::unique_lock lock(netcdf_mutex);
   const pid_t pid = fork();
   if (pid == 0) RunChild(open);
