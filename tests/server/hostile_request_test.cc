@@ -208,8 +208,8 @@ TEST(HostileRequestTest, SampleCurrentsOffTheGridAnswersInvalidPerPoint) {
 
 // Outside text in statuses and log lines: escaped, cut, and never a server path.
 TEST(HostileRequestTest, EchoedInputIsEscapedAndBounded) {
-  InProcessServer server;
   test::LogCapture log;
+  InProcessServer server;
   v1::MissionRequest forged = JetP1();
   forged.set_forecast_id("x\nrpc method=Forged code=OK");
   const PlanStream stream = test::Plan(server.stub(), forged);
@@ -249,8 +249,8 @@ TEST(HostileRequestTest, LoadErrorsNameTheFileNotItsServerPath) {
 
 // A call the client saw fail is logged with the status it saw, not the one the worker returned.
 TEST(HostileRequestTest, ACallPastItsDeadlineIsLoggedAsTheClientSawIt) {
-  InProcessServer server(InProcessServer::DefaultConfig(), 1, 4);
   test::LogCapture log;
+  InProcessServer server(InProcessServer::DefaultConfig(), 1, 4);
   grpc::ClientContext busy_context;
   v1::PlanMissionRequest busy;
   *busy.mutable_mission() = JetP1();

@@ -46,7 +46,13 @@ class LogCapture {
     logger->set_level(spdlog::level::trace);
     spdlog::set_default_logger(logger);
   }
-  ~LogCapture() { spdlog::set_default_logger(previous_); }
+  // The capture logger outlives this object: spdlog's free functions log through a raw pointer
+  // to the default logger, so a server thread may still be inside the sink when the default is
+  // swapped back (UBSan saw LineSink half destroyed under a call's log line).
+  ~LogCapture() {
+    RetiredLoggers().push_back(spdlog::default_logger());
+    spdlog::set_default_logger(previous_);
+  }
   LogCapture(const LogCapture&) = delete;
   LogCapture& operator=(const LogCapture&) = delete;
 
@@ -71,6 +77,11 @@ class LogCapture {
   }
 
  private:
+  static std::vector<std::shared_ptr<spdlog::logger>>& RetiredLoggers() {
+    static std::vector<std::shared_ptr<spdlog::logger>> retired;
+    return retired;
+  }
+
   std::shared_ptr<spdlog::logger> previous_;
   std::shared_ptr<LineSink> sink_;
 };

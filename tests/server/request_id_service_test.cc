@@ -25,8 +25,8 @@ std::string TrailingRequestId(const grpc::ClientContext& context) {
 }
 
 TEST(RequestIdServiceTest, TheClientsIdComesBackAndNamesTheLogLine) {
-  InProcessServer server;
   test::LogCapture log;
+  InProcessServer server;
   grpc::ClientContext context;
   context.AddMetadata("x-request-id", "ops-ticket-17");
   v1::ListForecastsResponse response;
@@ -41,8 +41,8 @@ TEST(RequestIdServiceTest, TheClientsIdComesBackAndNamesTheLogLine) {
 }
 
 TEST(RequestIdServiceTest, AMissingIdIsGeneratedAndReturned) {
-  InProcessServer server;
   test::LogCapture log;
+  InProcessServer server;
   grpc::ClientContext context;
   v1::LoadForecastRequest request;
   request.set_id("no-such-forecast");
@@ -62,8 +62,8 @@ TEST(RequestIdServiceTest, AMissingIdIsGeneratedAndReturned) {
 }
 
 TEST(RequestIdServiceTest, StreamsReturnTheIdToo) {
-  InProcessServer server;
   test::LogCapture log;
+  InProcessServer server;
   {  // Refused at once (no window): the stream ends with its status and the id.
     grpc::ClientContext context;
     context.AddMetadata("x-request-id", "stream-refused");
@@ -96,8 +96,8 @@ TEST(RequestIdServiceTest, StreamsReturnTheIdToo) {
 }
 
 TEST(RequestIdServiceTest, AnUnacceptableIdIsReplacedAndTheLogSaysSo) {
-  InProcessServer server;
   test::LogCapture log;
+  InProcessServer server;
   grpc::ClientContext context;
   context.AddMetadata("x-request-id", std::string(129, 'z'));
   v1::ListForecastsResponse response;
