@@ -21,8 +21,10 @@ packages=(
   prometheus-cpp-dev
 )
 if [[ $build_only == 0 ]]; then
+  # Two clang-tidy releases: 22 (bookworm-security) for the AST checks, 14 for the static
+  # analyzer (scripts/tidy_cached.py says why).
   packages+=(
-    python3 clang libclang-rt-14-dev clang-format clang-tidy netcdf-bin
+    python3 clang libclang-rt-14-dev clang-format clang-tidy-14 clang-tidy-22 netcdf-bin
     libgtest-dev libgmock-dev libbenchmark-dev
     libxml2-dev
     python3-grpcio python3-grpc-tools python3-protobuf openssl

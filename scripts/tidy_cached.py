@@ -1,9 +1,10 @@
 #!/usr/bin/env python3
 """clang-tidy over translation units, re-linting only those whose inputs changed.
 
-A translation unit's result (clang-tidy's output and exit code) is stored under a key that hashes
-everything the result depends on:
-  - the tool: `clang-tidy --version` and the bytes of the binary it resolves to;
+Every unit is linted in two passes (make_passes: clang-tidy 22 for the AST checks, 14 for the
+static analyzer), each with .clang-tidy and its own added arguments. A pass's result (clang-tidy's
+output and exit code) is stored under a key that hashes everything the result depends on:
+  - the pass: `clang-tidy --version`, the bytes of the binary it resolves to, and its arguments;
   - the configuration: every tracked .clang-tidy file, and .clang-format (FormatStyle: file);
   - the compile command, with the source tree's root written as a placeholder;
   - the translation unit as clang's preprocessor sees it, comments kept (`clang++ -E -C` with the
@@ -33,7 +34,7 @@ import tempfile
 import time
 
 PLACEHOLDER = "@ZERMELO_ROOT@"
-FORMAT = 2  # bump when the key or the entry layout changes
+FORMAT = 3  # bump when the key or the entry layout changes
 
 
 def sha256(data: bytes) -> str:
@@ -160,31 +161,70 @@ class Cache:
                 pass
 
 
-def lint(source, entry, args, root, base_key, cache):
-    """Returns (source, returncode, output, hit, seconds clang-tidy ran)."""
+class Pass:
+    """One clang-tidy run over a translation unit: a binary and the arguments it adds."""
+
+    def __init__(self, name: str, clang_tidy: str, arguments: list[str], base_key: bytes):
+        self.name = name
+        self.clang_tidy = clang_tidy
+        self.arguments = arguments
+        self.key = (base_key + b"\0" + tool_identity(clang_tidy) + b"\0" +
+                    "\0".join(arguments).encode())
+
+
+def make_passes(args, base_key: bytes) -> list[Pass]:
+    """.clang-tidy's checks in two runs, each by the release that does its part fastest.
+
+    clang-tidy 22 no longer matches its AST checks inside system headers (gRPC, protobuf, gtest,
+    Eigen): 3 to 6 times faster than 14 on them. Its static analyzer is 2 to 3 times slower than
+    14's on our gtest files, so clang-analyzer-* stays with 14. -Wno-deprecated-declarations:
+    clang 22 flags libstdc++ 12's own use of std::get_temporary_buffer (stable_sort) in system
+    headers; our code's deprecations are errors in the gcc build already.
+    """
+    if args.single:
+        return [Pass("all", args.clang_tidy, [], base_key)]
+    return [Pass("checks", args.clang_tidy, ["--checks=-clang-analyzer-*",
+                                              "--extra-arg=-Wno-deprecated-declarations"],
+                 base_key),
+            Pass("analyzer", args.clang_tidy_analyzer, ["--checks=-*,clang-analyzer-*"],
+                 base_key)]
+
+
+def lint(source, entry, args, root, passes, cache):
+    """Returns (source, returncode, output, [(pass name, hit, seconds clang-tidy ran)])."""
     arguments = command_arguments(entry)
-    directory = entry["directory"]
-    key = None
+    unit_key = None
     if cache.mode != "off":
-        pre = subprocess.run(preprocess_arguments(arguments, args.clangxx), cwd=directory,
-                             capture_output=True, check=False)
+        pre = subprocess.run(preprocess_arguments(arguments, args.clangxx),
+                             cwd=entry["directory"], capture_output=True, check=False)
         if pre.returncode == 0:
             normalised = pre.stdout.replace(root.encode(), PLACEHOLDER.encode())
             command = "\0".join(arguments).replace(root, PLACEHOLDER).encode()
             where = os.path.relpath(source, root).encode()
-            key = sha256(base_key + b"\0" + where + b"\0" + command + b"\0" + normalised)
-            stored = cache.load(key)
-            if stored is not None:
-                returncode, output = stored
-                return source, returncode, output.replace(PLACEHOLDER, root), True, 0.0
-    start = time.monotonic()
-    run = subprocess.run([args.clang_tidy, "-p", args.build_dir, "--quiet", source],
-                         capture_output=True, text=True, check=False)
-    seconds = time.monotonic() - start
-    output = run.stdout + run.stderr
-    if key is not None:
-        cache.store(key, run.returncode, output.replace(root, PLACEHOLDER))
-    return source, run.returncode, output, False, seconds
+            unit_key = where + b"\0" + command + b"\0" + normalised
+    returncode = 0
+    outputs = []
+    runs = []
+    for tidy_pass in passes:
+        key = sha256(tidy_pass.key + b"\0" + unit_key) if unit_key is not None else None
+        stored = cache.load(key) if key is not None else None
+        if stored is not None:
+            code, output = stored
+            output = output.replace(PLACEHOLDER, root)
+            runs.append((tidy_pass.name, True, 0.0))
+        else:
+            start = time.monotonic()
+            run = subprocess.run([tidy_pass.clang_tidy, "-p", args.build_dir, "--quiet",
+                                  *tidy_pass.arguments, source],
+                                 capture_output=True, text=True, check=False)
+            runs.append((tidy_pass.name, False, time.monotonic() - start))
+            code, output = run.returncode, run.stdout + run.stderr
+            if key is not None:
+                cache.store(key, code, output.replace(root, PLACEHOLDER))
+        returncode = returncode or code
+        if code != 0 or output.strip():
+            outputs.append(output.rstrip())
+    return source, returncode, "\n".join(outputs), runs
 
 
 def main() -> int:
@@ -194,7 +234,12 @@ def main() -> int:
     parser.add_argument("--cache-dir", default=os.path.join(
         os.environ.get("XDG_CACHE_HOME", os.path.expanduser("~/.cache")), "zermelo", "tidy"))
     parser.add_argument("--mode", choices=["use", "recache", "off"], default="use")
-    parser.add_argument("--clang-tidy", default="clang-tidy")
+    parser.add_argument("--clang-tidy", default="clang-tidy-22",
+                        help="the clang-tidy of every check but the static analyzer")
+    parser.add_argument("--clang-tidy-analyzer", default="clang-tidy-14",
+                        help="the clang-tidy of the static analyzer's checks (clang-analyzer-*)")
+    parser.add_argument("--single", action="store_true",
+                        help="every check in one run of --clang-tidy")
     parser.add_argument("--clangxx", default="clang++")
     parser.add_argument("--slowest", type=int, default=0,
                         help="list the N translation units clang-tidy took longest on")
@@ -215,8 +260,13 @@ def main() -> int:
     # The header filter is matched against absolute paths: where the root itself matches it, the
     # same placeholder text would be filtered differently, so the verdict is part of the key.
     root_matches = bool(header_filter) and re.search(header_filter, root + "/") is not None
-    base_key = (f"format {FORMAT}\0".encode() + tool_identity(args.clang_tidy) + b"\0" + config +
+    base_key = (f"format {FORMAT}\0".encode() + config +
                 f"\0root-matches-filter {root_matches}".encode())
+    for tool in {args.clang_tidy, args.clang_tidy_analyzer}:
+        if shutil.which(tool) is None:
+            print(f"tidy: {tool} not found (bash scripts/setup.sh installs it)", file=sys.stderr)
+            return 1
+    passes = make_passes(args, base_key)
 
     missing = [f for f in args.files if os.path.realpath(f) not in entries]
     if missing:
@@ -225,14 +275,17 @@ def main() -> int:
     failed = []
     timings = []
     hits = 0
+    runs = 0
     with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
         jobs = [pool.submit(lint, os.path.realpath(f), entries[os.path.realpath(f)], args, root,
-                            base_key, cache) for f in args.files]
+                            passes, cache) for f in args.files]
         for job in concurrent.futures.as_completed(jobs):
-            source, returncode, output, hit, seconds = job.result()
-            hits += hit
-            if not hit:
-                timings.append((seconds, source))
+            source, returncode, output, unit_runs = job.result()
+            for name, hit, seconds in unit_runs:
+                runs += 1
+                hits += hit
+                if not hit:
+                    timings.append((seconds, name, source))
             if returncode != 0:
                 failed.append((source, output))
     cache.prune(keep=max(4000, 20 * len(args.files)))
@@ -240,13 +293,17 @@ def main() -> int:
         print(f"== {os.path.relpath(source, root)}")
         print(output.rstrip())
     if args.slowest and timings:
-        print(f"tidy: {sum(t for t, _ in timings):.0f} s of clang-tidy in all; the slowest:")
-        for seconds, source in sorted(timings, reverse=True)[:args.slowest]:
-            print(f"  {seconds:6.1f} s  {os.path.relpath(source, root)}")
+        for tidy_pass in passes:
+            spent = sum(t for t, name, _ in timings if name == tidy_pass.name)
+            print(f"tidy: {spent:.0f} s of clang-tidy in the {tidy_pass.name} pass "
+                  f"({tidy_pass.clang_tidy})")
+        print(f"tidy: {sum(t for t, _, _ in timings):.0f} s of clang-tidy in all; the slowest:")
+        for seconds, name, source in sorted(timings, reverse=True)[:args.slowest]:
+            print(f"  {seconds:6.1f} s  {os.path.relpath(source, root)} ({name})")
     total = len(args.files)
     print(f"tidy: {total} translation units, {total - len(failed)} clean, {len(failed)} with "
-          f"findings; cache {args.mode}: {hits} hits, {total - hits} misses "
-          f"({100.0 * hits / total:.0f} % hit rate)")
+          f"findings; cache {args.mode}: {hits} hits, {runs - hits} misses "
+          f"({100.0 * hits / max(1, runs):.0f} % hit rate; {len(passes)} passes per unit)")
     return 1 if failed else 0
 
 

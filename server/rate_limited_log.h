@@ -34,7 +34,7 @@ class RateLimitedLog {
   const Clock::duration interval_;
   std::mutex mutex_;
   bool logged_once_ = false;
-  Clock::time_point last_{};
+  Clock::time_point last_;
   std::uint64_t held_ = 0;
 };
 

@@ -217,6 +217,11 @@ find_program(DEBIAN_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
 add_test(NAME include_layers
   COMMAND ${DEBIAN_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/check_layers.py ${PROJECT_SOURCE_DIR})
 
+# scripts/tidy_cached.py (CI's clang-tidy and its result cache) on a one-file project of its own.
+add_test(NAME tidy_cache
+  COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/tidy_cached_test.py
+    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/tidy_cache)
+
 add_subdirectory(bench)
 add_subdirectory(plan)
 

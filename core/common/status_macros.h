@@ -44,6 +44,7 @@ const Status& StatusOf(const Result<T>& result) {
   if (!result.ok()) return result.status();             \
   lhs = std::move(result).value()  // NOLINT(bugprone-macro-parentheses): lhs may declare
 
-#define ASSIGN_OR_RETURN(lhs, ...)                                                        \
-  ZERMELO_ASSIGN_OR_RETURN_IMPL(ZERMELO_STATUS_CONCAT(zermelo_result_, __COUNTER__), lhs, \
-                                __VA_ARGS__)
+// __LINE__ names the temporary (standard C++; __COUNTER__ is an extension clang warns about under
+// -Wpedantic): two on one line would not compile, never silently share it.
+#define ASSIGN_OR_RETURN(lhs, ...) \
+  ZERMELO_ASSIGN_OR_RETURN_IMPL(ZERMELO_STATUS_CONCAT(zermelo_result_, __LINE__), lhs, __VA_ARGS__)

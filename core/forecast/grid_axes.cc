@@ -224,6 +224,7 @@ Result<GridAxes> ReadGridAxes(const NcFile& file, int varid) {
   GridAxes grid;
   grid.dims = file.VariableDims(varid);
   std::vector<AxisRole> roles;
+  roles.reserve(grid.dims.size());
   for (int d : grid.dims) roles.push_back(Classify(file, d));
   const std::size_t n = roles.size();
   if (n >= 2 && (roles[n - 1] == AxisRole::kUnknown || roles[n - 1] == AxisRole::kProjected ||

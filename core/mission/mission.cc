@@ -160,7 +160,7 @@ class ProgressReporter {
   static constexpr std::chrono::milliseconds kLiveInterval{100};
   std::mutex mutex_;
   std::uint64_t settled_ = 0;
-  Clock::time_point last_live_{};
+  Clock::time_point last_live_;
 };
 
 // A mission being planned: its geometry and request, and how times read in messages.

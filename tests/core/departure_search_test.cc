@@ -196,6 +196,7 @@ TEST(DepartureSearchTest, SameAnswerOnTwoThreadsAsOnOne) {
   // The brackets run concurrently, so only the set of refinement times must agree.
   const auto times = [](const DepartureResult& r) {
     std::vector<double> t;
+    t.reserve(r.refinements.size());
     for (const DepartureSample& s : r.refinements) t.push_back(s.depart_time);
     std::sort(t.begin(), t.end());
     return t;

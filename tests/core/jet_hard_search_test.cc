@@ -139,6 +139,7 @@ TEST(JetHardSearchTest, SmoothingIsNeverSlowerThanTheGraphRoute) {
     const core::Result<core::SmoothedPath> smoothed = core::SmoothPath(found.path, context);
     ASSERT_TRUE(smoothed.ok()) << smoothed.status().ToString();
     std::vector<core::Vec2> graph_points;
+    graph_points.reserve(found.path.size());
     for (const core::PathPoint& p : found.path) graph_points.push_back(p.position);
     std::vector<core::Vec2> smoothed_points;
     for (const core::PathPoint& p : smoothed->path) smoothed_points.push_back(p.position);

@@ -267,6 +267,7 @@ TEST(NetcdfReaderTest, LoadsDifferentFilesFromSeveralThreadsAtOnce) {
   }
   std::array<int, 3> mismatches{};
   std::vector<std::thread> threads;
+  threads.reserve(files.size());
   for (std::size_t f = 0; f < files.size(); ++f) {
     threads.emplace_back([&, f] {
       for (int round = 0; round < 30; ++round) {

@@ -64,6 +64,7 @@ inline void ExpectFlownToTheGoal(const core::MissionResult& result,
   const core::Plan& plan = result.plan;
   ASSERT_GE(plan.waypoints.size(), 2U);
   std::vector<core::Vec2> points;
+  points.reserve(plan.waypoints.size());
   for (const core::PlanWaypoint& w : plan.waypoints) points.push_back(w.local);
   core::FlightContext context;
   context.field = result.world->field.get();
