@@ -363,15 +363,23 @@ Labels AppendGraticule(std::string& lines, const Layout& layout, const LocalFram
   lines +=
       "<g id=\"graticule\" fill=\"none\" stroke=\"#7f98a8\" stroke-width=\"0.6\" "
       "stroke-opacity=\"0.55\">\n";
+  // A meridian (lon held) or a parallel (lat held), sampled across the map: curved on it.
+  const auto graticule_line = [&](double held, bool meridian) {
+    std::vector<Vec2> line;
+    line.reserve(kLineSamples + 1);
+    for (int k = 0; k <= kLineSamples; ++k) {
+      const LonLat point = meridian
+                               ? LonLat{held, lat_min + (lat_max - lat_min) * k / kLineSamples}
+                               : LonLat{lon_min + (lon_max - lon_min) * k / kLineSamples, held};
+      line.push_back(layout.ToPx(frame.ToLocal(point)));
+    }
+    AppendPolyline(lines, line);
+    return line;
+  };
   for (auto n = static_cast<std::int64_t>(std::ceil(lon_min / lon_step));
        static_cast<double>(n) * lon_step <= lon_max; ++n) {
     const double lon = static_cast<double>(n) * lon_step;
-    std::vector<Vec2> line;
-    for (int k = 0; k <= kLineSamples; ++k) {
-      const double lat = lat_min + (lat_max - lat_min) * k / kLineSamples;
-      line.push_back(layout.ToPx(frame.ToLocal({lon, lat})));
-    }
-    AppendPolyline(lines, line);
+    const std::vector<Vec2> line = graticule_line(lon, true);
     const double x = Crossing(line, 1, bottom);
     if (x >= layout.map_x && x <= layout.map_x + layout.map_w) {
       labels.bottom.emplace_back(x, DegreesLabel(lon, lon_decimals, true));
@@ -380,12 +388,7 @@ Labels AppendGraticule(std::string& lines, const Layout& layout, const LocalFram
   for (auto n = static_cast<std::int64_t>(std::ceil(lat_min / lat_step));
        static_cast<double>(n) * lat_step <= lat_max; ++n) {
     const double lat = static_cast<double>(n) * lat_step;
-    std::vector<Vec2> line;
-    for (int k = 0; k <= kLineSamples; ++k) {
-      const double lon = lon_min + (lon_max - lon_min) * k / kLineSamples;
-      line.push_back(layout.ToPx(frame.ToLocal({lon, lat})));
-    }
-    AppendPolyline(lines, line);
+    const std::vector<Vec2> line = graticule_line(lat, false);
     const double y = Crossing(line, 0, layout.map_x);
     if (y >= layout.map_y && y <= bottom) {
       labels.left.emplace_back(y, DegreesLabel(lat, lat_decimals, false));
