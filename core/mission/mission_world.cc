@@ -126,10 +126,10 @@ Result<MissionGeometry> ForecastGeometry(const MissionRequest& request,
   if (!field.ok() && field.status().message().find(kNoOverlapReason) != std::string::npos) {
     // The area holds every point of the mission, so none of them is on the grid: name the first,
     // as a point outside the grid is named below.
-    return InvalidArgument(PointName(0) + ": " + FormatPoint(request.start) +
-                           " is outside the forecast area of " + source.name +
-                           ", as are all the mission's points (its area " +
-                           std::string(kNoOverlapReason) + ")");
+    return OutOfRange(PointName(0) + ": " + FormatPoint(request.start) +
+                      " is outside the forecast area of " + source.name +
+                      ", as are all the mission's points (its area " +
+                      std::string(kNoOverlapReason) + ")");
   }
   if (!field.ok()) return field.status();
   auto gridded = std::make_shared<const GriddedCurrentField>(std::move(field).value());
@@ -159,8 +159,8 @@ Result<MissionGeometry> ForecastGeometry(const MissionRequest& request,
     double fx = 0.0;
     double fy = 0.0;
     if (!gridded->LocateIndex(local, fx, fy)) {
-      return InvalidArgument(PointName(k) + ": " + FormatPoint(asked) +
-                             " is outside the forecast area of " + source.name);
+      return OutOfRange(PointName(k) + ": " + FormatPoint(asked) +
+                        " is outside the forecast area of " + source.name);
     }
     if (world->obstacles->PointBlocked(local)) {
       return InvalidArgument(PointName(k) + ": " + FormatPoint(asked) + " is on land in " +

@@ -285,7 +285,7 @@ Status ValidateProblem(const SearchProblem& problem) {
                         FormatNumber(p.y()) + ") is outside the planning area");
     }
     if (problem.obstacles != nullptr && problem.obstacles->PointBlocked(p)) {
-      return OutOfRange(std::string(name) + " lies on an obstacle");
+      return InvalidArgument(std::string(name) + " lies on an obstacle");
     }
     return OkStatus();
   };

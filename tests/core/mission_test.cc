@@ -99,7 +99,7 @@ TEST(MissionTest, AMissionAreaOffTheGridNamesTheStart) {
   r.grid_spacing = 1000.0;
   const Result<MissionResult> result = PlanMission(r);
   ASSERT_FALSE(result.ok());
-  EXPECT_EQ(result.status().code(), StatusCode::kInvalidArgument);
+  EXPECT_EQ(result.status().code(), StatusCode::kOutOfRange);
   EXPECT_THAT(result.status().message(),
               ::testing::StartsWith("start: (-145, 44.5) is outside the forecast area of small"));
   EXPECT_THAT(result.status().message(), Not(HasSubstr("/server/path")));
@@ -109,6 +109,7 @@ TEST(MissionTest, AMissionAreaOffTheGridNamesTheStart) {
   r.start = Vec2(-124.6, 44.6);
   const Result<MissionResult> goal_off = PlanMission(r);
   ASSERT_FALSE(goal_off.ok());
+  EXPECT_EQ(goal_off.status().code(), StatusCode::kOutOfRange);
   EXPECT_THAT(goal_off.status().message(), ::testing::StartsWith("goals[0]: (-145, 44.5)"));
 }
 

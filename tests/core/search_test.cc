@@ -296,7 +296,7 @@ TEST(SearchTest, BadInputsAreErrorsThatNameTheField) {
   SearchProblem on_island = problem;
   on_island.obstacles = &island;
   on_island.goal = Vec2(5.1, 0.1);
-  EXPECT_EQ(Search(on_island, {}).status().code(), StatusCode::kOutOfRange);
+  EXPECT_EQ(Search(on_island, {}).status().code(), StatusCode::kInvalidArgument);
 
   SearchProblem slow = problem;
   slow.cost.speed = -0.5;

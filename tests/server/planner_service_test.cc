@@ -182,9 +182,7 @@ TEST(PlannerServiceTest, ForecastPlanLoadsOnceAndReturnsExports) {
   v1::MissionRequest outside = m;
   outside.mutable_goals(0)->mutable_geo()->set_lon_deg(-140.0);
   const PlanStream far = test::Plan(server.stub(), outside);
-  EXPECT_TRUE(far.status.error_code() == grpc::StatusCode::OUT_OF_RANGE ||
-              far.status.error_code() == grpc::StatusCode::INVALID_ARGUMENT)
-      << far.status.error_message();
+  EXPECT_EQ(far.status.error_code(), grpc::StatusCode::OUT_OF_RANGE) << far.status.error_message();
   EXPECT_NE(far.status.error_message().find("goals[0]"), std::string::npos)
       << far.status.error_message();
 }
