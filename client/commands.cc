@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <memory>
 #include <optional>
+#include <set>
 #include <stdexcept>
 #include <utility>
 
@@ -32,6 +33,7 @@ using grpc::health::v1::HealthCheckRequest;
 using grpc::health::v1::HealthCheckResponse;
 
 constexpr double kListTimeoutS = 30.0;
+constexpr int kListPageSize = 1000;  // the server's largest page
 constexpr double kHealthTimeoutS = 10.0;
 
 constexpr const char* kFooter = R"(Exit codes:
@@ -92,14 +94,30 @@ class Session {
     return {call, std::move(status), RequestId(context)};
   }
 
-  // `call` names the command in an error line ("plan failed: ...").
+  // Every page of the list, in one response. `call` names the command in an error line ("plan
+  // failed: ..."). A server whose pages do not end (a token seen before) is an error, not a hang.
   v1::ListForecastsResponse ListForecasts(const std::string& call) const {
-    grpc::ClientContext context;
-    Prepare(&context, kListTimeoutS);
-    v1::ListForecastsResponse response;
-    const grpc::Status status = planner_->ListForecasts(&context, {}, &response);
-    if (!status.ok()) throw Failure(call, context, status);
-    return response;
+    v1::ListForecastsResponse all;
+    std::set<std::string> tokens;
+    v1::ListForecastsRequest request;
+    request.set_page_size(kListPageSize);
+    do {
+      grpc::ClientContext context;
+      Prepare(&context, kListTimeoutS);
+      v1::ListForecastsResponse page;
+      const grpc::Status status = planner_->ListForecasts(&context, request, &page);
+      if (!status.ok()) throw Failure(call, context, status);
+      if (!page.next_page_token().empty() && !tokens.insert(page.next_page_token()).second) {
+        throw Failure(call, context,
+                      {grpc::StatusCode::INTERNAL,
+                       "the server's forecast list does not end (a page token came twice)"});
+      }
+      all.mutable_forecasts()->MergeFrom(page.forecasts());
+      all.set_cache_bytes_used(page.cache_bytes_used());
+      all.set_cache_bytes_limit(page.cache_bytes_limit());
+      request.set_page_token(page.next_page_token());
+    } while (!request.page_token().empty());
+    return all;
   }
 
   // The kind of forecast `id`; UsageError listing the ids if the server has none by that name.

@@ -18,6 +18,7 @@ std::string DefaultServiceConfigJson() {
     {
       "name": [
         {"service": "zermelo.v1.Planner", "method": "ListForecasts"},
+        {"service": "zermelo.v1.Planner", "method": "GetForecast"},
         {"service": "zermelo.v1.Planner", "method": "SampleCurrents"}
       ],
       "waitForReady": true,

@@ -7,6 +7,7 @@ add_library(zermelo_server_lib STATIC
   forecast_cache.cc
   forecast_catalog.cc
   forecast_description.cc
+  forecast_pages.cc
   health_listener.cc
   listen_failure.cc
   log_format.cc

@@ -5,18 +5,20 @@
 #include <exception>
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
-#include <unordered_set>
 #include <utility>
 
 #include <spdlog/spdlog.h>
 
 #include "core/common/safe_text.h"
+#include "core/common/status_macros.h"
 #include "core/field/analytic_fields.h"
 #include "core/mission/mission.h"
 #include "core/mission/sample_currents.h"
 #include "server/forecast_description.h"
+#include "server/forecast_pages.h"
 #include "server/log_format.h"
 #include "server/message_limits.h"
 #include "server/request_conversion.h"
@@ -353,31 +355,72 @@ void PlannerService::ResolveAsync(const std::string& id, std::string_view field,
       });
 }
 
-grpc::ServerUnaryReactor* PlannerService::ListForecasts(grpc::CallbackServerContext* context,
-                                                        const v1::ListForecastsRequest* /*request*/,
-                                                        v1::ListForecastsResponse* response) {
-  const CallInfo call = StartCall(context, "ListForecasts");
-  UnaryReactor* reactor = NewUnaryReactor(context, call);
-  std::unordered_set<std::string> listed;
-  for (const BuiltinField& builtin : builtins_) {
-    DescribeBuiltin(builtin, response->add_forecasts());
-    listed.insert(builtin.id);
-  }
-  std::vector<std::shared_ptr<const CachedForecast>> loaded = cache_->Loaded();
-  std::sort(loaded.begin(), loaded.end(),
-            [](const auto& a, const auto& b) { return a->id < b->id; });
-  for (const auto& forecast : loaded) {
-    DescribeLoaded(*forecast, response->add_forecasts());
-    listed.insert(forecast->id);
+// Built-ins first, then what is loaded, then the directory's files: the first description of an
+// id wins (a loaded file is described as loaded).
+std::map<std::string, v1::Forecast> PlannerService::AllForecasts() {
+  std::map<std::string, v1::Forecast> all;
+  for (const BuiltinField& builtin : builtins_) DescribeBuiltin(builtin, &all[builtin.id]);
+  for (const auto& forecast : cache_->Loaded()) {
+    if (!all.contains(forecast->id)) DescribeLoaded(*forecast, &all[forecast->id]);
   }
   if (catalog_.configured()) {
     for (const CatalogEntry& entry : catalog_.List()) {
-      if (listed.insert(entry.id).second) DescribeLoadable(entry, response->add_forecasts());
+      if (!all.contains(entry.id)) DescribeLoadable(entry, &all[entry.id]);
     }
+  }
+  return all;
+}
+
+grpc::ServerUnaryReactor* PlannerService::ListForecasts(grpc::CallbackServerContext* context,
+                                                        const v1::ListForecastsRequest* request,
+                                                        v1::ListForecastsResponse* response) {
+  const CallInfo call = StartCall(context, "ListForecasts");
+  UnaryReactor* reactor = NewUnaryReactor(context, call);
+  const core::Status page =
+      FillForecastPage(AllForecasts(), request->page_size(), request->page_token(), response);
+  if (!page.ok()) {
+    response->Clear();
+    reactor->Complete(ToGrpcStatus(page));
+    return reactor;
   }
   response->set_cache_bytes_used(cache_->bytes_used());
   response->set_cache_bytes_limit(cache_->byte_limit());
   reactor->Complete(grpc::Status::OK);
+  return reactor;
+}
+
+grpc::ServerUnaryReactor* PlannerService::GetForecast(grpc::CallbackServerContext* context,
+                                                      const v1::GetForecastRequest* request,
+                                                      v1::Forecast* response) {
+  const CallInfo call = StartCall(context, "GetForecast");
+  UnaryReactor* reactor = NewUnaryReactor(context, call);
+  reactor->Complete(ToGrpcStatus([&]() -> core::Status {
+    const std::string& id = request->id();
+    if (id.empty()) return core::InvalidArgument("id: missing (ListForecasts lists the forecasts)");
+    RETURN_IF_ERROR(CheckForecastId(id, "id"));
+    for (const BuiltinField& builtin : builtins_) {
+      if (builtin.id == id) {
+        DescribeBuiltin(builtin, response);
+        return core::OkStatus();
+      }
+    }
+    if (const std::shared_ptr<const CachedForecast> loaded = cache_->Find(id)) {
+      DescribeLoaded(*loaded, response);
+      return core::OkStatus();
+    }
+    if (!catalog_.configured()) {
+      return core::NotFound("id: no forecast " + core::QuoteText(id) +
+                            " (this server has no forecast directory; ListForecasts lists the "
+                            "built-in ones)");
+    }
+    ASSIGN_OR_RETURN(const CatalogEntry entry, catalog_.Resolve(id, "id"));
+    if (const std::shared_ptr<const CachedForecast> loaded = cache_->Find(entry.id)) {
+      DescribeLoaded(*loaded, response);  // named by its file name
+    } else {
+      DescribeLoadable(entry, response);
+    }
+    return core::OkStatus();
+  }()));
   return reactor;
 }
 

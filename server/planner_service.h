@@ -17,6 +17,7 @@
 
 #include <atomic>
 #include <functional>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -57,11 +58,16 @@ class PlannerService final : public v1::Planner::CallbackService {
   void ResolveAsync(const std::string& id, std::string_view field, bool reload,
                     ResolvedCallback ready);
   bool IsLoaded(const std::string& id);  // a built-in, or in the cache now
+  // Every forecast the server knows (built in, loaded, or a file it can load), by id.
+  std::map<std::string, v1::Forecast> AllForecasts();
   const std::vector<BuiltinField>& builtins() const { return builtins_; }
 
   grpc::ServerUnaryReactor* ListForecasts(grpc::CallbackServerContext* context,
                                           const v1::ListForecastsRequest* request,
                                           v1::ListForecastsResponse* response) override;
+  grpc::ServerUnaryReactor* GetForecast(grpc::CallbackServerContext* context,
+                                        const v1::GetForecastRequest* request,
+                                        v1::Forecast* response) override;
   grpc::ServerUnaryReactor* LoadForecast(grpc::CallbackServerContext* context,
                                          const v1::LoadForecastRequest* request,
                                          v1::LoadForecastResponse* response) override;

@@ -233,6 +233,7 @@ add_executable(server_test
   server/forecast_catalog_test.cc
   server/health_listener_test.cc
   server/forecast_loading_test.cc
+  server/forecast_pages_test.cc
   server/hostile_request_test.cc
   server/log_format_test.cc
   server/planner_service_test.cc

@@ -37,9 +37,11 @@ TEST(ServiceConfigTest, RoundRobinWaitsAndRetriesForUnaryCallsOnly) {
     }
   }
   EXPECT_EQ(retried, (std::set<std::string>{
-                         "zermelo.v1.Planner/ListForecasts", "zermelo.v1.Planner/SampleCurrents",
-                         "zermelo.v1.Planner/LoadForecast", "grpc.health.v1.Health/Check"}));
+                         "zermelo.v1.Planner/ListForecasts", "zermelo.v1.Planner/GetForecast",
+                         "zermelo.v1.Planner/SampleCurrents", "zermelo.v1.Planner/LoadForecast",
+                         "grpc.health.v1.Health/Check"}));
   EXPECT_EQ(waiting, (std::set<std::string>{"zermelo.v1.Planner/ListForecasts",
+                                            "zermelo.v1.Planner/GetForecast",
                                             "zermelo.v1.Planner/SampleCurrents"}));
 }
 

@@ -104,6 +104,14 @@ class PlannerFromPython(unittest.TestCase):
         reply = self.stub.ListForecasts(forecast_pb2.ListForecastsRequest(), timeout=60)
         ids = [f.id for f in reply.forecasts]
         self.assertIn("jet", ids)
+        self.assertEqual(ids, sorted(ids, key=lambda i: i.encode()))
+
+    def test_gets_one_forecast_and_refuses_an_unknown_one(self):
+        jet = self.stub.GetForecast(forecast_pb2.GetForecastRequest(id="jet"), timeout=60)
+        self.assertEqual(jet.kind, forecast_pb2.FORECAST_KIND_ANALYTIC)
+        with self.assertRaises(grpc.RpcError) as refused:
+            self.stub.GetForecast(forecast_pb2.GetForecastRequest(id="nothing-here"), timeout=60)
+        self.assertEqual(refused.exception.code(), grpc.StatusCode.NOT_FOUND)
 
     def test_streams_progress_then_a_plan_near_optimal_control(self):
         events = list(self.stub.PlanMission(planner_pb2.PlanMissionRequest(mission=self.jet_p1()),

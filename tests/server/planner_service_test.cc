@@ -1,8 +1,11 @@
 #include "server/planner_service.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <string>
 #include <thread>
+#include <vector>
 
 #include <google/protobuf/util/time_util.h>
 #include <gtest/gtest.h>
@@ -29,8 +32,14 @@ TEST(PlannerServiceTest, ListsTheBuiltInJetAndTheForecastDirectory) {
   v1::ListForecastsResponse response;
   ASSERT_TRUE(server.stub().ListForecasts(&context, {}, &response).ok());
   ASSERT_GE(response.forecasts_size(), 1);
-  const v1::Forecast& jet = response.forecasts(0);
-  EXPECT_EQ(jet.id(), "jet");
+  EXPECT_TRUE(response.next_page_token().empty()) << "a few forecasts fit in the default page";
+  for (int k = 1; k < response.forecasts_size(); ++k) {
+    EXPECT_LT(response.forecasts(k - 1).id(), response.forecasts(k).id()) << "in id order";
+  }
+  const auto jet_entry = std::find_if(response.forecasts().begin(), response.forecasts().end(),
+                                      [](const v1::Forecast& f) { return f.id() == "jet"; });
+  ASSERT_NE(jet_entry, response.forecasts().end());
+  const v1::Forecast& jet = *jet_entry;
   EXPECT_EQ(jet.kind(), v1::FORECAST_KIND_ANALYTIC);
   EXPECT_TRUE(jet.loaded());
   EXPECT_DOUBLE_EQ(jet.area().east_deg(), 10.0);
@@ -44,6 +53,73 @@ TEST(PlannerServiceTest, ListsTheBuiltInJetAndTheForecastDirectory) {
     EXPECT_TRUE(rtofs) << "the forecast directory's RTOFS file is listed, not loaded";
   }
   EXPECT_EQ(response.cache_bytes_used(), 0U);
+}
+
+// Pages of one forecast each walk the whole list; a bad token is refused naming it.
+TEST(PlannerServiceTest, ListForecastsPagesWalkTheWholeList) {
+  InProcessServer server;
+  v1::ListForecastsResponse whole;
+  {
+    grpc::ClientContext context;
+    ASSERT_TRUE(server.stub().ListForecasts(&context, {}, &whole).ok());
+  }
+  v1::ListForecastsRequest request;
+  request.set_page_size(1);
+  std::vector<std::string> paged;
+  do {
+    grpc::ClientContext context;
+    v1::ListForecastsResponse page;
+    ASSERT_TRUE(server.stub().ListForecasts(&context, request, &page).ok());
+    ASSERT_EQ(page.forecasts_size(), 1);
+    paged.push_back(page.forecasts(0).id());
+    request.set_page_token(page.next_page_token());
+    ASSERT_LE(paged.size(), static_cast<std::size_t>(whole.forecasts_size()));
+  } while (!request.page_token().empty());
+  std::vector<std::string> ids;
+  for (const v1::Forecast& f : whole.forecasts()) ids.push_back(f.id());
+  EXPECT_EQ(paged, ids);
+
+  request.set_page_token("not-a-token");
+  grpc::ClientContext context;
+  v1::ListForecastsResponse refused;
+  const grpc::Status status = server.stub().ListForecasts(&context, request, &refused);
+  EXPECT_EQ(status.error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+  EXPECT_EQ(status.error_message().rfind("page_token: ", 0), 0U) << status.error_message();
+}
+
+// GetForecast describes one forecast as the list does, by id or file name, without loading it.
+TEST(PlannerServiceTest, GetForecastDescribesOneWithoutLoadingIt) {
+  InProcessServer server;
+  const auto get = [&](const std::string& id, v1::Forecast* out) {
+    grpc::ClientContext context;
+    v1::GetForecastRequest request;
+    request.set_id(id);
+    return server.stub().GetForecast(&context, request, out);
+  };
+  v1::Forecast jet;
+  ASSERT_TRUE(get("jet", &jet).ok());
+  EXPECT_EQ(jet.kind(), v1::FORECAST_KIND_ANALYTIC);
+  EXPECT_TRUE(jet.loaded());
+
+  v1::Forecast none;
+  const grpc::Status missing = get("no-such-forecast", &none);
+  EXPECT_EQ(missing.error_code(), grpc::StatusCode::NOT_FOUND);
+  EXPECT_NE(missing.error_message().find("no-such-forecast"), std::string::npos);
+  EXPECT_EQ(get("", &none).error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+  EXPECT_EQ(get("../etc/passwd", &none).error_code(), grpc::StatusCode::INVALID_ARGUMENT);
+
+  if (!test::HaveOceanData()) GTEST_SKIP() << "no ../shared/data/ocean";
+  for (const std::string id : {"wa_RTOFS_global", "wa_RTOFS_global.nc"}) {
+    v1::Forecast rtofs;
+    ASSERT_TRUE(get(id, &rtofs).ok()) << id;
+    EXPECT_EQ(rtofs.id(), "wa_RTOFS_global");
+    EXPECT_EQ(rtofs.source_file(), "wa_RTOFS_global.nc");
+    EXPECT_FALSE(rtofs.loaded()) << "GetForecast does not load";
+  }
+  grpc::ClientContext context;
+  v1::ListForecastsResponse list;
+  ASSERT_TRUE(server.stub().ListForecasts(&context, {}, &list).ok());
+  EXPECT_EQ(list.cache_bytes_used(), 0U) << "nothing was loaded";
 }
 
 // The plan through the service is the plan core makes for the same request, and it is close to
