@@ -38,9 +38,6 @@ if(ZERMELO_FUZZ)
     message(FATAL_ERROR "ZERMELO_FUZZ needs clang (libFuzzer): set CMAKE_CXX_COMPILER=clang++")
   endif()
   add_compile_options(-fsanitize=fuzzer-no-link)
-  # core/forecast/metadata_probe.cc: the fuzz targets are one thread (and libFuzzer's idle RSS
-  # watcher), so they keep the forked probe that the sanitized server cannot use.
-  add_compile_definitions(ZERMELO_FUZZING=1)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

@@ -43,6 +43,7 @@ add_library(zermelo_core
   forecast/hdf5_errors.cc
   forecast/load_forecast.cc
   forecast/metadata_probe.cc
+  forecast/metadata_walk.cc
   forecast/roms_vertical.cc
   forecast/nc_file.cc
   forecast/netcdf_reader.cc
@@ -85,3 +86,25 @@ target_include_directories(zermelo_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(zermelo_core
   PUBLIC zermelo::safe_text zermelo::format Eigen3::Eigen Boost::headers
   PRIVATE zermelo_warnings nlohmann_json::nlohmann_json netCDF::netcdf PkgConfig::HDF5 PROJ::proj ${GeographicLib_LIBRARIES})
+
+# zermelo-netcdf-probe (core/forecast/metadata_probe.h): the program that walks a netCDF-4 file's
+# metadata under a CPU limit. Every program that loads forecasts looks for it beside itself:
+# it is built beside zermelo-server, and zermelo_probe_beside() links it into another
+# program's folder (the tests, zermelo-plan, the fuzz targets).
+add_executable(zermelo-netcdf-probe forecast/netcdf_probe_main.cc)
+target_link_libraries(zermelo-netcdf-probe PRIVATE zermelo_core netCDF::netcdf zermelo_warnings)
+set_target_properties(zermelo-netcdf-probe PROPERTIES
+  RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/server)
+
+# A symbolic link to the probe program in the calling folder's build directory (made once, at
+# configure time, so it never goes stale), and each target builds the program first.
+function(zermelo_probe_beside)
+  set(link ${CMAKE_CURRENT_BINARY_DIR}/zermelo-netcdf-probe)
+  if(NOT CMAKE_CURRENT_BINARY_DIR STREQUAL "${PROJECT_BINARY_DIR}/server")
+    file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    file(CREATE_LINK ${PROJECT_BINARY_DIR}/server/zermelo-netcdf-probe ${link} SYMBOLIC)
+  endif()
+  foreach(target IN LISTS ARGN)
+    add_dependencies(${target} zermelo-netcdf-probe)
+  endforeach()
+endfunction()

@@ -1,5 +1,6 @@
 # Zermelo's container image: zermelo-server (the planning service), zermelo (its CLI) and
-# zermelo-plan (offline and batch planning). Build from the repository root:
+# zermelo-plan (offline and batch planning), with zermelo-netcdf-probe beside them (the two that
+# load netCDF-4 files run it to bound HDF5 on a damaged file, and look for it in their folder). Build from the repository root:
 #   docker build -f deploy/Dockerfile -t zermelo .
 #   podman build -f deploy/Dockerfile -t zermelo .           (or buildah bud --format docker ...)
 # Use the docker image format with podman/buildah: the OCI format has no HEALTHCHECK.
@@ -13,21 +14,21 @@ WORKDIR /src
 COPY scripts/setup.sh scripts/setup.sh
 RUN bash scripts/setup.sh --build-only && rm -rf /var/lib/apt/lists/*
 COPY . .
-# The three programs only (no tests: ZERMELO_BUILD_TESTS=OFF), compiled through ccache whose
+# The programs only (no tests: ZERMELO_BUILD_TESTS=OFF), compiled through ccache whose
 # cache is a build cache mount: a rebuild after a small change compiles only what changed. The
 # binaries are stripped: the runtime image carries no debug information.
 RUN --mount=type=cache,target=/var/cache/zermelo-ccache,id=zermelo-ccache \
     export CCACHE_DIR=/var/cache/zermelo-ccache CCACHE_BASEDIR=/src CCACHE_NOHASHDIR=1 \
            CCACHE_MAXSIZE=2G \
  && cmake --preset release -DZERMELO_BUILD_TESTS=OFF \
- && cmake --build --preset release --target zermelo-server zermelo zermelo-plan \
+ && cmake --build --preset release --target zermelo-server zermelo zermelo-plan zermelo-netcdf-probe \
  && { ccache --show-stats | grep -iE 'hits|misses' || true; }
 RUN mkdir /out \
  && cp build/release/server/zermelo-server build/release/client/zermelo \
-       build/release/plan/zermelo-plan /out/ \
+       build/release/plan/zermelo-plan build/release/server/zermelo-netcdf-probe /out/ \
  && strip --strip-unneeded /out/*
 
-# ---- runtime: the shared libraries the three programs link, and nothing to build with ----
+# ---- runtime: the shared libraries the programs link, and nothing to build with ----
 FROM debian:bookworm-slim
 # The Debian packages of every library the programs link directly (readelf -d NEEDED, then
 # dpkg -S; deploy/test-container.sh checks this list against the built binaries). apt adds
@@ -46,7 +47,8 @@ RUN groupadd --system --gid 10001 zermelo \
  && useradd --system --uid 10001 --gid 10001 --home-dir /nonexistent --no-create-home \
       --shell /usr/sbin/nologin zermelo \
  && mkdir -p /data/forecasts /etc/zermelo /results
-COPY --from=builder /out/zermelo-server /out/zermelo /out/zermelo-plan /usr/local/bin/
+COPY --from=builder /out/zermelo-server /out/zermelo /out/zermelo-plan /out/zermelo-netcdf-probe \
+     /usr/local/bin/
 COPY deploy/zermelo-server.toml /usr/share/zermelo/zermelo-server.example.toml
 
 # Settings as ZERMELO_* variables (the flags' names), lowest precedence: a config file (given

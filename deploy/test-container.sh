@@ -12,7 +12,7 @@
 #  3. `buildah bud --isolation chroot --layers --format docker` the Dockerfile (the builder's
 #     ccache is a cache mount, so a rebuild compiles only what changed);
 #  4. checks the image: its size (aim: at most 200 MB), non-root user, ports, HEALTHCHECK, every
-#     library of the three programs found, no compiler or headers, the runtime package list
+#     library of the four programs found, no compiler or headers, the runtime package list
 #     against the libraries the programs link;
 #  5. runs zermelo-server in it with `buildah run --isolation chroot -v FORECASTS:/data/forecasts:ro`
 #     (the host's loopback is shared) and drives it with the host's zermelo CLI: health SERVING,
@@ -173,13 +173,14 @@ EOF
   # image has no binutils), and the Debian package of each, looked up inside the image.
   local merged needed
   merged=$(buildah mount "$ctr")
-  needed=$(for program in zermelo-server zermelo zermelo-plan; do
+  needed=$(for program in zermelo-server zermelo zermelo-plan zermelo-netcdf-probe; do
     readelf -d "$merged/usr/local/bin/$program" | awk '/NEEDED/ {gsub(/[][]/, "", $5); print $5}'
   done | sort -u | tr '\n' ' ')
   buildah umount "$ctr" >/dev/null
   buildah run --isolation chroot -e NEEDED="$needed" "$ctr" -- sh -c '
     set -e
-    ldd /usr/local/bin/zermelo-server /usr/local/bin/zermelo /usr/local/bin/zermelo-plan >/tmp/ldd
+    ldd /usr/local/bin/zermelo-server /usr/local/bin/zermelo /usr/local/bin/zermelo-plan \
+      /usr/local/bin/zermelo-netcdf-probe >/tmp/ldd
     if grep "not found" /tmp/ldd >&2; then exit 1; fi
     for tool in cc gcc g++ c++ clang cmake ld as make; do
       if command -v "$tool" >/dev/null; then echo "a build tool in the image: $tool" >&2; exit 1; fi

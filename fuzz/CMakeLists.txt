@@ -26,6 +26,7 @@ function(zermelo_fuzz_target name)
   add_executable(${name}_fuzz ${name}_fuzz.cc)
   target_link_libraries(${name}_fuzz PRIVATE ${ARGN} zermelo_warnings)
   target_link_options(${name}_fuzz PRIVATE -fsanitize=fuzzer)
+  zermelo_probe_beside(${name}_fuzz)
   set(ZERMELO_FUZZ_TARGETS ${ZERMELO_FUZZ_TARGETS} ${name} CACHE INTERNAL "")
 endfunction()
 

@@ -20,3 +20,4 @@ target_link_libraries(zermelo_plan_lib
 
 add_executable(zermelo-plan main.cc)
 target_link_libraries(zermelo-plan PRIVATE zermelo_plan_lib CLI11::CLI11 zermelo_warnings)
+zermelo_probe_beside(zermelo-plan)  # the probe program of netCDF-4 files, beside it

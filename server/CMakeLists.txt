@@ -33,3 +33,5 @@ target_link_libraries(zermelo_server_lib
 
 add_executable(zermelo-server main.cc)
 target_link_libraries(zermelo-server PRIVATE zermelo_server_lib gRPC::grpc++_reflection zermelo_warnings)
+# Its probe program is built beside it (core/CMakeLists.txt).
+zermelo_probe_beside(zermelo-server)

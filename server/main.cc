@@ -5,7 +5,7 @@
 // gives running ones the grace period to finish, then cancels what is left. A second SIGTERM or
 // SIGINT exits at once (128 + the signal); SIGHUP rescans the forecast directory; SIGUSR1,
 // SIGUSR2 and SIGPIPE are ignored. Exit codes: 0 stopped, 1 preload failed, 2 bad configuration,
-// 3 cannot listen.
+// 3 cannot listen. It needs zermelo-netcdf-probe beside it (or named by ZERMELO_NETCDF_PROBE).
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -20,6 +20,7 @@
 #include <spdlog/cfg/env.h>
 #include <spdlog/spdlog.h>
 
+#include "core/forecast/metadata_probe.h"
 #include "server/auth.h"
 #include "server/connection_settings.h"
 #include "server/forecast_cache.h"
@@ -120,6 +121,12 @@ int Serve(const ServerConfig& config) {
       BuildServerCredentials(config, *tokens);
   if (!credentials.ok()) {
     spdlog::critical("{}", credentials.status().message());
+    return 2;
+  }
+  // At start, not at the first netCDF-4 load: an installation without the probe program must not
+  // report SERVING and then refuse every netCDF-4 forecast.
+  if (core::Result<std::string> probe = core::MetadataProbeProgram(); !probe.ok()) {
+    spdlog::critical("{}", probe.status().message());
     return 2;
   }
   ForecastCatalog catalog;

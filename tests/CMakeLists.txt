@@ -248,6 +248,8 @@ target_link_libraries(server_test PRIVATE zermelo_server_lib zermelo_client_lib 
   zermelo_test_pem
   gRPC::grpc++_reflection GTest::gtest_main zermelo_warnings nlohmann_json::nlohmann_json)
 add_dependencies(server_test forecast_test_data)
+# netCDF-4 loads look for the probe program beside the test (core/CMakeLists.txt).
+zermelo_probe_beside(core_test server_test)
 gtest_discover_tests(server_test DISCOVERY_TIMEOUT 60)
 
 # The real zermelo-server process (signals, a busy port, TLS files, --help), with the real CLI.

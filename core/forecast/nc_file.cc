@@ -108,8 +108,7 @@ Result<NcFile> NcFile::Open(const std::string& path, const std::string& name) {
   if (StartsClassic(path)) {
     RETURN_IF_ERROR(CheckClassicFileSize(path, shown));
   } else {
-    RETURN_IF_ERROR(ProbeMetadata(
-        NetcdfMutex(), [&](int* id) { return nc_open(path.c_str(), NC_NOWRITE, id); }, shown));
+    RETURN_IF_ERROR(ProbeFileMetadata(path, shown));
   }
   int ncid = -1;
   std::string hdf5_cause;
@@ -143,10 +142,7 @@ Result<NcFile> NcFile::OpenMemory(const std::string& name, std::string_view byte
   // signature.
   void* memory = const_cast<char*>(bytes.data());
   if (!IsClassicMagic(bytes)) {
-    RETURN_IF_ERROR(ProbeMetadata(
-        NetcdfMutex(),
-        [&](int* id) { return nc_open_mem(name.c_str(), NC_NOWRITE, bytes.size(), memory, id); },
-        name));
+    RETURN_IF_ERROR(ProbeMemoryMetadata(bytes, name));
   }
   int ncid = -1;
   std::string hdf5_cause;

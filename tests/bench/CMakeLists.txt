@@ -17,6 +17,7 @@ add_executable(zermelo-forecast-bench forecast_bench.cc)
 target_link_libraries(zermelo-forecast-bench PRIVATE zermelo_bench_main
   zermelo::core CLI11::CLI11 nlohmann_json::nlohmann_json Boost::headers zermelo_warnings)
 target_link_libraries(zermelo-forecast-bench PRIVATE zermelo_test_paths)
+zermelo_probe_beside(zermelo-forecast-bench)  # netCDF-4 loads need the probe program
 
 add_test(NAME forecast_bench_json
   COMMAND ${CMAKE_COMMAND} -DBIN=$<TARGET_FILE:zermelo-forecast-bench>
@@ -87,6 +88,7 @@ target_link_libraries(zermelo-metrics-bench PRIVATE zermelo_bench_main zermelo_s
 add_executable(zermelo-read-bench read_bench.cc)
 target_link_libraries(zermelo-read-bench PRIVATE zermelo_bench_main
   zermelo::core CLI11::CLI11 zermelo_warnings zermelo_test_paths)
+zermelo_probe_beside(zermelo-read-bench)
 
 # Without ZERMELO_BUILD_BENCHMARKS the programs above are built only when asked for by name, except
 # zermelo-forecast-bench wherever its ctest (forecast_bench_json) runs.

@@ -7,7 +7,14 @@
 // LoadForecastFromMemory, the fuzz target's way in: one path.)
 #include "core/forecast/metadata_probe.h"
 
+#include <atomic>
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
+#include <memory>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -23,6 +30,11 @@ using ::testing::Not;
 using ::testing::StartsWith;
 
 const std::string kLooping = test_paths::TestCdlDir() + "/hdf5_global_heap_loop.nc";
+
+std::string ReadFileBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
 
 std::string Bounded() {
   return "reading its netCDF-4 (HDF5) metadata did not finish within " +
@@ -67,6 +79,73 @@ TEST(MetadataProbeTest, GoodFilesAndNonNetcdfBytesAreUnchanged) {
   ASSERT_FALSE(text.ok());
   EXPECT_THAT(text.status().message(), StartsWith("notes.nc: cannot open as netCDF"));
   EXPECT_THAT(text.status().message(), Not(HasSubstr("metadata")));
+}
+
+// The path variant (NcFile::Open, the readers of a path) bounds the same walk.
+TEST(MetadataProbeTest, TheFileVariantRefusesTheLoopingFileToo) {
+  const Status probed = ProbeFileMetadata(kLooping, "looping.nc");
+  EXPECT_EQ(probed.code(), StatusCode::kInvalidArgument);
+  EXPECT_THAT(probed.message(), StartsWith("looping.nc: " + Bounded()));
+  EXPECT_TRUE(ProbeFileMetadata(test_paths::TestNcDir() + "/forecast_packed4.nc", "good.nc").ok());
+}
+
+// The program is started, not forked: other threads that allocate all the while (the sanitizers'
+// allocator deadlocked a forked child whose parent had such threads) do not stop the probes.
+TEST(MetadataProbeTest, ProbesRunWhileOtherThreadsAllocate) {
+  const std::string good = ReadFileBytes(test_paths::TestNcDir() + "/forecast_packed4.nc");
+  const std::string looping = ReadFileBytes(kLooping);
+  std::atomic<bool> stop{false};
+  constexpr int kAllocators = 3;
+  std::vector<std::thread> allocators;
+  allocators.reserve(kAllocators);
+  for (int t = 0; t < kAllocators; ++t) {
+    allocators.emplace_back([&stop] {
+      while (!stop.load()) {
+        constexpr int kHeld = 1000;
+        std::vector<std::unique_ptr<int>> held;
+        held.reserve(kHeld);  // the allocations that matter are the ints'
+        for (int i = 0; i < kHeld; ++i) held.push_back(std::make_unique<int>(i));
+      }
+    });
+  }
+  for (int round = 0; round < 20; ++round) {
+    EXPECT_TRUE(ProbeMemoryMetadata(good, "good.nc").ok()) << round;
+  }
+  const Status refused = ProbeMemoryMetadata(looping, "looping.nc");
+  stop = true;
+  for (std::thread& thread : allocators) thread.join();
+  EXPECT_THAT(refused.message(), StartsWith("looping.nc: " + Bounded()));
+}
+
+// ZERMELO_NETCDF_PROBE names the program (each test is a process of its own: the variable is
+// set before any other thread runs). A path that is no program fails the netCDF-4 load as
+// INTERNAL naming the path; classic files need no probe. /bin/false, a program that exits 1,
+// is taken for a crash: the verdict comes from the program named.
+TEST(MetadataProbeTest, TheEnvironmentNamesTheProgramAndAMissingOneIsAnError) {
+  const std::string packed4 = test_paths::TestNcDir() + "/forecast_packed4.nc";
+  // NOLINTNEXTLINE(concurrency-mt-unsafe): no other thread runs yet
+  ASSERT_EQ(setenv(kMetadataProbeEnvironment, "/no/such/zermelo-netcdf-probe", 1), 0);
+  const Result<std::string> program = MetadataProbeProgram();
+  ASSERT_FALSE(program.ok());
+  EXPECT_EQ(program.status().code(), StatusCode::kInternal);
+  EXPECT_THAT(program.status().message(),
+              HasSubstr("/no/such/zermelo-netcdf-probe cannot be run (No such file or directory)"));
+  const Result<ForecastGrid> missing = LoadForecast(packed4);
+  ASSERT_FALSE(missing.ok());
+  EXPECT_EQ(missing.status().code(), StatusCode::kInternal);
+  EXPECT_THAT(missing.status().message(), HasSubstr("/no/such/zermelo-netcdf-probe"));
+  EXPECT_TRUE(LoadForecast(test_paths::TestNcDir() + "/forecast_packed.nc").ok());
+
+  // NOLINTNEXTLINE(concurrency-mt-unsafe): no other thread runs
+  ASSERT_EQ(setenv(kMetadataProbeEnvironment, "/bin/false", 1), 0);
+  const Result<ForecastGrid> crashed = LoadForecast(packed4);
+  ASSERT_FALSE(crashed.ok());
+  EXPECT_THAT(crashed.status().message(),
+              HasSubstr("HDF5 failed reading its netCDF-4 metadata (the check exited 1)"));
+
+  // NOLINTNEXTLINE(concurrency-mt-unsafe): no other thread runs
+  ASSERT_EQ(unsetenv(kMetadataProbeEnvironment), 0);
+  EXPECT_TRUE(LoadForecast(packed4).ok());
 }
 
 }  // namespace

@@ -11,6 +11,7 @@ add_executable(plan_test
 target_link_libraries(plan_test PRIVATE
   zermelo_plan_lib zermelo_test_paths Boost::headers GTest::gtest_main GTest::gmock zermelo_warnings)
 gtest_discover_tests(plan_test TEST_PREFIX "plan_test." DISCOVERY_TIMEOUT 60)
+zermelo_probe_beside(plan_test)  # netCDF-4 loads need the probe program
 
 # plan_cli(NAME RC ARGS [STDOUT regex] [STDERR regex]): run zermelo-plan with ARGS ('|'-separated).
 function(plan_cli name rc args)

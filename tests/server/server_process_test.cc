@@ -1,10 +1,12 @@
 // The real zermelo-server process: its --help, its signals, a busy port, bad TLS files and
-// duration flags out of range. Each test starts the binary on 127.0.0.1 (port 0 unless the test
-// needs a busy one) and reads its stdout and log (stderr).
+// duration flags out of range, a missing probe program. Each test starts the binary on 127.0.0.1
+// (port 0 unless the test needs a busy one) and reads its stdout and log (stderr).
 #include <csignal>
+#include <filesystem>
 #include <memory>
 #include <optional>
 #include <string>
+#include <system_error>
 #include <utility>
 #include <vector>
 
@@ -189,6 +191,38 @@ TEST_F(ServerProcessTest, DurationFlagsOutOfRangeAreRefusedAtStart) {
     EXPECT_TRUE(Has(run.err, "is outside the allowed range")) << run.err;
     EXPECT_FALSE(Has(run.out, kListening)) << run.out;
   }
+}
+
+// Without its metadata probe program (core/forecast/metadata_probe.h) the server does not start,
+// and says which path it looked for: beside itself (a hard link of the binary in a folder of its
+// own: /proc/self/exe names the link), or the path ZERMELO_NETCDF_PROBE names.
+TEST_F(ServerProcessTest, AMissingProbeProgramStopsTheStartNamingItsPath) {
+  const std::filesystem::path alone = dir_.path() / "alone";
+  std::filesystem::create_directories(alone);
+  // A hard link where /tmp is on the build's file system, else a copy.
+  std::error_code error;
+  std::filesystem::create_hard_link(test_paths::ServerBinary(), alone / "zermelo-server", error);
+  if (error) std::filesystem::copy_file(test_paths::ServerBinary(), alone / "zermelo-server");
+  {
+    const ChildRun run = RunChild({"/usr/bin/env", "-u", "ZERMELO_NETCDF_PROBE",
+                                   (alone / "zermelo-server").string(), "--listen", "127.0.0.1:0"},
+                                  dir_.path(), "alone");
+    ASSERT_TRUE(run.exit.has_value());
+    EXPECT_TRUE(run.exit->exited && run.exit->code == 2) << ToString(*run.exit);
+    EXPECT_TRUE(Has(run.err, (alone / "zermelo-netcdf-probe").string() + " cannot be run"))
+        << run.err;
+    EXPECT_FALSE(Has(run.out, kListening)) << run.out;
+  }
+
+  const std::string named = (dir_.path() / "no-such-probe").string();
+  const ChildRun run = RunChild({"/usr/bin/env", "ZERMELO_NETCDF_PROBE=" + named,
+                                 test_paths::ServerBinary(), "--listen", "127.0.0.1:0"},
+                                dir_.path(), "named");
+  ASSERT_TRUE(run.exit.has_value());
+  EXPECT_TRUE(run.exit->exited && run.exit->code == 2) << ToString(*run.exit);
+  EXPECT_TRUE(Has(run.err, named + " cannot be run (")) << run.err;
+  EXPECT_TRUE(Has(run.err, "ZERMELO_NETCDF_PROBE")) << run.err;
+  EXPECT_FALSE(Has(run.out, kListening)) << run.out;
 }
 
 }  // namespace

@@ -1,0 +1,21 @@
+// The walk of a netCDF-4 file's metadata that zermelo-netcdf-probe runs under its CPU limit
+// (core/forecast/metadata_probe.h says why), and the exit codes by which the probe reports it.
+// Internal to core/forecast: only the probe program calls Walk.
+#pragma once
+
+namespace zermelo::core {
+
+// The probe program's exit codes. A failed open or call is left to the in-process open to
+// report; any other exit (a sanitizer's report exits 1) or a signal is a crash.
+inline constexpr int kProbeWalked = 0;
+inline constexpr int kProbeUsage = 2;  // bad arguments or unreadable input: a reason on stderr
+inline constexpr int kProbeOpenFailed = 10;
+inline constexpr int kProbeCallFailed = 11;
+
+// Every inquiry the readers can make of the root group of the open file `ncid`: dimensions,
+// variables (netCDF-C reads a variable's dimension scales, HDF5's DIMENSION_LIST, at the first),
+// their attributes and the global ones. Closes the file when the walk ends; returns
+// kProbeWalked or kProbeCallFailed.
+int WalkMetadata(int ncid);
+
+}  // namespace zermelo::core
