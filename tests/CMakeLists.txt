@@ -313,13 +313,20 @@ endif()
 # driven by Python's grpcio (tests/soak/). The soak here is short: it judges status codes, the
 # answers, health within 1 s and a clean exit, and reports (without judging) RSS, which a short
 # run cannot judge; `scripts/soak.sh` runs the 10-minute soak that judges RSS growth too.
+set(soak_seconds 40)
+if(ZERMELO_SANITIZE)
+  set(soak_seconds 20)
+endif()
 add_test(NAME soak_short
   COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/soak/soak.py
     --server $<TARGET_FILE:zermelo-server> --proto ${PROJECT_SOURCE_DIR}/proto
     --out ${CMAKE_CURRENT_BINARY_DIR}/soak --forecast-dir ${PROJECT_SOURCE_DIR}/../shared/data/ocean
-    --seconds 40)
+    --seconds ${soak_seconds})
 set_tests_properties(soak_short PROPERTIES TIMEOUT 900 COST 1000)
-if(ZERMELO_SANITIZE)  # coarser graphs and longer hang guards (tests/soak/soak.py)
+# Under the sanitizers: 20 s, coarser and sparser graphs, longer hang guards (tests/soak/soak.py);
+# each client makes every kind of call once however long that takes, so no verdict depends on
+# the machine's speed.
+if(ZERMELO_SANITIZE)
   set_tests_properties(soak_short PROPERTIES ENVIRONMENT ZERMELO_SANITIZE=1)
 endif()
 # Three zermelo-server replicas behind one `zermelo --server A,B,C` (round_robin, retries):
@@ -347,16 +354,7 @@ foreach(case IN LISTS fault_cases)
     set_tests_properties(faults_${case} PROPERTIES ENVIRONMENT ZERMELO_SANITIZE=1)
   endif()
 endforeach()
-# In the asan build (ZERMELO_SANITIZE=1: coarser graphs, 300 s call guards, fewer calls per storm,
-# health a 10 s guard) these passed on the shared 2-core machine at nice 19, load average 14 to
-# 25: truncated_nc4 (493 s), truncated_during_load (326 s), replaced_in_place (361 s),
-# cache_bound (603 s), idle_connections (68 s). The ones below are not yet verified there: their server got 20 to 45 s
-# of CPU in 900 s (2 to 5 % of a core) and a reference plan through RTOFS or WCOFS (120 to 210 s
-# of wall time each) met the 300 s call guard or the test its 900 s timeout. Enable them once
-# they have passed on a machine that gives the test its CPU.
-if(ZERMELO_SANITIZE)
-  foreach(case replaced deleted truncated_classic stalled_reader)
-    set_tests_properties(faults_${case} PROPERTIES DISABLED TRUE)
-  endforeach()
-  set_tests_properties(soak_short PROPERTIES DISABLED TRUE)
-endif()
+# In the asan build (ZERMELO_SANITIZE=1) every case runs, sized for a Debug build 100 to 300 times
+# slower than ci: coarser, sparser graphs with a looser tolerance, 300 s call guards (hang
+# guards), health a 30 s guard, storms that end on counts of calls and on the fault having been
+# seen, not on time alone, and stalled_reader with 6 stalled streams instead of 12.

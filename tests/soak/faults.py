@@ -5,7 +5,7 @@ Every case starts the server on a free loopback port over a temporary copy of th
 files it needs (so that it may replace, truncate or delete them), injects its fault while loads
 and plans run, and checks that
   - the other calls keep being served: a monitor on its own connection checks health (SERVING
-    within 1 s; 10 s, a hang guard, under the sanitizers) and plans the jet (the answer a quiet
+    within 1 s; 30 s, a hang guard, under the sanitizers) and plans the jet (the answer a quiet
     server gave) every 0.25 s, during the fault and after it;
   - no finished result is lost or corrupted: every plan or sample that ends OK equals the answer
     the quiet server gave before the fault;
@@ -248,30 +248,33 @@ class Until:
     ended (so that a slow machine, or a sanitizer build, still injects enough), or after the hang
     guard MAX_STORM_S."""
 
-    def __init__(self, seconds, loads, plans, min_loads, min_plans):
+    def __init__(self, seconds, loads, plans, min_loads, min_plans, more=None):
         self.started = time.monotonic()
         self.seconds, self.loads, self.plans = seconds, loads, plans
         self.min_loads, self.min_plans = min_loads, min_plans
+        self.more = more or (lambda: True)
 
     def __call__(self):
         elapsed = time.monotonic() - self.started
         if elapsed >= MAX_STORM_S:
             return True
         return elapsed >= self.seconds and len(self.loads) >= self.min_loads and \
-            len(self.plans) >= self.min_plans
+            len(self.plans) >= self.min_plans and self.more()
 
 
 MAX_STORM_S = 300.0
 
 
 def storm(case, seconds, loaders, planners, fault, load_ids, plan_names,
-          min_loads=4 if COARSE else 20, min_plans=2 if COARSE else 6, loads=None):
+          min_loads=4 if COARSE else 20, min_plans=2 if COARSE else 6, loads=None, more=None):
     """Runs `fault()` in a loop while loader threads reload load_ids and planner threads plan
-    plan_names, for `seconds` and at least min_loads loads and min_plans plans; returns (load
-    outcomes, plan outcomes) as lists of (id, code, details, value). `loads`: the list to append
-    load outcomes to, for a fault that follows them."""
+    plan_names, for `seconds` and at least min_loads loads and min_plans plans (and until
+    `more()`, when given, is true); returns (load outcomes, plan outcomes) as lists of (id, code,
+    details, value). `loads`: the list to append load outcomes to, for a fault that follows
+    them."""
     loads, plans = ([] if loads is None else loads), []
-    done = Until(seconds, loads, plans, min_loads if loaders else 0, min_plans if planners else 0)
+    done = Until(seconds, loads, plans, min_loads if loaders else 0, min_plans if planners else 0,
+                 more)
 
     def loader(i):
         rng = random.Random(i)
@@ -348,20 +351,28 @@ def case_replaced(args):
     flipped_at = [0]
 
     def other_file():
-        # At most one swap per finished load, so that however slow the loads (a sanitizer build
-        # on a busy machine made 6 in 5 minutes), both files are read in turn: counted, not timed.
+        # The next swap once a load that ended since the last one holds the file now in place,
+        # so that however slow the loads (a sanitizer build on a busy machine made 6 in 5
+        # minutes), and however many end together, both files are read in turn: counted, not
+        # timed. (Swapping once per finished load swapped back before any load read WCOFS when
+        # two loads ended at once.)
         source = "WCOFS_subset.nc" if not flip[0] else "wa_RTOFS_global.nc"
+        in_place = wcofs_area if flip[0] else rtofs_area
         tmp = case.path("swap.tmp")
         if not os.path.exists(tmp):
             shutil.copyfile(os.path.join(case.ocean, source), tmp)
-        if len(swap_loads) <= flipped_at[0]:
+        if not any(reply is not None and reply.forecast.area == in_place
+                   for _, _, _, reply in swap_loads[flipped_at[0]:]):
             time.sleep(0.001)
             return
         flipped_at[0] = len(swap_loads)
         os.replace(tmp, case.path("wa_RTOFS_global.nc"))
         flip[0] = not flip[0]
+    def saw_both():
+        areas = [reply.forecast.area for _, _, _, reply in swap_loads if reply is not None]
+        return rtofs_area in areas and wcofs_area in areas
     loads, plans = storm(case, FAULT_S, 2, 2, other_file, ["wa_RTOFS_global"], ["rtofs"],
-                         loads=swap_loads)
+                         loads=swap_loads, more=saw_both)
     summarize("RTOFS and WCOFS renamed over the file in turn: loads", loads)
     summarize("plans", plans)
     # A load may fail when the file changes between the reader's two opens of it (the regular
@@ -481,8 +492,14 @@ def case_deleted(args):
         time.sleep(random.uniform(0.0, 0.05))
         case.restore(name)
         time.sleep(random.uniform(0.0, 0.05))
+    deleted_loads = []
+
+    def saw_both():  # counted, not timed: a few slow loads may all find the file, or none
+        codes = [code for _, code, _, _ in deleted_loads]
+        return "OK" in codes and "NOT_FOUND" in codes
     loads, plans = storm(case, FAULT_S, 3, 2, delete_and_restore,
-                         ["wa_RTOFS_global", "WCOFS_subset"], ["rtofs", "wcofs"])
+                         ["wa_RTOFS_global", "WCOFS_subset"], ["rtofs", "wcofs"],
+                         loads=deleted_loads, more=saw_both)
     counts = summarize("files deleted and put back: loads", loads)
     summarize("plans", plans)
     # The file is there (OK) or gone (NOT_FOUND): a reader that opened it holds the whole file
@@ -653,10 +670,13 @@ def stalled_reader(args):
         return case.server.log_text().count(" rpc method=PlanMission ")
 
     stalled = []
+    # More stalled streams than workers (2), each on its own connection: six times as many, three
+    # times under the sanitizers (each of their plans costs a Debug build seconds of CPU).
+    n_stalled = 6 if COARSE else 12
     # A small receive window (no BDP probing, which would grow it): the client stops taking
     # data after 16 KB, as a client that stops reading does once gRPC's buffers are full.
     small_window = {"grpc.http2.bdp_probe": 0, "grpc.http2.lookahead_bytes": 16384}
-    for _ in range(12):  # six times the workers; each on its own connection
+    for _ in range(n_stalled):
         chan = h.channel(case.server.address, **small_window)
         stub = h.planner_pb2_grpc.PlannerStub(chan)
         stalled.append((chan, stub.PlanMission(h.planner_pb2.PlanMissionRequest(mission=mission),
@@ -670,15 +690,16 @@ def stalled_reader(args):
     plans = []
     while time.monotonic() < deadline:
         plans.append(case.plan("rtofs_exports"))
-    summarize("plans while 13 streams stall", [(None,) + p for p in plans])
+    summarize("plans while %d streams stall" % (n_stalled + 1), [(None,) + p for p in plans])
     c.check(plans and all(code == "OK" and sig == ref for code, _, sig in plans),
-            "plans on another connection succeed while 13 streams stall, equal to the quiet "
-            "server's")
-    with monitor.lock:  # every PlanMission so far has ended, but for the 13 stalled ones
+            "plans on another connection succeed while %d streams stall, equal to the quiet "
+            "server's" % (n_stalled + 1))
+    with monitor.lock:  # every PlanMission so far has ended, but for the stalled ones
         started = 3 + monitor.rounds + len(plans) + len(stalled) + 1
         unfinished = started - log_finished()
-    print("   server RSS %d KiB before the stall, %d KiB during it; %d of the 13 stalled calls not "
-          "finished on the server" % (rss_before, h.rss_kib(case.server.pid), unfinished))
+    print("   server RSS %d KiB before the stall, %d KiB during it; %d of the %d stalled calls "
+          "not finished on the server" % (rss_before, h.rss_kib(case.server.pid), unfinished,
+                                          n_stalled + 1))
     c.check(unfinished > 0, "the stall was real: the server could not finish a stalled call")
     quit_call.cancel()
     quitter.close()

@@ -39,8 +39,9 @@ T_STAR_P1 = 8.518127515  # the jet benchmark's optimum from optimal control (DES
 SANITIZED = os.environ.get("ZERMELO_SANITIZE") == "1"
 CALL_TIMEOUT_S = 300.0 if SANITIZED else 120.0  # hang guard on calls not about deadlines
 # Health within 1 s is judged in regular builds. Under the sanitizers, on a shared 2-core machine
-# (load average 25), one check of 1000 idle connections' server took 7.7 s: a hang guard there.
-HEALTH_BOUND_S = 10.0 if SANITIZED else 1.0
+# (load average 25), one check of 1000 idle connections' server took 7.7 s: a hang guard there,
+# with a margin of four.
+HEALTH_BOUND_S = 30.0 if SANITIZED else 1.0
 
 # ---- The valid requests, each with a reference answer computed before the load starts -------
 
@@ -53,14 +54,25 @@ JET_VARIANTS = {  # name: (grid, method)
 
 def valid_mission(name, coarse):
     """The valid missions by name; `coarse` (sanitizer builds) makes the forecast missions' graph
-    spacing twice as wide (as the end-to-end test does; 3 times leaves RTOFS's goal behind land)
-    and the jet's at least 0.2."""
-    scale = 2.0 if coarse else 1.0
+    spacing twice as wide (as the end-to-end test does; 3 times leaves RTOFS's goal behind land),
+    their graphs sparser and their tolerance looser, and the jet's spacing at least 0.2."""
     if name in JET_VARIANTS:
         grid, method = JET_VARIANTS[name]
         m = h.jet_mission(grid=max(grid, 0.2) if coarse else grid)
         m.method = method
         return m
+    m = forecast_mission(name, 2.0 if coarse else 1.0)
+    if coarse:
+        # A sanitized Debug build plans RTOFS 100 to 300 times slower than ci (6 to 17 s against
+        # 0.05 s): 8 neighbours instead of 32 and a looser edge tolerance cut that by 3 to 5;
+        # a plan is still a plan through the file's data, the same for every call.
+        m.sectors = 1
+        m.tolerance = 1e-3
+    return m
+
+
+def forecast_mission(name, scale):
+    """The missions through the real files, their graph spacing `scale` times the usual."""
     if name == "rtofs":
         return h.rtofs_mission(grid_m=4000 * scale)
     if name == "rtofs_exports":
@@ -381,10 +393,10 @@ def client_main(index, address, out_dir, refs, coarse, end_at, seed, results):
         client = Client(address, refs, coarse, rng)
         kinds = sorted(KINDS)
         weights = [KINDS[k][0] for k in kinds]
-        # Every kind once first (in a random order), so that even a short run on a slow machine
-        # makes each kind's call; then kinds drawn by weight.
+        # Every kind once first (in a random order), past end_at if need be, so that a run on a
+        # slow machine makes each kind's call however short it is; then kinds drawn by weight.
         first = rng.sample(kinds, len(kinds))
-        while time.time() < end_at:
+        while first or time.time() < end_at:
             kind = first.pop() if first else rng.choices(kinds, weights)[0]
             started = time.monotonic()
             code, problem, variant = KINDS[kind][1](client)
@@ -514,7 +526,9 @@ def run(args, server, refs, stubs, failures):
     records = []
     for _ in procs:
         try:
-            index, recs, error = results.get(timeout=args.seconds + 2 * CALL_TIMEOUT_S + 60)
+            # A hang guard: every kind once (each call within its guard), and the run.
+            index, recs, error = results.get(
+                timeout=args.seconds + (len(KINDS) + 2) * CALL_TIMEOUT_S + 60)
         except Exception:  # noqa: BLE001 (queue.Empty: a client hung past every guard)
             failures.append("a client did not report within its hang guard")
             break
@@ -567,7 +581,10 @@ def report(args, records, elapsed, prober, rss_samples, fd_samples, failures):
     print("\nhealth: %d checks, p50 %.1f ms, p99 %.1f ms, max %.1f ms (bound %.0f ms), %d failures"
           % (len(lat), percentile(lat, 0.5) * 1000, percentile(lat, 0.99) * 1000,
              prober.max_latency() * 1000, args.health_bound * 1000, len(prober.failures)))
-    if len(lat) < max(5, elapsed / 0.2 / 4):
+    # The prober ran throughout: a check every 0.2 s plus its own latency, a quarter of that at
+    # least (counted against what each check took, so a slow server is not a failure here).
+    mean = statistics.mean(lat) if lat else 0.0
+    if len(lat) < max(5, elapsed / (0.2 + mean) / 4):
         failures.append("health: only %d checks in %.0f s" % (len(lat), elapsed))
     for f in prober.failures:
         failures.append("health: " + f)
