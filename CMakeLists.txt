@@ -59,6 +59,10 @@ find_package(gRPC CONFIG REQUIRED)
 # The server's /metrics (prometheus-cpp-dev: core, and pull's HTTP exposer on civetweb).
 find_package(prometheus-cpp CONFIG REQUIRED)
 
+# The version `--version` prints on all three binaries: project()'s, typed once above.
+add_library(zermelo_version INTERFACE)
+target_compile_definitions(zermelo_version INTERFACE ZERMELO_VERSION="${PROJECT_VERSION}")
+
 add_subdirectory(core)
 add_subdirectory(plan)
 add_subdirectory(proto)

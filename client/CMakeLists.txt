@@ -24,7 +24,7 @@ add_library(zermelo::client_lib ALIAS zermelo_client_lib)
 target_include_directories(zermelo_client_lib PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(zermelo_client_lib
   PUBLIC zermelo_proto gRPC::grpc++ CLI11::CLI11 nlohmann_json::nlohmann_json
-  PRIVATE zermelo::safe_text zermelo::format zermelo::rpc zermelo_warnings)
+  PRIVATE zermelo::safe_text zermelo::format zermelo::rpc zermelo_version zermelo_warnings)
 
 add_executable(zermelo main.cc)
 target_link_libraries(zermelo PRIVATE zermelo_client_lib zermelo_warnings)

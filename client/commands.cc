@@ -312,6 +312,7 @@ int RunZermelo(const std::vector<std::string>& args, std::ostream& out, std::ost
   CLI::App app{"zermelo: plans time-optimal glider routes on a Zermelo planning server.",
                "zermelo"};
   app.footer(kFooter);
+  app.set_version_flag("--version", "zermelo " ZERMELO_VERSION);
   app.require_subcommand(1);
 
   CommonFlags common;

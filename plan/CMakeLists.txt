@@ -16,7 +16,7 @@ add_library(zermelo_plan_lib STATIC
 )
 target_link_libraries(zermelo_plan_lib
   PUBLIC zermelo::core nlohmann_json::nlohmann_json
-  PRIVATE CLI11::CLI11 zermelo_warnings)
+  PRIVATE CLI11::CLI11 zermelo_version zermelo_warnings)
 
 add_executable(zermelo-plan main.cc)
-target_link_libraries(zermelo-plan PRIVATE zermelo_plan_lib CLI11::CLI11 zermelo_warnings)
+target_link_libraries(zermelo-plan PRIVATE zermelo_plan_lib CLI11::CLI11 zermelo_version zermelo_warnings)

@@ -23,6 +23,7 @@ bool IsBatch(const std::vector<std::string>& args) {
 
 int BatchMain(const std::vector<std::string>& args) {
   CLI::App app("zermelo-plan --missions: plan one shard of a missions file", "zermelo-plan");
+  app.set_version_flag("--version", "zermelo-plan " ZERMELO_VERSION);
   BatchFlags flags;
   app.add_option("--missions", flags.missions_file, "the missions file (JSON)")
       ->type_name("FILE")

@@ -166,6 +166,7 @@ std::optional<CommandLine> ParseCommandLine(const std::vector<std::string>& args
       "zermelo-plan: a time-optimal glider route over an analytic current field or a forecast",
       "zermelo-plan");
   app.footer(kExitCodesFooter);
+  app.set_version_flag("--version", "zermelo-plan " ZERMELO_VERSION);
   CommandLine cli;
   std::string speed;
   std::string tolerance;

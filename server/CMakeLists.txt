@@ -29,7 +29,7 @@ add_library(zermelo::server ALIAS zermelo_server_lib)
 find_package(OpenSSL REQUIRED)
 target_link_libraries(zermelo_server_lib
   PUBLIC zermelo::core zermelo::proto gRPC::grpc++ CLI11::CLI11 spdlog::spdlog prometheus-cpp::core
-  PRIVATE zermelo::rpc zermelo_warnings OpenSSL::Crypto prometheus-cpp::pull nlohmann_json::nlohmann_json)
+  PRIVATE zermelo::rpc zermelo_version zermelo_warnings OpenSSL::Crypto prometheus-cpp::pull nlohmann_json::nlohmann_json)
 
 add_executable(zermelo-server main.cc)
 target_link_libraries(zermelo-server PRIVATE zermelo_server_lib gRPC::grpc++_reflection zermelo_warnings)

@@ -303,6 +303,7 @@ struct ServerConfigParser::Impl {
 };
 
 ServerConfigParser::Impl::Impl() {
+  app.set_version_flag("--version", "zermelo-server " ZERMELO_VERSION);
   app.allow_config_extras(false);  // a misspelt key in the file is an error, not ignored
   // CLI11 reads the file before it looks at the environment, so ZERMELO_CONFIG is the default
   // here rather than an envname (a file it names must then exist).
@@ -388,6 +389,11 @@ ParsedConfig ServerConfigParser::Parse(int argc, const char* const* argv, std::o
   } catch (const CLI::CallForHelp&) {
     parsed.message = app.help();
     help_out << parsed.message;
+    parsed.exit_code = 0;
+    return parsed;
+  } catch (const CLI::CallForVersion& e) {
+    parsed.message = e.what();
+    help_out << parsed.message << '\n';
     parsed.exit_code = 0;
     return parsed;
   } catch (const CLI::FileError& e) {

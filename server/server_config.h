@@ -50,8 +50,8 @@ struct ServerConfig {
 
 struct ParsedConfig {
   std::optional<ServerConfig> config;  // set when the server should start
-  int exit_code = 0;                   // when config is empty: 0 after --help, 2 on an error
-  std::string message;                 // the usage text after --help, else the error
+  int exit_code = 0;    // when config is empty: 0 after --help or --version, 2 on an error
+  std::string message;  // the usage text after --help, the version after --version, else the error
 };
 
 // Parses flags with CLI11, a config file (`--config FILE` or $ZERMELO_CONFIG, TOML or INI; keys

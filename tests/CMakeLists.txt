@@ -275,6 +275,14 @@ target_link_libraries(client_test PRIVATE zermelo_client_lib zermelo_test_pem GT
   zermelo_warnings)
 gtest_discover_tests(client_test TEST_PREFIX "client." DISCOVERY_TIMEOUT 60)
 # The core headers the client may use: safe_text and format, each linked as its own small library.
+# The CLI conventions all three binaries share (plan/check_cli.cmake runs one and checks it).
+foreach(binary zermelo zermelo-plan zermelo-server)
+  add_test(NAME cli_version_${binary}
+    COMMAND ${CMAKE_COMMAND} -DBIN=$<TARGET_FILE:${binary}> -DARGS=--version -DEXPECT_RC=0
+      "-DSTDOUT_REGEX=^${binary} ${PROJECT_VERSION}\n$"
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/plan/check_cli.cmake)
+endforeach()
+
 add_test(NAME client_has_no_core
   COMMAND sh -c "! grep -rEn '#include *\"core/' '${PROJECT_SOURCE_DIR}/client' | grep -Ev '#include \"core/common/(safe_text|format).h\"$'")
 

@@ -1,4 +1,5 @@
-# Runs zermelo-plan once and checks its exit code and output (cmake -P script for ctest).
+# Runs a CLI (zermelo-plan, zermelo, zermelo-server) once and checks its exit code and output
+# (cmake -P script for ctest).
 #   BIN            the binary
 #   ARGS           its arguments, separated by '|'
 #   EXPECT_RC      the exit code wanted
@@ -7,7 +8,7 @@
 string(REPLACE "|" ";" args "${ARGS}")
 execute_process(COMMAND "${BIN}" ${args}
   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-set(report "zermelo-plan ${args}\n  exit code: ${rc}\n  stdout: ${out}\n  stderr: ${err}")
+set(report "${BIN} ${args}\n  exit code: ${rc}\n  stdout: ${out}\n  stderr: ${err}")
 if(NOT rc STREQUAL "${EXPECT_RC}")
   message(FATAL_ERROR "expected exit code ${EXPECT_RC}\n${report}")
 endif()
