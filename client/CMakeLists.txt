@@ -11,6 +11,7 @@ add_library(zermelo_client_lib STATIC
   json_output.cc
   keepalive.cc
   output_files.cc
+  parse_errors.cc
   plan_table.cc
   progress_bar.cc
   request_id.cc

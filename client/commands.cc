@@ -15,6 +15,7 @@
 #include "client/forecast_text.h"
 #include "client/json_output.h"
 #include "client/output_files.h"
+#include "client/parse_errors.h"
 #include "client/plan_table.h"
 #include "client/progress_bar.h"
 #include "client/request_id.h"
@@ -341,6 +342,7 @@ int RunZermelo(const std::vector<std::string>& args, std::ostream& out, std::ost
   AddPlanFlags(departure, &plan_flags);
   AddDepartureFlags(departure, &departure_flags);
   AddSampleFlags(sample, &sample_flags);
+  AddCommonFlags(&app, &common);  // before the command, as well as after it
   for (CLI::App* command : {forecasts, load, plan, departure, sample, health}) {
     AddCommonFlags(command, &common);
     command->footer(kFooter);
@@ -350,8 +352,9 @@ int RunZermelo(const std::vector<std::string>& args, std::ostream& out, std::ost
   try {
     app.parse(reversed);
   } catch (const CLI::ParseError& error) {
-    const int code = app.exit(error, out, err);
-    return code == 0 ? 0 : static_cast<int>(ExitCode::kBadInput);
+    if (error.get_exit_code() == 0) return app.exit(error, out, err);  // --help, --version
+    err << ParseErrorLine(app, error) << '\n';
+    return static_cast<int>(ExitCode::kBadInput);
   }
 
   try {

@@ -265,6 +265,7 @@ add_executable(client_test
   client/exit_codes_test.cc
   client/load_balancing_test.cc
   client/output_files_test.cc
+  client/parse_errors_test.cc
   client/plan_table_test.cc
   client/server_target_test.cc
   client/service_config_test.cc

@@ -513,6 +513,23 @@ TEST_F(CommandsTest, BadInputIsRefusedBeforeAnyCall) {
   EXPECT_EQ(planner_.plan_calls(), 0);
 }
 
+TEST_F(CommandsTest, CommonFlagsGoBeforeOrAfterTheCommand) {
+  std::ostringstream out;
+  std::ostringstream err;
+  EXPECT_EQ(RunZermelo({"--server", server_address_, "--json", "health"}, out, err, false), 0);
+  EXPECT_NE(out.str().find("\"status\": \"SERVING\""), std::string::npos) << out.str();
+  const CliRun after = Zermelo("health", {"--json"});
+  EXPECT_EQ(after.exit_code, 0);
+  EXPECT_EQ(after.out, out.str());
+}
+
+TEST_F(CommandsTest, AMistypedFlagIsOneLineWithTheNearestName) {
+  const CliRun run = Zermelo("plan", {"--forcast", "jet", "--start", "0,0", "--goal", "1,1"});
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_EQ(run.err, "zermelo: plan: unknown flag --forcast (did you mean --forecast?)\n");
+  EXPECT_EQ(planner_.list_calls(), 0);
+}
+
 // The fake server over TLS, with a certificate for "localhost" made for the test.
 class TlsCommandsTest : public CommandsTest {
  protected:
