@@ -116,29 +116,41 @@ void AddCommonFlags(CLI::App* command, CommonFlags* flags) {
                    "the planning server: HOST:PORT, several as HOST:PORT,HOST:PORT (calls are "
                    "balanced over them), or a gRPC target (dns:///HOST:PORT, ipv4:///A:P,B:P, "
                    "unix:PATH)")
+      ->type_name("TARGET")
       ->envname("ZERMELO_SERVER")
       ->capture_default_str();
-  command->add_option("--timeout", flags->timeout,
-                      "give up on the call after this long (\"90s\", \"10min\", \"1h\", or "
-                      "seconds); 0 = never. Default: none for plan, departure and load; 30 s "
-                      "for forecasts and sample; 10 s for health");
+  command
+      ->add_option("--timeout", flags->timeout,
+                   "give up on the call after this long (\"90s\", \"10min\", \"1h\", or "
+                   "seconds); 0 = never. Default: none for plan, departure and load; 30 s "
+                   "for forecasts and sample; 10 s for health")
+      ->type_name("DURATION");
   command->add_flag("--tls", flags->tls, "connect with TLS");
-  command->add_option("--ca", flags->ca_file, "PEM file of the server's CA (with --tls)");
-  command->add_option("--cert", flags->cert_file, "PEM client certificate (with --tls and --key)");
-  command->add_option("--key", flags->key_file, "PEM private key of --cert");
-  command->add_option("--tls-name", flags->tls_name,
-                      "expect this name in the server's certificate (for tests)");
-  command->add_option("--token-file", flags->token_file,
-                      "file holding the bearer token (else env ZERMELO_TOKEN)");
-  command->add_option("--request-id", flags->request_id,
-                      "send this x-request-id (up to 128 printable ASCII characters) on the calls "
-                      "instead of a new random one; errors print it, and the server logs it");
+  command->add_option("--ca", flags->ca_file, "PEM file of the server's CA (with --tls)")
+      ->type_name("FILE");
+  command->add_option("--cert", flags->cert_file, "PEM client certificate (with --tls and --key)")
+      ->type_name("FILE");
+  command->add_option("--key", flags->key_file, "PEM private key of --cert")->type_name("FILE");
+  command
+      ->add_option("--tls-name", flags->tls_name,
+                   "expect this name in the server's certificate (for tests)")
+      ->type_name("NAME");
+  command
+      ->add_option("--token-file", flags->token_file,
+                   "file holding the bearer token (else env ZERMELO_TOKEN)")
+      ->type_name("FILE");
+  command
+      ->add_option("--request-id", flags->request_id,
+                   "send this x-request-id (up to 128 printable ASCII characters) on the calls "
+                   "instead of a new random one; errors print it, and the server logs it")
+      ->type_name("ID");
   command->add_flag("--json", flags->json, "print one JSON document on stdout, for scripts");
   command->add_flag("--quiet,-q", flags->quiet, "no progress or sample lines on stderr");
 }
 
 void AddPlanFlags(CLI::App* command, PlanFlags* flags) {
   command->add_option("--forecast", flags->forecast, "forecast id (see `zermelo forecasts`)")
+      ->type_name("ID")
       ->capture_default_str();
   command
       ->add_option("--start", flags->start,
@@ -149,8 +161,10 @@ void AddPlanFlags(CLI::App* command, PlanFlags* flags) {
       ->add_option("--goal", flags->goals,
                    "a goal LON,LAT in decimal degrees (X,Y); repeat for several, in order")
       ->type_name("LON,LAT");
-  command->add_option("--goals-file", flags->goals_file,
-                      "a Slocum goto_lNN.ma whose waypoints are goals, after any --goal");
+  command
+      ->add_option("--goals-file", flags->goals_file,
+                   "a Slocum goto_lNN.ma whose waypoints are goals, after any --goal")
+      ->type_name("FILE");
   command
       ->add_option("--depart", flags->depart,
                    "departure, RFC 3339 UTC (2024-10-29T00:00:00Z; analytic: its own time, a "
@@ -159,42 +173,62 @@ void AddPlanFlags(CLI::App* command, PlanFlags* flags) {
   command
       ->add_option("--speed", flags->speed,
                    "glider speed through the water, m/s (default 0.3; analytic fields 0.5)")
-      ->type_name("M/S");
-  command->add_option(
-      "--dive-to", flags->dive_to,
-      "bottom of the yo, m below the surface (currents are averaged over the band)");
-  command->add_option("--climb-to", flags->climb_to, "top of the yo, m below the surface (0)");
-  command->add_option("--grid-m", flags->grid,
-                      "spacing of the planning grid, m (default 2000; analytic fields 0.4)");
+      ->type_name("FLOAT (m/s)");
+  command
+      ->add_option("--dive-to", flags->dive_to,
+                   "bottom of the yo, m below the surface (currents are averaged over the band)")
+      ->type_name("FLOAT (m)");
+  command->add_option("--climb-to", flags->climb_to, "top of the yo, m below the surface (0)")
+      ->type_name("FLOAT (m)");
+  command
+      ->add_option("--grid-m", flags->grid,
+                   "spacing of the planning grid, m (default 2000; analytic fields 0.4)")
+      ->type_name("FLOAT (m)");
   command
       ->add_option("--sectors", flags->sectors,
                    "grid connectivity: 1 (8 neighbours), 2 (16) or 3 (32; default)")
       ->check(CLI::Range(1, 3));
-  command->add_option("--method", flags->method,
-                      "search: tve, itve, atve, ztve or zatve (default zatve)");
-  command->add_option("--path", flags->path,
-                      "graph (as searched), smooth (default) or refine (straight legs close to "
-                      "the optimal-control optimum)");
+  command
+      ->add_option("--method", flags->method,
+                   "search: tve, itve, atve, ztve or zatve (default zatve)")
+      ->type_name("NAME");
+  command
+      ->add_option("--path", flags->path,
+                   "graph (as searched), smooth (default) or refine (straight legs close to "
+                   "the optimal-control optimum)")
+      ->type_name("NAME");
   command
       ->add_option("--refine-waypoints", flags->refine_waypoints,
                    "with --path refine: at most this many waypoints per leg (default 16)")
       ->check(CLI::Range(2, 256));
-  command->add_option("--corridor-m", flags->corridor,
-                      "search a corridor this wide (m) around a coarse route first");
-  command->add_option("--beyond-forecast", flags->beyond_forecast,
-                      "a route past the forecast's end: fail (default) or hold-last (keep the "
-                      "last currents)");
-  command->add_option("--interp", flags->interp,
-                      "SPACE[,DEPTH[,TIME]]: nearest|bilinear|bicubic, then "
-                      "nearest|linear|cubic|akima");
-  command->add_option("-o,--goto", flags->outputs.goto_file,
-                      "write the Slocum goto file here (several: beside it, named by the server)");
-  command->add_option("--geojson", flags->outputs.geojson, "write the route as GeoJSON");
-  command->add_option("--kml", flags->outputs.kml, "write the route as KML (Google Earth)");
-  command->add_option("--gpx", flags->outputs.gpx, "write the route as GPX");
-  command->add_option("--csv", flags->outputs.csv, "write the waypoints as CSV");
-  command->add_option("--targets", flags->outputs.targets, "write a Seaglider targets file");
-  command->add_option("--svg", flags->outputs.svg, "write a map of the route over the currents");
+  command
+      ->add_option("--corridor-m", flags->corridor,
+                   "search a corridor this wide (m) around a coarse route first")
+      ->type_name("FLOAT (m)");
+  command
+      ->add_option("--beyond-forecast", flags->beyond_forecast,
+                   "a route past the forecast's end: fail (default) or hold-last (keep the "
+                   "last currents)")
+      ->type_name("NAME");
+  command
+      ->add_option("--interp", flags->interp,
+                   "SPACE[,DEPTH[,TIME]]: nearest|bilinear|bicubic, then "
+                   "nearest|linear|cubic|akima")
+      ->type_name("SCHEMES");
+  command
+      ->add_option("-o,--goto", flags->outputs.goto_file,
+                   "write the Slocum goto file here (several: beside it, named by the server)")
+      ->type_name("FILE");
+  command->add_option("--geojson", flags->outputs.geojson, "write the route as GeoJSON")
+      ->type_name("FILE");
+  command->add_option("--kml", flags->outputs.kml, "write the route as KML (Google Earth)")
+      ->type_name("FILE");
+  command->add_option("--gpx", flags->outputs.gpx, "write the route as GPX")->type_name("FILE");
+  command->add_option("--csv", flags->outputs.csv, "write the waypoints as CSV")->type_name("FILE");
+  command->add_option("--targets", flags->outputs.targets, "write a Seaglider targets file")
+      ->type_name("FILE");
+  command->add_option("--svg", flags->outputs.svg, "write a map of the route over the currents")
+      ->type_name("FILE");
   command->add_option("--title", flags->title, "title of the SVG map");
 }
 
@@ -202,26 +236,41 @@ void AddDepartureFlags(CLI::App* command, DepartureFlags* flags) {
   command
       ->add_option("--window", flags->window,
                    "earliest and latest departure BEGIN,END, RFC 3339 UTC (analytic: numbers)")
-      ->required();
+      ->required()
+      ->type_name("BEGIN,END");
   command
       ->add_option("--step", flags->step,
                    "between sampled departures: 1h, 30min, 600 (s); analytic: a number")
-      ->required();
-  command->add_option("--sample-grid-m", flags->sample_grid,
-                      "grid spacing of the sampling searches, m (coarser is faster; default: "
-                      "--grid-m)");
+      ->required()
+      ->type_name("DURATION");
+  command
+      ->add_option("--sample-grid-m", flags->sample_grid,
+                   "grid spacing of the sampling searches, m (coarser is faster; default: "
+                   "--grid-m)")
+      ->type_name("FLOAT (m)");
 }
 
 void AddSampleFlags(CLI::App* command, SampleFlags* flags) {
-  command->add_option("--forecast", flags->forecast, "forecast id")->capture_default_str();
-  command->add_option("--points", flags->points,
-                      "LON,LAT[;LON,LAT...] in decimal degrees (analytic: X,Y)");
-  command->add_option("--grid", flags->grid,
-                      "WEST,EAST,SOUTH,NORTH,N: an N x N lattice over the box (degrees)");
-  command->add_option("--time", flags->time,
-                      "RFC 3339 UTC (analytic: a number); default: the forecast's first time");
-  command->add_option("--depth", flags->depth, "m below the surface")->capture_default_str();
-  command->add_option("--interp", flags->interp, "SPACE[,DEPTH[,TIME]], as for plan");
+  command->add_option("--forecast", flags->forecast, "forecast id")
+      ->type_name("ID")
+      ->capture_default_str();
+  command
+      ->add_option("--points", flags->points,
+                   "LON,LAT[;LON,LAT...] in decimal degrees (analytic: X,Y)")
+      ->type_name("LON,LAT[;...]");
+  command
+      ->add_option("--grid", flags->grid,
+                   "WEST,EAST,SOUTH,NORTH,N: an N x N lattice over the box (degrees)")
+      ->type_name("W,E,S,N,N");
+  command
+      ->add_option("--time", flags->time,
+                   "RFC 3339 UTC (analytic: a number); default: the forecast's first time")
+      ->type_name("TIME");
+  command->add_option("--depth", flags->depth, "m below the surface")
+      ->capture_default_str()
+      ->type_name("FLOAT (m)");
+  command->add_option("--interp", flags->interp, "SPACE[,DEPTH[,TIME]], as for plan")
+      ->type_name("SCHEMES");
 }
 
 std::optional<v1::GotoText> ReadGoalsFile(const std::string& path) {

@@ -337,7 +337,8 @@ int RunZermelo(const std::vector<std::string>& args, std::ostream& out, std::ost
       "sample", "print the forecast's current (east, north, speed) at points or a lattice");
   CLI::App* health =
       app.add_subcommand("health", "ask whether the server is serving (exit 0) or not (exit 4)");
-  health->add_option("--service", service, "a service name (default: the whole server)");
+  health->add_option("--service", service, "a service name (default: the whole server)")
+      ->type_name("NAME");
   AddPlanFlags(plan, &plan_flags);
   AddPlanFlags(departure, &plan_flags);
   AddDepartureFlags(departure, &departure_flags);

@@ -63,19 +63,20 @@ void AddOptions(CLI::App& app, CommandLine& cli, std::string& speed, std::string
   app.add_option("--goal", cli.goals,
                  "goal X,Y, or LON,LAT with --forecast; repeat it for a mission of several legs")
       ->type_name("X,Y");
-  app.add_option("--t0", f.t0, "departure time")->type_name("NUM")->capture_default_str();
-  app.add_option("--grid", f.grid, "grid spacing")->type_name("NUM")->capture_default_str();
+  app.add_option("--t0", f.t0, "departure time")->type_name("FLOAT")->capture_default_str();
+  app.add_option("--grid", f.grid, "grid spacing")->type_name("FLOAT")->capture_default_str();
   app.add_option("--sectors", f.sectors, "grid connectivity, 1..8")
       ->type_name("INT")
       ->capture_default_str();
   app.add_option("--method", f.method, "tve, itve, atve, ztve or zatve")
       ->type_name("NAME")
       ->capture_default_str();
-  app.add_option("--speed", speed, "speed through the water (default 0.5)")->type_name("NUM");
+  app.add_option("--speed", speed, "speed through the water (default 0.5; m/s with --forecast)")
+      ->type_name("FLOAT");
   app.add_option("--tolerance", tolerance, "edge integration relative tolerance (default 1e-5)")
-      ->type_name("NUM");
+      ->type_name("FLOAT");
   app.add_option("--timeout-s", timeout_s, "wall-clock budget of the search in seconds")
-      ->type_name("NUM");
+      ->type_name("FLOAT (s)");
   app.add_flag("--json", cli.json, "print one JSON object");
 }
 
@@ -86,17 +87,17 @@ void AddMissionOptions(CLI::App& app, MissionFlags& m, OutputFlags& o) {
                "smooth, then refine toward the optimal-control optimum (straight legs)");
   app.add_option("--refine-waypoints", m.refine_waypoints,
                  "with --refine: at most this many waypoints per leg, 2..256 (default 16)")
-      ->type_name("N");
+      ->type_name("INT");
   app.add_option("--corridor", m.corridor, "corridor search: half-width in the field's units")
-      ->type_name("W");
+      ->type_name("FLOAT");
   app.add_option("--corridor-m", m.corridor, "corridor search: half-width in metres")
-      ->type_name("M");
+      ->type_name("FLOAT (m)");
   app.add_option("--depart-window", m.depart_window,
                  "search the best departure in A,B (RFC 3339 with --forecast)")
       ->type_name("A,B");
   app.add_option("--depart-step", m.depart_step,
                  "spacing of the sampled departures (with --forecast: seconds, 30min, 1h)")
-      ->type_name("S");
+      ->type_name("DURATION");
   app.add_option("--goals-file", m.goals_file, "the goals: a Slocum goto_lNN.ma file's waypoints")
       ->type_name("FILE");
   app.add_option("--beyond-forecast", m.beyond_forecast,
@@ -120,12 +121,12 @@ void AddForecastOptions(CLI::App& app, ForecastFlags& f, std::string& depart, st
   app.add_option("--depart", depart, "departure time, RFC 3339 (default: the forecast's start)")
       ->type_name("TIME");
   app.add_option("--grid-m", f.grid_m, "graph spacing in metres")
-      ->type_name("M")
+      ->type_name("FLOAT (m)")
       ->capture_default_str();
   app.add_option("--dive-to", dive_to, "deepest depth of the yo in metres (default: surface)")
-      ->type_name("M");
+      ->type_name("FLOAT (m)");
   app.add_option("--climb-to", climb_to, "shallowest depth of the yo in metres (default 0)")
-      ->type_name("M");
+      ->type_name("FLOAT (m)");
   app.add_option("--interp", f.interpolation,
                  "SPACE,DEPTH,TIME: nearest|bilinear|bicubic, nearest|linear|cubic|akima x2")
       ->type_name("S,D,T")

@@ -70,25 +70,31 @@ void AddConnectionFlags(CLI::App& app, ConnectionSettings* settings,
                         const std::function<CLI::Option*(CLI::Option*)>& env) {
   env(app.add_option("--keepalive-time", settings->keepalive_time_s,
                      "seconds: ping a connection that has been quiet this long (0 = never)")
+          ->type_name("FLOAT (s)")
           ->capture_default_str());
   env(app.add_option("--keepalive-timeout", settings->keepalive_timeout_s,
                      "seconds: close a connection whose ping is not answered within this")
+          ->type_name("FLOAT (s)")
           ->capture_default_str());
   env(app.add_option("--min-client-ping-interval", settings->min_client_ping_interval_s,
                      "seconds: clients pinging more often get GOAWAY too_many_pings (the "
                      "zermelo CLI pings every 60 s)")
+          ->type_name("FLOAT (s)")
           ->capture_default_str());
   env(app.add_option("--max-connection-idle", settings->max_connection_idle_s,
                      "seconds: close a connection without calls for this long (0 = never)")
+          ->type_name("FLOAT (s)")
           ->capture_default_str());
   env(app.add_option("--max-connection-age", settings->max_connection_age_s,
                      "seconds: ask clients to reconnect (rebalance) after this (0 = never)")
+          ->type_name("FLOAT (s)")
           ->capture_default_str());
   env(app.add_option_function<double>(
-      "--max-connection-age-grace",
-      [settings](const double& seconds) { settings->max_connection_age_grace_s = seconds; },
-      "seconds running calls may go on past --max-connection-age; must exceed the deadline "
-      "cap (max-deadline) [default: that cap + 60]"));
+             "--max-connection-age-grace",
+             [settings](const double& seconds) { settings->max_connection_age_grace_s = seconds; },
+             "seconds running calls may go on past --max-connection-age; must exceed the deadline "
+             "cap (max-deadline) [default: that cap + 60]")
+          ->type_name("FLOAT (s)"));
 }
 
 void ApplyConnectionSettings(const ConnectionSettings& settings, double max_deadline_s,

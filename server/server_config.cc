@@ -323,7 +323,8 @@ ServerConfigParser::Impl::Impl() {
                      "forecast ids to load before serving (repeatable, or a comma list)")
           ->delimiter(','));
   env(app.add_option("--cache-bytes", cache_bytes,
-                     "bound on loaded forecasts' memory: 512M, 4G, 1048576 [default: 4G]"));
+                     "bound on loaded forecasts' memory: 512M, 4G, 1048576 [default: 4G]")
+          ->type_name("BYTES"));
   env(app.add_option("--pool-threads", config.pool_threads,
                      "planning threads; 0 = one per usable CPU (affinity mask, cgroup CPU quota)")
           ->capture_default_str());
@@ -343,9 +344,11 @@ ServerConfigParser::Impl::Impl() {
   env(app.add_option("--max-deadline", config.max_deadline_s,
                      "seconds (1 to 86400): cap on a call's deadline, and the deadline of calls "
                      "without one")
+          ->type_name("FLOAT (s)")
           ->capture_default_str());
   env(app.add_option("--grace-period", config.grace_period_s,
                      "seconds (0 to 3600) given to running work at SIGTERM before it is cancelled")
+          ->type_name("FLOAT (s)")
           ->capture_default_str());
   env(app.add_option("--tls-cert", config.tls_cert, "server certificate chain (PEM)"));
   env(app.add_option("--tls-key", config.tls_key, "server private key (PEM)"));

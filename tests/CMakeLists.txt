@@ -283,6 +283,11 @@ foreach(binary zermelo zermelo-plan zermelo-server)
       "-DSTDOUT_REGEX=^${binary} ${PROJECT_VERSION}\n$"
       -P ${CMAKE_CURRENT_SOURCE_DIR}/plan/check_cli.cmake)
 endforeach()
+# Numeric flags are typed with their unit in --help (FLOAT (s), not TEXT).
+add_test(NAME cli_typed_flags_zermelo-server
+  COMMAND ${CMAKE_COMMAND} -DBIN=$<TARGET_FILE:zermelo-server> -DARGS=--help -DEXPECT_RC=0
+    "-DSTDOUT_REGEX=--cache-bytes BYTES.*--max-deadline FLOAT \\(s\\)=600"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/plan/check_cli.cmake)
 
 add_test(NAME client_has_no_core
   COMMAND sh -c "! grep -rEn '#include *\"core/' '${PROJECT_SOURCE_DIR}/client' | grep -Ev '#include \"core/common/(safe_text|format).h\"$'")

@@ -777,6 +777,21 @@ TEST(CommandsNoServerTest, HelpExplainsFlagsAndExitCodes) {
   EXPECT_NE(out.str().find("m/s"), std::string::npos);
   EXPECT_NE(out.str().find("4  no feasible route"), std::string::npos);
   std::ostringstream none;
+  // Numeric flags show their type and unit, not CLI11's TEXT.
+  for (const std::string command : {"plan", "departure", "sample"}) {
+    std::ostringstream help;
+    EXPECT_EQ(RunZermelo({command, "--help"}, help, err, false), 0);
+    for (const std::string flag :
+         {"--speed", "--dive-to", "--climb-to", "--grid-m", "--corridor-m", "--sample-grid-m",
+          "--depth", "--sectors", "--refine-waypoints", "--timeout", "--step", "--depart"}) {
+      EXPECT_EQ(help.str().find(flag + " TEXT"), std::string::npos) << command << " " << flag;
+    }
+    if (command != "sample") {
+      EXPECT_NE(help.str().find("--speed FLOAT (m/s)"), std::string::npos);
+      EXPECT_NE(help.str().find("--grid-m FLOAT (m)"), std::string::npos);
+      EXPECT_NE(help.str().find("--sectors INT"), std::string::npos);
+    }
+  }
   EXPECT_EQ(RunZermelo({}, none, err, false), 2);
 }
 

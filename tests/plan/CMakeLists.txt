@@ -28,6 +28,8 @@ endfunction()
 
 set(jet_case "--start|1.2,-2|--goal|8.8,2")
 plan_cli(help 0 "--help" STDOUT "Usage: zermelo-plan")
+plan_cli(help_typed_flags 0 "--help"
+  STDOUT "--speed FLOAT .*--timeout-s FLOAT \\(s\\).*--grid-m FLOAT \\(m\\)=2000")
 plan_cli(reached_table 0 "${jet_case}" STDOUT "outcome reached, travel time 8.6")
 plan_cli(reached_json 0 "${jet_case}|--json" STDOUT "^{.*\"outcome\":\"reached\".*}\n$")
 plan_cli(start_outside_domain 2 "--start|-1,0|--goal|8.8,2"
