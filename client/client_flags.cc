@@ -163,7 +163,8 @@ void AddPlanFlags(CLI::App* command, PlanFlags* flags) {
       ->type_name("LON,LAT");
   command
       ->add_option("--goals-file", flags->goals_file,
-                   "a Slocum goto_lNN.ma whose waypoints are goals, after any --goal")
+                   "a Slocum goto_lNN.ma whose waypoints are goals, after any --goal (-: read "
+                   "it from standard input)")
       ->type_name("FILE");
   command
       ->add_option("--depart", flags->depart,
@@ -217,7 +218,9 @@ void AddPlanFlags(CLI::App* command, PlanFlags* flags) {
       ->type_name("SCHEMES");
   command
       ->add_option("-o,--goto", flags->outputs.goto_file,
-                   "write the Slocum goto file here (several: beside it, named by the server)")
+                   "write the Slocum goto file here (several: beside it, named by the server). "
+                   "-: on standard output, for this or any one output flag (the plan then goes "
+                   "to stderr)")
       ->type_name("FILE");
   command->add_option("--geojson", flags->outputs.geojson, "write the route as GeoJSON")
       ->type_name("FILE");
@@ -273,14 +276,20 @@ void AddSampleFlags(CLI::App* command, SampleFlags* flags) {
       ->type_name("SCHEMES");
 }
 
-std::optional<v1::GotoText> ReadGoalsFile(const std::string& path) {
+std::optional<v1::GotoText> ReadGoalsFile(const std::string& path, std::istream& standard_input) {
   if (path.empty()) return std::nullopt;
-  std::ifstream in(path);
-  if (!in) throw UsageError("--goals-file: cannot read " + Quoted(path));
   std::ostringstream text;
-  text << in.rdbuf();
+  if (path == kStandardStream) {
+    text << standard_input.rdbuf();
+    if (text.str().empty()) throw UsageError("--goals-file: standard input is empty");
+  } else {
+    std::ifstream in(path);
+    if (!in) throw UsageError("--goals-file: cannot read " + Quoted(path));
+    text << in.rdbuf();
+  }
   v1::GotoText goto_text;
-  goto_text.set_file_name(path.substr(path.find_last_of('/') + 1));
+  goto_text.set_file_name(path == kStandardStream ? "stdin"
+                                                  : path.substr(path.find_last_of('/') + 1));
   goto_text.set_text(text.str());
   return goto_text;
 }

@@ -3,6 +3,7 @@
 // function throws UsageError ("--start: latitude 95 is outside -90..90").
 #pragma once
 
+#include <istream>
 #include <optional>
 #include <string>
 #include <vector>
@@ -16,6 +17,8 @@
 namespace zermelo::client {
 
 inline constexpr const char* kDefaultServer = "127.0.0.1:50051";
+// A file flag's value that means standard input (--goals-file) or output (-o and the others).
+inline constexpr const char* kStandardStream = "-";
 
 // Flags every subcommand takes.
 struct CommonFlags {
@@ -89,8 +92,10 @@ void AddPlanFlags(CLI::App* command, PlanFlags* flags);
 void AddDepartureFlags(CLI::App* command, DepartureFlags* flags);
 void AddSampleFlags(CLI::App* command, SampleFlags* flags);
 
-// The text of --goals-file (empty flag: nullopt); UsageError if it cannot be read.
-std::optional<zermelo::v1::GotoText> ReadGoalsFile(const std::string& path);
+// The text of --goals-file (empty flag: nullopt; "-": `standard_input`, named "stdin"); UsageError
+// if it cannot be read.
+std::optional<zermelo::v1::GotoText> ReadGoalsFile(const std::string& path,
+                                                   std::istream& standard_input);
 
 // "LON,LAT" (or "X,Y") into a Position; geographic ranges are checked for kGridded.
 zermelo::v1::Position ParsePosition(const std::string& flag, const std::string& text,

@@ -1,6 +1,7 @@
 #include "client/commands.h"
 
 #include <algorithm>
+#include <iostream>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -65,6 +66,7 @@ class RpcFailure : public std::runtime_error {
 };
 
 struct Io {
+  std::istream& in;
   std::ostream& out;
   std::ostream& err;
   bool err_is_terminal;
@@ -174,20 +176,23 @@ int FinishPlan(const CommonFlags& common, const PlanFlags& plan_flags,
   const ExitCode code = ExitCodeFor(plan_result.outcome());
   // An approximate plan is flyable: its files are written as a reached one's are.
   if (code == ExitCode::kOk || code == ExitCode::kApproximate) {
-    written = WriteExports(plan_result, plan_flags.outputs);
+    written = WriteExports(plan_result, plan_flags.outputs, io.out);
   }
   if (common.json) {
     PrintJson(io, PlanJson(whole, written));
   } else {
-    io.out << text;
-    for (const std::string& path : written) io.out << "wrote " << Shown(path) << '\n';
+    // With an output on standard output ("-o -"), the plan is for the pilot: on stderr.
+    std::ostream& shown = WritesStandardOutput(plan_flags.outputs) ? io.err : io.out;
+    shown << text;
+    for (const std::string& path : written) shown << "wrote " << Shown(path) << '\n';
   }
   return static_cast<int>(code);
 }
 
 int RunPlan(const CommonFlags& common, const PlanFlags& plan_flags, const Io& io) {
   // Everything the client can check, before any call.
-  const std::optional<v1::GotoText> goals = ReadGoalsFile(plan_flags.goals_file);
+  CheckStandardOutput(plan_flags.outputs, common.json);
+  const std::optional<v1::GotoText> goals = ReadGoalsFile(plan_flags.goals_file, io.in);
   (void)BuildMissionRequest(plan_flags, FieldKind::kUnknown, goals);
   const Session session(common);
   const FieldKind kind = session.KindOf("plan", "--forecast", plan_flags.forecast);
@@ -226,7 +231,8 @@ int RunPlan(const CommonFlags& common, const PlanFlags& plan_flags, const Io& io
 
 int RunDeparture(const CommonFlags& common, const PlanFlags& plan_flags,
                  const DepartureFlags& departure_flags, const Io& io) {
-  const std::optional<v1::GotoText> goals = ReadGoalsFile(plan_flags.goals_file);
+  CheckStandardOutput(plan_flags.outputs, common.json);
+  const std::optional<v1::GotoText> goals = ReadGoalsFile(plan_flags.goals_file, io.in);
   (void)BuildMissionRequest(plan_flags, FieldKind::kUnknown, goals);
   (void)BuildDepartureWindow(departure_flags, FieldKind::kUnknown);
   const Session session(common);
@@ -309,7 +315,12 @@ int RunHealth(const CommonFlags& common, const std::string& service, const Io& i
 
 int RunZermelo(const std::vector<std::string>& args, std::ostream& out, std::ostream& err,
                bool err_is_terminal) {
-  const Io io{out, err, err_is_terminal};
+  return RunZermelo(args, std::cin, out, err, err_is_terminal);
+}
+
+int RunZermelo(const std::vector<std::string>& args, std::istream& in, std::ostream& out,
+               std::ostream& err, bool err_is_terminal) {
+  const Io io{in, out, err, err_is_terminal};
   CLI::App app{"zermelo: plans time-optimal glider routes on a Zermelo planning server.",
                "zermelo"};
   app.footer(kFooter);

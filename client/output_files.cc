@@ -1,9 +1,12 @@
 #include "client/output_files.h"
 
+#include <algorithm>
 #include <fstream>
 #include <stdexcept>
+#include <tuple>
 #include <utility>
 
+#include "client/exit_codes.h"
 #include "client/shown_text.h"
 
 namespace zermelo::client {
@@ -11,19 +14,25 @@ namespace {
 
 namespace v1 = zermelo::v1;
 
-// (format, path) for each set flag.
-std::vector<std::pair<v1::ExportFormat, std::string>> Targets(const OutputFlags& outputs) {
-  std::vector<std::pair<v1::ExportFormat, std::string>> targets;
-  const std::vector<std::pair<v1::ExportFormat, const std::string*>> all = {
-      {v1::EXPORT_FORMAT_SLOCUM_GOTO, &outputs.goto_file},
-      {v1::EXPORT_FORMAT_GEOJSON, &outputs.geojson},
-      {v1::EXPORT_FORMAT_KML, &outputs.kml},
-      {v1::EXPORT_FORMAT_GPX, &outputs.gpx},
-      {v1::EXPORT_FORMAT_CSV, &outputs.csv},
-      {v1::EXPORT_FORMAT_SEAGLIDER_TARGETS, &outputs.targets},
-      {v1::EXPORT_FORMAT_SVG, &outputs.svg}};
-  for (const auto& [format, path] : all) {
-    if (!path->empty()) targets.emplace_back(format, *path);
+struct Target {
+  v1::ExportFormat format;
+  std::string flag;
+  std::string path;
+};
+
+// One for each set flag.
+std::vector<Target> Targets(const OutputFlags& outputs) {
+  std::vector<Target> targets;
+  const std::vector<std::tuple<v1::ExportFormat, const char*, const std::string*>> all = {
+      {v1::EXPORT_FORMAT_SLOCUM_GOTO, "-o", &outputs.goto_file},
+      {v1::EXPORT_FORMAT_GEOJSON, "--geojson", &outputs.geojson},
+      {v1::EXPORT_FORMAT_KML, "--kml", &outputs.kml},
+      {v1::EXPORT_FORMAT_GPX, "--gpx", &outputs.gpx},
+      {v1::EXPORT_FORMAT_CSV, "--csv", &outputs.csv},
+      {v1::EXPORT_FORMAT_SEAGLIDER_TARGETS, "--targets", &outputs.targets},
+      {v1::EXPORT_FORMAT_SVG, "--svg", &outputs.svg}};
+  for (const auto& [format, flag, path] : all) {
+    if (!path->empty()) targets.push_back({format, flag, *path});
   }
   return targets;
 }
@@ -45,13 +54,34 @@ std::string Directory(const std::string& path) {
 
 std::vector<v1::ExportFormat> RequestedExports(const OutputFlags& outputs) {
   std::vector<v1::ExportFormat> formats;
-  for (const auto& target : Targets(outputs)) formats.push_back(target.first);
+  for (const Target& target : Targets(outputs)) formats.push_back(target.format);
   return formats;
 }
 
-std::vector<std::string> WriteExports(const v1::PlanResult& result, const OutputFlags& outputs) {
+bool WritesStandardOutput(const OutputFlags& outputs) {
+  return std::ranges::any_of(Targets(outputs),
+                             [](const Target& target) { return target.path == kStandardStream; });
+}
+
+void CheckStandardOutput(const OutputFlags& outputs, bool json) {
+  std::string taken;  // the flag that has standard output
+  for (const Target& target : Targets(outputs)) {
+    if (target.path != kStandardStream) continue;
+    if (!taken.empty()) {
+      throw UsageError(target.flag + ": standard output (-) is " + taken +
+                       "'s already; give a file name");
+    }
+    taken = target.flag;
+  }
+  if (json && !taken.empty()) {
+    throw UsageError("--json: standard output is " + taken + "'s file (" + taken + " -)");
+  }
+}
+
+std::vector<std::string> WriteExports(const v1::PlanResult& result, const OutputFlags& outputs,
+                                      std::ostream& standard_output) {
   std::vector<std::string> written;
-  for (const auto& [format, path] : Targets(outputs)) {
+  for (const auto& [format, flag, path] : Targets(outputs)) {
     std::vector<const v1::ExportedFile*> files;
     for (const v1::ExportedFile& file : result.exports()) {
       if (file.format() == format) files.push_back(&file);
@@ -59,6 +89,16 @@ std::vector<std::string> WriteExports(const v1::PlanResult& result, const Output
     if (files.empty()) {
       throw std::runtime_error("the server returned no " + v1::ExportFormat_Name(format) +
                                " file for " + path);
+    }
+    if (path == kStandardStream) {
+      if (files.size() > 1) {
+        throw std::runtime_error(flag + " -: the plan needs " + std::to_string(files.size()) +
+                                 " files; give a file name to write them beside");
+      }
+      standard_output << files.front()->content();
+      standard_output.flush();
+      written.emplace_back("standard output");
+      continue;
     }
     if (files.size() == 1) {
       WriteFile(path, files.front()->content());

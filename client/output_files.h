@@ -3,6 +3,7 @@
 // beside -o's path under the server's names.
 #pragma once
 
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -15,12 +16,19 @@ namespace zermelo::client {
 // targets, SVG).
 std::vector<zermelo::v1::ExportFormat> RequestedExports(const OutputFlags& outputs);
 
+// Whether an output flag is "-" (standard output).
+bool WritesStandardOutput(const OutputFlags& outputs);
+
+// UsageError naming the flag when two outputs are "-", or one is and `json` asks for the JSON
+// document on standard output too.
+void CheckStandardOutput(const OutputFlags& outputs, bool json);
+
 // Writes the result's exports to the paths the flags give and returns the paths written, in
-// the order written. One goto file goes to -o's path; several go into -o's directory under the
-// server's file names (a name with a directory part or ".." is refused). Throws
-// std::runtime_error naming the path when a file cannot be written, or when an asked-for
-// export is missing from the result.
+// the order written ("standard output" for "-"). One goto file goes to -o's path; several go
+// into -o's directory under the server's file names (a name with a directory part or ".." is
+// refused; with "-", several files are an error). Throws std::runtime_error naming the path
+// when a file cannot be written, or when an asked-for export is missing from the result.
 std::vector<std::string> WriteExports(const zermelo::v1::PlanResult& result,
-                                      const OutputFlags& outputs);
+                                      const OutputFlags& outputs, std::ostream& standard_output);
 
 }  // namespace zermelo::client

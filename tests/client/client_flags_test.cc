@@ -160,7 +160,7 @@ TEST(MissionFlagsTest, GoalsFileTextGoesToGoalsGoto) {
   EXPECT_EQ(request.goals_goto().file_name(), "goto_l90.ma");
   EXPECT_EQ(request.goals_goto().text(), "behavior_name=goto_list\n");
   EXPECT_NE(UsageMessage([] {
-              (void)ReadGoalsFile("/nonexistent/goto_l90.ma");
+              (void)ReadGoalsFile("/nonexistent/goto_l90.ma", std::cin);
             }).find("--goals-file: cannot read"),
             std::string::npos);
 }

@@ -389,6 +389,55 @@ TEST_F(CommandsTest, PlanShowsProgressThenTheTableAndWritesTheFiles) {
   EXPECT_EQ(planner_.list_calls(), 1);
 }
 
+TEST_F(CommandsTest, DashIsStandardInputAndOutput) {
+  planner_.Answer({ResultEvent(ReachedResult())}, {}, grpc::Status::OK, false);
+  std::istringstream in(
+      "behavior_name=goto_list\n<start:b_arg>\nb_arg: num_waypoints(nodim) 1\n"
+      "<end:b_arg>\n<start:waypoints>\n-12400 4815\n<end:waypoints>\n");
+  std::ostringstream out;
+  std::ostringstream err;
+  const int code = RunZermelo({"plan", "--server", server_address_, "--forecast", "wcofs",
+                               "--start", "-124.5,48.25", "--goals-file", "-", "--geojson", "-"},
+                              in, out, err, false);
+  EXPECT_EQ(code, 0) << err.str();
+  const v1::MissionRequest mission = planner_.last_mission();
+  EXPECT_EQ(mission.goals_goto().file_name(), "stdin");
+  EXPECT_NE(mission.goals_goto().text().find("-12400 4815"), std::string::npos);
+  // Standard output holds the file alone; the plan goes to stderr.
+  std::string geojson;
+  const v1::PlanResult reached = ReachedResult();
+  for (const v1::ExportedFile& file : reached.exports()) {
+    if (file.format() == v1::EXPORT_FORMAT_GEOJSON) geojson = file.content();
+  }
+  ASSERT_FALSE(geojson.empty());
+  EXPECT_EQ(out.str(), geojson);
+  EXPECT_NE(err.str().find("ETA 2024-10-29T10:30:00Z"), std::string::npos);
+  EXPECT_NE(err.str().find("wrote standard output"), std::string::npos);
+}
+
+TEST_F(CommandsTest, StandardOutputHasOneTaker) {
+  std::vector<std::string> two = GeoPlanFlags();
+  two.insert(two.end(), {"--geojson", "-", "--kml", "-"});
+  const CliRun both = Zermelo("plan", two);
+  EXPECT_EQ(both.exit_code, 2);
+  EXPECT_EQ(both.err,
+            "zermelo: --kml: standard output (-) is --geojson's already; give a file name\n");
+  std::vector<std::string> json = GeoPlanFlags();
+  json.insert(json.end(), {"-o", "-", "--json"});
+  const CliRun with_json = Zermelo("plan", json);
+  EXPECT_EQ(with_json.exit_code, 2);
+  EXPECT_EQ(with_json.err, "zermelo: --json: standard output is -o's file (-o -)\n");
+  std::istringstream nothing;
+  std::ostringstream out;
+  std::ostringstream err;
+  EXPECT_EQ(RunZermelo({"plan", "--server", server_address_, "--forecast", "wcofs", "--start",
+                        "-124.5,48.25", "--goals-file", "-"},
+                       nothing, out, err, false),
+            2);
+  EXPECT_EQ(err.str(), "zermelo: --goals-file: standard input is empty\n");
+  EXPECT_EQ(planner_.list_calls(), 0);
+}
+
 TEST_F(CommandsTest, AnalyticForecastSendsFramePositionsAndFieldTimes) {
   v1::PlanResult result;
   result.set_outcome(v1::OUTCOME_UNREACHABLE);
