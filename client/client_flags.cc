@@ -1,12 +1,15 @@
 #include "client/client_flags.h"
 
+#include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <sstream>
 #include <utility>
 
 #include "client/exit_codes.h"
 #include "client/output_files.h"
+#include "client/position_text.h"
 #include "client/time_text.h"
 
 namespace zermelo::client {
@@ -67,6 +70,16 @@ v1::AxisScheme AxisSchemeFor(const std::string& flag, const std::string& name,
   if (name == "akima") return v1::AXIS_SCHEME_AKIMA;
   throw UsageError(flag + ": " + axis + " scheme " + Quoted(name) +
                    " is not one of nearest, linear, cubic, akima");
+}
+
+google::protobuf::Timestamp NowUtc() {
+  const auto since_epoch = std::chrono::system_clock::now().time_since_epoch();
+  const auto seconds = std::chrono::duration_cast<std::chrono::seconds>(since_epoch);
+  google::protobuf::Timestamp now;
+  now.set_seconds(seconds.count());
+  now.set_nanos(static_cast<std::int32_t>(
+      std::chrono::duration_cast<std::chrono::nanoseconds>(since_epoch - seconds).count()));
+  return now;
 }
 
 v1::SearchMethod MethodFor(const std::string& name) {
@@ -154,12 +167,14 @@ void AddPlanFlags(CLI::App* command, PlanFlags* flags) {
       ->capture_default_str();
   command
       ->add_option("--start", flags->start,
-                   "where the glider starts: LON,LAT in decimal degrees (analytic field: X,Y)")
+                   "where the glider starts: LON,LAT in decimal degrees (-125.0,48.0), DDMM as "
+                   "in goto files (-12500.000,4800.000) or with letters (4800.000N,12500.000W); "
+                   "analytic field: X,Y")
       ->type_name("LON,LAT")
       ->required();
   command
       ->add_option("--goal", flags->goals,
-                   "a goal LON,LAT in decimal degrees (X,Y); repeat for several, in order")
+                   "a goal LON,LAT, written as --start's (X,Y); repeat for several, in order")
       ->type_name("LON,LAT");
   command
       ->add_option("--goals-file", flags->goals_file,
@@ -168,8 +183,8 @@ void AddPlanFlags(CLI::App* command, PlanFlags* flags) {
       ->type_name("FILE");
   command
       ->add_option("--depart", flags->depart,
-                   "departure, RFC 3339 UTC (2024-10-29T00:00:00Z; analytic: its own time, a "
-                   "number); default: the forecast's first time")
+                   "departure, RFC 3339 UTC (2024-10-29T00:00:00Z) or now (analytic: its own "
+                   "time, a number); default: the forecast's first time")
       ->type_name("TIME");
   command
       ->add_option("--speed", flags->speed,
@@ -295,8 +310,15 @@ std::optional<v1::GotoText> ReadGoalsFile(const std::string& path, std::istream&
 }
 
 v1::Position ParsePosition(const std::string& flag, const std::string& text, FieldKind kind) {
-  const std::vector<std::string> parts = Split(text, ',');
   const bool analytic = kind == FieldKind::kAnalytic;
+  if (kind == FieldKind::kGridded || (kind == FieldKind::kUnknown && IsDdmmText(text))) {
+    const LonLat lon_lat = ParseLonLat(flag, text);
+    v1::Position position;
+    position.mutable_geo()->set_lon_deg(lon_lat.lon_deg);
+    position.mutable_geo()->set_lat_deg(lon_lat.lat_deg);
+    return position;
+  }
+  const std::vector<std::string> parts = Split(text, ',');
   if (parts.size() != 2) {
     throw UsageError(flag + ": " + Quoted(text) + " is not " + (analytic ? "X,Y" : "LON,LAT"));
   }
@@ -307,14 +329,6 @@ v1::Position ParsePosition(const std::string& flag, const std::string& text, Fie
     position.mutable_frame()->set_x(first);
     position.mutable_frame()->set_y(second);
     return position;
-  }
-  if (kind == FieldKind::kGridded) {
-    if (std::fabs(first) > 180.0) {
-      throw UsageError(flag + ": longitude " + parts[0] + " is outside -180..180 degrees");
-    }
-    if (std::fabs(second) > 90.0) {
-      throw UsageError(flag + ": latitude " + parts[1] + " is outside -90..90 degrees");
-    }
   }
   position.mutable_geo()->set_lon_deg(first);
   position.mutable_geo()->set_lat_deg(second);
@@ -328,16 +342,19 @@ v1::Time ParseTime(const std::string& flag, const std::string& text, FieldKind k
   if (kind == FieldKind::kAnalytic) {
     if (!number) {
       throw UsageError(flag + ": " + Quoted(text) +
-                       " is not a number (an analytic field's own time, e.g. 4)");
+                       " is not a number (an analytic field's own time, e.g. 4; 'now' is for "
+                       "forecasts in UTC)");
     }
     time.set_field_time(*number);
+  } else if (text == "now") {
+    *time.mutable_utc() = NowUtc();
   } else if (utc) {
     *time.mutable_utc() = *utc;
   } else if (kind == FieldKind::kUnknown && number) {
     time.set_field_time(*number);
   } else {
     throw UsageError(flag + ": " + Quoted(text) +
-                     " is not an RFC 3339 UTC time (e.g. 2024-10-29T00:00:00Z)");
+                     " is not an RFC 3339 UTC time (e.g. 2024-10-29T00:00:00Z) or now");
   }
   return time;
 }

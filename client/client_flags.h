@@ -97,11 +97,12 @@ void AddSampleFlags(CLI::App* command, SampleFlags* flags);
 std::optional<zermelo::v1::GotoText> ReadGoalsFile(const std::string& path,
                                                    std::istream& standard_input);
 
-// "LON,LAT" (or "X,Y") into a Position; geographic ranges are checked for kGridded.
+// "LON,LAT" (or "X,Y") into a Position: decimal degrees or DDMM (client/position_text.h), whose
+// ranges are checked for kGridded; DDMM is geographic for kUnknown too.
 zermelo::v1::Position ParsePosition(const std::string& flag, const std::string& text,
                                     FieldKind kind);
 
-// RFC 3339 (gridded) or a plain number (analytic).
+// RFC 3339 or "now" (gridded), or a plain number (analytic).
 zermelo::v1::Time ParseTime(const std::string& flag, const std::string& text, FieldKind kind);
 
 // A duration ("1h", "30min", "600") or, for analytic fields, a plain number; > 0.

@@ -11,10 +11,14 @@ add_library(zermelo_format STATIC common/format.cc)
 add_library(zermelo::format ALIAS zermelo_format)
 target_include_directories(zermelo_format PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(zermelo_format PRIVATE zermelo_warnings)
+# Webb DDMM likewise (with the Status it returns): the CLI reads positions typed as pilots do.
+add_library(zermelo_webb_ddmm STATIC common/status.cc formats/webb_ddmm.cc)
+add_library(zermelo::webb_ddmm ALIAS zermelo_webb_ddmm)
+target_include_directories(zermelo_webb_ddmm PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(zermelo_webb_ddmm PRIVATE zermelo::safe_text zermelo::format zermelo_warnings)
 
 add_library(zermelo_core
   common/usable_cpus.cc
-  common/status.cc
   common/termination.cc
   common/thread_pool.cc
   common/utc_time.cc
@@ -58,7 +62,6 @@ add_library(zermelo_core
   formats/slocum_goto.cc
   formats/svg_map.cc
   formats/svg_text.cc
-  formats/webb_ddmm.cc
   geo/local_frame.cc
   graph/corridor_obstacles.cc
   graph/grid_graph.cc
@@ -83,5 +86,5 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5)
 target_include_directories(zermelo_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(zermelo_core
-  PUBLIC zermelo::safe_text zermelo::format Eigen3::Eigen Boost::headers
+  PUBLIC zermelo::safe_text zermelo::format zermelo::webb_ddmm Eigen3::Eigen Boost::headers
   PRIVATE zermelo_warnings nlohmann_json::nlohmann_json netCDF::netcdf PkgConfig::HDF5 PROJ::proj ${GeographicLib_LIBRARIES})

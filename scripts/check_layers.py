@@ -34,8 +34,9 @@ LAYERS = {
     "rpc": [],
     "plan": ["core/mission"],
     "server": ["core/mission", "proto", "rpc"],
-    # The CLI speaks to the server only: of core, just the two small libraries it links.
-    "client": ["proto", "rpc", "core/common/safe_text.h", "core/common/format.h"],
+    # The CLI speaks to the server only: of core, just the three small libraries it links.
+    "client": ["proto", "rpc", "core/common/safe_text.h", "core/common/format.h",
+               "core/formats/webb_ddmm.h"],
 }
 # Folders whose sources are checked (tests/, fuzz/ and the benchmarks may include any layer).
 CHECKED_TOP = ["core", "plan", "server", "client", "rpc"]

@@ -267,6 +267,7 @@ add_executable(client_test
   client/output_files_test.cc
   client/parse_errors_test.cc
   client/plan_table_test.cc
+  client/position_text_test.cc
   client/server_target_test.cc
   client/service_config_test.cc
   client/shown_text_test.cc
@@ -275,7 +276,7 @@ add_executable(client_test
 target_link_libraries(client_test PRIVATE zermelo_client_lib zermelo_test_pem GTest::gtest_main
   zermelo_warnings)
 gtest_discover_tests(client_test TEST_PREFIX "client." DISCOVERY_TIMEOUT 60)
-# The core headers the client may use: safe_text and format, each linked as its own small library.
+
 # The CLI conventions all three binaries share (plan/check_cli.cmake runs one and checks it).
 foreach(binary zermelo zermelo-plan zermelo-server)
   add_test(NAME cli_version_${binary}
@@ -289,8 +290,10 @@ add_test(NAME cli_typed_flags_zermelo-server
     "-DSTDOUT_REGEX=--cache-bytes BYTES.*--max-deadline FLOAT \\(s\\)=600"
     -P ${CMAKE_CURRENT_SOURCE_DIR}/plan/check_cli.cmake)
 
+# The core headers the client may use: safe_text, format and webb_ddmm, each linked as its own
+# small library.
 add_test(NAME client_has_no_core
-  COMMAND sh -c "! grep -rEn '#include *\"core/' '${PROJECT_SOURCE_DIR}/client' | grep -Ev '#include \"core/common/(safe_text|format).h\"$'")
+  COMMAND sh -c "! grep -rEn '#include *\"core/' '${PROJECT_SOURCE_DIR}/client' | grep -Ev '#include \"core/(common/safe_text|common/format|formats/webb_ddmm).h\"$'")
 
 # The helpers the server and the CLI share (rpc/).
 add_executable(rpc_test rpc/grpc_code_name_test.cc)

@@ -1,5 +1,7 @@
 #include "client/client_flags.h"
 
+#include <chrono>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -172,7 +174,8 @@ TEST(MissionFlagsTest, BadInputNamesTheFlag) {
   };
   const FieldKind geo = FieldKind::kGridded;
   EXPECT_EQ(message({"--start", "-124.5;48", "--goal", "1,1"}, geo),
-            "--start: '-124.5;48' is not LON,LAT");
+            "--start: '-124.5;48' is not LON,LAT (decimal degrees, DDMM as in goto files, or "
+            "4800.000N,12500.000W)");
   EXPECT_EQ(message({"--start", "0,0", "--goal", "1,nan"}, geo),
             "--goal[0]: 'nan' is not a finite number (latitude, degrees)");
   EXPECT_EQ(message({"--start", "0,95", "--goal", "1,1"}, geo),
@@ -211,6 +214,36 @@ TEST(MissionFlagsTest, NegativeLongitudeIsAValueNotAFlag) {
   EXPECT_EQ(flags.start, "-124.5,48.25");
   ASSERT_EQ(flags.goals.size(), 1U);
   EXPECT_EQ(flags.goals[0], "-124,48");
+}
+
+TEST(MissionFlagsTest, DdmmPositionsAreGeographicAndNowIsTheClock) {
+  const v1::Position goto_form =
+      ParsePosition("--goal", "-12500.000,4800.000", FieldKind::kUnknown);
+  ASSERT_TRUE(goto_form.has_geo());
+  EXPECT_DOUBLE_EQ(goto_form.geo().lon_deg(), -125.0);
+  EXPECT_DOUBLE_EQ(goto_form.geo().lat_deg(), 48.0);
+  const v1::Position lettered =
+      ParsePosition("--start", "4800.000N,12500.000W", FieldKind::kGridded);
+  EXPECT_DOUBLE_EQ(lettered.geo().lon_deg(), -125.0);
+  EXPECT_DOUBLE_EQ(lettered.geo().lat_deg(), 48.0);
+  // An analytic field's frame has no DDMM: numbers stay X,Y.
+  EXPECT_TRUE(ParsePosition("--start", "1200,4800", FieldKind::kAnalytic).has_frame());
+
+  const auto seconds_now = [] {
+    return std::chrono::duration_cast<std::chrono::seconds>(
+               std::chrono::system_clock::now().time_since_epoch())
+        .count();
+  };
+  const std::int64_t before = seconds_now();
+  const v1::Time now = ParseTime("--depart", "now", FieldKind::kGridded);
+  const std::int64_t after = seconds_now();
+  ASSERT_TRUE(now.has_utc());
+  EXPECT_GE(now.utc().seconds(), before);
+  EXPECT_LE(now.utc().seconds(), after);
+  EXPECT_NE(UsageMessage([] {
+              (void)ParseTime("--depart", "now", FieldKind::kAnalytic);
+            }).find("'now' is for forecasts in UTC"),
+            std::string::npos);
 }
 
 TEST(DepartureFlagsTest, WindowAndStep) {
