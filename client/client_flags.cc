@@ -29,6 +29,12 @@ std::vector<std::string> Split(const std::string& text, char separator) {
   return parts;
 }
 
+// No forecast is assumed: a LON,LAT start would be read in the jet's frame, or a gridded forecast
+// guessed.
+constexpr const char* kForecastMissing =
+    "--forecast: required: name the forecast to plan over (`zermelo forecasts` lists them; jet "
+    "is the analytic benchmark)";
+
 std::string Quoted(const std::string& text) {
   return "'" + text + "'";
 }
@@ -162,9 +168,10 @@ void AddCommonFlags(CLI::App* command, CommonFlags* flags) {
 }
 
 void AddPlanFlags(CLI::App* command, PlanFlags* flags) {
-  command->add_option("--forecast", flags->forecast, "forecast id (see `zermelo forecasts`)")
-      ->type_name("ID")
-      ->capture_default_str();
+  command
+      ->add_option("--forecast", flags->forecast,
+                   "forecast id (see `zermelo forecasts`; jet: DESIGN.md's analytic benchmark)")
+      ->type_name("ID");
   command
       ->add_option("--start", flags->start,
                    "where the glider starts: LON,LAT in decimal degrees (-125.0,48.0), DDMM as "
@@ -269,9 +276,7 @@ void AddDepartureFlags(CLI::App* command, DepartureFlags* flags) {
 }
 
 void AddSampleFlags(CLI::App* command, SampleFlags* flags) {
-  command->add_option("--forecast", flags->forecast, "forecast id")
-      ->type_name("ID")
-      ->capture_default_str();
+  command->add_option("--forecast", flags->forecast, "forecast id, as for plan")->type_name("ID");
   command
       ->add_option("--points", flags->points,
                    "LON,LAT[;LON,LAT...] in decimal degrees (analytic: X,Y)")
@@ -391,7 +396,7 @@ v1::Interpolation ParseInterpolation(const std::string& flag, const std::string&
 v1::MissionRequest BuildMissionRequest(const PlanFlags& flags, FieldKind kind,
                                        const std::optional<v1::GotoText>& goals) {
   v1::MissionRequest request;
-  if (flags.forecast.empty()) throw UsageError("--forecast: must name a forecast");
+  if (flags.forecast.empty()) throw UsageError(kForecastMissing);
   request.set_forecast_id(flags.forecast);
   *request.mutable_start() = ParsePosition("--start", flags.start, kind);
   for (std::size_t i = 0; i < flags.goals.size(); ++i) {
@@ -482,6 +487,7 @@ v1::DepartureWindow BuildDepartureWindow(const DepartureFlags& flags, FieldKind 
 
 v1::SampleCurrentsRequest BuildSampleRequest(const SampleFlags& flags, FieldKind kind) {
   v1::SampleCurrentsRequest request;
+  if (flags.forecast.empty()) throw UsageError(kForecastMissing);
   request.set_forecast_id(flags.forecast);
   if (flags.points.empty() == flags.grid.empty()) {
     throw UsageError("--points: give either --points or --grid");

@@ -47,7 +47,7 @@ struct OutputFlags {
 };
 
 struct PlanFlags {
-  std::string forecast = "jet";
+  std::string forecast;            // required: no forecast is assumed
   std::string start;               // LON,LAT (analytic: X,Y)
   std::vector<std::string> goals;  // each LON,LAT, in order
   std::string goals_file;          // a Slocum goto_lNN.ma, visited after the goals
@@ -74,9 +74,9 @@ struct DepartureFlags {
 };
 
 struct SampleFlags {
-  std::string forecast = "jet";
-  std::string points;  // LON,LAT[;LON,LAT...]
-  std::string grid;    // WEST,EAST,SOUTH,NORTH,N
+  std::string forecast;  // required: no forecast is assumed
+  std::string points;    // LON,LAT[;LON,LAT...]
+  std::string grid;      // WEST,EAST,SOUTH,NORTH,N
   std::string time;
   std::string depth = "0";
   std::string interp;

@@ -14,13 +14,15 @@ namespace {
 
 namespace v1 = zermelo::v1;
 
-// Parses `args` as the plan subcommand's flags (CLI11 wants them reversed).
+// Parses `args` as the plan subcommand's flags (CLI11 wants them reversed); without --forecast,
+// the flags name the analytic jet.
 PlanFlags ParsePlan(std::vector<std::string> args) {
   CLI::App app;
   PlanFlags flags;
   AddPlanFlags(&app, &flags);
   std::vector<std::string> reversed(args.rbegin(), args.rend());
   app.parse(reversed);
+  if (app.count("--forecast") == 0) flags.forecast = "jet";
   return flags;
 }
 
@@ -292,6 +294,7 @@ TEST(SampleFlagsTest, PointsAndLattice) {
   EXPECT_TRUE(request.time().has_utc());
 
   SampleFlags lattice;
+  lattice.forecast = "wcofs";
   lattice.grid = "-125,-124,48,49,3";
   const v1::SampleCurrentsRequest grid = BuildSampleRequest(lattice, FieldKind::kGridded);
   ASSERT_EQ(grid.points_size(), 9);
@@ -300,7 +303,14 @@ TEST(SampleFlagsTest, PointsAndLattice) {
   EXPECT_DOUBLE_EQ(grid.points(4).geo().lon_deg(), -124.5);
 
   SampleFlags neither;
+  neither.forecast = "wcofs";
   EXPECT_NE(UsageMessage([&] { (void)BuildSampleRequest(neither, FieldKind::kGridded); }), "");
+  SampleFlags unnamed;
+  unnamed.points = "-124.5,48.25";
+  EXPECT_EQ(UsageMessage([&] {
+              (void)BuildSampleRequest(unnamed, FieldKind::kUnknown);
+            }).rfind("--forecast: required", 0),
+            0U);
 }
 
 TEST(TimeoutFlagTest, DurationsZeroAndDefault) {

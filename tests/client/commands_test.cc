@@ -443,8 +443,8 @@ TEST_F(CommandsTest, AnalyticForecastSendsFramePositionsAndFieldTimes) {
   result.set_outcome(v1::OUTCOME_UNREACHABLE);
   result.set_reason("no route before the field's end");
   planner_.Answer({ResultEvent(result)}, {}, grpc::Status::OK, false);
-  const CliRun run =
-      Zermelo("plan", {"--start", "1.2,-2", "--goal", "8.8,2", "--depart", "0", "--speed", "1"});
+  const CliRun run = Zermelo("plan", {"--forecast", "jet", "--start", "1.2,-2", "--goal", "8.8,2",
+                                      "--depart", "0", "--speed", "1"});
   const v1::MissionRequest mission = planner_.last_mission();
   EXPECT_EQ(mission.forecast_id(), "jet");
   EXPECT_TRUE(mission.start().has_frame());
@@ -548,14 +548,32 @@ TEST_F(CommandsTest, UnknownForecastListsTheIdsAndPlansNothing) {
   EXPECT_EQ(planner_.plan_calls(), 0);
 }
 
+TEST_F(CommandsTest, NoForecastIsAssumed) {
+  // A geographic start with no --forecast: the jet's frame would take it as X,Y.
+  const CliRun plan = Zermelo("plan", {"--start", "-124.5,48.25", "--goal", "-124,48.25"});
+  EXPECT_EQ(plan.exit_code, 2);
+  EXPECT_EQ(plan.err.rfind("zermelo: --forecast: required: name the forecast", 0), 0U) << plan.err;
+  const CliRun sample = Zermelo("sample", {"--points", "-124.5,48.25"});
+  EXPECT_EQ(sample.exit_code, 2);
+  EXPECT_EQ(sample.err.rfind("zermelo: --forecast: required", 0), 0U) << sample.err;
+  const CliRun departure =
+      Zermelo("departure", {"--start", "4815.000N,12430.000W", "--goal", "-124,48", "--window",
+                            "2024-10-29T00:00:00Z,2024-10-29T06:00:00Z", "--step", "1h"});
+  EXPECT_EQ(departure.exit_code, 2);
+  EXPECT_EQ(departure.err.rfind("zermelo: --forecast: required", 0), 0U) << departure.err;
+  EXPECT_EQ(planner_.list_calls(), 0);
+}
+
 TEST_F(CommandsTest, BadInputIsRefusedBeforeAnyCall) {
-  const CliRun nan = Zermelo("plan", {"--start", "0,0", "--goal", "1,nan"});
+  const CliRun nan = Zermelo("plan", {"--forecast", "jet", "--start", "0,0", "--goal", "1,nan"});
   EXPECT_EQ(nan.exit_code, 2);
   EXPECT_NE(nan.err.find("--goal[0]: 'nan' is not a finite number"), std::string::npos);
-  const CliRun time = Zermelo("plan", {"--start", "0,0", "--goal", "1,1", "--depart", "noon"});
+  const CliRun time =
+      Zermelo("plan", {"--forecast", "jet", "--start", "0,0", "--goal", "1,1", "--depart", "noon"});
   EXPECT_EQ(time.exit_code, 2);
   EXPECT_NE(time.err.find("--depart: 'noon'"), std::string::npos);
-  const CliRun flag = Zermelo("plan", {"--start", "0,0", "--goal", "1,1", "--sectors", "4"});
+  const CliRun flag =
+      Zermelo("plan", {"--forecast", "jet", "--start", "0,0", "--goal", "1,1", "--sectors", "4"});
   EXPECT_EQ(flag.exit_code, 2);
   EXPECT_NE(flag.err.find("--sectors"), std::string::npos);
   EXPECT_EQ(planner_.list_calls(), 0);
