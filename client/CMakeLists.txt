@@ -5,6 +5,7 @@
 add_library(zermelo_client_lib STATIC
   channel.cc
   client_flags.cc
+  completion.cc
   commands.cc
   enum_text.cc
   exit_codes.cc

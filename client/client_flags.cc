@@ -163,7 +163,12 @@ void AddCommonFlags(CLI::App* command, CommonFlags* flags) {
                    "send this x-request-id (up to 128 printable ASCII characters) on the calls "
                    "instead of a new random one; errors print it, and the server logs it")
       ->type_name("ID");
-  command->add_flag("--json", flags->json, "print one JSON document on stdout, for scripts");
+  command
+      ->add_option("--output", flags->output,
+                   "what stdout gets: table (default), json (one document, for scripts) or csv "
+                   "(the table's rows: waypoints, forecasts, samples)")
+      ->type_name("FORMAT");
+  command->add_flag("--json", flags->json, "the same as --output json");
   command->add_flag("--quiet,-q", flags->quiet, "no progress or sample lines on stderr");
 }
 
@@ -294,6 +299,18 @@ void AddSampleFlags(CLI::App* command, SampleFlags* flags) {
       ->type_name("FLOAT (m)");
   command->add_option("--interp", flags->interp, "SPACE[,DEPTH[,TIME]], as for plan")
       ->type_name("SCHEMES");
+}
+
+void ResolveOutput(CommonFlags* flags) {
+  const std::string& output = flags->output;
+  if (!output.empty() && output != "table" && output != "json" && output != "csv") {
+    throw UsageError("--output: " + Quoted(output) + " is not one of table, json, csv");
+  }
+  if (flags->json && !output.empty() && output != "json") {
+    throw UsageError("--json: contradicts --output " + output + " (--json is --output json)");
+  }
+  flags->json = flags->json || output == "json";
+  flags->csv = output == "csv";
 }
 
 std::optional<v1::GotoText> ReadGoalsFile(const std::string& path, std::istream& standard_input) {

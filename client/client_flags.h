@@ -31,7 +31,9 @@ struct CommonFlags {
   std::string tls_name;
   std::string token_file;  // else env ZERMELO_TOKEN
   std::string request_id;  // x-request-id of the calls; empty: a new one per command
-  bool json = false;
+  std::string output;      // --output table|json|csv; ResolveOutput sets json and csv from it
+  bool json = false;       // --json, the alias of --output json
+  bool csv = false;
   bool quiet = false;
 };
 
@@ -88,6 +90,8 @@ struct SampleFlags {
 enum class FieldKind { kGridded, kAnalytic, kUnknown };
 
 void AddCommonFlags(CLI::App* command, CommonFlags* flags);
+// Checks --output against --json and sets flags->json and flags->csv; UsageError naming the flag.
+void ResolveOutput(CommonFlags* flags);
 void AddPlanFlags(CLI::App* command, PlanFlags* flags);
 void AddDepartureFlags(CLI::App* command, DepartureFlags* flags);
 void AddSampleFlags(CLI::App* command, SampleFlags* flags);

@@ -12,6 +12,7 @@
 
 #include "client/channel.h"
 #include "client/client_flags.h"
+#include "client/completion.h"
 #include "client/exit_codes.h"
 #include "client/forecast_text.h"
 #include "client/json_output.h"
@@ -22,6 +23,7 @@
 #include "client/request_id.h"
 #include "client/shown_text.h"
 #include "client/stream_retry.h"
+#include "client/text_table.h"
 #include "grpc/health/v1/health.grpc.pb.h"
 #include "zermelo/v1/planner.grpc.pb.h"
 
@@ -139,18 +141,30 @@ void PrintJson(const Io& io, const nlohmann::json& document) {
   io.out << document.dump(2, ' ', /*ensure_ascii=*/true) << '\n';
 }
 
+// The flag that asks for a document on stdout, if any.
+std::string DocumentFlag(const CommonFlags& common) {
+  if (common.csv) return "--output csv";
+  if (common.json) return common.output.empty() ? "--json" : "--output json";
+  return "";
+}
+
+TableForm FormOf(const CommonFlags& common) {
+  return common.csv ? TableForm::kCsv : TableForm::kText;
+}
+
 int RunForecasts(const CommonFlags& common, const Io& io) {
   const Session session(common);
   const v1::ListForecastsResponse response = session.ListForecasts("forecasts");
   if (common.json) {
     PrintJson(io, MessageToJson(response));
   } else {
-    io.out << FormatForecastList(response);
+    io.out << FormatForecastList(response, FormOf(common));
   }
   return 0;
 }
 
 int RunLoad(const CommonFlags& common, const std::string& id, bool reload, const Io& io) {
+  if (common.csv) throw UsageError("--output: csv has no rows for load; use table or json");
   const Session session(common);
   v1::LoadForecastRequest request;
   request.set_id(id);
@@ -180,6 +194,9 @@ int FinishPlan(const CommonFlags& common, const PlanFlags& plan_flags,
   }
   if (common.json) {
     PrintJson(io, PlanJson(whole, written));
+  } else if (common.csv) {
+    io.out << FormatWaypointTable(plan_result.plan(), TableForm::kCsv);
+    for (const std::string& path : written) io.err << "wrote " << Shown(path) << '\n';
   } else {
     // With an output on standard output ("-o -"), the plan is for the pilot: on stderr.
     std::ostream& shown = WritesStandardOutput(plan_flags.outputs) ? io.err : io.out;
@@ -191,7 +208,7 @@ int FinishPlan(const CommonFlags& common, const PlanFlags& plan_flags,
 
 int RunPlan(const CommonFlags& common, const PlanFlags& plan_flags, const Io& io) {
   // Everything the client can check, before any call.
-  CheckStandardOutput(plan_flags.outputs, common.json);
+  CheckStandardOutput(plan_flags.outputs, DocumentFlag(common));
   const std::optional<v1::GotoText> goals = ReadGoalsFile(plan_flags.goals_file, io.in);
   (void)BuildMissionRequest(plan_flags, FieldKind::kUnknown, goals);
   const Session session(common);
@@ -231,7 +248,7 @@ int RunPlan(const CommonFlags& common, const PlanFlags& plan_flags, const Io& io
 
 int RunDeparture(const CommonFlags& common, const PlanFlags& plan_flags,
                  const DepartureFlags& departure_flags, const Io& io) {
-  CheckStandardOutput(plan_flags.outputs, common.json);
+  CheckStandardOutput(plan_flags.outputs, DocumentFlag(common));
   const std::optional<v1::GotoText> goals = ReadGoalsFile(plan_flags.goals_file, io.in);
   (void)BuildMissionRequest(plan_flags, FieldKind::kUnknown, goals);
   (void)BuildDepartureWindow(departure_flags, FieldKind::kUnknown);
@@ -287,7 +304,7 @@ int RunSample(const CommonFlags& common, const SampleFlags& sample_flags, const 
   if (common.json) {
     PrintJson(io, MessageToJson(response));
   } else {
-    io.out << FormatSamples(response);
+    io.out << FormatSamples(response, FormOf(common));
   }
   return 0;
 }
@@ -305,7 +322,9 @@ int RunHealth(const CommonFlags& common, const std::string& service, const Io& i
   if (common.json) {
     PrintJson(io, MessageToJson(response));
   } else {
-    io.out << HealthCheckResponse::ServingStatus_Name(response.status()) << '\n';
+    const std::string status_name = HealthCheckResponse::ServingStatus_Name(response.status());
+    io.out << (common.csv ? FormatTable({"status"}, {{status_name}}, {}, TableForm::kCsv)
+                          : status_name + "\n");
   }
   return static_cast<int>(
       response.status() == HealthCheckResponse::SERVING ? ExitCode::kOk : ExitCode::kUnreachable);
@@ -348,6 +367,10 @@ int RunZermelo(const std::vector<std::string>& args, std::istream& in, std::ostr
       "sample", "print the forecast's current (east, north, speed) at points or a lattice");
   CLI::App* health =
       app.add_subcommand("health", "ask whether the server is serving (exit 0) or not (exit 4)");
+  std::string shell;
+  CLI::App* completion = app.add_subcommand(
+      "completion", "print a shell completion script: source <(zermelo completion bash)");
+  completion->add_option("SHELL", shell, "bash or zsh")->required();
   health->add_option("--service", service, "a service name (default: the whole server)")
       ->type_name("NAME");
   AddPlanFlags(plan, &plan_flags);
@@ -370,6 +393,11 @@ int RunZermelo(const std::vector<std::string>& args, std::istream& in, std::ostr
   }
 
   try {
+    if (completion->parsed()) {
+      out << CompletionScript(app, shell);
+      return 0;
+    }
+    ResolveOutput(&common);
     if (forecasts->parsed()) return RunForecasts(common, io);
     if (load->parsed()) return RunLoad(common, load_id, reload, io);
     if (plan->parsed()) return RunPlan(common, plan_flags, io);

@@ -54,7 +54,7 @@ std::string KindName(v1::ForecastKind kind) {
   }
 }
 
-std::string FormatForecastList(const v1::ListForecastsResponse& response) {
+std::string FormatForecastList(const v1::ListForecastsResponse& response, TableForm form) {
   std::vector<std::vector<std::string>> rows;
   for (const v1::Forecast& f : response.forecasts()) {
     rows.push_back({f.id(), KindName(f.kind()), f.loaded() ? "yes" : "no", Area(f), Span(f),
@@ -63,7 +63,8 @@ std::string FormatForecastList(const v1::ListForecastsResponse& response) {
   }
   std::string text =
       FormatTable({"id", "kind", "loaded", "area (W..E x S..N)", "time span", "depth levels", "MB"},
-                  rows, {false, false, false, false, false, false, true});
+                  rows, {false, false, false, false, false, false, true}, form);
+  if (form == TableForm::kCsv) return text;
   text += "cache " +
           core::FormatFixed(static_cast<double>(response.cache_bytes_used()) / kBytesPerMb, 1) +
           " of " +
@@ -85,7 +86,7 @@ std::string FormatLoadResult(const v1::LoadForecastResponse& response) {
   return text;
 }
 
-std::string FormatSamples(const v1::SampleCurrentsResponse& response) {
+std::string FormatSamples(const v1::SampleCurrentsResponse& response, TableForm form) {
   std::vector<std::vector<std::string>> rows;
   bool analytic = false;
   for (const v1::CurrentSample& sample : response.samples()) {
@@ -114,7 +115,7 @@ std::string FormatSamples(const v1::SampleCurrentsResponse& response) {
   const std::string unit = analytic ? "" : " m/s";
   return FormatTable({analytic ? "x" : "lon", analytic ? "y" : "lat", "east" + unit, "north" + unit,
                       "speed" + unit, "toward T", ""},
-                     rows, {true, true, true, true, true, true});
+                     rows, {true, true, true, true, true, true}, form);
 }
 
 }  // namespace zermelo::client

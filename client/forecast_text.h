@@ -4,18 +4,21 @@
 
 #include <string>
 
+#include "client/text_table.h"
 #include "zermelo/v1/forecast.pb.h"
 
 namespace zermelo::client {
 
-// id, kind, loaded, area, time span, depth levels, MB in memory; then the cache's use.
-std::string FormatForecastList(const zermelo::v1::ListForecastsResponse& response);
+// id, kind, loaded, area, time span, depth levels, MB in memory; then the cache's use (kText).
+std::string FormatForecastList(const zermelo::v1::ListForecastsResponse& response,
+                               TableForm form = TableForm::kText);
 
 // "loaded wcofs: <description> in 2.3 s"; evicted ids on a line of their own.
 std::string FormatLoadResult(const zermelo::v1::LoadForecastResponse& response);
 
 // Per point: position, east and north current, speed and direction (m/s, deg true).
-std::string FormatSamples(const zermelo::v1::SampleCurrentsResponse& response);
+std::string FormatSamples(const zermelo::v1::SampleCurrentsResponse& response,
+                          TableForm form = TableForm::kText);
 
 // "REGULAR", "CURVILINEAR", "ANALYTIC".
 std::string KindName(zermelo::v1::ForecastKind kind);

@@ -63,7 +63,7 @@ bool WritesStandardOutput(const OutputFlags& outputs) {
                              [](const Target& target) { return target.path == kStandardStream; });
 }
 
-void CheckStandardOutput(const OutputFlags& outputs, bool json) {
+void CheckStandardOutput(const OutputFlags& outputs, const std::string& document_flag) {
   std::string taken;  // the flag that has standard output
   for (const Target& target : Targets(outputs)) {
     if (target.path != kStandardStream) continue;
@@ -73,8 +73,8 @@ void CheckStandardOutput(const OutputFlags& outputs, bool json) {
     }
     taken = target.flag;
   }
-  if (json && !taken.empty()) {
-    throw UsageError("--json: standard output is " + taken + "'s file (" + taken + " -)");
+  if (!document_flag.empty() && !taken.empty()) {
+    throw UsageError(document_flag + ": standard output is " + taken + "'s file (" + taken + " -)");
   }
 }
 

@@ -19,9 +19,9 @@ std::vector<zermelo::v1::ExportFormat> RequestedExports(const OutputFlags& outpu
 // Whether an output flag is "-" (standard output).
 bool WritesStandardOutput(const OutputFlags& outputs);
 
-// UsageError naming the flag when two outputs are "-", or one is and `json` asks for the JSON
-// document on standard output too.
-void CheckStandardOutput(const OutputFlags& outputs, bool json);
+// UsageError naming the flag when two outputs are "-", or one is and `document_flag` (such as
+// "--json"; empty for none) asks for a document on standard output too.
+void CheckStandardOutput(const OutputFlags& outputs, const std::string& document_flag);
 
 // Writes the result's exports to the paths the flags give and returns the paths written, in
 // the order written ("standard output" for "-"). One goto file goes to -o's path; several go

@@ -12,6 +12,10 @@
 
 namespace zermelo::client {
 
+// Every flag `command` takes, as typed ("--forecast", "-o"), and the names of its subcommands.
+std::vector<std::string> FlagNames(const CLI::App& command);
+std::vector<std::string> CommandNames(const CLI::App& app);
+
 // The name in `names` closest to `typed` by edit distance (insertions, deletions, substitutions
 // and swaps of neighbours), if it is close enough to be a typo: at most 2 edits, and fewer than
 // half of `typed`'s characters. Ties go to the first name.

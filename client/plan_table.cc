@@ -80,7 +80,7 @@ std::string FormatSpan(const v1::TimeSpan& span) {
   return "-";
 }
 
-std::string FormatWaypointTable(const v1::Plan& plan) {
+std::string FormatWaypointTable(const v1::Plan& plan, TableForm form) {
   const bool analytic = IsAnalytic(plan);
   std::vector<std::string> header;
   if (analytic) {
@@ -124,7 +124,7 @@ std::string FormatWaypointTable(const v1::Plan& plan) {
   const std::vector<bool> right =
       analytic ? std::vector<bool>{true, true, true, true, true, true}
                : std::vector<bool>{true, true, true, true, true, false, true, true};
-  return FormatTable(header, rows, right);
+  return FormatTable(header, rows, right, form);
 }
 
 std::string FormatEtaLine(const v1::Plan& plan) {

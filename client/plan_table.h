@@ -6,6 +6,7 @@
 
 #include <string>
 
+#include "client/text_table.h"
 #include "zermelo/v1/mission.pb.h"
 #include "zermelo/v1/planner.pb.h"
 
@@ -23,7 +24,7 @@ std::string FormatSpan(const zermelo::v1::TimeSpan& span);
 
 // The waypoint table; row k's leg columns describe the leg that arrives at waypoint k (from
 // k - 1), so the start's are blank.
-std::string FormatWaypointTable(const zermelo::v1::Plan& plan);
+std::string FormatWaypointTable(const zermelo::v1::Plan& plan, TableForm form = TableForm::kText);
 
 // "ETA 2024-10-31T11:23:45Z (travel 3 d 11 h 24 min, 12 waypoints)".
 std::string FormatEtaLine(const zermelo::v1::Plan& plan);

@@ -7,10 +7,34 @@
 #include "client/shown_text.h"
 
 namespace zermelo::client {
+namespace {
+
+std::string CsvLine(const std::vector<std::string>& cells) {
+  std::string line;
+  for (std::size_t c = 0; c < cells.size(); ++c) {
+    const std::string cell = Shown(cells[c]);  // one line: no raw newline to quote
+    if (c > 0) line += ',';
+    if (cell.find_first_of(",\"") == std::string::npos) {
+      line += cell;
+      continue;
+    }
+    line += '"';
+    for (const char ch : cell) line += ch == '"' ? std::string("\"\"") : std::string(1, ch);
+    line += '"';
+  }
+  return line + "\n";
+}
+
+}  // namespace
 
 std::string FormatTable(const std::vector<std::string>& header,
                         const std::vector<std::vector<std::string>>& rows,
-                        const std::vector<bool>& right_aligned) {
+                        const std::vector<bool>& right_aligned, TableForm form) {
+  if (form == TableForm::kCsv) {
+    std::string csv = CsvLine(header);
+    for (const auto& row : rows) csv += CsvLine(row);
+    return csv;
+  }
   // Every cell on one line, whatever the server sent.
   std::vector<std::vector<std::string>> shown;
   shown.reserve(rows.size());

@@ -284,6 +284,8 @@ foreach(binary zermelo zermelo-plan zermelo-server)
       "-DSTDOUT_REGEX=^${binary} ${PROJECT_VERSION}\n$"
       -P ${CMAKE_CURRENT_SOURCE_DIR}/plan/check_cli.cmake)
 endforeach()
+add_test(NAME cli_completion
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/client/completion_check.sh $<TARGET_FILE:zermelo>)
 # Numeric flags are typed with their unit in --help (FLOAT (s), not TEXT).
 add_test(NAME cli_typed_flags_zermelo-server
   COMMAND ${CMAKE_COMMAND} -DBIN=$<TARGET_FILE:zermelo-server> -DARGS=--help -DEXPECT_RC=0

@@ -548,6 +548,37 @@ TEST_F(CommandsTest, UnknownForecastListsTheIdsAndPlansNothing) {
   EXPECT_EQ(planner_.plan_calls(), 0);
 }
 
+TEST_F(CommandsTest, OutputTableJsonOrCsv) {
+  planner_.Answer({ResultEvent(ReachedResult())}, {}, grpc::Status::OK, false);
+  const CliRun csv = Zermelo("plan", [&] {
+    std::vector<std::string> flags = GeoPlanFlags();
+    flags.insert(flags.end(), {"--output", "csv", "--quiet"});
+    return flags;
+  }());
+  EXPECT_EQ(csv.exit_code, 0);
+  EXPECT_EQ(csv.out.rfind("#,lon,lat,lon DDMM,lat DDMM,arrival (UTC),", 0), 0U) << csv.out;
+  EXPECT_NE(csv.out.find("\n0,-124.50000,48.25000,"), std::string::npos) << csv.out;
+  const CliRun forecasts = Zermelo("forecasts", {"--output", "csv"});
+  EXPECT_EQ(forecasts.out.rfind("id,kind,loaded,", 0), 0U) << forecasts.out;
+  EXPECT_EQ(forecasts.out.find("cache "), std::string::npos);  // rows only
+  const CliRun json = Zermelo("forecasts", {"--output", "json"});
+  const CliRun alias = Zermelo("forecasts", {"--json"});
+  EXPECT_EQ(json.out, alias.out);
+  EXPECT_EQ(nlohmann::json::parse(json.out)["forecasts"][0]["id"], "jet");
+  const CliRun table = Zermelo("forecasts", {"--output", "table"});
+  EXPECT_NE(table.out.find("cache "), std::string::npos);
+
+  const CliRun unknown = Zermelo("forecasts", {"--output", "xml"});
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_EQ(unknown.err, "zermelo: --output: 'xml' is not one of table, json, csv\n");
+  const CliRun both = Zermelo("forecasts", {"--output", "csv", "--json"});
+  EXPECT_EQ(both.exit_code, 2);
+  EXPECT_EQ(both.err, "zermelo: --json: contradicts --output csv (--json is --output json)\n");
+  const CliRun load = Zermelo("load", {"wcofs", "--output", "csv"});
+  EXPECT_EQ(load.exit_code, 2);
+  EXPECT_EQ(load.err, "zermelo: --output: csv has no rows for load; use table or json\n");
+}
+
 TEST_F(CommandsTest, NoForecastIsAssumed) {
   // A geographic start with no --forecast: the jet's frame would take it as X,Y.
   const CliRun plan = Zermelo("plan", {"--start", "-124.5,48.25", "--goal", "-124,48.25"});

@@ -96,12 +96,12 @@ TEST_F(OutputFilesTest, DashWritesOneFileOnStandardOutput) {
 TEST(CheckStandardOutputTest, OneFlagAtMostAndNotWithJson) {
   OutputFlags outputs;
   outputs.goto_file = "-";
-  EXPECT_NO_THROW(CheckStandardOutput(outputs, false));
-  EXPECT_THROW(CheckStandardOutput(outputs, true), UsageError);
+  EXPECT_NO_THROW(CheckStandardOutput(outputs, ""));
+  EXPECT_THROW(CheckStandardOutput(outputs, "--json"), UsageError);
   outputs.svg = "-";
-  EXPECT_THROW(CheckStandardOutput(outputs, false), UsageError);
+  EXPECT_THROW(CheckStandardOutput(outputs, ""), UsageError);
   outputs.svg = "map.svg";
-  EXPECT_NO_THROW(CheckStandardOutput(outputs, false));
+  EXPECT_NO_THROW(CheckStandardOutput(outputs, ""));
 }
 
 TEST_F(OutputFilesTest, RefusesServerPathsAndReportsMissingOrUnwritableFiles) {

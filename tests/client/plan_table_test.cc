@@ -16,6 +16,12 @@ namespace {
 
 namespace v1 = zermelo::v1;
 
+TEST(TextTableTest, CsvQuotesCommasAndQuotesAndKeepsOneLinePerRow) {
+  const std::string csv = FormatTable(
+      {"id", "note"}, {{"a,b", "say \"hi\""}, {"plain", "two\nlines"}}, {}, TableForm::kCsv);
+  EXPECT_EQ(csv, "id,note\n\"a,b\",\"say \"\"hi\"\"\"\nplain,two\\nlines\n");
+}
+
 TEST(DdmmTest, WritesLonLatAsSlocumFilesDo) {
   EXPECT_EQ(FormatDdmm(-124.5, false), "-12430.0000");
   EXPECT_EQ(FormatDdmm(48.25, true), "4815.0000");
