@@ -238,6 +238,10 @@ int RunPlan(const CommonFlags& common, const PlanFlags& plan_flags, const Io& io
         return StreamAttempt{std::move(finished), got_message};
       },
       io.err);
+  if (result) {
+    bar.Complete(result->plan().stats().termination_stage(),
+                 result->outcome() == v1::OUTCOME_APPROXIMATE);
+  }
   bar.Finish();
   if (!status.ok()) throw RpcFailure("plan", status, request_id);
   if (!result) {
@@ -273,7 +277,7 @@ int RunDeparture(const CommonFlags& common, const PlanFlags& plan_flags,
         while (reader->Read(&event)) {
           got_message = true;
           if (event.has_progress()) bar.Update(event.progress());
-          if (event.has_sample()) bar.PrintLine(FormatDepartureSample(event.sample()));
+          if (event.has_sample()) bar.PrintLine(FormatDepartureSample(event.sample(), request));
           if (event.has_result()) result = event.result();
         }
         grpc::Status finished = reader->Finish();
@@ -281,14 +285,18 @@ int RunDeparture(const CommonFlags& common, const PlanFlags& plan_flags,
         return StreamAttempt{std::move(finished), got_message};
       },
       io.err);
+  if (result) {
+    bar.Complete(result->plan().plan().stats().termination_stage(),
+                 result->plan().outcome() == v1::OUTCOME_APPROXIMATE);
+  }
   bar.Finish();
   if (!status.ok()) throw RpcFailure("departure", status, request_id);
   if (!result) {
     throw RpcFailure("departure", {grpc::StatusCode::INTERNAL, "the stream had no result"},
                      request_id);
   }
-  return FinishPlan(common, plan_flags, result->plan(), *result, FormatDepartureResult(*result),
-                    io);
+  return FinishPlan(common, plan_flags, result->plan(), *result,
+                    FormatDepartureResult(*result, request), io);
 }
 
 int RunSample(const CommonFlags& common, const SampleFlags& sample_flags, const Io& io) {

@@ -38,6 +38,34 @@ bool IsAnalytic(const v1::Plan& plan) {
   return !plan.waypoints().empty() && plan.waypoints(0).position().has_frame();
 }
 
+// A time or a span as one number: seconds (UTC) or the field's own units.
+double TimeValue(const v1::Time& time) {
+  return time.has_utc() ? static_cast<double>(time.utc().seconds()) + time.utc().nanos() * 1e-9
+                        : time.field_time();
+}
+double SpanValue(const v1::TimeSpan& span) {
+  return span.has_duration() ? ToSeconds(span.duration()) : span.field_time();
+}
+
+// "4000 m" (or "0.4" in an analytic frame): the grid `request` flew `sample` on; "" if unknown.
+std::string GridOf(const v1::DepartureSample& sample, const v1::OptimizeDepartureRequest& request) {
+  const double mission = request.mission().grid_spacing_m();
+  const double sampled = request.window().sample_grid_spacing_m();
+  const double spacing = sample.refinement() || sampled <= 0.0 ? mission : sampled;
+  if (spacing <= 0.0) return "";
+  return core::FormatNumber(spacing) + (sample.depart().has_field_time() ? "" : " m");
+}
+
+// "start" or "end" when `best` is within a tenth of a step of that edge of `window`, else "".
+std::string WindowEdge(const v1::Time& best, const v1::DepartureWindow& window) {
+  if (!window.has_begin() || !window.has_end() || !window.has_step()) return "";
+  const double tolerance = SpanValue(window.step()) / 10.0;
+  const double t = TimeValue(best);
+  if (std::fabs(t - TimeValue(window.begin())) <= tolerance) return "start";
+  if (std::fabs(t - TimeValue(window.end())) <= tolerance) return "end";
+  return "";
+}
+
 }  // namespace
 
 std::string FormatDdmm(double decimal_deg, bool latitude) {
@@ -179,7 +207,8 @@ std::string FormatPlanResult(const v1::PlanResult& result) {
   return text;
 }
 
-std::string FormatDepartureSample(const v1::DepartureSample& sample) {
+std::string FormatDepartureSample(const v1::DepartureSample& sample,
+                                  const v1::OptimizeDepartureRequest& request) {
   std::string line = "depart " + FormatTime(sample.depart());
   if (sample.has_travel_time()) {
     line += "  travel " + FormatSpan(sample.travel_time());
@@ -188,13 +217,20 @@ std::string FormatDepartureSample(const v1::DepartureSample& sample) {
                                                                : Shown(sample.excluded_reason()));
   }
   if (sample.refinement()) line += "  (refinement)";
+  const std::string grid = GridOf(sample, request);
+  if (!grid.empty()) line += "  grid " + grid;
   return line;
 }
 
-std::string FormatDepartureResult(const v1::DepartureResult& result) {
+std::string FormatDepartureResult(const v1::DepartureResult& result,
+                                  const v1::OptimizeDepartureRequest& request) {
   std::string text = "best departure " + FormatTime(result.best_depart()) + " (travel " +
                      FormatSpan(result.best_travel_time()) + ", " +
                      std::to_string(result.searches()) + " departures evaluated)\n";
+  if (const std::string edge = WindowEdge(result.best_depart(), request.window()); !edge.empty()) {
+    text += "warning: the best departure is at the window's " + edge +
+            ": the optimum may lie outside it; widen --window to see\n";
+  }
   int sampled = 0;
   for (const v1::DepartureSample& sample : result.samples()) sampled += sample.refinement() ? 0 : 1;
   if (sampled < result.samples_planned()) {
@@ -205,10 +241,11 @@ std::string FormatDepartureResult(const v1::DepartureResult& result) {
   for (const v1::DepartureSample& sample : result.samples()) {
     rows.push_back({FormatTime(sample.depart()),
                     sample.has_travel_time() ? FormatSpan(sample.travel_time()) : "-",
+                    GridOf(sample, request),
                     sample.has_travel_time() ? (sample.refinement() ? "refinement" : "")
                                              : "excluded: " + sample.excluded_reason()});
   }
-  text += FormatTable({"depart", "travel", "note"}, rows, {false, true});
+  text += FormatTable({"depart", "travel", "grid", "note"}, rows, {false, true, true});
   text += FormatPlanResult(result.plan());
   return text;
 }

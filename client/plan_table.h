@@ -39,11 +39,17 @@ std::string FormatStageTimesLine(const zermelo::v1::Plan& plan);
 // "unreachable: <reason>" otherwise.
 std::string FormatPlanResult(const zermelo::v1::PlanResult& result);
 
-// One streamed departure sample: "depart 2024-10-29T01:00:00Z  travel 3 d 2 h 5 min" or
-// "depart ... excluded: <why>", "(refinement)" for Brent's evaluations.
-std::string FormatDepartureSample(const zermelo::v1::DepartureSample& sample);
+// One streamed departure sample: "depart 2024-10-29T01:00:00Z  travel 3 d 2 h 5 min  grid 4000 m"
+// or "depart ... excluded: <why>", "(refinement)" for Brent's evaluations. The grid is the one
+// `request` gives that evaluation: the window's samples fly window.sample_grid_spacing_m (when
+// set), Brent's refinements the mission's own grid.
+std::string FormatDepartureSample(const zermelo::v1::DepartureSample& sample,
+                                  const zermelo::v1::OptimizeDepartureRequest& request);
 
-// The best departure, the samples' table, then FormatPlanResult of its plan.
-std::string FormatDepartureResult(const zermelo::v1::DepartureResult& result);
+// The best departure, a warning when it lies within a tenth of a step of the window's edge (the
+// optimum may be outside it), the samples' table with each one's grid, then FormatPlanResult of
+// its plan.
+std::string FormatDepartureResult(const zermelo::v1::DepartureResult& result,
+                                  const zermelo::v1::OptimizeDepartureRequest& request);
 
 }  // namespace zermelo::client

@@ -72,6 +72,23 @@ void ProgressBar::Finish() {
   drawn_width_ = 0;
 }
 
+void ProgressBar::Complete(zermelo::v1::Stage last_stage, bool stopped) {
+  if (!enabled_ || last_stage_ == zermelo::v1::STAGE_UNSPECIFIED) return;
+  zermelo::v1::Progress last = last_;
+  if (last_stage != zermelo::v1::STAGE_UNSPECIFIED) last.set_stage(last_stage);
+  if (!stopped) last.set_fraction(1.0);
+  last.set_detail(stopped ? "stopped here" : "done");
+  const std::string line = FormatProgress(last);
+  if (terminal_) {
+    const std::size_t pad = drawn_width_ > line.size() ? drawn_width_ - line.size() : 0;
+    out_ << '\r' << line << std::string(pad, ' ') << '\n' << std::flush;
+  } else {
+    out_ << line << '\n' << std::flush;
+  }
+  drawn_ = false;
+  drawn_width_ = 0;
+}
+
 void ProgressBar::PrintLine(const std::string& line) {
   if (!enabled_) return;
   const bool redraw = drawn_;

@@ -25,6 +25,10 @@ class ProgressBar {
   void Update(const zermelo::v1::Progress& progress);
   // Ends a redrawn line (so what follows starts on its own line). Idempotent.
   void Finish();
+  // The last frame once the result is in, naming the stage planning ended in (the result's
+  // termination_stage): full and "done" when it ran to its end, else "stopped" where it was.
+  // Nothing when no progress was shown.
+  void Complete(zermelo::v1::Stage last_stage, bool stopped);
   // Prints a line of its own (a departure sample) without garbling the redrawn bar.
   void PrintLine(const std::string& line);
 

@@ -129,8 +129,52 @@ TEST(PlanTableTest, ACutShortDepartureSaysHowManySamples) {
   departure.set_samples_planned(9);
   departure.set_searches(1);
   *departure.mutable_plan() = SmallPlan();
-  EXPECT_NE(FormatDepartureResult(departure).find("cut short: 1 of 9 samples done\n"),
+  EXPECT_NE(FormatDepartureResult(departure, {}).find("cut short: 1 of 9 samples done\n"),
             std::string::npos);
+}
+
+// The departure request of a 6 h window sampled hourly on a 4 km grid, planned on 2 km.
+v1::OptimizeDepartureRequest SixHourWindow() {
+  v1::OptimizeDepartureRequest request;
+  request.mutable_mission()->set_grid_spacing_m(2000.0);
+  *request.mutable_window()->mutable_begin() = Utc("2024-10-29T00:00:00Z");
+  *request.mutable_window()->mutable_end() = Utc("2024-10-29T06:00:00Z");
+  request.mutable_window()->mutable_step()->mutable_duration()->set_seconds(3600);
+  request.mutable_window()->set_sample_grid_spacing_m(4000.0);
+  return request;
+}
+
+TEST(PlanTableTest, DepartureLinesNameTheirGrid) {
+  v1::DepartureSample sample;
+  *sample.mutable_depart() = Utc("2024-10-29T01:00:00Z");
+  sample.mutable_travel_time()->mutable_duration()->set_seconds(3600);
+  EXPECT_NE(FormatDepartureSample(sample, SixHourWindow()).find("  grid 4000 m"),
+            std::string::npos);
+  sample.set_refinement(true);  // Brent's evaluations fly the plan's own grid
+  EXPECT_NE(FormatDepartureSample(sample, SixHourWindow()).find("(refinement)  grid 2000 m"),
+            std::string::npos);
+  v1::OptimizeDepartureRequest same = SixHourWindow();
+  same.mutable_window()->clear_sample_grid_spacing_m();  // then the samples fly it too
+  sample.set_refinement(false);
+  EXPECT_NE(FormatDepartureSample(sample, same).find("grid 2000 m"), std::string::npos);
+}
+
+TEST(PlanTableTest, ABestDepartureAtTheWindowsEdgeIsWarned) {
+  v1::DepartureResult departure;
+  departure.set_samples_planned(0);
+  *departure.mutable_plan() = SmallPlan();
+  const auto warning_for = [&](const std::string& best) {
+    *departure.mutable_best_depart() = Utc(best);
+    const std::string text = FormatDepartureResult(departure, SixHourWindow());
+    const std::size_t at = text.find("warning: the best departure is at the window's ");
+    return at == std::string::npos ? std::string() : text.substr(at, text.find('\n', at) - at);
+  };
+  EXPECT_EQ(warning_for("2024-10-29T00:00:00Z"),
+            "warning: the best departure is at the window's start: the optimum may lie outside "
+            "it; widen --window to see");
+  EXPECT_NE(warning_for("2024-10-29T05:55:00Z").find("window's end"), std::string::npos);
+  EXPECT_EQ(warning_for("2024-10-29T03:00:00Z"), "");
+  EXPECT_EQ(warning_for("2024-10-29T00:07:00Z"), "");  // more than a tenth of a step in
 }
 
 TEST(PlanTableTest, AnalyticPlanPrintsFrameAndFieldTimes) {
@@ -192,6 +236,36 @@ TEST(ProgressBarTest, OneLinePerStageWhenNotATerminal) {
   EXPECT_NE(text.find(" 42% searching  12345 settled"), std::string::npos);
   EXPECT_EQ(text.find("50% searching"), std::string::npos);
   EXPECT_NE(text.find("50% smoothing"), std::string::npos);
+}
+
+TEST(ProgressBarTest, TheLastFrameNamesTheLastStage) {
+  v1::Progress progress;
+  progress.set_stage(v1::STAGE_SMOOTHING);
+  progress.set_fraction(0.5);
+  progress.set_settled_vertices(7);
+  std::ostringstream done;
+  ProgressBar bar(done, /*terminal=*/false, /*enabled=*/true);
+  bar.Update(progress);
+  bar.Complete(v1::STAGE_REFINING, /*stopped=*/false);
+  const std::string last_done =
+      done.str().substr(done.str().rfind('\n', done.str().size() - 2) + 1);
+  EXPECT_EQ(last_done.rfind("[####################] 100% refining  7 settled", 0), 0U) << last_done;
+  EXPECT_NE(last_done.find("  done\n"), std::string::npos);
+
+  std::ostringstream stopped;
+  ProgressBar cut(stopped, /*terminal=*/true, /*enabled=*/true);
+  cut.Update(progress);
+  cut.Complete(v1::STAGE_SMOOTHING, /*stopped=*/true);
+  EXPECT_NE(stopped.str().find("\r[##########..........]  50% smoothing  7 settled"),
+            std::string::npos)
+      << stopped.str();
+  EXPECT_NE(stopped.str().find("stopped here"), std::string::npos);
+  EXPECT_EQ(stopped.str().back(), '\n');
+
+  std::ostringstream nothing;  // no progress came: no last frame either
+  ProgressBar none(nothing, false, true);
+  none.Complete(v1::STAGE_EXPORTING, false);
+  EXPECT_TRUE(nothing.str().empty());
 }
 
 TEST(ProgressBarTest, RedrawsInPlaceOnATerminalAndIsSilentWhenDisabled) {

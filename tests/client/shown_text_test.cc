@@ -82,8 +82,8 @@ TEST(ShownTextTest, ReasonsWarningsSamplesAndProgress) {
 
   v1::DepartureSample sample;
   sample.set_excluded_reason(kHostile);
-  EXPECT_TRUE(Printable(FormatDepartureSample(sample)));
-  EXPECT_EQ(Lines(FormatDepartureSample(sample)), 0);
+  EXPECT_TRUE(Printable(FormatDepartureSample(sample, {})));
+  EXPECT_EQ(Lines(FormatDepartureSample(sample, {})), 0);
 
   v1::Progress progress;
   progress.set_detail(kHostile);
