@@ -29,7 +29,7 @@ std::string Alternatives(const CLI::App& app) {
 }
 
 std::string Bash(const CLI::App& app) {
-  const std::string name = app.get_name();
+  const std::string& name = app.get_name();
   const std::string function = "_" + name;
   std::string script = "# bash completion for " + name + ": source it, or put it in\n" +
                        "# ~/.local/share/bash-completion/completions/" + name + "\n";
@@ -51,7 +51,7 @@ std::string Bash(const CLI::App& app) {
 }
 
 std::string Zsh(const CLI::App& app) {
-  const std::string name = app.get_name();
+  const std::string& name = app.get_name();
   std::string script = "#compdef " + name + "\n# zsh completion for " + name +
                        ": put it in a directory of $fpath as _" + name + "\n";
   script += "_" + name + "() {\n";
