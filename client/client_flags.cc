@@ -1,12 +1,15 @@
 #include "client/client_flags.h"
 
+#include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <sstream>
 #include <utility>
 
 #include "client/exit_codes.h"
 #include "client/output_files.h"
+#include "client/position_text.h"
 #include "client/time_text.h"
 
 namespace zermelo::client {
@@ -25,6 +28,12 @@ std::vector<std::string> Split(const std::string& text, char separator) {
   }
   return parts;
 }
+
+// No forecast is assumed: a LON,LAT start would be read in the jet's frame, or a gridded forecast
+// guessed.
+constexpr const char* kForecastMissing =
+    "--forecast: required: name the forecast to plan over (`zermelo forecasts` lists them; jet "
+    "is the analytic benchmark)";
 
 std::string Quoted(const std::string& text) {
   return "'" + text + "'";
@@ -67,6 +76,16 @@ v1::AxisScheme AxisSchemeFor(const std::string& flag, const std::string& name,
   if (name == "akima") return v1::AXIS_SCHEME_AKIMA;
   throw UsageError(flag + ": " + axis + " scheme " + Quoted(name) +
                    " is not one of nearest, linear, cubic, akima");
+}
+
+google::protobuf::Timestamp NowUtc() {
+  const auto since_epoch = std::chrono::system_clock::now().time_since_epoch();
+  const auto seconds = std::chrono::duration_cast<std::chrono::seconds>(since_epoch);
+  google::protobuf::Timestamp now;
+  now.set_seconds(seconds.count());
+  now.set_nanos(static_cast<std::int32_t>(
+      std::chrono::duration_cast<std::chrono::nanoseconds>(since_epoch - seconds).count()));
+  return now;
 }
 
 v1::SearchMethod MethodFor(const std::string& name) {
@@ -116,85 +135,130 @@ void AddCommonFlags(CLI::App* command, CommonFlags* flags) {
                    "the planning server: HOST:PORT, several as HOST:PORT,HOST:PORT (calls are "
                    "balanced over them), or a gRPC target (dns:///HOST:PORT, ipv4:///A:P,B:P, "
                    "unix:PATH)")
+      ->type_name("TARGET")
       ->envname("ZERMELO_SERVER")
       ->capture_default_str();
-  command->add_option("--timeout", flags->timeout,
-                      "give up on the call after this long (\"90s\", \"10min\", \"1h\", or "
-                      "seconds); 0 = never. Default: none for plan, departure and load; 30 s "
-                      "for forecasts and sample; 10 s for health");
+  command
+      ->add_option("--timeout", flags->timeout,
+                   "give up on the call after this long (\"90s\", \"10min\", \"1h\", or "
+                   "seconds); 0 = never. Default: none for plan, departure and load; 30 s "
+                   "for forecasts and sample; 10 s for health")
+      ->type_name("DURATION");
   command->add_flag("--tls", flags->tls, "connect with TLS");
-  command->add_option("--ca", flags->ca_file, "PEM file of the server's CA (with --tls)");
-  command->add_option("--cert", flags->cert_file, "PEM client certificate (with --tls and --key)");
-  command->add_option("--key", flags->key_file, "PEM private key of --cert");
-  command->add_option("--tls-name", flags->tls_name,
-                      "expect this name in the server's certificate (for tests)");
-  command->add_option("--token-file", flags->token_file,
-                      "file holding the bearer token (else env ZERMELO_TOKEN)");
-  command->add_option("--request-id", flags->request_id,
-                      "send this x-request-id (up to 128 printable ASCII characters) on the calls "
-                      "instead of a new random one; errors print it, and the server logs it");
-  command->add_flag("--json", flags->json, "print one JSON document on stdout, for scripts");
+  command->add_option("--ca", flags->ca_file, "PEM file of the server's CA (with --tls)")
+      ->type_name("FILE");
+  command->add_option("--cert", flags->cert_file, "PEM client certificate (with --tls and --key)")
+      ->type_name("FILE");
+  command->add_option("--key", flags->key_file, "PEM private key of --cert")->type_name("FILE");
+  command
+      ->add_option("--tls-name", flags->tls_name,
+                   "expect this name in the server's certificate (for tests)")
+      ->type_name("NAME");
+  command
+      ->add_option("--token-file", flags->token_file,
+                   "file holding the bearer token (else env ZERMELO_TOKEN)")
+      ->type_name("FILE");
+  command
+      ->add_option("--request-id", flags->request_id,
+                   "send this x-request-id (up to 128 printable ASCII characters) on the calls "
+                   "instead of a new random one; errors print it, and the server logs it")
+      ->type_name("ID");
+  command
+      ->add_option("--output", flags->output,
+                   "what stdout gets: table (default), json (one document, for scripts) or csv "
+                   "(the table's rows: waypoints, forecasts, samples)")
+      ->type_name("FORMAT");
+  command->add_flag("--json", flags->json, "the same as --output json");
   command->add_flag("--quiet,-q", flags->quiet, "no progress or sample lines on stderr");
 }
 
 void AddPlanFlags(CLI::App* command, PlanFlags* flags) {
-  command->add_option("--forecast", flags->forecast, "forecast id (see `zermelo forecasts`)")
-      ->capture_default_str();
+  command
+      ->add_option("--forecast", flags->forecast,
+                   "forecast id (see `zermelo forecasts`; jet: DESIGN.md's analytic benchmark)")
+      ->type_name("ID");
   command
       ->add_option("--start", flags->start,
-                   "where the glider starts: LON,LAT in decimal degrees (analytic field: X,Y)")
+                   "where the glider starts: LON,LAT in decimal degrees (-125.0,48.0), DDMM as "
+                   "in goto files (-12500.000,4800.000) or with letters (4800.000N,12500.000W); "
+                   "analytic field: X,Y")
       ->type_name("LON,LAT")
       ->required();
   command
       ->add_option("--goal", flags->goals,
-                   "a goal LON,LAT in decimal degrees (X,Y); repeat for several, in order")
+                   "a goal LON,LAT, written as --start's (X,Y); repeat for several, in order")
       ->type_name("LON,LAT");
-  command->add_option("--goals-file", flags->goals_file,
-                      "a Slocum goto_lNN.ma whose waypoints are goals, after any --goal");
+  command
+      ->add_option("--goals-file", flags->goals_file,
+                   "a Slocum goto_lNN.ma whose waypoints are goals, after any --goal (-: read "
+                   "it from standard input)")
+      ->type_name("FILE");
   command
       ->add_option("--depart", flags->depart,
-                   "departure, RFC 3339 UTC (2024-10-29T00:00:00Z; analytic: its own time, a "
-                   "number); default: the forecast's first time")
+                   "departure, RFC 3339 UTC (2024-10-29T00:00:00Z) or now (analytic: its own "
+                   "time, a number); default: the forecast's first time")
       ->type_name("TIME");
   command
       ->add_option("--speed", flags->speed,
                    "glider speed through the water, m/s (default 0.3; analytic fields 0.5)")
-      ->type_name("M/S");
-  command->add_option(
-      "--dive-to", flags->dive_to,
-      "bottom of the yo, m below the surface (currents are averaged over the band)");
-  command->add_option("--climb-to", flags->climb_to, "top of the yo, m below the surface (0)");
-  command->add_option("--grid-m", flags->grid,
-                      "spacing of the planning grid, m (default 2000; analytic fields 0.4)");
+      ->type_name("FLOAT (m/s)");
+  command
+      ->add_option("--dive-to", flags->dive_to,
+                   "bottom of the yo, m below the surface (currents are averaged over the band)")
+      ->type_name("FLOAT (m)");
+  command->add_option("--climb-to", flags->climb_to, "top of the yo, m below the surface (0)")
+      ->type_name("FLOAT (m)");
+  command
+      ->add_option("--grid-m", flags->grid,
+                   "spacing of the planning grid, m (default 2000; analytic fields 0.4)")
+      ->type_name("FLOAT (m)");
   command
       ->add_option("--sectors", flags->sectors,
                    "grid connectivity: 1 (8 neighbours), 2 (16) or 3 (32; default)")
       ->check(CLI::Range(1, 3));
-  command->add_option("--method", flags->method,
-                      "search: tve, itve, atve, ztve or zatve (default zatve)");
-  command->add_option("--path", flags->path,
-                      "graph (as searched), smooth (default) or refine (straight legs close to "
-                      "the optimal-control optimum)");
+  command
+      ->add_option("--method", flags->method,
+                   "search: tve, itve, atve, ztve or zatve (default zatve)")
+      ->type_name("NAME");
+  command
+      ->add_option("--path", flags->path,
+                   "graph (as searched), smooth (default) or refine (straight legs close to "
+                   "the optimal-control optimum)")
+      ->type_name("NAME");
   command
       ->add_option("--refine-waypoints", flags->refine_waypoints,
                    "with --path refine: at most this many waypoints per leg (default 16)")
       ->check(CLI::Range(2, 256));
-  command->add_option("--corridor-m", flags->corridor,
-                      "search a corridor this wide (m) around a coarse route first");
-  command->add_option("--beyond-forecast", flags->beyond_forecast,
-                      "a route past the forecast's end: fail (default) or hold-last (keep the "
-                      "last currents)");
-  command->add_option("--interp", flags->interp,
-                      "SPACE[,DEPTH[,TIME]]: nearest|bilinear|bicubic, then "
-                      "nearest|linear|cubic|akima");
-  command->add_option("-o,--goto", flags->outputs.goto_file,
-                      "write the Slocum goto file here (several: beside it, named by the server)");
-  command->add_option("--geojson", flags->outputs.geojson, "write the route as GeoJSON");
-  command->add_option("--kml", flags->outputs.kml, "write the route as KML (Google Earth)");
-  command->add_option("--gpx", flags->outputs.gpx, "write the route as GPX");
-  command->add_option("--csv", flags->outputs.csv, "write the waypoints as CSV");
-  command->add_option("--targets", flags->outputs.targets, "write a Seaglider targets file");
-  command->add_option("--svg", flags->outputs.svg, "write a map of the route over the currents");
+  command
+      ->add_option("--corridor-m", flags->corridor,
+                   "search a corridor this wide (m) around a coarse route first")
+      ->type_name("FLOAT (m)");
+  command
+      ->add_option("--beyond-forecast", flags->beyond_forecast,
+                   "a route past the forecast's end: fail (default) or hold-last (keep the "
+                   "last currents)")
+      ->type_name("NAME");
+  command
+      ->add_option("--interp", flags->interp,
+                   "SPACE[,DEPTH[,TIME]]: nearest|bilinear|bicubic, then "
+                   "nearest|linear|cubic|akima")
+      ->type_name("SCHEMES");
+  command
+      ->add_option("-o,--goto", flags->outputs.goto_file,
+                   "write the Slocum goto file here (several: beside it, named by the server). "
+                   "-: on standard output, for this or any one output flag (the plan then goes "
+                   "to stderr)")
+      ->type_name("FILE");
+  command->add_option("--geojson", flags->outputs.geojson, "write the route as GeoJSON")
+      ->type_name("FILE");
+  command->add_option("--kml", flags->outputs.kml, "write the route as KML (Google Earth)")
+      ->type_name("FILE");
+  command->add_option("--gpx", flags->outputs.gpx, "write the route as GPX")->type_name("FILE");
+  command->add_option("--csv", flags->outputs.csv, "write the waypoints as CSV")->type_name("FILE");
+  command->add_option("--targets", flags->outputs.targets, "write a Seaglider targets file")
+      ->type_name("FILE");
+  command->add_option("--svg", flags->outputs.svg, "write a map of the route over the currents")
+      ->type_name("FILE");
   command->add_option("--title", flags->title, "title of the SVG map");
 }
 
@@ -202,43 +266,81 @@ void AddDepartureFlags(CLI::App* command, DepartureFlags* flags) {
   command
       ->add_option("--window", flags->window,
                    "earliest and latest departure BEGIN,END, RFC 3339 UTC (analytic: numbers)")
-      ->required();
+      ->required()
+      ->type_name("BEGIN,END");
   command
       ->add_option("--step", flags->step,
                    "between sampled departures: 1h, 30min, 600 (s); analytic: a number")
-      ->required();
-  command->add_option("--sample-grid-m", flags->sample_grid,
-                      "grid spacing of the sampling searches, m (coarser is faster; default: "
-                      "--grid-m)");
+      ->required()
+      ->type_name("DURATION");
+  command
+      ->add_option("--sample-grid-m", flags->sample_grid,
+                   "grid spacing of the sampling searches, m (coarser is faster; default: "
+                   "--grid-m)")
+      ->type_name("FLOAT (m)");
 }
 
 void AddSampleFlags(CLI::App* command, SampleFlags* flags) {
-  command->add_option("--forecast", flags->forecast, "forecast id")->capture_default_str();
-  command->add_option("--points", flags->points,
-                      "LON,LAT[;LON,LAT...] in decimal degrees (analytic: X,Y)");
-  command->add_option("--grid", flags->grid,
-                      "WEST,EAST,SOUTH,NORTH,N: an N x N lattice over the box (degrees)");
-  command->add_option("--time", flags->time,
-                      "RFC 3339 UTC (analytic: a number); default: the forecast's first time");
-  command->add_option("--depth", flags->depth, "m below the surface")->capture_default_str();
-  command->add_option("--interp", flags->interp, "SPACE[,DEPTH[,TIME]], as for plan");
+  command->add_option("--forecast", flags->forecast, "forecast id, as for plan")->type_name("ID");
+  command
+      ->add_option("--points", flags->points,
+                   "LON,LAT[;LON,LAT...] in decimal degrees (analytic: X,Y)")
+      ->type_name("LON,LAT[;...]");
+  command
+      ->add_option("--grid", flags->grid,
+                   "WEST,EAST,SOUTH,NORTH,N: an N x N lattice over the box (degrees)")
+      ->type_name("W,E,S,N,N");
+  command
+      ->add_option("--time", flags->time,
+                   "RFC 3339 UTC (analytic: a number); default: the forecast's first time")
+      ->type_name("TIME");
+  command->add_option("--depth", flags->depth, "m below the surface")
+      ->capture_default_str()
+      ->type_name("FLOAT (m)");
+  command->add_option("--interp", flags->interp, "SPACE[,DEPTH[,TIME]], as for plan")
+      ->type_name("SCHEMES");
 }
 
-std::optional<v1::GotoText> ReadGoalsFile(const std::string& path) {
+void ResolveOutput(CommonFlags* flags) {
+  const std::string& output = flags->output;
+  if (!output.empty() && output != "table" && output != "json" && output != "csv") {
+    throw UsageError("--output: " + Quoted(output) + " is not one of table, json, csv");
+  }
+  if (flags->json && !output.empty() && output != "json") {
+    throw UsageError("--json: contradicts --output " + output + " (--json is --output json)");
+  }
+  flags->json = flags->json || output == "json";
+  flags->csv = output == "csv";
+}
+
+std::optional<v1::GotoText> ReadGoalsFile(const std::string& path, std::istream& standard_input) {
   if (path.empty()) return std::nullopt;
-  std::ifstream in(path);
-  if (!in) throw UsageError("--goals-file: cannot read " + Quoted(path));
   std::ostringstream text;
-  text << in.rdbuf();
+  if (path == kStandardStream) {
+    text << standard_input.rdbuf();
+    if (text.str().empty()) throw UsageError("--goals-file: standard input is empty");
+  } else {
+    std::ifstream in(path);
+    if (!in) throw UsageError("--goals-file: cannot read " + Quoted(path));
+    text << in.rdbuf();
+  }
   v1::GotoText goto_text;
-  goto_text.set_file_name(path.substr(path.find_last_of('/') + 1));
+  goto_text.set_file_name(path == kStandardStream ? "stdin"
+                                                  : path.substr(path.find_last_of('/') + 1));
   goto_text.set_text(text.str());
   return goto_text;
 }
 
 v1::Position ParsePosition(const std::string& flag, const std::string& text, FieldKind kind) {
-  const std::vector<std::string> parts = Split(text, ',');
   const bool analytic = kind == FieldKind::kAnalytic;
+  if (kind == FieldKind::kGridded || (kind == FieldKind::kUnknown && IsDdmmText(text))) {
+    const LonLat lon_lat = ParseLonLat(flag, text);
+    v1::Position position;
+    position.mutable_geo()->set_lon_deg(lon_lat.lon_deg);
+    position.mutable_geo()->set_lat_deg(lon_lat.lat_deg);
+    return position;
+  }
+  const std::vector<std::string> parts = Split(text, ',');
   if (parts.size() != 2) {
     throw UsageError(flag + ": " + Quoted(text) + " is not " + (analytic ? "X,Y" : "LON,LAT"));
   }
@@ -249,14 +351,6 @@ v1::Position ParsePosition(const std::string& flag, const std::string& text, Fie
     position.mutable_frame()->set_x(first);
     position.mutable_frame()->set_y(second);
     return position;
-  }
-  if (kind == FieldKind::kGridded) {
-    if (std::fabs(first) > 180.0) {
-      throw UsageError(flag + ": longitude " + parts[0] + " is outside -180..180 degrees");
-    }
-    if (std::fabs(second) > 90.0) {
-      throw UsageError(flag + ": latitude " + parts[1] + " is outside -90..90 degrees");
-    }
   }
   position.mutable_geo()->set_lon_deg(first);
   position.mutable_geo()->set_lat_deg(second);
@@ -270,16 +364,19 @@ v1::Time ParseTime(const std::string& flag, const std::string& text, FieldKind k
   if (kind == FieldKind::kAnalytic) {
     if (!number) {
       throw UsageError(flag + ": " + Quoted(text) +
-                       " is not a number (an analytic field's own time, e.g. 4)");
+                       " is not a number (an analytic field's own time, e.g. 4; 'now' is for "
+                       "forecasts in UTC)");
     }
     time.set_field_time(*number);
+  } else if (text == "now") {
+    *time.mutable_utc() = NowUtc();
   } else if (utc) {
     *time.mutable_utc() = *utc;
   } else if (kind == FieldKind::kUnknown && number) {
     time.set_field_time(*number);
   } else {
     throw UsageError(flag + ": " + Quoted(text) +
-                     " is not an RFC 3339 UTC time (e.g. 2024-10-29T00:00:00Z)");
+                     " is not an RFC 3339 UTC time (e.g. 2024-10-29T00:00:00Z) or now");
   }
   return time;
 }
@@ -316,7 +413,7 @@ v1::Interpolation ParseInterpolation(const std::string& flag, const std::string&
 v1::MissionRequest BuildMissionRequest(const PlanFlags& flags, FieldKind kind,
                                        const std::optional<v1::GotoText>& goals) {
   v1::MissionRequest request;
-  if (flags.forecast.empty()) throw UsageError("--forecast: must name a forecast");
+  if (flags.forecast.empty()) throw UsageError(kForecastMissing);
   request.set_forecast_id(flags.forecast);
   *request.mutable_start() = ParsePosition("--start", flags.start, kind);
   for (std::size_t i = 0; i < flags.goals.size(); ++i) {
@@ -407,6 +504,7 @@ v1::DepartureWindow BuildDepartureWindow(const DepartureFlags& flags, FieldKind 
 
 v1::SampleCurrentsRequest BuildSampleRequest(const SampleFlags& flags, FieldKind kind) {
   v1::SampleCurrentsRequest request;
+  if (flags.forecast.empty()) throw UsageError(kForecastMissing);
   request.set_forecast_id(flags.forecast);
   if (flags.points.empty() == flags.grid.empty()) {
     throw UsageError("--points: give either --points or --grid");

@@ -3,6 +3,7 @@
 // function throws UsageError ("--start: latitude 95 is outside -90..90").
 #pragma once
 
+#include <istream>
 #include <optional>
 #include <string>
 #include <vector>
@@ -16,6 +17,8 @@
 namespace zermelo::client {
 
 inline constexpr const char* kDefaultServer = "127.0.0.1:50051";
+// A file flag's value that means standard input (--goals-file) or output (-o and the others).
+inline constexpr const char* kStandardStream = "-";
 
 // Flags every subcommand takes.
 struct CommonFlags {
@@ -28,7 +31,9 @@ struct CommonFlags {
   std::string tls_name;
   std::string token_file;  // else env ZERMELO_TOKEN
   std::string request_id;  // x-request-id of the calls; empty: a new one per command
-  bool json = false;
+  std::string output;      // --output table|json|csv; ResolveOutput sets json and csv from it
+  bool json = false;       // --json, the alias of --output json
+  bool csv = false;
   bool quiet = false;
 };
 
@@ -44,7 +49,7 @@ struct OutputFlags {
 };
 
 struct PlanFlags {
-  std::string forecast = "jet";
+  std::string forecast;            // required: no forecast is assumed
   std::string start;               // LON,LAT (analytic: X,Y)
   std::vector<std::string> goals;  // each LON,LAT, in order
   std::string goals_file;          // a Slocum goto_lNN.ma, visited after the goals
@@ -71,9 +76,9 @@ struct DepartureFlags {
 };
 
 struct SampleFlags {
-  std::string forecast = "jet";
-  std::string points;  // LON,LAT[;LON,LAT...]
-  std::string grid;    // WEST,EAST,SOUTH,NORTH,N
+  std::string forecast;  // required: no forecast is assumed
+  std::string points;    // LON,LAT[;LON,LAT...]
+  std::string grid;      // WEST,EAST,SOUTH,NORTH,N
   std::string time;
   std::string depth = "0";
   std::string interp;
@@ -85,18 +90,23 @@ struct SampleFlags {
 enum class FieldKind { kGridded, kAnalytic, kUnknown };
 
 void AddCommonFlags(CLI::App* command, CommonFlags* flags);
+// Checks --output against --json and sets flags->json and flags->csv; UsageError naming the flag.
+void ResolveOutput(CommonFlags* flags);
 void AddPlanFlags(CLI::App* command, PlanFlags* flags);
 void AddDepartureFlags(CLI::App* command, DepartureFlags* flags);
 void AddSampleFlags(CLI::App* command, SampleFlags* flags);
 
-// The text of --goals-file (empty flag: nullopt); UsageError if it cannot be read.
-std::optional<zermelo::v1::GotoText> ReadGoalsFile(const std::string& path);
+// The text of --goals-file (empty flag: nullopt; "-": `standard_input`, named "stdin"); UsageError
+// if it cannot be read.
+std::optional<zermelo::v1::GotoText> ReadGoalsFile(const std::string& path,
+                                                   std::istream& standard_input);
 
-// "LON,LAT" (or "X,Y") into a Position; geographic ranges are checked for kGridded.
+// "LON,LAT" (or "X,Y") into a Position: decimal degrees or DDMM (client/position_text.h), whose
+// ranges are checked for kGridded; DDMM is geographic for kUnknown too.
 zermelo::v1::Position ParsePosition(const std::string& flag, const std::string& text,
                                     FieldKind kind);
 
-// RFC 3339 (gridded) or a plain number (analytic).
+// RFC 3339 or "now" (gridded), or a plain number (analytic).
 zermelo::v1::Time ParseTime(const std::string& flag, const std::string& text, FieldKind kind);
 
 // A duration ("1h", "30min", "600") or, for analytic fields, a plain number; > 0.

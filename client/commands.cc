@@ -1,6 +1,7 @@
 #include "client/commands.h"
 
 #include <algorithm>
+#include <iostream>
 #include <memory>
 #include <optional>
 #include <set>
@@ -12,15 +13,18 @@
 
 #include "client/channel.h"
 #include "client/client_flags.h"
+#include "client/completion.h"
 #include "client/exit_codes.h"
 #include "client/forecast_text.h"
 #include "client/json_output.h"
 #include "client/output_files.h"
+#include "client/parse_errors.h"
 #include "client/plan_table.h"
 #include "client/progress_bar.h"
 #include "client/request_id.h"
 #include "client/shown_text.h"
 #include "client/stream_retry.h"
+#include "client/text_table.h"
 #include "grpc/health/v1/health.grpc.pb.h"
 #include "zermelo/v1/planner.grpc.pb.h"
 
@@ -66,6 +70,7 @@ class RpcFailure : public std::runtime_error {
 };
 
 struct Io {
+  std::istream& in;
   std::ostream& out;
   std::ostream& err;
   bool err_is_terminal;
@@ -154,18 +159,30 @@ void PrintJson(const Io& io, const nlohmann::json& document) {
   io.out << document.dump(2, ' ', /*ensure_ascii=*/true) << '\n';
 }
 
+// The flag that asks for a document on stdout, if any.
+std::string DocumentFlag(const CommonFlags& common) {
+  if (common.csv) return "--output csv";
+  if (common.json) return common.output.empty() ? "--json" : "--output json";
+  return "";
+}
+
+TableForm FormOf(const CommonFlags& common) {
+  return common.csv ? TableForm::kCsv : TableForm::kText;
+}
+
 int RunForecasts(const CommonFlags& common, const Io& io) {
   const Session session(common);
   const v1::ListForecastsResponse response = session.ListForecasts("forecasts");
   if (common.json) {
     PrintJson(io, MessageToJson(response));
   } else {
-    io.out << FormatForecastList(response);
+    io.out << FormatForecastList(response, FormOf(common));
   }
   return 0;
 }
 
 int RunLoad(const CommonFlags& common, const std::string& id, bool reload, const Io& io) {
+  if (common.csv) throw UsageError("--output: csv has no rows for load; use table or json");
   const Session session(common);
   v1::LoadForecastRequest request;
   request.set_id(id);
@@ -191,20 +208,26 @@ int FinishPlan(const CommonFlags& common, const PlanFlags& plan_flags,
   const ExitCode code = ExitCodeFor(plan_result.outcome());
   // An approximate plan is flyable: its files are written as a reached one's are.
   if (code == ExitCode::kOk || code == ExitCode::kApproximate) {
-    written = WriteExports(plan_result, plan_flags.outputs);
+    written = WriteExports(plan_result, plan_flags.outputs, io.out);
   }
   if (common.json) {
     PrintJson(io, PlanJson(whole, written));
+  } else if (common.csv) {
+    io.out << FormatWaypointTable(plan_result.plan(), TableForm::kCsv);
+    for (const std::string& path : written) io.err << "wrote " << Shown(path) << '\n';
   } else {
-    io.out << text;
-    for (const std::string& path : written) io.out << "wrote " << Shown(path) << '\n';
+    // With an output on standard output ("-o -"), the plan is for the pilot: on stderr.
+    std::ostream& shown = WritesStandardOutput(plan_flags.outputs) ? io.err : io.out;
+    shown << text;
+    for (const std::string& path : written) shown << "wrote " << Shown(path) << '\n';
   }
   return static_cast<int>(code);
 }
 
 int RunPlan(const CommonFlags& common, const PlanFlags& plan_flags, const Io& io) {
   // Everything the client can check, before any call.
-  const std::optional<v1::GotoText> goals = ReadGoalsFile(plan_flags.goals_file);
+  CheckStandardOutput(plan_flags.outputs, DocumentFlag(common));
+  const std::optional<v1::GotoText> goals = ReadGoalsFile(plan_flags.goals_file, io.in);
   (void)BuildMissionRequest(plan_flags, FieldKind::kUnknown, goals);
   const Session session(common);
   const FieldKind kind = session.KindOf("plan", "--forecast", plan_flags.forecast);
@@ -233,6 +256,10 @@ int RunPlan(const CommonFlags& common, const PlanFlags& plan_flags, const Io& io
         return StreamAttempt{std::move(finished), got_message};
       },
       io.err);
+  if (result) {
+    bar.Complete(result->plan().stats().termination_stage(),
+                 result->outcome() == v1::OUTCOME_APPROXIMATE);
+  }
   bar.Finish();
   if (!status.ok()) throw RpcFailure("plan", status, request_id);
   if (!result) {
@@ -243,7 +270,8 @@ int RunPlan(const CommonFlags& common, const PlanFlags& plan_flags, const Io& io
 
 int RunDeparture(const CommonFlags& common, const PlanFlags& plan_flags,
                  const DepartureFlags& departure_flags, const Io& io) {
-  const std::optional<v1::GotoText> goals = ReadGoalsFile(plan_flags.goals_file);
+  CheckStandardOutput(plan_flags.outputs, DocumentFlag(common));
+  const std::optional<v1::GotoText> goals = ReadGoalsFile(plan_flags.goals_file, io.in);
   (void)BuildMissionRequest(plan_flags, FieldKind::kUnknown, goals);
   (void)BuildDepartureWindow(departure_flags, FieldKind::kUnknown);
   const Session session(common);
@@ -267,7 +295,7 @@ int RunDeparture(const CommonFlags& common, const PlanFlags& plan_flags,
         while (reader->Read(&event)) {
           got_message = true;
           if (event.has_progress()) bar.Update(event.progress());
-          if (event.has_sample()) bar.PrintLine(FormatDepartureSample(event.sample()));
+          if (event.has_sample()) bar.PrintLine(FormatDepartureSample(event.sample(), request));
           if (event.has_result()) result = event.result();
         }
         grpc::Status finished = reader->Finish();
@@ -275,14 +303,18 @@ int RunDeparture(const CommonFlags& common, const PlanFlags& plan_flags,
         return StreamAttempt{std::move(finished), got_message};
       },
       io.err);
+  if (result) {
+    bar.Complete(result->plan().plan().stats().termination_stage(),
+                 result->plan().outcome() == v1::OUTCOME_APPROXIMATE);
+  }
   bar.Finish();
   if (!status.ok()) throw RpcFailure("departure", status, request_id);
   if (!result) {
     throw RpcFailure("departure", {grpc::StatusCode::INTERNAL, "the stream had no result"},
                      request_id);
   }
-  return FinishPlan(common, plan_flags, result->plan(), *result, FormatDepartureResult(*result),
-                    io);
+  return FinishPlan(common, plan_flags, result->plan(), *result,
+                    FormatDepartureResult(*result, request), io);
 }
 
 int RunSample(const CommonFlags& common, const SampleFlags& sample_flags, const Io& io) {
@@ -298,7 +330,7 @@ int RunSample(const CommonFlags& common, const SampleFlags& sample_flags, const 
   if (common.json) {
     PrintJson(io, MessageToJson(response));
   } else {
-    io.out << FormatSamples(response);
+    io.out << FormatSamples(response, FormOf(common));
   }
   return 0;
 }
@@ -316,7 +348,9 @@ int RunHealth(const CommonFlags& common, const std::string& service, const Io& i
   if (common.json) {
     PrintJson(io, MessageToJson(response));
   } else {
-    io.out << HealthCheckResponse::ServingStatus_Name(response.status()) << '\n';
+    const std::string status_name = HealthCheckResponse::ServingStatus_Name(response.status());
+    io.out << (common.csv ? FormatTable({"status"}, {{status_name}}, {}, TableForm::kCsv)
+                          : status_name + "\n");
   }
   return static_cast<int>(
       response.status() == HealthCheckResponse::SERVING ? ExitCode::kOk : ExitCode::kUnreachable);
@@ -326,10 +360,16 @@ int RunHealth(const CommonFlags& common, const std::string& service, const Io& i
 
 int RunZermelo(const std::vector<std::string>& args, std::ostream& out, std::ostream& err,
                bool err_is_terminal) {
-  const Io io{out, err, err_is_terminal};
+  return RunZermelo(args, std::cin, out, err, err_is_terminal);
+}
+
+int RunZermelo(const std::vector<std::string>& args, std::istream& in, std::ostream& out,
+               std::ostream& err, bool err_is_terminal) {
+  const Io io{in, out, err, err_is_terminal};
   CLI::App app{"zermelo: plans time-optimal glider routes on a Zermelo planning server.",
                "zermelo"};
   app.footer(kFooter);
+  app.set_version_flag("--version", "zermelo " ZERMELO_VERSION);
   app.require_subcommand(1);
 
   CommonFlags common;
@@ -353,11 +393,17 @@ int RunZermelo(const std::vector<std::string>& args, std::ostream& out, std::ost
       "sample", "print the forecast's current (east, north, speed) at points or a lattice");
   CLI::App* health =
       app.add_subcommand("health", "ask whether the server is serving (exit 0) or not (exit 4)");
-  health->add_option("--service", service, "a service name (default: the whole server)");
+  std::string shell;
+  CLI::App* completion = app.add_subcommand(
+      "completion", "print a shell completion script: source <(zermelo completion bash)");
+  completion->add_option("SHELL", shell, "bash or zsh")->required();
+  health->add_option("--service", service, "a service name (default: the whole server)")
+      ->type_name("NAME");
   AddPlanFlags(plan, &plan_flags);
   AddPlanFlags(departure, &plan_flags);
   AddDepartureFlags(departure, &departure_flags);
   AddSampleFlags(sample, &sample_flags);
+  AddCommonFlags(&app, &common);  // before the command, as well as after it
   for (CLI::App* command : {forecasts, load, plan, departure, sample, health}) {
     AddCommonFlags(command, &common);
     command->footer(kFooter);
@@ -367,11 +413,17 @@ int RunZermelo(const std::vector<std::string>& args, std::ostream& out, std::ost
   try {
     app.parse(reversed);
   } catch (const CLI::ParseError& error) {
-    const int code = app.exit(error, out, err);
-    return code == 0 ? 0 : static_cast<int>(ExitCode::kBadInput);
+    if (error.get_exit_code() == 0) return app.exit(error, out, err);  // --help, --version
+    err << ParseErrorLine(app, error) << '\n';
+    return static_cast<int>(ExitCode::kBadInput);
   }
 
   try {
+    if (completion->parsed()) {
+      out << CompletionScript(app, shell);
+      return 0;
+    }
+    ResolveOutput(&common);
     if (forecasts->parsed()) return RunForecasts(common, io);
     if (load->parsed()) return RunLoad(common, load_id, reload, io);
     if (plan->parsed()) return RunPlan(common, plan_flags, io);

@@ -1,5 +1,7 @@
 #include "client/client_flags.h"
 
+#include <chrono>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -12,13 +14,15 @@ namespace {
 
 namespace v1 = zermelo::v1;
 
-// Parses `args` as the plan subcommand's flags (CLI11 wants them reversed).
+// Parses `args` as the plan subcommand's flags (CLI11 wants them reversed); without --forecast,
+// the flags name the analytic jet.
 PlanFlags ParsePlan(std::vector<std::string> args) {
   CLI::App app;
   PlanFlags flags;
   AddPlanFlags(&app, &flags);
   std::vector<std::string> reversed(args.rbegin(), args.rend());
   app.parse(reversed);
+  if (app.count("--forecast") == 0) flags.forecast = "jet";
   return flags;
 }
 
@@ -160,7 +164,7 @@ TEST(MissionFlagsTest, GoalsFileTextGoesToGoalsGoto) {
   EXPECT_EQ(request.goals_goto().file_name(), "goto_l90.ma");
   EXPECT_EQ(request.goals_goto().text(), "behavior_name=goto_list\n");
   EXPECT_NE(UsageMessage([] {
-              (void)ReadGoalsFile("/nonexistent/goto_l90.ma");
+              (void)ReadGoalsFile("/nonexistent/goto_l90.ma", std::cin);
             }).find("--goals-file: cannot read"),
             std::string::npos);
 }
@@ -172,7 +176,8 @@ TEST(MissionFlagsTest, BadInputNamesTheFlag) {
   };
   const FieldKind geo = FieldKind::kGridded;
   EXPECT_EQ(message({"--start", "-124.5;48", "--goal", "1,1"}, geo),
-            "--start: '-124.5;48' is not LON,LAT");
+            "--start: '-124.5;48' is not LON,LAT (decimal degrees, DDMM as in goto files, or "
+            "4800.000N,12500.000W)");
   EXPECT_EQ(message({"--start", "0,0", "--goal", "1,nan"}, geo),
             "--goal[0]: 'nan' is not a finite number (latitude, degrees)");
   EXPECT_EQ(message({"--start", "0,95", "--goal", "1,1"}, geo),
@@ -211,6 +216,36 @@ TEST(MissionFlagsTest, NegativeLongitudeIsAValueNotAFlag) {
   EXPECT_EQ(flags.start, "-124.5,48.25");
   ASSERT_EQ(flags.goals.size(), 1U);
   EXPECT_EQ(flags.goals[0], "-124,48");
+}
+
+TEST(MissionFlagsTest, DdmmPositionsAreGeographicAndNowIsTheClock) {
+  const v1::Position goto_form =
+      ParsePosition("--goal", "-12500.000,4800.000", FieldKind::kUnknown);
+  ASSERT_TRUE(goto_form.has_geo());
+  EXPECT_DOUBLE_EQ(goto_form.geo().lon_deg(), -125.0);
+  EXPECT_DOUBLE_EQ(goto_form.geo().lat_deg(), 48.0);
+  const v1::Position lettered =
+      ParsePosition("--start", "4800.000N,12500.000W", FieldKind::kGridded);
+  EXPECT_DOUBLE_EQ(lettered.geo().lon_deg(), -125.0);
+  EXPECT_DOUBLE_EQ(lettered.geo().lat_deg(), 48.0);
+  // An analytic field's frame has no DDMM: numbers stay X,Y.
+  EXPECT_TRUE(ParsePosition("--start", "1200,4800", FieldKind::kAnalytic).has_frame());
+
+  const auto seconds_now = [] {
+    return std::chrono::duration_cast<std::chrono::seconds>(
+               std::chrono::system_clock::now().time_since_epoch())
+        .count();
+  };
+  const std::int64_t before = seconds_now();
+  const v1::Time now = ParseTime("--depart", "now", FieldKind::kGridded);
+  const std::int64_t after = seconds_now();
+  ASSERT_TRUE(now.has_utc());
+  EXPECT_GE(now.utc().seconds(), before);
+  EXPECT_LE(now.utc().seconds(), after);
+  EXPECT_NE(UsageMessage([] {
+              (void)ParseTime("--depart", "now", FieldKind::kAnalytic);
+            }).find("'now' is for forecasts in UTC"),
+            std::string::npos);
 }
 
 TEST(DepartureFlagsTest, WindowAndStep) {
@@ -259,6 +294,7 @@ TEST(SampleFlagsTest, PointsAndLattice) {
   EXPECT_TRUE(request.time().has_utc());
 
   SampleFlags lattice;
+  lattice.forecast = "wcofs";
   lattice.grid = "-125,-124,48,49,3";
   const v1::SampleCurrentsRequest grid = BuildSampleRequest(lattice, FieldKind::kGridded);
   ASSERT_EQ(grid.points_size(), 9);
@@ -267,7 +303,14 @@ TEST(SampleFlagsTest, PointsAndLattice) {
   EXPECT_DOUBLE_EQ(grid.points(4).geo().lon_deg(), -124.5);
 
   SampleFlags neither;
+  neither.forecast = "wcofs";
   EXPECT_NE(UsageMessage([&] { (void)BuildSampleRequest(neither, FieldKind::kGridded); }), "");
+  SampleFlags unnamed;
+  unnamed.points = "-124.5,48.25";
+  EXPECT_EQ(UsageMessage([&] {
+              (void)BuildSampleRequest(unnamed, FieldKind::kUnknown);
+            }).rfind("--forecast: required", 0),
+            0U);
 }
 
 TEST(TimeoutFlagTest, DurationsZeroAndDefault) {

@@ -389,13 +389,62 @@ TEST_F(CommandsTest, PlanShowsProgressThenTheTableAndWritesTheFiles) {
   EXPECT_EQ(planner_.list_calls(), 1);
 }
 
+TEST_F(CommandsTest, DashIsStandardInputAndOutput) {
+  planner_.Answer({ResultEvent(ReachedResult())}, {}, grpc::Status::OK, false);
+  std::istringstream in(
+      "behavior_name=goto_list\n<start:b_arg>\nb_arg: num_waypoints(nodim) 1\n"
+      "<end:b_arg>\n<start:waypoints>\n-12400 4815\n<end:waypoints>\n");
+  std::ostringstream out;
+  std::ostringstream err;
+  const int code = RunZermelo({"plan", "--server", server_address_, "--forecast", "wcofs",
+                               "--start", "-124.5,48.25", "--goals-file", "-", "--geojson", "-"},
+                              in, out, err, false);
+  EXPECT_EQ(code, 0) << err.str();
+  const v1::MissionRequest mission = planner_.last_mission();
+  EXPECT_EQ(mission.goals_goto().file_name(), "stdin");
+  EXPECT_NE(mission.goals_goto().text().find("-12400 4815"), std::string::npos);
+  // Standard output holds the file alone; the plan goes to stderr.
+  std::string geojson;
+  const v1::PlanResult reached = ReachedResult();
+  for (const v1::ExportedFile& file : reached.exports()) {
+    if (file.format() == v1::EXPORT_FORMAT_GEOJSON) geojson = file.content();
+  }
+  ASSERT_FALSE(geojson.empty());
+  EXPECT_EQ(out.str(), geojson);
+  EXPECT_NE(err.str().find("ETA 2024-10-29T10:30:00Z"), std::string::npos);
+  EXPECT_NE(err.str().find("wrote standard output"), std::string::npos);
+}
+
+TEST_F(CommandsTest, StandardOutputHasOneTaker) {
+  std::vector<std::string> two = GeoPlanFlags();
+  two.insert(two.end(), {"--geojson", "-", "--kml", "-"});
+  const CliRun both = Zermelo("plan", two);
+  EXPECT_EQ(both.exit_code, 2);
+  EXPECT_EQ(both.err,
+            "zermelo: --kml: standard output (-) is --geojson's already; give a file name\n");
+  std::vector<std::string> json = GeoPlanFlags();
+  json.insert(json.end(), {"-o", "-", "--json"});
+  const CliRun with_json = Zermelo("plan", json);
+  EXPECT_EQ(with_json.exit_code, 2);
+  EXPECT_EQ(with_json.err, "zermelo: --json: standard output is -o's file (-o -)\n");
+  std::istringstream nothing;
+  std::ostringstream out;
+  std::ostringstream err;
+  EXPECT_EQ(RunZermelo({"plan", "--server", server_address_, "--forecast", "wcofs", "--start",
+                        "-124.5,48.25", "--goals-file", "-"},
+                       nothing, out, err, false),
+            2);
+  EXPECT_EQ(err.str(), "zermelo: --goals-file: standard input is empty\n");
+  EXPECT_EQ(planner_.list_calls(), 0);
+}
+
 TEST_F(CommandsTest, AnalyticForecastSendsFramePositionsAndFieldTimes) {
   v1::PlanResult result;
   result.set_outcome(v1::OUTCOME_UNREACHABLE);
   result.set_reason("no route before the field's end");
   planner_.Answer({ResultEvent(result)}, {}, grpc::Status::OK, false);
-  const CliRun run =
-      Zermelo("plan", {"--start", "1.2,-2", "--goal", "8.8,2", "--depart", "0", "--speed", "1"});
+  const CliRun run = Zermelo("plan", {"--forecast", "jet", "--start", "1.2,-2", "--goal", "8.8,2",
+                                      "--depart", "0", "--speed", "1"});
   const v1::MissionRequest mission = planner_.last_mission();
   EXPECT_EQ(mission.forecast_id(), "jet");
   EXPECT_TRUE(mission.start().has_frame());
@@ -499,18 +548,84 @@ TEST_F(CommandsTest, UnknownForecastListsTheIdsAndPlansNothing) {
   EXPECT_EQ(planner_.plan_calls(), 0);
 }
 
+TEST_F(CommandsTest, OutputTableJsonOrCsv) {
+  planner_.Answer({ResultEvent(ReachedResult())}, {}, grpc::Status::OK, false);
+  const CliRun csv = Zermelo("plan", [&] {
+    std::vector<std::string> flags = GeoPlanFlags();
+    flags.insert(flags.end(), {"--output", "csv", "--quiet"});
+    return flags;
+  }());
+  EXPECT_EQ(csv.exit_code, 0);
+  EXPECT_EQ(csv.out.rfind("#,lon,lat,lon DDMM,lat DDMM,arrival (UTC),", 0), 0U) << csv.out;
+  EXPECT_NE(csv.out.find("\n0,-124.50000,48.25000,"), std::string::npos) << csv.out;
+  const CliRun forecasts = Zermelo("forecasts", {"--output", "csv"});
+  EXPECT_EQ(forecasts.out.rfind("id,kind,loaded,", 0), 0U) << forecasts.out;
+  EXPECT_EQ(forecasts.out.find("cache "), std::string::npos);  // rows only
+  const CliRun json = Zermelo("forecasts", {"--output", "json"});
+  const CliRun alias = Zermelo("forecasts", {"--json"});
+  EXPECT_EQ(json.out, alias.out);
+  EXPECT_EQ(nlohmann::json::parse(json.out)["forecasts"][0]["id"], "jet");
+  const CliRun table = Zermelo("forecasts", {"--output", "table"});
+  EXPECT_NE(table.out.find("cache "), std::string::npos);
+
+  const CliRun unknown = Zermelo("forecasts", {"--output", "xml"});
+  EXPECT_EQ(unknown.exit_code, 2);
+  EXPECT_EQ(unknown.err, "zermelo: --output: 'xml' is not one of table, json, csv\n");
+  const CliRun both = Zermelo("forecasts", {"--output", "csv", "--json"});
+  EXPECT_EQ(both.exit_code, 2);
+  EXPECT_EQ(both.err, "zermelo: --json: contradicts --output csv (--json is --output json)\n");
+  const CliRun load = Zermelo("load", {"wcofs", "--output", "csv"});
+  EXPECT_EQ(load.exit_code, 2);
+  EXPECT_EQ(load.err, "zermelo: --output: csv has no rows for load; use table or json\n");
+}
+
+TEST_F(CommandsTest, NoForecastIsAssumed) {
+  // A geographic start with no --forecast: the jet's frame would take it as X,Y.
+  const CliRun plan = Zermelo("plan", {"--start", "-124.5,48.25", "--goal", "-124,48.25"});
+  EXPECT_EQ(plan.exit_code, 2);
+  EXPECT_EQ(plan.err.rfind("zermelo: --forecast: required: name the forecast", 0), 0U) << plan.err;
+  const CliRun sample = Zermelo("sample", {"--points", "-124.5,48.25"});
+  EXPECT_EQ(sample.exit_code, 2);
+  EXPECT_EQ(sample.err.rfind("zermelo: --forecast: required", 0), 0U) << sample.err;
+  const CliRun departure =
+      Zermelo("departure", {"--start", "4815.000N,12430.000W", "--goal", "-124,48", "--window",
+                            "2024-10-29T00:00:00Z,2024-10-29T06:00:00Z", "--step", "1h"});
+  EXPECT_EQ(departure.exit_code, 2);
+  EXPECT_EQ(departure.err.rfind("zermelo: --forecast: required", 0), 0U) << departure.err;
+  EXPECT_EQ(planner_.list_calls(), 0);
+}
+
 TEST_F(CommandsTest, BadInputIsRefusedBeforeAnyCall) {
-  const CliRun nan = Zermelo("plan", {"--start", "0,0", "--goal", "1,nan"});
+  const CliRun nan = Zermelo("plan", {"--forecast", "jet", "--start", "0,0", "--goal", "1,nan"});
   EXPECT_EQ(nan.exit_code, 2);
   EXPECT_NE(nan.err.find("--goal[0]: 'nan' is not a finite number"), std::string::npos);
-  const CliRun time = Zermelo("plan", {"--start", "0,0", "--goal", "1,1", "--depart", "noon"});
+  const CliRun time =
+      Zermelo("plan", {"--forecast", "jet", "--start", "0,0", "--goal", "1,1", "--depart", "noon"});
   EXPECT_EQ(time.exit_code, 2);
   EXPECT_NE(time.err.find("--depart: 'noon'"), std::string::npos);
-  const CliRun flag = Zermelo("plan", {"--start", "0,0", "--goal", "1,1", "--sectors", "4"});
+  const CliRun flag =
+      Zermelo("plan", {"--forecast", "jet", "--start", "0,0", "--goal", "1,1", "--sectors", "4"});
   EXPECT_EQ(flag.exit_code, 2);
   EXPECT_NE(flag.err.find("--sectors"), std::string::npos);
   EXPECT_EQ(planner_.list_calls(), 0);
   EXPECT_EQ(planner_.plan_calls(), 0);
+}
+
+TEST_F(CommandsTest, CommonFlagsGoBeforeOrAfterTheCommand) {
+  std::ostringstream out;
+  std::ostringstream err;
+  EXPECT_EQ(RunZermelo({"--server", server_address_, "--json", "health"}, out, err, false), 0);
+  EXPECT_NE(out.str().find("\"status\": \"SERVING\""), std::string::npos) << out.str();
+  const CliRun after = Zermelo("health", {"--json"});
+  EXPECT_EQ(after.exit_code, 0);
+  EXPECT_EQ(after.out, out.str());
+}
+
+TEST_F(CommandsTest, AMistypedFlagIsOneLineWithTheNearestName) {
+  const CliRun run = Zermelo("plan", {"--forcast", "jet", "--start", "0,0", "--goal", "1,1"});
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_EQ(run.err, "zermelo: plan: unknown flag --forcast (did you mean --forecast?)\n");
+  EXPECT_EQ(planner_.list_calls(), 0);
 }
 
 // The fake server over TLS, with a certificate for "localhost" made for the test.
@@ -760,6 +875,21 @@ TEST(CommandsNoServerTest, HelpExplainsFlagsAndExitCodes) {
   EXPECT_NE(out.str().find("m/s"), std::string::npos);
   EXPECT_NE(out.str().find("4  no feasible route"), std::string::npos);
   std::ostringstream none;
+  // Numeric flags show their type and unit, not CLI11's TEXT.
+  for (const std::string command : {"plan", "departure", "sample"}) {
+    std::ostringstream help;
+    EXPECT_EQ(RunZermelo({command, "--help"}, help, err, false), 0);
+    for (const std::string flag :
+         {"--speed", "--dive-to", "--climb-to", "--grid-m", "--corridor-m", "--sample-grid-m",
+          "--depth", "--sectors", "--refine-waypoints", "--timeout", "--step", "--depart"}) {
+      EXPECT_EQ(help.str().find(flag + " TEXT"), std::string::npos) << command << " " << flag;
+    }
+    if (command != "sample") {
+      EXPECT_NE(help.str().find("--speed FLOAT (m/s)"), std::string::npos);
+      EXPECT_NE(help.str().find("--grid-m FLOAT (m)"), std::string::npos);
+      EXPECT_NE(help.str().find("--sectors INT"), std::string::npos);
+    }
+  }
   EXPECT_EQ(RunZermelo({}, none, err, false), 2);
 }
 
