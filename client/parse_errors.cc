@@ -79,7 +79,7 @@ std::optional<std::string> NearestName(std::string_view typed,
 }
 
 std::string ParseErrorLine(const CLI::App& app, const CLI::ParseError& error) {
-  const std::string program = app.get_name();
+  const std::string& program = app.get_name();
   const std::vector<CLI::App*> parsed = app.get_subcommands();
   const CLI::App* command = parsed.empty() ? &app : parsed.back();
   const std::string where = program + ": " + (parsed.empty() ? "" : command->get_name() + ": ");
