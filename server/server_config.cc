@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
@@ -11,6 +12,7 @@
 #include <limits>
 #include <memory>
 #include <sstream>
+#include <system_error>
 #include <thread>
 #include <tuple>
 #include <utility>
@@ -137,7 +139,7 @@ std::optional<std::size_t> ParseByteSize(std::string_view text) {
   while (digits < text.size() && std::isdigit(static_cast<unsigned char>(text[digits])) != 0) {
     ++digits;
   }
-  if (digits == 0 || digits > 19) return std::nullopt;
+  if (digits == 0) return std::nullopt;
   const std::string suffix = Lower(text.substr(digits));
   int shift = 0;
   if (suffix.empty() || suffix == "b") {
@@ -151,7 +153,11 @@ std::optional<std::size_t> ParseByteSize(std::string_view text) {
     }
     shift = 10 * static_cast<int>(at + 1);
   }
-  const std::uint64_t value = std::stoull(std::string(text.substr(0, digits)));
+  // Every count up to 2^64 - 1 (20 digits), so that any size it returns reads back as bytes.
+  std::uint64_t value = 0;
+  const char* const end = text.data() + digits;
+  const std::from_chars_result read = std::from_chars(text.data(), end, value);
+  if (read.ec != std::errc() || read.ptr != end) return std::nullopt;  // past 2^64 - 1
   if (value > (std::numeric_limits<std::size_t>::max() >> shift)) return std::nullopt;
   return static_cast<std::size_t>(value) << shift;
 }

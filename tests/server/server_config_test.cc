@@ -5,6 +5,7 @@
 #include <cstdlib>  // setenv, unsetenv (POSIX)
 #include <filesystem>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -174,9 +175,17 @@ TEST(ServerConfigTest, ByteSizes) {
   EXPECT_EQ(ParseByteSize("64KiB"), std::size_t{64} << 10);
   EXPECT_EQ(ParseByteSize("2TB"), std::size_t{2} << 40);
   EXPECT_EQ(ParseByteSize("100B"), std::size_t{100});
-  for (const char* bad : {"", "G", "4X", "4 G", "-1", "1.5G", "4GG", "17179869184T"}) {
+  for (const char* bad : {"", "G", "4X", "4 G", "-1", "1.5G", "4GG", "17179869184T",
+                          "18446744073709551616", "99999999999999999999999"}) {
     EXPECT_FALSE(ParseByteSize(bad).has_value()) << bad;
   }
+  // Every size it gives reads back from its own digits (the fuzzer's "9999999999g" did not: 20
+  // digits of bytes were refused).
+  EXPECT_EQ(ParseByteSize("18446744073709551615"), std::numeric_limits<std::size_t>::max());
+  const std::optional<std::size_t> large = ParseByteSize("9999999999g");
+  ASSERT_TRUE(large.has_value());
+  EXPECT_EQ(*large, std::size_t{9999999999} << 30);
+  EXPECT_EQ(ParseByteSize(std::to_string(*large)), large);
 }
 
 TEST(ServerConfigTest, EnvironmentFillsWhatFlagsLeaveOut) {
