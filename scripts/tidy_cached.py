@@ -2,7 +2,8 @@
 """clang-tidy over translation units, re-linting only those whose inputs changed.
 
 Every unit is linted in two passes (make_passes: clang-tidy 22 for the AST checks, 14 for the
-static analyzer), each with .clang-tidy and its own added arguments. A pass's result (clang-tidy's
+static analyzer, shallow on tests: SHALLOW_ANALYSIS_DIRS), each with .clang-tidy and its own
+added arguments. A pass's result (clang-tidy's
 output and exit code) is stored under a key that hashes everything the result depends on:
   - the pass: `clang-tidy --version`, the bytes of the binary it resolves to, and its arguments;
   - the configuration: every tracked .clang-tidy file, and .clang-format (FormatStyle: file);
@@ -172,7 +173,17 @@ class Pass:
                     "\0".join(arguments).encode())
 
 
-def make_passes(args, base_key: bytes) -> list[Pass]:
+# Test and fuzz sources are analysed in the analyzer's shallow mode. In its deep mode the analyzer
+# inlines gtest's assertion templates (value printing, std::string, streams) into every TEST body;
+# paths die in their loops (max-loop) and the budget of 225 000 nodes per function is spent there,
+# so the test's own statements after the first few EXPECTs go unchecked.
+# tests/scripts/analyzer_seeded_bugs_test.py holds both modes to the bugs they must find.
+SHALLOW_ANALYSIS_DIRS = ("tests/", "fuzz/")
+SHALLOW_ANALYSIS = ["--extra-arg=-Xclang", "--extra-arg=-analyzer-config",
+                    "--extra-arg=-Xclang", "--extra-arg=mode=shallow"]
+
+
+def make_passes(args, base_key: bytes) -> dict[str, Pass]:
     """.clang-tidy's checks in two runs, each by the release that does its part fastest.
 
     clang-tidy 22 no longer matches its AST checks inside system headers (gRPC, protobuf, gtest,
@@ -182,12 +193,22 @@ def make_passes(args, base_key: bytes) -> list[Pass]:
     headers; our code's deprecations are errors in the gcc build already.
     """
     if args.single:
-        return [Pass("all", args.clang_tidy, [], base_key)]
-    return [Pass("checks", args.clang_tidy, ["--checks=-clang-analyzer-*",
-                                              "--extra-arg=-Wno-deprecated-declarations"],
-                 base_key),
-            Pass("analyzer", args.clang_tidy_analyzer, ["--checks=-*,clang-analyzer-*"],
-                 base_key)]
+        return {"all": Pass("all", args.clang_tidy, [], base_key)}
+    analyzer = ["--checks=-*,clang-analyzer-*"]
+    return {"checks": Pass("checks", args.clang_tidy, ["--checks=-clang-analyzer-*",
+                                                       "--extra-arg=-Wno-deprecated-declarations"],
+                           base_key),
+            "analyzer": Pass("analyzer", args.clang_tidy_analyzer, analyzer, base_key),
+            "analyzer-shallow": Pass("analyzer-shallow", args.clang_tidy_analyzer,
+                                     analyzer + SHALLOW_ANALYSIS, base_key)}
+
+
+def passes_for(relative_source: str, passes: dict[str, Pass]) -> list[Pass]:
+    """The passes one translation unit gets: every check once, the analyzer in its mode."""
+    if "all" in passes:
+        return [passes["all"]]
+    shallow = relative_source.startswith(SHALLOW_ANALYSIS_DIRS)
+    return [passes["checks"], passes["analyzer-shallow" if shallow else "analyzer"]]
 
 
 def lint(source, entry, args, root, passes, cache):
@@ -205,7 +226,7 @@ def lint(source, entry, args, root, passes, cache):
     returncode = 0
     outputs = []
     runs = []
-    for tidy_pass in passes:
+    for tidy_pass in passes_for(os.path.relpath(source, root), passes):
         key = sha256(tidy_pass.key + b"\0" + unit_key) if unit_key is not None else None
         stored = cache.load(key) if key is not None else None
         if stored is not None:
@@ -293,8 +314,10 @@ def main() -> int:
         print(f"== {os.path.relpath(source, root)}")
         print(output.rstrip())
     if args.slowest and timings:
-        for tidy_pass in passes:
+        for tidy_pass in passes.values():
             spent = sum(t for t, name, _ in timings if name == tidy_pass.name)
+            if not spent:
+                continue
             print(f"tidy: {spent:.0f} s of clang-tidy in the {tidy_pass.name} pass "
                   f"({tidy_pass.clang_tidy})")
         print(f"tidy: {sum(t for t, _, _ in timings):.0f} s of clang-tidy in all; the slowest:")
@@ -303,7 +326,7 @@ def main() -> int:
     total = len(args.files)
     print(f"tidy: {total} translation units, {total - len(failed)} clean, {len(failed)} with "
           f"findings; cache {args.mode}: {hits} hits, {runs - hits} misses "
-          f"({100.0 * hits / max(1, runs):.0f} % hit rate; {len(passes)} passes per unit)")
+          f"({100.0 * hits / max(1, runs):.0f} % hit rate; {runs // max(1, total)} passes per unit)")
     return 1 if failed else 0
 
 

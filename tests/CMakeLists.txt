@@ -221,6 +221,10 @@ add_test(NAME include_layers
 add_test(NAME tidy_cache
   COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/tidy_cached_test.py
     ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/tidy_cache)
+# The static analyzer's mode for tests/ against planted bugs (scripts/tidy_cached.py).
+add_test(NAME analyzer_modes
+  COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/scripts/analyzer_modes_test.py
+    ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/analyzer_modes)
 
 add_subdirectory(bench)
 add_subdirectory(plan)
