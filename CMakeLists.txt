@@ -63,6 +63,7 @@ target_compile_definitions(zermelo_version INTERFACE ZERMELO_VERSION="${PROJECT_
 add_subdirectory(core)
 add_subdirectory(plan)
 add_subdirectory(proto)
+add_subdirectory(api)
 add_subdirectory(rpc)
 add_subdirectory(server)
 add_subdirectory(client)

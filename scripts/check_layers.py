@@ -32,14 +32,16 @@ LAYERS = {
     "core/mission": ["core/route", "core/formats", "core/departure"],
     "proto": [],
     "rpc": [],
+    # The mission's proto <-> core conversions: messages only (no gRPC; "proto" is both).
+    "api": ["core/mission", "proto"],
     "plan": ["core/mission"],
-    "server": ["core/mission", "proto", "rpc"],
+    "server": ["api", "rpc"],
     # The CLI speaks to the server only: of core, just the three small libraries it links.
     "client": ["proto", "rpc", "core/common/safe_text.h", "core/common/format.h",
                "core/formats/webb_ddmm.h"],
 }
 # Folders whose sources are checked (tests/, fuzz/ and the benchmarks may include any layer).
-CHECKED_TOP = ["core", "plan", "server", "client", "rpc"]
+CHECKED_TOP = ["core", "api", "plan", "server", "client", "rpc"]
 # Include prefixes of generated code, and the layer they belong to.
 GENERATED = {"zermelo/": "proto", "grpc/": "proto"}
 

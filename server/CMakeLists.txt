@@ -1,5 +1,5 @@
 # zermelo_server_lib: the server's pieces (forecast catalog and cache, work queue, configuration,
-# authentication, and the service), linked by zermelo-server and server_test. Sources sorted, one
+# authentication, the service, and its side of api/'s conversions), linked by zermelo-server and server_test. Sources sorted, one
 # per line.
 add_library(zermelo_server_lib STATIC
   auth.cc
@@ -17,7 +17,6 @@ add_library(zermelo_server_lib STATIC
   prometheus_metrics.cc
   request_conversion.cc
   request_id.cc
-  result_conversion.cc
   server_config.cc
   signal_watcher.cc
   status_mapping.cc
@@ -29,7 +28,7 @@ add_library(zermelo::server ALIAS zermelo_server_lib)
 # OpenSSL (libssl-dev, which libgrpc-dev pulls in) reads the TLS files at start (tls_files.cc).
 find_package(OpenSSL REQUIRED)
 target_link_libraries(zermelo_server_lib
-  PUBLIC zermelo::core zermelo::proto gRPC::grpc++ CLI11::CLI11 spdlog::spdlog prometheus-cpp::core
+  PUBLIC zermelo::api zermelo::core zermelo::proto gRPC::grpc++ CLI11::CLI11 spdlog::spdlog prometheus-cpp::core
   PRIVATE zermelo::rpc zermelo_version zermelo_warnings OpenSSL::Crypto prometheus-cpp::pull nlohmann_json::nlohmann_json)
 
 add_executable(zermelo-server main.cc)

@@ -211,8 +211,13 @@ target_link_libraries(zermelo_test_pem PUBLIC OpenSSL::Crypto PRIVATE zermelo_wa
 add_test(NAME core_has_no_grpc
   COMMAND sh -c "! grep -rEn '#include *[<\"](grpc|grpcpp|google/protobuf)' '${PROJECT_SOURCE_DIR}/core'")
 
-# The layers (README.md, "Structure"): every #include of core/, plan/, server/, client/ and rpc/
-# against the allowed-include table of scripts/check_layers.py; a header from a layer above fails.
+# api/ (the conversions zermelo-plan shares with the server) links protobuf's messages, never gRPC.
+add_test(NAME api_has_no_grpc
+  COMMAND sh -c "! grep -rEn '#include *[<\"](grpc|grpcpp)|grpc\\.pb\\.h' '${PROJECT_SOURCE_DIR}/api'")
+
+# The layers (README.md, "Structure"): every #include of core/, api/, plan/, server/, client/ and
+# rpc/ against the allowed-include table of scripts/check_layers.py; a header from a layer above
+# fails.
 find_program(DEBIAN_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
 add_test(NAME include_layers
   COMMAND ${DEBIAN_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/check_layers.py ${PROJECT_SOURCE_DIR})

@@ -1,4 +1,4 @@
-#include "server/result_conversion.h"
+#include "api/result_conversion.h"
 
 #include <algorithm>
 #include <cmath>
@@ -9,6 +9,7 @@
 
 #include <google/protobuf/util/time_util.h>
 
+#include "api/request_conversion.h"
 #include "core/formats/csv.h"
 #include "core/formats/geojson.h"
 #include "core/formats/gpx.h"
@@ -16,9 +17,8 @@
 #include "core/formats/seaglider_targets.h"
 #include "core/formats/slocum_goto.h"
 #include "core/mission/mission_map.h"
-#include "server/request_conversion.h"
 
-namespace zermelo::server {
+namespace zermelo::api {
 namespace {
 
 void SetPosition(const core::PlanWaypoint& w, bool analytic, v1::Position* out) {
@@ -271,4 +271,4 @@ void ToProtoDeparture(const core::DepartureResult& departure, bool analytic,
   out->set_samples_planned(departure.samples_planned);
 }
 
-}  // namespace zermelo::server
+}  // namespace zermelo::api
