@@ -1,7 +1,7 @@
 # The thin CLI over the gRPC stub. It depends on the API (zermelo_proto) and never on core/:
 # the client_has_no_core ctest (tests/CMakeLists.txt) greps client/ for core includes. The
 # exceptions are core/common/safe_text.h, whose small library (not core) escapes server text,
-# format.h and formats/webb_ddmm.h (positions typed in DDMM), each its own small library too.
+# and format.h, its own small library too. The mission flags are mission_cli's (zermelo-plan's too).
 add_library(zermelo_client_lib STATIC
   channel.cc
   client_flags.cc
@@ -15,20 +15,18 @@ add_library(zermelo_client_lib STATIC
   output_files.cc
   parse_errors.cc
   plan_table.cc
-  position_text.cc
   progress_bar.cc
   request_id.cc
   server_target.cc
   service_config.cc
   stream_retry.cc
   text_table.cc
-  time_text.cc
   unreachable_status.cc)
 add_library(zermelo::client_lib ALIAS zermelo_client_lib)
 target_include_directories(zermelo_client_lib PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(zermelo_client_lib
-  PUBLIC zermelo_proto gRPC::grpc++ CLI11::CLI11 nlohmann_json::nlohmann_json
-  PRIVATE zermelo::safe_text zermelo::format zermelo::webb_ddmm zermelo::rpc zermelo_version
+  PUBLIC zermelo::mission_cli zermelo_proto gRPC::grpc++ CLI11::CLI11 nlohmann_json::nlohmann_json
+  PRIVATE zermelo::safe_text zermelo::format zermelo::rpc zermelo_version
     zermelo_warnings)
 
 add_executable(zermelo main.cc)

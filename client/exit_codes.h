@@ -19,6 +19,7 @@
 
 #include <grpcpp/support/status.h>
 
+#include "mission_cli/usage_error.h"
 #include "zermelo/v1/mission.pb.h"
 
 namespace zermelo::client {
@@ -51,9 +52,6 @@ std::string FormatRpcError(std::string_view call, const grpc::Status& status,
                            std::string_view server, std::string_view request_id = {});
 
 // Bad input found by the client before any call (exit code 2); the message names the flag.
-class UsageError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+using mission_cli::UsageError;
 
 }  // namespace zermelo::client

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <fstream>
 #include <stdexcept>
-#include <tuple>
 #include <utility>
 
 #include "client/exit_codes.h"
@@ -13,29 +12,6 @@ namespace zermelo::client {
 namespace {
 
 namespace v1 = zermelo::v1;
-
-struct Target {
-  v1::ExportFormat format;
-  std::string flag;
-  std::string path;
-};
-
-// One for each set flag.
-std::vector<Target> Targets(const OutputFlags& outputs) {
-  std::vector<Target> targets;
-  const std::vector<std::tuple<v1::ExportFormat, const char*, const std::string*>> all = {
-      {v1::EXPORT_FORMAT_SLOCUM_GOTO, "-o", &outputs.goto_file},
-      {v1::EXPORT_FORMAT_GEOJSON, "--geojson", &outputs.geojson},
-      {v1::EXPORT_FORMAT_KML, "--kml", &outputs.kml},
-      {v1::EXPORT_FORMAT_GPX, "--gpx", &outputs.gpx},
-      {v1::EXPORT_FORMAT_CSV, "--csv", &outputs.csv},
-      {v1::EXPORT_FORMAT_SEAGLIDER_TARGETS, "--targets", &outputs.targets},
-      {v1::EXPORT_FORMAT_SVG, "--svg", &outputs.svg}};
-  for (const auto& [format, flag, path] : all) {
-    if (!path->empty()) targets.push_back({format, flag, *path});
-  }
-  return targets;
-}
 
 void WriteFile(const std::string& path, const std::string& content) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
@@ -52,20 +28,15 @@ std::string Directory(const std::string& path) {
 
 }  // namespace
 
-std::vector<v1::ExportFormat> RequestedExports(const OutputFlags& outputs) {
-  std::vector<v1::ExportFormat> formats;
-  for (const Target& target : Targets(outputs)) formats.push_back(target.format);
-  return formats;
-}
-
 bool WritesStandardOutput(const OutputFlags& outputs) {
-  return std::ranges::any_of(Targets(outputs),
-                             [](const Target& target) { return target.path == kStandardStream; });
+  return std::ranges::any_of(
+      mission_cli::ExportTargets(outputs),
+      [](const mission_cli::ExportTarget& target) { return target.path == kStandardStream; });
 }
 
 void CheckStandardOutput(const OutputFlags& outputs, const std::string& document_flag) {
   std::string taken;  // the flag that has standard output
-  for (const Target& target : Targets(outputs)) {
+  for (const mission_cli::ExportTarget& target : mission_cli::ExportTargets(outputs)) {
     if (target.path != kStandardStream) continue;
     if (!taken.empty()) {
       throw UsageError(target.flag + ": standard output (-) is " + taken +
@@ -81,7 +52,7 @@ void CheckStandardOutput(const OutputFlags& outputs, const std::string& document
 std::vector<std::string> WriteExports(const v1::PlanResult& result, const OutputFlags& outputs,
                                       std::ostream& standard_output) {
   std::vector<std::string> written;
-  for (const auto& [format, flag, path] : Targets(outputs)) {
+  for (const auto& [format, flag, path] : mission_cli::ExportTargets(outputs)) {
     std::vector<const v1::ExportedFile*> files;
     for (const v1::ExportedFile& file : result.exports()) {
       if (file.format() == format) files.push_back(&file);

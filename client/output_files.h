@@ -12,9 +12,8 @@
 
 namespace zermelo::client {
 
-// One export format per set output flag, in a fixed order (goto, GeoJSON, KML, GPX, CSV,
-// targets, SVG).
-std::vector<zermelo::v1::ExportFormat> RequestedExports(const OutputFlags& outputs);
+// One export format per set output flag (mission_cli/mission_flags.h).
+using mission_cli::RequestedExports;
 
 // Whether an output flag is "-" (standard output).
 bool WritesStandardOutput(const OutputFlags& outputs);

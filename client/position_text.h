@@ -1,24 +1,13 @@
-// Geographic positions as pilots type them: decimal degrees "LON,LAT" (-125.0,48.0), the Slocum
-// goto file's Webb DDMM "LON,LAT" (-12500.000,4800.000: a number with four or more digits before
-// its point is degrees * 100 + minutes; decimal degrees never have more than three), or DDMM with
-// hemisphere letters in either order (4800.000N,12500.000W). Pure functions, thread-safe.
+// The client's name for mission_cli/position_text.h (positions in decimal degrees or DDMM),
+// which zermelo-plan shares.
 #pragma once
 
-#include <string>
+#include "mission_cli/position_text.h"
 
 namespace zermelo::client {
 
-struct LonLat {
-  double lon_deg = 0.0;
-  double lat_deg = 0.0;
-};
-
-// The position `text` gives, in decimal degrees, checked to -180..180 and -90..90. Throws
-// UsageError naming `flag` and what is wrong ("--start: latitude 95 is outside -90..90 degrees").
-LonLat ParseLonLat(const std::string& flag, const std::string& text);
-
-// Whether `text` is written in DDMM (hemisphere letters, or four or more digits before a point),
-// which is always geographic.
-bool IsDdmmText(const std::string& text);
+using mission_cli::IsDdmmText;
+using mission_cli::LonLat;
+using mission_cli::ParseLonLat;
 
 }  // namespace zermelo::client

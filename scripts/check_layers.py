@@ -36,12 +36,13 @@ LAYERS = {
     "api": ["core/mission", "proto"],
     "plan": ["core/mission"],
     "server": ["api", "rpc"],
+    # The mission flags both CLIs take (flags -> zermelo.v1 messages): of core, DDMM positions only.
+    "mission_cli": ["proto", "core/formats/webb_ddmm.h"],
     # The CLI speaks to the server only: of core, just the three small libraries it links.
-    "client": ["proto", "rpc", "core/common/safe_text.h", "core/common/format.h",
-               "core/formats/webb_ddmm.h"],
+    "client": ["mission_cli", "rpc", "core/common/safe_text.h", "core/common/format.h"],
 }
 # Folders whose sources are checked (tests/, fuzz/ and the benchmarks may include any layer).
-CHECKED_TOP = ["core", "api", "plan", "server", "client", "rpc"]
+CHECKED_TOP = ["core", "api", "mission_cli", "plan", "server", "client", "rpc"]
 # Include prefixes of generated code, and the layer they belong to.
 GENERATED = {"zermelo/": "proto", "grpc/": "proto"}
 

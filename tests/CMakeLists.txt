@@ -211,13 +211,14 @@ target_link_libraries(zermelo_test_pem PUBLIC OpenSSL::Crypto PRIVATE zermelo_wa
 add_test(NAME core_has_no_grpc
   COMMAND sh -c "! grep -rEn '#include *[<\"](grpc|grpcpp|google/protobuf)' '${PROJECT_SOURCE_DIR}/core'")
 
-# api/ (the conversions zermelo-plan shares with the server) links protobuf's messages, never gRPC.
-add_test(NAME api_has_no_grpc
-  COMMAND sh -c "! grep -rEn '#include *[<\"](grpc|grpcpp)|grpc\\.pb\\.h' '${PROJECT_SOURCE_DIR}/api'")
+# api/ (the conversions zermelo-plan shares with the server) and mission_cli/ (the mission flags
+# both CLIs take) link protobuf's messages, never gRPC.
+add_test(NAME vocabulary_has_no_grpc
+  COMMAND sh -c "! grep -rEn '#include *[<\"](grpc|grpcpp)|grpc\\.pb\\.h' '${PROJECT_SOURCE_DIR}/api' '${PROJECT_SOURCE_DIR}/mission_cli'")
 
-# The layers (README.md, "Structure"): every #include of core/, api/, plan/, server/, client/ and
-# rpc/ against the allowed-include table of scripts/check_layers.py; a header from a layer above
-# fails.
+# The layers (README.md, "Structure"): every #include of core/, api/, mission_cli/, plan/,
+# server/, client/ and rpc/ against the allowed-include table of scripts/check_layers.py; a header
+# from a layer above fails.
 find_program(DEBIAN_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
 add_test(NAME include_layers
   COMMAND ${DEBIAN_PYTHON3} ${PROJECT_SOURCE_DIR}/scripts/check_layers.py ${PROJECT_SOURCE_DIR})
@@ -305,10 +306,10 @@ add_test(NAME cli_typed_flags_zermelo-server
     "-DSTDOUT_REGEX=--cache-bytes BYTES.*--max-deadline FLOAT \\(s\\)=600"
     -P ${CMAKE_CURRENT_SOURCE_DIR}/plan/check_cli.cmake)
 
-# The core headers the client may use: safe_text, format and webb_ddmm, each linked as its own
-# small library.
+# The core headers the client (and the mission flags it shares, mission_cli/) may use: safe_text,
+# format and webb_ddmm, each linked as its own small library.
 add_test(NAME client_has_no_core
-  COMMAND sh -c "! grep -rEn '#include *\"core/' '${PROJECT_SOURCE_DIR}/client' | grep -Ev '#include \"core/(common/safe_text|common/format|formats/webb_ddmm).h\"$'")
+  COMMAND sh -c "! grep -rEn '#include *\"core/' '${PROJECT_SOURCE_DIR}/client' '${PROJECT_SOURCE_DIR}/mission_cli' | grep -Ev '#include \"core/(common/safe_text|common/format|formats/webb_ddmm).h\"$'")
 
 # The helpers the server and the CLI share (rpc/).
 add_executable(rpc_test rpc/grpc_code_name_test.cc)

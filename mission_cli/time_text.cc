@@ -1,4 +1,4 @@
-#include "client/time_text.h"
+#include "mission_cli/time_text.h"
 
 #include <array>
 #include <charconv>
@@ -9,7 +9,7 @@
 
 #include <google/protobuf/util/time_util.h>
 
-namespace zermelo::client {
+namespace zermelo::mission_cli {
 namespace {
 
 std::string_view Trim(std::string_view text) {
@@ -118,4 +118,4 @@ std::string FormatFieldTime(double field_time) {
   return {buffer.data(), static_cast<std::size_t>(written)};
 }
 
-}  // namespace zermelo::client
+}  // namespace zermelo::mission_cli

@@ -1,15 +1,15 @@
-#include "client/position_text.h"
+#include "mission_cli/position_text.h"
 
 #include <cctype>
 #include <cmath>
 #include <optional>
 #include <vector>
 
-#include "client/exit_codes.h"
-#include "client/time_text.h"
 #include "core/formats/webb_ddmm.h"
+#include "mission_cli/time_text.h"
+#include "mission_cli/usage_error.h"
 
-namespace zermelo::client {
+namespace zermelo::mission_cli {
 namespace {
 
 std::string Quoted(const std::string& text) {
@@ -131,4 +131,4 @@ LonLat ParseLonLat(const std::string& flag, const std::string& text) {
   return position;
 }
 
-}  // namespace zermelo::client
+}  // namespace zermelo::mission_cli
