@@ -36,11 +36,12 @@ struct MissionForecast {
   bool analytic() const { return field != nullptr; }
 };
 
-// The limits a planner puts on one request (the server's come from ServerConfig).
+// The limits a planner puts on one request: these defaults are zermelo-server's (ServerConfig
+// starts from them; its flags change them) and zermelo-plan's.
 struct MissionLimits {
-  int max_goals = 0;
-  double max_grid_vertices = 0;  // per leg graph (core MissionRequest::max_vertices)
-  int max_departure_samples = 0;
+  int max_goals = 100;
+  double max_grid_vertices = 4.0e6;  // per leg graph (core MissionRequest::max_vertices)
+  int max_departure_samples = 2000;  // (window length / step) + 1
 };
 
 // A forecast id as a request gives it: INVALID_ARGUMENT naming `field` when it is longer than a

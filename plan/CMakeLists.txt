@@ -2,6 +2,7 @@
 # tests/plan can call them; main.cc only chooses between one plan and a batch of them.
 add_library(zermelo_plan_lib STATIC
   flag_parsing.cc
+  local_planner.cc
   forecast_options.cc
   forecast_output.cc
   mission_flags.cc
@@ -15,7 +16,7 @@ add_library(zermelo_plan_lib STATIC
   plan_writers.cc
 )
 target_link_libraries(zermelo_plan_lib
-  PUBLIC zermelo::core nlohmann_json::nlohmann_json
+  PUBLIC zermelo::api zermelo::core nlohmann_json::nlohmann_json
   PRIVATE CLI11::CLI11 zermelo_version zermelo_warnings)
 
 add_executable(zermelo-plan main.cc)

@@ -34,7 +34,7 @@ LAYERS = {
     "rpc": [],
     # The mission's proto <-> core conversions: messages only (no gRPC; "proto" is both).
     "api": ["core/mission", "proto"],
-    "plan": ["core/mission"],
+    "plan": ["api"],
     "server": ["api", "rpc"],
     # The mission flags both CLIs take (flags -> zermelo.v1 messages): of core, DDMM positions only.
     "mission_cli": ["proto", "core/formats/webb_ddmm.h"],

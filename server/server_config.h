@@ -12,6 +12,7 @@
 #include <string_view>
 #include <vector>
 
+#include "api/request_conversion.h"
 #include "core/common/status.h"
 #include "server/connection_settings.h"
 
@@ -24,9 +25,10 @@ struct ServerConfig {
   std::size_t cache_bytes = 4ULL << 30;    // flag accepts 512M, 4G, 1048576 (K/M/G/T are 1024^n)
   int pool_threads = 0;                    // 0 = core::UsableCpus() (cgroup CPU quota)
   int queue_size = 16;                     // jobs waiting beyond those running; 0 = none wait
-  double max_grid_vertices = 4.0e6;        // per leg graph (core MissionRequest::max_vertices)
-  int max_departure_samples = 2000;        // (window length / step) + 1
-  int max_goals = 100;
+  // A request's limits: api::MissionLimits's defaults, which zermelo-plan keeps too.
+  double max_grid_vertices = api::MissionLimits{}.max_grid_vertices;  // per leg graph
+  int max_departure_samples = api::MissionLimits{}.max_departure_samples;
+  int max_goals = api::MissionLimits{}.max_goals;
   int max_sample_points = 10000;
   double max_deadline_s = 600;     // cap on a call's deadline, also used when it has none; 1..86400
   double grace_period_s = 10;      // SIGTERM: time to finish work before cancelling it; 0..3600

@@ -13,6 +13,13 @@ target_link_libraries(plan_test PRIVATE
 gtest_discover_tests(plan_test TEST_PREFIX "plan_test." DISCOVERY_TIMEOUT 60)
 zermelo_probe_beside(plan_test)  # netCDF-4 loads need the probe program
 
+# zermelo-plan's engine against an in-process server: the same mission, the same plan.
+add_executable(plan_local_test local_planner_test.cc)
+target_link_libraries(plan_local_test PRIVATE
+  zermelo_plan_lib zermelo_server_lib zermelo_test_paths GTest::gtest_main zermelo_warnings)
+gtest_discover_tests(plan_local_test TEST_PREFIX "plan_local_test." DISCOVERY_TIMEOUT 60)
+zermelo_probe_beside(plan_local_test)
+
 # plan_cli(NAME RC ARGS [STDOUT regex] [STDERR regex]): run zermelo-plan with ARGS ('|'-separated).
 function(plan_cli name rc args)
   cmake_parse_arguments(PARSE_ARGV 3 CLI "" "STDOUT;STDERR" "")
