@@ -16,6 +16,13 @@ cmake --preset "$preset" >/dev/null
 cmake --build --preset "$preset" --target zermelo-server
 out="build/$preset/soak"
 # Sanitizer builds run 10 to 200 times slower: coarser graphs, longer hang guards.
-[[ "$preset" == asan ]] && export ZERMELO_SANITIZE=1
+# This run judges the target, health within 1 s throughout (the ctests only guard against a
+# check stuck behind a fault); under the sanitizers health's bound stays a 30 s hang guard.
+health_bound=(--health-bound 1)
+if [[ "$preset" == asan ]]; then
+  export ZERMELO_SANITIZE=1
+  health_bound=()
+fi
 exec /usr/bin/python3 tests/soak/soak.py --server "build/$preset/server/zermelo-server" \
-  --proto proto --out "$out" --forecast-dir ../shared/data/ocean --seconds "$seconds" "$@"
+  --proto proto --out "$out" --forecast-dir ../shared/data/ocean --seconds "$seconds" \
+  "${health_bound[@]}" "$@"

@@ -53,7 +53,7 @@ import soak  # noqa: E402 (the missions and their signatures)
 
 COARSE = soak.SANITIZED  # sanitizer builds: coarser graphs (soak.valid_mission)
 TIMEOUT_S = soak.CALL_TIMEOUT_S  # hang guard on each call
-HEALTH_S = soak.HEALTH_BOUND_S  # health's bound: 1 s, a hang guard under the sanitizers
+HEALTH_S = soak.HEALTH_BOUND_S  # health's guard (soak.py says why it is not 1 s)
 FAULT_S = 8.0      # how long each fault runs
 # Codes a failed load of a truncated or rewritten file may end with (a deleted file is exactly
 # NOT_FOUND: case_deleted): each names the file (NOT_FOUND, INVALID_ARGUMENT,

@@ -38,10 +38,13 @@ T_STAR_P1 = 8.518127515  # the jet benchmark's optimum from optimal control (DES
 # --coarse) run the server 10 to 200 times slower: coarser graphs and a longer hang guard.
 SANITIZED = os.environ.get("ZERMELO_SANITIZE") == "1"
 CALL_TIMEOUT_S = 300.0 if SANITIZED else 120.0  # hang guard on calls not about deadlines
-# Health within 1 s is judged in regular builds. Under the sanitizers, on a shared 2-core machine
-# (load average 25), one check of 1000 idle connections' server took 7.7 s: a hang guard there,
-# with a margin of four.
-HEALTH_BOUND_S = 30.0 if SANITIZED else 1.0
+# Health's bound in the ctests (soak_short, faults_*) is a guard that a machine's speed cannot
+# trip: 4 s, half a fault (faults.py's FAULT_S), so a check stuck behind a fault still fails,
+# where the target of 1 s is judged by the standalone soak (scripts/soak.sh passes
+# --health-bound 1) and the ctests print what they measured. A faults_idle_connections check took
+# 1.005 s while clang-tidy shared the 2 cores. Under the sanitizers, on a shared 2-core machine
+# (load average 25), one check of 1000 idle connections' server took 7.7 s: 30 s there.
+HEALTH_BOUND_S = 30.0 if SANITIZED else 4.0
 
 # ---- The valid requests, each with a reference answer computed before the load starts -------
 
