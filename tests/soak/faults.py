@@ -610,13 +610,18 @@ def truncated_during_load(args):
             "reference samples of RTOFS and plan through WCOFS")
     monitor = case.monitor()
     served_wrong, loads = [], []
-    end_at = time.monotonic() + 2 * FAULT_S
+
+    def outcomes_seen():  # both a failed and a successful reload of each file: the fault was real
+        return all(any(l[0] == fid and (l[1] == "OK") == ok for l in list(loads))
+                   for fid in fingerprints for ok in (True, False))
+    # Counted, not timed: on a slow machine the storm goes on until both outcomes were seen.
+    done = Until(2 * FAULT_S, loads, [], 4 if COARSE else 20, 0, outcomes_seen)
 
     def truncate_and_restore(i):
         name = files[i]
         size = os.path.getsize(case.path(name))
         rng = random.Random(i)
-        while time.monotonic() < end_at:
+        while not done():
             # RTOFS: inside its last record (time stays whole, velocities go); WCOFS: anywhere.
             cut = rng.randint(1, 9000) if i == 0 else rng.randint(1, size - 1)
             os.truncate(case.path(name), size - cut)
@@ -626,7 +631,7 @@ def truncated_during_load(args):
 
     def loader(i):
         fid = files[i % 2][:-3]
-        while time.monotonic() < end_at:
+        while not done():
             code, details, _ = case.load(fid, reload=True)
             loads.append((fid, code, details, None))
             if code == "OK":
@@ -639,8 +644,7 @@ def truncated_during_load(args):
            if not (code == "OK" or (code in LOAD_ERRORS and fid in d))]
     c.check(loads and not bad, "each reload succeeds or fails naming the file%s"
             % (": %s" % bad[:3] if bad else ""))
-    c.check(counts.get("OK", 0) > 0 and len(loads) > counts.get("OK", 0),
-            "some reloads failed and some succeeded (the fault was real)")
+    c.check(outcomes_seen(), "reloads of each file failed and succeeded (the fault was real)")
     c.check(not served_wrong, "no successful reload served other data than the file's (%d of %d "
             "did: %s)" % (len(served_wrong), counts.get("OK", 0), served_wrong[:3]))
     for name in files:
