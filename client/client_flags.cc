@@ -1,5 +1,6 @@
 #include "client/client_flags.h"
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -194,6 +195,11 @@ void AddPlanFlags(CLI::App* command, PlanFlags* flags) {
                    "it from standard input)")
       ->type_name("FILE");
   command
+      ->add_option("--keep-out", flags->keep_out,
+                   "a GeoJSON file of zones no leg may enter (Polygon, MultiPolygon, Feature or "
+                   "FeatureCollection; holes respected; named by properties.name); repeatable")
+      ->type_name("FILE.geojson");
+  command
       ->add_option("--depart", flags->depart,
                    "departure, RFC 3339 UTC (2024-10-29T00:00:00Z) or now (analytic: its own "
                    "time, a number); default: the forecast's first time")
@@ -331,6 +337,25 @@ std::optional<v1::GotoText> ReadGoalsFile(const std::string& path, std::istream&
   return goto_text;
 }
 
+v1::KeepOutZone ReadKeepOutFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw UsageError("--keep-out: cannot read " + Quoted(path));
+  std::string text;
+  std::array<char, 65536> buffer{};
+  while (in.read(buffer.data(), buffer.size()) || in.gcount() > 0) {
+    text.append(buffer.data(), static_cast<std::size_t>(in.gcount()));
+    if (text.size() > kMaxKeepOutFileBytes) {
+      throw UsageError("--keep-out: " + Quoted(path) + " is larger than " +
+                       std::to_string(kMaxKeepOutFileBytes) + " bytes, the server's limit");
+    }
+  }
+  if (in.bad()) throw UsageError("--keep-out: cannot read " + Quoted(path));
+  v1::KeepOutZone zone;
+  zone.set_name(path.substr(path.find_last_of('/') + 1));
+  zone.set_geojson(std::move(text));
+  return zone;
+}
+
 v1::Position ParsePosition(const std::string& flag, const std::string& text, FieldKind kind) {
   const bool analytic = kind == FieldKind::kAnalytic;
   if (kind == FieldKind::kGridded || (kind == FieldKind::kUnknown && IsDdmmText(text))) {
@@ -420,6 +445,7 @@ v1::MissionRequest BuildMissionRequest(const PlanFlags& flags, FieldKind kind,
     *request.add_goals() = ParsePosition("--goal[" + std::to_string(i) + "]", flags.goals[i], kind);
   }
   if (goals) *request.mutable_goals_goto() = *goals;
+  for (const std::string& path : flags.keep_out) *request.add_keep_out() = ReadKeepOutFile(path);
   if (flags.goals.empty() && !goals) {
     throw UsageError("--goal: give at least one goal (--goal LON,LAT or --goals-file FILE)");
   }

@@ -3,6 +3,7 @@
 // function throws UsageError ("--start: latitude 95 is outside -90..90").
 #pragma once
 
+#include <cstddef>
 #include <istream>
 #include <optional>
 #include <string>
@@ -66,6 +67,7 @@ struct PlanFlags {
   std::string beyond_forecast;
   std::string interp;  // SPACE[,DEPTH[,TIME]]
   std::string title;
+  std::vector<std::string> keep_out;  // GeoJSON files of keep-out zones, read client-side
   OutputFlags outputs;
 };
 
@@ -100,6 +102,13 @@ void AddSampleFlags(CLI::App* command, SampleFlags* flags);
 // if it cannot be read.
 std::optional<zermelo::v1::GotoText> ReadGoalsFile(const std::string& path,
                                                    std::istream& standard_input);
+
+// A keep-out file's text as the server limits it (core/zones/keep_out_zone.h), bytes.
+inline constexpr std::size_t kMaxKeepOutFileBytes = std::size_t{1} << 20;
+
+// The text of a --keep-out GeoJSON file, named by its base name; UsageError naming the flag
+// when it cannot be read or is larger than kMaxKeepOutFileBytes. The server parses it.
+zermelo::v1::KeepOutZone ReadKeepOutFile(const std::string& path);
 
 // "LON,LAT" (or "X,Y") into a Position: decimal degrees or DDMM (client/position_text.h), whose
 // ranges are checked for kGridded; DDMM is geographic for kUnknown too.

@@ -78,6 +78,8 @@ add_library(zermelo_core
   search/corridor_search.cc
   search/search.cc
   search/zermelo_course.cc
+  zones/keep_out_geojson.cc
+  zones/zone_obstacles.cc
 )
 add_library(zermelo::core ALIAS zermelo_core)
 # HDF5 itself (beside netCDF-C, which uses it): core/forecast/hdf5_errors.cc takes over its error

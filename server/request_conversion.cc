@@ -11,6 +11,7 @@
 #include "core/common/format.h"
 #include "core/common/safe_text.h"
 #include "core/cost/edge_cost.h"
+#include "core/zones/keep_out_geojson.h"
 
 namespace zermelo::server {
 namespace {
@@ -119,7 +120,31 @@ Status CheckTexts(const v1::MissionRequest& r) {
                            " bytes (got " + std::to_string(r.goals_goto().file_name().size()) +
                            ")");
   }
+  for (int k = 0; k < r.keep_out_size(); ++k) {
+    if (r.keep_out(k).name().size() > kMaxFileNameBytes) {
+      return InvalidArgument(Indexed("keep_out", k) + ".name: at most " +
+                             std::to_string(kMaxFileNameBytes) + " bytes (got " +
+                             std::to_string(r.keep_out(k).name().size()) + ")");
+    }
+  }
   return core::OkStatus();
+}
+
+// Every text's zones, in order; errors name the text by its name (or keep_out[k]).
+Result<std::vector<core::KeepOutZone>> ToKeepOut(const v1::MissionRequest& r) {
+  if (static_cast<std::size_t>(r.keep_out_size()) > core::kMaxKeepOutTexts) {
+    return InvalidArgument("keep_out: at most " + std::to_string(core::kMaxKeepOutTexts) +
+                           " texts (got " + std::to_string(r.keep_out_size()) + ")");
+  }
+  std::vector<core::KeepOutZone> zones;
+  for (int k = 0; k < r.keep_out_size(); ++k) {
+    const v1::KeepOutZone& text = r.keep_out(k);
+    const std::string source = text.name().empty() ? Indexed("keep_out", k) : text.name();
+    if (Status s = core::ParseKeepOutGeoJson(text.geojson(), source, zones); !s.ok()) {
+      return InvalidArgument(Indexed("keep_out", k) + ": " + s.message());
+    }
+  }
+  return zones;
 }
 
 Status CheckExportsFit(const v1::MissionRequest& r, const ResolvedForecast& forecast) {
@@ -441,6 +466,9 @@ Result<core::MissionRequest> ToCoreMission(const v1::MissionRequest& r,
   if (!dive.ok()) return dive.status();
   m.dive = *dive;
   if (Status s = ApplyPlanner(r, analytic, m); !s.ok()) return s;
+  Result<std::vector<core::KeepOutZone>> keep_out = ToKeepOut(r);
+  if (!keep_out.ok()) return keep_out.status();
+  m.keep_out = std::move(*keep_out);
   m.max_vertices = config.max_grid_vertices;
   return m;
 }

@@ -39,6 +39,8 @@ add_executable(core_test
   core/grid_locator_test.cc
   core/jet_hard_cases_test.cc
   core/jet_hard_search_test.cc
+  core/keep_out_geojson_test.cc
+  core/keep_out_mission_test.cc
   core/gridded_field_schemes_test.cc
   core/gridded_field_test.cc
   core/land_obstacles_test.cc

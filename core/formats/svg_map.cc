@@ -35,6 +35,7 @@ constexpr std::string_view kStartColour = "#1a9641";
 constexpr std::string_view kGoalColour = "#1b1b1b";
 constexpr std::string_view kLandColour = "#d9d0bd";
 constexpr std::string_view kSeaColour = "#f6f9fb";
+constexpr std::string_view kKeepOutColour = "#c0392b";
 
 struct Layout {
   Box area;
@@ -163,6 +164,31 @@ Layout MakeLayout(const Box& area, const SvgMapOptions& options) {
   layout.stacked = layout.width - kPadLeft - kPadRight < 2.0 * kKeyWidth;
   layout.height = layout.legend_y + kLegendHeight + (layout.stacked ? 74.0 : 0.0);
   return layout;
+}
+
+// Each zone one path (even-odd, so holes stay open water), hatched red, named by its <title>.
+void AppendKeepOut(std::string& out, const Layout& layout, const std::vector<KeepOutZone>& zones) {
+  out += "<g id=\"keep-out\" fill=\"";
+  out += kKeepOutColour;
+  out += "\" fill-opacity=\"0.22\" stroke=\"";
+  out += kKeepOutColour;
+  out += "\" stroke-width=\"1.4\" stroke-dasharray=\"5 3\" fill-rule=\"evenodd\">\n";
+  for (const KeepOutZone& zone : zones) {
+    out += "<path d=\"";
+    for (const ZonePolygon& polygon : zone.polygons) {
+      for (const ZoneRing& ring : polygon.rings) {
+        for (std::size_t k = 0; k < ring.size(); ++k) {
+          out += k == 0 ? "M" : "L";
+          AppendPoint(out, layout.ToPx(ring[k]));
+        }
+        out += "Z";
+      }
+    }
+    out += "\"><title>";
+    out += XmlEscape(zone.name);
+    out += "</title></path>\n";
+  }
+  out += "</g>\n";
 }
 
 // Land sampled at the centre of each cell, merged into runs along rows and runs repeated on the
@@ -791,6 +817,7 @@ Result<std::string> RenderSvgMap(const SvgMapInput& input, const SvgMapOptions& 
   Attr(out, "height", layout.map_h);
   out += "/>\n<g clip-path=\"url(#map-clip)\">\n";
   if (input.land != nullptr) AppendLand(out, layout, *input.land, options.land_cell_px);
+  if (input.keep_out != nullptr) AppendKeepOut(out, layout, *input.keep_out);
   const Labels labels = input.frame != nullptr ? AppendGraticule(out, layout, *input.frame)
                                                : AppendTicks(out, layout, plan.geographic);
   const CurrentScale currents = AppendCurrents(out, layout, input, time, options.arrows_across);

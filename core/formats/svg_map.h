@@ -5,7 +5,8 @@
 // tests and tools may look for carry ids: the map's frame rect "frame" (its x, y, width and
 // height are the drawn area, so a point maps back as area.min.x + (px - x) / width * area width
 // and area.max.y - (py - y) / height * area height), the route polyline "route", the markers
-// "start" and "goal", the dashed line "straight", the land rects in group "land", the current
+// "start" and "goal", the dashed line "straight", the land rects in group "land", the keep-out
+// zones as the paths of group "keep-out" (one per zone, its name the <title>), the current
 // arrows as the paths of group "currents" (each "Mx y Lx y..." from tail to tip, with the current)
 // and the time since departure beside the goal and some waypoints as the texts of group "times".
 // Pure function of its inputs; safe to call from many threads at once.
@@ -13,6 +14,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "core/common/status.h"
 #include "core/common/vec2.h"
@@ -20,6 +22,7 @@
 #include "core/geo/local_frame.h"
 #include "core/graph/obstacles.h"
 #include "core/plan/plan.h"
+#include "core/zones/keep_out_zone.h"
 
 namespace zermelo::core {
 
@@ -36,7 +39,8 @@ struct SvgMapInput {
   const Plan* plan = nullptr;
   const CurrentField* field = nullptr;  // sampled at (local point, depth_m, time)
   double depth_m = 0.0;
-  const ObstacleMap* land = nullptr;  // optional; drawn where PointBlocked
+  const ObstacleMap* land = nullptr;                   // optional; drawn where PointBlocked
+  const std::vector<KeepOutZone>* keep_out = nullptr;  // optional; planar, drawn as outlines
   const LocalFrame* frame = nullptr;  // for lon/lat graticule labels; null for analytic fields
   // In the planar frame. Default: the plan's bounding box with a margin, widened so that neither
   // side is below 0.4 of the other, then clipped to field->Domain().

@@ -21,4 +21,12 @@ bool DiscObstacles::SegmentBlocked(const Vec2& a, const Vec2& b) const {
                      [&](const Disc& d) { return DistanceToSegment(d.centre, a, b) <= d.radius; });
 }
 
+bool UnionObstacles::PointBlocked(const Vec2& p) const {
+  return (first_ && first_->PointBlocked(p)) || (second_ && second_->PointBlocked(p));
+}
+
+bool UnionObstacles::SegmentBlocked(const Vec2& a, const Vec2& b) const {
+  return (first_ && first_->SegmentBlocked(a, b)) || (second_ && second_->SegmentBlocked(a, b));
+}
+
 }  // namespace zermelo::core

@@ -5,6 +5,8 @@
 // (later); DiscObstacles serves analytic missions and tests.
 #pragma once
 
+#include <memory>
+#include <utility>
 #include <vector>
 
 #include "core/common/vec2.h"
@@ -33,6 +35,22 @@ class DiscObstacles final : public ObstacleMap {
 
  private:
   std::vector<Disc> discs_;
+};
+
+// Blocked where either map blocks (land and keep-out zones): the one map a search, the smoothing
+// and the refinement consult. Either may be null.
+class UnionObstacles final : public ObstacleMap {
+ public:
+  UnionObstacles(std::shared_ptr<const ObstacleMap> first,
+                 std::shared_ptr<const ObstacleMap> second)
+      : first_(std::move(first)), second_(std::move(second)) {}
+
+  bool PointBlocked(const Vec2& p) const override;
+  bool SegmentBlocked(const Vec2& a, const Vec2& b) const override;
+
+ private:
+  std::shared_ptr<const ObstacleMap> first_;
+  std::shared_ptr<const ObstacleMap> second_;
 };
 
 // Distance from p to the segment [a, b].

@@ -199,6 +199,7 @@ class MissionRun {
                               const StopCondition& stop,
                               std::function<void(std::uint64_t)> on_progress = {}) const;
   std::string PastForecastReason(std::size_t leg, const SearchProblem& problem) const;
+  std::string KeepOutReason(std::size_t leg, const SearchProblem& problem) const;
   FlightContext Flight() const {
     return {world().field.get(), world().obstacles.get(), cost_, world().depth_m};
   }
@@ -271,6 +272,7 @@ std::string MissionRun::PastForecastReason(std::size_t leg, const SearchProblem&
   std::string plain = "no route reaches " + GoalName(leg) + " from " +
                       (leg == 0 ? std::string("the start") : GoalName(leg - 1)) +
                       " at the glider's speed";
+  if (std::string zones = KeepOutReason(leg, problem); !zones.empty()) return zones;
   const double end = world().forecast_span.end;
   if (request_.beyond_forecast == BeyondForecast::kHoldLast || !std::isfinite(end)) return plain;
   const HoldLastField held(world().field);
@@ -282,6 +284,30 @@ std::string MissionRun::PastForecastReason(std::size_t leg, const SearchProblem&
          "; holding its last step the glider would arrive at " +
          FormatTime(problem.depart_time + result->travel_time) +
          " (beyond_forecast hold-last plans so)";
+}
+
+// Whether the keep-out zones are why: searched again with land alone, the route found says which
+// zones stand in the way. Empty when zones are not the cause (or there are none).
+std::string MissionRun::KeepOutReason(std::size_t leg, const SearchProblem& problem) const {
+  if (!world().keep_out) return {};
+  SearchProblem again = problem;
+  again.obstacles = world().land.get();
+  const Result<SearchResult> result = Search(again, request_.search, stop_);
+  if (!result.ok() || result->outcome != SearchOutcome::kReached) return {};
+  std::vector<std::size_t> crossed;
+  for (std::size_t k = 1; k < result->path.size(); ++k) {
+    for (std::size_t z :
+         world().keep_out->ZonesTouched(result->path[k - 1].position, result->path[k].position)) {
+      crossed.push_back(z);
+    }
+  }
+  std::sort(crossed.begin(), crossed.end());
+  crossed.erase(std::unique(crossed.begin(), crossed.end()), crossed.end());
+  if (crossed.empty()) return {};
+  return "no route reaches " + GoalName(leg) + " from " +
+         (leg == 0 ? std::string("the start") : GoalName(leg - 1)) +
+         " outside the keep-out zones: without them the route would cross " +
+         ZoneNames(world().keep_out->zones(), crossed);
 }
 
 Result<DepartureEvaluation> MissionRun::EvaluateDeparture(double depart, double spacing,

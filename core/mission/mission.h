@@ -12,9 +12,9 @@
 //
 // Errors: INVALID_ARGUMENT naming the request field ("goals[1]: (-124.2, 48.3) is on land in
 // wa_RTOFS_global.nc", "speed: must be positive (got 0)", "goals[0]: the same point as the
-// start"); OUT_OF_RANGE for a time outside the
-// forecast; CANCELLED / DEADLINE_EXCEEDED when `stop` fires before anything usable. A route that
-// does not exist is not an error but an outcome (kUnreachable, with the reason); nor is a stop
+// start", "start: (14, 67.5) is inside the keep-out zone 'lane'"); OUT_OF_RANGE for a time outside
+// the forecast; CANCELLED / DEADLINE_EXCEEDED when `stop` fires before anything usable. A route
+// that does not exist is not an error but an outcome (kUnreachable, with the reason); nor is a stop
 // after a route exists (kApproximate, keeping it). Thread-safe: the
 // request's field is only read, so many missions may run at once over one loaded forecast.
 #pragma once
@@ -42,6 +42,8 @@
 #include "core/plan/plan.h"
 #include "core/route/refinement.h"
 #include "core/search/search.h"
+#include "core/zones/keep_out_geojson.h"
+#include "core/zones/zone_obstacles.h"
 
 namespace zermelo::core {
 
@@ -107,6 +109,10 @@ struct MissionRequest {
   double corridor_coarse_spacing = 0.0;  // 0 = 4 x grid_spacing
   BeyondForecast beyond_forecast = BeyondForecast::kFail;
   double max_vertices = 4.0e6;  // per leg graph: a limit on memory and time
+  // Areas no leg may enter, in the request's terms like `start` (core/zones/keep_out_zone.h). A
+  // start or goal in one is INVALID_ARGUMENT naming it; a goal they cut off is kUnreachable,
+  // the reason naming the zones the route would cross without them.
+  std::vector<KeepOutZone> keep_out;
 };
 
 // OMPL's PlannerStatus in this planner's words. kReached is OMPL's EXACT (every stage asked for
@@ -120,9 +126,12 @@ std::string_view MissionOutcomeName(MissionOutcome outcome);
 
 // The pieces a plan was flown through, kept for exports that draw it (the SVG map).
 struct MissionWorld {
-  std::optional<LocalFrame> frame;               // set for forecasts
-  std::shared_ptr<const CurrentField> field;     // as planned through (held past its end if asked)
-  std::shared_ptr<const ObstacleMap> obstacles;  // land, or the analytic source's obstacles
+  std::optional<LocalFrame> frame;            // set for forecasts
+  std::shared_ptr<const CurrentField> field;  // as planned through (held past its end if asked)
+  // What planning avoids: `land` and `keep_out` together.
+  std::shared_ptr<const ObstacleMap> obstacles;
+  std::shared_ptr<const ObstacleMap> land;             // land, or the analytic source's obstacles
+  std::shared_ptr<const ZoneObstacles> keep_out;       // in the planar frame; null without zones
   std::shared_ptr<const GriddedCurrentField> gridded;  // forecasts only
   double depth_m = 0.0;                                // the level the currents are taken at
   std::string name;

@@ -10,7 +10,8 @@ Result<std::string> RenderMissionMap(const MissionResult& result, SvgMapOptions 
   input.plan = &result.plan;
   input.field = result.world->field.get();
   input.depth_m = result.world->depth_m;
-  input.land = result.world->obstacles.get();
+  input.land = result.world->land ? result.world->land.get() : result.world->obstacles.get();
+  if (result.world->keep_out) input.keep_out = &result.world->keep_out->zones();
   input.frame = result.world->frame ? &*result.world->frame : nullptr;
   if (options.title.empty()) options.title = result.plan.field;
   return RenderSvgMap(input, options);

@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "core/common/format.h"
+#include "core/common/safe_text.h"
 #include "core/field/grid_locator.h"
 #include "core/field/hold_last_field.h"
 #include "core/field/land_obstacles.h"
@@ -95,6 +96,37 @@ Result<ForecastGrid> BandAveraged(const MissionRequest& request, const ForecastS
   return averaged;
 }
 
+// The request's keep-out zones in the world's frame, joined to its land as `obstacles`; a start
+// or goal inside a zone is refused naming the zone.
+Status AddKeepOut(const MissionRequest& request, const MissionGeometry& geometry,
+                  MissionWorld& world) {
+  world.land = world.obstacles;
+  if (request.keep_out.empty()) return OkStatus();
+  if (CountZoneVertices(request.keep_out) > kMaxKeepOutVertices) {
+    return InvalidArgument("keep_out: " + std::to_string(CountZoneVertices(request.keep_out)) +
+                           " positions, above the limit of " + std::to_string(kMaxKeepOutVertices));
+  }
+  std::vector<KeepOutZone> planar = request.keep_out;
+  if (world.frame) {
+    Result<std::vector<KeepOutZone>> projected = ToPlanarZones(request.keep_out, *world.frame);
+    if (!projected.ok()) return projected.status();
+    planar = std::move(projected).value();
+  }
+  auto zones = std::make_shared<const ZoneObstacles>(std::move(planar));
+  for (std::size_t k = 0; k <= geometry.goals.size(); ++k) {
+    const Vec2& local = k == 0 ? geometry.start : geometry.goals[k - 1];
+    const Vec2& asked = k == 0 ? request.start : request.goals[k - 1];
+    if (const std::optional<std::size_t> zone = zones->ZoneAt(local)) {
+      return InvalidArgument(PointName(k) + ": " + FormatPoint(asked) +
+                             " is inside the keep-out zone " +
+                             QuoteText(zones->zones()[*zone].name));
+    }
+  }
+  world.keep_out = zones;
+  world.obstacles = std::make_shared<const UnionObstacles>(world.land, zones);
+  return OkStatus();
+}
+
 Result<MissionGeometry> ForecastGeometry(const MissionRequest& request,
                                          const ForecastSource& source) {
   if (Status s = CheckGeographic(request); !s.ok()) return s;
@@ -167,6 +199,7 @@ Result<MissionGeometry> ForecastGeometry(const MissionRequest& request,
                              source.name);
     }
   }
+  if (Status s = AddKeepOut(request, geometry, *world); !s.ok()) return s;
   geometry.world = std::move(world);
   return geometry;
 }
@@ -200,6 +233,7 @@ Result<MissionGeometry> AnalyticGeometry(const MissionRequest& request,
       return InvalidArgument(PointName(k) + ": " + FormatPoint(p) + " is on an obstacle");
     }
   }
+  if (Status s = AddKeepOut(request, geometry, *world); !s.ok()) return s;
   geometry.world = std::move(world);
   return geometry;
 }
