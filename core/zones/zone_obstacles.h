@@ -13,7 +13,7 @@
 // GeoJSON edge a straight line in lon/lat, which is not straight in that frame (at 67 N a 50 km
 // east-west edge bows 117 m from the chord, 467 m at 100 km), so every edge is cut into pieces of
 // at most kZoneEdgePieceM before projection (bow under 0.05 m at 67 N). A leg itself, straight in
-// the frame, departs from the geodesic between its ends by about L^2 r / (4 R^2) for a leg of
+// the frame, departs from the geodesic between its ends by about L^2 r / (12 R^2) for a leg of
 // length L at distance r from the frame's centre (R the Earth's radius), measured with
 // GeographicLib at 67.3 N: 0.26 m for L = 50 km at r = 50 km, 1.0 m at r = 200 km, 2.0 m for
 // L = 100 km at r = 100 km. Those metres, not the frame, bound how close a leg may pass a zone

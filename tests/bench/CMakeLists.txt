@@ -102,3 +102,9 @@ if(NOT ZERMELO_BUILD_BENCHMARKS)
     set_target_properties(zermelo-forecast-bench PROPERTIES EXCLUDE_FROM_ALL TRUE)
   endif()
 endif()
+
+# zermelo-keep-out-bench: a plan through wa_RTOFS_global.nc with and without keep-out zones, side
+# by side (time and its ratio). Run by hand (release or ci build).
+add_executable(zermelo-keep-out-bench keep_out_bench.cc)
+target_link_libraries(zermelo-keep-out-bench PRIVATE zermelo_bench_main zermelo::core
+  CLI11::CLI11 zermelo_test_paths zermelo_warnings)

@@ -2,6 +2,8 @@
 
 #include <chrono>
 #include <cstdint>
+#include <fstream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -166,6 +168,28 @@ TEST(MissionFlagsTest, GoalsFileTextGoesToGoalsGoto) {
   EXPECT_NE(UsageMessage([] {
               (void)ReadGoalsFile("/nonexistent/goto_l90.ma", std::cin);
             }).find("--goals-file: cannot read"),
+            std::string::npos);
+}
+
+TEST(MissionFlagsTest, KeepOutFilesAreSentAsTheirText) {
+  const std::string dir = ::testing::TempDir();
+  const std::string lanes = dir + "/lanes.geojson";
+  const std::string big = dir + "/big.geojson";
+  const std::string text =
+      R"({"type": "Polygon", "coordinates": [[[0, 0], [1, 0], [1, 1], [0, 0]]]})";
+  std::ofstream(lanes) << text;
+  std::ofstream(big) << std::string(kMaxKeepOutFileBytes + 1, ' ');
+  const PlanFlags flags =
+      ParsePlan({"--start", "0,0", "--goal", "1,1", "--keep-out", lanes, "--keep-out", lanes});
+  const v1::MissionRequest request = BuildMissionRequest(flags, FieldKind::kGridded, std::nullopt);
+  ASSERT_EQ(request.keep_out_size(), 2);
+  EXPECT_EQ(request.keep_out(0).name(), "lanes.geojson");
+  EXPECT_EQ(request.keep_out(0).geojson(), text);
+  EXPECT_NE(UsageMessage([] {
+              (void)ReadKeepOutFile("/nonexistent/z.geojson");
+            }).find("--keep-out: cannot read"),
+            std::string::npos);
+  EXPECT_NE(UsageMessage([&] { (void)ReadKeepOutFile(big); }).find("is larger than 1048576 bytes"),
             std::string::npos);
 }
 

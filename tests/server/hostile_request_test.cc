@@ -279,3 +279,96 @@ TEST(HostileRequestTest, ACallPastItsDeadlineIsLoggedAsTheClientSawIt) {
 
 }  // namespace
 }  // namespace zermelo::server
+
+namespace zermelo::server {
+namespace {
+
+v1::KeepOutZone ZoneText(const std::string& name, const std::string& geojson) {
+  v1::KeepOutZone zone;
+  zone.set_name(name);
+  zone.set_geojson(geojson);
+  return zone;
+}
+
+// A square of side 2 x half round (cx, cy), in the jet's frame, with a hole of side 2 x hole.
+std::string Square(double cx, double cy, double half, double hole = 0.0) {
+  const auto ring = [&](double h, bool reverse) {
+    std::string r = "[";
+    const double xs[] = {-h, h, h, -h, -h};
+    const double ys[] = {-h, -h, h, h, -h};
+    for (int k = 0; k < 5; ++k) {
+      const int i = reverse ? 4 - k : k;
+      r += (k == 0 ? "[" : ", [") + std::to_string(cx + xs[i]) + ", " + std::to_string(cy + ys[i]) +
+           "]";
+    }
+    return r + "]";
+  };
+  std::string rings = ring(half, false);
+  if (hole > 0.0) rings += ", " + ring(hole, true);
+  return R"({"type": "Feature", "properties": {"name": "fence"}, "geometry": {"type": "Polygon",
+    "coordinates": [)" +
+         rings + "]}}";
+}
+
+TEST(HostileRequestTest, BadKeepOutZonesAreRefusedNamingTheTextAndReason) {
+  InProcessServer server;
+  std::string many = R"({"type": "Polygon", "coordinates": [[[0, 0])";
+  for (int k = 1; k < 20001; ++k) many += ", [" + std::to_string(k) + ", 1]";
+  many += ", [0, 0]]]}";
+  ExpectRefused(
+      server, JetP1(),
+      {{"an open ring",
+        [](auto& m) {
+          *m.add_keep_out() =
+              ZoneText("lanes.geojson",
+                       R"({"type": "Polygon", "coordinates": [[[3, 0], [4, 0], [4, 1], [3, 1]]]})");
+        },
+        "keep_out[0]: 'lanes.geojson': coordinates[0]: the ring is not closed"},
+       {"a line, not an area",
+        [](auto& m) {
+          *m.add_keep_out() = ZoneText("lanes.geojson", Square(5, 0, 0.5));
+          *m.add_keep_out() = ZoneText(
+              "line.geojson", R"({"type": "LineString", "coordinates": [[3, 0], [4, 0]]})");
+        },
+        "keep_out[1]: 'line.geojson': type 'LineString' is not Polygon or MultiPolygon"},
+       {"too many vertices", [&](auto& m) { *m.add_keep_out() = ZoneText("big.geojson", many); },
+        "'big.geojson': coordinates[0]: the request's zones reach 20002 positions, above the "
+        "limit of 20000"},
+       {"not JSON", [](auto& m) { *m.add_keep_out() = ZoneText("x.geojson", "{\"type\": "); },
+        "keep_out[0]: 'x.geojson': not JSON"},
+       {"too many texts",
+        [](auto& m) {
+          for (int k = 0; k < 65; ++k) *m.add_keep_out() = ZoneText("", Square(5, 0, 0.1));
+        },
+        "keep_out: at most 64 texts"},
+       {"a long name",
+        [](auto& m) { *m.add_keep_out() = ZoneText(std::string(300, 'n'), Square(5, 0, 0.1)); },
+        "keep_out[0].name: at most 255 bytes"},
+       {"the start in a zone",
+        [](auto& m) { *m.add_keep_out() = ZoneText("harbour.geojson", Square(1.2, -2.0, 0.2)); },
+        "start: (1.2, -2) is inside the keep-out zone 'fence'"}});
+}
+
+TEST(HostileRequestTest, AKeepOutZoneIsPlannedRoundAndOneRoundTheGoalIsUnreachable) {
+  InProcessServer server;
+  v1::MissionRequest around = JetP1();
+  *around.add_keep_out() = ZoneText("block.geojson", Square(5.0, 0.0, 0.8));
+  around.add_exports(v1::EXPORT_FORMAT_SVG);
+  const PlanStream planned = test::Plan(server.stub(), around);
+  ASSERT_TRUE(planned.status.ok()) << planned.status.error_message();
+  ASSERT_NE(planned.result(), nullptr);
+  EXPECT_EQ(planned.result()->outcome(), v1::OUTCOME_REACHED) << planned.result()->reason();
+
+  v1::MissionRequest fenced = JetP1();
+  *fenced.add_keep_out() = ZoneText("fence.geojson", Square(8.8, 2.0, 1.0, 0.5));
+  const PlanStream cut_off = test::Plan(server.stub(), fenced);
+  ASSERT_TRUE(cut_off.status.ok()) << cut_off.status.error_message();
+  ASSERT_NE(cut_off.result(), nullptr);
+  EXPECT_EQ(cut_off.result()->outcome(), v1::OUTCOME_UNREACHABLE);
+  EXPECT_NE(cut_off.result()->reason().find("without them the route would cross 'fence'"),
+            std::string::npos)
+      << cut_off.result()->reason();
+}
+
+}  // namespace
+}  // namespace zermelo::server
