@@ -22,9 +22,9 @@ namespace zermelo::core {
 inline constexpr std::size_t kMaxZoneNameBytes = 200;
 
 // Appends the zones of `text` to `zones`. `source` names the text in errors (a file name).
-// INVALID_ARGUMENT naming the source, the place in the document and the reason:
-// "lanes.geojson: features[1].geometry.coordinates[0]: the ring is not closed (it starts at
-// (14, 67) and ends at (14.2, 67))", "...: type \"LineString\" is not Polygon or MultiPolygon",
+// INVALID_ARGUMENT naming the source (quoted), the place in the document and the reason:
+// "'lanes.geojson': features[1].geometry.coordinates[0]: the ring is not closed (it starts at
+// (14, 67) and ends at (14.2, 67))", "...: type 'LineString' is not Polygon or MultiPolygon",
 // "...: 20001 positions in the request's zones, above the limit of 20000", a text over
 // kMaxKeepOutTextBytes, or JSON that does not parse (with the byte where it fails).
 Status ParseKeepOutGeoJson(std::string_view text, std::string_view source,
