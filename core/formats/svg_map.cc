@@ -166,15 +166,17 @@ Layout MakeLayout(const Box& area, const SvgMapOptions& options) {
   return layout;
 }
 
-// Each zone one path (even-odd, so holes stay open water), hatched red, named by its <title>.
+// Each zone one path (even-odd, so holes stay open water): translucent red with a dashed outline,
+// named by its <title>.
 void AppendKeepOut(std::string& out, const Layout& layout, const std::vector<KeepOutZone>& zones) {
-  out += "<g id=\"keep-out\" fill=\"";
+  out += R"(<g id="keep-out" fill=")";
   out += kKeepOutColour;
-  out += "\" fill-opacity=\"0.22\" stroke=\"";
+  out += R"(" fill-opacity="0.22" stroke=")";
   out += kKeepOutColour;
-  out += "\" stroke-width=\"1.4\" stroke-dasharray=\"5 3\" fill-rule=\"evenodd\">\n";
+  out += R"(" stroke-width="1.4" stroke-dasharray="5 3" fill-rule="evenodd">)";
+  out += '\n';
   for (const KeepOutZone& zone : zones) {
-    out += "<path d=\"";
+    out += R"(<path d=")";
     for (const ZonePolygon& polygon : zone.polygons) {
       for (const ZoneRing& ring : polygon.rings) {
         for (std::size_t k = 0; k < ring.size(); ++k) {
@@ -184,7 +186,7 @@ void AppendKeepOut(std::string& out, const Layout& layout, const std::vector<Kee
         out += "Z";
       }
     }
-    out += "\"><title>";
+    out += R"("><title>)";
     out += XmlEscape(zone.name);
     out += "</title></path>\n";
   }

@@ -184,8 +184,9 @@ std::vector<std::size_t> ZoneObstacles::ZonesTouched(const Vec2& a, const Vec2& 
   for (auto it = index_->tree.qbegin(bgi::intersects(Inflated(BoxOf(a, b), index_->tolerance)));
        it != index_->tree.qend(); ++it) {
     const Edge& e = index_->edges[it->second];
-    if (SegmentsTouch(a, b, e.a, e.b, index_->tolerance))
+    if (SegmentsTouch(a, b, e.a, e.b, index_->tolerance)) {
       touched.push_back(index_->rings[e.ring].zone);
+    }
   }
   std::sort(touched.begin(), touched.end());
   touched.erase(std::unique(touched.begin(), touched.end()), touched.end());

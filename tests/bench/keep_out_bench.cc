@@ -1,8 +1,8 @@
 // zermelo-keep-out-bench: what keep-out zones cost a plan, side by side in one run. The same
-// mission through wa_RTOFS_global.nc (smoothed and refined) with no zones, with zones away from
-// the route (the cost of checking every edge against them), with a detailed zone of many vertices,
-// and with a zone across the straight start-goal line (checking plus the detour). Prints the
-// median wall time of --repeat runs per case and its ratio to the case without zones, with the
+// mission through wa_RTOFS_global.nc (smoothed; --refine refines too) with no zones, with zones
+// away from the route (the cost of checking every edge against them), with a detailed zone of many
+// vertices, and with a zone across the straight start-goal line (checking plus the detour). Prints
+// the median wall time of --repeat runs per case and its ratio to the case without zones, with the
 // settled vertices and the plan's travel time. Run by hand (release or ci build).
 #include <cmath>
 #include <filesystem>
@@ -52,7 +52,9 @@ int BenchMain(int argc, char** argv) {
   double grid_m = 4000.0;
   std::string data_dir = test_paths::SharedDataDir();
   AddRepeatOption(app, repeat, "runs per case; the median wall time is kept");
+  bool refine = false;
   app.add_option("--grid", grid_m, "graph spacing, m");
+  app.add_flag("--refine", refine, "refine the plans too (slow; see above)");
   app.add_option("--data", data_dir, "the shared data folder");
   CLI11_PARSE(app, argc, argv);
   const std::string path = data_dir + "/ocean/wa_RTOFS_global.nc";
@@ -67,7 +69,10 @@ int BenchMain(int argc, char** argv) {
   base.speed = 0.4;
   base.grid_spacing = grid_m;
   base.beyond_forecast = core::BeyondForecast::kHoldLast;
-  base.refine = true;
+  // --refine adds the refinement, whose optimal-control solve dominates and varies (a first
+  // refined run of this bench spent over 15 CPU minutes in it): off, the figure is the graph
+  // search and smoothing, which the zones' edge checks load.
+  base.refine = refine;
 
   std::vector<Case> cases;
   cases.push_back({"no zones", {}});

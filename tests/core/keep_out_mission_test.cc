@@ -5,6 +5,7 @@
 // zones over DESIGN.md's jet and over the real wa_RTOFS_global.nc; a zone across the straight
 // start-goal line; a zone reaching onto land; a zone round the goal (UNREACHABLE, named); a start
 // inside a zone (INVALID_ARGUMENT, named); and the SVG map drawing the zones.
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <filesystem>
@@ -76,7 +77,8 @@ std::vector<std::pair<Vec2, Vec2>> LegPieces(const MissionResult& result, std::s
     points.emplace_back(lon, lat);
   }
   std::vector<std::pair<Vec2, Vec2>> pieces;
-  for (int i = 0; i < n; ++i) pieces.emplace_back(points[i], points[i + 1]);
+  pieces.reserve(points.size() - 1);
+  for (std::size_t i = 0; i + 1 < points.size(); ++i) pieces.emplace_back(points[i], points[i + 1]);
   return pieces;
 }
 
@@ -102,10 +104,9 @@ std::size_t ExpectLegsOutsideZones(const MissionResult& result,
 
 bool StraightLineEnters(const Vec2& a, const Vec2& b, const KeepOutZone& zone) {
   const BgSegment segment(BgPoint(a.x(), a.y()), BgPoint(b.x(), b.y()));
-  for (const BgPolygon& polygon : ToBoost(zone)) {
-    if (bg::intersects(segment, polygon)) return true;
-  }
-  return false;
+  const std::vector<BgPolygon> polygons = ToBoost(zone);
+  return std::ranges::any_of(
+      polygons, [&](const BgPolygon& polygon) { return bg::intersects(segment, polygon); });
 }
 
 // A star-shaped polygon round `centre`: `n` vertices at sorted random angles and radii in
@@ -114,12 +115,13 @@ KeepOutZone StarZone(std::mt19937& rng, const Vec2& centre, double radius, std::
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   const int n = 5 + static_cast<int>(unit(rng) * 8.0);
   std::vector<double> angles;
+  angles.reserve(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) angles.push_back(2.0 * std::numbers::pi * unit(rng));
   std::sort(angles.begin(), angles.end());
   ZoneRing ring;
   for (const double angle : angles) {
     const double r = radius * (0.5 + 0.5 * unit(rng));
-    ring.push_back(centre + r * Vec2(std::cos(angle), std::sin(angle)));
+    ring.emplace_back(centre + r * Vec2(std::cos(angle), std::sin(angle)));
   }
   ring.push_back(ring.front());
   return {std::move(name), {ZonePolygon{{ring}}}};

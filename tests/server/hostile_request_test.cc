@@ -1,5 +1,6 @@
 // Requests a hostile review sent (issue 14): each is refused with a status naming the field and
 // the reason, bounded in size, and the server keeps serving.
+#include <array>
 #include <chrono>
 #include <functional>
 #include <string>
@@ -294,10 +295,10 @@ v1::KeepOutZone ZoneText(const std::string& name, const std::string& geojson) {
 std::string Square(double cx, double cy, double half, double hole = 0.0) {
   const auto ring = [&](double h, bool reverse) {
     std::string r = "[";
-    const double xs[] = {-h, h, h, -h, -h};
-    const double ys[] = {-h, -h, h, h, -h};
-    for (int k = 0; k < 5; ++k) {
-      const int i = reverse ? 4 - k : k;
+    const std::array<double, 5> xs = {-h, h, h, -h, -h};
+    const std::array<double, 5> ys = {-h, -h, h, h, -h};
+    for (std::size_t k = 0; k < 5; ++k) {
+      const std::size_t i = reverse ? 4 - k : k;
       r += (k == 0 ? "[" : ", [") + std::to_string(cx + xs[i]) + ", " + std::to_string(cy + ys[i]) +
            "]";
     }
