@@ -26,6 +26,7 @@ using mission_cli::BuildDepartureWindow;
 using mission_cli::BuildMissionRequest;
 using mission_cli::DepartureFlags;
 using mission_cli::FieldKind;
+using mission_cli::kMaxKeepOutFileBytes;
 using mission_cli::kStandardStream;
 using mission_cli::OutputFlags;
 using mission_cli::ParseInterpolation;
@@ -34,6 +35,7 @@ using mission_cli::ParseTime;
 using mission_cli::ParseTimeSpan;
 using mission_cli::PlanFlags;
 using mission_cli::ReadGoalsFile;
+using mission_cli::ReadKeepOutFile;
 
 // Flags every subcommand takes.
 struct CommonFlags {

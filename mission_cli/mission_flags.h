@@ -5,6 +5,7 @@
 // messages only: no gRPC, no core.
 #pragma once
 
+#include <cstddef>
 #include <istream>
 #include <optional>
 #include <string>
@@ -55,6 +56,7 @@ struct PlanFlags {
   std::string beyond_forecast;
   std::string interp;  // SPACE[,DEPTH[,TIME]]
   std::string title;
+  std::vector<std::string> keep_out;  // GeoJSON files of keep-out zones, read client-side
   OutputFlags outputs;
 };
 
@@ -86,6 +88,13 @@ std::vector<zermelo::v1::ExportFormat> RequestedExports(const OutputFlags& outpu
 // if it cannot be read.
 std::optional<zermelo::v1::GotoText> ReadGoalsFile(const std::string& path,
                                                    std::istream& standard_input);
+
+// A keep-out file's text as the server limits it (core/zones/keep_out_zone.h), bytes.
+inline constexpr std::size_t kMaxKeepOutFileBytes = std::size_t{1} << 20;
+
+// The text of a --keep-out GeoJSON file, named by its base name; UsageError naming the flag
+// when it cannot be read or is larger than kMaxKeepOutFileBytes. The server parses it.
+zermelo::v1::KeepOutZone ReadKeepOutFile(const std::string& path);
 
 // "LON,LAT" (or "X,Y") into a Position: decimal degrees or DDMM (mission_cli/position_text.h),
 // whose ranges are checked for kGridded; DDMM is geographic for kUnknown too.
