@@ -1,3 +1,19 @@
+# The plan's text, JSON and files and the one-line CLI11 errors, gRPC-free: zermelo-plan prints a
+# plan with these as the client does.
+add_library(zermelo_cli_text STATIC
+  enum_text.cc
+  json_output.cc
+  output_files.cc
+  parse_errors.cc
+  plan_table.cc
+  progress_bar.cc
+  text_table.cc)
+add_library(zermelo::cli_text ALIAS zermelo_cli_text)
+target_include_directories(zermelo_cli_text PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(zermelo_cli_text
+  PUBLIC zermelo::mission_cli zermelo::proto_messages CLI11::CLI11 nlohmann_json::nlohmann_json
+  PRIVATE zermelo::safe_text zermelo::format zermelo_warnings)
+
 # The thin CLI over the gRPC stub. It depends on the API (zermelo_proto) and never on core/:
 # the client_has_no_core ctest (tests/CMakeLists.txt) greps client/ for core includes. The
 # exceptions are core/common/safe_text.h, whose small library (not core) escapes server text,
@@ -7,25 +23,19 @@ add_library(zermelo_client_lib STATIC
   client_flags.cc
   completion.cc
   commands.cc
-  enum_text.cc
   exit_codes.cc
   forecast_text.cc
-  json_output.cc
   keepalive.cc
-  output_files.cc
-  parse_errors.cc
-  plan_table.cc
-  progress_bar.cc
   request_id.cc
   server_target.cc
   service_config.cc
   stream_retry.cc
-  text_table.cc
   unreachable_status.cc)
 add_library(zermelo::client_lib ALIAS zermelo_client_lib)
 target_include_directories(zermelo_client_lib PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(zermelo_client_lib
-  PUBLIC zermelo::mission_cli zermelo_proto gRPC::grpc++ CLI11::CLI11 nlohmann_json::nlohmann_json
+  PUBLIC zermelo::cli_text zermelo::mission_cli zermelo_proto gRPC::grpc++ CLI11::CLI11
+    nlohmann_json::nlohmann_json
   PRIVATE zermelo::safe_text zermelo::format zermelo::rpc zermelo_version
     zermelo_warnings)
 

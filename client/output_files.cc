@@ -5,10 +5,13 @@
 #include <stdexcept>
 #include <utility>
 
-#include "client/exit_codes.h"
 #include "client/shown_text.h"
+#include "mission_cli/usage_error.h"
 
 namespace zermelo::client {
+
+using mission_cli::UsageError;
+
 namespace {
 
 namespace v1 = zermelo::v1;

@@ -7,10 +7,13 @@
 #include <string>
 #include <vector>
 
-#include "client/client_flags.h"
+#include "mission_cli/mission_flags.h"
 #include "zermelo/v1/mission.pb.h"
 
 namespace zermelo::client {
+
+using mission_cli::kStandardStream;
+using mission_cli::OutputFlags;
 
 // One export format per set output flag (mission_cli/mission_flags.h).
 using mission_cli::RequestedExports;
