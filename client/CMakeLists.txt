@@ -1,6 +1,7 @@
-# The plan's text, JSON and files and the one-line CLI11 errors, gRPC-free: zermelo-plan prints a
+# The flags, the plan's text, JSON and files and the one-line CLI11 errors, gRPC-free: zermelo-plan prints a
 # plan with these as the client does.
 add_library(zermelo_cli_text STATIC
+  client_flags.cc
   enum_text.cc
   json_output.cc
   output_files.cc
@@ -20,7 +21,6 @@ target_link_libraries(zermelo_cli_text
 # and format.h, its own small library too. The mission flags are mission_cli's (zermelo-plan's too).
 add_library(zermelo_client_lib STATIC
   channel.cc
-  client_flags.cc
   completion.cc
   commands.cc
   exit_codes.cc

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <utility>
 
-#include "client/exit_codes.h"
 #include "client/time_text.h"
+#include "mission_cli/usage_error.h"
 
 namespace zermelo::client {
 namespace {
@@ -16,6 +16,7 @@ using mission_cli::kForecastMissing;
 using mission_cli::NonNegativeFlagNumber;
 using mission_cli::Quoted;
 using mission_cli::SplitText;
+using mission_cli::UsageError;
 
 }  // namespace
 
@@ -53,6 +54,10 @@ void AddCommonFlags(CLI::App* command, CommonFlags* flags) {
                    "send this x-request-id (up to 128 printable ASCII characters) on the calls "
                    "instead of a new random one; errors print it, and the server logs it")
       ->type_name("ID");
+  AddOutputFlags(command, flags);
+}
+
+void AddOutputFlags(CLI::App* command, CommonFlags* flags) {
   command
       ->add_option("--output", flags->output,
                    "what stdout gets: table (default), json (one document, for scripts) or csv "

@@ -62,6 +62,9 @@ struct SampleFlags {
 };
 
 void AddCommonFlags(CLI::App* command, CommonFlags* flags);
+// --output, --json and --quiet alone (AddCommonFlags adds them too): zermelo-plan's, as the
+// client's.
+void AddOutputFlags(CLI::App* command, CommonFlags* flags);
 // Checks --output against --json and sets flags->json and flags->csv; UsageError naming the flag.
 void ResolveOutput(CommonFlags* flags);
 void AddSampleFlags(CLI::App* command, SampleFlags* flags);

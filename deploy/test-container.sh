@@ -284,7 +284,7 @@ sys.stdout.write("".join(a + "\0" for a in test[1:]))' "$work/inspect.json")
     "$ctr" -- zermelo-plan --forecast /data/forecasts/wa_RTOFS_global.nc --start=-125.0,48.0 \
     --goal=-124.3,48.3 --depart 2024-10-29T00:00:00Z --speed 0.3 --grid-m 4000 --json \
     >"$work/plan-cli.json" || fail "zermelo-plan in the container failed"
-  grep -q '"reached"' "$work/plan-cli.json" || fail "zermelo-plan in the container: not reached"
+  grep -q '"OUTCOME_REACHED"' "$work/plan-cli.json" || fail "zermelo-plan in the container: not reached"
   echo "zermelo-plan inside the container: RTOFS reached"
 
   kill -TERM "$pid"

@@ -236,22 +236,32 @@ void AddPlanFlags(CLI::App* command, PlanFlags* flags) {
   command->add_option("--title", flags->title, "title of the SVG map");
 }
 
-void AddDepartureFlags(CLI::App* command, DepartureFlags* flags) {
-  command
-      ->add_option("--window", flags->window,
-                   "earliest and latest departure BEGIN,END, RFC 3339 UTC (analytic: numbers)")
-      ->required()
-      ->type_name("BEGIN,END");
-  command
-      ->add_option("--step", flags->step,
-                   "between sampled departures: 1h, 30min, 600 (s); analytic: a number")
-      ->required()
-      ->type_name("DURATION");
-  command
-      ->add_option("--sample-grid-m", flags->sample_grid,
-                   "grid spacing of the sampling searches, m (coarser is faster; default: "
-                   "--grid-m)")
-      ->type_name("FLOAT (m)");
+void AddDepartureFlags(CLI::App* command, DepartureFlags* flags, WindowFlag window_flag) {
+  CLI::Option* window =
+      command
+          ->add_option("--window", flags->window,
+                       "earliest and latest departure BEGIN,END, RFC 3339 UTC (analytic: numbers)")
+          ->type_name("BEGIN,END");
+  CLI::Option* step =
+      command
+          ->add_option("--step", flags->step,
+                       "between sampled departures: 1h, 30min, 600 (s); analytic: a number")
+          ->type_name("DURATION");
+  CLI::Option* sample_grid =
+      command
+          ->add_option("--sample-grid-m", flags->sample_grid,
+                       "grid spacing of the sampling searches, m (coarser is faster; default: "
+                       "--grid-m)")
+          ->type_name("FLOAT (m)");
+  if (window_flag == WindowFlag::kRequired) {
+    window->required();
+    step->required();
+    return;
+  }
+  // A departure search is asked for by --window; its other flags mean nothing without it.
+  window->needs(step);
+  step->needs(window);
+  sample_grid->needs(window);
 }
 
 std::optional<v1::GotoText> ReadGoalsFile(const std::string& path, std::istream& standard_input) {

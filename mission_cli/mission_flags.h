@@ -70,7 +70,11 @@ struct DepartureFlags {
 enum class FieldKind { kGridded, kAnalytic, kUnknown };
 
 void AddPlanFlags(CLI::App* command, PlanFlags* flags);
-void AddDepartureFlags(CLI::App* command, DepartureFlags* flags);
+// `zermelo departure` requires --window and --step; zermelo-plan searches departures when --window
+// is given (then --step is required, and --step or --sample-grid-m alone is an error).
+enum class WindowFlag { kRequired, kOptional };
+void AddDepartureFlags(CLI::App* command, DepartureFlags* flags,
+                       WindowFlag window = WindowFlag::kRequired);
 
 // One set output flag: the export it asks for, its name and its path.
 struct ExportTarget {

@@ -7,10 +7,11 @@
 #include <vector>
 
 #include <CLI/CLI.hpp>
+#include <unistd.h>
 
+#include "plan/exit_codes.h"
 #include "plan/plan_batch.h"
 #include "plan/plan_command.h"
-#include "plan/plan_run.h"
 
 namespace zermelo::plan {
 namespace {
@@ -57,7 +58,8 @@ int main(int argc, char** argv) {
   try {
     const std::vector<std::string> args(argv + 1, argv + argc);
     if (zermelo::plan::IsBatch(args)) return zermelo::plan::BatchMain(args);
-    return zermelo::plan::RunPlanCommand(args, std::cout, std::cerr);
+    return zermelo::plan::RunPlanCommand(args, std::cin, std::cout, std::cerr,
+                                         isatty(STDERR_FILENO) == 1);
   } catch (const std::exception& e) {
     std::cerr << "zermelo-plan: internal error: " << e.what() << '\n';
     return zermelo::plan::kExitError;

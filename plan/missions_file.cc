@@ -80,8 +80,8 @@ core::Status CollectKeys(const json& object, const std::string& where, bool is_m
     if (!IsFlagName(key)) {
       return core::InvalidArgument(field + ": not a zermelo-plan flag's name");
     }
-    if (key == "json" || key == "missions" || key == "out-dir" || key == "shard-index" ||
-        key == "shard-count" || key == "resume") {
+    if (key == "json" || key == "output" || key == "missions" || key == "out-dir" ||
+        key == "shard-index" || key == "shard-count" || key == "resume") {
       return core::InvalidArgument(field + ": batch planning sets this itself");
     }
     keys.emplace_back(key, value);

@@ -1,7 +1,7 @@
 // A fleet's missions for batch planning (zermelo-plan --missions FILE): a JSON object
 //   {"defaults": {KEY: VALUE, ...}, "missions": [{"id": "ID", KEY: VALUE, ...}, ...]}
 // where each KEY is one of zermelo-plan's flags without "--" ("forecast", "start", "goal",
-// "depart", "smooth", ...) and its VALUE is a string or number (the flag's value), true (a flag
+// "depart", "path", ...) and its VALUE is a string or number (the flag's value), true (a flag
 // without value), false or null (leave out a default), or an array of strings and numbers (the
 // flag repeated, as for "goal"). A mission's keys override the defaults' keys of the same name.
 // Each mission is exactly the zermelo-plan command line those keys spell, so a batch uses the
@@ -17,10 +17,10 @@
 
 namespace zermelo::plan {
 
-// The files a mission writes (--geojson, --write-goto, ...); batch planning puts a relative
+// The files a mission writes (--geojson, --goto, ...); batch planning puts a relative
 // path under the output directory.
-inline constexpr std::array<std::string_view, 7> kOutputFileKeys = {
-    "write-goto", "geojson", "kml", "gpx", "csv", "targets", "svg"};
+inline constexpr std::array<std::string_view, 7> kOutputFileKeys = {"goto", "geojson", "kml", "gpx",
+                                                                    "csv",  "targets", "svg"};
 
 struct PlannedMission {
   std::string id;                 // [A-Za-z0-9._-], 1..64 characters, not starting with '.'
@@ -31,7 +31,7 @@ struct PlannedMission {
 // own); output-file paths that are relative are put under `out_dir`. INVALID_ARGUMENT naming
 // the mission (by id or index) and the key for a malformed file, a bad or repeated id, a key
 // that is not a flag's name, a value of the wrong kind, or a key batch planning sets itself
-// ("json": every result is JSON).
+// ("json", "output": every result is JSON).
 core::Result<std::vector<PlannedMission>> ParseMissionsFile(const std::string& text,
                                                             const std::string& out_dir);
 

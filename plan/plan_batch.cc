@@ -1,5 +1,6 @@
 #include "plan/plan_batch.h"
 
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -11,9 +12,9 @@
 #include <nlohmann/json.hpp>
 
 #include "core/common/safe_text.h"
+#include "plan/exit_codes.h"
 #include "plan/missions_file.h"
 #include "plan/plan_command.h"
-#include "plan/plan_run.h"
 
 namespace zermelo::plan {
 namespace {
@@ -35,9 +36,10 @@ std::string ErrorLine(const std::string& err) {
 nlohmann::ordered_json PlanOne(const PlannedMission& mission, const BatchFlags& flags) {
   std::vector<std::string> args = mission.args;
   args.emplace_back("--json");
+  std::istringstream no_input;  // a batch reads no standard input ("--goals-file -")
   std::ostringstream out;
   std::ostringstream err;
-  const int exit_code = RunPlanCommand(args, out, err);
+  const int exit_code = RunPlanCommand(args, no_input, out, err, /*err_is_terminal=*/false);
   nlohmann::ordered_json result;
   result["id"] = mission.id;
   result["shard_index"] = flags.shard_index;
@@ -64,9 +66,22 @@ bool WriteAtomically(const fs::path& path, const std::string& text) {
   return !error;
 }
 
+// "OUTCOME_REACHED" -> "reached".
+std::string OutcomeWord(std::string name) {
+  constexpr std::string_view kPrefix = "OUTCOME_";
+  if (name.starts_with(kPrefix)) name.erase(0, kPrefix.size());
+  for (char& c : name) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return name;
+}
+
 std::string DescribeOutcome(const nlohmann::ordered_json& result) {
-  const auto& plan = result["plan"];
-  if (plan.is_object() && plan.contains("outcome")) return plan["outcome"].get<std::string>();
+  // --json's document: {"result": PlanResult} or, with a window, {"result": DepartureResult}.
+  const auto& document = result["plan"];
+  if (document.is_object() && document["result"].is_object()) {
+    const auto& plan =
+        document["result"].contains("plan") ? document["result"]["plan"] : document["result"];
+    if (plan["outcome"].is_string()) return OutcomeWord(plan["outcome"].get<std::string>());
+  }
   return "error: " + core::EscapeText(result["error"].is_string()
                                           ? result["error"].get<std::string>()
                                           : std::string("no plan"));

@@ -1,21 +1,24 @@
-// One zermelo-plan run: parse the arguments, plan the mission through core's mission API
-// (core/mission/mission.h), print the plan to `out` and write the files asked for.
-// Two modes: an analytic field (--field, X,Y in its frame) or a forecast file (--forecast,
-// LON,LAT and RFC 3339 times); each rejects the other's flags.
+// One zermelo-plan run: the mission as `zermelo plan` (or, with --window, `zermelo departure`)
+// describes it, with the same flags (mission_cli/mission_flags.h), planned in-process on a local
+// forecast file or the analytic jet (plan/local_planner.h), printed and written as the client
+// prints and writes a server's plan (client/plan_table.h, client/output_files.h).
 //
-// Returns the exit code (plan/plan_run.h): 0 reached, 1 internal error, 2 bad arguments (one
+// Returns the exit code (plan/exit_codes.h): 0 reached, 1 internal error, 2 bad arguments (one
 // line on `err`, nothing on `out`), 3 unreachable (the plan printed, without waypoints), 4 stopped
-// by --timeout-s before any route was found (one line on `err`), 6 approximate: stopped by
-// --timeout-s later, the route found until then printed and written. Never throws.
+// by --timeout before any route was found (one line on `err`), 6 approximate: stopped by
+// --timeout later, the route found until then printed and written. Never throws.
 #pragma once
 
+#include <istream>
 #include <ostream>
 #include <string>
 #include <vector>
 
 namespace zermelo::plan {
 
-// `args` are the arguments after the program's name.
-int RunPlanCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+// `args` are the arguments after the program's name; `in` is --goals-file -'s standard input.
+// The progress line goes to `err` (redrawn when `err_is_terminal`) unless --quiet or --json.
+int RunPlanCommand(const std::vector<std::string>& args, std::istream& in, std::ostream& out,
+                   std::ostream& err, bool err_is_terminal);
 
 }  // namespace zermelo::plan

@@ -34,7 +34,8 @@ LAYERS = {
     "rpc": [],
     # The mission's proto <-> core conversions: messages only (no gRPC; "proto" is both).
     "api": ["core/mission", "proto"],
-    "plan": ["api"],
+    # zermelo-plan: the client's flags and printing (its gRPC-free zermelo_cli_text) over api/.
+    "plan": ["api", "client"],
     "server": ["api", "rpc"],
     # The mission flags both CLIs take (flags -> zermelo.v1 messages): of core, DDMM positions only.
     "mission_cli": ["proto", "core/formats/webb_ddmm.h"],

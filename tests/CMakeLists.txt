@@ -213,8 +213,17 @@ add_test(NAME core_has_no_grpc
 
 # api/ (the conversions zermelo-plan shares with the server) and mission_cli/ (the mission flags
 # both CLIs take) link protobuf's messages, never gRPC.
+# client/'s zermelo_cli_text (its sources, from client/CMakeLists.txt) is zermelo-plan's too.
+get_target_property(cli_text_sources zermelo_cli_text SOURCES)
+set(cli_text_files)
+foreach(source IN LISTS cli_text_sources)
+  string(REGEX REPLACE "\\.cc$" "" stem "${source}")
+  list(APPEND cli_text_files "'${PROJECT_SOURCE_DIR}/client/${stem}.cc'"
+    "'${PROJECT_SOURCE_DIR}/client/${stem}.h'")
+endforeach()
+list(JOIN cli_text_files " " cli_text_files)
 add_test(NAME vocabulary_has_no_grpc
-  COMMAND sh -c "! grep -rEn '#include *[<\"](grpc|grpcpp)|grpc\\.pb\\.h' '${PROJECT_SOURCE_DIR}/api' '${PROJECT_SOURCE_DIR}/mission_cli'")
+  COMMAND sh -c "! grep -rEn '#include *[<\"](grpc|grpcpp)|grpc\\.pb\\.h' '${PROJECT_SOURCE_DIR}/api' '${PROJECT_SOURCE_DIR}/mission_cli' ${cli_text_files}")
 
 # The layers (README.md, "Structure"): every #include of core/, api/, mission_cli/, plan/,
 # server/, client/ and rpc/ against the allowed-include table of scripts/check_layers.py; a header

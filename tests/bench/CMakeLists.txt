@@ -2,6 +2,10 @@
 # median helpers, --repeat and --json, and the text tables.
 add_library(zermelo_bench_main STATIC bench_main.cc text_table.cc)
 target_link_libraries(zermelo_bench_main PUBLIC zermelo::core CLI11::CLI11 PRIVATE zermelo_warnings)
+# One leg's search problem over a forecast file (forecast_setup.h), for the edge and corridor benches.
+add_library(zermelo_bench_forecast_setup STATIC forecast_setup.cc flag_parsing.cc)
+target_include_directories(zermelo_bench_forecast_setup PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(zermelo_bench_forecast_setup PUBLIC zermelo::core PRIVATE zermelo_warnings)
 
 # zermelo-bench: figures of the search family on the meandering-jet benchmark of DESIGN.md. A
 # program to run by hand (release build), not a test.
@@ -54,14 +58,14 @@ target_link_libraries(zermelo-refine-bench PRIVATE zermelo_bench_main zermelo::c
 # one real forecast (skipped when ../shared/data/ocean is absent). Run by hand (release build).
 add_executable(zermelo-corridor-bench corridor_bench.cc)
 target_link_libraries(zermelo-corridor-bench PRIVATE zermelo_bench_main
-  zermelo_plan_lib CLI11::CLI11 zermelo_warnings)
+  zermelo_bench_forecast_setup CLI11::CLI11 zermelo_warnings)
 target_link_libraries(zermelo-corridor-bench PRIVATE zermelo_test_paths)
 
 # zermelo-edge-bench: edge integration with and without steps on the forecast's breaks, on real
 # forecast plans (skipped when ../shared/data/ocean is absent). Run by hand (release build).
 add_executable(zermelo-edge-bench edge_bench.cc)
 target_link_libraries(zermelo-edge-bench PRIVATE zermelo_bench_main
-  zermelo_plan_lib CLI11::CLI11 zermelo_warnings)
+  zermelo_bench_forecast_setup CLI11::CLI11 zermelo_warnings)
 target_link_libraries(zermelo-edge-bench PRIVATE zermelo_test_paths)
 
 # zermelo-departure-bench: the optimal departure time on the jet (P1) against a brute-force scan,

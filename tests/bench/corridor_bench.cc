@@ -25,8 +25,8 @@
 #include "core/graph/grid_graph.h"
 #include "core/search/corridor_search.h"
 #include "core/search/search.h"
-#include "plan/forecast_options.h"
 #include "tests/bench/bench_main.h"
+#include "tests/bench/forecast_setup.h"
 #include "tests/bench/text_table.h"
 #include "tests/support/jet_cases.h"
 #include "tests/support/test_paths.h"
@@ -171,14 +171,14 @@ std::optional<std::vector<Row>> ForecastRows(const std::string& data_dir, int re
     std::cout << "\nSKIPPED: the forecast case: " << path << " is absent\n";
     return std::nullopt;
   }
-  plan::ForecastFlags flags;
+  bench::ForecastFlags flags;
   flags.forecast = path;
   flags.start = "-125.0,48.0";
   flags.goal = "-124.3,48.3";
   flags.depart = "2024-10-29T00:00:00Z";
   flags.speed = "0.3";
   flags.grid_m = "1000";
-  core::Result<plan::ForecastSetup> setup = plan::BuildForecastSetup(flags);
+  core::Result<bench::ForecastSetup> setup = bench::BuildForecastSetup(flags);
   if (!setup.ok()) throw std::runtime_error(setup.status().ToString());
   Scenario s{"RTOFS", setup->problem, setup->options, kNaN, 4000.0};
   return RunScenario(s, {5000.0, 10000.0}, repeat);

@@ -23,8 +23,8 @@
 #include <CLI/CLI.hpp>
 
 #include "core/search/search.h"
-#include "plan/forecast_options.h"
 #include "tests/bench/bench_main.h"
+#include "tests/bench/forecast_setup.h"
 #include "tests/bench/text_table.h"
 #include "tests/support/test_paths.h"
 
@@ -35,7 +35,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 struct Case {
   std::string name;
-  plan::ForecastFlags flags;
+  bench::ForecastFlags flags;
 };
 
 struct Run {
@@ -61,7 +61,7 @@ struct Row {
 std::vector<Case> Cases(const std::string& ocean_dir) {
   const auto flags = [&](const std::string& file, const std::string& start, const std::string& goal,
                          const std::string& grid_m) {
-    plan::ForecastFlags f;
+    bench::ForecastFlags f;
     f.forecast = ocean_dir + "/" + file;
     f.start = start;
     f.goal = goal;
@@ -146,7 +146,7 @@ int BenchMain(int argc, char** argv) {
       std::cout << "SKIPPED " << c.name << ": " << c.flags.forecast << " is absent\n";
       continue;
     }
-    core::Result<plan::ForecastSetup> setup = plan::BuildForecastSetup(c.flags);
+    core::Result<bench::ForecastSetup> setup = bench::BuildForecastSetup(c.flags);
     if (!setup.ok()) throw std::runtime_error(c.name + ": " + setup.status().ToString());
     Row row{c.name, {}};
     for (int i = 0; i < repeat; ++i) {

@@ -1,15 +1,14 @@
-# Tests of zermelo-plan: its pieces (plan_test), the real binary's exit codes and messages
+# Tests of zermelo-plan: its command run in-process and its batches (plan_test), the real binary's
+# exit codes and messages
 # (plan_cli_*), and an end-to-end re-flight of its JSON output (plan_refly).
 
 add_executable(plan_test
-  forecast_plan_test.cc
   plan_batch_test.cc
-  plan_options_test.cc
-  plan_output_test.cc
-  ${PROJECT_SOURCE_DIR}/tests/bench/refly.cc
+  plan_command_test.cc
 )
 target_link_libraries(plan_test PRIVATE
-  zermelo_plan_lib zermelo_test_paths Boost::headers GTest::gtest_main GTest::gmock zermelo_warnings)
+  zermelo_plan_lib zermelo::cli_text zermelo::mission_cli zermelo_test_paths GTest::gtest_main
+  GTest::gmock zermelo_warnings)
 gtest_discover_tests(plan_test TEST_PREFIX "plan_test." DISCOVERY_TIMEOUT 60)
 zermelo_probe_beside(plan_test)  # netCDF-4 loads need the probe program
 
@@ -34,70 +33,76 @@ function(plan_cli name rc args)
     COMMAND ${CMAKE_COMMAND} ${defines} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_cli.cmake)
 endfunction()
 
-set(jet_case "--start|1.2,-2|--goal|8.8,2")
+# The client's mission flags (mission_cli/); -q where the error comes from planning, after the
+# progress line would have started.
+set(jet_case "--forecast|jet|--start|1.2,-2|--goal|8.8,2")
 plan_cli(help 0 "--help" STDOUT "Usage: zermelo-plan")
 plan_cli(help_typed_flags 0 "--help"
-  STDOUT "--speed FLOAT .*--timeout-s FLOAT \\(s\\).*--grid-m FLOAT \\(m\\)=2000")
-plan_cli(reached_table 0 "${jet_case}" STDOUT "outcome reached, travel time 8.6")
-plan_cli(reached_json 0 "${jet_case}|--json" STDOUT "^{.*\"outcome\":\"reached\".*}\n$")
-plan_cli(start_outside_domain 2 "--start|-1,0|--goal|8.8,2"
-  STDERR "^zermelo-plan: --start: \\(-1, 0\\) is outside the field's domain \\[0, 10\\] x \\[-4, 4\\]\n$")
-plan_cli(start_malformed 2 "--start|1,2,3|--goal|8.8,2" STDERR "^zermelo-plan: --start: ")
-plan_cli(start_trailing_comma 2 "--start|1,|--goal|8.8,2" STDERR "^zermelo-plan: --start: ")
-plan_cli(start_nan 2 "--start|nan,0|--goal|8.8,2" STDERR "^zermelo-plan: --start: ")
-plan_cli(goal_inf 2 "--start|1,0|--goal|inf,0" STDERR "^zermelo-plan: --goal: ")
-plan_cli(unknown_method 2 "${jet_case}|--method|dijkstra" STDERR "^zermelo-plan: --method: unknown method")
-# Batch planning (--missions): its own flags only; the missions' flags go in the file.
+  STDOUT "--forecast FILE\\|jet .*--speed FLOAT \\(m/s\\) .*--grid-m FLOAT \\(m\\) .*--timeout DURATION")
+plan_cli(reached_table 0 "${jet_case}|--path|graph" STDOUT "ETA t=8.6493 \\(travel 8.6493, 12 waypoints\\)")
+plan_cli(reached_json 0 "${jet_case}|--json" STDOUT "^{\n.*\"outcome\": \"OUTCOME_REACHED\".*}\n$")
+plan_cli(reached_csv 0 "${jet_case}|--output|csv" STDOUT "^#,x,y,time,")
+plan_cli(start_outside_domain 2 "-q|--forecast|jet|--start|-1,0|--goal|8.8,2"
+  STDERR "^zermelo-plan: start: \\(-1, 0\\) is outside the field's domain \\[0, 10\\] x \\[-4, 4\\]\n$")
+plan_cli(start_malformed 2 "--forecast|jet|--start|1,2,3|--goal|8.8,2" STDERR "^zermelo-plan: --start: ")
+plan_cli(start_trailing_comma 2 "--forecast|jet|--start|1,|--goal|8.8,2" STDERR "^zermelo-plan: --start: ")
+plan_cli(start_nan 2 "--forecast|jet|--start|nan,0|--goal|8.8,2" STDERR "^zermelo-plan: --start: ")
+plan_cli(goal_inf 2 "--forecast|jet|--start|1,0|--goal|inf,0" STDERR "^zermelo-plan: --goal")
+plan_cli(unknown_method 2 "${jet_case}|--method|dijkstra" STDERR "^zermelo-plan: --method: 'dijkstra' is not one of")
+# Batch planning: its own flags; the mission's go in the file.
 plan_cli(missions_without_out_dir 2 "--missions|m.json"
   STDERR "^zermelo-plan: --out-dir is required")
-plan_cli(missions_with_plan_flags 2 "--missions|m.json|--out-dir|o|--field|jet"
-  STDERR "^zermelo-plan: The following arguments were not expected: .*--field.*the file.s defaults")
+plan_cli(missions_with_plan_flags 2 "--missions|m.json|--out-dir|o|--forecast|jet"
+  STDERR "^zermelo-plan: The following arguments were not expected: .*--forecast.*the file.s defaults")
 plan_cli(missions_file_missing 2 "--missions=/nonexistent/m.json|--out-dir|o"
   STDERR "^zermelo-plan: --missions: cannot read '/nonexistent/m.json'")
-plan_cli(unknown_field 2 "${jet_case}|--field|gulfstream" STDERR "^zermelo-plan: --field: unknown field")
-plan_cli(zero_grid 2 "${jet_case}|--grid|0" STDERR "^zermelo-plan: --grid: must be positive")
-plan_cli(negative_speed 2 "${jet_case}|--speed|-0.5" STDERR "^zermelo-plan: --speed: must be positive")
-plan_cli(sectors_too_many 2 "${jet_case}|--sectors|9" STDERR "^zermelo-plan: --sectors: ")
-plan_cli(unknown_flag 2 "${jet_case}|--bogus" STDERR "^zermelo-plan: .*--bogus")
-plan_cli(missing_value 2 "${jet_case}|--grid" STDERR "^zermelo-plan: --grid")
-plan_cli(missing_goal 2 "--start|1.2,-2" STDERR "^zermelo-plan: --goal is required")
-plan_cli(unreachable 3 "--field|uniform:1,0|--start|8,0|--goal|2,0|--json"
-  STDOUT "\"outcome\":\"unreachable\".*\"waypoints\":\\[\\]")
+plan_cli(unknown_forecast 2 "--forecast|gulfstream|--start|1,0|--goal|2,0" STDERR "^zermelo-plan: --forecast: gulfstream: ")
+plan_cli(no_forecast 2 "--start|1,0|--goal|2,0" STDERR "^zermelo-plan: --forecast: required")
+plan_cli(zero_grid 2 "${jet_case}|--grid-m|0" STDERR "^zermelo-plan: --grid-m: must be > 0")
+plan_cli(negative_speed 2 "${jet_case}|--speed|-0.5" STDERR "^zermelo-plan: --speed: must be > 0")
+plan_cli(sectors_too_many 2 "${jet_case}|--sectors|4" STDERR "^zermelo-plan: --sectors: ")
+plan_cli(unknown_flag 2 "${jet_case}|--bogus" STDERR "^zermelo-plan: unknown flag --bogus")
+plan_cli(old_flag_did_you_mean 2 "${jet_case}|--timeout-s|1" STDERR "^zermelo-plan: .*--timeout-s.*--timeout")
+plan_cli(missing_value 2 "${jet_case}|--grid-m" STDERR "^zermelo-plan: --grid-m")
+plan_cli(missing_goal 2 "--forecast|jet|--start|1.2,-2" STDERR "^zermelo-plan: --goal: give at least one goal")
+# Against the jet at a tenth of its speed: no route back (exit 3), the plan printed.
+plan_cli(unreachable 3 "--forecast|jet|--start|8.8,2|--goal|1.2,-2|--speed|0.05|--json"
+  STDOUT "\"outcome\": \"OUTCOME_UNREACHABLE\"")
 # Stopped in the graph search, before any route: no outcome but an error line (exit 4).
-plan_cli(stopped 4 "${jet_case}|--timeout-s|1e-9|--json"
+plan_cli(stopped 4 "-q|${jet_case}|--timeout|1e-9|--json"
   STDERR "^zermelo-plan: deadline exceeded during the search of leg 1 of 1\n$")
 # --help lists the exit codes a script reads, 6 (approximate) among them.
 plan_cli(help_exit_codes 0 "--help" STDOUT "Exit codes:.*\n  6  approximate: ")
+plan_cli(dive_band_of_analytic 2 "${jet_case}|--dive-to|5" STDERR "^zermelo-plan: --dive-to: forecast 'jet' is analytic")
 
-# Forecast mode: mode mixing needs no file; the rest runs where ../shared/data/ocean exists.
-plan_cli(grid_m_without_forecast 2 "${jet_case}|--grid-m|2000" STDERR "^zermelo-plan: --grid-m: needs --forecast\n$")
 set(rtofs "${PROJECT_SOURCE_DIR}/../shared/data/ocean/wa_RTOFS_global.nc")
 if(EXISTS "${rtofs}")
   set(rtofs_case "--forecast|${rtofs}|--start|-125.5,47.5|--goal|-125.6,47.7|--depart|2024-10-29T00:00:00Z")
   plan_cli(forecast_reached_json 0 "${rtofs_case}|--json"
-    STDOUT "\"outcome\":\"reached\".*\"waypoints\":\\[{\"lon\":-125.5,\"lat\":47.5,\"time\":\"2024-10-29T00:00:00Z\"")
-  plan_cli(forecast_table 0 "${rtofs_case}" STDOUT "outcome reached, travel time [0-9.]+ h, ETA 2024-")
-  plan_cli(forecast_with_grid 2 "${rtofs_case}|--grid|0.4" STDERR "^zermelo-plan: --grid: not used with --forecast\n$")
-  plan_cli(forecast_start_on_land 2 "--forecast|${rtofs}|--start|-124.8,48.2|--goal|-125.6,47.7"
-    STDERR "^zermelo-plan: --start: \\(-124.8, 48.2\\) is on land in wa_RTOFS_global.nc\n$")
-  plan_cli(forecast_bad_depart 2 "--forecast|${rtofs}|--start|-125.5,47.5|--goal|-125.6,47.7|--depart|yesterday" STDERR "^zermelo-plan: --depart: expected an RFC 3339 time")
-  plan_cli(forecast_bad_interp 2 "${rtofs_case}|--interp|bilinear,akima" STDERR "^zermelo-plan: --interp: expected SPACE,DEPTH,TIME")
+    STDOUT "\"outcome\": \"OUTCOME_REACHED\".*\"waypoints\": \\[\n *{\n *\"arrival\": {\n *\"utc\": \"2024-10-29T00:00:00Z\"\n *},\n *\"position\": {\n *\"geo\": {\n *\"lat_deg\": 47.5,\n *\"lon_deg\": -125.5")
+  plan_cli(forecast_table 0 "${rtofs_case}" STDOUT "ETA 2024-[0-9-]+T[0-9:]+Z \\(travel [0-9dhmin ]+, [0-9]+ waypoints\\)")
+  plan_cli(forecast_start_on_land 2 "-q|--forecast|${rtofs}|--start|-124.8,48.2|--goal|-125.6,47.7"
+    STDERR "^zermelo-plan: start: \\(-124.8, 48.2\\) is on land in wa_RTOFS_global\n$")
+  plan_cli(forecast_bad_depart 2 "--forecast|${rtofs}|--start|-125.5,47.5|--goal|-125.6,47.7|--depart|yesterday" STDERR "^zermelo-plan: --depart: 'yesterday' is not an RFC 3339 UTC time")
+  plan_cli(forecast_bad_interp 2 "${rtofs_case}|--interp|bilinear,sideways" STDERR "^zermelo-plan: --interp: ")
   plan_cli(forecast_negative_dive 2 "${rtofs_case}|--dive-to|-5" STDERR "^zermelo-plan: --dive-to: ")
 endif()
-# Mission flags: smoothing, a second goal, a departure window, the corridor, and their misuse.
-plan_cli(smooth_json 0 "${jet_case}|--smooth|--json"
-  STDOUT "\"smooth\":true.*\"outcome\":\"reached\".*\"smoothing\":{\"graph_waypoints\":")
-plan_cli(two_goals_table 0 "${jet_case}|--goal|1.2,-2|--smooth" STDOUT "\\(goal\\)\n.*outcome reached")
-plan_cli(depart_window_json 0 "${jet_case}|--grid|0.8|--depart-window|0,6|--depart-step|1.5|--json"
-  STDOUT "\"departure\":{\"best\":[0-9.e-]+,\"best_travel_time\":[0-9.e-]+,\"samples\":\\[{\"depart\":0")
-plan_cli(corridor_json 0 "${jet_case}|--grid|0.2|--corridor|1|--json" STDOUT "\"corridor\":1.0,.*\"outcome\":\"reached\"")
-plan_cli(depart_step_without_window 2 "${jet_case}|--depart-step|1" STDERR "^zermelo-plan: --depart-step: needs --depart-window\n$")
-plan_cli(depart_window_reversed 2 "${jet_case}|--depart-window|5,1|--depart-step|1" STDERR "^zermelo-plan: --depart-window: B is before A\n$")
-plan_cli(corridor_negative 2 "${jet_case}|--corridor|-1" STDERR "^zermelo-plan: --corridor: must be positive")
-plan_cli(hold_last_without_forecast 2 "${jet_case}|--beyond-forecast|hold-last" STDERR "^zermelo-plan: --beyond-forecast: needs --forecast\n$")
-plan_cli(goto_of_analytic_plan 2 "${jet_case}|--write-goto|${CMAKE_CURRENT_BINARY_DIR}/goto_l10.ma" STDERR "^zermelo-plan: --write-goto: ")
-plan_cli(goto_misnamed 2 "${jet_case}|--write-goto|${CMAKE_CURRENT_BINARY_DIR}/route.txt" STDERR "^zermelo-plan: --write-goto: the file must be named goto_lNN.ma")
-plan_cli(svg_of_analytic_plan 0 "${jet_case}|--smooth|--svg|${CMAKE_CURRENT_BINARY_DIR}/jet.svg" STDOUT "wrote .*jet.svg\n$")
+# Mission flags: the path, a second goal, a departure window, the corridor, and their misuse.
+plan_cli(smooth_json 0 "${jet_case}|--path|smooth|--json"
+  STDOUT "\"outcome\": \"OUTCOME_REACHED\".*\"smoothed_travel_time\": {")
+plan_cli(two_goals_table 0 "${jet_case}|--goal|1.2,-2" STDOUT "\\*\n.*\\*\nETA t=")
+plan_cli(departure_window_json 0 "-q|${jet_case}|--grid-m|0.8|--window|0,6|--step|1.5|--json"
+  STDOUT "\"best_depart\": {\n *\"field_time\": [0-9.e-]+\n *},.*\"samples\": \\[\n *{\n *\"depart\": {\n *\"field_time\": 0")
+plan_cli(departure_window_table 0 "-q|${jet_case}|--grid-m|0.8|--window|0,6|--step|1.5" STDOUT "best departure")
+plan_cli(corridor_json 0 "${jet_case}|--grid-m|0.2|--corridor-m|1|--json" STDOUT "\"outcome\": \"OUTCOME_REACHED\"")
+plan_cli(step_without_window 2 "${jet_case}|--step|1" STDERR "^zermelo-plan: --step requires --window\n$")
+plan_cli(window_without_step 2 "${jet_case}|--window|0,6" STDERR "^zermelo-plan: --window requires --step\n$")
+plan_cli(window_reversed 2 "${jet_case}|--window|5,1|--step|1" STDERR "^zermelo-plan: --window: END 1 is before BEGIN 5\n$")
+plan_cli(corridor_negative 2 "${jet_case}|--corridor-m|-1" STDERR "^zermelo-plan: --corridor-m: must be > 0")
+plan_cli(hold_last_of_analytic 2 "-q|${jet_case}|--beyond-forecast|hold-last" STDERR "^zermelo-plan: beyond_forecast: jet is not a forecast\n$")
+plan_cli(goto_of_analytic_plan 2 "-q|${jet_case}|-o|${CMAKE_CURRENT_BINARY_DIR}/goto_l10.ma" STDERR "^zermelo-plan: exports\\[0\\]: EXPORT_FORMAT_SLOCUM_GOTO writes lon/lat")
+plan_cli(two_documents_on_stdout 2 "${jet_case}|--svg|-|--json" STDERR "^zermelo-plan: --json: standard output is")
+plan_cli(svg_of_analytic_plan 0 "${jet_case}|--svg|${CMAKE_CURRENT_BINARY_DIR}/jet.svg" STDOUT "wrote .*jet.svg\n$")
 
 # A pilot's goto list re-planned through WCOFS (four hourly steps: the mission needs hold-last).
 set(wcofs "${PROJECT_SOURCE_DIR}/../shared/data/ocean/WCOFS_subset.nc")
@@ -110,17 +115,22 @@ if(EXISTS "${wcofs}")
   else()
     set(l90_grid_m 4000)
   endif()
-  set(l90_case "--forecast|${wcofs}|--start|-124.3,44.7|--goals-file|${slocum}/goto_l90.ma|--smooth|--grid-m|${l90_grid_m}")
-  plan_cli(forecast_goals_file_past_end 3 "${l90_case}" STDOUT "reason: no route reaches goals\\[0\\] before the forecast ends at 20[0-9][0-9]-")
+  set(l90_case "--forecast|${wcofs}|--start|-124.3,44.7|--goals-file|${slocum}/goto_l90.ma|--grid-m|${l90_grid_m}")
+  plan_cli(forecast_goals_file_past_end 3 "${l90_case}" STDOUT "unreachable: no route reaches goals\\[0\\] before the forecast ends at 20[0-9][0-9]-")
   file(MAKE_DIRECTORY ${out})
+  # One goto file at -o's path; a plan longer than one file holds goes beside it, named as the
+  # server names them.
   plan_cli(forecast_goals_file_hold_last 0
-    "${l90_case}|--beyond-forecast|hold-last|--write-goto|${out}/goto_l20.ma|--geojson|${out}/plan.geojson|--kml|${out}/plan.kml|--gpx|${out}/plan.gpx|--csv|${out}/plan.csv|--targets|${out}/targets|--svg|${out}/plan.svg"
-    STDOUT "warning: the forecast ends at .*wrote .*goto_l20.ma\n.*wrote .*plan.svg\n$")
-  plan_cli(forecast_goals_file_short 2 "--forecast|${wcofs}|--start|-124.3,44.7|--goals-file|${slocum}/goto_l00_short.ma"
-    STDERR "^zermelo-plan: --goals-file: .*goto_l00_short.ma")
-  plan_cli(forecast_goal_and_goals_file 2 "${l90_case}|--goal|-124.5,44.6" STDERR "^zermelo-plan: --goal: not used with --goals-file\n$")
+    "-q|${l90_case}|--beyond-forecast|hold-last|-o|${out}/goto_l20.ma|--geojson|${out}/plan.geojson|--kml|${out}/plan.kml|--gpx|${out}/plan.gpx|--csv|${out}/plan.csv|--targets|${out}/targets|--svg|${out}/plan.svg"
+    STDOUT "warning: .*forecast ends at .*wrote .*goto_l2[0-9].ma\n.*wrote .*plan.svg\n$")
+  plan_cli(forecast_goals_file_short 2 "-q|--forecast|${wcofs}|--start|-124.3,44.7|--goals-file|${slocum}/goto_l00_short.ma"
+    STDERR "^zermelo-plan: goals_goto: 'goto_l00_short.ma':[0-9]+: ")
+  # A --goal is visited before the file's goals, as `zermelo plan` does.
+  plan_cli(forecast_goal_then_goals_file 3 "${l90_case}|--goal|-124.5,44.6|--json" STDOUT "\"outcome\": \"OUTCOME_UNREACHABLE\"")
+  plan_cli(forecast_goals_file_stdin_missing 2 "--forecast|${wcofs}|--start|-124.3,44.7|--goals-file|/nonexistent/goto_l01.ma"
+    STDERR "^zermelo-plan: --goals-file: ")
 endif()
-plan_cli(forecast_missing_file 2 "--forecast|/nonexistent/x.nc|--start|0,0|--goal|1,1" STDERR "^zermelo-plan: --forecast: ")
+plan_cli(forecast_missing_file 2 "--forecast|/nonexistent/x.nc|--start|0,0|--goal|1,1" STDERR "^zermelo-plan: --forecast: /nonexistent/x.nc: ")
 
 add_executable(plan_refly_test plan_refly_test.cc)
 target_link_libraries(plan_refly_test PRIVATE zermelo::core nlohmann_json::nlohmann_json zermelo_warnings)

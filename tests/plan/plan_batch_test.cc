@@ -40,13 +40,13 @@ std::string ErrorOf(const std::string& text) {
 }
 
 TEST(MissionsFileTest, MissionKeysOverrideDefaultsAndSpellFlags) {
-  const std::string text = R"({"defaults": {"field": "jet", "goal": "8.8,2", "smooth": true,
+  const std::string text = R"({"defaults": {"forecast": "jet", "goal": "8.8,2", "quiet": true,
                                 "sectors": 3},
                                "missions": [{"id": "a", "start": "0,0", "sectors": 2,
-                                             "smooth": false, "goal": ["1,1", "2,-1.5"]}]})";
+                                             "quiet": false, "goal": ["1,1", "2,-1.5"]}]})";
   EXPECT_EQ(ArgsOf(text, "a"),
-            (std::vector<std::string>{"--field=jet", "--goal=1,1", "--goal=2,-1.5", "--sectors=2",
-                                      "--start=0,0"}));
+            (std::vector<std::string>{"--forecast=jet", "--goal=1,1", "--goal=2,-1.5",
+                                      "--sectors=2", "--start=0,0"}));
 }
 
 TEST(MissionsFileTest, RelativeOutputFilesGoUnderTheOutputDirectory) {
@@ -71,6 +71,8 @@ TEST(MissionsFileTest, MalformedFilesNameTheMissionAndTheKey) {
             "missions[a].--start: not a zermelo-plan flag's name");
   EXPECT_EQ(ErrorOf(R"({"missions": [{"id": "a", "json": true}]})"),
             "missions[a].json: batch planning sets this itself");
+  EXPECT_EQ(ErrorOf(R"({"missions": [{"id": "a", "output": "table"}]})"),
+            "missions[a].output: batch planning sets this itself");
   EXPECT_EQ(ErrorOf(R"({"missions": [{"id": "a", "start": {"x": 0}}]})"),
             "missions[a].start: must be a string or a number");
   EXPECT_EQ(ErrorOf(R"({"defaults": {"goal\n": "1,1"}, "missions": [{"id": "a"}]})"),
@@ -106,12 +108,12 @@ class PlanBatchTest : public ::testing::Test {
             ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::create_directories(dir_);
     std::ofstream(dir_ / "missions.json") << R"({
-      "defaults": {"field": "jet", "goal": "8.8,2", "grid": 0.4},
+      "defaults": {"forecast": "jet", "goal": "8.8,2", "grid-m": 0.4, "path": "graph"},
       "missions": [{"id": "centre", "start": "0,0"},
-                   {"id": "north", "start": "0.5,1", "smooth": true},
+                   {"id": "north", "start": "0.5,1", "path": "smooth"},
                    {"id": "outside", "start": "-1,0"},
                    {"id": "south", "start": "0.5,-1", "method": "ztve"},
-                   {"id": "late", "start": "0,0", "t0": 3}]})";
+                   {"id": "late", "start": "0,0", "depart": 3}]})";
   }
   void TearDown() override { fs::remove_all(dir_); }
 
@@ -147,34 +149,39 @@ TEST_F(PlanBatchTest, ShardsTogetherPlanEveryMissionAsASingleRunWould) {
   const json outside = Result("outside");
   EXPECT_EQ(outside["exit_code"], 2);
   EXPECT_TRUE(outside["plan"].is_null());
-  EXPECT_NE(outside["error"].get<std::string>().find("--start"), std::string::npos);
+  EXPECT_NE(outside["error"].get<std::string>().find("start: (-1, 0) is outside"),
+            std::string::npos);
 
+  const std::vector<std::string> common = {"--forecast", "jet",      "--goal",
+                                           "8.8,2",      "--grid-m", "0.4"};
   const std::vector<std::pair<std::string, std::vector<std::string>>> singles = {
-      {"centre", {"--field", "jet", "--goal", "8.8,2", "--grid", "0.4", "--start", "0,0"}},
-      {"north",
-       {"--field", "jet", "--goal", "8.8,2", "--grid", "0.4", "--start", "0.5,1", "--smooth"}},
-      {"south",
-       {"--field", "jet", "--goal", "8.8,2", "--grid", "0.4", "--start", "0.5,-1", "--method",
-        "ztve"}},
-      {"late",
-       {"--field", "jet", "--goal", "8.8,2", "--grid", "0.4", "--start", "0,0", "--t0", "3"}}};
-  for (const auto& [id, args] : singles) {
-    std::vector<std::string> with_json = args;
-    with_json.emplace_back("--json");
+      {"centre", {"--start", "0,0", "--path", "graph"}},
+      {"north", {"--start", "0.5,1", "--path", "smooth"}},
+      {"south", {"--start", "0.5,-1", "--path", "graph", "--method", "ztve"}},
+      {"late", {"--start", "0,0", "--path", "graph", "--depart", "3"}}};
+  for (const auto& [id, own] : singles) {
+    std::vector<std::string> args = common;
+    args.insert(args.end(), own.begin(), own.end());
+    args.emplace_back("--json");
+    std::istringstream in;
     std::ostringstream out;
     std::ostringstream err;
-    ASSERT_EQ(RunPlanCommand(with_json, out, err), 0) << id << ": " << err.str();
-    const json single = json::parse(out.str());
+    ASSERT_EQ(RunPlanCommand(args, in, out, err, false), 0) << id << ": " << err.str();
+    const json single = json::parse(out.str())["result"]["plan"];
     const json batch = Result(id);
     EXPECT_EQ(batch["exit_code"], 0) << id;
     EXPECT_TRUE(batch["error"].is_null()) << id;
     EXPECT_EQ(batch["shard_count"], 2);
-    EXPECT_EQ(batch["plan"]["travel_time"], single["travel_time"]) << id;
-    EXPECT_EQ(batch["plan"]["method"], single["method"]) << id;
-    EXPECT_EQ(batch["plan"]["waypoints"].size(), single["waypoints"].size()) << id;
+    const json& plan = batch["plan"]["result"]["plan"];
+    EXPECT_EQ(plan["travel_time"], single["travel_time"]) << id;
+    EXPECT_EQ(plan["waypoints"], single["waypoints"]) << id;
+    // The same search (method, grid, path): the same vertices settled.
+    EXPECT_EQ(plan["stats"]["settled_vertices"], single["stats"]["settled_vertices"]) << id;
+    EXPECT_EQ(plan["stats"]["graph_waypoints"], single["stats"]["graph_waypoints"]) << id;
   }
   // The departure time matters in a time-varying field: "late" is not "centre" again.
-  EXPECT_NE(Result("late")["plan"]["travel_time"], Result("centre")["plan"]["travel_time"]);
+  EXPECT_NE(Result("late")["plan"]["result"]["plan"]["travel_time"],
+            Result("centre")["plan"]["result"]["plan"]["travel_time"]);
 }
 
 TEST_F(PlanBatchTest, ResumeKeepsTheResultsOfARestartedShard) {

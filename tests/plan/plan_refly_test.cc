@@ -69,8 +69,14 @@ double FlyLeg(const zermelo::core::MeanderingJet& jet, const Vec2& a, const Vec2
   return t;
 }
 
+// The proto's JSON mapping (zermelo.v1.Waypoint): an analytic field's positions and times are
+// `frame` {x, y} and `field_time`.
 Vec2 Position(const nlohmann::json& waypoint) {
-  return {waypoint.at("x").get<double>(), waypoint.at("y").get<double>()};
+  const nlohmann::json& frame = waypoint.at("position").at("frame");
+  return {frame.value("x", 0.0), frame.value("y", 0.0)};  // 0 is left out, as proto3 JSON does
+}
+double Time(const nlohmann::json& waypoint) {
+  return waypoint.at("arrival").at("field_time").get<double>();
 }
 
 // Counts failed checks and names each on stderr.
@@ -94,17 +100,17 @@ void CheckEnds(const nlohmann::json& waypoints, Checks& checks) {
                 "first waypoint is the start");
   checks.Expect(Position(waypoints.back()) == zermelo::test_support::kJetP1.goal,
                 "last waypoint is the goal");
-  checks.Expect(waypoints.front().at("t").get<double>() == 0.0, "first waypoint at t0");
+  checks.Expect(Time(waypoints.front()) == 0.0, "first waypoint at t0");
 }
 
 // Re-flies the whole path from t0, leg after leg, and compares every arrival time.
 void CheckArrivalTimes(const nlohmann::json& waypoints, Checks& checks) {
   const zermelo::core::MeanderingJet jet;
-  const double t0 = waypoints.front().at("t").get<double>();
+  const double t0 = Time(waypoints.front());
   double t = t0;
   for (std::size_t i = 1; i < waypoints.size(); ++i) {
     t = FlyLeg(jet, Position(waypoints[i - 1]), Position(waypoints[i]), t);
-    const double reported = waypoints[i].at("t").get<double>();
+    const double reported = Time(waypoints[i]);
     const double error = std::abs(t - reported) / (reported - t0);
     std::cout << "waypoint " << i << ": t " << reported << ", re-flown " << t << ", rel " << error
               << '\n';
@@ -113,9 +119,9 @@ void CheckArrivalTimes(const nlohmann::json& waypoints, Checks& checks) {
 }
 
 void CheckTravelTime(const nlohmann::json& plan, Checks& checks) {
-  const double travel_time = plan.at("travel_time").get<double>();
-  const double t0 = plan.at("waypoints").front().at("t").get<double>();
-  const double last_t = plan.at("waypoints").back().at("t").get<double>();
+  const double travel_time = plan.at("travel_time").at("field_time").get<double>();
+  const double t0 = Time(plan.at("waypoints").front());
+  const double last_t = Time(plan.at("waypoints").back());
   std::cout << "travel_time " << travel_time << ", T* " << kTStar << ", ratio "
             << travel_time / kTStar << '\n';
   checks.Expect(travel_time >= kTStar, "travel_time >= T*");
@@ -127,16 +133,17 @@ void CheckTravelTime(const nlohmann::json& plan, Checks& checks) {
 // Runs the binary on P1 and checks its plan; throws on malformed JSON.
 bool CheckPlanCommand(const std::string& binary) {
   const std::string command = "'" + binary +
-                              "' --field jet --start 1.2,-2 --goal 8.8,2 --t0 0 --grid 0.4"
-                              " --sectors 3 --method zatve --json";
+                              "' --forecast jet --start 1.2,-2 --goal 8.8,2 --depart 0 --grid-m 0.4"
+                              " --sectors 3 --method zatve --path graph --json";
   const std::optional<std::string> output = RunCommand(command);
   if (!output) {
     std::cerr << "FAILED: " << command << " did not exit 0\n";
     return false;
   }
-  const nlohmann::json plan = nlohmann::json::parse(*output);
+  const nlohmann::json result = nlohmann::json::parse(*output).at("result");
+  const nlohmann::json& plan = result.at("plan");
   Checks checks;
-  checks.Expect(plan.at("outcome") == "reached", "outcome is reached");
+  checks.Expect(result.at("outcome") == "OUTCOME_REACHED", "outcome is reached");
   CheckEnds(plan.at("waypoints"), checks);
   if (checks.passed()) {
     CheckArrivalTimes(plan.at("waypoints"), checks);

@@ -1,4 +1,4 @@
-// Strict parsing of zermelo-plan's flag values, shared by the analytic and the forecast modes.
+// Strict parsing of forecast_setup.h's flag values (the benchmarks' scenarios).
 // Every rejection is INVALID_ARGUMENT whose message starts with the flag and says why, on one
 // line, quoting (a cut-short copy of) what the user typed.
 #pragma once
@@ -12,7 +12,7 @@
 #include "core/common/vec2.h"
 #include "core/search/search.h"
 
-namespace zermelo::plan {
+namespace zermelo::bench {
 
 using core::FormatNumber;
 
@@ -41,4 +41,4 @@ core::Status ApplySearchFlags(const std::optional<std::string>& tolerance, std::
                               core::EdgeCostOptions& cost, core::SearchOptions& options,
                               std::optional<double>& timeout_s);
 
-}  // namespace zermelo::plan
+}  // namespace zermelo::bench

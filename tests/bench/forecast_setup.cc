@@ -1,4 +1,4 @@
-#include "plan/forecast_options.h"
+#include "tests/bench/forecast_setup.h"
 
 #include <algorithm>
 #include <chrono>
@@ -10,9 +10,9 @@
 
 #include "core/common/status_macros.h"
 #include "core/common/utc_time.h"
-#include "plan/flag_parsing.h"
+#include "tests/bench/flag_parsing.h"
 
-namespace zermelo::plan {
+namespace zermelo::bench {
 namespace {
 
 using core::Result;
@@ -230,4 +230,4 @@ Result<ForecastSetup> BuildForecastSetup(const ForecastFlags& flags) {
   return setup;
 }
 
-}  // namespace zermelo::plan
+}  // namespace zermelo::bench

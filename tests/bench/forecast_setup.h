@@ -1,4 +1,6 @@
-// zermelo-plan's forecast mode: a mission in longitude/latitude through a real forecast file.
+// One leg's search problem through a real forecast file, for the benchmarks that time core::Search
+// alone (edge, corridor): zermelo-plan's forecast mode before it took the client's flags and
+// api/'s conversion, kept here so that their figures stay comparable run to run.
 //
 // ForecastFlags holds the flags as typed; BuildForecastSetup() loads the file, averages it over
 // the dive band when one is given, centres a LocalFrame on the mission, builds the field, its
@@ -20,7 +22,7 @@
 #include "core/graph/grid_graph.h"
 #include "core/search/search.h"
 
-namespace zermelo::plan {
+namespace zermelo::bench {
 
 struct ForecastFlags {
   std::string forecast;  // path of the netCDF file
@@ -61,4 +63,4 @@ inline constexpr double kMaxForecastVertices = 4.0e6;
 
 core::Result<ForecastSetup> BuildForecastSetup(const ForecastFlags& flags);
 
-}  // namespace zermelo::plan
+}  // namespace zermelo::bench

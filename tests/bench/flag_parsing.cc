@@ -1,4 +1,4 @@
-#include "plan/flag_parsing.h"
+#include "tests/bench/flag_parsing.h"
 
 #include <charconv>
 #include <cmath>
@@ -6,7 +6,7 @@
 
 #include "core/common/status_macros.h"
 
-namespace zermelo::plan {
+namespace zermelo::bench {
 namespace {
 
 constexpr double kMaxTimeoutS = 1.0e7;         // keeps steady_clock arithmetic far from overflow
@@ -122,4 +122,4 @@ Status ApplySearchFlags(const std::optional<std::string>& tolerance, std::string
   return core::OkStatus();
 }
 
-}  // namespace zermelo::plan
+}  // namespace zermelo::bench
