@@ -122,16 +122,25 @@ int Finish(const CommandLine& cli, const v1::PlanResult& plan_result,
   return code;
 }
 
-int Run(const CommandLine& cli, const Io& io) {
+// The mission (and window) the flags describe; UsageError naming the flag.
+v1::OptimizeDepartureRequest BuildRequest(const CommandLine& cli, std::istream& in) {
   client::CheckStandardOutput(cli.plan.outputs, DocumentFlag(cli.common));
-  const std::optional<double> timeout_s = client::ParseTimeout(cli.timeout, std::nullopt);
-  const std::optional<v1::GotoText> goals = mission_cli::ReadGoalsFile(cli.plan.goals_file, io.in);
+  (void)client::ParseTimeout(cli.timeout, std::nullopt);
+  const std::optional<v1::GotoText> goals = mission_cli::ReadGoalsFile(cli.plan.goals_file, in);
   if (cli.plan.forecast.empty()) throw mission_cli::UsageError(mission_cli::kForecastMissing);
   const FieldKind kind = cli.plan.forecast == "jet" ? FieldKind::kAnalytic : FieldKind::kGridded;
   v1::OptimizeDepartureRequest request;
   *request.mutable_mission() = mission_cli::BuildMissionRequest(cli.plan, kind, goals);
-  const bool departure = !cli.departure.window.empty();
-  if (departure) *request.mutable_window() = mission_cli::BuildDepartureWindow(cli.departure, kind);
+  if (!cli.departure.window.empty()) {
+    *request.mutable_window() = mission_cli::BuildDepartureWindow(cli.departure, kind);
+  }
+  return request;
+}
+
+int Run(const CommandLine& cli, const Io& io) {
+  const v1::OptimizeDepartureRequest request = BuildRequest(cli, io.in);
+  const std::optional<double> timeout_s = client::ParseTimeout(cli.timeout, std::nullopt);
+  const bool departure = request.has_window();
 
   const core::Result<LocalForecast> forecast = OpenLocalForecast(cli.plan.forecast, "--forecast");
   if (!forecast.ok()) {
@@ -165,18 +174,10 @@ int Run(const CommandLine& cli, const Io& io) {
                 client::FormatDepartureResult(departure_result, request), io);
 }
 
-}  // namespace
-
-int RunPlanCommand(const std::vector<std::string>& args, std::istream& in, std::ostream& out,
-                   std::ostream& err, bool err_is_terminal) {
-  const Io io{in, out, err, err_is_terminal};
-  CLI::App app(
-      "zermelo-plan: the mission of `zermelo plan` (with --window, `zermelo departure`), planned "
-      "in-process on a local forecast file or the analytic jet",
-      "zermelo-plan");
+// The app with zermelo-plan's flags, writing into `cli`.
+void AddFlags(CLI::App& app, CommandLine& cli) {
   app.footer(kExitCodesFooter);
   app.set_version_flag("--version", "zermelo-plan " ZERMELO_VERSION);
-  CommandLine cli;
   mission_cli::AddPlanFlags(&app, &cli.plan);
   mission_cli::AddDepartureFlags(&app, &cli.departure, mission_cli::WindowFlag::kOptional);
   app.get_option("--forecast")
@@ -187,9 +188,48 @@ int RunPlanCommand(const std::vector<std::string>& args, std::istream& in, std::
                  "never (default)")
       ->type_name("DURATION");
   client::AddOutputFlags(&app, &cli.common);
+}
+
+constexpr const char* kDescription =
+    "zermelo-plan: the mission of `zermelo plan` (with --window, `zermelo departure`), planned "
+    "in-process on a local forecast file or the analytic jet";
+
+void Parse(CLI::App& app, const std::vector<std::string>& args) {
+  std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 pops from the back
+  app.parse(reversed);
+}
+
+constexpr std::string_view kPrefix = "zermelo-plan: ";
+
+}  // namespace
+
+PlanArguments ParsePlanArguments(const std::vector<std::string>& args, std::istream& in) {
+  CLI::App app(kDescription, "zermelo-plan");
+  CommandLine cli;
+  AddFlags(app, cli);
+  PlanArguments parsed;
   try {
-    std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 pops from the back
-    app.parse(reversed);
+    Parse(app, args);
+    client::ResolveOutput(&cli.common);
+    parsed.request = BuildRequest(cli, in);
+  } catch (const CLI::ParseError& e) {
+    parsed.error = e.get_exit_code() == 0 ? std::string("--help or --version: nothing to plan")
+                                          : client::ParseErrorLine(app, e);
+  } catch (const mission_cli::UsageError& e) {
+    parsed.error = client::Shown(e.what());
+  }
+  if (parsed.error.starts_with(kPrefix)) parsed.error.erase(0, kPrefix.size());
+  return parsed;
+}
+
+int RunPlanCommand(const std::vector<std::string>& args, std::istream& in, std::ostream& out,
+                   std::ostream& err, bool err_is_terminal) {
+  const Io io{in, out, err, err_is_terminal};
+  CLI::App app(kDescription, "zermelo-plan");
+  CommandLine cli;
+  AddFlags(app, cli);
+  try {
+    Parse(app, args);
   } catch (const CLI::ParseError& e) {
     if (e.get_exit_code() == 0) return app.exit(e, out, err);  // --help, --version
     err << client::ParseErrorLine(app, e) << '\n';

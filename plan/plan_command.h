@@ -14,11 +14,23 @@
 #include <string>
 #include <vector>
 
+#include "zermelo/v1/planner.pb.h"
+
 namespace zermelo::plan {
 
 // `args` are the arguments after the program's name; `in` is --goals-file -'s standard input.
 // The progress line goes to `err` (redrawn when `err_is_terminal`) unless --quiet or --json.
 int RunPlanCommand(const std::vector<std::string>& args, std::istream& in, std::ostream& out,
                    std::ostream& err, bool err_is_terminal);
+
+// What `args` ask RunPlanCommand to plan, read as it reads them but before any forecast is opened:
+// the mission, and with --window the window (unset otherwise); or, for arguments it refuses with
+// exit code 2 at that point, the one line it prints, without "zermelo-plan: " and the newline.
+// --help and --version are not arguments to plan: an error.
+struct PlanArguments {
+  zermelo::v1::OptimizeDepartureRequest request;
+  std::string error;  // empty: `request` is what is planned
+};
+PlanArguments ParsePlanArguments(const std::vector<std::string>& args, std::istream& in);
 
 }  // namespace zermelo::plan

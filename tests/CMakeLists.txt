@@ -300,8 +300,9 @@ add_executable(client_test
   client/shown_text_test.cc
   client/stream_retry_test.cc
   client/time_text_test.cc)
-target_link_libraries(client_test PRIVATE zermelo_client_lib zermelo_test_pem GTest::gtest_main
-  zermelo_warnings)
+# zermelo_plan_lib: the shared flag table (commands_test.cc) reads the same flags through zermelo-plan.
+target_link_libraries(client_test PRIVATE zermelo_client_lib zermelo_plan_lib zermelo_test_pem
+  GTest::gtest_main zermelo_warnings)
 gtest_discover_tests(client_test TEST_PREFIX "client." DISCOVERY_TIMEOUT 60)
 
 # The CLI conventions all three binaries share (plan/check_cli.cmake runs one and checks it).

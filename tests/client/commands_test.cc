@@ -24,6 +24,7 @@
 
 #include "client/time_text.h"
 #include "grpc/health/v1/health.grpc.pb.h"
+#include "plan/plan_command.h"
 #include "tests/support/test_pem.h"
 #include "zermelo/v1/planner.grpc.pb.h"
 
@@ -137,6 +138,7 @@ class FakePlanner final : public v1::Planner::Service {
     std::vector<v1::OptimizeDepartureEvent> events;
     {
       const std::lock_guard lock(mutex_);
+      ++departure_calls_;
       last_departure_ = *request;
       events = departure_events_;
     }
@@ -175,6 +177,10 @@ class FakePlanner final : public v1::Planner::Service {
   int plan_calls() {
     const std::lock_guard lock(mutex_);
     return plan_calls_;
+  }
+  int departure_calls() {
+    const std::lock_guard lock(mutex_);
+    return departure_calls_;
   }
   v1::MissionRequest last_mission() {
     const std::lock_guard lock(mutex_);
@@ -229,6 +235,7 @@ class FakePlanner final : public v1::Planner::Service {
   bool cancel_seen_ = false;
   int list_calls_ = 0;
   int plan_calls_ = 0;
+  int departure_calls_ = 0;
   v1::MissionRequest last_mission_;
   v1::OptimizeDepartureRequest last_departure_;
   v1::LoadForecastRequest last_load_;
@@ -891,6 +898,118 @@ TEST(CommandsNoServerTest, HelpExplainsFlagsAndExitCodes) {
     }
   }
   EXPECT_EQ(RunZermelo({}, none, err, false), 2);
+}
+
+// --- One vocabulary: `zermelo plan`/`departure` and zermelo-plan read the same flags alike ---
+
+// Removes the program's (and the command's) name from an error line, and its newline.
+std::string ErrorText(std::string line) {
+  if (!line.empty() && line.back() == '\n') line.pop_back();
+  for (const std::string prefix :
+       {"zermelo-plan: ", "zermelo: plan: ", "zermelo: departure: ", "zermelo: "}) {
+    if (line.starts_with(prefix)) return line.substr(prefix.size());
+  }
+  return line;
+}
+
+// "--goal[1]: 'nan' is ..." -> "--goal[1]".
+std::string FlagOf(const std::string& error) {
+  return error.substr(0, error.find(':'));
+}
+
+// Each row's arguments through both CLIs' parsers: the client's request as the (fake) server
+// receives it is zermelo-plan's, field for field; or both refuse them with the same one line
+// naming the flag (on the jet: naming the same flag, see below). A departure window makes the
+// client's command `departure`.
+TEST_F(CommandsTest, BothClisBuildTheSameMissionFromTheSameFlags) {
+  struct Row {
+    std::vector<std::string> args;
+    bool refused;
+  };
+  const std::vector<std::string> jet = {"--forecast", "jet",    "--start",
+                                        "1.2,-2",     "--goal", "8.8,2"};
+  const std::vector<std::string> geo = {"--forecast",   "wcofs",  "--start",
+                                        "-124.5,48.25", "--goal", "-124,48.25"};
+  const auto with = [](std::vector<std::string> base, const std::vector<std::string>& more) {
+    base.insert(base.end(), more.begin(), more.end());
+    return base;
+  };
+  const std::vector<Row> rows = {
+      {jet, false},
+      {with(jet, {"--goal", "5,0", "--depart", "2", "--speed", "0.6", "--grid-m", "0.2",
+                  "--sectors", "2", "--method", "itve", "--path", "refine", "--refine-waypoints",
+                  "24", "--corridor-m", "1"}),
+       false},
+      {with(geo, {"--depart", "2024-10-29T00:00:00Z", "--speed", "0.3", "--dive-to", "200",
+                  "--climb-to", "10", "--grid-m", "3000", "--interp", "bicubic,akima,cubic",
+                  "--beyond-forecast", "hold-last"}),
+       false},
+      {{"--forecast", "wcofs", "--start", "-12430.000,4815.000", "--goal", "4815.000N,12400.000W"},
+       false},
+      {with(geo, {"-o", "goto_l10.ma", "--geojson", "plan.geojson", "--svg", "plan.svg", "--title",
+                  "unit 191"}),
+       false},
+      {with(jet, {"--window", "0,6", "--step", "1.5", "--sample-grid-m", "0.8"}), false},
+      {with(geo, {"--window", "2024-10-29T00:00:00Z,2024-10-30T00:00:00Z", "--step", "1h"}), false},
+      {with(jet, {"--goal", "1,nan"}), true},
+      {with(jet, {"--depart", "noon"}), true},
+      {with(jet, {"--sectors", "4"}), true},
+      {with(jet, {"--speed", "-1"}), true},
+      {with(jet, {"--grid-m", "0"}), true},
+      {with(jet, {"--method", "dijkstra"}), true},
+      {with(jet, {"--path", "straight"}), true},
+      {with(jet, {"--refine-waypoints", "300", "--path", "refine"}), true},
+      {with(geo, {"--interp", "bilinear,sideways"}), true},
+      {with(geo, {"--depart", "2024-13-01T00:00:00Z"}), true},
+      {{"--forecast", "wcofs", "--start", "-124.5,95", "--goal", "-124,48.25"}, true},
+      {{"--forecast", "jet", "--start", "1.2,-2"}, true},
+      {{"--start", "1.2,-2", "--goal", "8.8,2"}, true},
+      {with(jet, {"--forcast", "jet"}), true},
+      {with(jet, {"--window", "5,1", "--step", "1"}), true},
+      {with(jet, {"--window", "0,6", "--step", "soon"}), true},
+      {with(jet, {"--svg", "-", "--geojson", "-"}), true},
+  };
+  for (const Row& row : rows) {
+    std::string shown;
+    for (const std::string& arg : row.args) shown += arg + " ";
+    std::istringstream in;
+    const plan::PlanArguments offline = plan::ParsePlanArguments(row.args, in);
+    const bool departure =
+        std::find(row.args.begin(), row.args.end(), "--window") != row.args.end();
+    const int calls_before = planner_.plan_calls() + planner_.departure_calls();
+    const CliRun client = Zermelo(departure ? "departure" : "plan", with(row.args, {"-q"}));
+    const bool client_called = planner_.plan_calls() + planner_.departure_calls() > calls_before;
+    EXPECT_EQ(offline.error.empty(), !row.refused) << shown << offline.error;
+    if (!row.refused) {
+      ASSERT_TRUE(client_called) << shown << client.err;
+      if (departure) {
+        EXPECT_EQ(planner_.last_departure().SerializeAsString(),
+                  offline.request.SerializeAsString())
+            << shown << "\nclient: " << planner_.last_departure().ShortDebugString()
+            << "\nzermelo-plan: " << offline.request.ShortDebugString();
+      } else {
+        EXPECT_EQ(planner_.last_mission().SerializeAsString(),
+                  offline.request.mission().SerializeAsString())
+            << shown << "\nclient: " << planner_.last_mission().ShortDebugString()
+            << "\nzermelo-plan: " << offline.request.mission().ShortDebugString();
+        EXPECT_FALSE(offline.request.has_window()) << shown;
+      }
+      continue;
+    }
+    EXPECT_FALSE(client_called) << shown;
+    EXPECT_EQ(client.exit_code, 2) << shown;
+    // The client checks its flags before it asks the server what kind of forecast an id names,
+    // so for the analytic jet its reason may read the text as a position or time on Earth
+    // ("latitude, degrees") where zermelo-plan, knowing the kind, says "y": the same flag, then.
+    const bool analytic = std::find(row.args.begin(), row.args.end(), "jet") != row.args.end();
+    if (analytic) {
+      EXPECT_EQ(FlagOf(ErrorText(client.err)), FlagOf(offline.error)) << shown << client.err;
+    } else {
+      EXPECT_EQ(ErrorText(client.err), offline.error) << shown;
+    }
+    EXPECT_EQ(client.err.find('\n'), client.err.size() - 1) << shown << client.err;
+    EXPECT_NE(offline.error.find("--"), std::string::npos) << shown << ": names no flag";
+  }
 }
 
 }  // namespace
