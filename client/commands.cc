@@ -211,7 +211,7 @@ int FinishPlan(const CommonFlags& common, const PlanFlags& plan_flags,
     written = WriteExports(plan_result, plan_flags.outputs, io.out);
   }
   if (common.json) {
-    PrintJson(io, PlanJson(whole, written));
+    PrintJson(io, PlanJson(whole, plan_result, written));
   } else if (common.csv) {
     io.out << FormatWaypointTable(plan_result.plan(), TableForm::kCsv);
     for (const std::string& path : written) io.err << "wrote " << Shown(path) << '\n';

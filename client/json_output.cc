@@ -4,7 +4,11 @@
 
 #include <google/protobuf/util/json_util.h>
 
+#include "mission_cli/time_text.h"
+
 namespace zermelo::client {
+
+namespace v1 = zermelo::v1;
 
 nlohmann::json MessageToJson(const google::protobuf::Message& message) {
   google::protobuf::util::JsonPrintOptions options;
@@ -18,9 +22,23 @@ nlohmann::json MessageToJson(const google::protobuf::Message& message) {
   return nlohmann::json::parse(text);
 }
 
-nlohmann::json PlanJson(const google::protobuf::Message& result,
+nlohmann::json PlanJson(const google::protobuf::Message& result, const v1::PlanResult& plan,
                         const std::vector<std::string>& files_written) {
-  return {{"result", MessageToJson(result)}, {"files_written", files_written}};
+  nlohmann::json document = {{"result", MessageToJson(result)},
+                             {"files_written", files_written},
+                             {"eta_utc", nullptr},
+                             {"travel_time_s", nullptr}};
+  const bool route =
+      plan.outcome() == v1::OUTCOME_REACHED || plan.outcome() == v1::OUTCOME_APPROXIMATE;
+  if (route && plan.plan().arrival().has_utc()) {
+    document["eta_utc"] = mission_cli::FormatRfc3339(plan.plan().arrival().utc());
+  }
+  if (route && plan.plan().travel_time().has_duration()) {
+    const google::protobuf::Duration& travel = plan.plan().travel_time().duration();
+    document["travel_time_s"] =
+        static_cast<double>(travel.seconds()) + static_cast<double>(travel.nanos()) * 1e-9;
+  }
+  return document;
 }
 
 }  // namespace zermelo::client

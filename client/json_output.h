@@ -8,13 +8,20 @@
 #include <google/protobuf/message.h>
 #include <nlohmann/json.hpp>
 
+#include "zermelo/v1/mission.pb.h"
+
 namespace zermelo::client {
 
 // The message as JSON (proto field names, enums by name).
 nlohmann::json MessageToJson(const google::protobuf::Message& message);
 
-// {"result": <message>, "files_written": [paths]} for plan and departure.
+// {"result": <message>, "files_written": [paths], "eta_utc", "travel_time_s"} for plan and
+// departure (zermelo-plan's too); `plan` is the result's plan (`result` itself for plan). The flat
+// fields spare scripts the proto's nesting: the arrival at the last goal, RFC 3339 UTC to the
+// second, and the travel time in seconds; both null for an analytic field (its own units: see
+// result.plan) and when there is no route (unreachable).
 nlohmann::json PlanJson(const google::protobuf::Message& result,
+                        const zermelo::v1::PlanResult& plan,
                         const std::vector<std::string>& files_written);
 
 }  // namespace zermelo::client

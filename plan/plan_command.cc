@@ -109,7 +109,8 @@ int Finish(const CommandLine& cli, const v1::PlanResult& plan_result,
     written = client::WriteExports(plan_result, cli.plan.outputs, io.out);
   }
   if (cli.common.json) {
-    io.out << client::PlanJson(whole, written).dump(2, ' ', /*ensure_ascii=*/true) << '\n';
+    io.out << client::PlanJson(whole, plan_result, written).dump(2, ' ', /*ensure_ascii=*/true)
+           << '\n';
   } else if (cli.common.csv) {
     io.out << client::FormatWaypointTable(plan_result.plan(), client::TableForm::kCsv);
     for (const std::string& path : written) io.err << "wrote " << client::Shown(path) << '\n';

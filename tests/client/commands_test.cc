@@ -565,6 +565,17 @@ TEST_F(CommandsTest, OutputTableJsonOrCsv) {
   EXPECT_EQ(csv.exit_code, 0);
   EXPECT_EQ(csv.out.rfind("#,lon,lat,lon DDMM,lat DDMM,arrival (UTC),", 0), 0U) << csv.out;
   EXPECT_NE(csv.out.find("\n0,-124.50000,48.25000,"), std::string::npos) << csv.out;
+  // --json's flat fields for scripts, from the plan's arrival and travel time.
+  const CliRun plan_json = Zermelo("plan", [&] {
+    std::vector<std::string> flags = GeoPlanFlags();
+    flags.emplace_back("--json");
+    return flags;
+  }());
+  ASSERT_EQ(plan_json.exit_code, 0) << plan_json.err;
+  const nlohmann::json document = nlohmann::json::parse(plan_json.out);
+  EXPECT_EQ(document["eta_utc"], "2024-10-29T10:30:00Z");
+  EXPECT_EQ(document["travel_time_s"], 10.5 * 3600);
+  EXPECT_EQ(document["result"]["plan"]["arrival"]["utc"], "2024-10-29T10:30:00Z");
   const CliRun forecasts = Zermelo("forecasts", {"--output", "csv"});
   EXPECT_EQ(forecasts.out.rfind("id,kind,loaded,", 0), 0U) << forecasts.out;
   EXPECT_EQ(forecasts.out.find("cache "), std::string::npos);  // rows only

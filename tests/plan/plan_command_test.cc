@@ -14,6 +14,7 @@
 #include <vector>
 
 #include <gmock/gmock.h>
+#include <google/protobuf/util/time_util.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -82,6 +83,9 @@ TEST(PlanCommandTest, AGraphPlanRunsFromStartToGoalInTime) {
   ASSERT_EQ(run.exit_code, kExitReached) << run.err;
   const json document = Document(run);
   EXPECT_EQ(document["files_written"], json::array());
+  // The flat fields are seconds and UTC: an analytic field has neither.
+  EXPECT_TRUE(document["eta_utc"].is_null());
+  EXPECT_TRUE(document["travel_time_s"].is_null());
   const json& result = document["result"];
   EXPECT_EQ(result["outcome"], "OUTCOME_REACHED");
   const json& plan = result["plan"];
@@ -185,6 +189,7 @@ TEST(PlanCommandTest, UnreachableHasNoWaypointsAndExitsThree) {
   EXPECT_THAT(result["reason"].get<std::string>(), HasSubstr("no route reaches goals[0]"));
   EXPECT_FALSE(result["plan"].contains("waypoints"));
   EXPECT_FALSE(result["plan"].contains("legs"));
+  EXPECT_TRUE(document["travel_time_s"].is_null());
   EXPECT_THAT(RunPlan(args).out, StartsWith("unreachable: no route reaches goals[0]"));
 }
 
@@ -299,6 +304,34 @@ TEST(PlanCommandTest, AnRtofsRouteStaysOnWater) {
   const json document = Document(run);
   const json& plan = document["result"]["plan"];
   EXPECT_EQ(plan["forecast_id"], "wa_RTOFS_global");
+  // The flat fields say what the proto's nesting says: the last goal's arrival and the travel time.
+  const json& last = plan["waypoints"].back();
+  google::protobuf::Duration travel;
+  ASSERT_TRUE(google::protobuf::util::TimeUtil::FromString(
+      plan["travel_time"]["duration"].get<std::string>(), &travel));
+  EXPECT_NEAR(
+      document["travel_time_s"].get<double>(),
+      static_cast<double>(google::protobuf::util::TimeUtil::DurationToNanoseconds(travel)) * 1e-9,
+      1e-9);
+  google::protobuf::Timestamp depart;
+  google::protobuf::Timestamp arrival;
+  ASSERT_TRUE(google::protobuf::util::TimeUtil::FromString(plan["depart"]["utc"].get<std::string>(),
+                                                           &depart));
+  ASSERT_TRUE(google::protobuf::util::TimeUtil::FromString(
+      last["arrival"]["utc"].get<std::string>(), &arrival));
+  EXPECT_NEAR(document["travel_time_s"].get<double>(),
+              static_cast<double>(
+                  google::protobuf::util::TimeUtil::DurationToNanoseconds(arrival - depart)) *
+                  1e-9,
+              1e-3);
+  // ETA: the arrival to the nearest second.
+  google::protobuf::Timestamp eta;
+  ASSERT_TRUE(
+      google::protobuf::util::TimeUtil::FromString(document["eta_utc"].get<std::string>(), &eta));
+  EXPECT_EQ(eta.nanos(), 0);
+  EXPECT_LE(std::abs(static_cast<double>(
+                google::protobuf::util::TimeUtil::DurationToNanoseconds(eta - arrival))),
+            0.5e9);
   const core::Result<core::ForecastGrid> grid = core::LoadForecast(file);
   ASSERT_TRUE(grid.ok());
   const auto& data = *std::get<std::shared_ptr<const core::ForecastData>>(*grid);
