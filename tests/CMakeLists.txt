@@ -215,8 +215,17 @@ add_test(NAME core_has_no_grpc
 
 # api/ (the conversions zermelo-plan shares with the server) and mission_cli/ (the mission flags
 # both CLIs take) link protobuf's messages, never gRPC.
+# client/'s zermelo_cli_text (its sources, from client/CMakeLists.txt) is zermelo-plan's too.
+get_target_property(cli_text_sources zermelo_cli_text SOURCES)
+set(cli_text_files)
+foreach(source IN LISTS cli_text_sources)
+  string(REGEX REPLACE "\\.cc$" "" stem "${source}")
+  list(APPEND cli_text_files "'${PROJECT_SOURCE_DIR}/client/${stem}.cc'"
+    "'${PROJECT_SOURCE_DIR}/client/${stem}.h'")
+endforeach()
+list(JOIN cli_text_files " " cli_text_files)
 add_test(NAME vocabulary_has_no_grpc
-  COMMAND sh -c "! grep -rEn '#include *[<\"](grpc|grpcpp)|grpc\\.pb\\.h' '${PROJECT_SOURCE_DIR}/api' '${PROJECT_SOURCE_DIR}/mission_cli'")
+  COMMAND sh -c "! grep -rEn '#include *[<\"](grpc|grpcpp)|grpc\\.pb\\.h' '${PROJECT_SOURCE_DIR}/api' '${PROJECT_SOURCE_DIR}/mission_cli' ${cli_text_files}")
 
 # The layers (README.md, "Structure"): every #include of core/, api/, mission_cli/, plan/,
 # server/, client/ and rpc/ against the allowed-include table of scripts/check_layers.py; a header
@@ -293,8 +302,9 @@ add_executable(client_test
   client/shown_text_test.cc
   client/stream_retry_test.cc
   client/time_text_test.cc)
-target_link_libraries(client_test PRIVATE zermelo_client_lib zermelo_test_pem GTest::gtest_main
-  zermelo_warnings)
+# zermelo_plan_lib: the shared flag table (commands_test.cc) reads the same flags through zermelo-plan.
+target_link_libraries(client_test PRIVATE zermelo_client_lib zermelo_plan_lib zermelo_test_pem
+  GTest::gtest_main zermelo_warnings)
 gtest_discover_tests(client_test TEST_PREFIX "client." DISCOVERY_TIMEOUT 60)
 
 # The CLI conventions all three binaries share (plan/check_cli.cmake runs one and checks it).
