@@ -197,6 +197,11 @@ void AddPlanFlags(CLI::App* command, PlanFlags* flags) {
                    "grid connectivity: 1 (8 neighbours), 2 (16) or 3 (32; default)")
       ->check(CLI::Range(1, 3));
   command
+      ->add_option("--tolerance", flags->tolerance,
+                   "relative tolerance of each edge's integration, within [1e-12, 0.1) "
+                   "(default 1e-5)")
+      ->type_name("FLOAT");
+  command
       ->add_option("--method", flags->method,
                    "search: tve, itve, atve, ztve or zatve (default zatve)")
       ->type_name("NAME");
@@ -430,6 +435,9 @@ v1::MissionRequest BuildMissionRequest(const PlanFlags& flags, FieldKind kind,
     request.set_grid_spacing_m(kind == FieldKind::kAnalytic ? 0.4 : 2000.0);
   }
   request.set_sectors(flags.sectors);
+  if (!flags.tolerance.empty()) {
+    request.set_tolerance(PositiveFlagNumber("--tolerance", flags.tolerance, "relative"));
+  }
   request.set_method(MethodFor(flags.method));
   request.set_path(PathFor(flags.path));
   if (flags.refine_waypoints != 0) {

@@ -49,6 +49,7 @@ struct PlanFlags {
   std::string climb_to;  // m, positive down
   std::string grid;      // m; empty: 2000 (analytic: 0.4)
   int sectors = 0;
+  std::string tolerance;  // relative, of each edge's integration; empty: the server's 1e-5
   std::string method;
   std::string path;
   int refine_waypoints = 0;  // --path refine: the cap per leg; 0 = the server's 16

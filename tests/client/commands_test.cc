@@ -947,9 +947,10 @@ TEST_F(CommandsTest, BothClisBuildTheSameMissionFromTheSameFlags) {
   };
   const std::vector<Row> rows = {
       {jet, false},
-      {with(jet, {"--goal", "5,0", "--depart", "2", "--speed", "0.6", "--grid-m", "0.2",
-                  "--sectors", "2", "--method", "itve", "--path", "refine", "--refine-waypoints",
-                  "24", "--corridor-m", "1"}),
+      {with(jet, {"--goal",   "5,0",          "--depart", "2",           "--speed",
+                  "0.6",      "--grid-m",     "0.2",      "--sectors",   "2",
+                  "--method", "itve",         "--path",   "refine",      "--refine-waypoints",
+                  "24",       "--corridor-m", "1",        "--tolerance", "1e-7"}),
        false},
       {with(geo, {"--depart", "2024-10-29T00:00:00Z", "--speed", "0.3", "--dive-to", "200",
                   "--climb-to", "10", "--grid-m", "3000", "--interp", "bicubic,akima,cubic",
@@ -966,6 +967,7 @@ TEST_F(CommandsTest, BothClisBuildTheSameMissionFromTheSameFlags) {
       {with(jet, {"--depart", "noon"}), true},
       {with(jet, {"--sectors", "4"}), true},
       {with(jet, {"--speed", "-1"}), true},
+      {with(jet, {"--tolerance", "0"}), true},
       {with(jet, {"--grid-m", "0"}), true},
       {with(jet, {"--method", "dijkstra"}), true},
       {with(jet, {"--path", "straight"}), true},
