@@ -74,16 +74,26 @@ std::string OutcomeWord(std::string name) {
   return name;
 }
 
+// The member `key` of `object`, or nullptr when `object` is no object or has none (json's const
+// operator[] on a missing key is undefined behaviour).
+const nlohmann::ordered_json* Member(const nlohmann::ordered_json* object, const char* key) {
+  if (object == nullptr || !object->is_object()) return nullptr;
+  const auto it = object->find(key);
+  return it == object->end() ? nullptr : &*it;
+}
+
 std::string DescribeOutcome(const nlohmann::ordered_json& result) {
-  // --json's document: {"result": PlanResult} or, with a window, {"result": DepartureResult}.
-  const auto& document = result["plan"];
-  if (document.is_object() && document["result"].is_object()) {
-    const auto& plan =
-        document["result"].contains("plan") ? document["result"]["plan"] : document["result"];
-    if (plan["outcome"].is_string()) return OutcomeWord(plan["outcome"].get<std::string>());
+  // --json's document: {"result": PlanResult}, whose "outcome" sits beside its "plan", or with a
+  // window {"result": DepartureResult}, whose best departure's PlanResult is its "plan".
+  const nlohmann::ordered_json* found =
+      Member(Member(Member(&result, "plan"), "result"), "outcome");
+  if (found == nullptr) {
+    found = Member(Member(Member(Member(&result, "plan"), "result"), "plan"), "outcome");
   }
-  return "error: " + core::EscapeText(result["error"].is_string()
-                                          ? result["error"].get<std::string>()
+  if (found != nullptr && found->is_string()) return OutcomeWord(found->get<std::string>());
+  const nlohmann::ordered_json* error = Member(&result, "error");
+  return "error: " + core::EscapeText(error != nullptr && error->is_string()
+                                          ? error->get<std::string>()
                                           : std::string("no plan"));
 }
 

@@ -239,7 +239,10 @@ TEST(KeepOutMissionTest, RealForecastRoutesStayOutsideRandomAndCoastalZones) {
   request.speed = 0.4;
   request.grid_spacing = test_support::SanitizerSpacing(4000.0);
   request.beyond_forecast = BeyondForecast::kHoldLast;
-  request.refine = true;
+  // Refined in the ci build (8.5 s there). The refinement's optimal-control solve on this forecast
+  // ran past 600 s in the asan build (-O0); refined legs with zones are checked there on the jet
+  // (SeededRandomZonesOverTheJetAreNeverEntered), smoothed ones here.
+  request.refine = !test_support::kSanitized;
   const Vec2 mid = 0.5 * (request.start + request.goals[0]);
   request.keep_out.push_back(Rectangle(mid - Vec2(0.2, 0.08), mid + Vec2(0.2, 0.08), "lane"));
   ASSERT_TRUE(StraightLineEnters(request.start, request.goals[0], request.keep_out[0]));

@@ -140,6 +140,9 @@ TEST_F(PlanBatchTest, ShardsTogetherPlanEveryMissionAsASingleRunWould) {
   const int shard1 = Run(1, 2);
   EXPECT_EQ(shard0, 2) << log_;  // "outside" (index 2) is shard 0's, and its start is bad
   EXPECT_EQ(shard1, 0) << log_;
+  // Each mission's line names its outcome, read from the plan's JSON.
+  EXPECT_NE(log_.find("centre: reached (exit 0)"), std::string::npos) << log_;
+  EXPECT_NE(log_.find("outside: error: "), std::string::npos) << log_;
   std::set<std::string> written;
   for (const auto& entry : fs::directory_iterator(dir_ / "out")) {
     written.insert(entry.path().filename().string());
