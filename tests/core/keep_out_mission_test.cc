@@ -31,6 +31,7 @@
 #include "ocean_data.h"
 #include "tests/support/jet_cases.h"
 #include "tests/support/sanitizers.h"
+#include "tests/support/stopped_mission.h"
 
 namespace zermelo::core {
 namespace {
@@ -132,19 +133,6 @@ KeepOutZone Rectangle(const Vec2& min, const Vec2& max, std::string name) {
   return {std::move(name), {ZonePolygon{{ring}}}};
 }
 
-MissionRequest JetRequest() {
-  MissionRequest request;
-  request.source = AnalyticSource{"jet", std::make_shared<MeanderingJet>(), nullptr};
-  request.start = test_support::kJetP1.start;
-  request.goals = {test_support::kJetP1.goal};
-  request.depart_time = 0.0;
-  request.speed = 0.5;
-  request.grid_spacing = 0.4;
-  request.smooth = true;
-  request.refine = true;
-  return request;
-}
-
 TEST(KeepOutMissionTest, SeededRandomZonesOverTheJetAreNeverEntered) {
   std::size_t reached = 0;
   std::size_t legs = 0;
@@ -153,7 +141,7 @@ TEST(KeepOutMissionTest, SeededRandomZonesOverTheJetAreNeverEntered) {
     std::uniform_real_distribution<double> x(0.5, 9.5);
     std::uniform_real_distribution<double> y(-3.5, 3.5);
     std::uniform_real_distribution<double> size(0.3, 1.0);
-    MissionRequest request = JetRequest();
+    MissionRequest request = test_support::JetP1Mission();
     while (request.keep_out.size() < 4) {
       const Vec2 centre(x(rng), y(rng));
       const double radius = size(rng);
@@ -178,7 +166,7 @@ TEST(KeepOutMissionTest, SeededRandomZonesOverTheJetAreNeverEntered) {
 }
 
 TEST(KeepOutMissionTest, AZoneAcrossTheStraightLineIsGoneRound) {
-  MissionRequest request = JetRequest();
+  MissionRequest request = test_support::JetP1Mission();
   const Vec2 mid = 0.5 * (request.start + request.goals[0]);
   request.keep_out.push_back(Rectangle(mid - Vec2(0.6, 1.2), mid + Vec2(0.6, 1.2), "block"));
   ASSERT_TRUE(StraightLineEnters(request.start, request.goals[0], request.keep_out[0]));
@@ -196,7 +184,7 @@ TEST(KeepOutMissionTest, AZoneAcrossTheStraightLineIsGoneRound) {
 }
 
 TEST(KeepOutMissionTest, AZoneRoundTheGoalIsUnreachableNamingIt) {
-  MissionRequest request = JetRequest();
+  MissionRequest request = test_support::JetP1Mission();
   const Vec2 g = request.goals[0];
   // An annulus: the goal sits in its hole, free water that no leg can reach.
   KeepOutZone ring = Rectangle(g - Vec2(1.0, 1.0), g + Vec2(1.0, 1.0), "fence");
@@ -212,7 +200,7 @@ TEST(KeepOutMissionTest, AZoneRoundTheGoalIsUnreachableNamingIt) {
 }
 
 TEST(KeepOutMissionTest, AStartOrGoalInsideAZoneIsRefusedNamingIt) {
-  MissionRequest request = JetRequest();
+  MissionRequest request = test_support::JetP1Mission();
   request.keep_out = {
       Rectangle(request.start - Vec2(0.2, 0.2), request.start + Vec2(0.2, 0.2), "harbour")};
   Result<MissionResult> result = PlanMission(request);
