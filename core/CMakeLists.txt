@@ -19,6 +19,8 @@ target_link_libraries(zermelo_webb_ddmm PRIVATE zermelo::safe_text zermelo::form
 
 add_library(zermelo_core
   common/usable_cpus.cc
+  compare/model_comparison.cc
+  compare/route_reflight.cc
   common/termination.cc
   common/thread_pool.cc
   common/utc_time.cc

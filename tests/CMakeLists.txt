@@ -49,6 +49,7 @@ add_executable(core_test
   core/metadata_probe_test.cc
   core/mission_outcome_test.cc
   core/mission_test.cc
+  core/model_comparison_test.cc
   core/netcdf_curvilinear_test.cc
   core/netcdf_reader_test.cc
   core/roms_vertical_test.cc

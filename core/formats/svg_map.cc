@@ -1,6 +1,7 @@
 #include "core/formats/svg_map.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -36,6 +37,10 @@ constexpr std::string_view kGoalColour = "#1b1b1b";
 constexpr std::string_view kLandColour = "#d9d0bd";
 constexpr std::string_view kSeaColour = "#f6f9fb";
 constexpr std::string_view kKeepOutColour = "#c0392b";
+// Overlaid routes, after the plan's own kRouteColour: far from it and from each other.
+constexpr std::array<std::string_view, kMaxOverlaidRoutes> kOverlaidColours = {
+    "#2166ac", "#7b3294", "#1b7837", "#e08214", "#c51b7d", "#35978f", "#543005"};
+constexpr double kRouteRowHeight = 18.0;
 
 struct Layout {
   Box area;
@@ -116,16 +121,35 @@ Status ValidateInput(const SvgMapInput& input) {
   if (input.area && !NonEmpty(*input.area)) {
     return InvalidArgument("area: must be finite with max above min on both axes");
   }
+  if (input.overlaid.size() > kMaxOverlaidRoutes) {
+    return InvalidArgument("overlaid: at most " + std::to_string(kMaxOverlaidRoutes) +
+                           " routes (got " + std::to_string(input.overlaid.size()) + ")");
+  }
+  for (std::size_t r = 0; r < input.overlaid.size(); ++r) {
+    const Plan* route = input.overlaid[r].plan;
+    const std::string name = "overlaid[" + std::to_string(r) + "]";
+    if (route == nullptr || route->waypoints.size() < 2) {
+      return InvalidArgument(name + ": must be a route of at least 2 waypoints");
+    }
+    for (const PlanWaypoint& w : route->waypoints) {
+      if (!Finite(w.local)) return InvalidArgument(name + ": local positions must be finite");
+    }
+  }
   return OkStatus();
 }
 
 // The plan's bounding box with a margin, not thinner than kMinSideRatio, clipped to the domain
 // when the two overlap.
-Box DefaultArea(const Plan& plan, const Box& domain) {
+Box DefaultArea(const SvgMapInput& input, const Box& domain) {
+  const Plan& plan = *input.plan;
   Box box{plan.waypoints.front().local, plan.waypoints.front().local};
-  for (const PlanWaypoint& w : plan.waypoints) {
-    box.min = box.min.cwiseMin(w.local);
-    box.max = box.max.cwiseMax(w.local);
+  std::vector<const Plan*> routes{&plan};
+  for (const OverlaidRoute& route : input.overlaid) routes.push_back(route.plan);
+  for (const Plan* route : routes) {
+    for (const PlanWaypoint& w : route->waypoints) {
+      box.min = box.min.cwiseMin(w.local);
+      box.max = box.max.cwiseMax(w.local);
+    }
   }
   double longer = (box.max - box.min).maxCoeff();
   if (!(longer > 0.0)) {
@@ -146,7 +170,7 @@ Box DefaultArea(const Plan& plan, const Box& domain) {
   return NonEmpty(clipped) ? clipped : box;
 }
 
-Layout MakeLayout(const Box& area, const SvgMapOptions& options) {
+Layout MakeLayout(const Box& area, const SvgMapOptions& options, std::size_t route_rows) {
   Layout layout;
   layout.area = area;
   layout.width = options.width_px;
@@ -162,7 +186,8 @@ Layout MakeLayout(const Box& area, const SvgMapOptions& options) {
   layout.map_h = size.y() * layout.scale;
   layout.legend_y = layout.map_y + layout.map_h + kLabelBand;
   layout.stacked = layout.width - kPadLeft - kPadRight < 2.0 * kKeyWidth;
-  layout.height = layout.legend_y + kLegendHeight + (layout.stacked ? 74.0 : 0.0);
+  layout.height = layout.legend_y + kLegendHeight + (layout.stacked ? 74.0 : 0.0) +
+                  (route_rows > 0 ? kRouteRowHeight * static_cast<double>(route_rows) + 8.0 : 0.0);
   return layout;
 }
 
@@ -583,6 +608,26 @@ void AppendRoute(std::string& out, const Layout& layout, const Plan& plan) {
   out += "/>\n";
 }
 
+// The overlaid routes, each a polyline in its colour over a white casing, named by its <title>.
+void AppendOverlaid(std::string& out, const Layout& layout, const SvgMapInput& input) {
+  if (input.overlaid.empty()) return;
+  out += "<g id=\"overlaid\" fill=\"none\" stroke-linejoin=\"round\" stroke-linecap=\"round\">\n";
+  for (std::size_t r = 0; r < input.overlaid.size(); ++r) {
+    std::vector<Vec2> line;
+    for (const PlanWaypoint& w : input.overlaid[r].plan->waypoints) {
+      line.push_back(layout.ToPx(w.local));
+    }
+    out += R"(<g stroke="#ffffff" stroke-width="5.5" stroke-opacity="0.8">)";
+    AppendPolyline(out, line);
+    out += "</g>\n<g stroke=\"";
+    out += kOverlaidColours[r];
+    out += R"(" stroke-width="2.5" stroke-dasharray="9 3">)";
+    AppendPolyline(out, line, " id=\"route-" + std::to_string(r + 1) + "\"");
+    out += "<title>" + XmlEscape(input.overlaid[r].label) + "</title></g>\n";
+  }
+  out += "</g>\n";
+}
+
 // "+13h24" since departure ("+2.41" in plain time units).
 std::string ElapsedText(double t, bool seconds) {
   if (!seconds) return "+" + FormatFixed(t, 2);
@@ -754,6 +799,30 @@ void AppendLegend(std::string& out, const Layout& layout, const SvgMapInput& inp
   AppendKey(out, key_x, key_y, currents, geo, input.land != nullptr);
 }
 
+// With overlaid routes: a row per route under the legend, its colour, label, ETA and travel time.
+void AppendRouteRows(std::string& out, const Layout& layout, const SvgMapInput& input) {
+  if (input.overlaid.empty()) return;
+  const bool geo = input.plan->geographic;
+  double y = layout.height - kRouteRowHeight * static_cast<double>(input.overlaid.size() + 1);
+  out += "<g id=\"routes\" fill=\"#222\" font-size=\"12\">\n";
+  for (std::size_t r = 0; r <= input.overlaid.size(); ++r) {
+    const Plan& route = r == 0 ? *input.plan : *input.overlaid[r - 1].plan;
+    const std::string& label = r == 0 ? input.plan_label : input.overlaid[r - 1].label;
+    out += R"(<path fill="none" stroke-width="3" stroke=")";
+    out += r == 0 ? kRouteColour : kOverlaidColours[r - 1];
+    out += r == 0 ? "\"" : "\" stroke-dasharray=\"9 3\"";
+    out += " d=\"M";
+    AppendPoint(out, {layout.map_x, y - 4.0});
+    out += "h30\"/>\n";
+    AppendText(out, layout.map_x + 38.0, y, "",
+               (label.empty() ? std::string("route") : label) + ": ETA " +
+                   TimeText(route.arrival_time(), geo) + "  \u00b7  travel time " +
+                   DurationText(route.travel_time, geo));
+    y += kRouteRowHeight;
+  }
+  out += "</g>\n";
+}
+
 void AppendDefs(std::string& out, const Layout& layout) {
   out += "<defs>\n<clipPath id=\"map-clip\"><rect";
   Attr(out, "x", layout.map_x);
@@ -792,7 +861,8 @@ Result<std::string> RenderSvgMap(const SvgMapInput& input, const SvgMapOptions& 
   const Plan& plan = *input.plan;
   const double time = input.time.value_or(plan.depart_time);
   const Layout layout =
-      MakeLayout(input.area ? *input.area : DefaultArea(plan, input.field->Domain()), options);
+      MakeLayout(input.area ? *input.area : DefaultArea(input, input.field->Domain()), options,
+                 input.overlaid.empty() ? 0 : input.overlaid.size() + 1);
 
   std::string out;
   out.reserve(1 << 16);
@@ -824,6 +894,7 @@ Result<std::string> RenderSvgMap(const SvgMapInput& input, const SvgMapOptions& 
                                                : AppendTicks(out, layout, plan.geographic);
   const CurrentScale currents = AppendCurrents(out, layout, input, time, options.arrows_across);
   AppendRoute(out, layout, plan);
+  AppendOverlaid(out, layout, input);
   AppendElapsedLabels(out, layout, plan);
   out += "</g>\n<rect id=\"frame\" fill=\"none\" stroke=\"#5b6770\" stroke-width=\"1\"";
   Attr(out, "x", layout.map_x);
@@ -835,6 +906,7 @@ Result<std::string> RenderSvgMap(const SvgMapInput& input, const SvgMapOptions& 
   AppendScaleBar(out, layout, plan.geographic);
   AppendNorthArrow(out, layout);
   AppendLegend(out, layout, input, time, currents);
+  AppendRouteRows(out, layout, input);
   out += "</svg>\n";
   return out;
 }

@@ -9,9 +9,13 @@
 // zones as the paths of group "keep-out" (one per zone, its name the <title>), the current
 // arrows as the paths of group "currents" (each "Mx y Lx y..." from tail to tip, with the current)
 // and the time since departure beside the goal and some waypoints as the texts of group "times".
+// Routes overlaid on the plan's (a comparison of models) are the polylines of group "overlaid"
+// ("route-1", "route-2", ..., each with its label as <title>), in colours of their own, listed
+// with the plan's route in the legend's group "routes" (a row each: colour, label, ETA).
 // Pure function of its inputs; safe to call from many threads at once.
 #pragma once
 
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <vector>
@@ -35,6 +39,12 @@ struct SvgMapOptions {
   Status Validate() const;
 };
 
+// A route drawn over the plan's, in the plan's planar frame.
+struct OverlaidRoute {
+  const Plan* plan = nullptr;  // at least 2 waypoints
+  std::string label;           // its legend row, e.g. the forecast it was planned through
+};
+
 struct SvgMapInput {
   const Plan* plan = nullptr;
   const CurrentField* field = nullptr;  // sampled at (local point, depth_m, time)
@@ -46,7 +56,13 @@ struct SvgMapInput {
   // side is below 0.4 of the other, then clipped to field->Domain().
   std::optional<Box> area;
   std::optional<double> time;  // when the current is drawn; default: plan->depart_time
+  // Other routes over the plan's, at most kMaxOverlaidRoutes; with any, `plan_label` names the
+  // plan's row in the legend, and the default area holds every route.
+  std::vector<OverlaidRoute> overlaid;
+  std::string plan_label;
 };
+
+inline constexpr std::size_t kMaxOverlaidRoutes = 7;
 
 // A standalone SVG 1.1 document: land, current arrows coloured and scaled by speed with a speed
 // scale, the route with waypoint markers and elapsed times, start and goal markers, the straight

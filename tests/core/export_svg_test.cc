@@ -232,6 +232,56 @@ TEST(SvgMapTest, RouteAndMarkersMapBackToThePlan) {
   }
 }
 
+// Overlaid routes (a comparison of models): each its own polyline on its own points, in a colour
+// of its own, every route a legend row with its label and ETA, and the default area holds them all.
+TEST(SvgMapTest, OverlaidRoutesMapBackWithALegendRowEach) {
+  const Plan plan = ThreePointPlan();
+  Plan other = plan;
+  other.waypoints[1].local = Vec2(25000.0, 8000.0);
+  other.waypoints[1].time = plan.depart_time + 30000.0;
+  other.waypoints[2].time = plan.depart_time + 60000.0;
+  other.travel_time = 60000.0;
+  const UniformCurrent field(Vec2(0.2, 0.0), kMetreDomain);
+  SvgMapInput input = Input(plan, &field);
+  input.plan_label = "model <A>";
+  input.overlaid = {{&other, "model B"}};
+  const Result<std::string> svg = RenderSvgMap(input, {});
+  ASSERT_TRUE(svg.ok()) << svg.status().ToString();
+  const XmlDocPtr doc = ParseXml(*svg);
+  ASSERT_NE(doc, nullptr);
+  const std::vector<xmlNode*> frame_rect = Select(doc.get(), "//s:rect[@id='frame']");
+  ASSERT_EQ(frame_rect.size(), 1U);
+  const std::vector<xmlNode*> line =
+      Select(doc.get(), "//s:g[@id='overlaid']//s:polyline[@id='route-1']");
+  ASSERT_EQ(line.size(), 1U);
+  const std::vector<Vec2> points = ParsePoints(Attribute(line[0], "points"));
+  const std::vector<Vec2> own =
+      ParsePoints(Attribute(Select(doc.get(), "//s:polyline[@id='route']")[0], "points"));
+  ASSERT_EQ(points.size(), other.waypoints.size());
+  // The same px mapping for both routes: their shared start and goal coincide, the turn differs
+  // as the planar points do (one scale for both axes).
+  EXPECT_EQ(points.front(), own.front());
+  EXPECT_EQ(points.back(), own.back());
+  const Vec2 turn_px = points[1] - own[1];
+  const Vec2 turn_m = other.waypoints[1].local - plan.waypoints[1].local;
+  EXPECT_NEAR(turn_px.x() / turn_m.x(), -turn_px.y() / turn_m.y(), 1e-3);
+  // Inside the drawn area, though outside the plan's own box.
+  EXPECT_GE(points[1].x(), Number(frame_rect[0], "x"));
+  EXPECT_LE(points[1].y(), Number(frame_rect[0], "y") + Number(frame_rect[0], "height"));
+  const std::string colour = Attribute(line[0]->parent, "stroke");
+  EXPECT_FALSE(colour.empty());
+  EXPECT_NE(colour, Attribute(Select(doc.get(), "//s:g[@id='route-line']")[0], "stroke"));
+  const std::vector<xmlNode*> rows = Select(doc.get(), "//s:g[@id='routes']/s:text");
+  ASSERT_EQ(rows.size(), 2U);
+  EXPECT_EQ(Content(rows[0]).rfind("model <A>: ETA " + FormatRfc3339(plan.arrival_time()), 0), 0U)
+      << Content(rows[0]);
+  EXPECT_EQ(Content(rows[1]).rfind("model B: ETA " + FormatRfc3339(other.arrival_time()), 0), 0U)
+      << Content(rows[1]);
+
+  input.overlaid.assign(kMaxOverlaidRoutes + 1, {&other, "x"});
+  EXPECT_EQ(RenderSvgMap(input, {}).status().message().rfind("overlaid: at most", 0), 0U);
+}
+
 TEST(SvgMapTest, LandCoversTheDiscAndNothingFarFromIt) {
   const Plan plan = ThreePointPlan();
   const UniformCurrent field(Vec2(0.2, 0.1), kMetreDomain);
