@@ -23,6 +23,7 @@ add_library(zermelo_client_lib STATIC
   channel.cc
   completion.cc
   commands.cc
+  compare_table.cc
   exit_codes.cc
   forecast_text.cc
   keepalive.cc

@@ -13,6 +13,7 @@
 
 #include "client/channel.h"
 #include "client/client_flags.h"
+#include "client/compare_table.h"
 #include "client/completion.h"
 #include "client/exit_codes.h"
 #include "client/forecast_text.h"
@@ -317,6 +318,101 @@ int RunDeparture(const CommonFlags& common, const PlanFlags& plan_flags,
                     FormatDepartureResult(*result, request), io);
 }
 
+// `zermelo compare`: the plan flags without --forecast and with --svg as the only file.
+void AddCompareFlags(CLI::App* compare, PlanFlags* plan_flags, std::string* forecasts) {
+  AddPlanFlags(compare, plan_flags);
+  for (const char* name :
+       {"--forecast", "--goto", "--geojson", "--kml", "--gpx", "--csv", "--targets"}) {
+    compare->remove_option(compare->get_option(name));
+  }
+  compare->get_option("--svg")->description("write one map with every model's route overlaid");
+  compare
+      ->add_option("--forecasts", *forecasts,
+                   "the forecasts to compare, ID,ID,... (default: every one covering the mission)")
+      ->type_name("IDS");
+}
+
+int RunCompare(const CommonFlags& common, PlanFlags plan_flags, const std::string& forecasts,
+               const Io& io) {
+  CheckStandardOutput(plan_flags.outputs, DocumentFlag(common));
+  if (plan_flags.depart.empty()) {
+    throw UsageError("--depart: required by compare: the models are compared from one departure");
+  }
+  const std::vector<std::string> ids =
+      forecasts.empty() ? std::vector<std::string>{} : mission_cli::SplitText(forecasts, ',');
+  // The mission flags' errors name a forecast: the first one compared.
+  plan_flags.forecast = ids.empty() ? std::string("(every covering forecast)") : ids.front();
+  const std::optional<v1::GotoText> goals = ReadGoalsFile(plan_flags.goals_file, io.in);
+  (void)BuildMissionRequest(plan_flags, FieldKind::kUnknown, goals);
+  const Session session(common);
+  const FieldKind kind =
+      ids.empty() ? FieldKind::kGridded : session.KindOf("compare", "--forecasts", ids.front());
+  v1::CompareForecastsRequest request;
+  *request.mutable_mission() = BuildMissionRequest(plan_flags, kind, goals);
+  request.mutable_mission()->clear_forecast_id();
+  for (const std::string& id : ids) request.add_forecast_ids(id);
+
+  ProgressBar bar(io.err, io.err_is_terminal, !common.quiet && !common.json);
+  std::vector<v1::ModelResult> models;
+  std::optional<v1::CompareResult> result;
+  std::string request_id;
+  const grpc::Status status = CallStreamRetryingOnce(
+      "compare",
+      [&] {
+        grpc::ClientContext context;
+        session.Prepare(&context, std::nullopt);
+        std::unique_ptr<grpc::ClientReader<v1::CompareForecastsEvent>> reader =
+            session.planner().CompareForecasts(&context, request);
+        v1::CompareForecastsEvent event;
+        bool got_message = false;
+        models.clear();
+        while (reader->Read(&event)) {
+          got_message = true;
+          if (event.has_progress()) bar.Update(event.progress());
+          if (event.has_model()) {
+            bar.PrintLine(FormatModelLine(event.model()));
+            models.push_back(event.model());
+          }
+          if (event.has_result()) result = event.result();
+        }
+        grpc::Status finished = reader->Finish();
+        request_id = session.RequestId(context);
+        return StreamAttempt{std::move(finished), got_message};
+      },
+      io.err);
+  bar.Finish();
+  if (!status.ok()) throw RpcFailure("compare", status, request_id);
+  if (!result) {
+    throw RpcFailure("compare", {grpc::StatusCode::INTERNAL, "the stream had no result"},
+                     request_id);
+  }
+  std::sort(models.begin(), models.end(), [](const v1::ModelResult& a, const v1::ModelResult& b) {
+    return a.index() < b.index();
+  });
+  std::vector<std::string> written;
+  if (!plan_flags.outputs.svg.empty()) {
+    if (result->map().content().empty()) {
+      io.err << "zermelo: compare: no model has a route: no map written\n";
+    } else {
+      v1::PlanResult files;
+      *files.add_exports() = result->map();
+      written = WriteExports(files, plan_flags.outputs, io.out);
+    }
+  }
+  if (common.json) {
+    PrintJson(io, ComparisonJson(models, *result, written));
+  } else {
+    std::ostream& shown = WritesStandardOutput(plan_flags.outputs) ? io.err : io.out;
+    shown << FormatComparison(models, *result, FormOf(common));
+    for (const std::string& path : written) io.err << "wrote " << Shown(path) << '\n';
+  }
+  const bool any_route = std::any_of(models.begin(), models.end(), [](const v1::ModelResult& m) {
+    return m.code() == 0 && (m.result().outcome() == v1::OUTCOME_REACHED ||
+                             m.result().outcome() == v1::OUTCOME_APPROXIMATE);
+  });
+  return static_cast<int>(any_route ? ExitCode::kOk : ExitCode::kUnreachable);
+}
+
 int RunSample(const CommonFlags& common, const SampleFlags& sample_flags, const Io& io) {
   (void)BuildSampleRequest(sample_flags, FieldKind::kUnknown);
   const Session session(common);
@@ -389,6 +485,10 @@ int RunZermelo(const std::vector<std::string>& args, std::istream& in, std::ostr
       "plan", "plan a route from --start through each goal; print the waypoints and ETA");
   CLI::App* departure = app.add_subcommand(
       "departure", "find the departure in --window that arrives soonest, and plan it");
+  CLI::App* compare = app.add_subcommand(
+      "compare",
+      "plan one mission through several forecasts; print each model's ETA and each route "
+      "re-flown through every other model");
   CLI::App* sample = app.add_subcommand(
       "sample", "print the forecast's current (east, north, speed) at points or a lattice");
   CLI::App* health =
@@ -402,9 +502,12 @@ int RunZermelo(const std::vector<std::string>& args, std::istream& in, std::ostr
   AddPlanFlags(plan, &plan_flags);
   AddPlanFlags(departure, &plan_flags);
   AddDepartureFlags(departure, &departure_flags);
+  PlanFlags compare_flags;
+  std::string compare_forecasts;
+  AddCompareFlags(compare, &compare_flags, &compare_forecasts);
   AddSampleFlags(sample, &sample_flags);
   AddCommonFlags(&app, &common);  // before the command, as well as after it
-  for (CLI::App* command : {forecasts, load, plan, departure, sample, health}) {
+  for (CLI::App* command : {forecasts, load, plan, departure, compare, sample, health}) {
     AddCommonFlags(command, &common);
     command->footer(kFooter);
   }
@@ -428,6 +531,7 @@ int RunZermelo(const std::vector<std::string>& args, std::istream& in, std::ostr
     if (load->parsed()) return RunLoad(common, load_id, reload, io);
     if (plan->parsed()) return RunPlan(common, plan_flags, io);
     if (departure->parsed()) return RunDeparture(common, plan_flags, departure_flags, io);
+    if (compare->parsed()) return RunCompare(common, compare_flags, compare_forecasts, io);
     if (sample->parsed()) return RunSample(common, sample_flags, io);
     if (health->parsed()) return RunHealth(common, service, io);
   } catch (const RpcFailure& failure) {

@@ -3,6 +3,7 @@
 # per line.
 add_library(zermelo_server_lib STATIC
   auth.cc
+  compare_forecasts.cc
   connection_settings.cc
   forecast_cache.cc
   forecast_catalog.cc

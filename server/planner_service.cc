@@ -7,6 +7,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <utility>
 
@@ -17,6 +18,7 @@
 #include "core/field/analytic_fields.h"
 #include "core/mission/mission.h"
 #include "core/mission/sample_currents.h"
+#include "server/compare_forecasts.h"
 #include "server/forecast_description.h"
 #include "server/forecast_pages.h"
 #include "server/log_format.h"
@@ -283,6 +285,68 @@ grpc::ServerWriteReactor<Event>* PlannerService::SubmitStream(
                        Guarded([&] { return job(reactor, call, forecast); }), server_dirs_));
                  });
                });
+  return reactor;
+}
+
+template <typename Event>
+grpc::ServerWriteReactor<Event>* PlannerService::SubmitStreamOverMany(
+    grpc::CallbackServerContext* context, const char* method, const grpc::Status& refusal,
+    std::vector<std::string> ids, const std::string& field,
+    std::function<grpc::Status(StreamReactor<Event>*, const CallInfo&, const ResolvedList&)> job) {
+  const CallInfo call = StartCall(context, method);
+  auto* reactor = new StreamReactor<Event>(
+      context, [this, call](const grpc::Status& status) { CallDone(call, status); });
+  grpc::Status refused = Admission();
+  if (!refused.ok()) metrics_->Refused(Refusal::kShuttingDown);
+  if (refused.ok()) refused = refusal;
+  if (!refused.ok()) {
+    reactor->Complete(refused);
+    return reactor;
+  }
+  if (!queue_->TryReserve()) {
+    metrics_->Refused(Refusal::kQueueFull);
+    reactor->Complete(Busy(*queue_));
+    return reactor;
+  }
+  // Every resolution lands here, on whichever thread answers it; the last one submits the job.
+  struct Pending {
+    std::mutex mutex;
+    std::vector<std::optional<Resolved>> resolved;
+    std::size_t left = 0;
+  };
+  auto pending = std::make_shared<Pending>();
+  pending->resolved.resize(ids.size());
+  pending->left = ids.size();
+  const auto run = [this, reactor, call, job = std::move(job)](ResolvedList forecasts) {
+    queue_->SubmitReserved([this, reactor, call, job, forecasts = std::move(forecasts)] {
+      const ScopedLogFields fields(CallFields(call.method, call.request_id));
+      reactor->Complete(
+          WithoutServerPaths(Guarded([&] { return job(reactor, call, forecasts); }), server_dirs_));
+    });
+  };
+  if (ids.empty()) {
+    run({});
+    return reactor;
+  }
+  if (std::any_of(ids.begin(), ids.end(),
+                  [this](const std::string& id) { return !IsLoaded(id); })) {
+    PostStage(reactor, v1::STAGE_LOADING, call.started, "");
+  }
+  for (std::size_t k = 0; k < ids.size(); ++k) {
+    ResolveAsync(ids[k], field + "[" + std::to_string(k) + "]", false,
+                 [pending, k, run](Resolved forecast) {
+                   ResolvedList all;
+                   {
+                     const std::lock_guard lock(pending->mutex);
+                     pending->resolved[k] = std::move(forecast);
+                     if (--pending->left > 0) return;
+                     for (std::optional<Resolved>& r : pending->resolved) {
+                       all.push_back(std::move(*r));
+                     }
+                   }
+                   run(std::move(all));
+                 });
+  }
   return reactor;
 }
 
@@ -593,6 +657,27 @@ grpc::ServerWriteReactor<v1::OptimizeDepartureEvent>* PlannerService::OptimizeDe
               reactor->Post(std::move(event), false);
               return grpc::Status::OK;
             });
+      });
+}
+
+grpc::ServerWriteReactor<v1::CompareForecastsEvent>* PlannerService::CompareForecasts(
+    grpc::CallbackServerContext* context, const v1::CompareForecastsRequest* request) {
+  const grpc::Status refusal = ToGrpcStatus(CheckCompareRequest(*request));
+  std::vector<std::string> ids;
+  if (refusal.ok()) ids = ForecastsToResolve(*request, AllForecasts());
+  return SubmitStreamOverMany<v1::CompareForecastsEvent>(
+      context, "CompareForecasts", refusal, ids, "forecast_ids",
+      [this, request, ids](StreamReactor<v1::CompareForecastsEvent>* reactor, const CallInfo& call,
+                           const ResolvedList& forecasts) {
+        const ComparisonCall work{&config_,
+                                  queue_,
+                                  metrics_,
+                                  call.started,
+                                  call.deadline,
+                                  [this](const grpc::Status& status) {
+                                    return WithoutServerPaths(status, server_dirs_);
+                                  }};
+        return RunComparison(*request, ids, forecasts, work, reactor);
       });
 }
 

@@ -78,6 +78,9 @@ class PlannerService final : public v1::Planner::CallbackService {
       grpc::CallbackServerContext* context, const v1::PlanMissionRequest* request) override;
   grpc::ServerWriteReactor<v1::OptimizeDepartureEvent>* OptimizeDeparture(
       grpc::CallbackServerContext* context, const v1::OptimizeDepartureRequest* request) override;
+  // The work is server/compare_forecasts.h's.
+  grpc::ServerWriteReactor<v1::CompareForecastsEvent>* CompareForecasts(
+      grpc::CallbackServerContext* context, const v1::CompareForecastsRequest* request) override;
 
  private:
   struct CallInfo;
@@ -111,6 +114,16 @@ class PlannerService final : public v1::Planner::CallbackService {
       grpc::CallbackServerContext* context, const char* method, const grpc::Status& refusal,
       const ForecastNeed& need,
       std::function<grpc::Status(StreamReactor<Event>*, const CallInfo&, const Resolved&)> job);
+
+  // SubmitStream over several forecasts: the slot is held while every one of `ids` is resolved
+  // (in parallel, on the cache's loader threads; `field` then "[k]" names each in errors), then
+  // `job` runs on a worker with the resolutions in the order of `ids`.
+  using ResolvedList = std::vector<Resolved>;
+  template <typename Event>
+  grpc::ServerWriteReactor<Event>* SubmitStreamOverMany(
+      grpc::CallbackServerContext* context, const char* method, const grpc::Status& refusal,
+      std::vector<std::string> ids, const std::string& field,
+      std::function<grpc::Status(StreamReactor<Event>*, const CallInfo&, const ResolvedList&)> job);
 
   ServerConfig config_;
   ForecastCatalog catalog_;

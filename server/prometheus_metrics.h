@@ -46,9 +46,9 @@ GaugeSampler ServerGauges(const WorkQueue& queue, const ForecastCache& cache);
 class PrometheusMetrics final : public Metrics, public prometheus::Collectable {
  public:
   // The methods of zermelo.v1.Planner, whose series exist (at 0) from the start.
-  static constexpr std::array<std::string_view, 6> kMethods = {
-      "ListForecasts",  "GetForecast", "LoadForecast",
-      "SampleCurrents", "PlanMission", "OptimizeDeparture"};
+  static constexpr std::array<std::string_view, 7> kMethods = {
+      "ListForecasts", "GetForecast",       "LoadForecast",    "SampleCurrents",
+      "PlanMission",   "OptimizeDeparture", "CompareForecasts"};
 
   PrometheusMetrics();
   ~PrometheusMetrics() override;
