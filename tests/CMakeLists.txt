@@ -250,6 +250,7 @@ add_subdirectory(plan)
 # Tests of the server library (tests/server/*_test.cc).
 add_executable(server_test
   server/auth_test.cc
+  server/compare_forecasts_test.cc
   server/connection_settings_test.cc
   server/forecast_cache_test.cc
   server/forecast_catalog_test.cc

@@ -73,12 +73,15 @@ TEST(ModelComparisonTest, DiagonalIsEachPlanAndTheSameCurrentsGiveTheSameTime) {
     const RouteFlight& own = comparison.matrix[k][k];
     ASSERT_TRUE(own.arrival) << own.cannot_fly;
     const Plan& plan = comparison.models[k]->plan;
-    EXPECT_NEAR(*own.arrival, plan.arrival_time(), 1e-9 * plan.travel_time)
+    // The smoother timed the legs in steps of its own: equal to the integration's tolerance.
+    EXPECT_NEAR(*own.arrival, plan.arrival_time(), 1e-5 * plan.travel_time)
         << "model " << k << "'s route through its own world is its plan";
   }
   // B's route avoids the disc; through A's (the same currents, no disc) it takes B's time.
   ASSERT_TRUE(comparison.matrix[1][0].arrival) << comparison.matrix[1][0].cannot_fly;
-  EXPECT_NEAR(*comparison.matrix[1][0].arrival, b.arrival_time(), 1e-9 * b.travel_time);
+  EXPECT_NEAR(*comparison.matrix[1][0].arrival, b.arrival_time(), 1e-5 * b.travel_time);
+  EXPECT_EQ(*comparison.matrix[1][0].arrival, *comparison.matrix[1][1].arrival)
+      << "the same flight through the same currents";
   // A's route runs through the disc.
   EXPECT_FALSE(comparison.matrix[0][1].arrival);
   EXPECT_NE(comparison.matrix[0][1].cannot_fly.find("crosses land in jet-with-disc"),
