@@ -1,5 +1,6 @@
 #include "client/compare_table.h"
 
+#include <algorithm>
 #include <cstddef>
 
 #include <grpcpp/support/status.h>
@@ -98,8 +99,10 @@ std::string FormatComparison(const std::vector<v1::ModelResult>& models,
       if (cell.cannot_fly().empty()) {
         row.push_back(Cell(cell));
       } else {
-        notes.push_back(cell.cannot_fly());
-        row.push_back("cannot fly [" + std::to_string(notes.size()) + "]");
+        // One note per reason: a failed model's row and column share theirs.
+        auto note = std::find(notes.begin(), notes.end(), cell.cannot_fly());
+        if (note == notes.end()) note = notes.insert(notes.end(), cell.cannot_fly());
+        row.push_back("cannot fly [" + std::to_string(note - notes.begin() + 1) + "]");
       }
     }
     matrix.push_back(std::move(row));

@@ -31,13 +31,14 @@ LAYERS = {
     "core/zones": ["core/common", "core/geo", "core/graph"],
     "core/formats": ["core/field", "core/plan", "core/zones"],
     "core/mission": ["core/route", "core/formats", "core/departure"],
+    "core/compare": ["core/mission"],
     "proto": [],
     "rpc": [],
     # The mission's proto <-> core conversions: messages only (no gRPC; "proto" is both).
     "api": ["core/mission", "proto"],
     # zermelo-plan: the client's flags and printing (its gRPC-free zermelo_cli_text) over api/.
     "plan": ["api", "client"],
-    "server": ["api", "rpc"],
+    "server": ["api", "rpc", "core/compare"],
     # The mission flags both CLIs take (flags -> zermelo.v1 messages): of core, DDMM positions only.
     "mission_cli": ["proto", "core/formats/webb_ddmm.h"],
     # The CLI speaks to the server only: of core, just the three small libraries it links.

@@ -107,6 +107,12 @@ if(NOT ZERMELO_BUILD_BENCHMARKS)
   endif()
 endif()
 
+# zermelo-compare-bench: the two Nordland models compared (in parallel, with the matrix) against
+# their plans in turn, side by side. Run by hand (release or ci build).
+add_executable(zermelo-compare-bench compare_bench.cc)
+target_link_libraries(zermelo-compare-bench PRIVATE zermelo_bench_main zermelo::core
+  CLI11::CLI11 zermelo_test_paths zermelo_warnings)
+
 # zermelo-keep-out-bench: a plan through wa_RTOFS_global.nc with and without keep-out zones, side
 # by side (time and its ratio). Run by hand (release or ci build).
 add_executable(zermelo-keep-out-bench keep_out_bench.cc)
