@@ -171,7 +171,11 @@ std::optional<std::string> NotCovering(const v1::MissionRequest& mission,
              ", and the forecast is " + (geographic ? "geographic" : "analytic");
     }
     if (!InsideArea(*p, area, geographic)) {
-      return name + " " + PointText(*p) + " is outside its area (" + area_text + ")";
+      std::string why = name + " " + PointText(*p);
+      why += " is outside its area (";
+      why += area_text;
+      why += ")";
+      return why;
     }
   }
   const std::optional<double> depart = Seconds(mission.depart());

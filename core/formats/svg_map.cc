@@ -810,7 +810,7 @@ void AppendRouteRows(std::string& out, const Layout& layout, const SvgMapInput& 
     const std::string& label = r == 0 ? input.plan_label : input.overlaid[r - 1].label;
     out += R"(<path fill="none" stroke-width="3" stroke=")";
     out += r == 0 ? kRouteColour : kOverlaidColours[r - 1];
-    out += r == 0 ? "\"" : "\" stroke-dasharray=\"9 3\"";
+    out += r == 0 ? R"(")" : R"(" stroke-dasharray="9 3")";
     out += " d=\"M";
     AppendPoint(out, {layout.map_x, y - 4.0});
     out += "h30\"/>\n";

@@ -386,7 +386,7 @@ TEST_F(CompareCliTest, TableJsonAndMap) {
   const nlohmann::json& matrix = document["matrix_travel_time_s"];
   ASSERT_EQ(matrix.size(), 2U);
   for (const nlohmann::json& model : document["models"]) {
-    const int k = model.value("index", 0);
+    const auto k = model.value("index", std::size_t{0});
     const std::string id = model["forecast_id"];
     EXPECT_FALSE(document["eta_utc"][id].is_null()) << id;
     const std::string travel = model["result"]["plan"]["travel_time"]["duration"];
