@@ -49,6 +49,7 @@ add_executable(core_test
   core/metadata_probe_test.cc
   core/mission_outcome_test.cc
   core/mission_test.cc
+  core/model_comparison_test.cc
   core/netcdf_curvilinear_test.cc
   core/netcdf_reader_test.cc
   core/roms_vertical_test.cc
@@ -249,6 +250,7 @@ add_subdirectory(plan)
 # Tests of the server library (tests/server/*_test.cc).
 add_executable(server_test
   server/auth_test.cc
+  server/compare_forecasts_test.cc
   server/connection_settings_test.cc
   server/forecast_cache_test.cc
   server/forecast_catalog_test.cc
