@@ -469,6 +469,9 @@ Result<core::MissionRequest> ToCoreMission(const v1::MissionRequest& r,
   Result<std::vector<core::KeepOutZone>> keep_out = ToKeepOut(r);
   if (!keep_out.ok()) return keep_out.status();
   m.keep_out = std::move(*keep_out);
+  m.water.min_depth_m = r.min_depth_m();
+  m.water.coast_margin_m = r.coast_margin_m();
+  if (Status s = m.water.Validate(); !s.ok()) return s;
   m.max_vertices = limits.max_grid_vertices;
   return m;
 }

@@ -33,6 +33,7 @@ add_library(zermelo_core
   field/gridded_field.cc
   field/velocity_records.cc
   field/land_obstacles.cc
+  field/navigable_water.cc
   forecast/cf_time.cc
   forecast/classic_extent.cc
   forecast/curvilinear_forecast_data.cc
@@ -49,6 +50,7 @@ add_library(zermelo_core
   forecast/metadata_probe.cc
   forecast/metadata_walk.cc
   forecast/roms_vertical.cc
+  forecast/sea_floor_variable.cc
   forecast/nc_file.cc
   forecast/netcdf_reader.cc
   forecast/velocity_bound.cc

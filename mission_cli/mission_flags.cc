@@ -174,6 +174,15 @@ void AddPlanFlags(CLI::App* command, PlanFlags* flags) {
                    "FeatureCollection; holes respected; named by properties.name); repeatable")
       ->type_name("FILE.geojson");
   command
+      ->add_option("--min-depth,--min-depth-m", flags->min_depth,
+                   "keep to water at least this deep, m (the forecast's bathymetry, else its "
+                   "deepest water level)")
+      ->type_name("FLOAT (m)");
+  command
+      ->add_option("--coast-margin-m", flags->coast_margin,
+                   "keep at least this far from land, m (the forecast's land cells)")
+      ->type_name("FLOAT (m)");
+  command
       ->add_option("--depart", flags->depart,
                    "departure, RFC 3339 UTC (2024-10-29T00:00:00Z) or now (analytic: its own "
                    "time, a number); default: the forecast's first time")
@@ -402,6 +411,12 @@ v1::MissionRequest BuildMissionRequest(const PlanFlags& flags, FieldKind kind,
   }
   if (goals) *request.mutable_goals_goto() = *goals;
   for (const std::string& path : flags.keep_out) *request.add_keep_out() = ReadKeepOutFile(path);
+  if (!flags.min_depth.empty()) {
+    request.set_min_depth_m(NonNegativeFlagNumber("--min-depth", flags.min_depth, "m"));
+  }
+  if (!flags.coast_margin.empty()) {
+    request.set_coast_margin_m(NonNegativeFlagNumber("--coast-margin-m", flags.coast_margin, "m"));
+  }
   if (flags.goals.empty() && !goals) {
     throw UsageError("--goal: give at least one goal (--goal LON,LAT or --goals-file FILE)");
   }

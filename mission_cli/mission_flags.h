@@ -58,6 +58,8 @@ struct PlanFlags {
   std::string interp;  // SPACE[,DEPTH[,TIME]]
   std::string title;
   std::vector<std::string> keep_out;  // GeoJSON files of keep-out zones, read client-side
+  std::string min_depth;              // m; empty: any depth
+  std::string coast_margin;           // m; empty: up to the coastline
   OutputFlags outputs;
 };
 

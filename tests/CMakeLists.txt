@@ -68,11 +68,12 @@ add_executable(core_test
   core/usable_cpus_test.cc
   core/utc_time_test.cc
   core/velocity_records_test.cc
+  core/water_limits_test.cc
   core/zermelo_shooting_test.cc
   bench/refly.cc
 )
 target_link_libraries(core_test PRIVATE zermelo::core Boost::headers GTest::gtest_main GTest::gmock zermelo_warnings
-  nlohmann_json::nlohmann_json LibXml2::LibXml2 ${GeographicLib_LIBRARIES})
+  nlohmann_json::nlohmann_json LibXml2::LibXml2 netCDF::netcdf ${GeographicLib_LIBRARIES})
 gtest_discover_tests(core_test DISCOVERY_TIMEOUT 60)
 
 # Forecast test files: tests/data/*.cdl -> .nc at build time with ncgen, plus a truncated copy.
@@ -81,7 +82,7 @@ set(ZERMELO_TEST_NC_DIR ${CMAKE_CURRENT_BINARY_DIR}/data)
 set(forecast_test_files)
 foreach(name forecast_packed forecast_lon360 forecast_depth_up forecast_no_velocity forecast_roms_cgrid
     forecast_polar_cf forecast_polar_km forecast_polar_bad_proj forecast_polar_mismatch
-    forecast_roms_sigma)
+    forecast_roms_sigma forecast_ridge)
   add_custom_command(OUTPUT ${ZERMELO_TEST_NC_DIR}/${name}.nc
     COMMAND ${CMAKE_COMMAND} -E make_directory ${ZERMELO_TEST_NC_DIR}
     COMMAND ${NCGEN} -o ${ZERMELO_TEST_NC_DIR}/${name}.nc ${CMAKE_CURRENT_SOURCE_DIR}/data/${name}.cdl
@@ -108,6 +109,14 @@ foreach(variant
     DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/forecast_roms_sigma.cdl VERBATIM)
   list(APPEND forecast_test_files ${out}.nc)
 endforeach()
+# forecast_ridge without its bathymetry variable: the floor from the deepest water level alone.
+set(out ${ZERMELO_TEST_NC_DIR}/forecast_ridge_no_bathy)
+add_custom_command(OUTPUT ${out}.nc
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${ZERMELO_TEST_NC_DIR}
+  COMMAND sh -c "sed '/drop-bathy$/d' '${CMAKE_CURRENT_SOURCE_DIR}/data/forecast_ridge.cdl' > '${out}.cdl'"
+  COMMAND ${NCGEN} -o ${out}.nc ${out}.cdl
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/forecast_ridge.cdl VERBATIM)
+list(APPEND forecast_test_files ${out}.nc)
 # Variants of forecast_roms_cgrid with coordinates no grid can have (a fuzz finding: latitudes
 # of 1e175 loaded): one latitude past the pole, one longitude past 360.
 foreach(variant

@@ -100,6 +100,8 @@ class GriddedCurrentField final : public CurrentField {
   bool IsWaterNode(std::size_t level, std::size_t x, std::size_t y) const;
   std::size_t NearestLevel(double depth_m) const { return depth_.Nearest(depth_m); }
   std::size_t n_x() const { return n_x_; }
+  // The grid nodes the field holds (IsWaterNode is false outside them).
+  const GridWindow& NodeWindow() const { return records_.window(); }
   std::size_t n_y() const { return n_y_; }
 
   const std::string& path() const { return path_; }

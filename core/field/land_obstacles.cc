@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <utility>
 
 namespace zermelo::core {
 namespace {
@@ -11,15 +12,18 @@ constexpr int kMaxSplits = 12;
 
 }  // namespace
 
-LandObstacles::LandObstacles(const GriddedCurrentField& field, double depth_m)
-    : field_(&field), level_(field.NearestLevel(depth_m)) {}
+LandObstacles::LandObstacles(const GriddedCurrentField& field, double depth_m,
+                             std::shared_ptr<const NavigableWater> limits)
+    : field_(&field), level_(field.NearestLevel(depth_m)), limits_(std::move(limits)) {}
 
 bool LandObstacles::CellIsLand(std::int64_t x, std::int64_t y) const {
   if (x < 0 || y < 0 || x >= static_cast<std::int64_t>(field_->n_x()) ||
       y >= static_cast<std::int64_t>(field_->n_y())) {
     return true;
   }
-  return !field_->IsWaterNode(level_, static_cast<std::size_t>(x), static_cast<std::size_t>(y));
+  const auto ux = static_cast<std::size_t>(x);
+  const auto uy = static_cast<std::size_t>(y);
+  return !field_->IsWaterNode(level_, ux, uy) || (limits_ && limits_->Blocked(ux, uy));
 }
 
 bool LandObstacles::PointBlocked(const Vec2& p) const {
@@ -27,6 +31,16 @@ bool LandObstacles::PointBlocked(const Vec2& p) const {
   double fy = 0.0;
   if (!field_->LocateIndex(p, fx, fy)) return true;
   return CellIsLand(std::lround(fx), std::lround(fy));
+}
+
+std::string LandObstacles::LimitReason(const Vec2& p) const {
+  double fx = 0.0;
+  double fy = 0.0;
+  if (!limits_ || !field_->LocateIndex(p, fx, fy)) return {};
+  const std::int64_t x = std::lround(fx);
+  const std::int64_t y = std::lround(fy);
+  if (x < 0 || y < 0) return {};
+  return limits_->Reason(static_cast<std::size_t>(x), static_cast<std::size_t>(y));
 }
 
 bool LandObstacles::SegmentBlocked(const Vec2& a, const Vec2& b) const {

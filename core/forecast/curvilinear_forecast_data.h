@@ -38,6 +38,10 @@ struct CurvilinearForecastData {
   // 1 = water, 0 = land or no data, [depth][y][x]: water when the cell is water in the file's
   // masks and u and v hold data at every time step (so below the sea floor is land, per level).
   std::vector<std::uint8_t> water_mask;
+  // The sea floor's depth in metres (positive down) per cell, [y][x]: ROMS `h`, or a variable with
+  // standard_name sea_floor_depth_below_sea_level; NaN where the file has none. Empty when the
+  // file carries no bathymetry (sea_floor.h then reads the floor from the deepest water level).
+  std::vector<float> floor_depth_m;
 
   std::size_t n_depth() const { return depth_m.size(); }
   std::size_t n_time() const { return time_unix_s.size(); }

@@ -7,6 +7,7 @@
 #include <limits>
 #include <new>
 #include <numbers>
+#include <numeric>
 #include <optional>
 #include <utility>
 #include <vector>
@@ -20,6 +21,7 @@
 #include "core/forecast/nc_file.h"
 #include "core/forecast/read_guarded.h"
 #include "core/forecast/roms_vertical.h"
+#include "core/forecast/sea_floor_variable.h"
 #include "core/forecast/velocity_bound.h"
 #include "core/forecast/velocity_variables.h"
 #include "core/forecast/water_mask.h"
@@ -28,7 +30,6 @@ namespace zermelo::core {
 namespace {
 
 constexpr double kDegToRad = std::numbers::pi / 180.0;
-constexpr double kMaxSeaFloorM = 12000.0;
 
 enum class Staggering { kRomsCGrid, kCollocated };
 
@@ -218,14 +219,9 @@ Result<Sigma> ReadSigma(const NcFile& file, int s_rho_id, const Layout& layout) 
   }
   ASSIGN_OR_RETURN(auto h_id, RequireSigmaVariable(file, "h"));
   ASSIGN_OR_RETURN(auto h, ReadDecoded(file, h_id, layout.n_y, layout.n_x));
-  // The deepest ocean is 10.9 km; a deeper h is corrupt, and the fixed levels made down to it
-  // (every 500 m past the glider's levels) would be counted by the billion.
-  for (const double depth : h) {
-    if (depth > kMaxSeaFloorM) {
-      return file.Error("'h' (bathymetry) holds " + FormatNumber(depth) + " m, deeper than " +
-                        FormatNumber(kMaxSeaFloorM) + " m, which no ocean is");
-    }
-  }
+  // A deeper h than any ocean is corrupt, and the fixed levels made down to it (every 500 m past
+  // the glider's levels) would be counted by the billion.
+  RETURN_IF_ERROR(CheckSeaFloorDepths(file, "h", h));
   sigma.h_m = std::move(h);
   sigma.zeta_id = file.FindVariable("zeta");
   return sigma;
@@ -412,6 +408,22 @@ Status CheckHeaderSize(const NcFile& file, const VelocityVariables& vars, const 
 }
 
 // ReadCurvilinearForecast's body, for a file opened from a path or from memory.
+// The bathymetry at the cell centres (sea_floor_variable.h): sigma's h, else the file's own
+// variable; empty when the file has none.
+Result<std::vector<float>> ReadCellFloor(const NcFile& file, const Layout& layout,
+                                         const Sigma* sigma) {
+  if (sigma != nullptr) return std::vector<float>(sigma->h_m.begin(), sigma->h_m.end());
+  const std::vector<int> dims = file.VariableDims(layout.lon_id);
+  const auto varid =
+      FindSeaFloorVariable(file, dims[0], dims[1], layout.staggering == Staggering::kRomsCGrid);
+  if (!varid) return std::vector<float>{};
+  std::vector<std::size_t> rows(layout.n_y);
+  std::vector<std::size_t> cols(layout.n_x);
+  std::iota(rows.begin(), rows.end(), std::size_t{0});
+  std::iota(cols.begin(), cols.end(), std::size_t{0});
+  return ReadSeaFloor(file, *varid, rows, cols);
+}
+
 Result<CurvilinearForecastData> ReadOpened(const Result<NcFile>& file, const ReadOptions& options) {
   RETURN_IF_ERROR(file);
   ASSIGN_OR_RETURN(auto vars, FindVelocityVariables(*file, options.u_variable, options.v_variable));
@@ -560,6 +572,8 @@ Result<CurvilinearForecastData> ReadOpened(const Result<NcFile>& file, const Rea
     return s;
   }
   data.water_mask = MaskLandAtAnyTime(data.u_mps, data.v_mps, data.n_depth() * data.n_y * data.n_x);
+  ASSIGN_OR_RETURN(auto floor, ReadCellFloor(*file, l, sigma));
+  data.floor_depth_m = std::move(floor);
   return data;
 }
 

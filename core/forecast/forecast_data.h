@@ -30,6 +30,11 @@ struct ForecastData {
   // 1 = water, 0 = land or no data, [depth][lat][lon]: a cell is water when u and v hold data
   // at every time step, so the coastline may change with depth but not with time.
   std::vector<std::uint8_t> water_mask;
+  // The sea floor's depth in metres (positive down) per cell, [lat][lon], from the file's own
+  // bathymetry (a variable with standard_name sea_floor_depth_below_sea_level); NaN where it has
+  // none. Empty when the file carries no bathymetry (sea_floor.h then reads the floor from the
+  // deepest water level).
+  std::vector<float> floor_depth_m;
 
   std::size_t n_lon() const { return lon_deg.size(); }
   std::size_t n_lat() const { return lat_deg.size(); }

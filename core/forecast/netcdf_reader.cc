@@ -13,6 +13,7 @@
 #include "core/forecast/grid_axes.h"
 #include "core/forecast/nc_file.h"
 #include "core/forecast/read_guarded.h"
+#include "core/forecast/sea_floor_variable.h"
 #include "core/forecast/velocity_bound.h"
 #include "core/forecast/velocity_variables.h"
 #include "core/forecast/water_mask.h"
@@ -107,6 +108,13 @@ Result<ForecastData> ReadOpened(const Result<NcFile>& file, const ReadOptions& o
   }
   data.water_mask =
       MaskLandAtAnyTime(data.u_mps, data.v_mps, data.n_depth() * data.n_lat() * data.n_lon());
+  const std::size_t n_dims = grid.dims.size();
+  if (const auto floor_id =
+          FindSeaFloorVariable(*file, grid.dims[n_dims - 2], grid.dims[n_dims - 1], false)) {
+    ASSIGN_OR_RETURN(auto floor,
+                     ReadSeaFloor(*file, *floor_id, grid.lat_deg.source, grid.lon_deg.source));
+    data.floor_depth_m = std::move(floor);
+  }
   return data;
 }
 

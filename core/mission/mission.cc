@@ -200,6 +200,7 @@ class MissionRun {
                               std::function<void(std::uint64_t)> on_progress = {}) const;
   std::string PastForecastReason(std::size_t leg, const SearchProblem& problem) const;
   std::string KeepOutReason(std::size_t leg, const SearchProblem& problem) const;
+  std::string WaterLimitsReason(std::size_t leg, const SearchProblem& problem) const;
   FlightContext Flight() const {
     return {world().field.get(), world().obstacles.get(), cost_, world().depth_m};
   }
@@ -273,6 +274,7 @@ std::string MissionRun::PastForecastReason(std::size_t leg, const SearchProblem&
                       (leg == 0 ? std::string("the start") : GoalName(leg - 1)) +
                       " at the glider's speed";
   if (std::string zones = KeepOutReason(leg, problem); !zones.empty()) return zones;
+  if (std::string limits = WaterLimitsReason(leg, problem); !limits.empty()) return limits;
   const double end = world().forecast_span.end;
   if (request_.beyond_forecast == BeyondForecast::kHoldLast || !std::isfinite(end)) return plain;
   const HoldLastField held(world().field);
@@ -308,6 +310,19 @@ std::string MissionRun::KeepOutReason(std::size_t leg, const SearchProblem& prob
          (leg == 0 ? std::string("the start") : GoalName(leg - 1)) +
          " outside the keep-out zones: without them the route would cross " +
          ZoneNames(world().keep_out->zones(), crossed);
+}
+
+// Whether the water limits are why: searched again over land alone (without zones too), a route
+// found says they stand in the way.
+std::string MissionRun::WaterLimitsReason(std::size_t leg, const SearchProblem& problem) const {
+  if (!world().bare_land) return {};
+  SearchProblem again = problem;
+  again.obstacles = world().bare_land.get();
+  const Result<SearchResult> result = Search(again, request_.search, stop_);
+  if (!result.ok() || result->outcome != SearchOutcome::kReached) return {};
+  return "no route reaches " + GoalName(leg) + " from " +
+         (leg == 0 ? std::string("the start") : GoalName(leg - 1)) + " through " +
+         world().water_limits->Describe() + ": without them a route exists";
 }
 
 Result<DepartureEvaluation> MissionRun::EvaluateDeparture(double depart, double spacing,

@@ -35,6 +35,7 @@
 #include "core/departure/departure_search.h"
 #include "core/field/current_field.h"
 #include "core/field/gridded_field.h"
+#include "core/field/navigable_water.h"
 #include "core/forecast/dive_profile.h"
 #include "core/forecast/load_forecast.h"
 #include "core/geo/local_frame.h"
@@ -113,6 +114,10 @@ struct MissionRequest {
   // start or goal in one is INVALID_ARGUMENT naming it; a goal they cut off is kUnreachable,
   // the reason naming the zones the route would cross without them.
   std::vector<KeepOutZone> keep_out;
+  // Forecasts only: water shallower than min_depth_m or nearer land than coast_margin_m is
+  // refused like land (core/field/navigable_water.h). A start or goal there is INVALID_ARGUMENT
+  // saying why; a goal the limits cut off is kUnreachable, the reason naming them.
+  WaterLimits water;
 };
 
 // OMPL's PlannerStatus in this planner's words. kReached is OMPL's EXACT (every stage asked for
@@ -130,7 +135,10 @@ struct MissionWorld {
   std::shared_ptr<const CurrentField> field;  // as planned through (held past its end if asked)
   // What planning avoids: `land` and `keep_out` together.
   std::shared_ptr<const ObstacleMap> obstacles;
-  std::shared_ptr<const ObstacleMap> land;             // land, or the analytic source's obstacles
+  std::shared_ptr<const ObstacleMap> land;       // land (within the water limits), or the analytic
+                                                 // source's obstacles
+  std::shared_ptr<const ObstacleMap> bare_land;  // land alone; set only with water limits
+  std::shared_ptr<const NavigableWater> water_limits;  // set only with water limits
   std::shared_ptr<const ZoneObstacles> keep_out;       // in the planar frame; null without zones
   std::shared_ptr<const GriddedCurrentField> gridded;  // forecasts only
   double depth_m = 0.0;                                // the level the currents are taken at

@@ -168,7 +168,18 @@ Result<MissionGeometry> ForecastGeometry(const MissionRequest& request,
   world->gridded = gridded;
   // Surface flight samples the top level; a dive band has been averaged into one level.
   world->depth_m = gridded->depths_m().front();
-  world->obstacles = std::make_shared<const LandObstacles>(*gridded, world->depth_m);
+  std::shared_ptr<const NavigableWater> limits;
+  if (request.water.Any()) {
+    Result<NavigableWater> water = std::visit(
+        [&](const auto& data) { return NavigableWater::Build(*data, *gridded, request.water); },
+        source.grid);
+    if (!water.ok()) return water.status();
+    limits = std::make_shared<const NavigableWater>(std::move(water).value());
+    world->bare_land = std::make_shared<const LandObstacles>(*gridded, world->depth_m);
+    world->water_limits = limits;
+  }
+  const auto land = std::make_shared<const LandObstacles>(*gridded, world->depth_m, limits);
+  world->obstacles = land;
   world->forecast_span = gridded->Span();
   if (request.dive && request.dive->dive_to_m > DepthLevels(source.grid).back()) {
     const double deepest = DepthLevels(source.grid).back();
@@ -195,8 +206,10 @@ Result<MissionGeometry> ForecastGeometry(const MissionRequest& request,
                         " is outside the forecast area of " + source.name);
     }
     if (world->obstacles->PointBlocked(local)) {
-      return InvalidArgument(PointName(k) + ": " + FormatPoint(asked) + " is on land in " +
-                             source.name);
+      const std::string why = land->LimitReason(local);
+      return InvalidArgument(PointName(k) + ": " + FormatPoint(asked) +
+                             (why.empty() ? " is on land in " + source.name
+                                          : " is refused by the mission's water limits: " + why));
     }
   }
   if (Status s = AddKeepOut(request, geometry, *world); !s.ok()) return s;
@@ -208,6 +221,14 @@ Result<MissionGeometry> AnalyticGeometry(const MissionRequest& request,
                                          const AnalyticSource& source) {
   if (!source.field) return InvalidArgument("source: the analytic field is missing");
   if (request.dive) return InvalidArgument("dive: an analytic field has no depth");
+  if (request.water.min_depth_m != 0.0) {
+    return InvalidArgument("min_depth_m: " + source.name +
+                           " is an analytic field, with no sea floor");
+  }
+  if (request.water.coast_margin_m != 0.0) {
+    return InvalidArgument("coast_margin_m: " + source.name +
+                           " is an analytic field, with no coast");
+  }
   if (request.beyond_forecast == BeyondForecast::kHoldLast) {
     return InvalidArgument("beyond_forecast: " + source.name + " is not a forecast");
   }

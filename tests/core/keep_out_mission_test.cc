@@ -15,8 +15,6 @@
 #include <string>
 #include <vector>
 
-#include <GeographicLib/AzimuthalEquidistant.hpp>
-#include <GeographicLib/Geodesic.hpp>
 #include <boost/geometry.hpp>
 #include <boost/geometry/geometries/point_xy.hpp>
 #include <boost/geometry/geometries/polygon.hpp>
@@ -30,6 +28,7 @@
 #include "core/mission/mission_map.h"
 #include "ocean_data.h"
 #include "tests/support/jet_cases.h"
+#include "tests/support/leg_samples.h"
 #include "tests/support/sanitizers.h"
 #include "tests/support/stopped_mission.h"
 
@@ -57,39 +56,13 @@ std::vector<BgPolygon> ToBoost(const KeepOutZone& zone) {
   return out;
 }
 
-// The pieces a leg is checked as: the leg itself for a planar mission; for a geographic one, its
-// straight line in the frame cut every `step_m` and each cut point taken back to lon/lat.
-std::vector<std::pair<Vec2, Vec2>> LegPieces(const MissionResult& result, std::size_t k,
-                                             double step_m = 100.0) {
-  const PlanWaypoint& a = result.plan.waypoints[k];
-  const PlanWaypoint& b = result.plan.waypoints[k + 1];
-  if (!result.world->frame) return {{a.local, b.local}};
-  const GeographicLib::AzimuthalEquidistant projection(GeographicLib::Geodesic::WGS84());
-  const LonLat centre = result.world->frame->centre();
-  const int n = std::max(1, static_cast<int>(std::ceil((b.local - a.local).norm() / step_m)));
-  std::vector<Vec2> points;
-  for (int i = 0; i <= n; ++i) {
-    const Vec2 p = a.local + (b.local - a.local) * (static_cast<double>(i) / n);
-    double lat = 0.0;
-    double lon = 0.0;
-    double azimuth = 0.0;
-    double scale = 0.0;
-    projection.Reverse(centre.lat_deg, centre.lon_deg, p.x(), p.y(), lat, lon, azimuth, scale);
-    points.emplace_back(lon, lat);
-  }
-  std::vector<std::pair<Vec2, Vec2>> pieces;
-  pieces.reserve(points.size() - 1);
-  for (std::size_t i = 0; i + 1 < points.size(); ++i) pieces.emplace_back(points[i], points[i + 1]);
-  return pieces;
-}
-
 // Every leg of the plan clear of every zone; returns how many legs were checked.
 std::size_t ExpectLegsOutsideZones(const MissionResult& result,
                                    const std::vector<KeepOutZone>& zones) {
   std::size_t legs = 0;
   for (std::size_t k = 0; k + 1 < result.plan.waypoints.size(); ++k) {
     ++legs;
-    for (const auto& [a, b] : LegPieces(result, k)) {
+    for (const auto& [a, b] : test_support::LegPieces(result, k)) {
       const BgSegment segment(BgPoint(a.x(), a.y()), BgPoint(b.x(), b.y()));
       for (const KeepOutZone& zone : zones) {
         for (const BgPolygon& polygon : ToBoost(zone)) {
