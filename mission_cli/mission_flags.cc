@@ -198,6 +198,11 @@ void AddPlanFlags(CLI::App* command, PlanFlags* flags) {
   command->add_option("--climb-to", flags->climb_to, "top of the yo, m below the surface (0)")
       ->type_name("FLOAT (m)");
   command
+      ->add_option("--floor-margin-m", flags->floor_margin,
+                   "with --dive-to: turn this far above a sea floor the forecast's bathymetry "
+                   "shows, m (default 5)")
+      ->type_name("FLOAT (m)");
+  command
       ->add_option("--grid-m", flags->grid,
                    "spacing of the planning grid, m (default 2000; analytic fields 0.4)")
       ->type_name("FLOAT (m)");
@@ -443,6 +448,12 @@ v1::MissionRequest BuildMissionRequest(const PlanFlags& flags, FieldKind kind,
     }
     request.mutable_dive()->set_dive_to_m(dive_m);
     request.mutable_dive()->set_climb_to_m(climb_m);
+    if (!flags.floor_margin.empty()) {
+      request.mutable_dive()->set_floor_margin_m(
+          NonNegativeFlagNumber("--floor-margin-m", flags.floor_margin, "m above the floor"));
+    }
+  } else if (!flags.floor_margin.empty()) {
+    throw UsageError("--floor-margin-m: needs --dive-to (m)");
   }
   if (!flags.grid.empty()) {
     request.set_grid_spacing_m(PositiveFlagNumber("--grid-m", flags.grid, "m"));

@@ -46,8 +46,9 @@ struct PlanFlags {
   std::string depart;              // RFC 3339 (analytic: a number)
   std::string speed;    // m/s through the water; empty: 0.3 (analytic fields: 0.5, DESIGN.md's jet)
   std::string dive_to;  // m, positive down
-  std::string climb_to;  // m, positive down
-  std::string grid;      // m; empty: 2000 (analytic: 0.4)
+  std::string climb_to;      // m, positive down
+  std::string floor_margin;  // m above a sea floor the bathymetry shows; empty: the server's 5
+  std::string grid;          // m; empty: 2000 (analytic: 0.4)
   int sectors = 0;
   std::string tolerance;  // relative, of each edge's integration; empty: the server's 1e-5
   std::string method;

@@ -46,16 +46,20 @@ LonLat NodeLonLat(const CurvilinearForecastData& d, std::size_t x, std::size_t y
 std::string Metres(double m) {
   return FormatNumber(m) + " m";
 }
+// A bound, written out in full ("500000 m", not "5e+05 m").
+std::string Bound(double m) {
+  return std::to_string(static_cast<long long>(m)) + " m";
+}
 
 }  // namespace
 
 Status WaterLimits::Validate() const {
   if (!(min_depth_m >= 0.0 && min_depth_m <= kMaxMinDepthM)) {
-    return InvalidArgument("min_depth_m: must be within 0.." + Metres(kMaxMinDepthM) + " (got " +
+    return InvalidArgument("min_depth_m: must be within 0.." + Bound(kMaxMinDepthM) + " (got " +
                            FormatNumber(min_depth_m) + ")");
   }
   if (!(coast_margin_m >= 0.0 && coast_margin_m <= kMaxCoastMarginM)) {
-    return InvalidArgument("coast_margin_m: must be within 0.." + Metres(kMaxCoastMarginM) +
+    return InvalidArgument("coast_margin_m: must be within 0.." + Bound(kMaxCoastMarginM) +
                            " (got " + FormatNumber(coast_margin_m) + ")");
   }
   return OkStatus();
@@ -177,6 +181,22 @@ std::string NavigableWater::Reason(std::size_t x, std::size_t y) const {
   }
   return "it is " + Metres(std::round(coast_m_[node])) + " from land, within coast_margin_m " +
          Metres(limits_.coast_margin_m);
+}
+
+NavigableWater::FloorCount NavigableWater::CountShallowerThan(double depth_m) const {
+  FloorCount count;
+  count.bathymetry = true;
+  double shallowest = std::numeric_limits<double>::infinity();
+  for (std::size_t node = 0; node < floor_m_.size(); ++node) {
+    if (std::isnan(floor_m_[node])) continue;
+    ++count.water;
+    if (!(floor_m_[node] < depth_m)) continue;
+    ++count.shallower;
+    shallowest = std::min(shallowest, static_cast<double>(floor_m_[node]));
+    if (floor_from_levels_[node] != 0) count.bathymetry = false;
+  }
+  if (count.shallower > 0) count.shallowest_m = shallowest;
+  return count;
 }
 
 std::string NavigableWater::Describe() const {

@@ -63,6 +63,15 @@ class NavigableWater {
   std::string Describe() const;
   const WaterLimits& limits() const { return limits_; }
 
+  // The window's water nodes whose sea floor is shallower than depth_m (a dive band's bottom).
+  struct FloorCount {
+    std::size_t water = 0;
+    std::size_t shallower = 0;
+    double shallowest_m = 0.0;  // of those; 0 when there are none
+    bool bathymetry = false;    // every floor counted came from the file's bathymetry
+  };
+  FloorCount CountShallowerThan(double depth_m) const;
+
  private:
   template <typename Data>
   static Result<NavigableWater> BuildFrom(const Data& data, const GriddedCurrentField& field,

@@ -14,6 +14,11 @@
 #include "core/common/status_macros.h"
 
 namespace zermelo::core {
+namespace {
+
+constexpr double kMaxFloorMarginM = 100.0;  // an altimeter's range
+
+}  // namespace
 
 Status DiveProfile::Validate() const {
   if (!(climb_to_m >= 0.0) || !std::isfinite(climb_to_m)) {
@@ -27,6 +32,10 @@ Status DiveProfile::Validate() const {
   if (!(vertical_speed_mps > 0.0) || !std::isfinite(vertical_speed_mps)) {
     return InvalidArgument("vertical_speed_mps: must be a positive number (got " +
                            FormatNumber(vertical_speed_mps) + ")");
+  }
+  if (!(floor_margin_m >= 0.0 && floor_margin_m <= kMaxFloorMarginM)) {
+    return InvalidArgument("floor_margin_m: must be within 0.." + FormatNumber(kMaxFloorMarginM) +
+                           " m (got " + FormatNumber(floor_margin_m) + ")");
   }
   return OkStatus();
 }
@@ -47,6 +56,7 @@ struct Columns {
   std::span<const float> u_mps;
   std::span<const float> v_mps;
   std::span<const std::uint8_t> water_mask;
+  std::span<const float> floor_depth_m;  // per cell, NaN unknown; empty without bathymetry
 };
 
 struct Averaged {
@@ -146,15 +156,32 @@ Averaged AverageColumns(const Columns& columns, const DiveProfile& profile) {
     }
   }
 
-  // The floor level of each column: the last of the run of water levels from the top.
+  // The floor level of each column: the last of the run of water levels from the top. A column
+  // whose bathymetry turns the glider above the band's bottom at that floor has its own weights.
   std::vector<std::size_t> floor_of(n_cells, kLand);
+  std::vector<std::int32_t> own_of(n_cells, -1);
+  std::vector<std::vector<double>> own_weights;
   Averaged out;
   out.water_mask.assign(n_cells, 0);
+  const bool bathymetry = columns.floor_depth_m.size() == n_cells;
   for (std::size_t c = 0; c < n_cells; ++c) {
     std::size_t k = 0;
     while (k < n_depth && columns.water_mask[k * n_cells + c] != 0) ++k;
     // Land, or the band below a floor the file shows.
     if (k == 0 || (k < n_depth && profile.climb_to_m > depth[k - 1])) continue;
+    const double bottom =
+        k == n_depth ? profile.dive_to_m : std::min(profile.dive_to_m, depth[k - 1]);
+    if (bathymetry && std::isfinite(columns.floor_depth_m[c])) {
+      const double turn = columns.floor_depth_m[c] - profile.floor_margin_m;
+      if (turn < profile.climb_to_m) continue;  // too shallow for the band: land to the glider
+      if (turn < bottom) {
+        own_of[c] = static_cast<std::int32_t>(own_weights.size());
+        std::vector<double> band = BandWeights(depth.first(k), profile.climb_to_m, turn);
+        band.resize(n_depth, 0.0);
+        own_weights.push_back(std::move(band));
+        used_levels = std::max(used_levels, k);
+      }
+    }
     floor_of[c] = k - 1;
     out.water_mask[c] = 1;
   }
@@ -173,7 +200,8 @@ Averaged AverageColumns(const Columns& columns, const DiveProfile& profile) {
       const std::size_t level = (t * n_depth + k) * n_cells;
       for (std::size_t c = 0; c < n_cells; ++c) {
         if (floor_of[c] == kLand) continue;
-        const double w = weights[floor_of[c] * n_depth + k];
+        const double w = own_of[c] >= 0 ? own_weights[static_cast<std::size_t>(own_of[c])][k]
+                                        : weights[floor_of[c] * n_depth + k];
         if (w == 0.0) continue;
         sum_u[c] += w * columns.u_mps[level + c];
         sum_v[c] += w * columns.v_mps[level + c];
@@ -195,7 +223,8 @@ Columns ColumnsOf(const Data& data, std::size_t n_cells) {
           .n_time = data.n_time(),
           .u_mps = data.u_mps,
           .v_mps = data.v_mps,
-          .water_mask = data.water_mask};
+          .water_mask = data.water_mask,
+          .floor_depth_m = data.floor_depth_m};
 }
 
 // Everything but the depth axis and the arrays.
@@ -206,6 +235,7 @@ void CopyAxes(const ForecastData& from, ForecastData& to) {
   to.lon_deg = from.lon_deg;
   to.lat_deg = from.lat_deg;
   to.time_unix_s = from.time_unix_s;
+  to.floor_depth_m = from.floor_depth_m;
 }
 
 void CopyAxes(const CurvilinearForecastData& from, CurvilinearForecastData& to) {
@@ -217,6 +247,7 @@ void CopyAxes(const CurvilinearForecastData& from, CurvilinearForecastData& to) 
   to.lon_deg = from.lon_deg;
   to.lat_deg = from.lat_deg;
   to.time_unix_s = from.time_unix_s;
+  to.floor_depth_m = from.floor_depth_m;
 }
 
 template <typename Data>

@@ -28,9 +28,12 @@ struct DiveProfile {
   double climb_to_m = 0.0;          // top of the yo, metres positive down (0 = surfaces)
   double dive_to_m = 200.0;         // bottom of the yo; the glider turns earlier at the sea floor
   double vertical_speed_mps = 0.2;  // on both legs; does not change the average (see above)
+  // Where the forecast's bathymetry shows the sea floor, the glider turns this far above it (its
+  // altimeter's inflection), as a Slocum does a few metres off the bottom.
+  double floor_margin_m = 5.0;
 
   // INVALID_ARGUMENT naming the field: climb_to_m >= 0, dive_to_m >= climb_to_m, vertical speed
-  // positive; all finite (NaN is rejected).
+  // positive, floor_margin_m within 0..100; all finite (NaN is rejected).
   Status Validate() const;
 
   // Seconds for one full yo (down and up) in water deeper than dive_to_m: 2 (dive - climb) / w.
@@ -50,8 +53,11 @@ struct DiveProfile {
 // below the file's levels): its band is the whole [climb_to_m, dive_to_m], with the current below
 // the deepest level held at that level's value (the plan warns of this: mission_world.h). The
 // result is the exact mean of that profile over the band (trapezoids between the band ends and
-// the levels inside it); a band of zero thickness gives the value at that depth. A column is land
-// when its first level is land or climb_to_m is below the floor it shows.
+// the levels inside it); a band of zero thickness gives the value at that depth. Where the file
+// also carries bathymetry (floor_depth_m), the glider turns floor_margin_m above that floor when
+// that is shallower than the band's bottom so far (the levels alone cannot show the floor to the
+// metre, so no margin is taken from a deepest water level). A column is land when its first level
+// is land or climb_to_m is below the depth it turns at.
 //
 // The result has one level, depth_m = {climb_to_m} (a label: a one-level field is constant in
 // depth), a one-level water_mask, and the input's axes, path and variable names. A one-level

@@ -127,6 +127,23 @@ Status AddKeepOut(const MissionRequest& request, const MissionGeometry& geometry
   return OkStatus();
 }
 
+// Where the dive band meets the sea floor in the mission's area: the glider turns early there
+// (dive_profile.h), which the pilot should know.
+void AddFloorWarning(const DiveProfile& dive, const NavigableWater& floors, MissionWorld& world) {
+  const double bottom = dive.dive_to_m;
+  const NavigableWater::FloorCount count = floors.CountShallowerThan(bottom);
+  if (count.shallower == 0) return;
+  world.warnings.push_back(
+      "the dive to " + FormatNumber(bottom) + " m meets the sea floor in " +
+      std::to_string(count.shallower) + " of " + std::to_string(count.water) +
+      " water cells of the mission's area (the shallowest " +
+      FormatNumber(std::round(count.shallowest_m)) + " m" +
+      (count.bathymetry
+           ? ", by the forecast's bathymetry): there the glider turns " +
+                 FormatNumber(dive.floor_margin_m) + " m above the floor (dive.floor_margin_m)"
+           : ", its deepest water level): there the glider turns at that level"));
+}
+
 Result<MissionGeometry> ForecastGeometry(const MissionRequest& request,
                                          const ForecastSource& source) {
   if (Status s = CheckGeographic(request); !s.ok()) return s;
@@ -169,14 +186,19 @@ Result<MissionGeometry> ForecastGeometry(const MissionRequest& request,
   // Surface flight samples the top level; a dive band has been averaged into one level.
   world->depth_m = gridded->depths_m().front();
   std::shared_ptr<const NavigableWater> limits;
-  if (request.water.Any()) {
+  if (request.water.Any() || request.dive) {
     Result<NavigableWater> water = std::visit(
         [&](const auto& data) { return NavigableWater::Build(*data, *gridded, request.water); },
         source.grid);
     if (!water.ok()) return water.status();
     limits = std::make_shared<const NavigableWater>(std::move(water).value());
+    if (request.dive) AddFloorWarning(*request.dive, *limits, *world);
+  }
+  if (request.water.Any()) {
     world->bare_land = std::make_shared<const LandObstacles>(*gridded, world->depth_m);
     world->water_limits = limits;
+  } else {
+    limits = nullptr;  // floors only, for the warning: nothing to refuse
   }
   const auto land = std::make_shared<const LandObstacles>(*gridded, world->depth_m, limits);
   world->obstacles = land;

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "core/forecast/netcdf_reader.h"
@@ -290,6 +291,40 @@ TEST(DiveProfileTest, ShallowColumnsTruncateTheBandAtTheirFloor) {
   EXPECT_FALSE(averaged->IsWater(0, 1, 2));
   EXPECT_TRUE(std::isnan(U(*averaged, 0, 5)));
   EXPECT_TRUE(std::isnan(V(*averaged, 1, 5)));
+}
+
+// With bathymetry the glider turns floor_margin_m above the floor where that is above the band's
+// bottom: the mean of the linear profile over [0, h - margin]. Columns: h 120 m (turns at 115),
+// 300 m (the 200 m band is above it: unchanged), no value (the levels' floor), 3 m (shallower
+// than the margin: land to the glider), 60 m with a 10 m margin (turns at 50).
+TEST(DiveProfileTest, BathymetryTurnsTheGliderAboveTheFloor) {
+  ForecastData data = MakeForecast(kLevels, LinearU, LinearV);
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  data.floor_depth_m = {120.0F, 300.0F, nan, 3.0F, 60.0F, 400.0F};
+  for (const double margin : {5.0, 10.0}) {
+    DiveProfile profile;
+    profile.floor_margin_m = margin;
+    const Result<ForecastData> averaged = AverageOverDiveBand(data, profile);
+    ASSERT_TRUE(averaged.ok()) << averaged.status().ToString();
+    EXPECT_THAT(averaged->floor_depth_m,
+                ::testing::Pointwise(::testing::NanSensitiveFloatEq(), data.floor_depth_m));
+    const std::vector<double> bottom = {120.0 - margin, 200.0, 200.0, -1.0, 60.0 - margin, 200.0};
+    for (std::size_t c = 0; c < bottom.size(); ++c) {
+      SCOPED_TRACE("column " + std::to_string(c) + ", margin " + std::to_string(margin));
+      if (bottom[c] < 0.0) {
+        EXPECT_FALSE(averaged->IsWater(0, c / kNLon, c % kNLon));
+        continue;
+      }
+      for (std::size_t t = 0; t < kNTime; ++t) {
+        EXPECT_NEAR(U(*averaged, t, c), LinearMean(LinearU, t, c, 0.0, bottom[c]), kFloatTolerance);
+        EXPECT_NEAR(V(*averaged, t, c), LinearMean(LinearV, t, c, 0.0, bottom[c]), kFloatTolerance);
+      }
+    }
+  }
+  EXPECT_THAT(DiveProfile{.floor_margin_m = -1.0}.Validate().message(),
+              ::testing::HasSubstr("floor_margin_m"));
+  EXPECT_THAT(DiveProfile{.floor_margin_m = 500.0}.Validate().message(),
+              ::testing::HasSubstr("floor_margin_m"));
 }
 
 TEST(DiveProfileTest, BandBelowTheFloorIsLand) {

@@ -36,6 +36,7 @@ namespace {
 
 using test_util::kOceanDir;
 using test_util::kTestNcDir;
+using ::testing::Contains;
 using ::testing::HasSubstr;
 
 std::shared_ptr<const ForecastData> Regular(const std::string& path) {
@@ -224,6 +225,29 @@ TEST(WaterLimitsTest, TheCoastMarginKeepsEveryLegAwayFromTheIsland) {
   std::cout << far.samples << " samples; nearest land " << near.nearest_land_sample_m << " m -> "
             << far.nearest_land_sample_m << " m; travel " << free->plan.travel_time / 3600.0
             << " h -> " << kept->plan.travel_time / 3600.0 << " h\n";
+}
+
+// A dive band deeper than the ridge: the plan says where and how the glider turns. With the
+// bathymetry the ridge is 8 m (turn 5 m above it); from the levels alone, its 5 m level.
+TEST(WaterLimitsTest, ADiveBandMeetingTheSeaFloorIsAWarning) {
+  for (const char* file : {"forecast_ridge.nc", "forecast_ridge_no_bathy.nc"}) {
+    SCOPED_TRACE(file);
+    MissionRequest request = RidgeMission(file, {0.2, 45.2}, {1.8, 45.8});
+    request.dive = DiveProfile{.climb_to_m = 0.0, .dive_to_m = 40.0};
+    const Result<MissionResult> result = PlanMission(request);
+    ASSERT_TRUE(result.ok()) << result.status().ToString();
+    ASSERT_EQ(result->outcome, MissionOutcome::kReached) << result->reason;
+    const bool bathymetry = std::string(file) == "forecast_ridge.nc";
+    // The ridge's 11 nodes of the grid's 225 water nodes (the mission's area holds them all).
+    EXPECT_THAT(
+        result->plan.warnings,
+        Contains(HasSubstr("the dive to 40 m meets the sea floor in 11 of 225 water cells")));
+    EXPECT_THAT(
+        result->plan.warnings,
+        Contains(HasSubstr(bathymetry ? "the shallowest 8 m, by the forecast's bathymetry): "
+                                        "there the glider turns 5 m above the floor"
+                                      : "the shallowest 5 m, its deepest water level")));
+  }
 }
 
 TEST(WaterLimitsTest, BadLimitsAreRefusedNamingTheField) {

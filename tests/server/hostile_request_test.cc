@@ -2,6 +2,7 @@
 // the reason, bounded in size, and the server keeps serving.
 #include <array>
 #include <chrono>
+#include <cmath>
 #include <functional>
 #include <string>
 #include <vector>
@@ -186,6 +187,27 @@ TEST(HostileRequestTest, ADiveBandUpsideDownIsRefusedNamingTheField) {
                     m.mutable_dive()->set_vertical_speed_mps(-0.1);
                   },
                   "dive.vertical_speed_mps: must be a positive number"}});
+}
+
+// Water limits out of range, one the forecast cannot decide (RTOFS is surface-only, without
+// bathymetry), and a floor margin past an altimeter's range: each named.
+TEST(HostileRequestTest, WaterLimitsOutOfRangeAreRefusedNamingTheField) {
+  if (!test::HaveOceanData()) GTEST_SKIP() << "no shared ocean data";
+  InProcessServer server;
+  ExpectRefused(server, RtofsMission(),
+                {{"min depth negative", [](auto& m) { m.set_min_depth_m(-3); },
+                  "min_depth_m: must be within"},
+                 {"min depth NaN", [](auto& m) { m.set_min_depth_m(std::nan("")); }, "min_depth_m"},
+                 {"coast margin past 500 km", [](auto& m) { m.set_coast_margin_m(6e5); },
+                  "coast_margin_m: must be within 0..500000 m"},
+                 {"a floor RTOFS cannot show", [](auto& m) { m.set_min_depth_m(20); },
+                  "min_depth_m: 20 m is below the deepest level of"},
+                 {"floor margin 300 m",
+                  [](auto& m) {
+                    m.mutable_dive()->set_dive_to_m(100);
+                    m.mutable_dive()->set_floor_margin_m(300);
+                  },
+                  "dive.floor_margin_m: must be within 0..100 m"}});
 }
 
 // Points off the grid are samples with valid=false, not a failed call.
