@@ -202,6 +202,7 @@ Result<std::optional<core::DiveProfile>> ToDive(const v1::MissionRequest& r, boo
   if (r.dive().vertical_speed_mps() != 0.0) {
     dive.vertical_speed_mps = r.dive().vertical_speed_mps();
   }
+  if (r.dive().has_floor_margin_m()) dive.floor_margin_m = r.dive().floor_margin_m();
   if (Status s = dive.Validate(); !s.ok()) return InvalidArgument("dive." + s.message());
   return std::optional<core::DiveProfile>(dive);
 }
@@ -469,6 +470,9 @@ Result<core::MissionRequest> ToCoreMission(const v1::MissionRequest& r,
   Result<std::vector<core::KeepOutZone>> keep_out = ToKeepOut(r);
   if (!keep_out.ok()) return keep_out.status();
   m.keep_out = std::move(*keep_out);
+  m.water.min_depth_m = r.min_depth_m();
+  m.water.coast_margin_m = r.coast_margin_m();
+  if (Status s = m.water.Validate(); !s.ok()) return s;
   m.max_vertices = limits.max_grid_vertices;
   return m;
 }

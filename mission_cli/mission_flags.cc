@@ -174,6 +174,15 @@ void AddPlanFlags(CLI::App* command, PlanFlags* flags) {
                    "FeatureCollection; holes respected; named by properties.name); repeatable")
       ->type_name("FILE.geojson");
   command
+      ->add_option("--min-depth,--min-depth-m", flags->min_depth,
+                   "keep to water at least this deep, m (the forecast's bathymetry, else its "
+                   "deepest water level)")
+      ->type_name("FLOAT (m)");
+  command
+      ->add_option("--coast-margin-m", flags->coast_margin,
+                   "keep at least this far from land, m (the forecast's land cells)")
+      ->type_name("FLOAT (m)");
+  command
       ->add_option("--depart", flags->depart,
                    "departure, RFC 3339 UTC (2024-10-29T00:00:00Z) or now (analytic: its own "
                    "time, a number); default: the forecast's first time")
@@ -187,6 +196,11 @@ void AddPlanFlags(CLI::App* command, PlanFlags* flags) {
                    "bottom of the yo, m below the surface (currents are averaged over the band)")
       ->type_name("FLOAT (m)");
   command->add_option("--climb-to", flags->climb_to, "top of the yo, m below the surface (0)")
+      ->type_name("FLOAT (m)");
+  command
+      ->add_option("--floor-margin-m", flags->floor_margin,
+                   "with --dive-to: turn this far above a sea floor the forecast's bathymetry "
+                   "shows, m (default 5)")
       ->type_name("FLOAT (m)");
   command
       ->add_option("--grid-m", flags->grid,
@@ -402,6 +416,12 @@ v1::MissionRequest BuildMissionRequest(const PlanFlags& flags, FieldKind kind,
   }
   if (goals) *request.mutable_goals_goto() = *goals;
   for (const std::string& path : flags.keep_out) *request.add_keep_out() = ReadKeepOutFile(path);
+  if (!flags.min_depth.empty()) {
+    request.set_min_depth_m(NonNegativeFlagNumber("--min-depth", flags.min_depth, "m"));
+  }
+  if (!flags.coast_margin.empty()) {
+    request.set_coast_margin_m(NonNegativeFlagNumber("--coast-margin-m", flags.coast_margin, "m"));
+  }
   if (flags.goals.empty() && !goals) {
     throw UsageError("--goal: give at least one goal (--goal LON,LAT or --goals-file FILE)");
   }
@@ -428,6 +448,12 @@ v1::MissionRequest BuildMissionRequest(const PlanFlags& flags, FieldKind kind,
     }
     request.mutable_dive()->set_dive_to_m(dive_m);
     request.mutable_dive()->set_climb_to_m(climb_m);
+    if (!flags.floor_margin.empty()) {
+      request.mutable_dive()->set_floor_margin_m(
+          NonNegativeFlagNumber("--floor-margin-m", flags.floor_margin, "m above the floor"));
+    }
+  } else if (!flags.floor_margin.empty()) {
+    throw UsageError("--floor-margin-m: needs --dive-to (m)");
   }
   if (!flags.grid.empty()) {
     request.set_grid_spacing_m(PositiveFlagNumber("--grid-m", flags.grid, "m"));

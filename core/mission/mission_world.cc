@@ -127,6 +127,23 @@ Status AddKeepOut(const MissionRequest& request, const MissionGeometry& geometry
   return OkStatus();
 }
 
+// Where the dive band meets the sea floor in the mission's area: the glider turns early there
+// (dive_profile.h), which the pilot should know.
+void AddFloorWarning(const DiveProfile& dive, const NavigableWater& floors, MissionWorld& world) {
+  const double bottom = dive.dive_to_m;
+  const NavigableWater::FloorCount count = floors.CountShallowerThan(bottom);
+  if (count.shallower == 0) return;
+  world.warnings.push_back(
+      "the dive to " + FormatNumber(bottom) + " m meets the sea floor in " +
+      std::to_string(count.shallower) + " of " + std::to_string(count.water) +
+      " water cells of the mission's area (the shallowest " +
+      FormatNumber(std::round(count.shallowest_m)) + " m" +
+      (count.bathymetry
+           ? ", by the forecast's bathymetry): there the glider turns " +
+                 FormatNumber(dive.floor_margin_m) + " m above the floor (dive.floor_margin_m)"
+           : ", its deepest water level): there the glider turns at that level"));
+}
+
 Result<MissionGeometry> ForecastGeometry(const MissionRequest& request,
                                          const ForecastSource& source) {
   if (Status s = CheckGeographic(request); !s.ok()) return s;
@@ -168,7 +185,23 @@ Result<MissionGeometry> ForecastGeometry(const MissionRequest& request,
   world->gridded = gridded;
   // Surface flight samples the top level; a dive band has been averaged into one level.
   world->depth_m = gridded->depths_m().front();
-  world->obstacles = std::make_shared<const LandObstacles>(*gridded, world->depth_m);
+  std::shared_ptr<const NavigableWater> limits;
+  if (request.water.Any() || request.dive) {
+    Result<NavigableWater> water = std::visit(
+        [&](const auto& data) { return NavigableWater::Build(*data, *gridded, request.water); },
+        source.grid);
+    if (!water.ok()) return water.status();
+    limits = std::make_shared<const NavigableWater>(std::move(water).value());
+    if (request.dive) AddFloorWarning(*request.dive, *limits, *world);
+  }
+  if (request.water.Any()) {
+    world->bare_land = std::make_shared<const LandObstacles>(*gridded, world->depth_m);
+    world->water_limits = limits;
+  } else {
+    limits = nullptr;  // floors only, for the warning: nothing to refuse
+  }
+  const auto land = std::make_shared<const LandObstacles>(*gridded, world->depth_m, limits);
+  world->obstacles = land;
   world->forecast_span = gridded->Span();
   if (request.dive && request.dive->dive_to_m > DepthLevels(source.grid).back()) {
     const double deepest = DepthLevels(source.grid).back();
@@ -195,8 +228,10 @@ Result<MissionGeometry> ForecastGeometry(const MissionRequest& request,
                         " is outside the forecast area of " + source.name);
     }
     if (world->obstacles->PointBlocked(local)) {
-      return InvalidArgument(PointName(k) + ": " + FormatPoint(asked) + " is on land in " +
-                             source.name);
+      const std::string why = land->LimitReason(local);
+      return InvalidArgument(PointName(k) + ": " + FormatPoint(asked) +
+                             (why.empty() ? " is on land in " + source.name
+                                          : " is refused by the mission's water limits: " + why));
     }
   }
   if (Status s = AddKeepOut(request, geometry, *world); !s.ok()) return s;
@@ -208,6 +243,14 @@ Result<MissionGeometry> AnalyticGeometry(const MissionRequest& request,
                                          const AnalyticSource& source) {
   if (!source.field) return InvalidArgument("source: the analytic field is missing");
   if (request.dive) return InvalidArgument("dive: an analytic field has no depth");
+  if (request.water.min_depth_m != 0.0) {
+    return InvalidArgument("min_depth_m: " + source.name +
+                           " is an analytic field, with no sea floor");
+  }
+  if (request.water.coast_margin_m != 0.0) {
+    return InvalidArgument("coast_margin_m: " + source.name +
+                           " is an analytic field, with no coast");
+  }
   if (request.beyond_forecast == BeyondForecast::kHoldLast) {
     return InvalidArgument("beyond_forecast: " + source.name + " is not a forecast");
   }
