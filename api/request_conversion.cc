@@ -202,7 +202,7 @@ Result<std::optional<core::DiveProfile>> ToDive(const v1::MissionRequest& r, boo
   if (r.dive().vertical_speed_mps() != 0.0) {
     dive.vertical_speed_mps = r.dive().vertical_speed_mps();
   }
-  if (r.dive().has_floor_margin_m()) dive.floor_margin_m = r.dive().floor_margin_m();
+  if (r.dive().has_floor_margin_m()) dive.floor_margin_m = r.dive().floor_margin_m().value();
   if (Status s = dive.Validate(); !s.ok()) return InvalidArgument("dive." + s.message());
   return std::optional<core::DiveProfile>(dive);
 }

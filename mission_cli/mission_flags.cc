@@ -449,7 +449,7 @@ v1::MissionRequest BuildMissionRequest(const PlanFlags& flags, FieldKind kind,
     request.mutable_dive()->set_dive_to_m(dive_m);
     request.mutable_dive()->set_climb_to_m(climb_m);
     if (!flags.floor_margin.empty()) {
-      request.mutable_dive()->set_floor_margin_m(
+      request.mutable_dive()->mutable_floor_margin_m()->set_value(
           NonNegativeFlagNumber("--floor-margin-m", flags.floor_margin, "m above the floor"));
     }
   } else if (!flags.floor_margin.empty()) {

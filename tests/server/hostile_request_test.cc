@@ -205,7 +205,7 @@ TEST(HostileRequestTest, WaterLimitsOutOfRangeAreRefusedNamingTheField) {
                  {"floor margin 300 m",
                   [](auto& m) {
                     m.mutable_dive()->set_dive_to_m(100);
-                    m.mutable_dive()->set_floor_margin_m(300);
+                    m.mutable_dive()->mutable_floor_margin_m()->set_value(300);
                   },
                   "dive.floor_margin_m: must be within 0..100 m"}});
 }
