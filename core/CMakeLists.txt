@@ -78,6 +78,14 @@ add_library(zermelo_core
   search/corridor_search.cc
   search/search.cc
   search/zermelo_course.cc
+  spread/arrival_summary.cc
+  spread/error_model.cc
+  spread/eta_spread.cc
+  spread/member_errors.cc
+  spread/mission_spread.cc
+  spread/perturbed_field.cc
+  spread/random_modes.cc
+  spread/spread_text.cc
   zones/keep_out_geojson.cc
   zones/zone_obstacles.cc
 )

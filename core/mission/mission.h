@@ -42,6 +42,7 @@
 #include "core/plan/plan.h"
 #include "core/route/refinement.h"
 #include "core/search/search.h"
+#include "core/spread/eta_spread.h"
 #include "core/zones/keep_out_geojson.h"
 #include "core/zones/zone_obstacles.h"
 
@@ -113,6 +114,9 @@ struct MissionRequest {
   // start or goal in one is INVALID_ARGUMENT naming it; a goal they cut off is kUnreachable,
   // the reason naming the zones the route would cross without them.
   std::vector<KeepOutZone> keep_out;
+  // Monte Carlo re-flights of the plan's route (core/spread/eta_spread.h): not run by
+  // PlanMission but after it, by AddEtaSpread (core/spread/mission_spread.h).
+  std::optional<EtaSpreadOptions> eta_spread;
 };
 
 // OMPL's PlannerStatus in this planner's words. kReached is OMPL's EXACT (every stage asked for
@@ -147,6 +151,7 @@ struct MissionResult {
   Plan plan;           // waypoints empty when unreachable
   std::optional<DepartureResult> departure;  // with a departure window
   std::shared_ptr<const MissionWorld> world;
+  std::optional<EtaSpread> eta_spread;  // set by AddEtaSpread when the request asks for one
 };
 
 struct MissionProgress {
