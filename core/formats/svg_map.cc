@@ -26,9 +26,10 @@ constexpr double kPadTop = 18.0;
 constexpr double kTitleHeight = 30.0;
 constexpr double kLabelBand = 26.0;
 constexpr double kLegendHeight = 104.0;
-constexpr double kKeyWidth = 330.0;    // the legend's right column: symbols and speed scale
-constexpr double kMaxAspect = 3.0;     // map height at most this times its width
-constexpr double kMinSideRatio = 0.4;  // the default area's shorter side over its longer one
+constexpr double kSpreadLineHeight = 18.0;  // the ETA spread's line, when there is one
+constexpr double kKeyWidth = 330.0;         // the legend's right column: symbols and speed scale
+constexpr double kMaxAspect = 3.0;          // map height at most this times its width
+constexpr double kMinSideRatio = 0.4;       // the default area's shorter side over its longer one
 
 constexpr std::string_view kRouteColour = "#e4572e";
 constexpr std::string_view kStartColour = "#1a9641";
@@ -146,7 +147,8 @@ Box DefaultArea(const Plan& plan, const Box& domain) {
   return NonEmpty(clipped) ? clipped : box;
 }
 
-Layout MakeLayout(const Box& area, const SvgMapOptions& options) {
+// `spread_line`: the legend has the ETA spread's line too.
+Layout MakeLayout(const Box& area, const SvgMapOptions& options, bool spread_line) {
   Layout layout;
   layout.area = area;
   layout.width = options.width_px;
@@ -162,7 +164,8 @@ Layout MakeLayout(const Box& area, const SvgMapOptions& options) {
   layout.map_h = size.y() * layout.scale;
   layout.legend_y = layout.map_y + layout.map_h + kLabelBand;
   layout.stacked = layout.width - kPadLeft - kPadRight < 2.0 * kKeyWidth;
-  layout.height = layout.legend_y + kLegendHeight + (layout.stacked ? 74.0 : 0.0);
+  layout.height = layout.legend_y + kLegendHeight + (layout.stacked ? 74.0 : 0.0) +
+                  (spread_line ? kSpreadLineHeight : 0.0);
   return layout;
 }
 
@@ -733,10 +736,17 @@ void AppendLegend(std::string& out, const Layout& layout, const SvgMapInput& inp
   out += "<g id=\"legend\" fill=\"#222\" font-size=\"12.5\">\n";
   AppendText(out, x, y, R"(font-size="15" font-weight="bold")",
              "ETA " + TimeText(plan.arrival_time(), geo));
-  AppendText(out, x, y + 20.0, "",
+  double y_text = y;  // the lines below the ETA move down by the spread's line
+  if (!input.eta_spread.empty()) {
+    y_text += kSpreadLineHeight;
+    out += "<g id=\"eta-spread\">";
+    AppendText(out, x, y_text, R"(font-size="12.5" fill="#1a4f8a")", input.eta_spread);
+    out += "</g>\n";
+  }
+  AppendText(out, x, y_text + 20.0, "",
              "Depart " + TimeText(plan.depart_time, geo) + "  \u00b7  travel time " +
                  DurationText(plan.travel_time, geo));
-  AppendText(out, x, y + 38.0, "",
+  AppendText(out, x, y_text + 38.0, "",
              "Straight line " + DistanceText((goal - start).norm(), geo) + "  \u00b7  route " +
                  DistanceText(over_ground, geo) + " over ground  \u00b7  " +
                  (geo ? FormatFixed(plan.speed, 2) + " m/s" : "speed " + FormatNumber(plan.speed)) +
@@ -744,9 +754,9 @@ void AppendLegend(std::string& out, const Layout& layout, const SvgMapInput& inp
   std::string current = "Current: " + (plan.field.empty() ? std::string("field") : plan.field);
   if (geo) current += " at " + FormatNumber(input.depth_m) + " m";
   current += ", " + TimeText(time, geo);
-  AppendText(out, x, y + 56.0, R"(font-size="11.5" fill="#555")", current);
+  AppendText(out, x, y_text + 56.0, R"(font-size="11.5" fill="#555")", current);
   if (!plan.warnings.empty()) {
-    AppendText(out, x, y + 72.0, R"(font-size="11" fill="#a33")", "Note: " + plan.warnings[0]);
+    AppendText(out, x, y_text + 72.0, R"(font-size="11" fill="#a33")", "Note: " + plan.warnings[0]);
   }
   out += "</g>\n";
   const double key_x = layout.stacked ? x : layout.map_x + layout.map_w - kKeyWidth + 40.0;
@@ -792,7 +802,8 @@ Result<std::string> RenderSvgMap(const SvgMapInput& input, const SvgMapOptions& 
   const Plan& plan = *input.plan;
   const double time = input.time.value_or(plan.depart_time);
   const Layout layout =
-      MakeLayout(input.area ? *input.area : DefaultArea(plan, input.field->Domain()), options);
+      MakeLayout(input.area ? *input.area : DefaultArea(plan, input.field->Domain()), options,
+                 !input.eta_spread.empty());
 
   std::string out;
   out.reserve(1 << 16);

@@ -46,6 +46,9 @@ struct SvgMapInput {
   // side is below 0.4 of the other, then clipped to field->Domain().
   std::optional<Box> area;
   std::optional<double> time;  // when the current is drawn; default: plan->depart_time
+  // Optional: one line under the ETA in the legend, in group "eta-spread" (the ETA spread,
+  // core/spread/spread_text.h); XML-escaped.
+  std::string eta_spread;
 };
 
 // A standalone SVG 1.1 document: land, current arrows coloured and scaled by speed with a speed

@@ -18,6 +18,7 @@
 
 #include "core/field/analytic_fields.h"
 #include "core/mission/mission.h"
+#include "core/mission/mission_map.h"
 #include "core/spread/arrival_summary.h"
 #include "core/spread/member_errors.h"
 #include "core/spread/mission_spread.h"
@@ -88,6 +89,33 @@ TEST(EtaSpreadTest, ZeroErrorMembersArriveWithThePlan) {
   EXPECT_NEAR(*spread.arrival.p10, plan, 1e-9 * result->plan.travel_time);
   EXPECT_NEAR(*spread.arrival.p90, plan, 1e-9 * result->plan.travel_time);
   EXPECT_DOUBLE_EQ(spread.plan_arrival, plan);
+}
+
+// The map notes the spread in its legend, below the ETA, and says nothing without one.
+TEST(EtaSpreadTest, TheMapShowsTheSpreadInItsLegend) {
+  MissionRequest request;
+  request.source = AnalyticSource{"jet", std::make_shared<MeanderingJet>(), nullptr};
+  request.start = test_support::kJetP1.start;
+  request.goals = {test_support::kJetP1.goal};
+  request.depart_time = 0.0;
+  request.speed = 0.5;
+  request.grid_spacing = 0.4;
+  Result<MissionResult> result = PlanMission(request);
+  ASSERT_TRUE(result.ok()) << result.status().ToString();
+  const Result<std::string> plain = RenderMissionMap(*result);
+  ASSERT_TRUE(plain.ok());
+  EXPECT_EQ(plain->find("eta-spread"), std::string::npos);
+  EtaSpreadOptions options;
+  options.members = 20;
+  options.model = ZeroModel();
+  options.model.speed_error = 0.05;
+  request.eta_spread = options;
+  ASSERT_TRUE(AddEtaSpread(request, *result, nullptr, {}).ok());
+  const Result<std::string> map = RenderMissionMap(*result);
+  ASSERT_TRUE(map.ok()) << map.status().ToString();
+  EXPECT_THAT(*map, HasSubstr("<g id=\"eta-spread\">"));
+  EXPECT_THAT(*map, HasSubstr("ETA spread of 20 members: P10 "));
+  EXPECT_THAT(*map, HasSubstr("0% cannot fly"));
 }
 
 TEST(EtaSpreadTest, UnreachablePlanGetsNoSpread) {
