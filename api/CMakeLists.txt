@@ -3,6 +3,7 @@
 add_library(zermelo_api STATIC
   request_conversion.cc
   result_conversion.cc
+  spread_conversion.cc
 )
 add_library(zermelo::api ALIAS zermelo_api)
 target_include_directories(zermelo_api PUBLIC ${PROJECT_SOURCE_DIR})

@@ -8,6 +8,7 @@
 
 #include <google/protobuf/util/time_util.h>
 
+#include "api/spread_conversion.h"
 #include "core/common/format.h"
 #include "core/common/safe_text.h"
 #include "core/cost/edge_cost.h"
@@ -469,6 +470,10 @@ Result<core::MissionRequest> ToCoreMission(const v1::MissionRequest& r,
   Result<std::vector<core::KeepOutZone>> keep_out = ToKeepOut(r);
   if (!keep_out.ok()) return keep_out.status();
   m.keep_out = std::move(*keep_out);
+  Result<std::optional<core::EtaSpreadOptions>> spread =
+      ToCoreEtaSpread(r.eta_spread(), limits.max_spread_members);
+  if (!spread.ok()) return spread.status();
+  m.eta_spread = std::move(*spread);
   m.max_vertices = limits.max_grid_vertices;
   return m;
 }

@@ -42,6 +42,7 @@ struct MissionLimits {
   int max_goals = 100;
   double max_grid_vertices = 4.0e6;  // per leg graph (core MissionRequest::max_vertices)
   int max_departure_samples = 2000;  // (window length / step) + 1
+  int max_spread_members = 1000;     // EtaSpreadOptions.members
 };
 
 // A forecast id as a request gives it: INVALID_ARGUMENT naming `field` when it is longer than a

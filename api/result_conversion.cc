@@ -228,6 +228,30 @@ void ToProtoSample(const core::DepartureSample& sample, bool analytic, bool refi
   out->set_refinement(refinement);
 }
 
+void ToProtoEtaSpread(const core::EtaSpread& spread, bool analytic, v1::EtaSpread* out) {
+  const core::ArrivalSummary& a = spread.arrival;
+  out->set_members(spread.members);
+  out->set_finished(spread.finished);
+  out->set_cannot_fly(a.failed);
+  out->set_cannot_fly_fraction(spread.failed_fraction());
+  out->set_seed(spread.seed);
+  const auto quantile = [&](const std::optional<double>& t, v1::Time* arrival,
+                            v1::TimeSpan* travel) {
+    if (!t) return;
+    SetTime(*t, analytic, arrival);
+    SetSpan(*t - spread.depart_time, analytic, travel);
+  };
+  quantile(a.p10, out->mutable_arrival_p10(), out->mutable_travel_p10());
+  quantile(a.p50, out->mutable_arrival_p50(), out->mutable_travel_p50());
+  quantile(a.p90, out->mutable_arrival_p90(), out->mutable_travel_p90());
+  // Absent quantiles leave their messages unset (mutable_ above is only reached when set).
+  if (a.mean) SetTime(*a.mean, analytic, out->mutable_arrival_mean());
+  if (a.min) SetTime(*a.min, analytic, out->mutable_arrival_min());
+  if (a.max) SetTime(*a.max, analytic, out->mutable_arrival_max());
+  SetTime(spread.plan_arrival, analytic, out->mutable_plan_arrival());
+  out->set_termination(ToProtoTermination(spread.termination));
+}
+
 core::Status ToProtoResult(const v1::MissionRequest& request, const core::MissionResult& result,
                            bool analytic, const core::StopCondition& stop, std::size_t max_bytes,
                            v1::PlanResult* out) {
@@ -236,11 +260,13 @@ core::Status ToProtoResult(const v1::MissionRequest& request, const core::Missio
   ToProtoPlan(result.plan, analytic, out->mutable_plan());
   if (out->ByteSizeLong() > max_bytes) return TooLarge("plan", out->ByteSizeLong(), max_bytes);
   if (result.outcome == core::MissionOutcome::kUnreachable) return core::OkStatus();
-  // An approximate plan was stopped already: its exports are what makes it usable, so they are
-  // written although `stop` has fired.
-  const bool approximate = result.outcome == core::MissionOutcome::kApproximate;
+  if (result.eta_spread) ToProtoEtaSpread(*result.eta_spread, analytic, out->mutable_eta_spread());
+  // An approximate plan, or one whose ETA spread was cut short, was stopped already: its exports
+  // are what makes it usable, so they are written although `stop` has fired.
+  const bool stopped_already = result.outcome == core::MissionOutcome::kApproximate ||
+                               (result.eta_spread && core::IsStop(result.eta_spread->termination));
   for (int k = 0; k < request.exports_size(); ++k) {
-    if (!approximate && stop.ShouldStop()) {
+    if (!stopped_already && stop.ShouldStop()) {
       return {stop.Cancelled() ? core::StatusCode::kCancelled : core::StatusCode::kDeadlineExceeded,
               "stopped while writing the exports"};
     }

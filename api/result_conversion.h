@@ -24,16 +24,19 @@ google::protobuf::Duration ToDuration(double seconds);
 void SetSpan(double dt, bool analytic, v1::TimeSpan* out);
 
 void ToProtoPlan(const core::Plan& plan, bool analytic, v1::Plan* out);
+// The spread's counts, quantiles (absent where the route is not flown that often), mean and
+// extremes of the arrival, the plan's own arrival and why it ended.
+void ToProtoEtaSpread(const core::EtaSpread& spread, bool analytic, v1::EtaSpread* out);
 void ToProtoProgress(const core::MissionProgress& progress, v1::Progress* out);
 void ToProtoSample(const core::DepartureSample& sample, bool analytic, bool refinement,
                    v1::DepartureSample* out);
 
-// Outcome, reason and plan, then the exports `request` lists (goto files with the request's
-// GotoOptions, GeoJSON, KML, GPX, CSV, Seaglider targets, the SVG map), for a reached or an
-// approximate plan. INVALID_ARGUMENT naming the export when a writer refuses the plan, and naming
-// the plan or the export that takes the result past `max_bytes`; CANCELLED / DEADLINE_EXCEEDED
-// when `stop` fires between the exports of a reached plan (an approximate one was stopped already:
-// its exports are written).
+// Outcome, reason and plan, the ETA spread when the result has one, then the exports `request`
+// lists (goto files with the request's GotoOptions, GeoJSON, KML, GPX, CSV, Seaglider targets, the
+// SVG map), for a reached or an approximate plan. INVALID_ARGUMENT naming the export when a writer
+// refuses the plan, and naming the plan or the export that takes the result past `max_bytes`;
+// CANCELLED / DEADLINE_EXCEEDED when `stop` fires between the exports of a reached plan (an
+// approximate one was stopped already: its exports are written).
 core::Status ToProtoResult(const v1::MissionRequest& request, const core::MissionResult& result,
                            bool analytic, const core::StopCondition& stop, std::size_t max_bytes,
                            v1::PlanResult* out);

@@ -9,6 +9,7 @@
 #include "core/common/thread_pool.h"
 #include "core/common/usable_cpus.h"
 #include "core/field/analytic_fields.h"
+#include "core/spread/mission_spread.h"
 
 namespace zermelo::plan {
 
@@ -54,11 +55,17 @@ core::Result<v1::PlanResult> PlanLocally(const v1::MissionRequest& request,
     if (!w.ok()) return w.status();
     mission->departure_window = *w;
     mission->depart_time.reset();
+  }
+  if (window != nullptr || mission->eta_spread) {
     pool.emplace(core::UsableCpus());  // the container's CPU quota, not the host's cores
   }
   core::Result<core::MissionResult> result =
       core::PlanMission(*mission, pool ? &*pool : nullptr, progress, stop);
   if (!result.ok()) return result.status();
+  if (core::Status s = core::AddEtaSpread(*mission, *result, pool ? &*pool : nullptr, stop);
+      !s.ok()) {
+    return s;
+  }
   if (departure != nullptr && result->departure) {
     api::ToProtoDeparture(*result->departure, view.analytic(), departure);
   }

@@ -17,6 +17,7 @@
 #include "core/field/analytic_fields.h"
 #include "core/mission/mission.h"
 #include "core/mission/sample_currents.h"
+#include "core/spread/mission_spread.h"
 #include "server/forecast_description.h"
 #include "server/forecast_pages.h"
 #include "server/log_format.h"
@@ -531,6 +532,10 @@ grpc::Status RunMission(const core::Result<ResolvedForecast>& forecast, const Se
   core::Result<core::MissionResult> result =
       core::PlanMission(*mission, queue.pool(), progress, stop);
   if (!result.ok()) return FromCore(result.status(), stop, deadline);
+  // The ETA spread re-flies the plan's route on the same pool; a stop cuts it short, saying so.
+  if (core::Status s = core::AddEtaSpread(*mission, *result, queue.pool(), stop); !s.ok()) {
+    return FromCore(s, stop, deadline);
+  }
   metrics.PlanDone(*result);
   {
     const core::PlanStats& stats = result->plan.stats;

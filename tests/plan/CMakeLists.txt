@@ -13,7 +13,7 @@ gtest_discover_tests(plan_test TEST_PREFIX "plan_test." DISCOVERY_TIMEOUT 60)
 zermelo_probe_beside(plan_test)  # netCDF-4 loads need the probe program
 
 # zermelo-plan's engine against an in-process server: the same mission, the same plan.
-add_executable(plan_local_test local_planner_test.cc)
+add_executable(plan_local_test local_planner_test.cc eta_spread_local_test.cc)
 target_link_libraries(plan_local_test PRIVATE
   zermelo_plan_lib zermelo_server_lib zermelo_test_paths GTest::gtest_main zermelo_warnings)
 gtest_discover_tests(plan_local_test TEST_PREFIX "plan_local_test." DISCOVERY_TIMEOUT 60)
@@ -74,6 +74,12 @@ plan_cli(stopped 4 "-q|${jet_case}|--timeout|1e-9|--json"
 # --help lists the exit codes a script reads, 6 (approximate) among them.
 plan_cli(help_exit_codes 0 "--help" STDOUT "Exit codes:.*\n  6  approximate: ")
 plan_cli(dive_band_of_analytic 2 "${jet_case}|--dive-to|5" STDERR "^zermelo-plan: --dive-to: forecast 'jet' is analytic")
+plan_cli(eta_spread_table 0 "${jet_case}|--eta-spread|20|--spread-current-scale-sd|0|--spread-rotation-sd|0|--spread-time-offset-sd|0.5|--spread-length-m|1"
+  STDOUT "ETA spread \\(20 members, seed 1\\): P10 t=[0-9.]+ +P50 t=[0-9.]+ +P90 (t=[0-9.]+|-).*members cannot fly")
+plan_cli(eta_spread_json 0 "${jet_case}|--eta-spread|10|--json" STDOUT "\"eta_spread_members\": 10.*\"eta_spread\": {")
+plan_cli(eta_spread_over_cap 2 "-q|${jet_case}|--eta-spread|5000"
+  STDERR "^zermelo-plan: eta_spread.members: at most 1000 \\(got 5000\\)")
+plan_cli(eta_spread_flag_alone 2 "${jet_case}|--spread-seed|4" STDERR "^zermelo-plan: --spread-seed: needs --eta-spread N")
 
 set(rtofs "${PROJECT_SOURCE_DIR}/../shared/data/ocean/wa_RTOFS_global.nc")
 if(EXISTS "${rtofs}")
