@@ -38,6 +38,30 @@ nlohmann::json PlanJson(const google::protobuf::Message& result, const v1::PlanR
     document["travel_time_s"] =
         static_cast<double>(travel.seconds()) + static_cast<double>(travel.nanos()) * 1e-9;
   }
+  // The spread's flat fields: the same null rules as eta_utc, and null without a spread.
+  for (const char* key :
+       {"eta_p10_utc", "eta_p50_utc", "eta_p90_utc", "travel_p10_s", "travel_p50_s", "travel_p90_s",
+        "eta_spread_members", "eta_spread_finished", "eta_spread_cannot_fly_fraction"}) {
+    document[key] = nullptr;
+  }
+  if (route && plan.has_eta_spread()) {
+    const v1::EtaSpread& spread = plan.eta_spread();
+    const auto utc = [&](const char* key, const v1::Time& time) {
+      if (time.has_utc()) document[key] = mission_cli::FormatRfc3339(time.utc());
+    };
+    const auto seconds = [&](const char* key, const v1::TimeSpan& span) {
+      if (span.has_duration()) document[key] = mission_cli::ToSeconds(span.duration());
+    };
+    utc("eta_p10_utc", spread.arrival_p10());
+    utc("eta_p50_utc", spread.arrival_p50());
+    utc("eta_p90_utc", spread.arrival_p90());
+    seconds("travel_p10_s", spread.travel_p10());
+    seconds("travel_p50_s", spread.travel_p50());
+    seconds("travel_p90_s", spread.travel_p90());
+    document["eta_spread_members"] = spread.members();
+    document["eta_spread_finished"] = spread.finished();
+    document["eta_spread_cannot_fly_fraction"] = spread.cannot_fly_fraction();
+  }
   return document;
 }
 

@@ -19,7 +19,10 @@ nlohmann::json MessageToJson(const google::protobuf::Message& message);
 // departure (zermelo-plan's too); `plan` is the result's plan (`result` itself for plan). The flat
 // fields spare scripts the proto's nesting: the arrival at the last goal, RFC 3339 UTC to the
 // second, and the travel time in seconds; both null for an analytic field (its own units: see
-// result.plan) and when there is no route (unreachable).
+// result.plan) and when there is no route (unreachable). With an ETA spread (--eta-spread N):
+// eta_p10_utc, eta_p50_utc, eta_p90_utc and travel_p10_s..travel_p90_s (null for a quantile the
+// route is not flown that often), eta_spread_members, eta_spread_finished and
+// eta_spread_cannot_fly_fraction; all null without one.
 nlohmann::json PlanJson(const google::protobuf::Message& result,
                         const zermelo::v1::PlanResult& plan,
                         const std::vector<std::string>& files_written);

@@ -183,6 +183,26 @@ std::string FormatStageTimesLine(const v1::Plan& plan) {
   return line + "\n";
 }
 
+std::string FormatEtaSpreadLines(const v1::EtaSpread& spread) {
+  std::string text = "ETA spread (" + std::to_string(spread.members()) + " members, seed " +
+                     std::to_string(spread.seed()) + "): P10 " + FormatTime(spread.arrival_p10()) +
+                     "  P50 " + FormatTime(spread.arrival_p50()) + "  P90 " +
+                     FormatTime(spread.arrival_p90()) + "\n";
+  text += "  travel P10 " + FormatSpan(spread.travel_p10()) + ", P50 " +
+          FormatSpan(spread.travel_p50()) + ", P90 " + FormatSpan(spread.travel_p90()) +
+          "; earliest " + FormatTime(spread.arrival_min()) + ", latest " +
+          FormatTime(spread.arrival_max()) + "\n";
+  const double percent = std::round(1000.0 * spread.cannot_fly_fraction()) / 10.0;
+  text += "  " + std::to_string(spread.cannot_fly()) + " of " + std::to_string(spread.finished()) +
+          " members cannot fly the route (" + core::FormatNumber(percent) + "%)\n";
+  if (spread.finished() < spread.members()) {
+    text += "  stopped (" + TerminationText(spread.termination()) + ") after " +
+            std::to_string(spread.finished()) + " of " + std::to_string(spread.members()) +
+            " members: the spread is of those\n";
+  }
+  return text;
+}
+
 std::string FormatPlanResult(const v1::PlanResult& result) {
   std::string text;
   if (result.outcome() != v1::OUTCOME_REACHED && result.outcome() != v1::OUTCOME_APPROXIMATE) {
@@ -200,6 +220,7 @@ std::string FormatPlanResult(const v1::PlanResult& result) {
     text += FormatWaypointTable(result.plan());
     text += FormatEtaLine(result.plan()) + "\n";
     text += FormatStageTimesLine(result.plan());
+    if (result.has_eta_spread()) text += FormatEtaSpreadLines(result.eta_spread());
   }
   for (const std::string& warning : result.plan().warnings()) {
     text += "warning: " + Shown(warning) + "\n";

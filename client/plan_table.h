@@ -34,8 +34,12 @@ std::string FormatEtaLine(const zermelo::v1::Plan& plan);
 // as searched.
 std::string FormatStageTimesLine(const zermelo::v1::Plan& plan);
 
-// Everything `plan` prints on stdout for a result: the table, ETA, the stages' travel times and
-// warnings when reached;
+// "ETA spread (100 members, seed 1): P10 ...  P50 ...  P90 ...", then the travel times, the
+// earliest and latest arrivals and how many members cannot fly (and, when stopped, after how many).
+std::string FormatEtaSpreadLines(const zermelo::v1::EtaSpread& spread);
+
+// Everything `plan` prints on stdout for a result: the table, ETA, the stages' travel times, the
+// ETA spread when there is one and warnings when reached;
 // "unreachable: <reason>" otherwise.
 std::string FormatPlanResult(const zermelo::v1::PlanResult& result);
 

@@ -4,6 +4,7 @@
 add_library(zermelo_mission_cli STATIC
   mission_flags.cc
   position_text.cc
+  spread_flags.cc
   time_text.cc
 )
 add_library(zermelo::mission_cli ALIAS zermelo_mission_cli)

@@ -245,6 +245,7 @@ void AddPlanFlags(CLI::App* command, PlanFlags* flags) {
   command->add_option("--svg", flags->outputs.svg, "write a map of the route over the currents")
       ->type_name("FILE");
   command->add_option("--title", flags->title, "title of the SVG map");
+  AddSpreadFlags(command, &flags->spread);
 }
 
 void AddDepartureFlags(CLI::App* command, DepartureFlags* flags, WindowFlag window_flag) {
@@ -456,6 +457,7 @@ v1::MissionRequest BuildMissionRequest(const PlanFlags& flags, FieldKind kind,
     request.mutable_goto_options()->set_list_number(*list);
   }
   request.set_title(flags.title);
+  ApplySpreadFlags(flags.spread, kind == FieldKind::kAnalytic, &request);
   return request;
 }
 

@@ -13,6 +13,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "mission_cli/spread_flags.h"
 #include "zermelo/v1/mission.pb.h"
 #include "zermelo/v1/planner.pb.h"
 
@@ -59,6 +60,7 @@ struct PlanFlags {
   std::string title;
   std::vector<std::string> keep_out;  // GeoJSON files of keep-out zones, read client-side
   OutputFlags outputs;
+  SpreadFlags spread;  // --eta-spread and its model (mission_cli/spread_flags.h)
 };
 
 struct DepartureFlags {

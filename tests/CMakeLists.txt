@@ -291,6 +291,7 @@ gtest_discover_tests(server_process_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT
 # The command-line client (client/), against a fake Planner service; it never sees core.
 add_executable(client_test
   client/client_flags_test.cc
+  client/eta_spread_output_test.cc
   client/commands_test.cc
   client/exit_codes_test.cc
   client/load_balancing_test.cc

@@ -981,6 +981,16 @@ TEST_F(CommandsTest, BothClisBuildTheSameMissionFromTheSameFlags) {
       {with(jet, {"--window", "5,1", "--step", "1"}), true},
       {with(jet, {"--window", "0,6", "--step", "soon"}), true},
       {with(jet, {"--svg", "-", "--geojson", "-"}), true},
+      {with(geo, {"--eta-spread", "50", "--spread-seed", "9", "--spread-speed-error", "0.1",
+                  "--spread-speed-dist", "uniform", "--spread-current-scale-sd", "0",
+                  "--spread-rotation-sd", "5", "--spread-time-offset-sd", "90min",
+                  "--spread-perturbation-mps", "0.02", "--spread-length-m", "5000"}),
+       false},
+      {with(jet, {"--eta-spread", "20", "--spread-time-offset-sd", "0.5"}), false},
+      {with(jet, {"--spread-seed", "3"}), true},
+      {with(jet, {"--eta-spread", "-1"}), true},
+      {with(jet, {"--eta-spread", "10", "--spread-speed-dist", "cauchy"}), true},
+      {with(jet, {"--eta-spread", "10", "--spread-speed-error", "-0.1"}), true},
   };
   for (const Row& row : rows) {
     std::string shown;
