@@ -91,6 +91,41 @@ TEST(EtaSpreadTest, ZeroErrorMembersArriveWithThePlan) {
   EXPECT_DOUBLE_EQ(spread.plan_arrival, plan);
 }
 
+// A forecast late by dt: the member leaving at t0 sees the forecast's ocean of t0 + dt all the
+// way, so it flies exactly as the plan's route would leaving at t0 + dt through the forecast.
+TEST(EtaSpreadTest, ATimeOffsetIsTheRouteFlownLater) {
+  MissionRequest request;
+  request.source = AnalyticSource{"jet", std::make_shared<MeanderingJet>(), nullptr};
+  request.start = test_support::kJetP1.start;
+  request.goals = {test_support::kJetP1.goal};
+  request.depart_time = 0.0;
+  request.speed = 0.5;
+  request.grid_spacing = 0.4;
+  const Result<MissionResult> planned = PlanMission(request);
+  ASSERT_TRUE(planned.ok()) << planned.status().ToString();
+  std::vector<Vec2> route;
+  for (const PlanWaypoint& w : planned->plan.waypoints) route.push_back(w.local);
+  FlightContext context;
+  context.field = planned->world->field.get();
+  context.cost.speed = request.speed;
+  const double plan = planned->plan.arrival_time();
+  int compared = 0;
+  for (const double dt : {0.05, 0.1, 0.2}) {
+    const std::optional<std::vector<double>> later = FlyPolyline(route, dt, context);
+    if (!later) continue;
+    EXPECT_GT(std::abs((later->back() - dt) - plan), 1e-4) << dt;  // the jet moves: not vacuous
+    EtaSpreadOptions options;
+    options.members = 2;
+    options.model = ZeroModel();
+    options.model.time_offset_s = dt;
+    const Result<EtaSpread> spread = FlyEtaSpread(route, 0.0, plan, context, options, nullptr);
+    ASSERT_TRUE(spread.ok()) << spread.status().ToString();
+    for (const double t : spread->member_arrivals) EXPECT_NEAR(t, later->back() - dt, 1e-7 * plan);
+    ++compared;
+  }
+  EXPECT_GT(compared, 0);
+}
+
 // The map notes the spread in its legend, below the ETA, and says nothing without one.
 TEST(EtaSpreadTest, TheMapShowsTheSpreadInItsLegend) {
   MissionRequest request;
