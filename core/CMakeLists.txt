@@ -69,6 +69,7 @@ add_library(zermelo_core
   graph/obstacles.cc
   mission/mission.cc
   mission/mission_map.cc
+  mission/mission_spread.cc
   mission/mission_world.cc
   mission/sample_currents.cc
   plan/plan_check.cc
@@ -82,7 +83,6 @@ add_library(zermelo_core
   spread/error_model.cc
   spread/eta_spread.cc
   spread/member_errors.cc
-  spread/mission_spread.cc
   spread/perturbed_field.cc
   spread/random_modes.cc
   spread/spread_text.cc

@@ -9,7 +9,7 @@
 #include "core/common/thread_pool.h"
 #include "core/common/usable_cpus.h"
 #include "core/field/analytic_fields.h"
-#include "core/spread/mission_spread.h"
+#include "core/mission/mission_spread.h"
 
 namespace zermelo::plan {
 

@@ -30,7 +30,8 @@ LAYERS = {
     "core/route": ["core/search", "core/plan"],
     "core/zones": ["core/common", "core/geo", "core/graph"],
     "core/formats": ["core/field", "core/plan", "core/zones"],
-    "core/mission": ["core/route", "core/formats", "core/departure"],
+    "core/spread": ["core/route"],
+    "core/mission": ["core/route", "core/formats", "core/departure", "core/spread"],
     "proto": [],
     "rpc": [],
     # The mission's proto <-> core conversions: messages only (no gRPC; "proto" is both).

@@ -115,7 +115,7 @@ struct MissionRequest {
   // the reason naming the zones the route would cross without them.
   std::vector<KeepOutZone> keep_out;
   // Monte Carlo re-flights of the plan's route (core/spread/eta_spread.h): not run by
-  // PlanMission but after it, by AddEtaSpread (core/spread/mission_spread.h).
+  // PlanMission but after it, by AddEtaSpread (core/mission/mission_spread.h).
   std::optional<EtaSpreadOptions> eta_spread;
 };
 

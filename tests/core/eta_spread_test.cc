@@ -19,9 +19,9 @@
 #include "core/field/analytic_fields.h"
 #include "core/mission/mission.h"
 #include "core/mission/mission_map.h"
+#include "core/mission/mission_spread.h"
 #include "core/spread/arrival_summary.h"
 #include "core/spread/member_errors.h"
-#include "core/spread/mission_spread.h"
 #include "core/spread/random_modes.h"
 #include "tests/support/jet_cases.h"
 

@@ -1,4 +1,4 @@
-#include "core/spread/mission_spread.h"
+#include "core/mission/mission_spread.h"
 
 #include <vector>
 
