@@ -473,7 +473,7 @@ Result<core::MissionRequest> ToCoreMission(const v1::MissionRequest& r,
   Result<std::optional<core::EtaSpreadOptions>> spread =
       ToCoreEtaSpread(r.eta_spread(), limits.max_spread_members);
   if (!spread.ok()) return spread.status();
-  m.eta_spread = std::move(*spread);
+  m.eta_spread = *spread;
   m.max_vertices = limits.max_grid_vertices;
   return m;
 }

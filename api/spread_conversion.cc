@@ -52,7 +52,7 @@ core::Result<std::optional<core::EtaSpreadOptions>> ToCoreEtaSpread(const v1::Et
     if (message.rfind("perturbation_time:", 0) == 0) message.insert(17, "_s");
     return core::InvalidArgument("eta_spread." + message);
   }
-  return std::optional<core::EtaSpreadOptions>(std::move(out));
+  return std::optional<core::EtaSpreadOptions>(out);
 }
 
 }  // namespace zermelo::api

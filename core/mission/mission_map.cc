@@ -15,8 +15,9 @@ Result<std::string> RenderMissionMap(const MissionResult& result, SvgMapOptions 
   input.land = result.world->land ? result.world->land.get() : result.world->obstacles.get();
   if (result.world->keep_out) input.keep_out = &result.world->keep_out->zones();
   input.frame = result.world->frame ? &*result.world->frame : nullptr;
-  if (result.eta_spread)
+  if (result.eta_spread) {
     input.eta_spread = EtaSpreadLine(*result.eta_spread, result.plan.geographic);
+  }
   if (options.title.empty()) options.title = result.plan.field;
   return RenderSvgMap(input, options);
 }

@@ -1,5 +1,6 @@
 #include "core/mission/mission_spread.h"
 
+#include <utility>
 #include <vector>
 
 namespace zermelo::core {
@@ -8,7 +9,7 @@ Status AddEtaSpread(const MissionRequest& request, MissionResult& result, Thread
                     const StopCondition& stop) {
   if (!request.eta_spread) return OkStatus();
   if (Status s = request.eta_spread->Validate(); !s.ok()) {
-    return Status(s.code(), "eta_spread." + s.message());
+    return {s.code(), "eta_spread." + s.message()};
   }
   const Plan& plan = result.plan;
   if (result.outcome == MissionOutcome::kUnreachable || plan.waypoints.size() < 2) {

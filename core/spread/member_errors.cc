@@ -10,7 +10,7 @@ MemberErrors DrawMemberErrors(const EtaErrorModel& model, std::uint64_t seed, in
   // seed_seq mixes every word into the whole state: neighbouring seeds and members give
   // unrelated streams.
   std::seed_seq words{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32),
-                      static_cast<std::uint32_t>(member), 0x5eedu};
+                      static_cast<std::uint32_t>(member), 0x5eedU};
   std::mt19937_64 rng(words);
   std::normal_distribution<double> normal(0.0, 1.0);
   std::uniform_real_distribution<double> unit(0.0, 1.0);

@@ -52,7 +52,7 @@ TEST(EtaSpreadFlagsTest, FlagsSetTheOptionsAndLeaveTheRestToTheServer) {
              "--spread-speed-dist", "uniform", "--spread-time-offset-sd", "90min",
              "--spread-perturbation-mps", "0.1", "--spread-length-m", "5000"});
   const v1::EtaSpreadOptions& o = full.eta_spread();
-  EXPECT_EQ(o.seed(), 12u);
+  EXPECT_EQ(o.seed(), 12U);
   EXPECT_TRUE(o.has_speed_error());
   EXPECT_EQ(o.speed_error(), 0.0);
   EXPECT_EQ(o.speed_distribution(), v1::SPEED_ERROR_DISTRIBUTION_UNIFORM);

@@ -46,15 +46,15 @@ struct StraightLeg {
   explicit StraightLeg(Vec2 current)
       : field(std::move(current), Box{Vec2(0.0, 0.0), Vec2(100000.0, 100000.0)}) {
     context.field = &field;
-    context.cost.speed = speed;
+    context.cost.speed = kSpeed;
   }
-  double Plan() const { return d / (speed + field.Velocity(route[0], 0.0, 0.0).x()); }
+  double Plan() const { return kDistance / (kSpeed + field.Velocity(route[0], 0.0, 0.0).x()); }
   Result<EtaSpread> Fly(const EtaSpreadOptions& options, ThreadPool* pool = nullptr) const {
     return FlyEtaSpread(route, 0.0, Plan(), context, options, pool);
   }
 
-  static constexpr double d = 80000.0;
-  static constexpr double speed = 0.3;
+  static constexpr double kDistance = 80000.0;
+  static constexpr double kSpeed = 0.3;
   UniformCurrent field;
   std::vector<Vec2> route{Vec2(10000.0, 50000.0), Vec2(90000.0, 50000.0)};
   FlightContext context;
@@ -75,7 +75,7 @@ TEST(EtaSpreadTest, ZeroErrorMembersArriveWithThePlan) {
   request.eta_spread = options;
   Result<MissionResult> result = PlanMission(request);
   ASSERT_TRUE(result.ok()) << result.status().ToString();
-  ASSERT_GT(result->plan.waypoints.size(), 2u);
+  ASSERT_GT(result->plan.waypoints.size(), 2U);
   ASSERT_TRUE(AddEtaSpread(request, *result, nullptr, {}).ok());
   ASSERT_TRUE(result->eta_spread);
   const EtaSpread& spread = *result->eta_spread;
@@ -180,7 +180,8 @@ TEST(EtaSpreadTest, SpeedErrorInStillWaterHasTheClosedForm) {
     for (int i = 0; i < options.members; ++i) {
       const double factor = DrawMemberErrors(options.model, options.seed, i).speed_factor;
       EXPECT_NEAR(spread->member_arrivals[static_cast<std::size_t>(i)],
-                  StraightLeg::d / (StraightLeg::speed * factor), 1e-7 * StraightLeg::d / 0.3);
+                  StraightLeg::kDistance / (StraightLeg::kSpeed * factor),
+                  1e-7 * StraightLeg::kDistance / 0.3);
     }
     // e's quantiles at 0.1, 0.5 and 0.9, and the standard error of an empirical p-quantile,
     // sqrt(p (1 - p) / N) / pdf(e_p).
@@ -193,7 +194,9 @@ TEST(EtaSpreadTest, SpeedErrorInStillWaterHasTheClosedForm) {
     const double pdf50 = uniform ? 1.0 / (2.0 * f) : 1.0 / (f * std::sqrt(2.0 * std::numbers::pi));
     const double se90 = std::sqrt(0.09 / options.members) / pdf90;
     const double se50 = std::sqrt(0.25 / options.members) / pdf50;
-    const auto travel = [&](double e) { return StraightLeg::d / (StraightLeg::speed * (1.0 + e)); };
+    const auto travel = [&](double e) {
+      return StraightLeg::kDistance / (StraightLeg::kSpeed * (1.0 + e));
+    };
     // dT/de = -T / (1 + e): an error of se in e is T se / (1 + e) in T; five of them.
     EXPECT_NEAR(*spread->arrival.p10, travel(e90), 5.0 * travel(e90) * se90 / (1.0 + e90));
     EXPECT_NEAR(*spread->arrival.p90, travel(-e90), 5.0 * travel(-e90) * se90 / (1.0 - e90));
@@ -214,13 +217,14 @@ TEST(EtaSpreadTest, ScaledAndRotatedUniformCurrentHaveTheClosedForm) {
   options.model.current_scale = 1.5;
   Result<EtaSpread> spread = leg.Fly(options);
   ASSERT_TRUE(spread.ok()) << spread.status().ToString();
-  EXPECT_NEAR(*spread->arrival.p50, StraightLeg::d / (StraightLeg::speed + 1.5 * w), 1e-3);
+  EXPECT_NEAR(*spread->arrival.p50, StraightLeg::kDistance / (StraightLeg::kSpeed + 1.5 * w), 1e-3);
   options.model.rotation_deg = 90.0;
   spread = leg.Fly(options);
   ASSERT_TRUE(spread.ok());
-  EXPECT_NEAR(*spread->arrival.p50,
-              StraightLeg::d / std::sqrt(StraightLeg::speed * StraightLeg::speed - 2.25 * w * w),
-              1e-3);
+  EXPECT_NEAR(
+      *spread->arrival.p50,
+      StraightLeg::kDistance / std::sqrt(StraightLeg::kSpeed * StraightLeg::kSpeed - 2.25 * w * w),
+      1e-3);
   // Random scales: each member by its own c.
   options.model.rotation_deg = 0.0;
   options.model.current_scale = 1.0;
@@ -231,7 +235,7 @@ TEST(EtaSpreadTest, ScaledAndRotatedUniformCurrentHaveTheClosedForm) {
   for (int i = 0; i < options.members; ++i) {
     const double c = DrawMemberErrors(options.model, options.seed, i).current_scale;
     EXPECT_NEAR(spread->member_arrivals[static_cast<std::size_t>(i)],
-                StraightLeg::d / (StraightLeg::speed + c * w), 1e-3);
+                StraightLeg::kDistance / (StraightLeg::kSpeed + c * w), 1e-3);
   }
 }
 
@@ -309,7 +313,7 @@ TEST(EtaSpreadTest, MembersThatCannotFlyAreCountedAndRankLast) {
     if (fails) {
       EXPECT_TRUE(std::isinf(t)) << "member " << i << " ground speed " << ground;
     } else {
-      EXPECT_NEAR(t, StraightLeg::d / ground, 1e-5 * StraightLeg::d / ground);
+      EXPECT_NEAR(t, StraightLeg::kDistance / ground, 1e-5 * StraightLeg::kDistance / ground);
     }
   }
   EXPECT_EQ(spread->arrival.failed, failed);

@@ -71,7 +71,7 @@ TEST(EtaSpreadLocalTest, TheServerAndZermeloPlanGiveTheSameSpread) {
   EXPECT_EQ(spread.SerializeAsString(), remote.result()->eta_spread().SerializeAsString());
   EXPECT_EQ(spread.members(), 60);
   EXPECT_EQ(spread.finished(), 60);
-  EXPECT_EQ(spread.seed(), 7u);
+  EXPECT_EQ(spread.seed(), 7U);
   EXPECT_EQ(spread.termination(), v1::TERMINATION_COMPLETED);
   EXPECT_EQ(spread.plan_arrival().SerializeAsString(), local->plan().arrival().SerializeAsString());
   EXPECT_NEAR(spread.cannot_fly_fraction(), spread.cannot_fly() / 60.0, 1e-12);
@@ -129,16 +129,16 @@ TEST(EtaSpreadLocalTest, BadOptionsAreRefusedNamingTheField) {
   EXPECT_EQ(refusal(mission), "eta_spread.speed_error: must be finite and >= 0 (got -0.1)");
   mission.mutable_eta_spread()->clear_speed_error();
   mission.mutable_eta_spread()->set_rotation_sd_deg(std::nan(""));
-  EXPECT_EQ(refusal(mission).rfind("eta_spread.rotation_sd_deg: must be finite", 0), 0u);
+  EXPECT_EQ(refusal(mission).rfind("eta_spread.rotation_sd_deg: must be finite", 0), 0U);
   mission.mutable_eta_spread()->clear_rotation_sd_deg();
   mission.mutable_eta_spread()->set_perturbation_length_m(0.0);
-  EXPECT_EQ(refusal(mission).rfind("eta_spread.perturbation_length_m: must be positive", 0), 0u);
+  EXPECT_EQ(refusal(mission).rfind("eta_spread.perturbation_length_m: must be positive", 0), 0U);
   // zermelo-plan refuses in the same words.
   const core::Result<LocalForecast> jet = OpenLocalForecast("jet", "--forecast");
   ASSERT_TRUE(jet.ok());
   const core::Result<v1::PlanResult> local = PlanLocally(mission, *jet, nullptr, {});
   ASSERT_FALSE(local.ok());
-  EXPECT_EQ(local.status().message().rfind("eta_spread.perturbation_length_m:", 0), 0u);
+  EXPECT_EQ(local.status().message().rfind("eta_spread.perturbation_length_m:", 0), 0U);
 }
 
 }  // namespace
