@@ -19,7 +19,7 @@ core::Result<std::optional<core::EtaSpreadOptions>> ToCoreEtaSpread(const v1::Et
   if (o.members() == 0) return std::optional<core::EtaSpreadOptions>();
   core::EtaSpreadOptions out;
   out.members = o.members();
-  if (o.has_seed()) out.seed = o.seed();
+  if (o.has_seed()) out.seed = o.seed().value();
   core::EtaErrorModel& m = out.model;
   switch (o.speed_distribution()) {
     case v1::SPEED_ERROR_DISTRIBUTION_UNSPECIFIED:
@@ -33,18 +33,18 @@ core::Result<std::optional<core::EtaSpreadOptions>> ToCoreEtaSpread(const v1::Et
       return core::InvalidArgument("eta_spread.speed_distribution: unknown value " +
                                    std::to_string(o.speed_distribution()));
   }
-  if (o.has_speed_error()) m.speed_error = o.speed_error();
-  if (o.has_current_scale()) m.current_scale = o.current_scale();
-  if (o.has_current_scale_sd()) m.current_scale_sd = o.current_scale_sd();
-  if (o.has_rotation_deg()) m.rotation_deg = o.rotation_deg();
-  if (o.has_rotation_sd_deg()) m.rotation_sd_deg = o.rotation_sd_deg();
-  if (o.has_time_offset_s()) m.time_offset_s = o.time_offset_s();
-  if (o.has_time_offset_sd_s()) m.time_offset_sd_s = o.time_offset_sd_s();
-  if (o.has_perturbation_mps()) m.perturbation_mps = o.perturbation_mps();
-  if (o.has_perturbation_length_m()) m.perturbation_length = o.perturbation_length_m();
-  if (o.has_perturbation_time_s()) m.perturbation_time = o.perturbation_time_s();
+  if (o.has_speed_error()) m.speed_error = o.speed_error().value();
+  if (o.has_current_scale()) m.current_scale = o.current_scale().value();
+  if (o.has_current_scale_sd()) m.current_scale_sd = o.current_scale_sd().value();
+  if (o.has_rotation_deg()) m.rotation_deg = o.rotation_deg().value();
+  if (o.has_rotation_sd_deg()) m.rotation_sd_deg = o.rotation_sd_deg().value();
+  if (o.has_time_offset_s()) m.time_offset_s = o.time_offset_s().value();
+  if (o.has_time_offset_sd_s()) m.time_offset_sd_s = o.time_offset_sd_s().value();
+  if (o.has_perturbation_mps()) m.perturbation_mps = o.perturbation_mps().value();
+  if (o.has_perturbation_length_m()) m.perturbation_length = o.perturbation_length_m().value();
+  if (o.has_perturbation_time_s()) m.perturbation_time = o.perturbation_time_s().value();
   if (o.perturbation_modes() != 0) m.perturbation_modes = o.perturbation_modes();
-  if (o.has_time_cap_factor()) out.time_cap_factor = o.time_cap_factor();
+  if (o.has_time_cap_factor()) out.time_cap_factor = o.time_cap_factor().value();
   if (core::Status s = out.Validate(); !s.ok()) {
     // core names its own fields; the proto spells two of them with their units.
     std::string message = s.message();

@@ -77,10 +77,10 @@ void ApplySpreadFlags(const SpreadFlags& flags, bool analytic, v1::MissionReques
     if (seed != static_cast<double>(static_cast<std::uint64_t>(seed)) || seed >= 0x1p64) {
       throw UsageError("--spread-seed: " + Quoted(flags.seed) + " is not a whole number >= 0");
     }
-    out->set_seed(static_cast<std::uint64_t>(seed));
+    out->mutable_seed()->set_value(static_cast<std::uint64_t>(seed));
   }
   if (!flags.speed_error.empty()) {
-    out->set_speed_error(
+    out->mutable_speed_error()->set_value(
         NonNegativeFlagNumber("--spread-speed-error", flags.speed_error, "a fraction"));
   }
   if (flags.speed_dist == "uniform") {
@@ -92,16 +92,16 @@ void ApplySpreadFlags(const SpreadFlags& flags, bool analytic, v1::MissionReques
                      " is not one of normal, uniform");
   }
   if (!flags.scale_sd.empty()) {
-    out->set_current_scale_sd(
+    out->mutable_current_scale_sd()->set_value(
         NonNegativeFlagNumber("--spread-current-scale-sd", flags.scale_sd, "a fraction"));
   }
   if (!flags.rotation_sd.empty()) {
-    out->set_rotation_sd_deg(
+    out->mutable_rotation_sd_deg()->set_value(
         NonNegativeFlagNumber("--spread-rotation-sd", flags.rotation_sd, "degrees"));
   }
   if (!flags.time_offset_sd.empty()) {
     if (analytic) {
-      out->set_time_offset_sd_s(NonNegativeFlagNumber(
+      out->mutable_time_offset_sd_s()->set_value(NonNegativeFlagNumber(
           "--spread-time-offset-sd", flags.time_offset_sd, "the field's own time units"));
     } else {
       const std::optional<double> seconds = ParseDurationSeconds(flags.time_offset_sd);
@@ -109,15 +109,16 @@ void ApplySpreadFlags(const SpreadFlags& flags, bool analytic, v1::MissionReques
         throw UsageError("--spread-time-offset-sd: " + Quoted(flags.time_offset_sd) +
                          " is not a duration >= 0 (e.g. 3h, 30min, or seconds)");
       }
-      out->set_time_offset_sd_s(*seconds);
+      out->mutable_time_offset_sd_s()->set_value(*seconds);
     }
   }
   if (!flags.perturbation.empty()) {
-    out->set_perturbation_mps(
+    out->mutable_perturbation_mps()->set_value(
         NonNegativeFlagNumber("--spread-perturbation-mps", flags.perturbation, "m/s"));
   }
   if (!flags.length.empty()) {
-    out->set_perturbation_length_m(PositiveFlagNumber("--spread-length-m", flags.length, "m"));
+    out->mutable_perturbation_length_m()->set_value(
+        PositiveFlagNumber("--spread-length-m", flags.length, "m"));
   }
 }
 

@@ -52,13 +52,13 @@ TEST(EtaSpreadFlagsTest, FlagsSetTheOptionsAndLeaveTheRestToTheServer) {
              "--spread-speed-dist", "uniform", "--spread-time-offset-sd", "90min",
              "--spread-perturbation-mps", "0.1", "--spread-length-m", "5000"});
   const v1::EtaSpreadOptions& o = full.eta_spread();
-  EXPECT_EQ(o.seed(), 12U);
+  EXPECT_EQ(o.seed().value(), 12U);
   EXPECT_TRUE(o.has_speed_error());
-  EXPECT_EQ(o.speed_error(), 0.0);
+  EXPECT_EQ(o.speed_error().value(), 0.0);
   EXPECT_EQ(o.speed_distribution(), v1::SPEED_ERROR_DISTRIBUTION_UNIFORM);
-  EXPECT_EQ(o.time_offset_sd_s(), 5400.0);
-  EXPECT_EQ(o.perturbation_mps(), 0.1);
-  EXPECT_EQ(o.perturbation_length_m(), 5000.0);
+  EXPECT_EQ(o.time_offset_sd_s().value(), 5400.0);
+  EXPECT_EQ(o.perturbation_mps().value(), 0.1);
+  EXPECT_EQ(o.perturbation_length_m().value(), 5000.0);
 }
 
 TEST(EtaSpreadFlagsTest, BadValuesNameTheFlag) {

@@ -36,18 +36,18 @@ v1::MissionRequest RtofsMission(int members) {
   mission.set_speed_mps(0.3);
   mission.set_grid_spacing_m(4000);
   mission.mutable_eta_spread()->set_members(members);
-  mission.mutable_eta_spread()->set_seed(7);
+  mission.mutable_eta_spread()->mutable_seed()->set_value(7);
   return mission;
 }
 
 // Only a speed error of `fraction` (normal): every other error of the model off.
 void SpeedOnly(v1::MissionRequest& mission, double fraction) {
   v1::EtaSpreadOptions* o = mission.mutable_eta_spread();
-  o->set_speed_error(fraction);
-  o->set_current_scale_sd(0.0);
-  o->set_rotation_sd_deg(0.0);
-  o->set_time_offset_sd_s(0.0);
-  o->set_perturbation_mps(0.0);
+  o->mutable_speed_error()->set_value(fraction);
+  o->mutable_current_scale_sd()->set_value(0.0);
+  o->mutable_rotation_sd_deg()->set_value(0.0);
+  o->mutable_time_offset_sd_s()->set_value(0.0);
+  o->mutable_perturbation_mps()->set_value(0.0);
 }
 
 core::Result<v1::PlanResult> PlanFile(const v1::MissionRequest& mission) {
@@ -125,13 +125,13 @@ TEST(EtaSpreadLocalTest, BadOptionsAreRefusedNamingTheField) {
   mission.mutable_eta_spread()->set_members(1001);
   EXPECT_EQ(refusal(mission), "eta_spread.members: at most 1000 (got 1001)");
   mission.mutable_eta_spread()->set_members(10);
-  mission.mutable_eta_spread()->set_speed_error(-0.1);
+  mission.mutable_eta_spread()->mutable_speed_error()->set_value(-0.1);
   EXPECT_EQ(refusal(mission), "eta_spread.speed_error: must be finite and >= 0 (got -0.1)");
   mission.mutable_eta_spread()->clear_speed_error();
-  mission.mutable_eta_spread()->set_rotation_sd_deg(std::nan(""));
+  mission.mutable_eta_spread()->mutable_rotation_sd_deg()->set_value(std::nan(""));
   EXPECT_EQ(refusal(mission).rfind("eta_spread.rotation_sd_deg: must be finite", 0), 0U);
   mission.mutable_eta_spread()->clear_rotation_sd_deg();
-  mission.mutable_eta_spread()->set_perturbation_length_m(0.0);
+  mission.mutable_eta_spread()->mutable_perturbation_length_m()->set_value(0.0);
   EXPECT_EQ(refusal(mission).rfind("eta_spread.perturbation_length_m: must be positive", 0), 0U);
   // zermelo-plan refuses in the same words.
   const core::Result<LocalForecast> jet = OpenLocalForecast("jet", "--forecast");
