@@ -8,6 +8,7 @@
 
 #include <google/protobuf/util/time_util.h>
 
+#include "api/spread_conversion.h"
 #include "core/common/format.h"
 #include "core/common/safe_text.h"
 #include "core/cost/edge_cost.h"
@@ -473,6 +474,10 @@ Result<core::MissionRequest> ToCoreMission(const v1::MissionRequest& r,
   m.water.min_depth_m = r.min_depth_m();
   m.water.coast_margin_m = r.coast_margin_m();
   if (Status s = m.water.Validate(); !s.ok()) return s;
+  Result<std::optional<core::EtaSpreadOptions>> spread =
+      ToCoreEtaSpread(r.eta_spread(), limits.max_spread_members);
+  if (!spread.ok()) return spread.status();
+  m.eta_spread = *spread;
   m.max_vertices = limits.max_grid_vertices;
   return m;
 }

@@ -73,6 +73,7 @@ add_library(zermelo_core
   graph/obstacles.cc
   mission/mission.cc
   mission/mission_map.cc
+  mission/mission_spread.cc
   mission/mission_world.cc
   mission/sample_currents.cc
   plan/plan_check.cc
@@ -82,6 +83,13 @@ add_library(zermelo_core
   search/corridor_search.cc
   search/search.cc
   search/zermelo_course.cc
+  spread/arrival_summary.cc
+  spread/error_model.cc
+  spread/eta_spread.cc
+  spread/member_errors.cc
+  spread/perturbed_field.cc
+  spread/random_modes.cc
+  spread/spread_text.cc
   zones/keep_out_geojson.cc
   zones/zone_obstacles.cc
 )

@@ -13,6 +13,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "mission_cli/spread_flags.h"
 #include "zermelo/v1/mission.pb.h"
 #include "zermelo/v1/planner.pb.h"
 
@@ -62,6 +63,7 @@ struct PlanFlags {
   std::string min_depth;              // m; empty: any depth
   std::string coast_margin;           // m; empty: up to the coastline
   OutputFlags outputs;
+  SpreadFlags spread;  // --eta-spread and its model (mission_cli/spread_flags.h)
 };
 
 struct DepartureFlags {

@@ -60,6 +60,9 @@ struct SvgMapInput {
   // plan's row in the legend, and the default area holds every route.
   std::vector<OverlaidRoute> overlaid;
   std::string plan_label;
+  // Optional: one line under the ETA in the legend, in group "eta-spread" (the ETA spread,
+  // core/spread/spread_text.h); XML-escaped.
+  std::string eta_spread;
 };
 
 inline constexpr std::size_t kMaxOverlaidRoutes = 7;

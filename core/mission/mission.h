@@ -43,6 +43,7 @@
 #include "core/plan/plan.h"
 #include "core/route/refinement.h"
 #include "core/search/search.h"
+#include "core/spread/eta_spread.h"
 #include "core/zones/keep_out_geojson.h"
 #include "core/zones/zone_obstacles.h"
 
@@ -118,6 +119,9 @@ struct MissionRequest {
   // refused like land (core/field/navigable_water.h). A start or goal there is INVALID_ARGUMENT
   // saying why; a goal the limits cut off is kUnreachable, the reason naming them.
   WaterLimits water;
+  // Monte Carlo re-flights of the plan's route (core/spread/eta_spread.h): not run by
+  // PlanMission but after it, by AddEtaSpread (core/mission/mission_spread.h).
+  std::optional<EtaSpreadOptions> eta_spread;
 };
 
 // OMPL's PlannerStatus in this planner's words. kReached is OMPL's EXACT (every stage asked for
@@ -155,6 +159,7 @@ struct MissionResult {
   Plan plan;           // waypoints empty when unreachable
   std::optional<DepartureResult> departure;  // with a departure window
   std::shared_ptr<const MissionWorld> world;
+  std::optional<EtaSpread> eta_spread;  // set by AddEtaSpread when the request asks for one
 };
 
 struct MissionProgress {
