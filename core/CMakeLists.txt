@@ -51,6 +51,7 @@ add_library(zermelo_core
   forecast/roms_vertical.cc
   forecast/nc_file.cc
   forecast/netcdf_reader.cc
+  forecast/reference_time.cc
   forecast/velocity_bound.cc
   forecast/velocity_variables.cc
   forecast/water_mask.cc

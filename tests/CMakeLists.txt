@@ -52,6 +52,7 @@ add_executable(core_test
   core/netcdf_curvilinear_test.cc
   core/netcdf_reader_test.cc
   core/roms_vertical_test.cc
+  core/reference_time_test.cc
   core/route_leg_flight_test.cc
   core/route_refinement_control_test.cc
   core/route_refinement_test.cc
@@ -81,7 +82,7 @@ set(ZERMELO_TEST_NC_DIR ${CMAKE_CURRENT_BINARY_DIR}/data)
 set(forecast_test_files)
 foreach(name forecast_packed forecast_lon360 forecast_depth_up forecast_no_velocity forecast_roms_cgrid
     forecast_polar_cf forecast_polar_km forecast_polar_bad_proj forecast_polar_mismatch
-    forecast_roms_sigma)
+    forecast_roms_sigma forecast_cycle_attribute forecast_cycle_origin)
   add_custom_command(OUTPUT ${ZERMELO_TEST_NC_DIR}/${name}.nc
     COMMAND ${CMAKE_COMMAND} -E make_directory ${ZERMELO_TEST_NC_DIR}
     COMMAND ${NCGEN} -o ${ZERMELO_TEST_NC_DIR}/${name}.nc ${CMAKE_CURRENT_SOURCE_DIR}/data/${name}.cdl

@@ -10,8 +10,12 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "core/forecast/file_identity.h"
+#include "core/forecast/reference_time.h"
 
 namespace zermelo::core {
 
@@ -19,6 +23,10 @@ struct CurvilinearForecastData {
   std::string path;        // the file it came from, as ReadOptions::source_name names it
   std::string u_variable;  // the netCDF variable names used for u and v (maybe grid-relative)
   std::string v_variable;
+  // The run's analysis time and where it was found (reference_time.h); the file's version
+  // (stat) as read, when it was read from a file (LoadForecast), not from memory.
+  ReferenceTime reference;
+  std::optional<FileIdentity> file;
 
   std::size_t n_x = 0;  // columns: xi / X
   std::size_t n_y = 0;  // rows: eta / Y

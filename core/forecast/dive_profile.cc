@@ -203,6 +203,8 @@ void CopyAxes(const ForecastData& from, ForecastData& to) {
   to.path = from.path;
   to.u_variable = from.u_variable;
   to.v_variable = from.v_variable;
+  to.reference = from.reference;
+  to.file = from.file;
   to.lon_deg = from.lon_deg;
   to.lat_deg = from.lat_deg;
   to.time_unix_s = from.time_unix_s;
@@ -212,6 +214,8 @@ void CopyAxes(const CurvilinearForecastData& from, CurvilinearForecastData& to) 
   to.path = from.path;
   to.u_variable = from.u_variable;
   to.v_variable = from.v_variable;
+  to.reference = from.reference;
+  to.file = from.file;
   to.n_x = from.n_x;
   to.n_y = from.n_y;
   to.lon_deg = from.lon_deg;

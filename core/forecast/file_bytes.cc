@@ -93,6 +93,7 @@ Result<FileBytes> ReadFileBytes(const std::string& path, const std::string& name
   if (!watched.is_open()) return OpenError(name, watched.open_errno());
   RETURN_IF_ERROR(CheckReadable(watched, name, max_bytes));
   FileBytes bytes(static_cast<std::size_t>(watched.opened().size));
+  bytes.set_identity(watched.opened());
   for (int read = 1;; ++read) {
     const std::int64_t started_ns = NowNs();
     if (before_read) before_read();

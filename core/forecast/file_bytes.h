@@ -13,6 +13,7 @@
 #include <string_view>
 
 #include "core/common/status.h"
+#include "core/forecast/file_identity.h"
 
 namespace zermelo::core {
 
@@ -25,10 +26,14 @@ class FileBytes {
   std::string_view view() const { return {data_.get(), size_}; }
   char* data() { return data_.get(); }
   std::size_t size() const { return size_; }
+  // The version of the file the bytes are (its stat at open, unchanged through the read).
+  const FileIdentity& identity() const { return identity_; }
+  void set_identity(const FileIdentity& identity) { identity_ = identity; }
 
  private:
   std::unique_ptr<char[]> data_;  // NOLINT(modernize-avoid-c-arrays): uninitialised, sized once
   std::size_t size_ = 0;
+  FileIdentity identity_;
 };
 
 // The whole of the file at `path`, named `name` in messages. The open file's size and

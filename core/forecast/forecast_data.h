@@ -9,8 +9,12 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "core/forecast/file_identity.h"
+#include "core/forecast/reference_time.h"
 
 namespace zermelo::core {
 
@@ -18,6 +22,10 @@ struct ForecastData {
   std::string path;        // the file it came from, as ReadOptions::source_name names it
   std::string u_variable;  // the netCDF variable names used for u (east) and v (north)
   std::string v_variable;
+  // The run's analysis time and where it was found (reference_time.h); the file's version
+  // (stat) as read, when it was read from a file (LoadForecast), not from memory.
+  ReferenceTime reference;
+  std::optional<FileIdentity> file;
 
   std::vector<double> lon_deg;      // WGS84 longitude, strictly increasing, within -180..180
   std::vector<double> lat_deg;      // strictly increasing

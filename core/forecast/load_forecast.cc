@@ -1,11 +1,14 @@
 #include "core/forecast/load_forecast.h"
 
+#include <optional>
+#include <string_view>
 #include <type_traits>
 #include <utility>
 
 #include "core/common/status_macros.h"
 #include "core/forecast/curvilinear_reader.h"
 #include "core/forecast/file_bytes.h"
+#include "core/forecast/nc_file.h"
 #include "core/forecast/read_guarded.h"
 
 namespace zermelo::core {
@@ -13,16 +16,46 @@ namespace zermelo::core {
 namespace {
 
 // The regular reader first; the curvilinear one when the file says it is curvilinear.
-template <typename ReadRegular, typename ReadCurvilinear>
+// `finish` completes the data (either kind) before it becomes immutable.
+template <typename ReadRegular, typename ReadCurvilinear, typename Finish>
 Result<ForecastGrid> LoadEither(const ReadRegular& read_regular,
-                                const ReadCurvilinear& read_curvilinear) {
+                                const ReadCurvilinear& read_curvilinear, const Finish& finish) {
   Result<ForecastData> regular = read_regular();
   if (regular.ok()) {
+    finish(*regular);
     return ForecastGrid(std::make_shared<const ForecastData>(std::move(regular).value()));
   }
   if (regular.status().code() != StatusCode::kFailedPrecondition) return regular.status();
   ASSIGN_OR_RETURN(CurvilinearForecastData curvilinear, read_curvilinear());
+  finish(curvilinear);
   return ForecastGrid(std::make_shared<const CurvilinearForecastData>(std::move(curvilinear)));
+}
+
+// The file name at the end of a path ("a/b/x.nc" -> "x.nc"): a date in the directories is not
+// the file's.
+std::string_view BaseName(std::string_view path) {
+  const std::size_t slash = path.find_last_of('/');
+  return slash == std::string_view::npos ? path : path.substr(slash + 1);
+}
+
+// The reference time of the parsed bytes, from a second open of them: the readers keep to the
+// velocity and grid; this reads a few attributes and one value.
+template <typename Data>
+void FindReferenceTime(const std::string& name, std::string_view bytes, Data& data) {
+  Result<NcFile> file = NcFile::OpenMemory(name, bytes);
+  if (!file.ok() || data.time_unix_s.empty()) return;
+  data.reference = ReadReferenceTime(*file, BaseName(name), data.time_unix_s.front());
+}
+
+Result<ForecastGrid> LoadAndFinish(const std::string& name, std::string_view bytes,
+                                   const ReadOptions& options,
+                                   const std::optional<FileIdentity>& identity) {
+  return LoadEither([&] { return ReadForecastFromMemory(name, bytes, options); },
+                    [&] { return ReadCurvilinearForecastFromMemory(name, bytes, options); },
+                    [&](auto& data) {
+                      FindReferenceTime(name, bytes, data);
+                      data.file = identity;
+                    });
 }
 
 }  // namespace
@@ -34,13 +67,12 @@ Result<ForecastGrid> LoadForecast(const std::string& path, const ReadOptions& op
   const std::string& name = options.source_name.empty() ? path : options.source_name;
   ASSIGN_OR_RETURN(FileBytes bytes,
                    ReadGuarded(name, [&] { return ReadFileBytes(path, name, options.max_bytes); }));
-  return LoadForecastFromMemory(name, bytes.view(), options);
+  return LoadAndFinish(name, bytes.view(), options, bytes.identity());
 }
 
 Result<ForecastGrid> LoadForecastFromMemory(const std::string& name, std::string_view bytes,
                                             const ReadOptions& options) {
-  return LoadEither([&] { return ReadForecastFromMemory(name, bytes, options); },
-                    [&] { return ReadCurvilinearForecastFromMemory(name, bytes, options); });
+  return LoadAndFinish(name, bytes, options, std::nullopt);
 }
 
 Result<ForecastGrid> AverageOverDiveBand(const ForecastGrid& grid, const DiveProfile& profile) {
