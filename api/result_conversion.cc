@@ -164,8 +164,46 @@ void SetSpan(double dt, bool analytic, v1::TimeSpan* out) {
   *out->mutable_duration() = ToDuration(dt);
 }
 
+v1::ReferenceTimeSource ToProtoReferenceSource(core::ReferenceTimeSource source) {
+  switch (source) {
+    case core::ReferenceTimeSource::kCfVariable:
+      return v1::REFERENCE_TIME_SOURCE_CF_VARIABLE;
+    case core::ReferenceTimeSource::kGlobalAttribute:
+      return v1::REFERENCE_TIME_SOURCE_GLOBAL_ATTRIBUTE;
+    case core::ReferenceTimeSource::kGradsStart:
+      return v1::REFERENCE_TIME_SOURCE_GRADS_START;
+    case core::ReferenceTimeSource::kTimeUnitsOrigin:
+      return v1::REFERENCE_TIME_SOURCE_TIME_UNITS_ORIGIN;
+    case core::ReferenceTimeSource::kFileName:
+      return v1::REFERENCE_TIME_SOURCE_FILE_NAME;
+    case core::ReferenceTimeSource::kUnknown:
+      break;
+  }
+  return v1::REFERENCE_TIME_SOURCE_UNSPECIFIED;
+}
+
+void ToProtoCycle(const core::ReferenceTime& reference,
+                  const std::optional<core::FileIdentity>& file, v1::ForecastCycle* out) {
+  if (reference.unix_s) {
+    *out->mutable_reference_time() = google::protobuf::util::TimeUtil::NanosecondsToTimestamp(
+        static_cast<std::int64_t>(std::llround(*reference.unix_s * 1e9)));
+  }
+  out->set_source(ToProtoReferenceSource(reference.source));
+  out->set_source_detail(reference.detail);
+  if (file) {
+    v1::FileVersion* version = out->mutable_file();
+    version->set_size_bytes(static_cast<std::uint64_t>(file->size));
+    *version->mutable_modified() =
+        google::protobuf::util::TimeUtil::NanosecondsToTimestamp(file->modified_ns);
+    version->set_inode(file->inode);
+    version->set_device(file->device);
+  }
+}
+
 void ToProtoPlan(const core::Plan& plan, bool analytic, v1::Plan* out) {
   out->set_forecast_id(plan.field);
+  if (!analytic)
+    ToProtoCycle(plan.forecast_reference, plan.forecast_file, out->mutable_forecast_cycle());
   for (const core::PlanWaypoint& w : plan.waypoints) {
     v1::Waypoint* waypoint = out->add_waypoints();
     SetPosition(w, analytic, waypoint->mutable_position());

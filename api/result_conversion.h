@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 
 #include "core/common/status.h"
 #include "core/common/stop_condition.h"
@@ -23,6 +24,10 @@ void SetTime(double t, bool analytic, v1::Time* out);
 google::protobuf::Duration ToDuration(double seconds);
 void SetSpan(double dt, bool analytic, v1::TimeSpan* out);
 
+// A forecast's cycle and file version (reference time unset when unknown, file when nullopt).
+v1::ReferenceTimeSource ToProtoReferenceSource(core::ReferenceTimeSource source);
+void ToProtoCycle(const core::ReferenceTime& reference,
+                  const std::optional<core::FileIdentity>& file, v1::ForecastCycle* out);
 void ToProtoPlan(const core::Plan& plan, bool analytic, v1::Plan* out);
 void ToProtoProgress(const core::MissionProgress& progress, v1::Progress* out);
 void ToProtoSample(const core::DepartureSample& sample, bool analytic, bool refinement,

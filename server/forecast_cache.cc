@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <exception>
 #include <utility>
+#include <variant>
 
 namespace zermelo::server {
 
@@ -21,6 +22,23 @@ std::string DescribeBytes(std::size_t bytes) {
   std::snprintf(text.data(), text.size(), unit == 0 ? "%.0f %s" : "%.1f %s", value,
                 kUnits.at(unit));
   return std::string(text.data()) + " (" + std::to_string(bytes) + " bytes)";
+}
+
+namespace {
+
+const std::filesystem::path& WatchPath(const CatalogEntry& entry) {
+  return entry.listed.empty() ? entry.path : entry.listed;
+}
+
+// Whether `forecast` is the version `now` of its file (an unknown version always is).
+bool SameVersion(const CachedForecast& forecast, const std::optional<core::FileIdentity>& now) {
+  return !forecast.file || forecast.file == now;
+}
+
+}  // namespace
+
+bool FileUnchanged(const CachedForecast& forecast) {
+  return SameVersion(forecast, core::IdentifyFile(forecast.path.string()));
 }
 
 ForecastCache::ForecastCache(std::size_t byte_limit, ForecastLoader loader, int loader_threads)
@@ -50,9 +68,13 @@ core::Result<core::ForecastGrid> ForecastCache::CallLoader(const CatalogEntry& e
 }
 
 core::Result<CacheGetResult> ForecastCache::Get(const CatalogEntry& entry, bool reload) {
+  // The file's version now, before the lock: a stat may be slow (NFS) and must hold up no one.
+  const std::optional<core::FileIdentity> now =
+      reload ? std::nullopt : core::IdentifyFile(WatchPath(entry).string());
   std::unique_lock lock(mutex_);
   if (!reload) {
-    if (auto it = entries_.find(entry.id); it != entries_.end()) {
+    if (auto it = entries_.find(entry.id);
+        it != entries_.end() && SameVersion(*it->second.forecast, now)) {
       it->second.last_used = ++tick_;
       return CacheGetResult{it->second.forecast, false, {}};
     }
@@ -71,9 +93,12 @@ core::Result<CacheGetResult> ForecastCache::Get(const CatalogEntry& entry, bool 
 }
 
 void ForecastCache::GetAsync(const CatalogEntry& entry, bool reload, CacheGetCallback done) {
+  const std::optional<core::FileIdentity> now =
+      reload ? std::nullopt : core::IdentifyFile(WatchPath(entry).string());
   std::unique_lock lock(mutex_);
   if (!reload) {
-    if (auto it = entries_.find(entry.id); it != entries_.end()) {
+    if (auto it = entries_.find(entry.id);
+        it != entries_.end() && SameVersion(*it->second.forecast, now)) {
       it->second.last_used = ++tick_;
       CacheGetResult loaded{it->second.forecast, false, {}};
       lock.unlock();
@@ -99,6 +124,9 @@ core::Result<CacheGetResult> ForecastCache::Fly(const CatalogEntry& entry,
                                                 const std::shared_ptr<Flight>& flight) {
   core::Result<core::ForecastGrid> grid = core::Internal("not loaded");
   double load_s = 0.0;
+  // Before the read: a file replaced during it then differs at the next use (read again) rather
+  // than a new version passing for the old.
+  const std::optional<core::FileIdentity> before = core::IdentifyFile(WatchPath(entry).string());
   {
     // No cache-wide lock: loads of different forecasts run side by side (core's NcFile takes
     // turns for the netCDF-C calls themselves); only Get()s of this id wait, on its flight.
@@ -115,9 +143,16 @@ core::Result<CacheGetResult> ForecastCache::Fly(const CatalogEntry& entry,
     auto loaded = std::make_shared<CachedForecast>();
     loaded->id = entry.id;
     loaded->file_name = entry.file_name;
+    loaded->path = WatchPath(entry);
     loaded->grid = std::move(grid).value();
     loaded->bytes = core::BytesHeld(loaded->grid);
     loaded->load_s = load_s;
+    std::visit(
+        [&](const auto& data) {
+          loaded->reference = data->reference;
+          loaded->file = data->file ? data->file : before;
+        },
+        loaded->grid);
     result = Admit(std::move(loaded));
   } else {
     result = grid.status();
@@ -136,15 +171,32 @@ core::Result<CacheGetResult> ForecastCache::Fly(const CatalogEntry& entry,
   return result;
 }
 
+void ForecastCache::ReleaseRetired() const {
+  std::erase_if(retired_, [this](const Retired& copy) {
+    if (!copy.forecast.expired()) return false;
+    bytes_used_ -= copy.bytes;
+    return true;
+  });
+}
+
 core::Result<CacheGetResult> ForecastCache::Admit(std::shared_ptr<const CachedForecast> loaded) {
-  // An old copy of the same id (reload) gives way to the new one whatever holds it.
+  ReleaseRetired();
+  // An old copy of the same id (reload) gives way to the new one whatever holds it; a held one
+  // stays in bytes_used_ (retired) until released, so it is not evictable room.
   const auto old = entries_.find(loaded->id);
-  const std::size_t old_bytes = old != entries_.end() ? old->second.forecast->bytes : 0;
+  const bool old_held = old != entries_.end() && old->second.forecast.use_count() > 1;
+  const std::size_t old_bytes =
+      old != entries_.end() && !old_held ? old->second.forecast->bytes : 0;
   const std::size_t others = bytes_used_ - old_bytes;
 
   std::size_t evictable = 0;
   std::size_t in_use = 0;
   std::vector<std::string> in_use_ids;
+  if (old_held) {
+    in_use += old->second.forecast->bytes;
+    in_use_ids.push_back(old->first + " (its previous copy)");
+  }
+  for (const Retired& copy : retired_) in_use += copy.bytes;
   for (const auto& [id, cached] : entries_) {
     if (old != entries_.end() && id == old->first) continue;
     if (cached.forecast.use_count() == 1) {
@@ -172,6 +224,7 @@ core::Result<CacheGetResult> ForecastCache::Admit(std::shared_ptr<const CachedFo
   CacheGetResult result;
   result.loaded_now = true;
   if (old != entries_.end()) {
+    if (old_held) retired_.push_back({old->second.forecast, old->second.forecast->bytes});
     bytes_used_ -= old_bytes;
     entries_.erase(old);
   }
@@ -201,6 +254,12 @@ std::shared_ptr<const CachedForecast> ForecastCache::Find(std::string_view id) {
   return it->second.forecast;
 }
 
+std::shared_ptr<const CachedForecast> ForecastCache::FindCurrent(std::string_view id) {
+  std::shared_ptr<const CachedForecast> found = Find(id);
+  if (found && !FileUnchanged(*found)) return nullptr;
+  return found;
+}
+
 std::vector<std::shared_ptr<const CachedForecast>> ForecastCache::Loaded() const {
   std::vector<std::pair<std::uint64_t, std::shared_ptr<const CachedForecast>>> by_use;
   {
@@ -220,6 +279,7 @@ std::vector<std::shared_ptr<const CachedForecast>> ForecastCache::Loaded() const
 
 std::size_t ForecastCache::bytes_used() const {
   const std::lock_guard lock(mutex_);
+  ReleaseRetired();
   return bytes_used_;
 }
 

@@ -13,6 +13,7 @@
 #include <condition_variable>
 #include <cstddef>
 #include <cstdint>
+#include <filesystem>
 #include <functional>
 #include <map>
 #include <memory>
@@ -24,7 +25,9 @@
 
 #include "core/common/status.h"
 #include "core/common/thread_pool.h"
+#include "core/forecast/file_identity.h"
 #include "core/forecast/load_forecast.h"
+#include "core/forecast/reference_time.h"
 #include "server/forecast_catalog.h"
 
 namespace zermelo::server {
@@ -32,10 +35,19 @@ namespace zermelo::server {
 struct CachedForecast {
   std::string id;
   std::string file_name;
-  core::ForecastGrid grid;  // immutable
-  std::size_t bytes = 0;    // core::BytesHeld(grid)
-  double load_s = 0.0;      // time spent reading the file
+  std::filesystem::path path;     // where it was read from (the catalog's canonical path)
+  core::ForecastGrid grid;        // immutable
+  std::size_t bytes = 0;          // core::BytesHeld(grid)
+  double load_s = 0.0;            // time spent reading the file
+  core::ReferenceTime reference;  // the grid's cycle (reference_time.h)
+  // The file's version as read: the grid's own (LoadForecast), else its stat before the read (a
+  // loader that gives none; a change during the read then shows as a change at the next use).
+  std::optional<core::FileIdentity> file;
 };
+
+// Whether the file at forecast.path is still the version it was read from (stat: device, inode,
+// size, modification time); true when the version is unknown. One stat(2), no lock.
+bool FileUnchanged(const CachedForecast& forecast);
 
 // Reads one file of the catalog. Called for different entries from several threads at once
 // (never twice at once for one id), so it must be thread-safe; core::LoadForecast is.
@@ -83,9 +95,12 @@ class ForecastCache {
   // evicted until the new one fits within byte_limit (nothing is evicted when it could not fit
   // even then); an entry in use is never evicted. If it does not fit, RESOURCE_EXHAUSTED names
   // its bytes, the limit and what is in use, and it is not kept. `reload` reads the file again
-  // and replaces the entry: requests holding the old copy keep it (it no longer counts in
-  // bytes_used); if the reload fails, the old entry stays. Load errors are the loader's (they
-  // name the file); a loader that throws gives INTERNAL.
+  // and replaces the entry: requests holding the old copy keep it (see below for its bytes); if
+  // the reload fails, the old entry stays. Load errors are the loader's (they
+  // name the file); a loader that throws gives INTERNAL. A loaded forecast whose file changed on
+  // disk since (FileUnchanged false: a new cycle dropped in) is reloaded as with `reload`.
+  // Requests holding the old copy keep it, and its bytes count in bytes_used (they are in memory)
+  // until the last of them lets go.
   core::Result<CacheGetResult> Get(const CatalogEntry& entry, bool reload = false);
   // Get without waiting: `done` gets what Get would return, at once on this thread when the
   // forecast is loaded (and not `reload`), else on a loader thread when the load ends (this
@@ -95,9 +110,13 @@ class ForecastCache {
 
   // The loaded forecast without loading anything (nullptr when absent); marks it recently used.
   std::shared_ptr<const CachedForecast> Find(std::string_view id);
+  // Find, but nullptr too when its file changed on disk since it was read (the next Get reloads
+  // it). Costs one stat(2), outside the lock.
+  std::shared_ptr<const CachedForecast> FindCurrent(std::string_view id);
   // Every loaded forecast, most recently used first.
   std::vector<std::shared_ptr<const CachedForecast>> Loaded() const;
 
+  // Bytes of the loaded forecasts, and of replaced copies still held by requests.
   std::size_t bytes_used() const;
   std::size_t byte_limit() const { return byte_limit_; }
   std::uint64_t loads() const;  // files read so far, failed reads included
@@ -121,6 +140,14 @@ class ForecastCache {
     std::size_t joined = 0;                   // of those, the ones that found it under way
   };
 
+  // A copy replaced by a reload while requests held it: in memory until the last lets go.
+  struct Retired {
+    std::weak_ptr<const CachedForecast> forecast;
+    std::size_t bytes = 0;
+  };
+
+  // Drops the retired copies no one holds any more from bytes_used_; with mutex_ held.
+  void ReleaseRetired() const;
   // Keeps `loaded` if it fits (evicting what must go); called with mutex_ held.
   core::Result<CacheGetResult> Admit(std::shared_ptr<const CachedForecast> loaded);
   core::Result<core::ForecastGrid> CallLoader(const CatalogEntry& entry);
@@ -137,7 +164,8 @@ class ForecastCache {
   std::condition_variable flight_done_;
   std::map<std::string, Entry, std::less<>> entries_;
   std::map<std::string, std::shared_ptr<Flight>, std::less<>> flights_;
-  std::size_t bytes_used_ = 0;
+  mutable std::vector<Retired> retired_;
+  mutable std::size_t bytes_used_ = 0;  // entries_ and retired_
   std::uint64_t tick_ = 0;
   std::uint64_t loads_ = 0;
   std::size_t waiting_ = 0;

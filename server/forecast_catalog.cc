@@ -109,7 +109,7 @@ core::Result<CatalogEntry> ForecastCatalog::Check(const std::string& file_name,
                                  " lies outside the forecast directory");
   }
   return CatalogEntry{file_name.substr(0, file_name.size() - kExtension.size()), file_name,
-                      std::move(canonical)};
+                      std::move(canonical), directory_ / file_name};
 }
 
 core::Result<CatalogEntry> ForecastCatalog::Resolve(std::string_view name,

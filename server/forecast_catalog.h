@@ -22,6 +22,9 @@ struct CatalogEntry {
   std::string id;              // the file name without ".nc"
   std::string file_name;       // inside the forecast directory, e.g. "wa_RTOFS_global.nc"
   std::filesystem::path path;  // canonical path of the file (inside the canonical directory)
+  // directory / file_name: a symlink stays one, so stat(2) through it sees a retargeted link
+  // ("latest.nc" pointed at the new cycle) as a new file. Empty: use `path`.
+  std::filesystem::path listed{};
 };
 
 // Copyable and immutable after Scan; thread-safe (every call reads the directory afresh).

@@ -40,6 +40,7 @@ void DescribeLoaded(const CachedForecast& forecast, v1::Forecast* out) {
   out->set_source_file(forecast.file_name);
   out->set_loaded(true);
   out->set_bytes_in_memory(forecast.bytes);
+  ToProtoCycle(forecast.reference, forecast.file, out->mutable_cycle());
   std::visit(
       [&](const auto& data) {
         using Data = std::decay_t<decltype(*data)>;

@@ -289,7 +289,7 @@ grpc::ServerWriteReactor<Event>* PlannerService::SubmitStream(
 bool PlannerService::IsLoaded(const std::string& id) {
   const bool builtin = std::any_of(builtins_.begin(), builtins_.end(),
                                    [&](const BuiltinField& b) { return b.id == id; });
-  return builtin || cache_->Find(id) != nullptr;
+  return builtin || cache_->FindCurrent(id) != nullptr;
 }
 
 std::optional<PlannerService::Resolved> PlannerService::ResolveWithoutLoading(
@@ -303,7 +303,8 @@ std::optional<PlannerService::Resolved> PlannerService::ResolveWithoutLoading(
     if (builtin.id == id) return ResolvedForecast{id, nullptr, &builtin, false, {}};
   }
   if (!reload) {
-    if (std::shared_ptr<const CachedForecast> loaded = cache_->Find(id)) {
+    // A file replaced on disk (a new cycle) is not served from the cache: the Get below reads it.
+    if (std::shared_ptr<const CachedForecast> loaded = cache_->FindCurrent(id)) {
       metrics_->CacheLookup(true);
       return ResolvedForecast{id, std::move(loaded), nullptr, false, {}};
     }
@@ -356,12 +357,15 @@ void PlannerService::ResolveAsync(const std::string& id, std::string_view field,
 }
 
 // Built-ins first, then what is loaded, then the directory's files: the first description of an
-// id wins (a loaded file is described as loaded).
+// id wins (a loaded file is described as loaded, unless its file changed since: then it is the
+// directory's file, not loaded, until its next use reads it).
 std::map<std::string, v1::Forecast> PlannerService::AllForecasts() {
   std::map<std::string, v1::Forecast> all;
   for (const BuiltinField& builtin : builtins_) DescribeBuiltin(builtin, &all[builtin.id]);
   for (const auto& forecast : cache_->Loaded()) {
-    if (!all.contains(forecast->id)) DescribeLoaded(*forecast, &all[forecast->id]);
+    if (!all.contains(forecast->id) && FileUnchanged(*forecast)) {
+      DescribeLoaded(*forecast, &all[forecast->id]);
+    }
   }
   if (catalog_.configured()) {
     for (const CatalogEntry& entry : catalog_.List()) {
@@ -404,7 +408,7 @@ grpc::ServerUnaryReactor* PlannerService::GetForecast(grpc::CallbackServerContex
         return core::OkStatus();
       }
     }
-    if (const std::shared_ptr<const CachedForecast> loaded = cache_->Find(id)) {
+    if (const std::shared_ptr<const CachedForecast> loaded = cache_->FindCurrent(id)) {
       DescribeLoaded(*loaded, response);
       return core::OkStatus();
     }
@@ -414,7 +418,7 @@ grpc::ServerUnaryReactor* PlannerService::GetForecast(grpc::CallbackServerContex
                             "built-in ones)");
     }
     ASSIGN_OR_RETURN(const CatalogEntry entry, catalog_.Resolve(id, "id"));
-    if (const std::shared_ptr<const CachedForecast> loaded = cache_->Find(entry.id)) {
+    if (const std::shared_ptr<const CachedForecast> loaded = cache_->FindCurrent(entry.id)) {
       DescribeLoaded(*loaded, response);  // named by its file name
     } else {
       DescribeLoadable(entry, response);

@@ -9,6 +9,7 @@ namespace zermelo::server {
 using api::SetSpan;
 using api::SetTime;
 using api::ToDuration;
+using api::ToProtoCycle;
 using api::ToProtoDeparture;
 using api::ToProtoOutcome;
 using api::ToProtoPlan;

@@ -251,7 +251,9 @@ add_subdirectory(plan)
 add_executable(server_test
   server/auth_test.cc
   server/connection_settings_test.cc
+  server/forecast_cache_reload_test.cc
   server/forecast_cache_test.cc
+  server/forecast_cycle_test.cc
   server/forecast_catalog_test.cc
   server/health_listener_test.cc
   server/forecast_loading_test.cc

@@ -135,6 +135,9 @@ struct MissionWorld {
   std::shared_ptr<const GriddedCurrentField> gridded;  // forecasts only
   double depth_m = 0.0;                                // the level the currents are taken at
   std::string name;
+  // The forecast's cycle and the file version planned over (unknown for analytic fields).
+  ReferenceTime reference;
+  std::optional<FileIdentity> file;
   TimeWindow forecast_span;  // the field's own span, before any holding
   Box area;                  // where the field is built (local frame)
   // What the plan must say about the field itself (a dive below the forecast's deepest level).

@@ -140,6 +140,12 @@ Result<MissionGeometry> ForecastGeometry(const MissionRequest& request,
 
   auto world = std::make_shared<MissionWorld>();
   world->name = source.name;
+  std::visit(
+      [&](const auto& data) {
+        world->reference = data->reference;
+        world->file = data->file;
+      },
+      source.grid);
   world->frame.emplace(MissionCentre(request));
   MissionGeometry geometry;
   geometry.geographic = true;

@@ -297,14 +297,17 @@ TEST(ForecastCacheTest, ReloadReplacesTheEntryButHoldersKeepTheOldCopy) {
   EXPECT_NE(reloaded->forecast, old_copy);
   EXPECT_EQ(fake.calls("a"), 2);
   EXPECT_EQ(cache.Find("a"), reloaded->forecast);
-  EXPECT_EQ(cache.bytes_used(), BytesOf(2 * kFloats));
+  // Both copies are in memory while the request holds the old one.
+  EXPECT_EQ(cache.bytes_used(), BytesOf(kFloats) + BytesOf(2 * kFloats));
   // The old copy is intact for the request that holds it...
   const auto& old_data = std::get<std::shared_ptr<const core::ForecastData>>(old_copy->grid);
   EXPECT_EQ(old_data->u_mps.size(), kFloats);
   EXPECT_EQ(old_copy->bytes, BytesOf(kFloats));
-  // ...and the cache keeps no reference to it: it is freed when that request lets go.
+  // ...and the cache keeps no reference to it: it is freed when that request lets go, and its
+  // bytes with it.
   old_copy.reset();
   EXPECT_TRUE(watch.expired());
+  EXPECT_EQ(cache.bytes_used(), BytesOf(2 * kFloats));
 }
 
 TEST(ForecastCacheTest, LoadedForecastsDoNotWaitForAnotherFilesLoad) {
