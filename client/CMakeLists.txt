@@ -2,6 +2,7 @@
 # plan with these as the client does.
 add_library(zermelo_cli_text STATIC
   client_flags.cc
+  cycle_text.cc
   enum_text.cc
   json_output.cc
   output_files.cc

@@ -14,6 +14,7 @@
 #include "client/channel.h"
 #include "client/client_flags.h"
 #include "client/completion.h"
+#include "client/cycle_text.h"
 #include "client/exit_codes.h"
 #include "client/forecast_text.h"
 #include "client/json_output.h"
@@ -173,10 +174,13 @@ TableForm FormOf(const CommonFlags& common) {
 int RunForecasts(const CommonFlags& common, const Io& io) {
   const Session session(common);
   const v1::ListForecastsResponse response = session.ListForecasts("forecasts");
+  const double now = NowUnixSeconds();
   if (common.json) {
-    PrintJson(io, MessageToJson(response));
+    nlohmann::json document = MessageToJson(response);
+    AddCycleAges(document, now);
+    PrintJson(io, document);
   } else {
-    io.out << FormatForecastList(response, FormOf(common));
+    io.out << FormatForecastList(response, FormOf(common), now);
   }
   return 0;
 }

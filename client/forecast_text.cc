@@ -1,6 +1,7 @@
 #include "client/forecast_text.h"
 
 #include <cmath>
+#include <optional>
 #include <vector>
 
 #include "client/plan_table.h"
@@ -54,16 +55,22 @@ std::string KindName(v1::ForecastKind kind) {
   }
 }
 
-std::string FormatForecastList(const v1::ListForecastsResponse& response, TableForm form) {
+std::string FormatForecastList(const v1::ListForecastsResponse& response, TableForm form,
+                               double now_unix_s) {
   std::vector<std::vector<std::string>> rows;
   for (const v1::Forecast& f : response.forecasts()) {
+    // A forecast not loaded yet has no cycle to show: blank, not "unknown".
+    const bool known = f.has_cycle();
+    const std::optional<double> age = CycleAgeSeconds(f.cycle(), now_unix_s);
     rows.push_back({f.id(), KindName(f.kind()), f.loaded() ? "yes" : "no", Area(f), Span(f),
+                    known ? FormatReferenceTime(f.cycle()) : "", age ? FormatAge(*age) : "",
                     Depths(f),
                     core::FormatFixed(static_cast<double>(f.bytes_in_memory()) / kBytesPerMb, 1)});
   }
   std::string text =
-      FormatTable({"id", "kind", "loaded", "area (W..E x S..N)", "time span", "depth levels", "MB"},
-                  rows, {false, false, false, false, false, false, true}, form);
+      FormatTable({"id", "kind", "loaded", "area (W..E x S..N)", "time span", "cycle (UTC)", "age",
+                   "depth levels", "MB"},
+                  rows, {false, false, false, false, false, false, true, false, true}, form);
   if (form == TableForm::kCsv) return text;
   text += "cache " +
           core::FormatFixed(static_cast<double>(response.cache_bytes_used()) / kBytesPerMb, 1) +

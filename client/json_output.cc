@@ -27,7 +27,8 @@ nlohmann::json PlanJson(const google::protobuf::Message& result, const v1::PlanR
   nlohmann::json document = {{"result", MessageToJson(result)},
                              {"files_written", files_written},
                              {"eta_utc", nullptr},
-                             {"travel_time_s", nullptr}};
+                             {"travel_time_s", nullptr},
+                             {"forecast_reference_utc", nullptr}};
   const bool route =
       plan.outcome() == v1::OUTCOME_REACHED || plan.outcome() == v1::OUTCOME_APPROXIMATE;
   if (route && plan.plan().arrival().has_utc()) {
@@ -37,6 +38,10 @@ nlohmann::json PlanJson(const google::protobuf::Message& result, const v1::PlanR
     const google::protobuf::Duration& travel = plan.plan().travel_time().duration();
     document["travel_time_s"] =
         static_cast<double>(travel.seconds()) + static_cast<double>(travel.nanos()) * 1e-9;
+  }
+  if (plan.plan().forecast_cycle().has_reference_time()) {
+    document["forecast_reference_utc"] =
+        mission_cli::FormatRfc3339(plan.plan().forecast_cycle().reference_time());
   }
   return document;
 }

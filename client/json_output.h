@@ -19,7 +19,8 @@ nlohmann::json MessageToJson(const google::protobuf::Message& message);
 // departure (zermelo-plan's too); `plan` is the result's plan (`result` itself for plan). The flat
 // fields spare scripts the proto's nesting: the arrival at the last goal, RFC 3339 UTC to the
 // second, and the travel time in seconds; both null for an analytic field (its own units: see
-// result.plan) and when there is no route (unreachable).
+// result.plan) and when there is no route (unreachable). "forecast_reference_utc": the cycle of
+// the forecast planned over (result's plan.forecast_cycle), null when unknown or analytic.
 nlohmann::json PlanJson(const google::protobuf::Message& result,
                         const zermelo::v1::PlanResult& plan,
                         const std::vector<std::string>& files_written);

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <vector>
 
+#include "client/cycle_text.h"
 #include "client/enum_text.h"
 #include "client/shown_text.h"
 #include "client/text_table.h"
@@ -201,6 +202,7 @@ std::string FormatPlanResult(const v1::PlanResult& result) {
     text += FormatEtaLine(result.plan()) + "\n";
     text += FormatStageTimesLine(result.plan());
   }
+  if (result.plan().has_forecast_cycle()) text += FormatCycleLine(result.plan().forecast_cycle());
   for (const std::string& warning : result.plan().warnings()) {
     text += "warning: " + Shown(warning) + "\n";
   }

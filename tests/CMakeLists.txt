@@ -294,6 +294,7 @@ gtest_discover_tests(server_process_test DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT
 add_executable(client_test
   client/client_flags_test.cc
   client/commands_test.cc
+  client/cycle_text_test.cc
   client/exit_codes_test.cc
   client/load_balancing_test.cc
   client/output_files_test.cc
