@@ -19,6 +19,7 @@
 #include "core/forecast/grid_projection.h"
 #include "core/forecast/nc_file.h"
 #include "core/forecast/read_guarded.h"
+#include "core/forecast/reference_time.h"
 #include "core/forecast/roms_vertical.h"
 #include "core/forecast/velocity_bound.h"
 #include "core/forecast/velocity_variables.h"
@@ -450,6 +451,9 @@ Result<CurvilinearForecastData> ReadOpened(const Result<NcFile>& file, const Rea
   data.lon_deg = std::move(lon);
   data.lat_deg = std::move(lat);
   data.time_unix_s = time.values;
+  if (!data.time_unix_s.empty()) {
+    data.reference = ReadReferenceTime(*file, file->name(), data.time_unix_s.front());
+  }
   const Sigma* sigma = vertical.sigma ? &*vertical.sigma : nullptr;
   if (sigma != nullptr) {
     // Fixed levels down to the deepest water column; deeper levels would be land everywhere.

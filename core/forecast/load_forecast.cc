@@ -1,14 +1,12 @@
 #include "core/forecast/load_forecast.h"
 
 #include <optional>
-#include <string_view>
 #include <type_traits>
 #include <utility>
 
 #include "core/common/status_macros.h"
 #include "core/forecast/curvilinear_reader.h"
 #include "core/forecast/file_bytes.h"
-#include "core/forecast/nc_file.h"
 #include "core/forecast/read_guarded.h"
 
 namespace zermelo::core {
@@ -31,31 +29,12 @@ Result<ForecastGrid> LoadEither(const ReadRegular& read_regular,
   return ForecastGrid(std::make_shared<const CurvilinearForecastData>(std::move(curvilinear)));
 }
 
-// The file name at the end of a path ("a/b/x.nc" -> "x.nc"): a date in the directories is not
-// the file's.
-std::string_view BaseName(std::string_view path) {
-  const std::size_t slash = path.find_last_of('/');
-  return slash == std::string_view::npos ? path : path.substr(slash + 1);
-}
-
-// The reference time of the parsed bytes, from a second open of them: the readers keep to the
-// velocity and grid; this reads a few attributes and one value.
-template <typename Data>
-void FindReferenceTime(const std::string& name, std::string_view bytes, Data& data) {
-  Result<NcFile> file = NcFile::OpenMemory(name, bytes);
-  if (!file.ok() || data.time_unix_s.empty()) return;
-  data.reference = ReadReferenceTime(*file, BaseName(name), data.time_unix_s.front());
-}
-
 Result<ForecastGrid> LoadAndFinish(const std::string& name, std::string_view bytes,
                                    const ReadOptions& options,
                                    const std::optional<FileIdentity>& identity) {
   return LoadEither([&] { return ReadForecastFromMemory(name, bytes, options); },
                     [&] { return ReadCurvilinearForecastFromMemory(name, bytes, options); },
-                    [&](auto& data) {
-                      FindReferenceTime(name, bytes, data);
-                      data.file = identity;
-                    });
+                    [&](auto& data) { data.file = identity; });
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 #include "core/forecast/grid_axes.h"
 #include "core/forecast/nc_file.h"
 #include "core/forecast/read_guarded.h"
+#include "core/forecast/reference_time.h"
 #include "core/forecast/velocity_bound.h"
 #include "core/forecast/velocity_variables.h"
 #include "core/forecast/water_mask.h"
@@ -98,6 +99,9 @@ Result<ForecastData> ReadOpened(const Result<NcFile>& file, const ReadOptions& o
   data.lat_deg = grid.lat_deg.values;
   data.depth_m = grid.depth_m.values;
   data.time_unix_s = grid.time_unix_s.values;
+  if (!data.time_unix_s.empty()) {
+    data.reference = ReadReferenceTime(*file, file->name(), data.time_unix_s.front());
+  }
   RETURN_IF_ERROR(ReadComponent(*file, vars.u_id, grid, data.u_mps));
   RETURN_IF_ERROR(ReadComponent(*file, vars.v_id, grid, data.v_mps));
   if (Status s = CheckVelocityBound(file->name(), data.u_variable, data.u_mps, data.v_variable,

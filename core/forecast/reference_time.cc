@@ -215,6 +215,10 @@ bool IsPlausibleCycleOrigin(double origin_unix_s, double first_time_unix_s) {
 
 ReferenceTime ReadReferenceTime(const NcFile& file, std::string_view file_name,
                                 double first_time_unix_s) {
+  // A date in the directories is not the file's.
+  if (const std::size_t slash = file_name.find_last_of('/'); slash != std::string_view::npos) {
+    file_name.remove_prefix(slash + 1);
+  }
   const int n = file.NumVariables();
   for (int varid = 0; varid < n; ++varid) {
     if (file.TextAttribute(varid, "standard_name") !=

@@ -57,9 +57,9 @@ std::optional<double> ReferenceTimeFromFileName(std::string_view file_name);
 // Whether a time axis' units origin can be a run's start: the first step 0..16 days after it.
 bool IsPlausibleCycleOrigin(double origin_unix_s, double first_time_unix_s);
 
-// The reference time of an open forecast file named `file_name` (the name only, no directory)
-// whose first time step is `first_time_unix_s`. Never fails: what cannot be read or parsed is
-// passed over for the next source.
+// The reference time of an open forecast file named `file_name` (a path: its last component
+// only) whose first time step is `first_time_unix_s`; the readers call it with the file open. Never
+// fails: what cannot be read or parsed is passed over for the next source.
 ReferenceTime ReadReferenceTime(const NcFile& file, std::string_view file_name,
                                 double first_time_unix_s);
 

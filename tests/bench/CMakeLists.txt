@@ -81,6 +81,13 @@ add_executable(zermelo-load-bench server_load_bench.cc)
 target_link_libraries(zermelo-load-bench PRIVATE zermelo_bench_main zermelo_server_lib CLI11::CLI11 zermelo_warnings)
 target_link_libraries(zermelo-load-bench PRIVATE zermelo_test_paths)
 
+# zermelo-cycle-bench: a forecast lookup with and without the file's version check (one stat),
+# beside a plan through the same file, and the reference time's share of a load. Run by hand.
+add_executable(zermelo-cycle-bench cycle_check_bench.cc)
+target_link_libraries(zermelo-cycle-bench PRIVATE zermelo_bench_main zermelo_server_lib
+  CLI11::CLI11 zermelo_test_paths zermelo_warnings)
+zermelo_probe_beside(zermelo-cycle-bench)  # netCDF-4 loads need the probe program
+
 # zermelo-metrics-bench: ns per recorded metrics event (Prometheus and the no-op) and one scrape's
 # cost; scripts/metrics_overhead.sh measures the same in CPU per plan. Run by hand (release build).
 add_executable(zermelo-metrics-bench metrics_bench.cc)
