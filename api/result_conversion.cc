@@ -202,8 +202,6 @@ void ToProtoCycle(const core::ReferenceTime& reference,
 
 void ToProtoPlan(const core::Plan& plan, bool analytic, v1::Plan* out) {
   out->set_forecast_id(plan.field);
-  if (!analytic)
-    ToProtoCycle(plan.forecast_reference, plan.forecast_file, out->mutable_forecast_cycle());
   for (const core::PlanWaypoint& w : plan.waypoints) {
     v1::Waypoint* waypoint = out->add_waypoints();
     SetPosition(w, analytic, waypoint->mutable_position());
@@ -272,6 +270,11 @@ core::Status ToProtoResult(const v1::MissionRequest& request, const core::Missio
   out->set_outcome(ToProtoOutcome(result.outcome));
   out->set_reason(result.reason);
   ToProtoPlan(result.plan, analytic, out->mutable_plan());
+  // The cycle and file version the mission's world was built from (the copy it started with).
+  if (!analytic && result.world != nullptr) {
+    ToProtoCycle(result.world->reference, result.world->file,
+                 out->mutable_plan()->mutable_forecast_cycle());
+  }
   if (out->ByteSizeLong() > max_bytes) return TooLarge("plan", out->ByteSizeLong(), max_bytes);
   if (result.outcome == core::MissionOutcome::kUnreachable) return core::OkStatus();
   // An approximate plan was stopped already: its exports are what makes it usable, so they are

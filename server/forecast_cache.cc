@@ -30,12 +30,17 @@ const std::filesystem::path& WatchPath(const CatalogEntry& entry) {
   return entry.listed.empty() ? entry.path : entry.listed;
 }
 
-// Whether `forecast` is the version `now` of its file (an unknown version always is).
+// Whether `forecast` is the version `now` of its file (an unknown version always is, and so is
+// any when the file is gone: stat failed).
 bool SameVersion(const CachedForecast& forecast, const std::optional<core::FileIdentity>& now) {
-  return !forecast.file || forecast.file == now;
+  return !forecast.file || !now || forecast.file == now;
 }
 
 }  // namespace
+
+bool ForecastCache::Servable(const Entry& entry, const std::optional<core::FileIdentity>& now) {
+  return SameVersion(*entry.forecast, now) || (entry.refused && entry.refused == now);
+}
 
 bool FileUnchanged(const CachedForecast& forecast) {
   return SameVersion(forecast, core::IdentifyFile(forecast.path.string()));
@@ -73,20 +78,21 @@ core::Result<CacheGetResult> ForecastCache::Get(const CatalogEntry& entry, bool 
       reload ? std::nullopt : core::IdentifyFile(WatchPath(entry).string());
   std::unique_lock lock(mutex_);
   if (!reload) {
-    if (auto it = entries_.find(entry.id);
-        it != entries_.end() && SameVersion(*it->second.forecast, now)) {
+    if (auto it = entries_.find(entry.id); it != entries_.end() && Servable(it->second, now)) {
       it->second.last_used = ++tick_;
       return CacheGetResult{it->second.forecast, false, {}};
     }
   }
   if (auto it = flights_.find(entry.id); it != flights_.end()) {
     const std::shared_ptr<Flight> flight = it->second;
+    const bool keeps_old = !reload && entries_.contains(entry.id);
     ++waiting_;
     flight_done_.wait(lock, [&] { return flight->done; });
     --waiting_;
-    return *flight->result;
+    return Answer(*flight, keeps_old);
   }
   auto flight = std::make_shared<Flight>();
+  flight->keeps_old = !reload && entries_.contains(entry.id);
   flights_.emplace(entry.id, flight);
   lock.unlock();
   return Fly(entry, flight);
@@ -97,8 +103,7 @@ void ForecastCache::GetAsync(const CatalogEntry& entry, bool reload, CacheGetCal
       reload ? std::nullopt : core::IdentifyFile(WatchPath(entry).string());
   std::unique_lock lock(mutex_);
   if (!reload) {
-    if (auto it = entries_.find(entry.id);
-        it != entries_.end() && SameVersion(*it->second.forecast, now)) {
+    if (auto it = entries_.find(entry.id); it != entries_.end() && Servable(it->second, now)) {
       it->second.last_used = ++tick_;
       CacheGetResult loaded{it->second.forecast, false, {}};
       lock.unlock();
@@ -109,11 +114,12 @@ void ForecastCache::GetAsync(const CatalogEntry& entry, bool reload, CacheGetCal
   if (auto it = flights_.find(entry.id); it != flights_.end()) {
     ++waiting_;
     ++it->second->joined;
-    it->second->callbacks.push_back(std::move(done));
+    it->second->callbacks.emplace_back(std::move(done), !reload && entries_.contains(entry.id));
     return;
   }
   auto flight = std::make_shared<Flight>();
-  flight->callbacks.push_back(std::move(done));
+  flight->keeps_old = !reload && entries_.contains(entry.id);
+  flight->callbacks.emplace_back(std::move(done), flight->keeps_old);
   flights_.emplace(entry.id, flight);
   lock.unlock();
   // The asker is not a waiter: its callback is the flight's first.
@@ -157,18 +163,33 @@ core::Result<CacheGetResult> ForecastCache::Fly(const CatalogEntry& entry,
   } else {
     result = grid.status();
   }
+  if (!result.ok()) {
+    // This version of the file does not load: the copy loaded before answers uses (not asked
+    // reloads) until the file changes again.
+    if (auto it = entries_.find(entry.id); it != entries_.end()) {
+      it->second.refused = before;
+      flight->fallback = it->second.forecast;
+    }
+  }
   flight->result = result;
   flight->done = true;
   flights_.erase(entry.id);
-  std::vector<CacheGetCallback> callbacks = std::move(flight->callbacks);
+  std::vector<std::pair<CacheGetCallback, bool>> callbacks = std::move(flight->callbacks);
   waiting_ -= flight->joined;
   lock.unlock();
   flight_done_.notify_all();
   if (observer_ != nullptr) {
     observer_->OnForecastRead(load_s, read_ok, result.ok() ? result->evicted.size() : 0);
   }
-  for (CacheGetCallback& callback : callbacks) callback(result);
-  return result;
+  for (auto& [callback, keeps_old] : callbacks) callback(Answer(*flight, keeps_old));
+  return Answer(*flight, flight->keeps_old);
+}
+
+core::Result<CacheGetResult> ForecastCache::Answer(const Flight& flight, bool keeps_old) {
+  if (!flight.result->ok() && keeps_old && flight.fallback != nullptr) {
+    return CacheGetResult{flight.fallback, false, {}};
+  }
+  return *flight.result;
 }
 
 void ForecastCache::ReleaseRetired() const {
@@ -254,10 +275,20 @@ std::shared_ptr<const CachedForecast> ForecastCache::Find(std::string_view id) {
   return it->second.forecast;
 }
 
-std::shared_ptr<const CachedForecast> ForecastCache::FindCurrent(std::string_view id) {
-  std::shared_ptr<const CachedForecast> found = Find(id);
-  if (found && !FileUnchanged(*found)) return nullptr;
-  return found;
+std::shared_ptr<const CachedForecast> ForecastCache::FindCurrent(std::string_view id, bool touch) {
+  std::filesystem::path path;
+  {
+    const std::lock_guard lock(mutex_);
+    const auto it = entries_.find(id);
+    if (it == entries_.end()) return nullptr;
+    path = it->second.forecast->path;
+  }
+  const std::optional<core::FileIdentity> now = core::IdentifyFile(path.string());
+  const std::lock_guard lock(mutex_);
+  const auto it = entries_.find(id);
+  if (it == entries_.end() || !Servable(it->second, now)) return nullptr;
+  if (touch) it->second.last_used = ++tick_;
+  return it->second.forecast;
 }
 
 std::vector<std::shared_ptr<const CachedForecast>> ForecastCache::Loaded() const {

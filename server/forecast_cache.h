@@ -21,6 +21,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "core/common/status.h"
@@ -98,7 +99,10 @@ class ForecastCache {
   // and replaces the entry: requests holding the old copy keep it (see below for its bytes); if
   // the reload fails, the old entry stays. Load errors are the loader's (they
   // name the file); a loader that throws gives INTERNAL. A loaded forecast whose file changed on
-  // disk since (FileUnchanged false: a new cycle dropped in) is reloaded as with `reload`.
+  // disk since (FileUnchanged false: a new cycle dropped in) is reloaded as with `reload`, except
+  // that when that read fails the copy loaded before is returned (and kept for that version of
+  // the file: a truncated or half-written file is not read at every use); a deleted file's copy
+  // is served.
   // Requests holding the old copy keep it, and its bytes count in bytes_used (they are in memory)
   // until the last of them lets go.
   core::Result<CacheGetResult> Get(const CatalogEntry& entry, bool reload = false);
@@ -111,8 +115,9 @@ class ForecastCache {
   // The loaded forecast without loading anything (nullptr when absent); marks it recently used.
   std::shared_ptr<const CachedForecast> Find(std::string_view id);
   // Find, but nullptr too when its file changed on disk since it was read (the next Get reloads
-  // it). Costs one stat(2), outside the lock.
-  std::shared_ptr<const CachedForecast> FindCurrent(std::string_view id);
+  // it), unless that version already failed to load (then the copy loaded before is what a use
+  // gets). Costs one stat(2), outside the lock. `touch` false leaves the LRU order as it is.
+  std::shared_ptr<const CachedForecast> FindCurrent(std::string_view id, bool touch = true);
   // Every loaded forecast, most recently used first.
   std::vector<std::shared_ptr<const CachedForecast>> Loaded() const;
 
@@ -131,14 +136,30 @@ class ForecastCache {
   struct Entry {
     std::shared_ptr<const CachedForecast> forecast;
     std::uint64_t last_used = 0;  // tick_ when last asked for
+    // A version of the file that failed to load in place of this one (truncated, half written):
+    // this copy is served while the file stays that version, and no use reads it again.
+    std::optional<core::FileIdentity> refused{};
   };
   // One load under way; waiters share its outcome.
   struct Flight {
     bool done = false;
     std::optional<core::Result<CacheGetResult>> result;
-    std::vector<CacheGetCallback> callbacks;  // GetAsync()s waiting for it
-    std::size_t joined = 0;                   // of those, the ones that found it under way
+    // GetAsync()s waiting for it, each with whether it was a use of a loaded copy (keeps_old).
+    std::vector<std::pair<CacheGetCallback, bool>> callbacks;
+    std::size_t joined = 0;  // of those, the ones that found it under way
+    // Started by a use of a loaded copy whose file changed (no reload asked): if the read
+    // fails, the copy loaded before (`fallback`) is its answer, as for a deleted file. A reload
+    // asked for gets the error.
+    bool keeps_old = false;
+    std::shared_ptr<const CachedForecast> fallback;
   };
+
+  // What a waiter of `flight` gets: its result, or the fallback for one that keeps_old.
+  static core::Result<CacheGetResult> Answer(const Flight& flight, bool keeps_old);
+
+  // Whether `entry` answers a use while the file is version `now` (nullopt: stat failed, the
+  // file is gone: the copy loaded before is served, as before issue 17).
+  static bool Servable(const Entry& entry, const std::optional<core::FileIdentity>& now);
 
   // A copy replaced by a reload while requests held it: in memory until the last lets go.
   struct Retired {

@@ -363,7 +363,7 @@ std::map<std::string, v1::Forecast> PlannerService::AllForecasts() {
   std::map<std::string, v1::Forecast> all;
   for (const BuiltinField& builtin : builtins_) DescribeBuiltin(builtin, &all[builtin.id]);
   for (const auto& forecast : cache_->Loaded()) {
-    if (!all.contains(forecast->id) && FileUnchanged(*forecast)) {
+    if (!all.contains(forecast->id) && cache_->FindCurrent(forecast->id, false) != nullptr) {
       DescribeLoaded(*forecast, &all[forecast->id]);
     }
   }

@@ -403,8 +403,6 @@ MissionResult MissionRun::StartResult(double depart) const {
   Plan& plan = out.plan;
   plan.geographic = geometry_.geographic;
   plan.field = world().name;
-  plan.forecast_reference = world().reference;
-  plan.forecast_file = world().file;
   plan.speed = request_.speed;
   plan.depart_time = depart;
   return out;

@@ -16,8 +16,6 @@
 
 #include "core/common/termination.h"
 #include "core/common/vec2.h"
-#include "core/forecast/file_identity.h"
-#include "core/forecast/reference_time.h"
 #include "core/geo/local_frame.h"
 
 namespace zermelo::core {
@@ -66,11 +64,7 @@ struct PlanStats {
 
 struct Plan {
   bool geographic = true;
-  std::string field;  // the forecast's id or file name, or the analytic field
-  // The forecast's cycle (reference_time.h) and the version of its file the plan used; unknown
-  // and nullopt for analytic fields and forecasts not read from a file.
-  ReferenceTime forecast_reference;
-  std::optional<FileIdentity> forecast_file;
+  std::string field;                    // the forecast's id or file name, or the analytic field
   double speed = 0.0;                   // through the water (m/s for forecasts)
   std::vector<PlanWaypoint> waypoints;  // the start first, the last goal last
   std::vector<PlanLeg> legs;            // waypoints.size() - 1 of them

@@ -2,6 +2,7 @@
 // retargeted symlink) is read again on its next use; an unchanged one is not; a copy still held
 // keeps its bytes in the account until it is let go.
 #include <chrono>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -21,11 +22,17 @@ namespace fs = std::filesystem;
 
 // A loader whose grid holds as many floats as the file has bytes: a grid tells which version
 // of the file it was read from.
+// A file of this size fails to load, as a truncated one does.
+constexpr std::uintmax_t kBroken = 777;
+
 class FileSizedLoader {
  public:
   ForecastLoader loader() {
     return [this](const CatalogEntry& entry) -> core::Result<core::ForecastGrid> {
       ++calls_;
+      if (fs::file_size(entry.path) == kBroken) {
+        return core::InvalidArgument(entry.file_name + ": truncated (the test's broken version)");
+      }
       auto data = std::make_shared<core::ForecastData>();
       data->u_mps.assign(static_cast<std::size_t>(fs::file_size(entry.path)), 0.5F);
       return core::ForecastGrid(std::shared_ptr<const core::ForecastData>(std::move(data)));
@@ -136,6 +143,31 @@ TEST_F(CacheReloadTest, ARetargetedSymlinkIsReadAgain) {
   EXPECT_EQ(Floats(*again->forecast), 2000U);
 }
 
+// A new version that fails to load (truncated, half written) leaves the copy loaded before in
+// service, and is not read again at every use; an explicit reload still says why it fails.
+TEST_F(CacheReloadTest, ABrokenNewVersionKeepsTheCopyLoadedBefore) {
+  const std::shared_ptr<const CachedForecast> before = cache_.Get(Entry())->forecast;
+  ASSERT_NE(before, nullptr);
+  Write(path_, kBroken, 'x');
+  const core::Result<CacheGetResult> served = cache_.Get(Entry());
+  ASSERT_TRUE(served.ok()) << served.status().ToString();
+  EXPECT_EQ(served->forecast, before);
+  EXPECT_EQ(fake_.calls(), 2);
+  EXPECT_EQ(cache_.FindCurrent("f"), before);
+  EXPECT_EQ(cache_.Get(Entry())->forecast, before);
+  EXPECT_EQ(fake_.calls(), 2);  // that version was tried once
+  const core::Result<CacheGetResult> reload = cache_.Get(Entry(), /*reload=*/true);
+  EXPECT_EQ(reload.status().code(), core::StatusCode::kInvalidArgument);
+  // A file deleted: the copy loaded before keeps being served.
+  fs::remove(path_);
+  EXPECT_EQ(cache_.FindCurrent("f"), before);
+  // A good version after the broken one is read.
+  Write(path_, 1500, 'y');
+  const core::Result<CacheGetResult> fixed = cache_.Get(Entry());
+  ASSERT_TRUE(fixed.ok());
+  EXPECT_EQ(Floats(*fixed->forecast), 1500U);
+}
+
 // A held old copy is memory in use: a reload that cannot fit beside it is refused, naming it,
 // and the old entry stays.
 TEST(CacheReloadLimitTest, AHeldOldCopyCountsAgainstTheLimit) {
@@ -156,7 +188,9 @@ TEST(CacheReloadLimitTest, AHeldOldCopyCountsAgainstTheLimit) {
 
   Write(dir.path() / "new.part", 1000, 'b');
   fs::rename(dir.path() / "new.part", path);
-  const core::Result<CacheGetResult> refused = cache.Get(entry);
+  // A use gets the copy loaded before; a reload asked for says why it cannot be.
+  EXPECT_EQ(cache.Get(entry)->forecast, held);
+  const core::Result<CacheGetResult> refused = cache.Get(entry, /*reload=*/true);
   ASSERT_EQ(refused.status().code(), core::StatusCode::kResourceExhausted);
   EXPECT_NE(refused.status().message().find("f (its previous copy)"), std::string::npos)
       << refused.status().message();
