@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <string>
 
 #include <google/protobuf/util/time_util.h>
@@ -21,10 +22,10 @@ double Seconds(const google::protobuf::Timestamp& time) {
 std::string FormatAge(double age_s) {
   if (!std::isfinite(age_s)) return "unknown";
   if (age_s < 0.0) return "in " + FormatAge(-age_s);
-  const auto minutes = static_cast<long long>(age_s / 60.0);
+  const auto minutes = static_cast<std::int64_t>(age_s / 60.0);
   if (minutes < 1) return "<1min";
-  const long long days = minutes / 1440;
-  const long long hours = (minutes % 1440) / 60;
+  const std::int64_t days = minutes / 1440;
+  const std::int64_t hours = (minutes % 1440) / 60;
   if (days > 0) return std::to_string(days) + "d " + std::to_string(hours) + "h";
   if (hours > 0) return std::to_string(hours) + "h " + std::to_string(minutes % 60) + "min";
   return std::to_string(minutes) + "min";

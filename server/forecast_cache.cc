@@ -263,7 +263,7 @@ core::Result<CacheGetResult> ForecastCache::Admit(std::shared_ptr<const CachedFo
   bytes_used_ += loaded->bytes;
   result.forecast = loaded;
   const std::string id = loaded->id;
-  entries_.insert_or_assign(id, Entry{std::move(loaded), ++tick_});
+  entries_.insert_or_assign(id, Entry{std::move(loaded), ++tick_, std::nullopt});
   return result;
 }
 

@@ -138,7 +138,7 @@ class ForecastCache {
     std::uint64_t last_used = 0;  // tick_ when last asked for
     // A version of the file that failed to load in place of this one (truncated, half written):
     // this copy is served while the file stays that version, and no use reads it again.
-    std::optional<core::FileIdentity> refused{};
+    std::optional<core::FileIdentity> refused;
   };
   // One load under way; waiters share its outcome.
   struct Flight {

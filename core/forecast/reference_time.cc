@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -17,7 +18,7 @@
 namespace zermelo::core {
 namespace {
 
-constexpr double kMaxCycleAge_s = 16.0 * 86400.0;
+constexpr double kMaxCycleAgeSeconds = 16.0 * 86400.0;
 
 bool IsDigit(char c) {
   return c >= '0' && c <= '9';
@@ -151,7 +152,7 @@ std::optional<double> ParseAttributeTime(std::string_view text) {
   bool all_digits = true;
   for (const char c : text) all_digits = all_digits && IsDigit(c);
   if (all_digits) {
-    long long seconds = 0;
+    std::int64_t seconds = 0;
     const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), seconds);
     if (ec != std::errc() || end != text.data() + text.size()) return std::nullopt;
     return static_cast<double>(seconds);
@@ -210,7 +211,7 @@ std::optional<double> ReferenceTimeFromFileName(std::string_view file_name) {
 
 bool IsPlausibleCycleOrigin(double origin_unix_s, double first_time_unix_s) {
   const double age_s = first_time_unix_s - origin_unix_s;
-  return age_s >= 0.0 && age_s <= kMaxCycleAge_s;
+  return age_s >= 0.0 && age_s <= kMaxCycleAgeSeconds;
 }
 
 ReferenceTime ReadReferenceTime(const NcFile& file, std::string_view file_name,

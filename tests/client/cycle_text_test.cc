@@ -1,5 +1,6 @@
 #include "client/cycle_text.h"
 
+#include <cstdint>
 #include <string>
 
 #include <google/protobuf/util/time_util.h>
@@ -33,7 +34,7 @@ TEST(FormatAge, YearsOldCyclesInDays) {
   const double reference = 1454328000.0;         // 2016-02-01T12:00:00Z
   const double now = 1797937200.0;               // 2026-12-22T11:00:00Z
   const double days = (now - reference) / kDay;  // 3976.958...
-  EXPECT_EQ(FormatAge(now - reference), std::to_string(static_cast<long long>(days)) + "d 23h");
+  EXPECT_EQ(FormatAge(now - reference), std::to_string(static_cast<std::int64_t>(days)) + "d 23h");
 }
 
 v1::ListForecastsResponse TwoForecasts() {

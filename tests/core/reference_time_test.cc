@@ -49,14 +49,14 @@ double Utc(const char* rfc3339) {
 class RealFileTest : public ::testing::Test {
  protected:
   // LoadForecast on the shared file, or nullopt (the test skips) when the data is absent.
-  std::optional<ForecastGrid> Load(const std::string& name) {
+  static std::optional<ForecastGrid> Load(const std::string& name) {
     if (!fs::exists(kOceanDir + name)) return std::nullopt;
     Result<ForecastGrid> grid = LoadForecast(kOceanDir + name);
     EXPECT_TRUE(grid.ok()) << grid.status().ToString();
     if (!grid.ok()) return std::nullopt;
     return std::move(grid).value();
   }
-  int Open(const std::string& name) {
+  static int Open(const std::string& name) {
     int ncid = -1;
     EXPECT_EQ(nc_open((kOceanDir + name).c_str(), NC_NOWRITE, &ncid), NC_NOERR);
     return ncid;
