@@ -15,6 +15,7 @@
 #include "client/client_flags.h"
 #include "client/compare_table.h"
 #include "client/completion.h"
+#include "client/cycle_text.h"
 #include "client/exit_codes.h"
 #include "client/forecast_text.h"
 #include "client/json_output.h"
@@ -174,10 +175,13 @@ TableForm FormOf(const CommonFlags& common) {
 int RunForecasts(const CommonFlags& common, const Io& io) {
   const Session session(common);
   const v1::ListForecastsResponse response = session.ListForecasts("forecasts");
+  const double now = NowUnixSeconds();
   if (common.json) {
-    PrintJson(io, MessageToJson(response));
+    nlohmann::json document = MessageToJson(response);
+    AddCycleAges(document, now);
+    PrintJson(io, document);
   } else {
-    io.out << FormatForecastList(response, FormOf(common));
+    io.out << FormatForecastList(response, FormOf(common), now);
   }
   return 0;
 }

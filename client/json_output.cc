@@ -27,7 +27,8 @@ nlohmann::json PlanJson(const google::protobuf::Message& result, const v1::PlanR
   nlohmann::json document = {{"result", MessageToJson(result)},
                              {"files_written", files_written},
                              {"eta_utc", nullptr},
-                             {"travel_time_s", nullptr}};
+                             {"travel_time_s", nullptr},
+                             {"forecast_reference_utc", nullptr}};
   const bool route =
       plan.outcome() == v1::OUTCOME_REACHED || plan.outcome() == v1::OUTCOME_APPROXIMATE;
   if (route && plan.plan().arrival().has_utc()) {
@@ -61,6 +62,10 @@ nlohmann::json PlanJson(const google::protobuf::Message& result, const v1::PlanR
     document["eta_spread_members"] = spread.members();
     document["eta_spread_finished"] = spread.finished();
     document["eta_spread_cannot_fly_fraction"] = spread.cannot_fly_fraction();
+  }
+  if (plan.plan().forecast_cycle().has_reference_time()) {
+    document["forecast_reference_utc"] =
+        mission_cli::FormatRfc3339(plan.plan().forecast_cycle().reference_time());
   }
   return document;
 }

@@ -23,6 +23,8 @@ nlohmann::json MessageToJson(const google::protobuf::Message& message);
 // eta_p10_utc, eta_p50_utc, eta_p90_utc and travel_p10_s..travel_p90_s (null for a quantile the
 // route is not flown that often), eta_spread_members, eta_spread_finished and
 // eta_spread_cannot_fly_fraction; all null without one.
+// "forecast_reference_utc": the cycle of
+// the forecast planned over (result's plan.forecast_cycle), null when unknown or analytic.
 nlohmann::json PlanJson(const google::protobuf::Message& result,
                         const zermelo::v1::PlanResult& plan,
                         const std::vector<std::string>& files_written);

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <exception>
 #include <utility>
+#include <variant>
 
 namespace zermelo::server {
 
@@ -21,6 +22,28 @@ std::string DescribeBytes(std::size_t bytes) {
   std::snprintf(text.data(), text.size(), unit == 0 ? "%.0f %s" : "%.1f %s", value,
                 kUnits.at(unit));
   return std::string(text.data()) + " (" + std::to_string(bytes) + " bytes)";
+}
+
+namespace {
+
+const std::filesystem::path& WatchPath(const CatalogEntry& entry) {
+  return entry.listed.empty() ? entry.path : entry.listed;
+}
+
+// Whether `forecast` is the version `now` of its file (an unknown version always is, and so is
+// any when the file is gone: stat failed).
+bool SameVersion(const CachedForecast& forecast, const std::optional<core::FileIdentity>& now) {
+  return !forecast.file || !now || forecast.file == now;
+}
+
+}  // namespace
+
+bool ForecastCache::Servable(const Entry& entry, const std::optional<core::FileIdentity>& now) {
+  return SameVersion(*entry.forecast, now) || (entry.refused && entry.refused == now);
+}
+
+bool FileUnchanged(const CachedForecast& forecast) {
+  return SameVersion(forecast, core::IdentifyFile(forecast.path.string()));
 }
 
 ForecastCache::ForecastCache(std::size_t byte_limit, ForecastLoader loader, int loader_threads)
@@ -50,30 +73,37 @@ core::Result<core::ForecastGrid> ForecastCache::CallLoader(const CatalogEntry& e
 }
 
 core::Result<CacheGetResult> ForecastCache::Get(const CatalogEntry& entry, bool reload) {
+  // The file's version now, before the lock: a stat may be slow (NFS) and must hold up no one.
+  const std::optional<core::FileIdentity> now =
+      reload ? std::nullopt : core::IdentifyFile(WatchPath(entry).string());
   std::unique_lock lock(mutex_);
   if (!reload) {
-    if (auto it = entries_.find(entry.id); it != entries_.end()) {
+    if (auto it = entries_.find(entry.id); it != entries_.end() && Servable(it->second, now)) {
       it->second.last_used = ++tick_;
       return CacheGetResult{it->second.forecast, false, {}};
     }
   }
   if (auto it = flights_.find(entry.id); it != flights_.end()) {
     const std::shared_ptr<Flight> flight = it->second;
+    const bool keeps_old = !reload && entries_.contains(entry.id);
     ++waiting_;
     flight_done_.wait(lock, [&] { return flight->done; });
     --waiting_;
-    return *flight->result;
+    return Answer(*flight, keeps_old);
   }
   auto flight = std::make_shared<Flight>();
+  flight->keeps_old = !reload && entries_.contains(entry.id);
   flights_.emplace(entry.id, flight);
   lock.unlock();
   return Fly(entry, flight);
 }
 
 void ForecastCache::GetAsync(const CatalogEntry& entry, bool reload, CacheGetCallback done) {
+  const std::optional<core::FileIdentity> now =
+      reload ? std::nullopt : core::IdentifyFile(WatchPath(entry).string());
   std::unique_lock lock(mutex_);
   if (!reload) {
-    if (auto it = entries_.find(entry.id); it != entries_.end()) {
+    if (auto it = entries_.find(entry.id); it != entries_.end() && Servable(it->second, now)) {
       it->second.last_used = ++tick_;
       CacheGetResult loaded{it->second.forecast, false, {}};
       lock.unlock();
@@ -84,11 +114,12 @@ void ForecastCache::GetAsync(const CatalogEntry& entry, bool reload, CacheGetCal
   if (auto it = flights_.find(entry.id); it != flights_.end()) {
     ++waiting_;
     ++it->second->joined;
-    it->second->callbacks.push_back(std::move(done));
+    it->second->callbacks.emplace_back(std::move(done), !reload && entries_.contains(entry.id));
     return;
   }
   auto flight = std::make_shared<Flight>();
-  flight->callbacks.push_back(std::move(done));
+  flight->keeps_old = !reload && entries_.contains(entry.id);
+  flight->callbacks.emplace_back(std::move(done), flight->keeps_old);
   flights_.emplace(entry.id, flight);
   lock.unlock();
   // The asker is not a waiter: its callback is the flight's first.
@@ -99,6 +130,9 @@ core::Result<CacheGetResult> ForecastCache::Fly(const CatalogEntry& entry,
                                                 const std::shared_ptr<Flight>& flight) {
   core::Result<core::ForecastGrid> grid = core::Internal("not loaded");
   double load_s = 0.0;
+  // Before the read: a file replaced during it then differs at the next use (read again) rather
+  // than a new version passing for the old.
+  const std::optional<core::FileIdentity> before = core::IdentifyFile(WatchPath(entry).string());
   {
     // No cache-wide lock: loads of different forecasts run side by side (core's NcFile takes
     // turns for the netCDF-C calls themselves); only Get()s of this id wait, on its flight.
@@ -115,36 +149,75 @@ core::Result<CacheGetResult> ForecastCache::Fly(const CatalogEntry& entry,
     auto loaded = std::make_shared<CachedForecast>();
     loaded->id = entry.id;
     loaded->file_name = entry.file_name;
+    loaded->path = WatchPath(entry);
     loaded->grid = std::move(grid).value();
     loaded->bytes = core::BytesHeld(loaded->grid);
     loaded->load_s = load_s;
+    std::visit(
+        [&](const auto& data) {
+          loaded->reference = data->reference;
+          loaded->file = data->file ? data->file : before;
+        },
+        loaded->grid);
     result = Admit(std::move(loaded));
   } else {
     result = grid.status();
   }
+  if (!result.ok()) {
+    // This version of the file does not load: the copy loaded before answers uses (not asked
+    // reloads) until the file changes again.
+    if (auto it = entries_.find(entry.id); it != entries_.end()) {
+      it->second.refused = before;
+      flight->fallback = it->second.forecast;
+    }
+  }
   flight->result = result;
   flight->done = true;
   flights_.erase(entry.id);
-  std::vector<CacheGetCallback> callbacks = std::move(flight->callbacks);
+  std::vector<std::pair<CacheGetCallback, bool>> callbacks = std::move(flight->callbacks);
   waiting_ -= flight->joined;
   lock.unlock();
   flight_done_.notify_all();
   if (observer_ != nullptr) {
     observer_->OnForecastRead(load_s, read_ok, result.ok() ? result->evicted.size() : 0);
   }
-  for (CacheGetCallback& callback : callbacks) callback(result);
-  return result;
+  for (auto& [callback, keeps_old] : callbacks) callback(Answer(*flight, keeps_old));
+  return Answer(*flight, flight->keeps_old);
+}
+
+core::Result<CacheGetResult> ForecastCache::Answer(const Flight& flight, bool keeps_old) {
+  if (!flight.result->ok() && keeps_old && flight.fallback != nullptr) {
+    return CacheGetResult{flight.fallback, false, {}};
+  }
+  return *flight.result;
+}
+
+void ForecastCache::ReleaseRetired() const {
+  std::erase_if(retired_, [this](const Retired& copy) {
+    if (!copy.forecast.expired()) return false;
+    bytes_used_ -= copy.bytes;
+    return true;
+  });
 }
 
 core::Result<CacheGetResult> ForecastCache::Admit(std::shared_ptr<const CachedForecast> loaded) {
-  // An old copy of the same id (reload) gives way to the new one whatever holds it.
+  ReleaseRetired();
+  // An old copy of the same id (reload) gives way to the new one whatever holds it; a held one
+  // stays in bytes_used_ (retired) until released, so it is not evictable room.
   const auto old = entries_.find(loaded->id);
-  const std::size_t old_bytes = old != entries_.end() ? old->second.forecast->bytes : 0;
+  const bool old_held = old != entries_.end() && old->second.forecast.use_count() > 1;
+  const std::size_t old_bytes =
+      old != entries_.end() && !old_held ? old->second.forecast->bytes : 0;
   const std::size_t others = bytes_used_ - old_bytes;
 
   std::size_t evictable = 0;
   std::size_t in_use = 0;
   std::vector<std::string> in_use_ids;
+  if (old_held) {
+    in_use += old->second.forecast->bytes;
+    in_use_ids.push_back(old->first + " (its previous copy)");
+  }
+  for (const Retired& copy : retired_) in_use += copy.bytes;
   for (const auto& [id, cached] : entries_) {
     if (old != entries_.end() && id == old->first) continue;
     if (cached.forecast.use_count() == 1) {
@@ -172,6 +245,7 @@ core::Result<CacheGetResult> ForecastCache::Admit(std::shared_ptr<const CachedFo
   CacheGetResult result;
   result.loaded_now = true;
   if (old != entries_.end()) {
+    if (old_held) retired_.push_back({old->second.forecast, old->second.forecast->bytes});
     bytes_used_ -= old_bytes;
     entries_.erase(old);
   }
@@ -189,7 +263,7 @@ core::Result<CacheGetResult> ForecastCache::Admit(std::shared_ptr<const CachedFo
   bytes_used_ += loaded->bytes;
   result.forecast = loaded;
   const std::string id = loaded->id;
-  entries_.insert_or_assign(id, Entry{std::move(loaded), ++tick_});
+  entries_.insert_or_assign(id, Entry{std::move(loaded), ++tick_, std::nullopt});
   return result;
 }
 
@@ -198,6 +272,22 @@ std::shared_ptr<const CachedForecast> ForecastCache::Find(std::string_view id) {
   const auto it = entries_.find(id);
   if (it == entries_.end()) return nullptr;
   it->second.last_used = ++tick_;
+  return it->second.forecast;
+}
+
+std::shared_ptr<const CachedForecast> ForecastCache::FindCurrent(std::string_view id, bool touch) {
+  std::filesystem::path path;
+  {
+    const std::lock_guard lock(mutex_);
+    const auto it = entries_.find(id);
+    if (it == entries_.end()) return nullptr;
+    path = it->second.forecast->path;
+  }
+  const std::optional<core::FileIdentity> now = core::IdentifyFile(path.string());
+  const std::lock_guard lock(mutex_);
+  const auto it = entries_.find(id);
+  if (it == entries_.end() || !Servable(it->second, now)) return nullptr;
+  if (touch) it->second.last_used = ++tick_;
   return it->second.forecast;
 }
 
@@ -220,6 +310,7 @@ std::vector<std::shared_ptr<const CachedForecast>> ForecastCache::Loaded() const
 
 std::size_t ForecastCache::bytes_used() const {
   const std::lock_guard lock(mutex_);
+  ReleaseRetired();
   return bytes_used_;
 }
 

@@ -1,5 +1,6 @@
 #include "core/forecast/load_forecast.h"
 
+#include <optional>
 #include <type_traits>
 #include <utility>
 
@@ -13,16 +14,27 @@ namespace zermelo::core {
 namespace {
 
 // The regular reader first; the curvilinear one when the file says it is curvilinear.
-template <typename ReadRegular, typename ReadCurvilinear>
+// `finish` completes the data (either kind) before it becomes immutable.
+template <typename ReadRegular, typename ReadCurvilinear, typename Finish>
 Result<ForecastGrid> LoadEither(const ReadRegular& read_regular,
-                                const ReadCurvilinear& read_curvilinear) {
+                                const ReadCurvilinear& read_curvilinear, const Finish& finish) {
   Result<ForecastData> regular = read_regular();
   if (regular.ok()) {
+    finish(*regular);
     return ForecastGrid(std::make_shared<const ForecastData>(std::move(regular).value()));
   }
   if (regular.status().code() != StatusCode::kFailedPrecondition) return regular.status();
   ASSIGN_OR_RETURN(CurvilinearForecastData curvilinear, read_curvilinear());
+  finish(curvilinear);
   return ForecastGrid(std::make_shared<const CurvilinearForecastData>(std::move(curvilinear)));
+}
+
+Result<ForecastGrid> LoadAndFinish(const std::string& name, std::string_view bytes,
+                                   const ReadOptions& options,
+                                   const std::optional<FileIdentity>& identity) {
+  return LoadEither([&] { return ReadForecastFromMemory(name, bytes, options); },
+                    [&] { return ReadCurvilinearForecastFromMemory(name, bytes, options); },
+                    [&](auto& data) { data.file = identity; });
 }
 
 }  // namespace
@@ -34,13 +46,12 @@ Result<ForecastGrid> LoadForecast(const std::string& path, const ReadOptions& op
   const std::string& name = options.source_name.empty() ? path : options.source_name;
   ASSIGN_OR_RETURN(FileBytes bytes,
                    ReadGuarded(name, [&] { return ReadFileBytes(path, name, options.max_bytes); }));
-  return LoadForecastFromMemory(name, bytes.view(), options);
+  return LoadAndFinish(name, bytes.view(), options, bytes.identity());
 }
 
 Result<ForecastGrid> LoadForecastFromMemory(const std::string& name, std::string_view bytes,
                                             const ReadOptions& options) {
-  return LoadEither([&] { return ReadForecastFromMemory(name, bytes, options); },
-                    [&] { return ReadCurvilinearForecastFromMemory(name, bytes, options); });
+  return LoadAndFinish(name, bytes, options, std::nullopt);
 }
 
 Result<ForecastGrid> AverageOverDiveBand(const ForecastGrid& grid, const DiveProfile& profile) {
