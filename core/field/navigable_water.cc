@@ -2,13 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <iterator>
 #include <limits>
 #include <utility>
 
+#include <boost/geometry/algorithms/disjoint.hpp>
+#include <boost/geometry/algorithms/intersects.hpp>
+#include <boost/geometry/geometries/box.hpp>
 #include <boost/geometry/geometries/point.hpp>
 #include <boost/geometry/index/rtree.hpp>
-#include <boost/geometry/strategies/strategies.hpp>
 
 #include "core/common/format.h"
 
@@ -48,7 +51,7 @@ std::string Metres(double m) {
 }
 // A bound, written out in full ("500000 m", not "5e+05 m").
 std::string Bound(double m) {
-  return std::to_string(static_cast<long long>(m)) + " m";
+  return std::to_string(static_cast<std::int64_t>(m)) + " m";
 }
 
 }  // namespace
@@ -153,17 +156,25 @@ Result<NavigableWater> NavigableWater::BuildFrom(const Data& data, const Gridded
   out.coast_m_.assign(n, std::numeric_limits<float>::infinity());
   if (land.empty()) return out;
   const bgi::rtree<Point, bgi::quadratic<16>> tree(land.begin(), land.end());
-  std::vector<Point> nearest;
+  // The land nodes in the square of the margin round each node; none there: at least the margin
+  // away (its distance stays infinite, never shown: only a refused node's is).
+  std::vector<Point> near;
+  const double margin = limits.coast_margin_m;
   for (std::size_t wy = 0; wy < w.n_y; ++wy) {
     for (std::size_t wx = 0; wx < w.n_x; ++wx) {
       const std::size_t node = wy * w.n_x + wx;
       if (std::isnan(out.floor_m_[node])) continue;  // land
       const Vec2 p = frame.ToLocal(NodeLonLat(data, w.x0 + wx, w.y0 + wy));
-      nearest.clear();
-      tree.query(bgi::nearest(Point(p.x(), p.y()), 1), std::back_inserter(nearest));
-      const double d = std::hypot(bg::get<0>(nearest[0]) - p.x(), bg::get<1>(nearest[0]) - p.y());
+      near.clear();
+      const bg::model::box<Point> square(Point(p.x() - margin, p.y() - margin),
+                                         Point(p.x() + margin, p.y() + margin));
+      tree.query(bgi::intersects(square), std::back_inserter(near));
+      double d = std::numeric_limits<double>::infinity();
+      for (const Point& l : near) {
+        d = std::min(d, std::hypot(bg::get<0>(l) - p.x(), bg::get<1>(l) - p.y()));
+      }
       out.coast_m_[node] = static_cast<float>(d);
-      if (d < limits.coast_margin_m) out.blocked_[node] = 1;
+      if (d < margin) out.blocked_[node] = 1;
     }
   }
   return out;

@@ -6,6 +6,7 @@
 // deepest water level 5 m, across the grid; an island) and on the real files: the French coast
 // (floor from its 22 levels), Nordic and Arctic20 (ROMS h, sea_floor_depth_below_sea_level, read
 // here with netCDF-C itself).
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <filesystem>
@@ -121,8 +122,9 @@ NodeCheck CheckLegs(const MissionResult& result, const ForecastData& data, bool 
       const std::optional<std::size_t> i = NearestIndex(data.lon_deg, p.x());
       const std::optional<std::size_t> j = NearestIndex(data.lat_deg, p.y());
       ++check.samples;
-      if (!land.empty())
+      if (!land.empty()) {
         check.nearest_land_sample_m = std::min(check.nearest_land_sample_m, to_land(p.x(), p.y()));
+      }
       if (!i || !j) continue;
       check.shallowest_m = std::min(check.shallowest_m, TestFloor(data, *j, *i));
       if (!land.empty()) {
@@ -365,8 +367,8 @@ std::vector<double> ReadWithNetcdf(const std::string& path, const char* name) {
   int varid = 0;
   EXPECT_EQ(nc_open(path.c_str(), NC_NOWRITE, &ncid), NC_NOERR);
   EXPECT_EQ(nc_inq_varid(ncid, name, &varid), NC_NOERR);
-  int dims[2] = {0, 0};
-  EXPECT_EQ(nc_inq_vardimid(ncid, varid, dims), NC_NOERR);
+  std::array<int, 2> dims{};
+  EXPECT_EQ(nc_inq_vardimid(ncid, varid, dims.data()), NC_NOERR);
   std::size_t ny = 0;
   std::size_t nx = 0;
   nc_inq_dimlen(ncid, dims[0], &ny);
