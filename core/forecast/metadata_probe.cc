@@ -197,8 +197,10 @@ Status RunProbe(const char* mode, const std::string& argument, int input, const 
   for (int i = 0; i < 4; ++i) report.Read(std::chrono::milliseconds(0));  // the last line
   if (WIFEXITED(status)) {
     const int code = WEXITSTATUS(status);
-    if (code == kProbeWalked || code == kProbeOpenFailed || code == kProbeCallFailed) {
-      return OkStatus();
+    if (code == kProbeWalked || code == kProbeOpenFailed) return OkStatus();
+    if (code == kProbeCallFailed) {  // not asked again in the process: metadata_walk.h says why
+      return InvalidArgument(name + ": netCDF-C cannot read its netCDF-4 metadata (" +
+                             report.Line() + "); not loaded");
     }
     if (code == kProbeUsage) {
       return Internal(name + ": the check of its netCDF-4 metadata failed: " + report.Line());

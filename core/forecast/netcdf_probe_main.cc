@@ -86,6 +86,9 @@ int main(int argc, char** argv) {
   int ncid = -1;
   const int rc = mode == "--file" ? nc_open(argv[2], NC_NOWRITE, &ncid) : OpenStdin(argv[2], &ncid);
   if (rc != NC_NOERR) Finish(kProbeOpenFailed, std::string("open: ") + nc_strerror(rc));
-  const int walked = zermelo::core::WalkMetadata(ncid);
-  Finish(walked, walked == zermelo::core::kProbeWalked ? "walked" : "an inquiry failed");
+  int nc_status = NC_NOERR;
+  const int walked = zermelo::core::WalkMetadata(ncid, &nc_status);
+  if (walked == zermelo::core::kProbeWalked) Finish(walked, "walked");
+  Finish(walked, nc_status != NC_NOERR ? std::string(nc_strerror(nc_status))
+                                       : std::string("an inquiry gave inconsistent counts"));
 }

@@ -70,6 +70,28 @@ TEST(MetadataProbeTest, AFileOnWhichHdf5CrashesIsRefusedNamingIt) {
   EXPECT_TRUE(good.ok()) << good.status().ToString();
 }
 
+// A third finding (netcdf_forecast, 23 917 bytes): HDF5 fails cleanly reading a variable's
+// dimension scales in the probe's walk, but the reader's attribute lookup asked again in the
+// process, and the second read sent H5HG_read into a memcpy of garbage length (ASan:
+// memcpy-param-overlap). A failed inquiry in the walk now refuses the file, by path and by bytes.
+TEST(MetadataProbeTest, AFileWhoseMetadataHdf5CannotReadIsNotAskedAgain) {
+  const std::string path = test_paths::TestCdlDir() + "/hdf5_attribute_after_failed_scales.nc";
+  const std::string refused =
+      "failing.nc: netCDF-C cannot read its netCDF-4 metadata (NetCDF: HDF error)";
+  ReadOptions options;
+  options.source_name = "failing.nc";
+  const Result<ForecastGrid> loaded = LoadForecast(path, options);
+  ASSERT_FALSE(loaded.ok());
+  EXPECT_EQ(loaded.status().code(), StatusCode::kInvalidArgument);
+  EXPECT_THAT(loaded.status().message(), StartsWith(refused));
+  const Result<ForecastGrid> from_bytes = LoadForecastFromMemory("failing.nc", ReadFileBytes(path));
+  ASSERT_FALSE(from_bytes.ok());
+  EXPECT_THAT(from_bytes.status().message(), StartsWith(refused));
+  EXPECT_THAT(ProbeFileMetadata(path, "failing.nc").message(), StartsWith(refused));
+  const Result<ForecastGrid> good = LoadForecast(test_paths::TestNcDir() + "/forecast_packed4.nc");
+  EXPECT_TRUE(good.ok()) << good.status().ToString();
+}
+
 // A good netCDF-4 file passes the probe and loads; bytes that are not netCDF still get the
 // reader's own error (the probe's failed open is left to it).
 TEST(MetadataProbeTest, GoodFilesAndNonNetcdfBytesAreUnchanged) {
