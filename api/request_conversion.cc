@@ -12,6 +12,7 @@
 #include "core/common/format.h"
 #include "core/common/safe_text.h"
 #include "core/cost/edge_cost.h"
+#include "core/mission/mission_defaults.h"
 #include "core/zones/keep_out_geojson.h"
 
 namespace zermelo::api {
@@ -227,11 +228,9 @@ Status ApplyPlanner(const v1::MissionRequest& r, bool analytic, core::MissionReq
     return InvalidArgument("corridor_width_m: must be >= 0 (got " +
                            core::FormatNumber(r.corridor_width_m()) + ")");
   }
-  constexpr double kDefaultGridM = 2000.0;
-  constexpr double kDefaultAnalyticGrid = 0.4;  // DESIGN.md's jet benchmark
   m.grid_spacing = r.grid_spacing_m() > 0.0 ? r.grid_spacing_m()
-                   : analytic               ? kDefaultAnalyticGrid
-                                            : kDefaultGridM;
+                   : analytic               ? core::kAnalyticDefaults.grid_spacing
+                                            : core::kForecastDefaults.grid_spacing;
   m.sectors = r.sectors() == 0 ? 3 : r.sectors();
   m.search.method = ToMethod(r.method());
   if (r.tolerance() > 0.0) m.tolerance = r.tolerance();

@@ -9,6 +9,7 @@
 #include <tuple>
 #include <utility>
 
+#include "core/mission/mission_defaults.h"
 #include "mission_cli/position_text.h"
 #include "mission_cli/time_text.h"
 #include "mission_cli/usage_error.h"
@@ -17,6 +18,17 @@ namespace zermelo::mission_cli {
 namespace {
 
 namespace v1 = zermelo::v1;
+
+const core::MissionDefaults& Defaults(FieldKind kind) {
+  return kind == FieldKind::kAnalytic ? core::kAnalyticDefaults : core::kForecastDefaults;
+}
+
+// A default as the help shows it: 0.3, 2000.
+std::string Shown(double value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
 
 v1::SpaceScheme SpaceSchemeFor(const std::string& flag, const std::string& name) {
   if (name == "nearest") return v1::SPACE_SCHEME_NEAREST;
@@ -189,7 +201,9 @@ void AddPlanFlags(CLI::App* command, PlanFlags* flags) {
       ->type_name("TIME");
   command
       ->add_option("--speed", flags->speed,
-                   "glider speed through the water, m/s (default 0.3; analytic fields 0.5)")
+                   "glider speed through the water, m/s (default " +
+                       Shown(core::kForecastDefaults.speed) + "; analytic fields " +
+                       Shown(core::kAnalyticDefaults.speed) + ")")
       ->type_name("FLOAT (m/s)");
   command
       ->add_option("--dive-to", flags->dive_to,
@@ -204,7 +218,9 @@ void AddPlanFlags(CLI::App* command, PlanFlags* flags) {
       ->type_name("FLOAT (m)");
   command
       ->add_option("--grid-m", flags->grid,
-                   "spacing of the planning grid, m (default 2000; analytic fields 0.4)")
+                   "spacing of the planning grid, m (default " +
+                       Shown(core::kForecastDefaults.grid_spacing) + "; analytic fields " +
+                       Shown(core::kAnalyticDefaults.grid_spacing) + ")")
       ->type_name("FLOAT (m)");
   command
       ->add_option("--sectors", flags->sectors,
@@ -428,7 +444,7 @@ v1::MissionRequest BuildMissionRequest(const PlanFlags& flags, FieldKind kind,
   }
   if (!flags.depart.empty()) *request.mutable_depart() = ParseTime("--depart", flags.depart, kind);
   if (flags.speed.empty()) {
-    request.set_speed_mps(kind == FieldKind::kAnalytic ? 0.5 : 0.3);
+    request.set_speed_mps(Defaults(kind).speed);
   } else {
     request.set_speed_mps(PositiveFlagNumber("--speed", flags.speed, "m/s through the water"));
   }
@@ -459,7 +475,7 @@ v1::MissionRequest BuildMissionRequest(const PlanFlags& flags, FieldKind kind,
   if (!flags.grid.empty()) {
     request.set_grid_spacing_m(PositiveFlagNumber("--grid-m", flags.grid, "m"));
   } else {
-    request.set_grid_spacing_m(kind == FieldKind::kAnalytic ? 0.4 : 2000.0);
+    request.set_grid_spacing_m(Defaults(kind).grid_spacing);
   }
   request.set_sectors(flags.sectors);
   if (!flags.tolerance.empty()) {

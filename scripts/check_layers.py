@@ -40,8 +40,9 @@ LAYERS = {
     # zermelo-plan: the client's flags and printing (its gRPC-free zermelo_cli_text) over api/.
     "plan": ["api", "client"],
     "server": ["api", "rpc", "core/compare"],
-    # The mission flags both CLIs take (flags -> zermelo.v1 messages): of core, DDMM positions only.
-    "mission_cli": ["proto", "core/formats/webb_ddmm.h"],
+    # The mission flags both CLIs take (flags -> zermelo.v1 messages): of core, DDMM positions and
+    # the mission defaults only.
+    "mission_cli": ["proto", "core/formats/webb_ddmm.h", "core/mission/mission_defaults.h"],
     # The CLI speaks to the server only: of core, just the three small libraries it links.
     "client": ["mission_cli", "rpc", "core/common/safe_text.h", "core/common/format.h"],
 }

@@ -40,6 +40,7 @@
 #include "core/forecast/load_forecast.h"
 #include "core/geo/local_frame.h"
 #include "core/graph/obstacles.h"
+#include "core/mission/mission_defaults.h"
 #include "core/plan/plan.h"
 #include "core/route/refinement.h"
 #include "core/search/search.h"
@@ -97,9 +98,9 @@ struct MissionRequest {
   std::vector<Vec2> goals;    // visited in order; at least one
   std::optional<double> depart_time;  // default: the field's first time (0 for analytic)
   std::optional<DepartureWindow> departure_window;  // instead of depart_time: find the best one
-  double speed = 0.3;               // through the water, m/s (field units for analytic)
-  std::optional<DiveProfile> dive;  // forecasts only; none: the glider flies at the surface
-  double grid_spacing = 2000.0;     // m (field units for analytic)
+  double speed = kForecastDefaults.speed;  // through the water, m/s (field units for analytic)
+  std::optional<DiveProfile> dive;         // forecasts only; none: the glider flies at the surface
+  double grid_spacing = kForecastDefaults.grid_spacing;  // m (field units for analytic)
   int sectors = 3;
   SearchOptions search;  // the method and its pruning
   // Relative tolerance of every edge's time integration, in [kMinRelativeTolerance, 0.1).
