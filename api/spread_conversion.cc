@@ -45,11 +45,13 @@ core::Result<std::optional<core::EtaSpreadOptions>> ToCoreEtaSpread(const v1::Et
   if (o.has_perturbation_time_s()) m.perturbation_time = o.perturbation_time_s().value();
   if (o.perturbation_modes() != 0) m.perturbation_modes = o.perturbation_modes();
   if (o.has_time_cap_factor()) out.time_cap_factor = o.time_cap_factor().value();
+  if (o.has_capture_radius_m()) out.capture_radius = o.capture_radius_m().value();
   if (core::Status s = out.Validate(); !s.ok()) {
     // core names its own fields; the proto spells two of them with their units.
     std::string message = s.message();
     if (message.rfind("perturbation_length:", 0) == 0) message.insert(19, "_m");
     if (message.rfind("perturbation_time:", 0) == 0) message.insert(17, "_s");
+    if (message.rfind("capture_radius:", 0) == 0) message.insert(14, "_m");
     return core::InvalidArgument("eta_spread." + message);
   }
   return std::optional<core::EtaSpreadOptions>(out);

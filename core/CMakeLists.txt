@@ -87,6 +87,7 @@ add_library(zermelo_core
   spread/arrival_summary.cc
   spread/error_model.cc
   spread/eta_spread.cc
+  spread/homing.cc
   spread/member_errors.cc
   spread/perturbed_field.cc
   spread/random_modes.cc

@@ -23,6 +23,7 @@ add_executable(core_test
   core/edge_cost_creep_test.cc
   core/edge_cost_test.cc
   core/eta_spread_test.cc
+  core/homing_test.cc
   core/export_csv_test.cc
   core/export_geojson_test.cc
   core/export_gpx_test.cc

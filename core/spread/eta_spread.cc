@@ -6,6 +6,7 @@
 
 #include "core/common/format.h"
 #include "core/common/status_macros.h"
+#include "core/spread/homing.h"
 #include "core/spread/member_errors.h"
 #include "core/spread/perturbed_field.h"
 
@@ -15,8 +16,11 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // One member's arrival at route.back(), or +inf when it cannot fly the route.
+// Each leg is held as planned (EdgeCost, so a member with no error is the plan exactly); when it
+// cannot be held the member homes on the leg's waypoint from the leg's start (the same line-holding
+// heading while it can hold the line, core/spread/homing.h) and flies on from where it is captured.
 double FlyMember(const std::vector<Vec2>& route, double depart_time, double time_cap,
-                 const FlightContext& context, const MemberErrors& errors) {
+                 double capture_radius, const FlightContext& context, const MemberErrors& errors) {
   const double speed = context.cost.speed * errors.speed_factor;
   if (!(speed > 0.0)) return kInf;  // a normal speed error below -100 %
   const PerturbedField field(*context.field, errors);
@@ -24,12 +28,20 @@ double FlyMember(const std::vector<Vec2>& route, double depart_time, double time
   member.field = &field;
   member.cost.speed = speed;
   LegFlyer flyer(member);
+  const HomingProblem homing{&field, context.obstacles, speed, context.depth_m, capture_radius};
   double t = depart_time;
+  Vec2 at = route[0];
   for (std::size_t i = 0; i + 1 < route.size(); ++i) {
-    const std::optional<double> leg =
-        flyer.FlyLeg(route[i], route[i + 1], t, time_cap - (t - depart_time));
-    if (!leg) return kInf;
-    t += *leg;
+    const double left = time_cap - (t - depart_time);
+    if (const std::optional<double> leg = flyer.FlyLeg(at, route[i + 1], t, left)) {
+      t += *leg;
+      at = route[i + 1];
+      continue;
+    }
+    const HomingResult homed = Home(homing, at, route[i + 1], t, left);
+    if (homed.outcome != HomingOutcome::kCaptured) return kInf;
+    t = homed.time;
+    at = homed.position;
   }
   return t;
 }
@@ -43,6 +55,10 @@ Status EtaSpreadOptions::Validate() const {
   if (!std::isfinite(time_cap_factor) || !(time_cap_factor > 1.0)) {
     return InvalidArgument("time_cap_factor: must be finite and > 1 (got " +
                            FormatNumber(time_cap_factor) + ")");
+  }
+  if (!std::isfinite(capture_radius) || !(capture_radius > 0.0)) {
+    return InvalidArgument("capture_radius: must be finite and > 0 (got " +
+                           FormatNumber(capture_radius) + ")");
   }
   return model.Validate();
 }
@@ -75,7 +91,7 @@ Result<EtaSpread> FlyEtaSpread(const std::vector<Vec2>& route, double depart_tim
     if (stop.ShouldStop()) return false;
     const MemberErrors errors = DrawMemberErrors(options.model, options.seed, i);
     out.member_arrivals[static_cast<std::size_t>(i)] =
-        FlyMember(route, depart_time, time_cap, context, errors);
+        FlyMember(route, depart_time, time_cap, options.capture_radius, context, errors);
     return true;
   });
   std::vector<double> finished;

@@ -4,14 +4,16 @@
 // timed by EdgeCost exactly as the plan's legs are, core/route/leg_flight.h) through their own
 // ocean under the error model of core/spread/error_model.h.
 //
-// A member cannot fly the route when a leg cannot be held (the current wins), when it leaves the
-// forecast (arrives after the end of its span), or when it takes longer than time_cap_factor times
-// the plan's travel time. Members run in parallel on the caller's pool (and the calling thread);
-// each draws from its own stream seeded by (seed, member index), so the result depends on the
-// seed alone, not on the pool's size or the order the members finish. A StopCondition that fires
-// ends the spread after the members already running: the result says how many finished and why
-// it stopped, and summarises those (a spread of the first members, not a biased subset: members
-// are started in index order).
+// Where a member cannot hold a leg (the current across it is too strong) it homes on the leg's
+// waypoint as a Slocum does (core/spread/homing.h): it steers for the waypoint from wherever it is
+// pushed, until within capture_radius, and flies the next leg from there. A member cannot fly the
+// route when it leaves the forecast (its domain, or the end of its span), hits land or an
+// obstacle, or takes longer than time_cap_factor times the plan's travel time. Members run in
+// parallel on the caller's pool (and the calling thread); each draws from its own stream seeded by
+// (seed, member index), so the result depends on the seed alone, not on the pool's size or the
+// order the members finish. A StopCondition that fires ends the spread after the members already
+// running: the result says how many finished and why it stopped, and summarises those (a spread of
+// the first members, not a biased subset: members are started in index order).
 #pragma once
 
 #include <cstdint>
@@ -35,8 +37,12 @@ struct EtaSpreadOptions {
   EtaErrorModel model;
   // A member taking longer than this times the plan's travel time cannot fly the route: > 1.
   double time_cap_factor = 3.0;
+  // A homing member has reached its waypoint within this distance (planar units: metres for
+  // forecasts; 100 m is the Slocum goto file's default): > 0.
+  double capture_radius = 100.0;
 
-  // INVALID_ARGUMENT naming the field (members, time_cap_factor, or the model's field).
+  // INVALID_ARGUMENT naming the field (members, time_cap_factor, capture_radius, or the
+  // model's field).
   Status Validate() const;
 };
 
