@@ -78,7 +78,7 @@ double FineStepArrival(const CurrentField& field, const Vec2& from, const Vec2& 
     }
     return Vec2(u + w);
   };
-  constexpr double dt = 1.0;
+  const double dt = 1.0;
   Vec2 p = from;
   double t = 0.0;
   while ((to - p).norm() > radius && t < 10.0 * kStill) {
