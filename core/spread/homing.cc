@@ -13,6 +13,12 @@ namespace {
 // capture is found to a small fraction of the radius, and still number only hundreds per leg.
 constexpr double kMaxStepFraction = 0.01;
 
+// The largest crab off the waypoint's bearing, sin(60 degrees): beyond it the glider makes less
+// than half its speed toward the waypoint. The limit keeps the steering continuous in the current
+// (a law that switches from holding, nearly across the line, to straight at the waypoint jumps, and
+// an integration of a jump slides on it with a result that depends on the step).
+constexpr double kMaxCrabSin = 0.8660254037844386;
+
 // Where on the segment a -> b (at fraction f in [0, 1]) it first comes within r of c, or -1.
 double FirstWithin(const Vec2& a, const Vec2& b, const Vec2& c, double r) {
   const Vec2 d = b - a;
@@ -52,12 +58,9 @@ Vec2 HomingHeading(const Vec2& p, const Vec2& waypoint, const Vec2& w, double sp
   if (dist == 0.0) return Vec2::Zero();
   const Vec2 e = r / dist;
   const Vec2 n(-e.y(), e.x());
-  const double cross = w.dot(n);
-  if (std::abs(cross) < speed) {
-    const double along = std::sqrt(speed * speed - cross * cross);
-    if (along + w.dot(e) > 0.0) return along * e - cross * n;  // holds the line p -> waypoint
-  }
-  return speed * e;
+  // The crab that cancels the current across the line, limited to kMaxCrabSin.
+  const double s = std::clamp(w.dot(n) / speed, -kMaxCrabSin, kMaxCrabSin);
+  return speed * (std::sqrt(1.0 - s * s) * e - s * n);
 }
 
 HomingResult Home(const HomingProblem& problem, const Vec2& from, const Vec2& waypoint, double t0,

@@ -1,7 +1,8 @@
 // Homing: how a glider that cannot hold its planned leg still reaches the waypoint, as a Slocum
 // does (it steers to its next waypoint, not along the line). At each moment it takes the
-// track-holding (Zermelo) heading on the line from where it is to the waypoint when it can hold
-// that line and make headway along it, else it heads straight at the waypoint at full speed. Its
+// track-holding (Zermelo) heading on the line from where it is to the waypoint when that needs a
+// crab of at most 60 degrees; where the current across the line is stronger it holds that largest
+// crab and is set off the line, steering back as the bearing from its new position turns. Its
 // position is integrated through the field until it is within capture_radius of the waypoint.
 //
 // It cannot reach the waypoint when it runs past max_time, leaves the field's Domain() or Span(),
@@ -39,8 +40,8 @@ HomingResult Home(const HomingProblem& problem, const Vec2& from, const Vec2& wa
                   double max_time);
 
 // The heading velocity through the water (speed `speed`) from p toward `waypoint` in current w:
-// the line-holding heading when the cross-line component of w is below speed and the ground speed
-// along the line is positive, else straight at the waypoint.
+// the crab into the current's component across the line that cancels it, limited to 60 degrees off
+// the bearing (continuous in w and p, away from the waypoint itself).
 Vec2 HomingHeading(const Vec2& p, const Vec2& waypoint, const Vec2& w, double speed);
 
 }  // namespace zermelo::core

@@ -4,6 +4,7 @@
 // members on any pool, and a bad capture radius.
 #include "core/spread/homing.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -71,11 +72,8 @@ double FineStepArrival(const CurrentField& field, const Vec2& from, const Vec2& 
     const Vec2 w = field.Velocity(p, 0.0, 0.0);
     const Vec2 e = (to - p).normalized();
     const double cross = e.x() * w.y() - e.y() * w.x();
-    Vec2 u = kSpeed * e;
-    if (std::abs(cross) < kSpeed) {
-      const double along = std::sqrt(kSpeed * kSpeed - cross * cross);
-      if (along + w.dot(e) > 0.0) u = along * e - cross * Vec2(-e.y(), e.x());
-    }
+    const double crab = std::clamp(cross / kSpeed, -std::sqrt(0.75), std::sqrt(0.75));
+    const Vec2 u = kSpeed * (std::sqrt(1.0 - crab * crab) * e - crab * Vec2(-e.y(), e.x()));
     return Vec2(u + w);
   };
   const double dt = 1.0;
@@ -88,11 +86,9 @@ double FineStepArrival(const CurrentField& field, const Vec2& from, const Vec2& 
   return t;
 }
 
-// KNOWN FAILURE, disabled: the adaptive RK4 arrives 287341 s (1 % steps) and 300668 s (0.1 %)
-// against the 1 s fine steps' 316482 s. The steering law jumps (holding heading ~V across the line
-// at |cross| -> V, straight at the waypoint beyond), so at the band's edge the flight slides on
-// the switch and its result depends on the step. Needs a step control that finds the switch.
-TEST(HomingTest, DISABLED_ABandTooStrongToHoldIsHomedThrough) {
+// RK4 steps of 1 % and 0.1 % of the leg arrive at 322814.4 s and 322814.2 s, the 1 s midpoint steps
+// at 322815 s: the continuous steering makes the arrival independent of the step.
+TEST(HomingTest, ABandTooStrongToHoldIsHomedThrough) {
   const CrossBand band;
   FlightContext context;
   context.field = &band;
