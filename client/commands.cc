@@ -42,16 +42,7 @@ constexpr double kListTimeoutS = 30.0;
 constexpr int kListPageSize = 1000;  // the server's largest page
 constexpr double kHealthTimeoutS = 10.0;
 
-constexpr const char* kFooter = R"(Exit codes:
-  0  success (health: SERVING)
-  1  anything else (INTERNAL, UNKNOWN, a file that cannot be written)
-  2  bad input: a flag error, INVALID_ARGUMENT, OUT_OF_RANGE, NOT_FOUND, FAILED_PRECONDITION
-  3  server unavailable (UNAVAILABLE, cannot connect)
-  4  no feasible route (the plan is UNREACHABLE); health: not serving
-  5  refused or stopped: RESOURCE_EXHAUSTED (busy, retry), DEADLINE_EXCEEDED, CANCELLED,
-     UNAUTHENTICATED, PERMISSION_DENIED
-  6  approximate: the deadline fired during smoothing, refinement or the departure search; the
-     plan shown and the files written are the route found until then (flyable, every goal))";
+constexpr const char* kFooter = mission_cli::kExitCodesHelp;  // both CLIs end --help with it
 
 // A call that ended with a non-OK status.
 class RpcFailure : public std::runtime_error {

@@ -2,6 +2,7 @@
 # zermelo.v1 messages they become, shared by `zermelo` and zermelo-plan. Protobuf messages and
 # CLI11 only: no gRPC, and of core just the DDMM reader (its own small library).
 add_library(zermelo_mission_cli STATIC
+  exit_codes.cc
   mission_flags.cc
   position_text.cc
   spread_flags.cc

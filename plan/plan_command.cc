@@ -30,16 +30,6 @@ namespace {
 namespace v1 = zermelo::v1;
 using mission_cli::FieldKind;
 
-// plan/exit_codes.h's codes, as --help lists them for scripts.
-constexpr const char* kExitCodesFooter = R"(Exit codes:
-  0  reached: every stage asked for ran to its end
-  1  internal error
-  2  bad arguments (one line on stderr naming the flag or the mission's field)
-  3  unreachable: no route (the plan is printed without waypoints, with the reason)
-  4  stopped by --timeout before any route was found
-  6  approximate: --timeout fired during smoothing, refinement or the departure search; the
-     route found until then is printed and written (flyable, reaching every goal))";
-
 struct CommandLine {
   client::CommonFlags common;  // --output, --json, --quiet (the client's)
   mission_cli::PlanFlags plan;
@@ -103,7 +93,7 @@ class ProgressReport {
 int Finish(const CommandLine& cli, const v1::PlanResult& plan_result,
            const google::protobuf::Message& whole, const std::string& text, const Io& io) {
   std::vector<std::string> written;
-  const ExitCode code = ExitCodeFor(plan_result.outcome());
+  const int code = Code(ExitCodeFor(plan_result.outcome()));
   // An approximate plan is flyable: its files are written as a reached one's are.
   if (code == kExitReached || code == kExitApproximate) {
     written = client::WriteExports(plan_result, cli.plan.outputs, io.out);
@@ -167,7 +157,7 @@ int Run(const CommandLine& cli, const Io& io) {
   bar.Finish();
   if (!result.ok()) {
     PrintError(io.err, result.status().message());
-    return ExitCodeFor(result.status());
+    return Code(ExitCodeFor(result.status()));
   }
   if (!departure) return Finish(cli, *result, *result, client::FormatPlanResult(*result), io);
   *departure_result.mutable_plan() = *std::move(result);
@@ -177,7 +167,7 @@ int Run(const CommandLine& cli, const Io& io) {
 
 // The app with zermelo-plan's flags, writing into `cli`.
 void AddFlags(CLI::App& app, CommandLine& cli) {
-  app.footer(kExitCodesFooter);
+  app.footer(mission_cli::kExitCodesHelp);
   app.set_version_flag("--version", "zermelo-plan " ZERMELO_VERSION);
   mission_cli::AddPlanFlags(&app, &cli.plan);
   mission_cli::AddDepartureFlags(&app, &cli.departure, mission_cli::WindowFlag::kOptional);

@@ -219,7 +219,7 @@ TEST(PlanCommandTest, AnApproximatePlanSaysSoAndKeepsItsRoute) {
       request, *jet, nullptr, core::StopCondition(source.get_token()), stop_at_refining);
   ASSERT_TRUE(result.ok()) << result.status().message();
   EXPECT_EQ(result->outcome(), v1::OUTCOME_APPROXIMATE);
-  EXPECT_EQ(ExitCodeFor(result->outcome()), kExitApproximate);
+  EXPECT_EQ(Code(ExitCodeFor(result->outcome())), kExitApproximate);
   EXPECT_EQ(result->plan().stats().termination(), v1::TERMINATION_CANCELLED);
   EXPECT_EQ(result->plan().stats().termination_stage(), v1::STAGE_REFINING);
   ASSERT_GE(result->plan().waypoints_size(), 2);
@@ -230,15 +230,18 @@ TEST(PlanCommandTest, AnApproximatePlanSaysSoAndKeepsItsRoute) {
 }
 
 TEST(PlanCommandTest, ExitCodesMapOutcomesAndErrors) {
-  EXPECT_EQ(ExitCodeFor(v1::OUTCOME_REACHED), 0);
-  EXPECT_EQ(ExitCodeFor(v1::OUTCOME_UNREACHABLE), 3);
-  EXPECT_EQ(ExitCodeFor(v1::OUTCOME_APPROXIMATE), 6);
-  EXPECT_EQ(ExitCodeFor(v1::OUTCOME_UNSPECIFIED), 1);
-  EXPECT_EQ(ExitCodeFor(core::Status(core::StatusCode::kDeadlineExceeded, "x")), 4);
-  EXPECT_EQ(ExitCodeFor(core::Status(core::StatusCode::kCancelled, "x")), 4);
-  EXPECT_EQ(ExitCodeFor(core::InvalidArgument("x")), 2);
-  EXPECT_EQ(ExitCodeFor(core::OutOfRange("x")), 2);
-  EXPECT_EQ(ExitCodeFor(core::Internal("x")), 1);
+  // The numbers of `zermelo`'s table (mission_cli/exit_codes.h): one language for scripts.
+  EXPECT_EQ(Code(ExitCodeFor(v1::OUTCOME_REACHED)), 0);
+  EXPECT_EQ(Code(ExitCodeFor(v1::OUTCOME_UNREACHABLE)), 4);
+  EXPECT_EQ(Code(ExitCodeFor(v1::OUTCOME_APPROXIMATE)), 6);
+  EXPECT_EQ(Code(ExitCodeFor(v1::OUTCOME_UNSPECIFIED)), 1);
+  EXPECT_EQ(Code(ExitCodeFor(core::Status(core::StatusCode::kDeadlineExceeded, "x"))), 5);
+  EXPECT_EQ(Code(ExitCodeFor(core::Status(core::StatusCode::kCancelled, "x"))), 5);
+  EXPECT_EQ(Code(ExitCodeFor(core::ResourceExhausted("x"))), 5);
+  EXPECT_EQ(Code(ExitCodeFor(core::InvalidArgument("x"))), 2);
+  EXPECT_EQ(Code(ExitCodeFor(core::OutOfRange("x"))), 2);
+  EXPECT_EQ(Code(ExitCodeFor(core::FailedPrecondition("x"))), 2);
+  EXPECT_EQ(Code(ExitCodeFor(core::Internal("x"))), 1);
 }
 
 // Each bad input: exit 2, nothing on stdout, one line on stderr naming the flag (or, for what only
