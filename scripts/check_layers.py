@@ -48,7 +48,7 @@ LAYERS = {
 # Folders whose sources are checked (tests/, fuzz/ and the benchmarks may include any layer).
 CHECKED_TOP = ["core", "api", "mission_cli", "plan", "server", "client", "rpc"]
 # Include prefixes of generated code, and the layer they belong to.
-GENERATED = {"zermelo/": "proto", "grpc/": "proto"}
+GENERATED = {"zermelo/": "proto", "grpc/": "proto", "google/rpc/": "proto"}
 
 INCLUDE = re.compile(r'^\s*#\s*include\s*"([^"]+)"')
 

@@ -18,6 +18,7 @@ packages=(
   libeigen3-dev libspdlog-dev libfmt-dev libcli11-dev nlohmann-json3-dev libboost-dev
   libnetcdf-dev libhdf5-dev libgeographiclib-dev libproj-dev proj-data libssl-dev
   libgrpc++-dev libprotobuf-dev protobuf-compiler protobuf-compiler-grpc
+  golang-github-gogo-googleapis-dev
   prometheus-cpp-dev
 )
 if [[ $build_only == 0 ]]; then
