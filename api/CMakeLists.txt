@@ -1,6 +1,7 @@
 # zermelo_api: the mission's proto <-> core conversions (request_conversion, result_conversion),
 # shared by the server and zermelo-plan. Protobuf messages and core only: never gRPC.
 add_library(zermelo_api STATIC
+  field_paths.cc
   request_conversion.cc
   result_conversion.cc
   spread_conversion.cc

@@ -4,6 +4,7 @@
 add_library(zermelo_server_lib STATIC
   auth.cc
   compare_forecasts.cc
+  error_details.cc
   connection_settings.cc
   forecast_cache.cc
   forecast_catalog.cc
@@ -29,7 +30,8 @@ add_library(zermelo::server ALIAS zermelo_server_lib)
 # OpenSSL (libssl-dev, which libgrpc-dev pulls in) reads the TLS files at start (tls_files.cc).
 find_package(OpenSSL REQUIRED)
 target_link_libraries(zermelo_server_lib
-  PUBLIC zermelo::api zermelo::core zermelo::proto gRPC::grpc++ CLI11::CLI11 spdlog::spdlog prometheus-cpp::core
+  PUBLIC zermelo::api zermelo::core zermelo::proto zermelo::rpc_status_proto gRPC::grpc++ CLI11::CLI11
+    spdlog::spdlog prometheus-cpp::core
   PRIVATE zermelo::rpc zermelo_version zermelo_warnings OpenSSL::Crypto prometheus-cpp::pull nlohmann_json::nlohmann_json)
 
 add_executable(zermelo-server main.cc)

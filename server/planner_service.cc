@@ -20,6 +20,7 @@
 #include "core/mission/mission_spread.h"
 #include "core/mission/sample_currents.h"
 #include "server/compare_forecasts.h"
+#include "server/error_details.h"
 #include "server/forecast_description.h"
 #include "server/forecast_pages.h"
 #include "server/log_format.h"
@@ -37,6 +38,7 @@ using Clock = std::chrono::steady_clock;
 
 struct PlannerService::CallInfo {
   const char* method = "";
+  const google::protobuf::Message* request = nullptr;  // where error details look fields up
   std::string request_id;
   std::string peer;
   Clock::time_point started;
@@ -116,10 +118,12 @@ void PostStage(StreamReactor<Event>* reactor, v1::Stage stage, Clock::time_point
 constexpr std::size_t kResultBytes = kMaxSendMessageBytes - 1024;
 
 grpc::Status Busy(const WorkQueue& queue) {
-  return {grpc::StatusCode::RESOURCE_EXHAUSTED,
-          "the server is busy: " + std::to_string(queue.running()) + " running and " +
-              std::to_string(queue.queued()) + " queued of " +
-              std::to_string(queue.threads() + queue.queue_capacity()) + " (retry later)"};
+  return WithErrorDetails(
+      {grpc::StatusCode::RESOURCE_EXHAUSTED,
+       "the server is busy: " + std::to_string(queue.running()) + " running and " +
+           std::to_string(queue.queued()) + " queued of " +
+           std::to_string(queue.threads() + queue.queue_capacity()) + " (retry later)"},
+      nullptr, kQueueFullReason);
 }
 
 double FirstTime(const ResolvedForecast& forecast) {
@@ -177,9 +181,11 @@ PlannerService::PlannerService(ServerConfig config, ForecastCatalog catalog, For
 }
 
 PlannerService::CallInfo PlannerService::StartCall(grpc::CallbackServerContext* context,
-                                                   const char* method) const {
+                                                   const char* method,
+                                                   const google::protobuf::Message* request) const {
   CallInfo call;
   call.method = method;
+  call.request = request;
   RequestId request_id = TakeRequestId(context->client_metadata());
   call.request_id = std::move(request_id.id);
   // Before any Finish: the id reaches the client with the status, so that its error message can
@@ -214,7 +220,7 @@ void PlannerService::CallDone(const CallInfo& call, const grpc::Status& status) 
 
 UnaryReactor* PlannerService::NewUnaryReactor(grpc::CallbackServerContext* context,
                                               const CallInfo& call) {
-  return new UnaryReactor(context,
+  return new UnaryReactor(context, call.request,
                           [this, call](const grpc::Status& status) { CallDone(call, status); });
 }
 
@@ -224,9 +230,10 @@ grpc::Status PlannerService::Admission() const {
 }
 
 grpc::ServerUnaryReactor* PlannerService::SubmitUnary(
-    grpc::CallbackServerContext* context, const char* method, const grpc::Status& refusal,
-    const ForecastNeed& need, std::function<grpc::Status(const Resolved&)> job) {
-  const CallInfo call = StartCall(context, method);
+    grpc::CallbackServerContext* context, const char* method,
+    const google::protobuf::Message* request, const grpc::Status& refusal, const ForecastNeed& need,
+    std::function<grpc::Status(const Resolved&)> job) {
+  const CallInfo call = StartCall(context, method, request);
   UnaryReactor* reactor = NewUnaryReactor(context, call);
   grpc::Status refused = Admission();
   if (!refused.ok()) metrics_->Refused(Refusal::kShuttingDown);
@@ -258,12 +265,12 @@ grpc::ServerUnaryReactor* PlannerService::SubmitUnary(
 
 template <typename Event>
 grpc::ServerWriteReactor<Event>* PlannerService::SubmitStream(
-    grpc::CallbackServerContext* context, const char* method, const grpc::Status& refusal,
-    const ForecastNeed& need,
+    grpc::CallbackServerContext* context, const char* method,
+    const google::protobuf::Message* request, const grpc::Status& refusal, const ForecastNeed& need,
     std::function<grpc::Status(StreamReactor<Event>*, const CallInfo&, const Resolved&)> job) {
-  const CallInfo call = StartCall(context, method);
+  const CallInfo call = StartCall(context, method, request);
   auto* reactor = new StreamReactor<Event>(
-      context, [this, call](const grpc::Status& status) { CallDone(call, status); });
+      context, request, [this, call](const grpc::Status& status) { CallDone(call, status); });
   grpc::Status refused = Admission();
   if (!refused.ok()) metrics_->Refused(Refusal::kShuttingDown);
   if (refused.ok()) refused = refusal;
@@ -291,12 +298,13 @@ grpc::ServerWriteReactor<Event>* PlannerService::SubmitStream(
 
 template <typename Event>
 grpc::ServerWriteReactor<Event>* PlannerService::SubmitStreamOverMany(
-    grpc::CallbackServerContext* context, const char* method, const grpc::Status& refusal,
+    grpc::CallbackServerContext* context, const char* method,
+    const google::protobuf::Message* request, const grpc::Status& refusal,
     std::vector<std::string> ids, const std::string& field,
     std::function<grpc::Status(StreamReactor<Event>*, const CallInfo&, const ResolvedList&)> job) {
-  const CallInfo call = StartCall(context, method);
+  const CallInfo call = StartCall(context, method, request);
   auto* reactor = new StreamReactor<Event>(
-      context, [this, call](const grpc::Status& status) { CallDone(call, status); });
+      context, request, [this, call](const grpc::Status& status) { CallDone(call, status); });
   grpc::Status refused = Admission();
   if (!refused.ok()) metrics_->Refused(Refusal::kShuttingDown);
   if (refused.ok()) refused = refusal;
@@ -443,7 +451,7 @@ std::map<std::string, v1::Forecast> PlannerService::AllForecasts() {
 grpc::ServerUnaryReactor* PlannerService::ListForecasts(grpc::CallbackServerContext* context,
                                                         const v1::ListForecastsRequest* request,
                                                         v1::ListForecastsResponse* response) {
-  const CallInfo call = StartCall(context, "ListForecasts");
+  const CallInfo call = StartCall(context, "ListForecasts", request);
   UnaryReactor* reactor = NewUnaryReactor(context, call);
   const core::Status page =
       FillForecastPage(AllForecasts(), request->page_size(), request->page_token(), response);
@@ -461,7 +469,7 @@ grpc::ServerUnaryReactor* PlannerService::ListForecasts(grpc::CallbackServerCont
 grpc::ServerUnaryReactor* PlannerService::GetForecast(grpc::CallbackServerContext* context,
                                                       const v1::GetForecastRequest* request,
                                                       v1::Forecast* response) {
-  const CallInfo call = StartCall(context, "GetForecast");
+  const CallInfo call = StartCall(context, "GetForecast", request);
   UnaryReactor* reactor = NewUnaryReactor(context, call);
   reactor->Complete(ToGrpcStatus([&]() -> core::Status {
     const std::string& id = request->id();
@@ -496,21 +504,21 @@ grpc::ServerUnaryReactor* PlannerService::GetForecast(grpc::CallbackServerContex
 grpc::ServerUnaryReactor* PlannerService::LoadForecast(grpc::CallbackServerContext* context,
                                                        const v1::LoadForecastRequest* request,
                                                        v1::LoadForecastResponse* response) {
-  return SubmitUnary(context, "LoadForecast", ToGrpcStatus(CheckForecastId(request->id(), "id")),
-                     {request->id(), "id", request->reload()},
-                     [response](const Resolved& forecast) {
-                       if (!forecast.ok()) return ToGrpcStatus(forecast.status());
-                       if (forecast->analytic()) {
-                         DescribeBuiltin(*forecast->builtin, response->mutable_forecast());
-                         return grpc::Status::OK;
-                       }
-                       DescribeLoaded(*forecast->gridded, response->mutable_forecast());
-                       if (forecast->loaded_now) {
-                         *response->mutable_load_time() = ToDuration(forecast->gridded->load_s);
-                       }
-                       for (const std::string& id : forecast->evicted) response->add_evicted(id);
-                       return grpc::Status::OK;
-                     });
+  return SubmitUnary(
+      context, "LoadForecast", request, ToGrpcStatus(CheckForecastId(request->id(), "id")),
+      {request->id(), "id", request->reload()}, [response](const Resolved& forecast) {
+        if (!forecast.ok()) return ToGrpcStatus(forecast.status());
+        if (forecast->analytic()) {
+          DescribeBuiltin(*forecast->builtin, response->mutable_forecast());
+          return grpc::Status::OK;
+        }
+        DescribeLoaded(*forecast->gridded, response->mutable_forecast());
+        if (forecast->loaded_now) {
+          *response->mutable_load_time() = ToDuration(forecast->gridded->load_s);
+        }
+        for (const std::string& id : forecast->evicted) response->add_evicted(id);
+        return grpc::Status::OK;
+      });
 }
 
 grpc::ServerUnaryReactor* PlannerService::SampleCurrents(grpc::CallbackServerContext* context,
@@ -522,40 +530,40 @@ grpc::ServerUnaryReactor* PlannerService::SampleCurrents(grpc::CallbackServerCon
                "points: at most " + std::to_string(config_.max_sample_points) +
                    " per call on this server (got " + std::to_string(request->points_size()) + ")"};
   }
-  return SubmitUnary(context, "SampleCurrents", refusal, {request->forecast_id(), "forecast_id"},
-                     [request, response](const Resolved& forecast) {
-                       if (!forecast.ok()) return ToGrpcStatus(forecast.status());
-                       const bool analytic = forecast->analytic();
-                       std::vector<core::Vec2> points;
-                       points.reserve(static_cast<std::size_t>(request->points_size()));
-                       for (int k = 0; k < request->points_size(); ++k) {
-                         core::Result<core::Vec2> p = ToCorePoint(
-                             request->points(k), analytic, "points[" + std::to_string(k) + "]");
-                         if (!p.ok()) return ToGrpcStatus(p.status());
-                         points.push_back(*p);
-                       }
-                       core::Result<core::InterpolationOptions> interpolation =
-                           ToCoreInterpolation(request->interpolation(), "interpolation");
-                       if (!interpolation.ok()) return ToGrpcStatus(interpolation.status());
-                       double time = FirstTime(*forecast);
-                       if (request->has_time()) {
-                         core::Result<double> t = ToCoreTime(request->time(), analytic, "time");
-                         if (!t.ok()) return ToGrpcStatus(t.status());
-                         time = *t;
-                       }
-                       core::Result<std::vector<core::CurrentAtPoint>> samples =
-                           core::SampleCurrents(SourceOf(*forecast, *interpolation), points, time,
-                                                request->depth_m());
-                       if (!samples.ok()) return ToGrpcStatus(samples.status());
-                       for (std::size_t k = 0; k < samples->size(); ++k) {
-                         v1::CurrentSample* out = response->add_samples();
-                         *out->mutable_point() = request->points(static_cast<int>(k));
-                         out->set_valid((*samples)[k].valid);
-                         out->set_east_mps((*samples)[k].east);
-                         out->set_north_mps((*samples)[k].north);
-                       }
-                       return grpc::Status::OK;
-                     });
+  return SubmitUnary(
+      context, "SampleCurrents", request, refusal, {request->forecast_id(), "forecast_id"},
+      [request, response](const Resolved& forecast) {
+        if (!forecast.ok()) return ToGrpcStatus(forecast.status());
+        const bool analytic = forecast->analytic();
+        std::vector<core::Vec2> points;
+        points.reserve(static_cast<std::size_t>(request->points_size()));
+        for (int k = 0; k < request->points_size(); ++k) {
+          core::Result<core::Vec2> p =
+              ToCorePoint(request->points(k), analytic, "points[" + std::to_string(k) + "]");
+          if (!p.ok()) return ToGrpcStatus(p.status());
+          points.push_back(*p);
+        }
+        core::Result<core::InterpolationOptions> interpolation =
+            ToCoreInterpolation(request->interpolation(), "interpolation");
+        if (!interpolation.ok()) return ToGrpcStatus(interpolation.status());
+        double time = FirstTime(*forecast);
+        if (request->has_time()) {
+          core::Result<double> t = ToCoreTime(request->time(), analytic, "time");
+          if (!t.ok()) return ToGrpcStatus(t.status());
+          time = *t;
+        }
+        core::Result<std::vector<core::CurrentAtPoint>> samples = core::SampleCurrents(
+            SourceOf(*forecast, *interpolation), points, time, request->depth_m());
+        if (!samples.ok()) return ToGrpcStatus(samples.status());
+        for (std::size_t k = 0; k < samples->size(); ++k) {
+          v1::CurrentSample* out = response->add_samples();
+          *out->mutable_point() = request->points(static_cast<int>(k));
+          out->set_valid((*samples)[k].valid);
+          out->set_east_mps((*samples)[k].east);
+          out->set_north_mps((*samples)[k].north);
+        }
+        return grpc::Status::OK;
+      });
 }
 
 namespace {
@@ -622,7 +630,8 @@ grpc::Status RunMission(const core::Result<ResolvedForecast>& forecast, const Se
 grpc::ServerWriteReactor<v1::PlanMissionEvent>* PlannerService::PlanMission(
     grpc::CallbackServerContext* context, const v1::PlanMissionRequest* request) {
   return SubmitStream<v1::PlanMissionEvent>(
-      context, "PlanMission", grpc::Status::OK, {request->mission().forecast_id(), "forecast_id"},
+      context, "PlanMission", request, grpc::Status::OK,
+      {request->mission().forecast_id(), "forecast_id"},
       [this, request](StreamReactor<v1::PlanMissionEvent>* reactor, const CallInfo& call,
                       const Resolved& forecast) {
         return RunMission<v1::PlanMissionEvent>(
@@ -646,7 +655,8 @@ grpc::ServerWriteReactor<v1::OptimizeDepartureEvent>* PlannerService::OptimizeDe
       request->has_window() ? grpc::Status::OK
                             : grpc::Status(grpc::StatusCode::INVALID_ARGUMENT, "window: missing");
   return SubmitStream<v1::OptimizeDepartureEvent>(
-      context, "OptimizeDeparture", refusal, {request->mission().forecast_id(), "forecast_id"},
+      context, "OptimizeDeparture", request, refusal,
+      {request->mission().forecast_id(), "forecast_id"},
       [this, request](StreamReactor<v1::OptimizeDepartureEvent>* reactor, const CallInfo& call,
                       const Resolved& forecast) {
         return RunMission<v1::OptimizeDepartureEvent>(
@@ -675,7 +685,7 @@ grpc::ServerWriteReactor<v1::CompareForecastsEvent>* PlannerService::CompareFore
   std::vector<std::string> ids;
   if (refusal.ok()) ids = ForecastsToResolve(*request, AllForecasts());
   return SubmitStreamOverMany<v1::CompareForecastsEvent>(
-      context, "CompareForecasts", refusal, ids, "forecast_ids",
+      context, "CompareForecasts", request, refusal, ids, "forecast_ids",
       [this, request, ids](StreamReactor<v1::CompareForecastsEvent>* reactor, const CallInfo& call,
                            const ResolvedList& forecasts) {
         const ComparisonCall work{&config_,

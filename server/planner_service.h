@@ -84,7 +84,8 @@ class PlannerService final : public v1::Planner::CallbackService {
 
  private:
   struct CallInfo;
-  CallInfo StartCall(grpc::CallbackServerContext* context, const char* method) const;
+  CallInfo StartCall(grpc::CallbackServerContext* context, const char* method,
+                     const google::protobuf::Message* request) const;
   // A reactor that logs and counts the call (with the status the client saw) when it is over.
   UnaryReactor* NewUnaryReactor(grpc::CallbackServerContext* context, const CallInfo& call);
   // The per-call log line and metrics.
@@ -107,11 +108,13 @@ class PlannerService final : public v1::Planner::CallbackService {
   // holds no worker), then `job` runs on a worker with the resolution (an error included), an
   // exception escaping it becomes INTERNAL, and its status finishes the call.
   grpc::ServerUnaryReactor* SubmitUnary(grpc::CallbackServerContext* context, const char* method,
+                                        const google::protobuf::Message* request,
                                         const grpc::Status& refusal, const ForecastNeed& need,
                                         std::function<grpc::Status(const Resolved&)> job);
   template <typename Event>
   grpc::ServerWriteReactor<Event>* SubmitStream(
-      grpc::CallbackServerContext* context, const char* method, const grpc::Status& refusal,
+      grpc::CallbackServerContext* context, const char* method,
+      const google::protobuf::Message* request, const grpc::Status& refusal,
       const ForecastNeed& need,
       std::function<grpc::Status(StreamReactor<Event>*, const CallInfo&, const Resolved&)> job);
 
@@ -121,7 +124,8 @@ class PlannerService final : public v1::Planner::CallbackService {
   using ResolvedList = std::vector<Resolved>;
   template <typename Event>
   grpc::ServerWriteReactor<Event>* SubmitStreamOverMany(
-      grpc::CallbackServerContext* context, const char* method, const grpc::Status& refusal,
+      grpc::CallbackServerContext* context, const char* method,
+      const google::protobuf::Message* request, const grpc::Status& refusal,
       std::vector<std::string> ids, const std::string& field,
       std::function<grpc::Status(StreamReactor<Event>*, const CallInfo&, const ResolvedList&)> job);
 

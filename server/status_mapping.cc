@@ -48,7 +48,8 @@ grpc::Status LimitStatus(grpc::Status status) {
   // Back to the start of a UTF-8 sequence (continuation bytes are 10xxxxxx).
   while (cut > 0 && (static_cast<unsigned char>(message[cut]) & 0xC0U) == 0x80U) --cut;
   return {status.error_code(),
-          message.substr(0, cut) + "...(" + std::to_string(message.size() - cut) + " more bytes)"};
+          message.substr(0, cut) + "...(" + std::to_string(message.size() - cut) + " more bytes)",
+          status.error_details()};
 }
 
 grpc::Status SeenStatus(const grpc::Status& sent, bool cancelled, bool deadline_passed) {

@@ -8,6 +8,8 @@
 // event is written and deletes itself in OnDone. OnCancel (client cancelled, deadline passed, or
 // the server shutting down past its grace period) requests the stop that the worker's search polls.
 // The call is logged with the status the client saw: after a cancellation, not the worker's.
+// Every error goes out with its details (server/error_details.h), its field looked up in the
+// call's request.
 #pragma once
 
 #include <chrono>
@@ -20,6 +22,7 @@
 
 #include <grpcpp/grpcpp.h>
 
+#include "server/error_details.h"
 #include "server/status_mapping.h"
 
 namespace zermelo::server {
@@ -28,10 +31,12 @@ template <typename Event>
 class StreamReactor : public grpc::ServerWriteReactor<Event> {
  public:
   // `on_done` runs once when the call is over (for the per-RPC log line), with the status the
-  // client saw. `context` must be the call's: gRPC keeps it alive until OnDone returns.
+  // client saw. `context` and `request` must be the call's: gRPC keeps them alive until OnDone
+  // returns.
   using DoneCallback = std::function<void(const grpc::Status&)>;
-  StreamReactor(grpc::CallbackServerContext* context, DoneCallback on_done)
-      : context_(context), on_done_(std::move(on_done)) {}
+  StreamReactor(grpc::CallbackServerContext* context, const google::protobuf::Message* request,
+                DoneCallback on_done)
+      : context_(context), request_(request), on_done_(std::move(on_done)) {}
 
   std::stop_token stop_token() const { return stop_.get_token(); }
 
@@ -59,7 +64,7 @@ class StreamReactor : public grpc::ServerWriteReactor<Event> {
   void Complete(grpc::Status status) {
     std::unique_lock lock(mutex_);
     finishing_ = true;
-    status_ = LimitStatus(std::move(status));
+    status_ = WithErrorDetails(LimitStatus(std::move(status)), request_);
     if (!writing_) FinishLocked(lock);
   }
 
@@ -106,6 +111,7 @@ class StreamReactor : public grpc::ServerWriteReactor<Event> {
   }
 
   grpc::CallbackServerContext* context_;
+  const google::protobuf::Message* request_;
   DoneCallback on_done_;
   std::stop_source stop_;
   std::mutex mutex_;

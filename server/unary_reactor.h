@@ -3,7 +3,8 @@
 // The worker calls Complete() exactly once. OnCancel (client cancelled, deadline passed, server
 // shutting down) requests the stop a job may poll. OnDone reports the call's status as the client
 // saw it: when gRPC cancelled the call, the server's own status never reached the client, so the
-// log says CANCELLED or DEADLINE_EXCEEDED rather than what the worker returned.
+// log says CANCELLED or DEADLINE_EXCEEDED rather than what the worker returned. Every error goes
+// out with its details (server/error_details.h), its field looked up in the call's request.
 #pragma once
 
 #include <chrono>
@@ -13,6 +14,7 @@
 
 #include <grpcpp/grpcpp.h>
 
+#include "server/error_details.h"
 #include "server/status_mapping.h"
 
 namespace zermelo::server {
@@ -21,15 +23,16 @@ class UnaryReactor : public grpc::ServerUnaryReactor {
  public:
   // `on_done` runs once when the call is over, with the status the client saw.
   using DoneCallback = std::function<void(const grpc::Status&)>;
-  // `context` must be the call's: gRPC keeps it alive until OnDone returns.
-  UnaryReactor(grpc::CallbackServerContext* context, DoneCallback on_done)
-      : context_(context), on_done_(std::move(on_done)) {}
+  // `context` and `request` must be the call's: gRPC keeps them alive until OnDone returns.
+  UnaryReactor(grpc::CallbackServerContext* context, const google::protobuf::Message* request,
+               DoneCallback on_done)
+      : context_(context), request_(request), on_done_(std::move(on_done)) {}
 
   std::stop_token stop_token() const { return stop_.get_token(); }
 
   // Sends `status`; the caller must not touch the reactor afterwards.
   void Complete(grpc::Status status) {
-    status_ = LimitStatus(std::move(status));
+    status_ = WithErrorDetails(LimitStatus(std::move(status)), request_);
     Finish(status_);
   }
 
@@ -43,6 +46,7 @@ class UnaryReactor : public grpc::ServerUnaryReactor {
 
  private:
   grpc::CallbackServerContext* context_;
+  const google::protobuf::Message* request_;
   DoneCallback on_done_;
   std::stop_source stop_;
   grpc::Status status_;  // written before Finish, read in OnDone (which Finish precedes)

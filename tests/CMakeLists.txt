@@ -202,7 +202,8 @@ target_compile_definitions(zermelo_test_paths PRIVATE
   ZERMELO_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
   ZERMELO_TEST_NC_DIR="${ZERMELO_TEST_NC_DIR}"
   ZERMELO_TEST_CDL_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
-  ZERMELO_DEPLOY_DIR="${PROJECT_SOURCE_DIR}/deploy")
+  ZERMELO_DEPLOY_DIR="${PROJECT_SOURCE_DIR}/deploy"
+  ZERMELO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_include_directories(zermelo_test_paths PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(zermelo_test_paths PRIVATE zermelo_warnings)
 target_link_libraries(core_test PRIVATE zermelo_test_paths zermelo_jet_hard_cases)
@@ -263,6 +264,8 @@ add_executable(server_test
   server/auth_test.cc
   server/compare_forecasts_test.cc
   server/connection_settings_test.cc
+  server/error_details_test.cc
+  server/field_paths_test.cc
   server/forecast_cache_reload_test.cc
   server/forecast_cache_test.cc
   server/forecast_cycle_test.cc
@@ -358,7 +361,8 @@ add_test(NAME e2e_cli_server
 # An independent client: Debian's python3-grpcio and python3-grpc-tools against zermelo-server.
 add_test(NAME python_grpc_client
   COMMAND ${DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/python/planner_client_test.py
-    $<TARGET_FILE:zermelo-server> ${PROJECT_SOURCE_DIR}/proto ${CMAKE_CURRENT_BINARY_DIR}/python)
+    $<TARGET_FILE:zermelo-server> ${PROJECT_SOURCE_DIR}/proto ${ZERMELO_GOOGLEAPIS_DIR}
+    ${CMAKE_CURRENT_BINARY_DIR}/python)
 # A real Prometheus (Debian's prometheus) scraping the server's /metrics every second and queried
 # through its HTTP API; skipped (exit 77) when /usr/bin/prometheus is not installed.
 add_test(NAME prometheus_scrape

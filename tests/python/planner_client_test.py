@@ -3,9 +3,11 @@
 
 Starts the real server binary on a free loopback port, generates the Python stubs from
 proto/ with grpc_tools.protoc, and checks health, the forecast list, a streamed plan of the jet
-benchmark (against T* from optimal control), and the status of bad input.
+benchmark (against T* from optimal control), and the status of bad input with its rich details
+(google.rpc.Status in the trailing metadata, its protos from Debian's
+golang-github-gogo-googleapis-dev).
 
-Usage: planner_client_test.py SERVER_BINARY PROTO_DIR OUT_DIR
+Usage: planner_client_test.py SERVER_BINARY PROTO_DIR GOOGLEAPIS_DIR OUT_DIR
 """
 import math
 import os
@@ -14,8 +16,8 @@ import subprocess
 import sys
 import unittest
 
-SERVER, PROTO_DIR, OUT_DIR = sys.argv[1:4]
-del sys.argv[1:4]
+SERVER, PROTO_DIR, GOOGLEAPIS_DIR, OUT_DIR = sys.argv[1:5]
+del sys.argv[1:5]
 
 P1_OPTIMAL_TIME = 8.518127515  # DESIGN.md, from optimal control
 
@@ -29,7 +31,9 @@ def generate_stubs():
     include = os.path.join(os.path.dirname(protoc.__file__), "_proto")
     test_protos = os.path.join(os.path.dirname(os.path.abspath(__file__)), "proto")
     for root, files in ((PROTO_DIR, protos),
-                        (test_protos, ["grpc/reflection/v1alpha/reflection.proto"])):
+                        (test_protos, ["grpc/reflection/v1alpha/reflection.proto"]),
+                        (GOOGLEAPIS_DIR, ["google/rpc/status.proto",
+                                          "google/rpc/error_details.proto"])):
         args = ["protoc", "-I" + root, "-I" + include, "-I/usr/include",
                 "--python_out=" + OUT_DIR, "--grpc_python_out=" + OUT_DIR] + files
         if protoc.main(args) != 0:
@@ -44,9 +48,27 @@ import grpc  # noqa: E402
 # grpc package: let that package find them (Debian has no python3-grpcio-health-checking).
 grpc.__path__.append(os.path.join(OUT_DIR, "grpc"))
 from google.protobuf import descriptor_pb2  # noqa: E402
+from google.rpc import error_details_pb2, status_pb2  # noqa: E402
 from grpc.health.v1 import health_pb2, health_pb2_grpc  # noqa: E402
 from grpc.reflection.v1alpha import reflection_pb2, reflection_pb2_grpc  # noqa: E402
 from zermelo.v1 import forecast_pb2, mission_pb2, planner_pb2, planner_pb2_grpc  # noqa: E402
+
+
+def error_details(error):
+    """The google.rpc.Status of a failed call, and its details by type: what a client shows."""
+    raw = dict(error.trailing_metadata() or ()).get("grpc-status-details-bin")
+    if raw is None:
+        return None, {}
+    status = status_pb2.Status.FromString(raw)
+    found = {}
+    for any_detail in status.details:
+        for kind in (error_details_pb2.ErrorInfo, error_details_pb2.BadRequest,
+                     error_details_pb2.RetryInfo):
+            if any_detail.Is(kind.DESCRIPTOR):
+                detail = kind()
+                any_detail.Unpack(detail)
+                found[kind.__name__] = detail
+    return status, found
 
 
 class PlannerFromPython(unittest.TestCase):
@@ -133,6 +155,14 @@ class PlannerFromPython(unittest.TestCase):
             list(self.stub.PlanMission(planner_pb2.PlanMissionRequest(mission=m), timeout=120))
         self.assertEqual(caught.exception.code(), grpc.StatusCode.INVALID_ARGUMENT)
         self.assertIn("start.frame.x", caught.exception.details())
+        status, found = error_details(caught.exception)
+        self.assertIsNotNone(status, "a google.rpc.Status in the trailing metadata")
+        self.assertEqual(status.code, grpc.StatusCode.INVALID_ARGUMENT.value[0])
+        self.assertEqual(status.message, caught.exception.details())
+        self.assertEqual(found["ErrorInfo"].reason, "INVALID_FIELD")
+        self.assertEqual(found["ErrorInfo"].domain, "zermelo.v1")
+        violations = found["BadRequest"].field_violations
+        self.assertEqual([v.field for v in violations], ["mission.start.frame.x"])
 
     def test_unknown_forecast_is_not_found(self):
         m = self.jet_p1()
@@ -140,6 +170,9 @@ class PlannerFromPython(unittest.TestCase):
         with self.assertRaises(grpc.RpcError) as caught:
             list(self.stub.PlanMission(planner_pb2.PlanMissionRequest(mission=m), timeout=120))
         self.assertEqual(caught.exception.code(), grpc.StatusCode.NOT_FOUND)
+        _, found = error_details(caught.exception)
+        self.assertEqual(found["ErrorInfo"].reason, "FORECAST_NOT_FOUND")
+        self.assertNotIn("BadRequest", found)
 
 
 if __name__ == "__main__":

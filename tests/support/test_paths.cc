@@ -14,5 +14,8 @@ std::string TestCdlDir() {
 std::string DeployDir() {
   return ZERMELO_DEPLOY_DIR;
 }
+std::string SourceDir() {
+  return ZERMELO_SOURCE_DIR;
+}
 
 }  // namespace zermelo::test_paths

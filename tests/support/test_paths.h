@@ -16,5 +16,7 @@ std::string TestNcDir();
 std::string TestCdlDir();
 // deploy/ in the source tree.
 std::string DeployDir();
+// The repository's root (tests that read its sources).
+std::string SourceDir();
 
 }  // namespace zermelo::test_paths
