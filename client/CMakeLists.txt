@@ -31,12 +31,14 @@ add_library(zermelo_client_lib STATIC
   request_id.cc
   server_target.cc
   service_config.cc
+  status_details.cc
   stream_retry.cc
   unreachable_status.cc)
 add_library(zermelo::client_lib ALIAS zermelo_client_lib)
 target_include_directories(zermelo_client_lib PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(zermelo_client_lib
-  PUBLIC zermelo::cli_text zermelo::mission_cli zermelo_proto gRPC::grpc++ CLI11::CLI11
+  PUBLIC zermelo::cli_text zermelo::mission_cli zermelo_proto zermelo::rpc_status_proto gRPC::grpc++
+    CLI11::CLI11
     nlohmann_json::nlohmann_json
   PRIVATE zermelo::safe_text zermelo::format zermelo::rpc zermelo_version
     zermelo_warnings)

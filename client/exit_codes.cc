@@ -1,6 +1,8 @@
 #include "client/exit_codes.h"
 
 #include "client/shown_text.h"
+#include "client/status_details.h"
+#include "core/common/format.h"
 #include "rpc/grpc_code_name.h"
 
 namespace zermelo::client {
@@ -60,8 +62,12 @@ std::string FormatRpcError(std::string_view call, const grpc::Status& status,
   std::string line =
       "zermelo: " + std::string(call) + " failed: " + StatusCodeName(status.error_code());
   if (!status.error_message().empty()) line += ": " + Shown(status.error_message());
+  const StatusDetails details = ReadStatusDetails(status);
+  for (const std::string& field : details.fields) line += " (field " + Shown(field) + ")";
   if (status.error_code() == grpc::StatusCode::RESOURCE_EXHAUSTED) {
-    line += " (the server is busy: retry later)";
+    line += details.retry_delay_s ? " (the server is busy: retry in " +
+                                        core::FormatNumber(*details.retry_delay_s) + " s)"
+                                  : std::string(" (the server is busy: retry later)");
   }
   line += " (server " + Shown(server);
   if (!request_id.empty()) line += ", request id " + Shown(request_id);

@@ -46,8 +46,10 @@ ExitCode ExitCodeFor(v1::Outcome outcome);
 // number outside the list.
 std::string StatusCodeName(grpc::StatusCode code);
 
-// "zermelo: plan failed: INVALID_ARGUMENT: goals[0]: ... (server 127.0.0.1:50051, request id
-// 3f2a...)", no newline; without ", request id" when `request_id` is empty.
+// "zermelo: plan failed: INVALID_ARGUMENT: goals[0]: ... (field mission.goals[0]) (server
+// 127.0.0.1:50051, request id 3f2a...)", no newline: the field as the server's error details
+// name it (client/status_details.h), when they do; "retry in 1 s" for a busy server that said
+// when; without ", request id" when `request_id` is empty.
 std::string FormatRpcError(std::string_view call, const grpc::Status& status,
                            std::string_view server, std::string_view request_id = {});
 

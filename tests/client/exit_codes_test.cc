@@ -1,9 +1,14 @@
 #include "client/exit_codes.h"
 
+#include <string>
 #include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
+
+#include "client/status_details.h"
+#include "google/rpc/error_details.pb.h"
+#include "google/rpc/status.pb.h"
 
 namespace zermelo::client {
 namespace {
@@ -58,6 +63,50 @@ TEST(ExitCodeTest, ErrorLineNamesCallCodeMessageAndServer) {
   EXPECT_EQ(FormatRpcError("plan", status, "h:1", "3f2a\x1b[2J"),
             "zermelo: plan failed: INVALID_ARGUMENT: goals[0].geo: lat_deg must be finite "
             "(server h:1, request id 3f2a\\x1b[2J)");
+}
+
+// The server's binary details (google.rpc.Status), as server/error_details.cc packs them.
+grpc::Status WithDetails(grpc::StatusCode code, const std::string& message,
+                         const std::string& field, int retry_s) {
+  google::rpc::Status details;
+  details.set_code(static_cast<int>(code));
+  details.set_message(message);
+  google::rpc::ErrorInfo info;
+  info.set_reason("INVALID_FIELD");
+  info.set_domain("zermelo.v1");
+  details.add_details()->PackFrom(info);
+  if (!field.empty()) {
+    google::rpc::BadRequest bad;
+    bad.add_field_violations()->set_field(field);
+    details.add_details()->PackFrom(bad);
+  }
+  if (retry_s > 0) {
+    google::rpc::RetryInfo retry;
+    retry.mutable_retry_delay()->set_seconds(retry_s);
+    details.add_details()->PackFrom(retry);
+  }
+  return {code, message, details.SerializeAsString()};
+}
+
+TEST(ExitCodeTest, ErrorLineNamesTheFieldAndTheRetryDelayOfTheDetails) {
+  const grpc::Status bad = WithDetails(grpc::StatusCode::INVALID_ARGUMENT,
+                                       "start.geo.lon_deg: must be within -180..180 (got 200)",
+                                       "mission.start.geo.lon_deg", 0);
+  EXPECT_EQ(FormatRpcError("plan", bad, "h:1"),
+            "zermelo: plan failed: INVALID_ARGUMENT: start.geo.lon_deg: must be within -180..180 "
+            "(got 200) (field mission.start.geo.lon_deg) (server h:1)");
+  const StatusDetails details = ReadStatusDetails(bad);
+  EXPECT_EQ(details.reason, "INVALID_FIELD");
+  EXPECT_EQ(details.domain, "zermelo.v1");
+  EXPECT_FALSE(details.retry_delay_s);
+  const grpc::Status busy = WithDetails(grpc::StatusCode::RESOURCE_EXHAUSTED, "queue full", "", 2);
+  EXPECT_EQ(FormatRpcError("plan", busy, "h:1"),
+            "zermelo: plan failed: RESOURCE_EXHAUSTED: queue full (the server is busy: retry in 2 "
+            "s) (server h:1)");
+  const grpc::Status garbage(grpc::StatusCode::INTERNAL, "x", "\xff\xff not a status");
+  EXPECT_EQ(FormatRpcError("plan", garbage, "h:1"),
+            "zermelo: plan failed: INTERNAL: x (server h:1)")
+      << "unreadable details are left out";
 }
 
 }  // namespace
