@@ -27,10 +27,11 @@ protobuf_generate(TARGET zermelo_proto LANGUAGE grpc PROTOS ${ZERMELO_PROTOS}
 # because protobuf_generate names its output after the source folder, which these are outside.
 find_path(ZERMELO_GOOGLEAPIS_DIR google/rpc/error_details.proto
   PATHS /usr/share/gocode/src/github.com/gogo/googleapis NO_DEFAULT_PATH)
-if(NOT ZERMELO_GOOGLEAPIS_DIR)
-  message(FATAL_ERROR "google/rpc/status.proto and error_details.proto not found: install "
-    "golang-github-gogo-googleapis-dev (scripts/setup.sh does), or set ZERMELO_GOOGLEAPIS_DIR "
-    "to the folder holding google/rpc/")
+if(NOT EXISTS "${ZERMELO_GOOGLEAPIS_DIR}/google/rpc/status.proto" OR
+   NOT EXISTS "${ZERMELO_GOOGLEAPIS_DIR}/google/rpc/error_details.proto")
+  message(FATAL_ERROR "google/rpc/status.proto and error_details.proto not found (looked in "
+    "'${ZERMELO_GOOGLEAPIS_DIR}'): install golang-github-gogo-googleapis-dev (scripts/setup.sh "
+    "does), or set ZERMELO_GOOGLEAPIS_DIR to the folder that holds google/rpc/")
 endif()
 set(ZERMELO_RPC_STATUS_OUT ${CMAKE_CURRENT_BINARY_DIR}/google/rpc)
 add_custom_command(
