@@ -110,8 +110,9 @@ target_link_libraries(zermelo_core
 # metadata under a CPU limit. Every program that loads forecasts looks for it beside itself:
 # it is built beside zermelo-server, and zermelo_probe_beside() links it into another
 # program's folder (the tests, zermelo-plan, the fuzz targets).
-add_executable(zermelo-netcdf-probe forecast/netcdf_probe_main.cc)
-target_link_libraries(zermelo-netcdf-probe PRIVATE zermelo_core netCDF::netcdf zermelo_warnings)
+add_executable(zermelo-netcdf-probe forecast/netcdf_probe_main.cc forecast/chunk_index_check.cc)
+target_link_libraries(zermelo-netcdf-probe
+  PRIVATE zermelo_core netCDF::netcdf PkgConfig::HDF5 zermelo_warnings)
 set_target_properties(zermelo-netcdf-probe PROPERTIES
   RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/server)
 

@@ -198,6 +198,7 @@ Status RunProbe(const char* mode, const std::string& argument, int input, const 
   if (WIFEXITED(status)) {
     const int code = WEXITSTATUS(status);
     if (code == kProbeWalked || code == kProbeOpenFailed) return OkStatus();
+    if (code == kProbeCorrupt) return InvalidArgument(name + ": " + report.Line() + "; not loaded");
     if (code == kProbeCallFailed) {  // not asked again in the process: metadata_walk.h says why
       return InvalidArgument(name + ": netCDF-C cannot read its netCDF-4 metadata (" +
                              report.Line() + "); not loaded");

@@ -15,6 +15,9 @@ inline constexpr int kProbeWalked = 0;
 inline constexpr int kProbeUsage = 2;  // bad arguments or unreadable input: a reason on stderr
 inline constexpr int kProbeOpenFailed = 10;
 inline constexpr int kProbeCallFailed = 11;
+// The walk ended but the chunk index is damaged (core/forecast/chunk_index_check.h): refused,
+// with the reason on stderr.
+inline constexpr int kProbeCorrupt = 12;
 
 // Every inquiry the readers can make of the root group of the open file `ncid`: dimensions,
 // variables (netCDF-C reads a variable's dimension scales, HDF5's DIMENSION_LIST, at the first),

@@ -9,10 +9,12 @@
 #include <cerrno>
 #include <csignal>
 #include <cstddef>
+#include <cstdint>
 #include <cstring>
 #include <string>
 #include <string_view>
 
+#include <hdf5.h>
 #include <netcdf.h>
 #include <netcdf_mem.h>
 #include <sys/mman.h>
@@ -20,6 +22,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "core/forecast/chunk_index_check.h"
 #include "core/forecast/hdf5_errors.h"
 #include "core/forecast/metadata_probe.h"
 #include "core/forecast/metadata_walk.h"
@@ -56,8 +59,14 @@ void SetLimits() {
   }
 }
 
+// The file's bytes when they came on stdin (mapped, not copied), for the chunk index check.
+struct Image {
+  const void* bytes = nullptr;
+  std::size_t size = 0;
+};
+
 // Opens the bytes on stdin: mapped (a memfd or a file), no copy.
-int OpenStdin(const char* name, int* ncid) {
+int OpenStdin(const char* name, int* ncid, Image* image) {
   struct stat info {};
   if (fstat(STDIN_FILENO, &info) != 0 || !S_ISREG(info.st_mode)) {
     Finish(kProbeUsage, "--memory needs the bytes on stdin as a memfd or a file");
@@ -69,8 +78,31 @@ int OpenStdin(const char* name, int* ncid) {
     Finish(kProbeUsage, std::string("cannot map stdin: ") +
                             std::strerror(errno));  // NOLINT(concurrency-mt-unsafe)
   }
+  *image = {bytes, size};
   // Opened NC_NOWRITE, neither netCDF-C nor HDF5 writes to the memory (core/forecast/nc_file.cc).
   return nc_open_mem(name, NC_NOWRITE, size, bytes, ncid);
+}
+
+// The HDF5 file behind the walked netCDF-4 file: the path, or a copy of the image in memory.
+hid_t OpenHdf5(const char* path, const Image& image) {
+  if (image.bytes == nullptr) return H5Fopen(path, H5F_ACC_RDONLY, H5P_DEFAULT);
+  const hid_t access = H5Pcreate(H5P_FILE_ACCESS);
+  if (access < 0) return access;
+  constexpr std::size_t kGrowBy = std::size_t{1} << 16U;  // unused: the image is opened read-only
+  hid_t file = -1;
+  if (H5Pset_fapl_core(access, kGrowBy, /*backing_store=*/0) >= 0 &&
+      H5Pset_file_image(access, const_cast<void*>(image.bytes), image.size) >=
+          0) {  // NOLINT: HDF5 copies it
+    file = H5Fopen("image", H5F_ACC_RDONLY, access);
+  }
+  H5Pclose(access);
+  return file;
+}
+
+std::uint64_t FileBytes(const char* path, const Image& image) {
+  if (image.bytes != nullptr) return image.size;
+  struct stat info {};
+  return stat(path, &info) == 0 ? static_cast<std::uint64_t>(info.st_size) : 0;
 }
 
 }  // namespace
@@ -84,11 +116,23 @@ int main(int argc, char** argv) {
   SetLimits();
   zermelo::core::CaptureHdf5Errors();  // HDF5 prints nothing; the parent names the file
   int ncid = -1;
-  const int rc = mode == "--file" ? nc_open(argv[2], NC_NOWRITE, &ncid) : OpenStdin(argv[2], &ncid);
+  Image image;
+  const int rc =
+      mode == "--file" ? nc_open(argv[2], NC_NOWRITE, &ncid) : OpenStdin(argv[2], &ncid, &image);
   if (rc != NC_NOERR) Finish(kProbeOpenFailed, std::string("open: ") + nc_strerror(rc));
+  int format = 0;  // before the walk, which closes the file
+  const bool hdf5 = nc_inq_format(ncid, &format) == NC_NOERR &&
+                    (format == NC_FORMAT_NETCDF4 || format == NC_FORMAT_NETCDF4_CLASSIC);
   int nc_status = NC_NOERR;
   const int walked = zermelo::core::WalkMetadata(ncid, &nc_status);
-  if (walked == zermelo::core::kProbeWalked) Finish(walked, "walked");
-  Finish(walked, nc_status != NC_NOERR ? std::string(nc_strerror(nc_status))
-                                       : std::string("an inquiry gave inconsistent counts"));
+  if (walked != zermelo::core::kProbeWalked) {
+    Finish(walked, nc_status != NC_NOERR ? std::string(nc_strerror(nc_status))
+                                         : std::string("an inquiry gave inconsistent counts"));
+  }
+  if (!hdf5) Finish(walked, "walked");  // classic formats have no chunk index
+  const hid_t file = OpenHdf5(argv[2], image);
+  if (file < 0) Finish(zermelo::core::kProbeCorrupt, "HDF5 cannot open it for the chunk check");
+  const std::string chunks = zermelo::core::CheckChunkIndex(file, FileBytes(argv[2], image));
+  if (!chunks.empty()) Finish(zermelo::core::kProbeCorrupt, chunks);
+  Finish(walked, "walked");
 }

@@ -92,6 +92,25 @@ TEST(MetadataProbeTest, AFileWhoseMetadataHdf5CannotReadIsNotAskedAgain) {
   EXPECT_TRUE(good.ok()) << good.status().ToString();
 }
 
+// A fourth finding (netcdf_forecast, 23 782 bytes): the chunk index of `time` claims a chunk of
+// 4294967295 bytes, and HDF5 allocated that much to read the axis (libFuzzer: out of memory). The
+// probe's chunk check (core/forecast/chunk_index_check.h) refuses it, by path and by bytes.
+TEST(MetadataProbeTest, AChunkIndexThatClaimsMoreThanTheFileIsRefused) {
+  const std::string path = test_paths::TestCdlDir() + "/hdf5_chunk_index_4gib.nc";
+  const std::string refused =
+      "huge.nc: variable 'time': its chunks claim 4294967295 bytes, more than the file's 23782; "
+      "not loaded";
+  ReadOptions options;
+  options.source_name = "huge.nc";
+  const Result<ForecastGrid> loaded = LoadForecast(path, options);
+  ASSERT_FALSE(loaded.ok());
+  EXPECT_EQ(loaded.status().code(), StatusCode::kInvalidArgument);
+  EXPECT_EQ(loaded.status().message(), refused);
+  const Result<ForecastGrid> from_bytes = LoadForecastFromMemory("huge.nc", ReadFileBytes(path));
+  ASSERT_FALSE(from_bytes.ok());
+  EXPECT_EQ(from_bytes.status().message(), refused);
+}
+
 // A good netCDF-4 file passes the probe and loads; bytes that are not netCDF still get the
 // reader's own error (the probe's failed open is left to it).
 TEST(MetadataProbeTest, GoodFilesAndNonNetcdfBytesAreUnchanged) {
