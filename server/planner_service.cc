@@ -224,8 +224,16 @@ UnaryReactor* PlannerService::NewUnaryReactor(grpc::CallbackServerContext* conte
                           [this, call](const grpc::Status& status) { CallDone(call, status); });
 }
 
-grpc::Status PlannerService::Admission() const {
-  if (shutting_down_) return {grpc::StatusCode::UNAVAILABLE, "the server is shutting down"};
+grpc::Status PlannerService::Admit(const grpc::Status& refusal) {
+  if (shutting_down_) {
+    metrics_->Refused(Refusal::kShuttingDown);
+    return {grpc::StatusCode::UNAVAILABLE, "the server is shutting down"};
+  }
+  if (!refusal.ok()) return refusal;
+  if (!queue_->TryReserve()) {
+    metrics_->Refused(Refusal::kQueueFull);
+    return Busy(*queue_);
+  }
   return grpc::Status::OK;
 }
 
@@ -235,16 +243,8 @@ grpc::ServerUnaryReactor* PlannerService::SubmitUnary(
     std::function<grpc::Status(const Resolved&)> job) {
   const CallInfo call = StartCall(context, method, request);
   UnaryReactor* reactor = NewUnaryReactor(context, call);
-  grpc::Status refused = Admission();
-  if (!refused.ok()) metrics_->Refused(Refusal::kShuttingDown);
-  if (refused.ok()) refused = refusal;
-  if (!refused.ok()) {
-    reactor->Complete(refused);
-    return reactor;
-  }
-  if (!queue_->TryReserve()) {
-    metrics_->Refused(Refusal::kQueueFull);
-    reactor->Complete(Busy(*queue_));
+  if (const grpc::Status admitted = Admit(refusal); !admitted.ok()) {
+    reactor->Complete(admitted);
     return reactor;
   }
   // The slot is held, not a worker, while the forecast loads.
@@ -271,16 +271,8 @@ grpc::ServerWriteReactor<Event>* PlannerService::SubmitStream(
   const CallInfo call = StartCall(context, method, request);
   auto* reactor = new StreamReactor<Event>(
       context, request, [this, call](const grpc::Status& status) { CallDone(call, status); });
-  grpc::Status refused = Admission();
-  if (!refused.ok()) metrics_->Refused(Refusal::kShuttingDown);
-  if (refused.ok()) refused = refusal;
-  if (!refused.ok()) {
-    reactor->Complete(refused);
-    return reactor;
-  }
-  if (!queue_->TryReserve()) {
-    metrics_->Refused(Refusal::kQueueFull);
-    reactor->Complete(Busy(*queue_));
+  if (const grpc::Status admitted = Admit(refusal); !admitted.ok()) {
+    reactor->Complete(admitted);
     return reactor;
   }
   if (!IsLoaded(need.id)) PostStage(reactor, v1::STAGE_LOADING, call.started, need.id);
@@ -305,16 +297,8 @@ grpc::ServerWriteReactor<Event>* PlannerService::SubmitStreamOverMany(
   const CallInfo call = StartCall(context, method, request);
   auto* reactor = new StreamReactor<Event>(
       context, request, [this, call](const grpc::Status& status) { CallDone(call, status); });
-  grpc::Status refused = Admission();
-  if (!refused.ok()) metrics_->Refused(Refusal::kShuttingDown);
-  if (refused.ok()) refused = refusal;
-  if (!refused.ok()) {
-    reactor->Complete(refused);
-    return reactor;
-  }
-  if (!queue_->TryReserve()) {
-    metrics_->Refused(Refusal::kQueueFull);
-    reactor->Complete(Busy(*queue_));
+  if (const grpc::Status admitted = Admit(refusal); !admitted.ok()) {
+    reactor->Complete(admitted);
     return reactor;
   }
   // Every resolution lands here, on whichever thread answers it; the last one submits the job.

@@ -90,7 +90,9 @@ class PlannerService final : public v1::Planner::CallbackService {
   UnaryReactor* NewUnaryReactor(grpc::CallbackServerContext* context, const CallInfo& call);
   // The per-call log line and metrics.
   void CallDone(const CallInfo& call, const grpc::Status& status);
-  grpc::Status Admission() const;
+  // Whether a call may start: UNAVAILABLE while shutting down, then `refusal` when it is not OK,
+  // then RESOURCE_EXHAUSTED when the queue is full (each counted); OK with a queue slot reserved.
+  grpc::Status Admit(const grpc::Status& refusal);
   // Resolve's answer when it needs no read (an error, a built-in, or a loaded forecast unless
   // `reload`); nullopt, with `entry` set, when the catalog's file must be read.
   std::optional<Resolved> ResolveWithoutLoading(const std::string& id, std::string_view field,
