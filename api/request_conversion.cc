@@ -474,6 +474,18 @@ Result<core::MissionRequest> ToCoreMission(const v1::MissionRequest& r,
   m.water.min_depth_m = r.min_depth_m();
   m.water.coast_margin_m = r.coast_margin_m();
   if (Status s = m.water.Validate(); !s.ok()) return s;
+  if (!r.bathymetry().empty()) {
+    if (analytic) {
+      return InvalidArgument("bathymetry: " + forecast.id +
+                             " is an analytic field, with no sea floor");
+    }
+    if (!forecast.bathymetry) {
+      return InvalidArgument("bathymetry: " + core::QuoteText(r.bathymetry()) +
+                             " names a file this call does not read (PlanMission and "
+                             "OptimizeDeparture do)");
+    }
+    m.bathymetry = forecast.bathymetry;
+  }
   Result<std::optional<core::EtaSpreadOptions>> spread =
       ToCoreEtaSpread(r.eta_spread(), limits.max_spread_members);
   if (!spread.ok()) return spread.status();

@@ -32,6 +32,9 @@ struct MissionForecast {
   std::string id;
   const core::ForecastGrid* grid = nullptr;         // gridded; the caller keeps it alive
   std::shared_ptr<const core::CurrentField> field;  // analytic, in its own frame
+  // The bathymetry the request's `bathymetry` names, loaded by the caller (the server from its
+  // forecast directory, zermelo-plan from a path); null when it names none.
+  std::shared_ptr<const core::Bathymetry> bathymetry;
 
   bool analytic() const { return field != nullptr; }
 };

@@ -36,6 +36,8 @@ add_library(zermelo_core
   field/velocity_records.cc
   field/land_obstacles.cc
   field/navigable_water.cc
+  forecast/bathymetry.cc
+  forecast/bathymetry_floor.cc
   forecast/cf_time.cc
   forecast/classic_extent.cc
   forecast/curvilinear_forecast_data.cc

@@ -179,6 +179,12 @@ void AddPlanFlags(CLI::App* command, PlanFlags* flags) {
                    "deepest water level)")
       ->type_name("FLOAT (m)");
   command
+      ->add_option("--bathymetry", flags->bathymetry,
+                   "a sea-floor file as GEBCO ships it (elevation(lat, lon)), taking precedence "
+                   "over the forecast's own: its id in the server's forecast directory (zermelo-"
+                   "plan: a local path)")
+      ->type_name("ID|FILE");
+  command
       ->add_option("--coast-margin-m", flags->coast_margin,
                    "keep at least this far from land, m (the forecast's land cells)")
       ->type_name("FLOAT (m)");
@@ -420,6 +426,7 @@ v1::MissionRequest BuildMissionRequest(const PlanFlags& flags, FieldKind kind,
   if (!flags.min_depth.empty()) {
     request.set_min_depth_m(NonNegativeFlagNumber("--min-depth", flags.min_depth, "m"));
   }
+  if (!flags.bathymetry.empty()) request.set_bathymetry(flags.bathymetry);
   if (!flags.coast_margin.empty()) {
     request.set_coast_margin_m(NonNegativeFlagNumber("--coast-margin-m", flags.coast_margin, "m"));
   }

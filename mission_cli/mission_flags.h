@@ -61,6 +61,7 @@ struct PlanFlags {
   std::string title;
   std::vector<std::string> keep_out;  // GeoJSON files of keep-out zones, read client-side
   std::string min_depth;              // m; empty: any depth
+  std::string bathymetry;             // the server's id, or zermelo-plan's path; empty: none
   std::string coast_margin;           // m; empty: up to the coastline
   OutputFlags outputs;
   SpreadFlags spread;  // --eta-spread and its model (mission_cli/spread_flags.h)

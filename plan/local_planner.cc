@@ -45,7 +45,18 @@ core::Result<v1::PlanResult> PlanLocally(const v1::MissionRequest& request,
                                          const core::StopCondition& stop,
                                          const core::MissionProgressCallback& progress,
                                          v1::DepartureResult* departure) {
-  const api::MissionForecast view = forecast.View();
+  api::MissionForecast view = forecast.View();
+  if (!request.bathymetry().empty() && !view.analytic()) {
+    // A local path here, as --forecast is; named by its file name, as the server names it.
+    const std::string& path = request.bathymetry();
+    core::Result<core::Bathymetry> bathymetry =
+        core::LoadBathymetry(path, std::filesystem::path(path).filename().string());
+    if (!bathymetry.ok()) {
+      return core::Status(bathymetry.status().code(),
+                          "bathymetry: " + bathymetry.status().message());
+    }
+    view.bathymetry = std::make_shared<const core::Bathymetry>(std::move(bathymetry).value());
+  }
   const api::MissionLimits limits;  // the server's defaults: a plan made here, it takes too
   core::Result<core::MissionRequest> mission = api::ToCoreMission(request, view, limits);
   if (!mission.ok()) return mission.status();

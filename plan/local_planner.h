@@ -34,7 +34,8 @@ core::Result<LocalForecast> OpenLocalForecast(const std::string& id, const std::
 
 // `request` planned over `forecast` as PlanMission plans it (`window` unset), or as
 // OptimizeDeparture does (`window` set: the best departure in it, `departure` filled when given).
-// Within api::MissionLimits's defaults, the server's. Errors name the proto field, as the server's
+// Within api::MissionLimits's defaults, the server's. The request's `bathymetry` is a local path,
+// read here (errors name `bathymetry`). Errors name the proto field, as the server's
 // do; `stop` ends the planning early (an approximate plan, or CANCELLED / DEADLINE_EXCEEDED before
 // any route). `progress` may be empty.
 core::Result<zermelo::v1::PlanResult> PlanLocally(

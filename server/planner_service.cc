@@ -385,6 +385,23 @@ std::optional<PlannerService::Resolved> PlannerService::ResolveWithoutLoading(
   return std::nullopt;
 }
 
+core::Result<std::shared_ptr<const core::Bathymetry>> PlannerService::LoadBathymetry(
+    const std::string& id) const {
+  if (core::Status s = CheckForecastId(id, "bathymetry"); !s.ok()) return s;
+  if (!catalog_.configured()) {
+    return core::NotFound("bathymetry: no file " + core::QuoteText(id) +
+                          " (this server has no forecast directory)");
+  }
+  core::Result<CatalogEntry> entry = catalog_.Resolve(id, "bathymetry");
+  if (!entry.ok()) return entry.status();
+  core::Result<core::Bathymetry> read =
+      core::LoadBathymetry(entry->path.string(), entry->file_name, config_.cache_bytes);
+  if (!read.ok()) {
+    return core::Status(read.status().code(), "bathymetry: " + read.status().message());
+  }
+  return std::make_shared<const core::Bathymetry>(std::move(read).value());
+}
+
 namespace {
 
 PlannerService::Resolved FromCache(const std::string& id, core::Result<CacheGetResult> got) {
@@ -563,17 +580,29 @@ namespace {
 // The shared body of PlanMission and OptimizeDeparture: resolve, convert, plan, convert back.
 // `window` is set for OptimizeDeparture. Events go to `reactor`; the final one is built by
 // `finish` from the mission result.
+using BathymetryLoader =
+    std::function<core::Result<std::shared_ptr<const core::Bathymetry>>(const std::string&)>;
+
 template <typename Event>
 grpc::Status RunMission(const core::Result<ResolvedForecast>& forecast, const ServerConfig& config,
-                        WorkQueue& queue, Metrics& metrics, const v1::MissionRequest& request,
-                        const v1::DepartureWindow* window, Clock::time_point started,
-                        Clock::time_point deadline, StreamReactor<Event>* reactor,
+                        const BathymetryLoader& load_bathymetry, WorkQueue& queue, Metrics& metrics,
+                        const v1::MissionRequest& request, const v1::DepartureWindow* window,
+                        Clock::time_point started, Clock::time_point deadline,
+                        StreamReactor<Event>* reactor,
                         const std::function<grpc::Status(const core::MissionResult&, bool,
                                                          const core::StopCondition&)>& finish) {
   const core::StopCondition stop(reactor->stop_token(), deadline);
   if (stop.ShouldStop()) return StopStatus(stop, deadline);
   if (!forecast.ok()) return FromCore(forecast.status(), stop, deadline);
-  core::Result<core::MissionRequest> mission = ToCoreMission(request, *forecast, config);
+  api::MissionForecast view = ToMissionForecast(*forecast);
+  if (!request.bathymetry().empty() && !forecast->analytic()) {
+    core::Result<std::shared_ptr<const core::Bathymetry>> bathymetry =
+        load_bathymetry(request.bathymetry());
+    if (!bathymetry.ok()) return FromCore(bathymetry.status(), stop, deadline);
+    view.bathymetry = *bathymetry;
+  }
+  core::Result<core::MissionRequest> mission =
+      api::ToCoreMission(request, view, ToMissionLimits(config));
   if (!mission.ok()) return FromCore(mission.status(), stop, deadline);
   const bool analytic = forecast->analytic();
   if (window != nullptr) {
@@ -626,8 +655,8 @@ grpc::ServerWriteReactor<v1::PlanMissionEvent>* PlannerService::PlanMission(
       [this, request](StreamReactor<v1::PlanMissionEvent>* reactor, const CallInfo& call,
                       const Resolved& forecast) {
         return RunMission<v1::PlanMissionEvent>(
-            forecast, config_, *queue_, *metrics_, request->mission(), nullptr, call.started,
-            call.deadline, reactor,
+            forecast, config_, [this](const std::string& id) { return LoadBathymetry(id); },
+            *queue_, *metrics_, request->mission(), nullptr, call.started, call.deadline, reactor,
             [&](const core::MissionResult& result, bool analytic,
                 const core::StopCondition& stop) -> grpc::Status {
               v1::PlanMissionEvent event;
@@ -650,8 +679,9 @@ grpc::ServerWriteReactor<v1::OptimizeDepartureEvent>* PlannerService::OptimizeDe
       [this, request](StreamReactor<v1::OptimizeDepartureEvent>* reactor, const CallInfo& call,
                       const Resolved& forecast) {
         return RunMission<v1::OptimizeDepartureEvent>(
-            forecast, config_, *queue_, *metrics_, request->mission(), &request->window(),
-            call.started, call.deadline, reactor,
+            forecast, config_, [this](const std::string& id) { return LoadBathymetry(id); },
+            *queue_, *metrics_, request->mission(), &request->window(), call.started, call.deadline,
+            reactor,
             [&](const core::MissionResult& result, bool analytic,
                 const core::StopCondition& stop) -> grpc::Status {
               v1::OptimizeDepartureEvent event;

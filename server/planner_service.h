@@ -22,6 +22,7 @@
 #include <string>
 #include <vector>
 
+#include "core/forecast/bathymetry.h"
 #include "server/forecast_cache.h"
 #include "server/forecast_catalog.h"
 #include "server/metrics.h"
@@ -58,6 +59,11 @@ class PlannerService final : public v1::Planner::CallbackService {
   void ResolveAsync(const std::string& id, std::string_view field, bool reload,
                     ResolvedCallback ready);
   bool IsLoaded(const std::string& id);  // a built-in, or in the cache now
+  // The bathymetry file a request's `bathymetry` names, by id or file name in the forecast
+  // directory (the catalog's rules: no paths, no "..", no symlink out of it), read afresh (not
+  // cached) within the cache's byte bound. Errors name the field `bathymetry` and the file by its
+  // file name. Reads a file: call it from a worker, not a reaction.
+  core::Result<std::shared_ptr<const core::Bathymetry>> LoadBathymetry(const std::string& id) const;
   // Every forecast the server knows (built in, loaded, or a file it can load), by id.
   std::map<std::string, v1::Forecast> AllForecasts();
   const std::vector<BuiltinField>& builtins() const { return builtins_; }

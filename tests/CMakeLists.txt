@@ -72,6 +72,7 @@ add_executable(core_test
   core/utc_time_test.cc
   core/velocity_records_test.cc
   core/water_limits_test.cc
+  core/bathymetry_test.cc
   core/zermelo_shooting_test.cc
   bench/refly.cc
 )
@@ -85,7 +86,7 @@ set(ZERMELO_TEST_NC_DIR ${CMAKE_CURRENT_BINARY_DIR}/data)
 set(forecast_test_files)
 foreach(name forecast_packed forecast_lon360 forecast_depth_up forecast_no_velocity forecast_roms_cgrid
     forecast_polar_cf forecast_polar_km forecast_polar_bad_proj forecast_polar_mismatch
-    forecast_roms_sigma forecast_ridge forecast_cycle_attribute forecast_cycle_origin)
+    forecast_roms_sigma forecast_ridge forecast_cycle_attribute forecast_cycle_origin bathy_ridge)
   add_custom_command(OUTPUT ${ZERMELO_TEST_NC_DIR}/${name}.nc
     COMMAND ${CMAKE_COMMAND} -E make_directory ${ZERMELO_TEST_NC_DIR}
     COMMAND ${NCGEN} -o ${ZERMELO_TEST_NC_DIR}/${name}.nc ${CMAKE_CURRENT_SOURCE_DIR}/data/${name}.cdl
@@ -273,6 +274,7 @@ add_executable(server_test
   server/hostile_request_test.cc
   server/log_format_test.cc
   server/planner_service_test.cc
+  server/bathymetry_service_test.cc
   server/prometheus_metrics_test.cc
   server/request_id_service_test.cc
   server/request_id_test.cc

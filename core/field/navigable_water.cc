@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <iterator>
 #include <limits>
+#include <span>
 #include <utility>
 
 #include <boost/geometry/algorithms/disjoint.hpp>
@@ -70,25 +71,34 @@ Status WaterLimits::Validate() const {
 
 Result<NavigableWater> NavigableWater::Build(const ForecastData& data,
                                              const GriddedCurrentField& field,
-                                             const WaterLimits& limits) {
-  return BuildFrom(data, field, limits);
+                                             const WaterLimits& limits,
+                                             const ResampledFloor* file) {
+  return BuildFrom(data, field, limits, file);
 }
 
 Result<NavigableWater> NavigableWater::Build(const CurvilinearForecastData& data,
                                              const GriddedCurrentField& field,
-                                             const WaterLimits& limits) {
-  return BuildFrom(data, field, limits);
+                                             const WaterLimits& limits,
+                                             const ResampledFloor* file) {
+  return BuildFrom(data, field, limits, file);
 }
 
 template <typename Data>
 Result<NavigableWater> NavigableWater::BuildFrom(const Data& data, const GriddedCurrentField& field,
-                                                 const WaterLimits& limits) {
+                                                 const WaterLimits& limits,
+                                                 const ResampledFloor* file) {
   if (Status s = limits.Validate(); !s.ok()) return s;
   const std::size_t nx = GridNx(data);
   const std::size_t ny = GridNy(data);
   const std::size_t cells = nx * ny;
   const std::size_t n_depth = data.n_depth();
-  const bool bathymetry = data.floor_depth_m.size() == cells;
+  if (file != nullptr && (file->depth_m.size() != cells || file->covered.size() != cells ||
+                          file->from_file.size() != cells)) {
+    return InvalidArgument("bathymetry: resampled onto another grid than " + data.path);
+  }
+  const std::span<const float> floors =
+      file != nullptr ? std::span<const float>(file->depth_m) : data.floor_depth_m;
+  const bool bathymetry = floors.size() == cells;
   const double deepest = data.depth_m.back();
   if (limits.min_depth_m > 0.0 && !bathymetry && limits.min_depth_m > deepest) {
     return InvalidArgument("min_depth_m: " + Metres(limits.min_depth_m) +
@@ -99,6 +109,7 @@ Result<NavigableWater> NavigableWater::BuildFrom(const Data& data, const Gridded
 
   NavigableWater out;
   out.limits_ = limits;
+  if (file != nullptr) out.floor_source_ = file->source;
   out.window_ = field.NodeWindow();
   const GridWindow& w = out.window_;
   const std::size_t n = w.n_x * w.n_y;
@@ -112,8 +123,16 @@ Result<NavigableWater> NavigableWater::BuildFrom(const Data& data, const Gridded
       while (k < n_depth && data.water_mask[k * cells + c] != 0) ++k;
       if (k == 0) continue;  // land: the land mask refuses it already
       const std::size_t node = wy * w.n_x + wx;
-      if (bathymetry && std::isfinite(data.floor_depth_m[c])) {
-        out.floor_m_[node] = data.floor_depth_m[c];
+      if (file != nullptr && file->covered[c] == 0) {
+        const LonLat p = NodeLonLat(data, w.x0 + wx, w.y0 + wy);
+        return InvalidArgument("bathymetry: " + file->source +
+                               " does not cover the mission's area: its water node at lon " +
+                               FormatNumber(p.lon_deg) + ", lat " + FormatNumber(p.lat_deg) +
+                               " of " + data.path + " lies outside it");
+      }
+      if (file != nullptr && file->from_file[c] != 0) out.floor_from_levels_[node] = 2;
+      if (bathymetry && std::isfinite(floors[c])) {
+        out.floor_m_[node] = floors[c];
       } else {
         out.floor_m_[node] = static_cast<float>(data.depth_m[k - 1]);
         out.floor_from_levels_[node] = 1;
@@ -186,8 +205,9 @@ std::string NavigableWater::Reason(std::size_t x, std::size_t y) const {
   const double floor = floor_m_[node];
   if (floor < limits_.min_depth_m) {
     return "the sea floor there is " + Metres(std::round(floor)) + " deep (" +
-           (floor_from_levels_[node] != 0 ? "the forecast's deepest water level"
-                                          : "the forecast's bathymetry") +
+           (floor_from_levels_[node] == 1   ? std::string("the forecast's deepest water level")
+            : floor_from_levels_[node] == 2 ? floor_source_
+                                            : std::string("the forecast's bathymetry")) +
            "), shallower than min_depth_m " + Metres(limits_.min_depth_m);
   }
   return "it is " + Metres(std::round(coast_m_[node])) + " from land, within coast_margin_m " +
@@ -204,7 +224,7 @@ NavigableWater::FloorCount NavigableWater::CountShallowerThan(double depth_m) co
     if (!(floor_m_[node] < depth_m)) continue;
     ++count.shallower;
     shallowest = std::min(shallowest, static_cast<double>(floor_m_[node]));
-    if (floor_from_levels_[node] != 0) count.bathymetry = false;
+    if (floor_from_levels_[node] == 1) count.bathymetry = false;
   }
   if (count.shallower > 0) count.shallowest_m = shallowest;
   return count;

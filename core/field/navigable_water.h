@@ -8,7 +8,10 @@
 // the node's column (the run of water levels from the top, as the dive average reads it: the file
 // has no current below it). A column that is water at the file's deepest level shows no floor:
 // it is at least that deep. A minimum depth below the deepest level of a file without
-// bathymetry cannot be decided there, and Build refuses it.
+// bathymetry cannot be decided there, and Build refuses it. A separate bathymetry file, resampled
+// onto the nodes (core/forecast/bathymetry_floor.h: the shallowest value in each node's cell),
+// takes precedence over the forecast's own where it has a value; it must cover every water node
+// of the field's window, else Build refuses it naming `bathymetry`.
 //
 // The coast: land nodes of the file's surface level (not the grid's edge, which is open sea). A
 // node is kept when it is at least coast_margin_m from every land node (straight distance in the
@@ -26,6 +29,7 @@
 
 #include "core/common/status.h"
 #include "core/field/gridded_field.h"
+#include "core/forecast/bathymetry_floor.h"
 #include "core/forecast/curvilinear_forecast_data.h"
 #include "core/forecast/forecast_data.h"
 
@@ -43,11 +47,14 @@ struct WaterLimits {
 class NavigableWater {
  public:
   // Over the nodes `field` holds. `data` is the forecast the field was built from before any dive
-  // average (its levels show the floor). INVALID_ARGUMENT naming min_depth_m as said above.
+  // average (its levels show the floor). `file` (may be null): a separate bathymetry resampled
+  // onto data's grid. INVALID_ARGUMENT naming min_depth_m or bathymetry as said above.
   static Result<NavigableWater> Build(const ForecastData& data, const GriddedCurrentField& field,
-                                      const WaterLimits& limits);
+                                      const WaterLimits& limits,
+                                      const ResampledFloor* file = nullptr);
   static Result<NavigableWater> Build(const CurvilinearForecastData& data,
-                                      const GriddedCurrentField& field, const WaterLimits& limits);
+                                      const GriddedCurrentField& field, const WaterLimits& limits,
+                                      const ResampledFloor* file = nullptr);
 
   // Whether the limits refuse grid node (x, y) of the file's grid; false outside the window.
   bool Blocked(std::size_t x, std::size_t y) const {
@@ -68,20 +75,23 @@ class NavigableWater {
     std::size_t water = 0;
     std::size_t shallower = 0;
     double shallowest_m = 0.0;  // of those; 0 when there are none
-    bool bathymetry = false;    // every floor counted came from the file's bathymetry
+    bool bathymetry = false;    // every floor counted came from a bathymetry (FloorSource)
   };
   FloorCount CountShallowerThan(double depth_m) const;
+  // Where the floors come from: "the forecast's bathymetry" or "the bathymetry 'gebco.nc'".
+  const std::string& FloorSource() const { return floor_source_; }
 
  private:
   template <typename Data>
   static Result<NavigableWater> BuildFrom(const Data& data, const GriddedCurrentField& field,
-                                          const WaterLimits& limits);
+                                          const WaterLimits& limits, const ResampledFloor* file);
 
   WaterLimits limits_;
+  std::string floor_source_ = "the forecast's bathymetry";
   GridWindow window_;
   std::vector<std::uint8_t> blocked_;            // [y][x] over the window
   std::vector<float> floor_m_;                   // the floor (NaN: land), [y][x] over the window
-  std::vector<std::uint8_t> floor_from_levels_;  // 1: the deepest water level, not bathymetry
+  std::vector<std::uint8_t> floor_from_levels_;  // 0 forecast's bathymetry, 1 levels, 2 file
   std::vector<float> coast_m_;  // distance to the nearest land node; empty without a margin
 };
 

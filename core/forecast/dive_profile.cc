@@ -255,9 +255,16 @@ void CopyAxes(const CurvilinearForecastData& from, CurvilinearForecastData& to) 
 }
 
 template <typename Data>
-Result<Data> Average(const Data& data, std::size_t n_cells, const DiveProfile& profile) {
+Result<Data> Average(const Data& data, std::size_t n_cells, const DiveProfile& profile,
+                     std::span<const float> floor_depth_m) {
   RETURN_IF_ERROR(profile.Validate());
-  const Columns columns = ColumnsOf(data, n_cells);
+  Columns columns = ColumnsOf(data, n_cells);
+  if (!floor_depth_m.empty()) {
+    if (floor_depth_m.size() != n_cells) {
+      return InvalidArgument("forecast '" + data.path + "': the sea floor does not match the grid");
+    }
+    columns.floor_depth_m = floor_depth_m;
+  }
   RETURN_IF_ERROR(CheckLayout(columns, data.path));
   if (data.n_depth() == 1) return data;  // no depth information: the surface current
   Averaged averaged = AverageColumns(columns, profile);
@@ -267,18 +274,21 @@ Result<Data> Average(const Data& data, std::size_t n_cells, const DiveProfile& p
   out.u_mps = std::move(averaged.u_mps);
   out.v_mps = std::move(averaged.v_mps);
   out.water_mask = std::move(averaged.water_mask);
+  if (!floor_depth_m.empty()) out.floor_depth_m.assign(floor_depth_m.begin(), floor_depth_m.end());
   return out;
 }
 
 }  // namespace
 
-Result<ForecastData> AverageOverDiveBand(const ForecastData& data, const DiveProfile& profile) {
-  return Average(data, data.n_lon() * data.n_lat(), profile);
+Result<ForecastData> AverageOverDiveBand(const ForecastData& data, const DiveProfile& profile,
+                                         std::span<const float> floor_depth_m) {
+  return Average(data, data.n_lon() * data.n_lat(), profile, floor_depth_m);
 }
 
 Result<CurvilinearForecastData> AverageOverDiveBand(const CurvilinearForecastData& data,
-                                                    const DiveProfile& profile) {
-  return Average(data, data.n_x * data.n_y, profile);
+                                                    const DiveProfile& profile,
+                                                    std::span<const float> floor_depth_m) {
+  return Average(data, data.n_x * data.n_y, profile, floor_depth_m);
 }
 
 }  // namespace zermelo::core

@@ -17,6 +17,8 @@
 // and kept for that check and for a later time-dependent model; it does not change the result.
 #pragma once
 
+#include <span>
+
 #include "core/common/status.h"
 #include "core/forecast/curvilinear_forecast_data.h"
 #include "core/forecast/forecast_data.h"
@@ -63,9 +65,13 @@ struct DiveProfile {
 // depth), a one-level water_mask, and the input's axes, path and variable names. A one-level
 // input (a surface-only file) carries no depth information and is
 // returned unchanged: the glider sees the surface current.
+// `floor_depth_m`, when not empty (one value per cell), is the sea floor used in place of the
+// file's own bathymetry (a separate bathymetry file, bathymetry_floor.h); the result carries it.
 // INVALID_ARGUMENT when the profile is invalid or the arrays do not match the axes.
-Result<ForecastData> AverageOverDiveBand(const ForecastData& data, const DiveProfile& profile);
+Result<ForecastData> AverageOverDiveBand(const ForecastData& data, const DiveProfile& profile,
+                                         std::span<const float> floor_depth_m = {});
 Result<CurvilinearForecastData> AverageOverDiveBand(const CurvilinearForecastData& data,
-                                                    const DiveProfile& profile);
+                                                    const DiveProfile& profile,
+                                                    std::span<const float> floor_depth_m = {});
 
 }  // namespace zermelo::core

@@ -54,11 +54,12 @@ Result<ForecastGrid> LoadForecastFromMemory(const std::string& name, std::string
   return LoadAndFinish(name, bytes, options, std::nullopt);
 }
 
-Result<ForecastGrid> AverageOverDiveBand(const ForecastGrid& grid, const DiveProfile& profile) {
+Result<ForecastGrid> AverageOverDiveBand(const ForecastGrid& grid, const DiveProfile& profile,
+                                         std::span<const float> floor_depth_m) {
   return std::visit(
       [&](const auto& data) -> Result<ForecastGrid> {
         using Data = std::decay_t<decltype(*data)>;
-        ASSIGN_OR_RETURN(Data averaged, AverageOverDiveBand(*data, profile));
+        ASSIGN_OR_RETURN(Data averaged, AverageOverDiveBand(*data, profile, floor_depth_m));
         return ForecastGrid(std::make_shared<const Data>(std::move(averaged)));
       },
       grid);

@@ -8,6 +8,7 @@
 
 #include <cstddef>
 #include <memory>
+#include <span>
 #include <string>
 #include <string_view>
 #include <variant>
@@ -35,8 +36,10 @@ Result<ForecastGrid> LoadForecast(const std::string& path, const ReadOptions& op
 Result<ForecastGrid> LoadForecastFromMemory(const std::string& name, std::string_view bytes,
                                             const ReadOptions& options = {});
 
-// The forecast averaged over the dive band (dive_profile.h), of the same grid kind.
-Result<ForecastGrid> AverageOverDiveBand(const ForecastGrid& grid, const DiveProfile& profile);
+// The forecast averaged over the dive band (dive_profile.h), of the same grid kind; a non-empty
+// `floor_depth_m` is the sea floor used in place of the file's own.
+Result<ForecastGrid> AverageOverDiveBand(const ForecastGrid& grid, const DiveProfile& profile,
+                                         std::span<const float> floor_depth_m = {});
 
 // The depth levels and time steps, whatever the grid kind.
 const std::vector<double>& DepthLevels(const ForecastGrid& grid);

@@ -36,6 +36,7 @@
 #include "core/field/current_field.h"
 #include "core/field/gridded_field.h"
 #include "core/field/navigable_water.h"
+#include "core/forecast/bathymetry.h"
 #include "core/forecast/dive_profile.h"
 #include "core/forecast/load_forecast.h"
 #include "core/geo/local_frame.h"
@@ -119,6 +120,12 @@ struct MissionRequest {
   // refused like land (core/field/navigable_water.h). A start or goal there is INVALID_ARGUMENT
   // saying why; a goal the limits cut off is kUnreachable, the reason naming them.
   WaterLimits water;
+  // Forecasts only: a separate bathymetry file (core/forecast/bathymetry.h), resampled onto the
+  // forecast's nodes (the shallowest value in each node's cell: bathymetry_floor.h). Where it has
+  // a value it takes precedence over the forecast's own sea floor, for the water limits and the
+  // dive band's turn at the floor; the plan's warnings say so. It must cover every water node of
+  // the mission's area, else INVALID_ARGUMENT naming `bathymetry`.
+  std::shared_ptr<const Bathymetry> bathymetry;
   // Monte Carlo re-flights of the plan's route (core/spread/eta_spread.h): not run by
   // PlanMission but after it, by AddEtaSpread (core/mission/mission_spread.h).
   std::optional<EtaSpreadOptions> eta_spread;

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
+#include <span>
 #include <string>
 #include <utility>
 
@@ -10,6 +12,7 @@
 #include "core/field/grid_locator.h"
 #include "core/field/hold_last_field.h"
 #include "core/field/land_obstacles.h"
+#include "core/forecast/bathymetry_floor.h"
 
 namespace zermelo::core {
 namespace {
@@ -89,9 +92,12 @@ LonLat MissionCentre(const MissionRequest& request) {
   return {std::remainder(lon0 + 0.5 * (lon_min + lon_max), 360.0), 0.5 * (lat_min + lat_max)};
 }
 
-Result<ForecastGrid> BandAveraged(const MissionRequest& request, const ForecastSource& source) {
+Result<ForecastGrid> BandAveraged(const MissionRequest& request, const ForecastSource& source,
+                                  const std::optional<ResampledFloor>& file_floor) {
   if (!request.dive) return source.grid;
-  Result<ForecastGrid> averaged = AverageOverDiveBand(source.grid, *request.dive);
+  Result<ForecastGrid> averaged = AverageOverDiveBand(
+      source.grid, *request.dive,
+      file_floor ? std::span<const float>(file_floor->depth_m) : std::span<const float>());
   if (!averaged.ok()) return InvalidArgument("dive: " + averaged.status().message());
   return averaged;
 }
@@ -139,7 +145,7 @@ void AddFloorWarning(const DiveProfile& dive, const NavigableWater& floors, Miss
       " water cells of the mission's area (the shallowest " +
       FormatNumber(std::round(count.shallowest_m)) + " m" +
       (count.bathymetry
-           ? ", by the forecast's bathymetry): there the glider turns " +
+           ? ", by " + floors.FloorSource() + "): there the glider turns " +
                  FormatNumber(dive.floor_margin_m) + " m above the floor (dive.floor_margin_m)"
            : ", its deepest water level): there the glider turns at that level"));
 }
@@ -152,7 +158,14 @@ Result<MissionGeometry> ForecastGeometry(const MissionRequest& request,
       return InvalidArgument("dive: " + s.message());
     }
   }
-  Result<ForecastGrid> grid = BandAveraged(request, source);
+  // A separate bathymetry replaces the forecast's floor before the dive band is averaged (the
+  // glider turns at that floor) and in the water limits.
+  std::optional<ResampledFloor> file_floor;
+  if (request.bathymetry) {
+    file_floor = std::visit(
+        [&](const auto& data) { return ResampleFloor(*request.bathymetry, *data); }, source.grid);
+  }
+  Result<ForecastGrid> grid = BandAveraged(request, source, file_floor);
   if (!grid.ok()) return grid.status();
 
   auto world = std::make_shared<MissionWorld>();
@@ -192,12 +205,21 @@ Result<MissionGeometry> ForecastGeometry(const MissionRequest& request,
   // Surface flight samples the top level; a dive band has been averaged into one level.
   world->depth_m = gridded->depths_m().front();
   std::shared_ptr<const NavigableWater> limits;
-  if (request.water.Any() || request.dive) {
+  if (request.water.Any() || request.dive || file_floor) {
     Result<NavigableWater> water = std::visit(
-        [&](const auto& data) { return NavigableWater::Build(*data, *gridded, request.water); },
+        [&](const auto& data) {
+          return NavigableWater::Build(*data, *gridded, request.water,
+                                       file_floor ? &*file_floor : nullptr);
+        },
         source.grid);
     if (!water.ok()) return water.status();
     limits = std::make_shared<const NavigableWater>(std::move(water).value());
+    if (file_floor) {
+      world->warnings.push_back(
+          "the sea floor is " + file_floor->source +
+          " (the shallowest of its values in each forecast cell), not the forecast's own " +
+          "bathymetry or levels, for min_depth_m and the dive band");
+    }
     if (request.dive) AddFloorWarning(*request.dive, *limits, *world);
   }
   if (request.water.Any()) {
@@ -256,6 +278,10 @@ Result<MissionGeometry> AnalyticGeometry(const MissionRequest& request,
   if (request.water.coast_margin_m != 0.0) {
     return InvalidArgument("coast_margin_m: " + source.name +
                            " is an analytic field, with no coast");
+  }
+  if (request.bathymetry) {
+    return InvalidArgument("bathymetry: " + source.name +
+                           " is an analytic field, with no sea floor");
   }
   if (request.beyond_forecast == BeyondForecast::kHoldLast) {
     return InvalidArgument("beyond_forecast: " + source.name + " is not a forecast");
