@@ -6,6 +6,7 @@
 #include "core/forecast/bathymetry.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <filesystem>
@@ -70,8 +71,8 @@ void Write(const std::string& path, const Gebco& g) {
   int var_id = 0;
   Ok(nc_def_var(ncid, "lat", NC_DOUBLE, 1, &lat_dim, &lat_id));
   Ok(nc_def_var(ncid, "lon", NC_DOUBLE, 1, &lon_dim, &lon_id));
-  const int dims[2] = {g.lon_first ? lon_dim : lat_dim, g.lon_first ? lat_dim : lon_dim};
-  Ok(nc_def_var(ncid, g.variable.c_str(), g.type, 2, dims, &var_id));
+  const std::array<int, 2> dims{g.lon_first ? lon_dim : lat_dim, g.lon_first ? lat_dim : lon_dim};
+  Ok(nc_def_var(ncid, g.variable.c_str(), g.type, 2, dims.data(), &var_id));
   if (!g.standard_name.empty()) {
     Ok(nc_put_att_text(ncid, var_id, "standard_name", g.standard_name.size(),
                        g.standard_name.c_str()));
