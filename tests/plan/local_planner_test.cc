@@ -3,12 +3,14 @@
 // travel time and the same files; a bad request is refused with the server's words.
 #include "plan/local_planner.h"
 
+#include <filesystem>
 #include <string>
 
 #include <google/protobuf/util/time_util.h>
 #include <gtest/gtest.h>
 
 #include "tests/server/service_fixture.h"
+#include "tests/server/temp_dir.h"
 #include "tests/support/jet_cases.h"
 
 namespace zermelo::plan {
@@ -65,6 +67,49 @@ TEST(LocalPlannerTest, ABadRequestIsRefusedInTheServersWords) {
   ASSERT_FALSE(local.ok());
   EXPECT_EQ(local.status().code(), core::StatusCode::kInvalidArgument);
   EXPECT_EQ(local.status().message(), remote.status.error_message());
+}
+
+// `bathymetry` is a local path to zermelo-plan and an id to the server: the same file plans the
+// same route, and a missing path is named with the field.
+TEST(LocalPlannerTest, ABathymetryPathPlansAsTheServerPlansItsId) {
+  const server::test_util::TempDir dir;
+  ASSERT_FALSE(dir.path().empty());
+  const std::filesystem::path data = test_paths::TestNcDir();
+  for (const char* name : {"forecast_ridge.nc", "bathy_ridge.nc"}) {
+    std::filesystem::copy_file(data / name, dir.path() / name);
+  }
+  server::ServerConfig config = InProcessServer::DefaultConfig();
+  config.forecast_dir = dir.path().string();
+  InProcessServer server(config);
+  v1::MissionRequest mission;
+  mission.set_forecast_id("forecast_ridge");
+  mission.mutable_start()->mutable_geo()->set_lon_deg(0.2);
+  mission.mutable_start()->mutable_geo()->set_lat_deg(45.2);
+  auto* goal = mission.add_goals()->mutable_geo();
+  goal->set_lon_deg(1.8);
+  goal->set_lat_deg(45.3);
+  mission.set_speed_mps(0.3);
+  mission.set_grid_spacing_m(4000.0);
+  mission.set_min_depth_m(6.0);
+  mission.set_bathymetry("bathy_ridge");
+  const server::test::PlanStream remote = server::test::Plan(server.stub(), mission);
+  ASSERT_TRUE(remote.status.ok()) << remote.status.error_message();
+  ASSERT_NE(remote.result(), nullptr);
+
+  const core::Result<LocalForecast> forecast =
+      OpenLocalForecast((dir.path() / "forecast_ridge.nc").string(), "--forecast");
+  ASSERT_TRUE(forecast.ok()) << forecast.status().ToString();
+  mission.set_bathymetry((dir.path() / "bathy_ridge.nc").string());
+  const core::Result<v1::PlanResult> local = PlanLocally(mission, *forecast, nullptr, {});
+  ASSERT_TRUE(local.ok()) << local.status().ToString();
+  ExpectSameRoute(*local, *remote.result());
+
+  mission.set_bathymetry((dir.path() / "none.nc").string());
+  const core::Result<v1::PlanResult> missing = PlanLocally(mission, *forecast, nullptr, {});
+  ASSERT_FALSE(missing.ok());
+  EXPECT_EQ(missing.status().code(), core::StatusCode::kNotFound);
+  EXPECT_NE(missing.status().message().find("bathymetry: none.nc"), std::string::npos)
+      << missing.status().message();
 }
 
 TEST(LocalPlannerTest, AMissingFileIsNamedWithTheFlag) {
