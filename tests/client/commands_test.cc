@@ -967,6 +967,7 @@ TEST_F(CommandsTest, BothClisBuildTheSameMissionFromTheSameFlags) {
                   "--floor-margin-m", "8"}),
        false},
       {with(geo, {"--min-depth-m", "0"}), false},
+      {with(geo, {"--min-depth", "40", "--bathymetry", "gebco_nordland"}), false},
       {with(geo, {"--min-depth", "-5"}), true},
       {with(geo, {"--coast-margin-m", "far"}), true},
       {with(geo, {"--floor-margin-m", "5"}), true},
