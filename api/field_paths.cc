@@ -31,6 +31,7 @@ constexpr std::array kCoreFieldPaths = {
     CoreFieldPath{"keep_out", "mission.keep_out"},
     CoreFieldPath{"min_depth_m", "mission.min_depth_m"},
     CoreFieldPath{"coast_margin_m", "mission.coast_margin_m"},
+    CoreFieldPath{"bathymetry", "mission.bathymetry"},
     CoreFieldPath{"beyond_forecast", "mission.beyond_forecast"},
     CoreFieldPath{"eta_spread", "mission.eta_spread"},
     CoreFieldPath{"departure_window", "window"},
