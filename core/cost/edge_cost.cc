@@ -76,6 +76,31 @@ class Pace {
     return t + h / 6.0 * (pace_start + 2.0 * k2 + 2.0 * k3 + k4);
   }
 
+  // One step of Butcher's six-stage fifth-order method (J. C. Butcher 1964; as in Chapra and
+  // Canale, "Numerical Methods for Engineers", 25.3.4) from (s, t) over h, given the pace at the
+  // start: the time at s + h, and its difference from Simpson's rule on the stages at 0, h/2 and
+  // h. As a quadrature (a pace that does not depend on t) the step is Boole's rule and the
+  // difference is 16/15 of the one step doubling measures (Simpson over h against Simpson over
+  // its halves): the same estimate in five current model calls instead of ten. England's 4(5)
+  // pair, with Simpson as a true fourth-order member, weighs its stage at the step's end (whose
+  // predicted time can overshoot a time break) more in its value than in its estimate and misses
+  // that kink (2e-5 on tests/core/edge_cost_breaks_test.cc); here it weighs -8/90 in the
+  // estimate against 7/90 in the value.
+  struct Embedded {
+    double time;
+    double error;
+  };
+  Embedded Butcher(double s, double t, double h, double k1) {
+    const double k2 = At(s + 0.25 * h, t + 0.25 * h * k1);
+    const double k3 = At(s + 0.25 * h, t + 0.125 * h * (k1 + k2));
+    const double k4 = At(s + 0.5 * h, t + h * (k3 - 0.5 * k2));
+    const double k5 = At(s + 0.75 * h, t + h / 16.0 * (3.0 * k1 + 9.0 * k4));
+    const double k6 =
+        At(s + h, t + h / 7.0 * (-3.0 * k1 + 2.0 * k2 + 12.0 * k3 - 12.0 * k4 + 8.0 * k5));
+    return {.time = t + h / 90.0 * (7.0 * k1 + 32.0 * k3 + 12.0 * k4 + 32.0 * k5 + 7.0 * k6),
+            .error = h / 90.0 * (-8.0 * k1 + 32.0 * k3 - 48.0 * k4 + 32.0 * k5 - 8.0 * k6)};
+  }
+
  private:
   FieldProbe& probe_;
   Vec2 a_;
@@ -105,10 +130,14 @@ class Breaks {
 
   // The step from (done, t) the control's h allows, cut short to end on the next break. A time
   // break is aimed at from the pace at the step's start and corrected with the mean pace of trial
-  // steps: one missed by a few metres would leave a kink just inside the next step.
+  // steps: one missed by a few metres would leave a kink just inside the next step. The trials
+  // are RK4 steps (three current model calls each) or, with `midpoint`, the pace at the trial's
+  // midpoint (one call): that misses by more, but on RTOFS the retries cost less than the calls
+  // it saves (zermelo-edge-bench).
   std::span<const double> times() const { return times_; }
 
-  Step Limit(Pace& pace, double done, double t, double pace_start, double h, double min_step) {
+  Step Limit(Pace& pace, double done, double t, double pace_start, double h, double min_step,
+             bool midpoint) {
     Step step{.size = h};
     if (next_space_ < fractions_.size()) {
       const double to_break = fractions_[next_space_] * length_ - done;
@@ -122,7 +151,9 @@ class Breaks {
       if (to_break < step.size) {
         step.size = std::max(to_break, min_step);
         for (int pass = 0; pass < kAimPasses && step.size > min_step; ++pass) {
-          const double mean_pace = (pace.Step(done, t, step.size, pace_start) - t) / step.size;
+          const double mean_pace =
+              midpoint ? pace.At(done + 0.5 * step.size, t + 0.5 * step.size * pace_start)
+                       : (pace.Step(done, t, step.size, pace_start) - t) / step.size;
           if (!(mean_pace > 0.0)) break;
           step.size = std::clamp((*next_time_ - t) / mean_pace, min_step, h);
         }
@@ -307,26 +338,42 @@ std::optional<double> EdgeCost::TravelTime(const Vec2& a, const Vec2& b, double 
       continue;
     }
     h = std::min(h, length - done);
-    const Breaks::Step step = breaks.Limit(pace, done, t, pace_start, h, min_step);
-    // One step over step.size against two over half of it.
-    // After a rejected step, the retry over half of it from the same point is the half step
-    // already taken: three current model calls fewer.
-    const double t_full =
-        step.size == retry_size ? retry_time : pace.Step(done, t, step.size, pace_start);
-    const double t_half = pace.Step(done, t, 0.5 * step.size, pace_start);
-    retry_size = 0.5 * step.size;
-    retry_time = t_half;
-    const double t_halves = pace.Step(done + 0.5 * step.size, t_half, 0.5 * step.size,
-                                      pace.At(done + 0.5 * step.size, t_half));
+    const Breaks::Step step =
+        breaks.Limit(pace, done, t, pace_start, h, min_step, options_.embedded_pair);
+    // The first step of an edge is tried knowing nothing of the edge: step doubling's value comes
+    // from the halves, so it holds where one step of the pair would be too coarse (jet edges
+    // taken whole: 5.7e-5). Later steps are sized from a measured error and take the pair.
+    const bool pair = options_.embedded_pair && done > 0.0;
+    double t_next = 0.0;  // the time at done + step.size, if accepted
+    double error = 0.0;
+    double segment_time = 0.0;
+    if (pair) {
+      const Pace::Embedded step_pair = pace.Butcher(done, t, step.size, pace_start);
+      t_next = step_pair.time;
+      error = std::abs(step_pair.error);
+      segment_time = t_next - t;
+    } else {
+      // One step over step.size against two over half of it.
+      // After a rejected step, the retry over half of it from the same point is the half step
+      // already taken: three current model calls fewer.
+      const double t_full =
+          step.size == retry_size ? retry_time : pace.Step(done, t, step.size, pace_start);
+      const double t_half = pace.Step(done, t, 0.5 * step.size, pace_start);
+      retry_size = 0.5 * step.size;
+      retry_time = t_half;
+      const double t_halves = pace.Step(done + 0.5 * step.size, t_half, 0.5 * step.size,
+                                        pace.At(done + 0.5 * step.size, t_half));
+      t_next = t_halves + (t_halves - t_full) / 15.0;  // Richardson: both are fourth order
+      error = std::abs(t_halves - t_full);
+      segment_time = t_halves - t;
+    }
     if (pace.infeasible()) break;
-    const double error = std::abs(t_halves - t_full);
-    const double segment_time = t_halves - t;
     // Far from time 0 (Unix seconds are 1.7e9) a double resolves only ~ulp(t): an error within
     // the rounding of t is met, else the step halves to min_step on every segment.
     const double allowed = std::max(
         tol * segment_time, kRoundingUlps * std::numeric_limits<double>::epsilon() * std::abs(t));
     if (error <= allowed || step.size <= min_step) {
-      t = t_halves + (t_halves - t_full) / 15.0;  // Richardson: both are fourth order
+      t = t_next;
       done += step.size;
       retry_size = 0.0;
       if (t - t0 > max_time) return std::nullopt;
@@ -335,8 +382,11 @@ std::optional<double> EdgeCost::TravelTime(const Vec2& a, const Vec2& b, double 
       breaks.Passed(step, done, t);
       // Local error ~ h^5: grow toward the step that would just meet the tolerance. A step cut
       // short by a break says nothing about the size the control had chosen: that one is kept.
+      // The pair's steps aim lower: at 0.9 RTOFS retried 0.43 of them per step accepted, at 0.8
+      // 0.34, and a retry costs five calls where doubling's costs seven.
       const double ratio = error > 0.0 ? allowed / error : 32.0;
-      const double grown = step.size * std::clamp(0.9 * std::pow(ratio, 0.2), 0.5, 4.0);
+      const double safety = pair ? 0.8 : 0.9;
+      const double grown = step.size * std::clamp(safety * std::pow(ratio, 0.2), 0.5, 4.0);
       h = std::max(min_step, step.ends_on_break() ? std::max(h, grown) : grown);
     } else {
       h = std::max(min_step, 0.5 * step.size);

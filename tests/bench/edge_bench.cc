@@ -1,13 +1,14 @@
 // zermelo-edge-bench: what ending integration steps on a forecast's breaks (EdgeCostOptions::
-// aim_at_time_breaks and split_at_space_breaks) and integrating in time where the glider barely
-// makes way (creep_in_time, core/cost/edge_cost.h) save, on real forecast plans.
+// aim_at_time_breaks and split_at_space_breaks), integrating in time where the glider barely
+// makes way (creep_in_time) and Butcher's fifth-order steps with an embedded Simpson estimate after
+// an edge's first step (embedded_pair, core/cost/edge_cost.h) save, on real forecast plans.
 //
-// Not a test: it prints a table for a person to read (release build). Each case is planned three
-// ways, alternately, --repeat times each, in one run: steps across the breaks and no creeping
-// (the paper's step-size control), steps on the breaks, and steps on the breaks with creeping
-// (the default). This machine's absolute times drift, so the ratios of the best wall times are
-// the figures. Counts (CFC, CMC) and travel times come from the first run of each; they do not
-// vary between runs.
+// Not a test: it prints a table for a person to read (release build). Each case is planned four
+// ways, alternately, --repeat times each, in one run: step doubling across the breaks and no
+// creeping (the paper's step-size control), on the breaks, on the breaks with creeping, and all
+// three with Butcher's steps and midpoint aims at time breaks (the default). This machine's
+// absolute times drift, so the ratios of the best wall times are the figures. Counts (CFC, CMC) and
+// travel times come from the first run of each; they do not vary between runs.
 #include <algorithm>
 #include <array>
 #include <cstddef>
@@ -47,11 +48,14 @@ struct Run {
 struct Variant {
   bool breaks;
   bool creep;
+  bool embedded;
 };
-constexpr std::array<Variant, 3> kVariants = {{{false, false}, {true, false}, {true, true}}};
+constexpr std::array<Variant, 4> kVariants = {
+    {{false, false, false}, {true, false, false}, {true, true, false}, {true, true, true}}};
 constexpr std::size_t kAcross = 0;
 constexpr std::size_t kBreaks = 1;
 constexpr std::size_t kCreep = 2;
+constexpr std::size_t kEmbedded = 3;
 
 struct Row {
   std::string name;
@@ -114,17 +118,25 @@ void PrintRows(const std::vector<Row>& rows, int repeat) {
       {"CMC/CFC across", 15, per_call(kAcross)},
       {"breaks", 7, per_call(kBreaks)},
       {"+creep", 7, per_call(kCreep)},
+      {"+Butcher", 9, per_call(kEmbedded)},
       {"T across (s)", 13,
        [&](std::size_t i) { return Fixed(r[i].runs[kAcross].result.travel_time, 1); }},
       {"T breaks/across-1", 18, time_ratio(kBreaks)},
       {"+creep", 9, time_ratio(kCreep)},
+      {"+Butcher", 9, time_ratio(kEmbedded)},
       {"wall across (s)", 16,
        [&](std::size_t i) { return Fixed(r[i].runs[kAcross].best_wall_s, 3); }},
       {"wall breaks/across", 19, wall_ratio(kBreaks)},
       {"+creep", 7, wall_ratio(kCreep)},
+      {"+Butcher", 9, wall_ratio(kEmbedded)},
+      {"Butcher/creep", 14,
+       [&](std::size_t i) {
+         return Fixed(Ratio(r[i].runs[kEmbedded].best_wall_s, r[i].runs[kCreep].best_wall_s), 3);
+       }},
   };
   PrintTextTable(
-      "Steps across the forecast's breaks, on them, and on them creeping in time where slow; "
+      "Step doubling across the forecast's breaks, on them, on them creeping in time where slow, "
+      "and all that with Butcher's steps; "
       "zatve, 3 sectors, V 0.3 m/s; wall: best of " +
           std::to_string(repeat) + ", alternating",
       columns, rows.size());
@@ -133,7 +145,9 @@ void PrintRows(const std::vector<Row>& rows, int repeat) {
 }  // namespace
 
 int BenchMain(int argc, char** argv) {
-  CLI::App app{"Edge integration across the forecast's breaks, on them, and creeping in time"};
+  CLI::App app{
+      "Edge integration across the forecast's breaks, on them, creeping in time, with Butcher's "
+      "pair"};
   int repeat = 5;
   std::string data_dir = test_paths::SharedDataDir();
   AddRepeatOption(app, repeat, "Runs of each variant; the best wall time is kept");
@@ -155,6 +169,7 @@ int BenchMain(int argc, char** argv) {
         problem.cost.aim_at_time_breaks = kVariants[v].breaks;
         problem.cost.split_at_space_breaks = kVariants[v].breaks;
         problem.cost.creep_in_time = kVariants[v].creep;
+        problem.cost.embedded_pair = kVariants[v].embedded;
         core::Result<core::SearchResult> result = core::Search(problem, setup->options);
         if (!result.ok()) throw std::runtime_error(c.name + ": " + result.status().ToString());
         Run& run = row.runs[v];
