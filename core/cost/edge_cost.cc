@@ -382,11 +382,8 @@ std::optional<double> EdgeCost::TravelTime(const Vec2& a, const Vec2& b, double 
       breaks.Passed(step, done, t);
       // Local error ~ h^5: grow toward the step that would just meet the tolerance. A step cut
       // short by a break says nothing about the size the control had chosen: that one is kept.
-      // The pair's steps aim lower: at 0.9 RTOFS retried 0.43 of them per step accepted, at 0.8
-      // 0.34, and a retry costs five calls where doubling's costs seven.
       const double ratio = error > 0.0 ? allowed / error : 32.0;
-      const double safety = pair ? 0.8 : 0.9;
-      const double grown = step.size * std::clamp(safety * std::pow(ratio, 0.2), 0.5, 4.0);
+      const double grown = step.size * std::clamp(0.9 * std::pow(ratio, 0.2), 0.5, 4.0);
       h = std::max(min_step, step.ends_on_break() ? std::max(h, grown) : grown);
     } else {
       h = std::max(min_step, 0.5 * step.size);
