@@ -18,7 +18,7 @@ source scripts/lib/ci_env.sh
 seconds=${1:-60}
 shift || true
 targets=("$@")
-[[ ${#targets[@]} -gt 0 ]] || targets=(netcdf_forecast netcdf_real goto_list webb_ddmm rfc3339
+[[ ${#targets[@]} -gt 0 ]] || targets=(netcdf_forecast netcdf_real bathymetry goto_list webb_ddmm rfc3339
   cf_time client_time_text server_config request_conversion)
 
 cmake --preset fuzz >/dev/null
@@ -33,7 +33,7 @@ for target in "${targets[@]}"; do
   seeds=(fuzz/corpus/"$target")
   flags=(-max_total_time="$seconds")
   case $target in
-    netcdf_forecast)
+    netcdf_forecast | bathymetry)
       seeds+=("$build/fuzz/seeds/netcdf_forecast")
       flags+=(-max_len=32768)  # the corpus's netCDF-4 files (23 KB) whole, mutations small
       ;;
