@@ -346,9 +346,9 @@ add_test(NAME cli_typed_flags_zermelo-server
     -P ${CMAKE_CURRENT_SOURCE_DIR}/plan/check_cli.cmake)
 
 # The core headers the client (and the mission flags it shares, mission_cli/) may use: safe_text,
-# format and webb_ddmm, each linked as its own small library.
+# format and webb_ddmm, each linked as its own small library, and the mission defaults (constants).
 add_test(NAME client_has_no_core
-  COMMAND sh -c "! grep -rEn '#include *\"core/' '${PROJECT_SOURCE_DIR}/client' '${PROJECT_SOURCE_DIR}/mission_cli' | grep -Ev '#include \"core/(common/safe_text|common/format|formats/webb_ddmm).h\"$'")
+  COMMAND sh -c "! grep -rEn '#include *\"core/' '${PROJECT_SOURCE_DIR}/client' '${PROJECT_SOURCE_DIR}/mission_cli' | grep -Ev '#include \"core/(common/safe_text|common/format|formats/webb_ddmm|mission/mission_defaults).h\"$'")
 
 # The helpers the server and the CLI share (rpc/).
 add_executable(rpc_test rpc/grpc_code_name_test.cc)

@@ -65,11 +65,11 @@ plan_cli(unknown_flag 2 "${jet_case}|--bogus" STDERR "^zermelo-plan: unknown fla
 plan_cli(old_flag_did_you_mean 2 "${jet_case}|--timeout-s|1" STDERR "^zermelo-plan: .*--timeout-s.*--timeout")
 plan_cli(missing_value 2 "${jet_case}|--grid-m" STDERR "^zermelo-plan: --grid-m")
 plan_cli(missing_goal 2 "--forecast|jet|--start|1.2,-2" STDERR "^zermelo-plan: --goal: give at least one goal")
-# Against the jet at a tenth of its speed: no route back (exit 3), the plan printed.
-plan_cli(unreachable 3 "--forecast|jet|--start|8.8,2|--goal|1.2,-2|--speed|0.05|--json"
+# Against the jet at a tenth of its speed: no route back (exit 4), the plan printed.
+plan_cli(unreachable 4 "--forecast|jet|--start|8.8,2|--goal|1.2,-2|--speed|0.05|--json"
   STDOUT "\"outcome\": \"OUTCOME_UNREACHABLE\"")
-# Stopped in the graph search, before any route: no outcome but an error line (exit 4).
-plan_cli(stopped 4 "-q|${jet_case}|--timeout|1e-9|--json"
+# Stopped in the graph search, before any route: no outcome but an error line (exit 5).
+plan_cli(stopped 5 "-q|${jet_case}|--timeout|1e-9|--json"
   STDERR "^zermelo-plan: deadline exceeded during the search of leg 1 of 1\n$")
 # --help lists the exit codes a script reads, 6 (approximate) among them.
 plan_cli(help_exit_codes 0 "--help" STDOUT "Exit codes:.*\n  6  approximate: ")
@@ -122,7 +122,7 @@ if(EXISTS "${wcofs}")
     set(l90_grid_m 4000)
   endif()
   set(l90_case "--forecast|${wcofs}|--start|-124.3,44.7|--goals-file|${slocum}/goto_l90.ma|--grid-m|${l90_grid_m}")
-  plan_cli(forecast_goals_file_past_end 3 "${l90_case}" STDOUT "unreachable: no route reaches goals\\[0\\] before the forecast ends at 20[0-9][0-9]-")
+  plan_cli(forecast_goals_file_past_end 4 "${l90_case}" STDOUT "unreachable: no route reaches goals\\[0\\] before the forecast ends at 20[0-9][0-9]-")
   file(MAKE_DIRECTORY ${out})
   # One goto file at -o's path; a plan longer than one file holds goes beside it, named as the
   # server names them.
@@ -132,7 +132,7 @@ if(EXISTS "${wcofs}")
   plan_cli(forecast_goals_file_short 2 "-q|--forecast|${wcofs}|--start|-124.3,44.7|--goals-file|${slocum}/goto_l00_short.ma"
     STDERR "^zermelo-plan: goals_goto: 'goto_l00_short.ma':[0-9]+: ")
   # A --goal is visited before the file's goals, as `zermelo plan` does.
-  plan_cli(forecast_goal_then_goals_file 3 "${l90_case}|--goal|-124.5,44.6|--json" STDOUT "\"outcome\": \"OUTCOME_UNREACHABLE\"")
+  plan_cli(forecast_goal_then_goals_file 4 "${l90_case}|--goal|-124.5,44.6|--json" STDOUT "\"outcome\": \"OUTCOME_UNREACHABLE\"")
   plan_cli(forecast_goals_file_stdin_missing 2 "--forecast|${wcofs}|--start|-124.3,44.7|--goals-file|/nonexistent/goto_l01.ma"
     STDERR "^zermelo-plan: --goals-file: ")
 endif()
