@@ -89,10 +89,11 @@ hid_t OpenHdf5(const char* path, const Image& image) {
   const hid_t access = H5Pcreate(H5P_FILE_ACCESS);
   if (access < 0) return access;
   constexpr std::size_t kGrowBy = std::size_t{1} << 16U;  // unused: the image is opened read-only
+  // HDF5 copies the image and never writes it: the cast only meets H5Pset_file_image's signature.
+  void* bytes = const_cast<void*>(image.bytes);  // NOLINT(cppcoreguidelines-pro-type-const-cast)
   hid_t file = -1;
-  if (H5Pset_fapl_core(access, kGrowBy, /*backing_store=*/0) >= 0 &&
-      H5Pset_file_image(access, const_cast<void*>(image.bytes), image.size) >=
-          0) {  // NOLINT: HDF5 copies it
+  if (H5Pset_fapl_core(access, kGrowBy, /*backing_store=*/false) >= 0 &&
+      H5Pset_file_image(access, bytes, image.size) >= 0) {
     file = H5Fopen("image", H5F_ACC_RDONLY, access);
   }
   H5Pclose(access);
