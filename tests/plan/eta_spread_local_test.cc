@@ -6,17 +6,16 @@
 #include <cmath>
 #include <string>
 
-#include <google/protobuf/util/time_util.h>
 #include <gtest/gtest.h>
 
 #include "plan/local_planner.h"
 #include "tests/server/service_fixture.h"
+#include "tests/support/rtofs_mission.h"
 
 namespace zermelo::plan {
 namespace {
 
 namespace v1 = zermelo::v1;
-using google::protobuf::util::TimeUtil;
 using server::test::InProcessServer;
 
 double Seconds(const v1::Time& t) {
@@ -25,15 +24,7 @@ double Seconds(const v1::Time& t) {
 
 // The RTOFS mission of local_planner_test (Juan de Fuca approaches), with a spread.
 v1::MissionRequest RtofsMission(int members) {
-  v1::MissionRequest mission;
-  mission.set_forecast_id("wa_RTOFS_global");
-  mission.mutable_start()->mutable_geo()->set_lon_deg(-125.0);
-  mission.mutable_start()->mutable_geo()->set_lat_deg(48.0);
-  auto* goal = mission.add_goals()->mutable_geo();
-  goal->set_lon_deg(-124.3);
-  goal->set_lat_deg(48.3);
-  *mission.mutable_depart()->mutable_utc() = TimeUtil::SecondsToTimestamp(1730160000);
-  mission.set_speed_mps(0.3);
+  v1::MissionRequest mission = test_support::RtofsStraitMission();
   mission.set_grid_spacing_m(4000);
   mission.mutable_eta_spread()->set_members(members);
   mission.mutable_eta_spread()->mutable_seed()->set_value(7);

@@ -6,12 +6,12 @@
 #include <filesystem>
 #include <string>
 
-#include <google/protobuf/util/time_util.h>
 #include <gtest/gtest.h>
 
 #include "tests/server/service_fixture.h"
 #include "tests/server/temp_dir.h"
 #include "tests/support/jet_cases.h"
+#include "tests/support/rtofs_mission.h"
 
 namespace zermelo::plan {
 namespace {
@@ -122,16 +122,7 @@ TEST(LocalPlannerTest, AMissingFileIsNamedWithTheFlag) {
 // A real forecast, read by the server by id and here by path: the same route and goto file.
 TEST(LocalPlannerTest, AForecastFilePlansAsTheServerPlansIt) {
   if (!server::test::HaveOceanData()) GTEST_SKIP() << "no shared ocean data";
-  v1::MissionRequest mission;
-  mission.set_forecast_id("wa_RTOFS_global");
-  mission.mutable_start()->mutable_geo()->set_lon_deg(-125.0);
-  mission.mutable_start()->mutable_geo()->set_lat_deg(48.0);
-  auto* goal = mission.add_goals()->mutable_geo();
-  goal->set_lon_deg(-124.3);
-  goal->set_lat_deg(48.3);
-  *mission.mutable_depart()->mutable_utc() =
-      google::protobuf::util::TimeUtil::SecondsToTimestamp(1730160000);  // 2024-10-29T00:00:00Z
-  mission.set_speed_mps(0.3);
+  v1::MissionRequest mission = test_support::RtofsStraitMission();
   mission.set_grid_spacing_m(4000);
   mission.add_exports(v1::EXPORT_FORMAT_SLOCUM_GOTO);
   InProcessServer server;

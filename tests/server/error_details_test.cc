@@ -7,12 +7,12 @@
 #include <regex>
 #include <string>
 
-#include <google/protobuf/util/time_util.h>
 #include <gtest/gtest.h>
 
 #include "google/rpc/error_details.pb.h"
 #include "google/rpc/status.pb.h"
 #include "tests/server/service_fixture.h"
+#include "tests/support/rtofs_mission.h"
 
 namespace zermelo::server {
 namespace {
@@ -95,16 +95,7 @@ TEST(ErrorDetailsTest, AFieldCoreRefusesIsNamedByItsProtoPath) {
 TEST(ErrorDetailsTest, GeographicFieldsAreNamedByTheirProtoPath) {
   if (!test::HaveOceanData()) GTEST_SKIP() << "no shared ocean data";
   InProcessServer server;
-  v1::MissionRequest m;
-  m.set_forecast_id("wa_RTOFS_global");
-  m.mutable_start()->mutable_geo()->set_lon_deg(-125.0);
-  m.mutable_start()->mutable_geo()->set_lat_deg(48.0);
-  auto* goal = m.add_goals()->mutable_geo();
-  goal->set_lon_deg(-124.3);
-  goal->set_lat_deg(48.3);
-  *m.mutable_depart()->mutable_utc() =
-      google::protobuf::util::TimeUtil::SecondsToTimestamp(1730160000);  // 2024-10-29T00:00:00Z
-  m.set_speed_mps(0.3);
+  v1::MissionRequest m = test_support::RtofsStraitMission();
 
   v1::MissionRequest east = m;
   east.mutable_start()->mutable_geo()->set_lon_deg(200.0);

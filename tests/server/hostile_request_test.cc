@@ -7,7 +7,6 @@
 #include <string>
 #include <vector>
 
-#include <google/protobuf/util/time_util.h>
 #include <gtest/gtest.h>
 
 #include "core/mission/mission.h"
@@ -16,6 +15,7 @@
 #include "tests/server/log_capture.h"
 #include "tests/server/service_fixture.h"
 #include "tests/server/temp_dir.h"
+#include "tests/support/rtofs_mission.h"
 
 namespace zermelo::server {
 namespace {
@@ -145,16 +145,7 @@ TEST(HostileRequestTest, GotoOptionsAreCheckedBeforePlanning) {
 }
 
 v1::MissionRequest RtofsMission() {
-  v1::MissionRequest m;
-  m.set_forecast_id("wa_RTOFS_global");
-  m.mutable_start()->mutable_geo()->set_lon_deg(-125.0);
-  m.mutable_start()->mutable_geo()->set_lat_deg(48.0);
-  auto* goal = m.add_goals()->mutable_geo();
-  goal->set_lon_deg(-124.3);
-  goal->set_lat_deg(48.3);
-  *m.mutable_depart()->mutable_utc() =
-      google::protobuf::util::TimeUtil::SecondsToTimestamp(1730160000);  // 2024-10-29T00:00:00Z
-  m.set_speed_mps(0.3);
+  v1::MissionRequest m = test_support::RtofsStraitMission();
   m.set_grid_spacing_m(8000);
   return m;
 }

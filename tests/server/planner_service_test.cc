@@ -7,7 +7,6 @@
 #include <thread>
 #include <vector>
 
-#include <google/protobuf/util/time_util.h>
 #include <gtest/gtest.h>
 
 #include "core/formats/slocum_goto.h"
@@ -15,6 +14,7 @@
 #include "server/request_conversion.h"
 #include "tests/server/service_fixture.h"
 #include "tests/support/jet_cases.h"
+#include "tests/support/rtofs_mission.h"
 #include "tests/support/sanitizers.h"
 
 namespace zermelo::server {
@@ -208,16 +208,7 @@ TEST(PlannerServiceTest, ForecastIdsCannotNamePathsOutsideTheDirectory) {
 TEST(PlannerServiceTest, ForecastPlanLoadsOnceAndReturnsExports) {
   if (!test::HaveOceanData()) GTEST_SKIP() << "no shared ocean data";
   InProcessServer server;
-  v1::MissionRequest m;
-  m.set_forecast_id("wa_RTOFS_global");
-  m.mutable_start()->mutable_geo()->set_lon_deg(-125.0);
-  m.mutable_start()->mutable_geo()->set_lat_deg(48.0);
-  auto* goal = m.add_goals()->mutable_geo();
-  goal->set_lon_deg(-124.3);
-  goal->set_lat_deg(48.3);
-  *m.mutable_depart()->mutable_utc() =
-      google::protobuf::util::TimeUtil::SecondsToTimestamp(1730160000);  // 2024-10-29T00:00:00Z
-  m.set_speed_mps(0.3);
+  v1::MissionRequest m = test_support::RtofsStraitMission();
   m.set_grid_spacing_m(test_support::SanitizerSpacing(4000));
   m.add_exports(v1::EXPORT_FORMAT_SLOCUM_GOTO);
   m.add_exports(v1::EXPORT_FORMAT_GEOJSON);
