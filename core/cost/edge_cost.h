@@ -12,11 +12,13 @@
 // `relative_tolerance` of the segment's time; the accepted value is the Richardson extrapolation
 // of the halves. The paper averages the currents at the two ends of a segment (second order); the
 // fourth-order step reaches the same accuracy with about a tenth of the current model calls.
-// Later segments, sized from a measured error, take one step of Butcher's fifth-order method
-// against Simpson's rule on its stages: as a quadrature the same estimate and value as the
-// doubling (Simpson against its halves, Boole's rule), in six calls per segment instead of eleven
-// (`embedded_pair`). With the default tolerance of 1e-5, jet edges agree with an independent
-// 1e-13 Dormand-Prince integration to 6e-8 relative on average and 3.4e-6 at worst
+// With `embedded_pair` (off by default), later segments, sized from a measured error, take one
+// step of Butcher's fifth-order method against Simpson's rule on its stages: as a quadrature the
+// same estimate and value as the doubling (Simpson against its halves, Boole's rule), in six
+// calls per segment instead of eleven; it is not the default because on one randomly drawn edge
+// set (EdgeCostBreaksTest's seed 13 as the clang build draws it) its worst edge was 1.4e-5 off,
+// past the 1e-5 the doubling holds. With the default tolerance of 1e-5, jet edges agree with an
+// independent 1e-13 Dormand-Prince integration to 6e-8 relative on average and 3.4e-6 at worst
 // (tests/core/edge_cost_test.cc); whole paths re-fly to 3e-8 (zermelo-bench --sweep-tolerance).
 //
 // A forecast is interpolated linearly (or by Hermite cubics) between its time steps, so dt/ds has
@@ -57,7 +59,7 @@ struct EdgeCostOptions {
   bool aim_at_time_breaks = true;     // end steps on the field's TimeBreaks() (off: to compare)
   bool split_at_space_breaks = true;  // end steps on the field's SpaceBreaks() (off: to compare)
   bool creep_in_time = true;          // integrate in time where the vehicle barely makes way
-  bool embedded_pair = true;  // Butcher steps after the first (off: RK4 doubling only, to compare)
+  bool embedded_pair = false;  // Butcher steps after the first (the bench compares; see above)
 
   Status Validate() const;
 };
